@@ -1,0 +1,65 @@
+# bioaware: C++ toolkit for bio-inspired robotic hands and haptics.
+cmake_minimum_required(VERSION 3.20)
+project(bioaware VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(CTest)
+include(GoogleTest)
+include(cmake/bioaware_module.cmake)
+
+# The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
+bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+#bioaware_add_module(kinematics DEPS bioaware_core)
+
+# Reproduction of the thesis's experiments: one section per module.
+file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)
+add_library(bioaware_reproduce ${BIOAWARE_REPRODUCE_SOURCES})
+target_link_libraries(bioaware_reproduce PUBLIC ${BIOAWARE_MODULE_LIBRARIES})
+target_compile_definitions(bioaware_reproduce PRIVATE
+  BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The command line.
+file(GLOB BIOAWARE_CLI_SOURCES CONFIGURE_DEPENDS apps/bioaware/*.cpp)
+add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
+target_link_libraries(bioaware PRIVATE bioaware_reproduce CLI11::CLI11)
+target_compile_definitions(bioaware PRIVATE
+  BIOAWARE_VERSION="${PROJECT_VERSION}" BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Benchmarks against peers measured in the same run.
+file(GLOB BIOAWARE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+add_executable(bioaware-bench ${BIOAWARE_BENCH_SOURCES})
+target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
+  benchmark::benchmark orocos-kdl)
+target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# CLI contract tests: run the real binary, check its JSON and exit codes.
+add_test(NAME cli_contract
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
+          $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)

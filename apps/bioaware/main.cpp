@@ -1,0 +1,41 @@
+// bioaware: the command line. Subcommands live one per file (commands.hpp); this file
+// maps every error to its exit status: bad input 2, internal failure 1.
+#include <iostream>
+
+#include "bioaware/core/error.hpp"
+#include "commands.hpp"
+
+#ifndef BIOAWARE_VERSION
+#define BIOAWARE_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"bioaware: bio-inspired robotic hands and haptics (A. Serio's thesis in C++)",
+               "bioaware"};
+  app.set_version_flag("--version", std::string("bioaware ") + BIOAWARE_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  bioaware::cli::addReproduce(app);
+  // subcommands of the modules follow
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints CLI11's message on stderr
+    return 2;
+  } catch (const bioaware::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,96 @@
+// bioaware-bench: every paired benchmark (ours vs a peer on identical inputs, same run).
+// `--json` prints {"benchmarks":[{"name","ours_ns","peer","peer_ns","ratio"}]}; other
+// arguments go to Google Benchmark (e.g. --benchmark_filter=kinematics).
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <vector>
+
+#include "bioaware/core/json.hpp"
+#include "paired.hpp"
+
+namespace bioaware::bench {
+namespace {
+
+std::vector<PairedBenchmark>& registry() {
+  static std::vector<PairedBenchmark> r;
+  return r;
+}
+
+/// Collects the mean real time per iteration of every run, by benchmark name.
+class CollectingReporter : public benchmark::ConsoleReporter {
+ public:
+  explicit CollectingReporter(bool quiet) : quiet_(quiet) {}
+  bool ReportContext(const Context& context) override {
+    return quiet_ ? true : ConsoleReporter::ReportContext(context);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      ns_[run.run_name.str()] = run.GetAdjustedRealTime() *
+                                 (run.time_unit == benchmark::kNanosecond ? 1.0
+                                  : run.time_unit == benchmark::kMicrosecond ? 1e3
+                                  : run.time_unit == benchmark::kMillisecond ? 1e6 : 1e9);
+    }
+    if (!quiet_) ConsoleReporter::ReportRuns(runs);
+  }
+  const std::map<std::string, double>& ns() const { return ns_; }
+
+ private:
+  bool quiet_;
+  std::map<std::string, double> ns_;
+};
+
+}  // namespace
+
+void add(PairedBenchmark paired) { registry().push_back(std::move(paired)); }
+
+}  // namespace bioaware::bench
+
+int main(int argc, char** argv) {
+  using namespace bioaware::bench;
+  bool json = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0) {
+      json = true;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  // modules register their paired benchmarks here
+
+  for (auto& p : registry()) {
+    benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
+    if (p.peer_benchmark) benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark);
+  }
+  int bargc = static_cast<int>(args.size());
+  benchmark::Initialize(&bargc, args.data());
+  CollectingReporter reporter(json);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  bioaware::Json out{{"benchmarks", bioaware::Json::array()}};
+  for (auto& p : registry()) {
+    auto ours = reporter.ns().find(p.name + "/ours");
+    if (ours == reporter.ns().end()) continue;  // filtered out
+    double peer_ns = 0.0;
+    if (p.peer_benchmark) {
+      auto peer = reporter.ns().find(p.name + "/peer");
+      if (peer == reporter.ns().end()) continue;
+      peer_ns = peer->second;
+    } else {
+      std::cerr << "bench: measuring peer " << p.peer << " for " << p.name << " ...\n";
+      peer_ns = p.peer_external_ns();
+    }
+    const double ratio = peer_ns / ours->second;
+    out["benchmarks"].push_back({{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
+                                 {"peer_ns", peer_ns}, {"ratio", ratio}});
+    if (!json) {
+      std::cout << p.name << ": ours " << ours->second << " ns, " << p.peer << " " << peer_ns
+                << " ns, ratio " << ratio << "\n";
+    }
+  }
+  if (json) std::cout << out.dump() << std::endl;
+  benchmark::Shutdown();
+  return 0;
+}

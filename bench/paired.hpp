@@ -1,0 +1,28 @@
+// Paired benchmarks: our implementation and a peer (KDL, Octave, ...) on identical inputs
+// in the same run; bioaware-bench --json prints their times and the ratio peer/ours.
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <functional>
+#include <string>
+
+namespace bioaware::bench {
+
+struct PairedBenchmark {
+  std::string name;  ///< e.g. "kinematics/fk_jacobian_hand"
+  std::string peer;  ///< e.g. "orocos-kdl 1.5"
+  /// Times one operation of ours per iteration (Google Benchmark semantics).
+  std::function<void(benchmark::State&)> ours;
+  /// The peer, either as a Google Benchmark body ...
+  std::function<void(benchmark::State&)> peer_benchmark;
+  /// ... or, for an external peer (an Octave script over a whole log), a function that
+  /// measures it and returns nanoseconds per operation. Exactly one of the two is set.
+  std::function<double()> peer_external_ns;
+};
+
+void add(PairedBenchmark paired);
+
+// Each bench file registers its entries (called from main.cpp).
+
+}  // namespace bioaware::bench

@@ -1,0 +1,56 @@
+// CSV files with a header row: columns found by name in any order, numbers checked with
+// the line they came from; and a writer that flushes so an abrupt end loses little.
+#pragma once
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace bioaware {
+
+/// A numeric CSV table read whole. Extra columns are kept but need not be used.
+class CsvTable {
+ public:
+  /// Reads `path`; every cell of the columns later asked for must be a finite number.
+  static CsvTable read(const std::string& path);
+  /// Parses CSV text (tests, stdin); `source` names it in messages.
+  static CsvTable parse(const std::string& text, const std::string& source);
+
+  const std::vector<std::string>& header() const { return header_; }
+  std::size_t rows() const { return cells_.size(); }
+  bool hasColumn(const std::string& name) const;
+  /// Index of column `name`; throws InputError "<source>: missing column 'name'".
+  std::size_t column(const std::string& name) const;
+  /// Cell as a finite number; throws InputError "<source>:<line>: column 'x': ..." otherwise.
+  double number(std::size_t row, std::size_t col) const;
+  const std::string& text(std::size_t row, std::size_t col) const;
+  /// The whole column as finite numbers.
+  std::vector<double> numbers(const std::string& name) const;
+  /// 1-based line of the file where data row `row` stands (for messages).
+  std::size_t line(std::size_t row) const { return lines_[row]; }
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> cells_;
+  std::vector<std::size_t> lines_;
+};
+
+/// Writes a CSV with a header, one row at a time, flushed every `flush_every` rows.
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& header,
+            std::size_t flush_every = 1);
+  void row(const std::vector<double>& values);
+  void flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+  std::size_t columns_;
+  std::size_t flush_every_;
+  std::size_t pending_ = 0;
+  std::string path_;
+};
+
+}  // namespace bioaware

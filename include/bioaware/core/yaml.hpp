@@ -1,0 +1,44 @@
+// Checked reading of YAML model files (yaml-cpp): every accessor takes the field's path
+// and throws InputError naming it when the field is missing, of the wrong type or not finite.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+namespace bioaware::yaml {
+
+/// A YAML node together with its path for messages ("file.yaml: fingers[0].dh[1]").
+struct Field {
+  YAML::Node node;
+  std::string path;
+
+  /// Required child `key`; throws InputError "<path>.<key>: missing" when absent.
+  Field operator[](const std::string& key) const;
+  /// Element `i` of a sequence.
+  Field operator[](std::size_t i) const;
+  bool has(const std::string& key) const;
+  /// Number of elements; throws unless the node is a sequence.
+  std::size_t size() const;
+
+  double asDouble() const;                 ///< finite number
+  double asPositive() const;               ///< finite and > 0
+  double asNonNegative() const;            ///< finite and >= 0
+  int asInt() const;
+  bool asBool() const;
+  std::string asString() const;
+  /// Sequence of finite numbers; `expected_size` < 0 accepts any length.
+  Eigen::VectorXd asVector(int expected_size = -1) const;
+  /// Sequence of rows; negative sizes accept any (rows must all have equal length).
+  Eigen::MatrixXd asMatrix(int expected_rows = -1, int expected_cols = -1) const;
+  /// [lo, hi] with lo <= hi.
+  Eigen::Vector2d asInterval() const;
+};
+
+/// Parse a YAML file; throws InputError(path, ...) when it cannot be read or parsed.
+Field loadFile(const std::string& path);
+/// Parse YAML text (for tests and requests); `source` names it in messages.
+Field loadString(const std::string& text, const std::string& source);
+
+}  // namespace bioaware::yaml

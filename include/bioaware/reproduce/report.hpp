@@ -1,0 +1,88 @@
+// The reproduction of the thesis's experiments: each module contributes a Section that
+// re-runs its experiments in simulation, records thesis-vs-ours figures and plots.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "bioaware/core/json.hpp"
+
+namespace bioaware::reproduce {
+
+/// One reported figure: a number the thesis gives (or null when it only shows a plot)
+/// beside ours, with its unit and which direction is better.
+struct Figure {
+  std::string id;           ///< thesis figure/table, e.g. "fig3.5"; unique per report
+  std::string description;  ///< what is measured, e.g. "AwAS stiffness mean relative error"
+  std::optional<double> thesis;  ///< the thesis's value in `unit`, if it states one
+  double ours = 0.0;
+  std::string unit;             ///< e.g. "fraction", "m", "N/mm"
+  std::string better = "lower"; ///< "lower" or "higher"
+};
+
+/// A line plot rendered to PNG by scripts/plot.py (matplotlib).
+struct Plot {
+  struct Series {
+    std::string label;
+    std::vector<double> x, y;
+    std::string style = "-";  ///< matplotlib format string ("-", "--", "o", ...)
+  };
+  std::string file;  ///< PNG file name inside the report folder, e.g. "fig1_9.png"
+  std::string title, xlabel, ylabel;
+  bool logy = false;
+  std::vector<Series> series;
+  std::string caption;
+};
+
+/// Handed to a section while it runs.
+class Context {
+ public:
+  Context(std::string out_dir, bool quick, std::ostream& progress)
+      : out_dir_(std::move(out_dir)), quick_(quick), progress_(progress) {}
+  void addFigure(Figure figure) { figures_.push_back(std::move(figure)); }
+  void addPlot(Plot plot) { plots_.push_back(std::move(plot)); }
+  /// Progress lines for long sections (stderr in the CLI).
+  std::ostream& progress() { return progress_; }
+  /// Quick mode: a small, fast version of every experiment (used by the tests).
+  bool quick() const { return quick_; }
+  const std::string& outDir() const { return out_dir_; }
+  const std::vector<Figure>& figures() const { return figures_; }
+  const std::vector<Plot>& plots() const { return plots_; }
+
+ private:
+  std::string out_dir_;
+  bool quick_;
+  std::ostream& progress_;
+  std::vector<Figure> figures_;
+  std::vector<Plot> plots_;
+};
+
+/// A section: its `run` returns a JSON object whose keys are merged at the top level
+/// of results.json (so `reproduce impedance --json` prints {"awas":..,"aa":..,..}).
+struct Section {
+  std::string name;     ///< CLI name: "kinematics", "impedance", ...
+  std::string summary;  ///< one line for --help and the report
+  std::function<Json(Context&)> run;
+};
+
+/// Every registered section, in report order (src/reproduce/sections.cpp).
+const std::vector<Section>& sections();
+
+struct RunOptions {
+  std::vector<std::string> only;  ///< section names; empty = all
+  std::string out_dir = "out/report";
+  bool quick = false;
+  bool write_files = true;  ///< results.json, index.html, PNGs
+};
+
+/// Runs the sections, writes out_dir/results.json and out_dir/index.html with the plots,
+/// returns the results object. Unknown section names throw InputError.
+Json run(const RunOptions& options, std::ostream& progress);
+
+/// The results object's figure entry (also used by tests).
+Json figureToJson(const Figure& figure, const std::string& section);
+
+}  // namespace bioaware::reproduce

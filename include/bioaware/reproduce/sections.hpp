@@ -1,0 +1,9 @@
+// The sections each module contributes to `bioaware reproduce`; listed in sections.cpp.
+#pragma once
+
+#include "bioaware/reproduce/report.hpp"
+
+namespace bioaware::reproduce {
+
+
+}  // namespace bioaware::reproduce

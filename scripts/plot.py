@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""Renders bioaware's report plots: reads a JSON list of line plots, writes one PNG each.
+
+Run by `bioaware reproduce` with Debian's /usr/bin/python3 and python3-matplotlib.
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def nan_for_none(values):
+    return [float("nan") if v is None else v for v in values]
+
+
+def main(spec_file, out_dir):
+    with open(spec_file) as f:
+        plots = json.load(f)
+    for p in plots:
+        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=110)
+        for s in p["series"]:
+            ax.plot(nan_for_none(s["x"]), nan_for_none(s["y"]), s.get("style", "-"),
+                    label=s["label"], markersize=3)
+        if p.get("logy"):
+            ax.set_yscale("log")
+        ax.set_title(p["title"])
+        ax.set_xlabel(p["xlabel"])
+        ax.set_ylabel(p["ylabel"])
+        ax.grid(True, alpha=0.3)
+        if any(s["label"] for s in p["series"]):
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(f"{out_dir}/{p['file']}")
+        plt.close(fig)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

@@ -1,0 +1,151 @@
+// Checked YAML field access: every failure names the field path and the value found.
+#include "bioaware/core/yaml.hpp"
+
+#include <cmath>
+
+#include "bioaware/core/error.hpp"
+
+namespace bioaware::yaml {
+namespace {
+
+std::string scalarText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a mapping";
+  return "null";
+}
+
+std::string childPath(const std::string& parent, const std::string& key) {
+  if (parent.empty()) return key;
+  const auto colon = parent.rfind(": ");
+  // "file.yaml: " alone (the root) takes the key without a dot.
+  if (colon != std::string::npos && colon + 2 == parent.size()) return parent + key;
+  return parent + "." + key;
+}
+
+}  // namespace
+
+Field Field::operator[](const std::string& key) const {
+  if (!node.IsMap()) throw InputError(path, "expected a mapping with '" + key + "', got " + scalarText(node));
+  YAML::Node child = node[key];
+  if (!child.IsDefined() || child.IsNull()) throw InputError(childPath(path, key), "missing");
+  return {child, childPath(path, key)};
+}
+
+Field Field::operator[](std::size_t i) const {
+  if (!node.IsSequence()) throw InputError(path, "expected a sequence, got " + scalarText(node));
+  if (i >= node.size()) throw InputError(path, "has " + std::to_string(node.size()) + " elements, element " + std::to_string(i) + " requested");
+  return {node[i], path + "[" + std::to_string(i) + "]"};
+}
+
+bool Field::has(const std::string& key) const {
+  if (!node.IsMap()) return false;
+  YAML::Node child = node[key];
+  return child.IsDefined() && !child.IsNull();
+}
+
+std::size_t Field::size() const {
+  if (!node.IsSequence()) throw InputError(path, "expected a sequence, got " + scalarText(node));
+  return node.size();
+}
+
+double Field::asDouble() const {
+  if (!node.IsScalar()) throw InputError(path, "expected a number, got " + scalarText(node));
+  const std::string& text = node.Scalar();
+  double value = 0.0;
+  // yaml-cpp accepts ".nan"/".inf"; plain "nan" goes through strtod below. Both are refused.
+  if (!YAML::convert<double>::decode(node, value)) {
+    throw InputError(path, "expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) throw InputError(path, "must be finite, got '" + text + "'");
+  return value;
+}
+
+double Field::asPositive() const {
+  const double v = asDouble();
+  if (!(v > 0.0)) throw InputError(path, "must be positive, got " + showValue(v));
+  return v;
+}
+
+double Field::asNonNegative() const {
+  const double v = asDouble();
+  if (v < 0.0) throw InputError(path, "must not be negative, got " + showValue(v));
+  return v;
+}
+
+int Field::asInt() const {
+  if (!node.IsScalar()) throw InputError(path, "expected an integer, got " + scalarText(node));
+  int value = 0;
+  if (!YAML::convert<int>::decode(node, value)) {
+    throw InputError(path, "expected an integer, got '" + node.Scalar() + "'");
+  }
+  return value;
+}
+
+bool Field::asBool() const {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    throw InputError(path, "expected true or false, got " + scalarText(node));
+  }
+  return value;
+}
+
+std::string Field::asString() const {
+  if (!node.IsScalar()) throw InputError(path, "expected a string, got " + scalarText(node));
+  return node.Scalar();
+}
+
+Eigen::VectorXd Field::asVector(int expected_size) const {
+  const std::size_t n = size();
+  if (expected_size >= 0 && n != static_cast<std::size_t>(expected_size)) {
+    throw InputError(path, "expected " + std::to_string(expected_size) + " numbers, got " + std::to_string(n));
+  }
+  Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) v[static_cast<Eigen::Index>(i)] = (*this)[i].asDouble();
+  return v;
+}
+
+Eigen::MatrixXd Field::asMatrix(int expected_rows, int expected_cols) const {
+  const std::size_t rows = size();
+  if (expected_rows >= 0 && rows != static_cast<std::size_t>(expected_rows)) {
+    throw InputError(path, "expected " + std::to_string(expected_rows) + " rows, got " + std::to_string(rows));
+  }
+  if (rows == 0) return Eigen::MatrixXd(0, std::max(expected_cols, 0));
+  const std::size_t cols = (*this)[0].size();
+  if (expected_cols >= 0 && cols != static_cast<std::size_t>(expected_cols)) {
+    throw InputError(path + "[0]", "expected " + std::to_string(expected_cols) + " columns, got " + std::to_string(cols));
+  }
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  for (std::size_t r = 0; r < rows; ++r) {
+    m.row(static_cast<Eigen::Index>(r)) = (*this)[r].asVector(static_cast<int>(cols)).transpose();
+  }
+  return m;
+}
+
+Eigen::Vector2d Field::asInterval() const {
+  const Eigen::VectorXd v = asVector(2);
+  if (v[0] > v[1]) {
+    throw InputError(path, "lower bound " + showValue(v[0]) + " exceeds upper bound " + showValue(v[1]));
+  }
+  return v;
+}
+
+Field loadFile(const std::string& path) {
+  try {
+    return {YAML::LoadFile(path), path + ": "};
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "cannot open the file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, std::string("invalid YAML: ") + e.what());
+  }
+}
+
+Field loadString(const std::string& text, const std::string& source) {
+  try {
+    return {YAML::Load(text), source + ": "};
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, std::string("invalid YAML: ") + e.what());
+  }
+}
+
+}  // namespace bioaware::yaml

@@ -1,0 +1,13 @@
+// The list of reproduction sections, in the order of the thesis's chapters.
+#include "bioaware/reproduce/sections.hpp"
+
+namespace bioaware::reproduce {
+
+const std::vector<Section>& sections() {
+  static const std::vector<Section> all = {
+      // sections of the modules, in thesis order
+  };
+  return all;
+}
+
+}  // namespace bioaware::reproduce

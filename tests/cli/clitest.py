@@ -1,0 +1,42 @@
+"""Helpers for CLI contract tests: run the binary, parse its one JSON object, check exits."""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+BIN = os.environ.get("BIOAWARE_BIN", "build/bin/bioaware")
+SRC = os.environ.get("BIOAWARE_SRC", ".")
+
+
+def run(*args, stdin=None, timeout=300):
+    """Runs `bioaware ARGS...`; returns (exit status, stdout, stderr)."""
+    p = subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True, text=True,
+                       timeout=timeout, cwd=SRC)
+    return p.returncode, p.stdout, p.stderr
+
+
+class CliTestCase(unittest.TestCase):
+    def json_ok(self, *args, stdin=None, timeout=300):
+        """Runs with --json appended by the caller; asserts exit 0 and one JSON object."""
+        rc, out, err = run(*args, stdin=stdin, timeout=timeout)
+        self.assertEqual(rc, 0, f"exit {rc}; stderr: {err}")
+        lines = [l for l in out.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, f"expected one JSON line on stdout, got: {out[:500]}")
+        obj = json.loads(lines[0])
+        self.assertIsInstance(obj, dict)
+        return obj
+
+    def bad_input(self, *args, stdin=None, mentions=()):
+        """Asserts exit 2, nothing on stdout, and a message on stderr naming each of `mentions`."""
+        rc, out, err = run(*args, stdin=stdin)
+        self.assertEqual(rc, 2, f"expected exit 2, got {rc}; stderr: {err}")
+        self.assertEqual(out.strip(), "", "bad input must print nothing on stdout")
+        for m in mentions:
+            self.assertIn(m, err)
+        return err
+
+    def tmpdir(self):
+        d = tempfile.TemporaryDirectory()
+        self.addCleanup(d.cleanup)
+        return d.name

@@ -1,0 +1,38 @@
+"""Contract of `bioaware reproduce`, --help and --version."""
+import json
+import os
+
+from clitest import CliTestCase, run
+
+
+class ReproduceCli(CliTestCase):
+    def test_version_and_help(self):
+        rc, out, _ = run("--version")
+        self.assertEqual(rc, 0)
+        self.assertTrue(out.startswith("bioaware "))
+        rc, out, _ = run("--help")
+        self.assertEqual(rc, 0)
+        self.assertIn("reproduce", out)
+        rc, out, _ = run("reproduce", "--help")
+        self.assertEqual(rc, 0)
+        self.assertIn("--out", out)
+
+    def test_unknown_section_is_bad_input(self):
+        self.bad_input("reproduce", "no_such_section", "--json", mentions=("no_such_section",))
+
+    def test_unknown_subcommand_and_option(self):
+        rc, _, _ = run("frobnicate")
+        self.assertEqual(rc, 2)
+        rc, _, _ = run("reproduce", "--no-such-flag")
+        self.assertEqual(rc, 2)
+
+    def test_quick_report_written(self):
+        out_dir = self.tmpdir()
+        obj = self.json_ok("reproduce", "--quick", "--out", out_dir, "--json", timeout=900)
+        self.assertIn("figures", obj)
+        with open(os.path.join(out_dir, "results.json")) as f:
+            self.assertEqual(json.load(f)["figures"], obj["figures"])
+        self.assertTrue(os.path.exists(os.path.join(out_dir, "index.html")))
+        for fig in obj["figures"]:
+            for key in ("id", "thesis", "ours", "unit", "better", "verdict"):
+                self.assertIn(key, fig)

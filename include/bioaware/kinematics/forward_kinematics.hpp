@@ -1,0 +1,51 @@
+// Forward kinematics and geometric Jacobians of the fingers (ch. 1.3): every DH frame in
+// the palm frame, fingertip poses, J (6×n, linear rows then angular) and J·S (1.23).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "bioaware/kinematics/hand_model.hpp"
+
+namespace bioaware::kinematics {
+
+/// A rigid transform kept as rotation and translation (cheaper than a 4×4 here).
+struct Frame {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Matrix4d matrix() const;
+};
+
+using FingerJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxFingerJoints>;
+
+/// Workspace and results of one finger, allocated once for its Finger.
+struct FingerData {
+  explicit FingerData(const Finger& finger);
+  /// X_P{i}: frames[0] is the base, frames[i] the frame after joint i; frames[n] the tip.
+  std::array<Frame, kMaxFingerJoints + 1> frames;
+  FingerJacobian J;        ///< 6 × n geometric Jacobian in the palm frame, w.r.t. joints
+  FingerJacobian J_sigma;  ///< 6 × m, J · S, w.r.t. actuated DoF (1.23)
+  const Frame& tip(int n) const { return frames[static_cast<std::size_t>(n)]; }
+};
+
+/// Workspace of the whole hand: one FingerData per finger.
+struct HandData {
+  explicit HandData(const HandModel& model);
+  std::vector<FingerData> fingers;
+};
+
+/// Frames of `finger` for joint angles q (n, rad). Allocates nothing.
+void fingerForwardKinematics(const Finger& finger, FingerData& data,
+                             const Eigen::Ref<const Eigen::VectorXd>& q);
+/// After fingerForwardKinematics: data.J and data.J_sigma = J S. Allocates nothing.
+void fingerJacobian(const Finger& finger, FingerData& data);
+
+/// Every finger from the hand joint vector q (nq): frames, J and J·S.
+void handForwardKinematics(const HandModel& model, HandData& data,
+                           const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Fingertip position (palm frame, m) of `finger` at joint angles q (n); convenience.
+Eigen::Vector3d fingertipPosition(const Finger& finger, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+}  // namespace bioaware::kinematics

@@ -11,7 +11,7 @@ function(bioaware_add_module name)
   set(BIOAWARE_MODULE_LIBRARIES ${BIOAWARE_MODULE_LIBRARIES} bioaware_${name} CACHE INTERNAL "")
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${name}/*.cpp)
   if(tests)
-    add_executable(bioaware_${name}_tests ${tests})
+    add_executable(bioaware_${name}_tests ${tests} ${CMAKE_SOURCE_DIR}/tests/alloc_count.cpp)
     target_link_libraries(bioaware_${name}_tests PRIVATE bioaware_${name} ${ARG_TEST_DEPS}
       GTest::gtest_main GTest::gmock)
     target_include_directories(bioaware_${name}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

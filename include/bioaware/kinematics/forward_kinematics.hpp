@@ -26,6 +26,8 @@ struct FingerData {
   std::array<Frame, kMaxFingerJoints + 1> frames;
   FingerJacobian J;        ///< 6 × n geometric Jacobian in the palm frame, w.r.t. joints
   FingerJacobian J_sigma;  ///< 6 × m, J · S, w.r.t. actuated DoF (1.23)
+  /// sin α_i, cos α_i of the finger's DH rows, computed once (α never changes).
+  std::array<double, kMaxFingerJoints> sin_alpha{}, cos_alpha{};
   const Frame& tip(int n) const { return frames[static_cast<std::size_t>(n)]; }
 };
 

@@ -36,6 +36,7 @@ struct IkOptions {
   double k0 = 1.0;                ///< (1.25) gain of the joint-limit gradient
   double dls_epsilon_m = 5e-3;    ///< DLS: damping starts below this singular value
   double dls_lambda_max_m = 1e-2; ///< DLS: damping at a singular configuration
+  double dls_fade_error_m = 1e-3; ///< DLS: damping scaled by min(1, ‖e‖ / this)
   int restarts = 4;               ///< extra deterministic starts when one stalls
   bool record_history = false;    ///< fill IkResult::error_history_m
 };

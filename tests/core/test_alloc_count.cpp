@@ -1,0 +1,22 @@
+// The allocation counter sees allocations (so a zero count elsewhere means something).
+#include "alloc_count.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+TEST(AllocCount, SeesEigenAndNewAndNothingElse) {
+  EXPECT_GE(bioaware::test::countAllocations([] {
+              Eigen::VectorXd v(100);
+              v.setZero();
+              EXPECT_EQ(v.sum(), 0.0);
+            }), 1);
+  EXPECT_GE(bioaware::test::countAllocations([] { auto p = std::make_unique<std::vector<int>>(10); }), 2);
+  EXPECT_EQ(bioaware::test::countAllocations([] {
+              Eigen::Vector3d a(1, 2, 3);
+              volatile double s = a.norm();
+              (void)s;
+            }), 0);
+}

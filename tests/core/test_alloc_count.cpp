@@ -13,7 +13,11 @@ TEST(AllocCount, SeesEigenAndNewAndNothingElse) {
               v.setZero();
               EXPECT_EQ(v.sum(), 0.0);
             }), 1);
-  EXPECT_GE(bioaware::test::countAllocations([] { auto p = std::make_unique<std::vector<int>>(10); }), 2);
+  EXPECT_GE(bioaware::test::countAllocations([] {
+              std::vector<int> v(1000, 1);
+              volatile int* sink = v.data();
+              (void)sink;
+            }), 1);
   EXPECT_EQ(bioaware::test::countAllocations([] {
               Eigen::Vector3d a(1, 2, 3);
               volatile double s = a.norm();

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       args.push_back(argv[i]);
     }
   }
-  // modules register their paired benchmarks here
+  registerKinematics();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

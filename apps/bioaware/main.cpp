@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   bioaware::cli::addReproduce(app);
-  // subcommands of the modules follow
+  bioaware::cli::addKinematics(app);
 
   try {
     app.parse(argc, argv);

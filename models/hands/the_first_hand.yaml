@@ -15,8 +15,9 @@
 #   the palm (the side that grasps), x towards the thumb. Each base is chosen so that at
 #   q = 0 the finger points along +y and positive flexion curls it towards +z.
 # - Ranges (ch. 1.2): flexion about 90 deg, abduction about 40 deg (+-20), palm arch about
-#   30 deg. The thumb's second joint is given 0..70 deg because the grasp configuration
-#   (1.36) uses 60 deg (1.0472 rad) there.
+#   30 deg. The thumb's second joint is given 0..70 deg and its proximal flexion 0..95 deg
+#   because the grasp configuration (1.36) uses 60 deg (1.0472 rad) and 1.5708 rad (a hair
+#   above 90 deg) there.
 # - Coupling k = 2/3 between the distal and the intermediate phalanx (q_DIP = k q_PIP): the
 #   classic human ratio of Rijpkema & Girard, "Computer animation of knowledge-based human
 #   grasping", SIGGRAPH 1991. The thesis names k but gives no value.
@@ -40,9 +41,9 @@ fingers:
       - {a_m: 0.0477, alpha_deg: -90, d_m: 0.0, theta_offset_deg: 90}     # abduction
       - {a_m: 0.0372, alpha_deg: 0, d_m: 0.0, theta_offset_deg: 0}        # proximal
       - {a_m: 0.0300, alpha_deg: 0, d_m: 0.0, theta_offset_deg: 0}        # distal
-    joint_limits_deg: [[0, 30], [0, 70], [0, 90], [0, 90]]
+    joint_limits_deg: [[0, 30], [0, 70], [0, 95], [0, 90]]
     synergy: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
-    dof_limits_deg: [[0, 30], [0, 70], [0, 90], [0, 90]]
+    dof_limits_deg: [[0, 30], [0, 70], [0, 95], [0, 90]]
     tendons:
       joints:
         - {type: radius, radius_m: 0.008, sign: 1}

@@ -22,6 +22,11 @@ FingerData::FingerData(const Finger& finger)
     sin_alpha[static_cast<std::size_t>(i)] = std::sin(finger.dh[static_cast<std::size_t>(i)].alpha_rad);
     cos_alpha[static_cast<std::size_t>(i)] = std::cos(finger.dh[static_cast<std::size_t>(i)].alpha_rad);
   }
+  for (int d = 0; d < finger.dofs(); ++d) {
+    for (int j = 0; j < finger.joints(); ++j) {
+      if (finger.S(j, d) != 0.0) synergy_entries.push_back({j, d, finger.S(j, d)});
+    }
+  }
 }
 
 HandData::HandData(const HandModel& model) {
@@ -41,16 +46,17 @@ void fingerForwardKinematics(const Finger& finger, FingerData& data,
     ::sincos(row.theta_offset_rad + q[i], &st, &ct);
     const double sa = data.sin_alpha[static_cast<std::size_t>(i)];
     const double ca = data.cos_alpha[static_cast<std::size_t>(i)];
-    // Rz(θ) Tz(d) Tx(a) Rx(α): rotation columns and origin, composed onto the parent.
-    Eigen::Matrix3d Ri;
-    Ri << ct, -st * ca, st * sa,
-          st, ct * ca, -ct * sa,
-          0.0, sa, ca;
-    const Eigen::Vector3d pi(row.a_m * ct, row.a_m * st, row.d_m);
+    // Rz(θ) Tz(d) Tx(a) Rx(α) composed onto the parent column by column: the child's x is
+    // the parent's x turned by θ about z, its y and z then turned by α about that x.
     const Frame& parent = data.frames[static_cast<std::size_t>(i)];
     Frame& child = data.frames[static_cast<std::size_t>(i) + 1];
-    child.p.noalias() = parent.p + parent.R * pi;
-    child.R.noalias() = parent.R * Ri;
+    const Eigen::Vector3d x = ct * parent.R.col(0) + st * parent.R.col(1);
+    const Eigen::Vector3d y = ct * parent.R.col(1) - st * parent.R.col(0);
+    const Eigen::Vector3d& z = parent.R.col(2);
+    child.p = parent.p + row.a_m * x + row.d_m * z;
+    child.R.col(1) = ca * y + sa * z;
+    child.R.col(2) = ca * z - sa * y;
+    child.R.col(0) = x;
   }
 }
 
@@ -64,7 +70,21 @@ void fingerJacobian(const Finger& finger, FingerData& data) {
     data.J.block<3, 1>(0, i) = z.cross(tip - axis_frame.p);
     data.J.block<3, 1>(3, i) = z;
   }
-  data.J_sigma.noalias() = data.J * finger.S;  // (1.23)
+  // (1.23): J·S, summed over the non-zeros of S.
+  data.J_sigma.setZero();
+  for (const auto& entry : data.synergy_entries) {
+    data.J_sigma.col(entry.dof) += entry.value * data.J.col(entry.joint);
+  }
+}
+
+void fingerPositionJacobian(const Finger& finger, const FingerData& data,
+                            Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxFingerJoints>& Jp_sigma) {
+  const Eigen::Vector3d& tip = data.frames[static_cast<std::size_t>(finger.joints())].p;
+  Jp_sigma.setZero(3, finger.dofs());
+  for (const auto& entry : data.synergy_entries) {
+    const Frame& axis_frame = data.frames[static_cast<std::size_t>(entry.joint)];
+    Jp_sigma.col(entry.dof) += entry.value * axis_frame.R.col(2).cross(tip - axis_frame.p);
+  }
 }
 
 void handForwardKinematics(const HandModel& model, HandData& data,

@@ -132,6 +132,16 @@ HandModel readHand(const yaml::Field& root) {
 
 }  // namespace
 
+Eigen::VectorXd Finger::restDofs() const {
+  return Eigen::VectorXd::Zero(dofs()).cwiseMax(dof_limits_rad.col(0)).cwiseMin(dof_limits_rad.col(1));
+}
+
+Eigen::VectorXd HandModel::restDofs() const {
+  Eigen::VectorXd sigma(nu);
+  for (const auto& f : fingers) sigma.segment(f.dof_offset, f.dofs()) = f.restDofs();
+  return sigma;
+}
+
 int HandModel::fingerIndex(const std::string& finger_name) const {
   std::string names;
   for (std::size_t i = 0; i < fingers.size(); ++i) {

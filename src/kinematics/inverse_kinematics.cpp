@@ -48,14 +48,18 @@ DistalPair findDistalPair(const Finger& f) {
   return pair;
 }
 
-/// Position FK and the 3 × m actuated Jacobian J_p S at σ.
-void evaluate(const Finger& f, FingerData& data, const DofVector& sigma, Eigen::Vector3d& p,
-              TaskJacobian& A) {
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFingerJoints, 1> q = f.S * sigma;
+/// Fingertip position at σ; leaves data.frames at σ for actuatedJacobian.
+Eigen::Vector3d positionAt(const Finger& f, FingerData& data, const DofVector& sigma) {
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFingerJoints, 1> q =
+      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFingerJoints, 1>::Zero(f.joints());
+  for (const auto& entry : data.synergy_entries) q[entry.joint] += entry.value * sigma[entry.dof];  // q = S σ
   fingerForwardKinematics(f, data, q);
-  fingerJacobian(f, data);
-  p = data.tip(f.joints()).p;
-  A = data.J_sigma.topRows<3>();
+  return data.tip(f.joints()).p;
+}
+
+/// The 3 × m actuated Jacobian J_p S at the σ of the last positionAt.
+void actuatedJacobian(const Finger& f, FingerData& data, TaskJacobian& A) {
+  fingerPositionJacobian(f, data, A);
 }
 
 /// Step Δ = A⁺ e + (I − A⁺A) g for the unlocked columns of A; A⁺ is the pseudo-inverse
@@ -70,7 +74,34 @@ DofVector step(const TaskJacobian& A_full, const Eigen::Vector3d& e, const DofVe
   for (int c = 0; c < m; ++c) {
     if (locked[c]) A.col(c).setZero(); else ++free;
   }
-  const Eigen::Matrix3d M = A * A.transpose();
+  // AAᵀ as a sum of rank-one terms over the columns: a fixed 3 × 3, no generic product.
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (int c = 0; c < m; ++c) {
+    if (!locked[c]) M.noalias() += A.col(c) * A.col(c).transpose();
+  }
+  if (free >= 3) {
+    // Fast path: A has full row rank and is well conditioned, so A† = Aᵀ(AAᵀ)⁻¹ exactly
+    // and no damping applies. With c2 = λ1λ2 + λ1λ3 + λ2λ3 ≥ λ_max λ_mid, det/c2 bounds
+    // the smallest eigenvalue of AAᵀ from below, so the test is conservative.
+    const double tr = M.trace(), det = M.determinant();
+    const double c2 = 0.5 * (tr * tr - (M * M).trace());
+    const double s2_min_bound = c2 > 0.0 ? det / c2 : 0.0;
+    const double needed = damped ? o.dls_epsilon_m * o.dls_epsilon_m : 1e-8 * tr;
+    if (tr > 0.0 && s2_min_bound > needed) {
+      const Eigen::Matrix3d Minv = M.inverse();
+      const Eigen::Vector3d y = Minv * e;
+      DofVector d(m);
+      for (int c = 0; c < m; ++c) d[c] = locked[c] ? 0.0 : A.col(c).dot(y);
+      if (g.size() == m && g.squaredNorm() > 0.0) {
+        // (1.24): (I − A†A) g = g − Aᵀ(AAᵀ)⁻¹ A g, on the unlocked DoF.
+        Eigen::Vector3d Ag = Eigen::Vector3d::Zero();
+        for (int c = 0; c < m; ++c) if (!locked[c]) Ag += g[c] * A.col(c);
+        const Eigen::Vector3d z = Minv * Ag;
+        for (int c = 0; c < m; ++c) if (!locked[c]) d[c] += g[c] - A.col(c).dot(z);
+      }
+      return d;
+    }
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
   const Eigen::Vector3d s2 = es.eigenvalues().cwiseMax(0.0);  // ascending
   const double s2_max = s2[2];
@@ -135,9 +166,8 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
   const bool redundancy = o.method == IkMethod::kPinv || o.method == IkMethod::kDls ||
                           o.method == IkMethod::kFictitious;
   DofVector sigma = clampToLimits(f, start);
-  Eigen::Vector3d p;
+  Eigen::Vector3d p = positionAt(f, data, sigma);
   TaskJacobian A(3, m);
-  evaluate(f, data, sigma, p, A);
   double err = (target - p).norm();
   double previous_err = err;
   int it = 0;
@@ -151,6 +181,7 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
     }
     previous_err = err;
     const Eigen::Vector3d e = target - p;
+    actuatedJacobian(f, data, A);  // data.frames are at σ: the last position evaluated
 
     // Fictitious coordinates ψ = (σ_1 … σ_{m−1}, q34): only the last column changes.
     double dq34_dsigma = 1.0;
@@ -205,7 +236,7 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
         trial[m - 1] = sigmaFromFictitiousAngle(pair.a3, pair.a4, pair.k, link.q34_rad + alpha * d[m - 1]);
       }
       trial = clampToLimits(f, trial);
-      evaluate(f, data, trial, p_trial, A);
+      p_trial = positionAt(f, data, trial);
       const double e_trial = (target - p_trial).norm();
       if (e_trial < err) {
         sigma = trial;
@@ -216,7 +247,6 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
       }
     }
     if (!improved) {
-      evaluate(f, data, sigma, p, A);  // restore the workspace to the accepted σ
       if (history) history->push_back(err);
       return {IkStatus::kUnreachable, sigma, p, err, it + 1};
     }

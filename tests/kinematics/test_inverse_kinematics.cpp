@@ -15,11 +15,7 @@ using namespace bioaware::kinematics;
 
 namespace {
 
-Eigen::VectorXd restPose(const Finger& f) {
-  Eigen::VectorXd s(f.dofs());
-  for (int c = 0; c < f.dofs(); ++c) s[c] = std::clamp(0.0, f.dof_limits_rad(c, 0), f.dof_limits_rad(c, 1));
-  return s;
-}
+Eigen::VectorXd restPose(const Finger& f) { return f.restDofs(); }
 
 void expectWithinLimits(const Finger& f, const IkResult& r) {
   for (int c = 0; c < f.dofs(); ++c) {

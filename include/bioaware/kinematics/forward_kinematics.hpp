@@ -28,6 +28,13 @@ struct FingerData {
   FingerJacobian J_sigma;  ///< 6 × m, J · S, w.r.t. actuated DoF (1.23)
   /// sin α_i, cos α_i of the finger's DH rows, computed once (α never changes).
   std::array<double, kMaxFingerJoints> sin_alpha{}, cos_alpha{};
+  /// The non-zero entries of S (joint, dof, value): J·S as a sum over them, since S is
+  /// mostly an identity with one coupling entry per coupled pair.
+  struct SynergyEntry {
+    int joint, dof;
+    double value;
+  };
+  std::vector<SynergyEntry> synergy_entries;
   const Frame& tip(int n) const { return frames[static_cast<std::size_t>(n)]; }
 };
 
@@ -42,6 +49,9 @@ void fingerForwardKinematics(const Finger& finger, FingerData& data,
                              const Eigen::Ref<const Eigen::VectorXd>& q);
 /// After fingerForwardKinematics: data.J and data.J_sigma = J S. Allocates nothing.
 void fingerJacobian(const Finger& finger, FingerData& data);
+/// After fingerForwardKinematics: only the linear rows of J·S (3 × m), as position IK needs.
+void fingerPositionJacobian(const Finger& finger, const FingerData& data,
+                            Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxFingerJoints>& Jp_sigma);
 
 /// Every finger from the hand joint vector q (nq): frames, J and J·S.
 void handForwardKinematics(const HandModel& model, HandData& data,

@@ -49,6 +49,8 @@ struct Finger {
 
   int joints() const { return static_cast<int>(dh.size()); }
   int dofs() const { return static_cast<int>(S.cols()); }
+  /// The rest pose: σ = 0 clamped into the DoF limits (m).
+  Eigen::VectorXd restDofs() const;
 };
 
 /// The hobby servo that pulls each tendon (ch. 1.2.4: HITEC HS-645, 180°, 60°/s).
@@ -68,6 +70,8 @@ struct HandModel {
 
   /// Index of the finger called `name`; throws InputError listing the names otherwise.
   int fingerIndex(const std::string& name) const;
+  /// Every finger's rest pose (nu).
+  Eigen::VectorXd restDofs() const;
   /// Hand joint vector q (nq) from actuated DoF σ (nu), finger by finger q = S σ.
   Eigen::VectorXd jointsFromDofs(const Eigen::Ref<const Eigen::VectorXd>& sigma) const;
 };

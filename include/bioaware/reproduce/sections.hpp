@@ -5,5 +5,7 @@
 
 namespace bioaware::reproduce {
 
+Section kinematicsSection();
+
 
 }  // namespace bioaware::reproduce

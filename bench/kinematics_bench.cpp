@@ -1,0 +1,206 @@
+// Kinematics benchmarks against Orocos KDL on the identical chains: FK + Jacobian of all
+// five fingertips, and CLIK of the index fingertip to the same tolerance.
+#include <Eigen/SVD>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "bioaware/kinematics/forward_kinematics.hpp"
+#include "bioaware/kinematics/inverse_kinematics.hpp"
+#include "paired.hpp"
+
+#ifndef BIOAWARE_SOURCE_DIR
+#define BIOAWARE_SOURCE_DIR "."
+#endif
+
+namespace bioaware::bench {
+namespace {
+
+using namespace kinematics;
+
+const HandModel& hand() {
+  static const HandModel h = loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
+  return h;
+}
+
+/// The same finger as a KDL chain: a fixed segment for the base, then one RotZ segment
+/// per DH row (KDL's Frame::DH is the standard convention Rz(θ) Tz(d) Tx(a) Rx(α)).
+KDL::Chain kdlChain(const Finger& f) {
+  KDL::Chain chain;
+  const Eigen::Matrix4d B = f.X_PB.matrix();
+  KDL::Frame base(KDL::Rotation(B(0, 0), B(0, 1), B(0, 2), B(1, 0), B(1, 1), B(1, 2), B(2, 0), B(2, 1), B(2, 2)),
+                  KDL::Vector(B(0, 3), B(1, 3), B(2, 3)));
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), base));
+  for (const DhRow& r : f.dh) {
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(r.a_m, r.alpha_rad, r.d_m, r.theta_offset_rad)));
+  }
+  return chain;
+}
+
+struct KdlFinger {
+  explicit KdlFinger(const Finger& f)
+      : chain(kdlChain(f)), fk(chain), jac_solver(chain), q(chain.getNrOfJoints()), J(chain.getNrOfJoints()) {}
+  KDL::Chain chain;
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainJntToJacSolver jac_solver;
+  KDL::JntArray q;
+  KDL::Jacobian J;
+  KDL::Frame tip;
+};
+
+std::vector<Eigen::VectorXd> randomHandJoints(int count) {
+  std::mt19937 rng(42);
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd sigma(hand().nu);
+    for (const Finger& f : hand().fingers) {
+      for (int c = 0; c < f.dofs(); ++c) {
+        sigma[f.dof_offset + c] = std::uniform_real_distribution<double>(f.dof_limits_rad(c, 0), f.dof_limits_rad(c, 1))(rng);
+      }
+    }
+    qs.push_back(hand().jointsFromDofs(sigma));
+  }
+  return qs;
+}
+
+void oursFkJacobian(benchmark::State& state) {
+  const auto qs = randomHandJoints(64);
+  HandData data(hand());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    handForwardKinematics(hand(), data, qs[k++ & 63]);
+    benchmark::DoNotOptimize(data.fingers[4].J_sigma.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void kdlFkJacobian(benchmark::State& state) {
+  const auto qs = randomHandJoints(64);
+  std::vector<std::unique_ptr<KdlFinger>> fingers;
+  for (const Finger& f : hand().fingers) fingers.push_back(std::make_unique<KdlFinger>(f));
+  // Cross-check once, outside the timed loop: both give the same tip and Jacobian.
+  {
+    HandData data(hand());
+    handForwardKinematics(hand(), data, qs[0]);
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+      const Finger& f = hand().fingers[i];
+      KdlFinger& kf = *fingers[i];
+      kf.q.data = qs[0].segment(f.joint_offset, f.joints());
+      kf.fk.JntToCart(kf.q, kf.tip);
+      kf.jac_solver.JntToJac(kf.q, kf.J);
+      const Eigen::Vector3d p(kf.tip.p.x(), kf.tip.p.y(), kf.tip.p.z());
+      if ((p - data.fingers[i].tip(f.joints()).p).norm() > 1e-12 || (kf.J.data - data.fingers[i].J).norm() > 1e-12) {
+        throw std::logic_error("bench: KDL and bioaware disagree on finger " + f.name);
+      }
+    }
+  }
+  std::size_t k = 0;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> JS;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = qs[k++ & 63];
+    for (std::size_t i = 0; i < fingers.size(); ++i) {
+      const Finger& f = hand().fingers[i];
+      KdlFinger& kf = *fingers[i];
+      for (int j = 0; j < f.joints(); ++j) kf.q(static_cast<unsigned>(j)) = q[f.joint_offset + j];
+      kf.fk.JntToCart(kf.q, kf.tip);
+      kf.jac_solver.JntToJac(kf.q, kf.J);
+      JS.noalias() = kf.J.data * f.S;  // the actuated Jacobian, as ours returns
+      benchmark::DoNotOptimize(JS.data());
+    }
+    benchmark::ClobberMemory();
+  }
+}
+
+std::vector<Eigen::Vector3d> indexTargets(int count) {
+  const Finger& f = hand().fingers[static_cast<std::size_t>(hand().fingerIndex("index"))];
+  std::mt19937 rng(7);
+  std::vector<Eigen::Vector3d> targets;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd s(f.dofs());
+    for (int c = 0; c < f.dofs(); ++c) s[c] = std::uniform_real_distribution<double>(f.dof_limits_rad(c, 0), f.dof_limits_rad(c, 1))(rng);
+    targets.push_back(fingertipPosition(f, f.S * s));
+  }
+  return targets;
+}
+
+void oursIk(benchmark::State& state) {
+  const Finger& f = hand().fingers[1];
+  FingerData data(f);
+  const auto targets = indexTargets(64);
+  IkOptions o;
+  o.method = IkMethod::kSynergy;
+  const Eigen::VectorXd rest = f.restDofs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    IkResult r = solveFingerIk(f, data, targets[k++ & 63], rest, o);
+    benchmark::DoNotOptimize(r.sigma.data());
+  }
+}
+
+/// The same CLIK (1.12) with J·S (1.23), clamped to the limits, with backtracking, written
+/// as a lab would with KDL: KDL FK and Jacobian solvers and Eigen's SVD pseudo-inverse.
+void kdlIk(benchmark::State& state) {
+  const Finger& f = hand().fingers[1];
+  KdlFinger kf(f);
+  const auto targets = indexTargets(64);
+  const double tol = 1e-6;
+  auto position = [&](const Eigen::VectorXd& sigma) {
+    kf.q.data = f.S * sigma;
+    kf.fk.JntToCart(kf.q, kf.tip);
+    return Eigen::Vector3d(kf.tip.p.x(), kf.tip.p.y(), kf.tip.p.z());
+  };
+  auto solve = [&](const Eigen::Vector3d& target) {
+    Eigen::VectorXd sigma = f.restDofs();
+    Eigen::Vector3d p = position(sigma);
+    double err = (target - p).norm();
+    for (int it = 0; it < 200 && err > tol; ++it) {
+      kf.jac_solver.JntToJac(kf.q, kf.J);
+      const Eigen::MatrixXd A = kf.J.data.topRows(3) * f.S;
+      const Eigen::VectorXd step = A.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(target - p);
+      double alpha = 1.0;
+      for (int ls = 0; ls < 12; ++ls, alpha *= 0.5) {
+        Eigen::VectorXd trial = (sigma + alpha * step).cwiseMax(f.dof_limits_rad.col(0)).cwiseMin(f.dof_limits_rad.col(1));
+        const Eigen::Vector3d pt = position(trial);
+        if ((target - pt).norm() < err) {
+          sigma = trial;
+          p = pt;
+          err = (target - pt).norm();
+          break;
+        }
+      }
+      position(sigma);
+    }
+    return std::make_pair(sigma, err);
+  };
+  // Both solve the same problems to the same tolerance (checked once, untimed).
+  {
+    FingerData data(f);
+    IkOptions o;
+    o.method = IkMethod::kSynergy;
+    int agree = 0;
+    for (const auto& t : targets) {
+      const auto [s, e] = solve(t);
+      const IkResult r = solveFingerIk(f, data, t, f.restDofs(), o);
+      agree += (e <= tol && r.status == IkStatus::kConverged);
+    }
+    if (agree < 60) throw std::logic_error("bench: KDL CLIK and bioaware IK converge on different targets");
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto r = solve(targets[k++ & 63]);
+    benchmark::DoNotOptimize(r.first.data());
+  }
+}
+
+}  // namespace
+
+void registerKinematics() {
+  add({"kinematics/fk_jacobian_hand", "orocos-kdl (ChainFkSolverPos_recursive + ChainJntToJacSolver)",
+       oursFkJacobian, kdlFkJacobian, nullptr});
+  add({"kinematics/ik_finger", "orocos-kdl FK/Jacobian + Eigen JacobiSVD CLIK", oursIk, kdlIk, nullptr});
+}
+
+}  // namespace bioaware::bench

@@ -1,0 +1,39 @@
+// Confidence intervals for the mean of a Bernoulli experiment (correct/incorrect answers):
+// the normal-approximation (Wald) interval of (4.7) as the thesis, and Wilson's score interval.
+#pragma once
+
+#include <cstddef>
+
+namespace bioaware::psychophysics {
+
+/// z_{alpha/2} for alpha = 5% as the thesis takes it "from standard statistical tables" (4.7);
+/// the exact quantile is 1.959963985 (the difference moves a bound by < 2e-6 at N = 30).
+inline constexpr double kThesisZ95 = 1.96;
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// (4.7): m_n -/+ z sqrt(m_n (1 - m_n) / N), m_n = successes / n, clipped to [0, 1]
+/// (E(X) lies in [0, 1] anyway). Degenerate ([0,0] or [1,1]) at 0/n and n/n: the Wald
+/// interval's known defect. n = 0 gives NaN bounds.
+Interval waldInterval(std::size_t successes, std::size_t n, double z = kThesisZ95);
+
+/// Wilson's score interval (Wilson 1927): the set of p with |m_n - p| <= z sqrt(p(1-p)/N),
+///   centre (m + z^2/2N) / (1 + z^2/N),  half-width z/(1 + z^2/N) sqrt(m(1-m)/N + z^2/4N^2);
+/// never leaves [0, 1] and never degenerates: 0/n -> [0, z^2/(n+z^2)]. n = 0 gives NaN bounds.
+Interval wilsonInterval(std::size_t successes, std::size_t n, double z = kThesisZ95);
+
+/// The mean of n Bernoulli answers with both intervals.
+struct ProportionEstimate {
+  std::size_t n = 0;
+  std::size_t successes = 0;
+  double mean = 0.0;  ///< m_n of (4.7); NaN when n = 0
+  Interval wald;
+  Interval wilson;
+};
+
+ProportionEstimate estimateProportion(std::size_t successes, std::size_t n, double z = kThesisZ95);
+
+}  // namespace bioaware::psychophysics

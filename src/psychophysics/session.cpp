@@ -17,7 +17,10 @@ namespace {
 
 std::string joinCells(const std::vector<std::string>& cells) {
   std::string s;
-  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + cells[i];
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) s += ',';
+    s += cells[i];
+  }
   return s;
 }
 
@@ -158,11 +161,16 @@ SessionPlan pairwisePlan(const std::vector<PairwiseTrial>& schedule) {
 
 SessionPlan rankingPlan(const std::vector<RankingTrial>& schedule) {
   SessionPlan plan;
-  plan.header = {"trial", "subject", "repetition", "specimen", "presented_at", "ranked_as"};
+  plan.header = {"trial", "subject", "repetition", "presentation", "specimen", "ranked_as"};
   plan.rows_per_trial = kSpecimenCount;
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     const auto& t = schedule[i];
-    plan.keys.push_back({std::to_string(i + 1), t.subject, std::to_string(t.repetition)});
+    std::string order;
+    for (int p = 0; p < kSpecimenCount; ++p) {
+      if (p) order += '-';
+      order += specimenLabel(t.presentation[p]);
+    }
+    plan.keys.push_back({std::to_string(i + 1), t.subject, std::to_string(t.repetition), order});
   }
   return plan;
 }
@@ -193,14 +201,10 @@ TrialResponder rankingObserverResponder(const std::vector<RankingTrial>& schedul
                                         const WeberObserver& observer, std::uint64_t seed) {
   return [schedule, observer, seed](std::size_t i) -> std::optional<std::vector<std::vector<std::string>>> {
     auto rng = trialRng(seed, i);
+    (void)schedule.at(i);
     const Ranking ranked_as = simulateRanking(observer, rng);
-    const auto& presentation = schedule.at(i).presentation;
     std::vector<std::vector<std::string>> rows;
-    for (int s = 0; s < kSpecimenCount; ++s) {
-      int presented_at = 0;
-      for (int p = 0; p < kSpecimenCount; ++p) if (presentation[p] == s) presented_at = p + 1;
-      rows.push_back({specimenLabel(s), std::to_string(presented_at), specimenLabel(ranked_as[s])});
-    }
+    for (int s = 0; s < kSpecimenCount; ++s) rows.push_back({specimenLabel(s), specimenLabel(ranked_as[s])});
     return rows;
   };
 }

@@ -102,7 +102,7 @@ TEST(Session, RankingIncompleteTrialIsAskedAgain) {
     const std::string w = slurp(whole);
     std::size_t pos = 0;
     for (int line = 0; line < 1 + 5 * 5 + 2; ++line) pos = w.find('\n', pos) + 1;
-    std::ofstream(parts, std::ios::app) << w.substr(slurp(parts).size(), pos - slurp(parts).size()) << "6,S02,3,SS";
+    std::ofstream(parts, std::ios::app) << w.substr(slurp(parts).size(), pos - slurp(parts).size()) << "6,S02,3,SS1-";
   }
   const auto s = runSession(plan, parts, responder);
   EXPECT_EQ(s.resumed_trials, 5u);

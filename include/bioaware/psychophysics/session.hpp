@@ -44,8 +44,9 @@ SessionStatus runSession(const SessionPlan& plan, const std::string& csv_path,
 /// Pairwise plan: header trial,subject,repetition,comparison,standard_first,response,correct;
 /// the responder gives {response ("standard"|"comparison": the one judged softer), correct}.
 SessionPlan pairwisePlan(const std::vector<PairwiseTrial>& schedule);
-/// Ranking plan: header trial,subject,repetition,specimen,presented_at,ranked_as (5 rows a trial);
-/// the responder gives per specimen i (in order SS1..SS5) {specimen, presented_at, ranked_as}.
+/// Ranking plan: header trial,subject,repetition,presentation,specimen,ranked_as (5 rows a
+/// trial; presentation is the order shown, e.g. "SS3-SS1-SS5-SS2-SS4"); the responder gives
+/// per specimen i (in order SS1..SS5) {specimen, ranked_as}.
 SessionPlan rankingPlan(const std::vector<RankingTrial>& schedule);
 
 /// Responders from the simulated observer: trial i's answer is drawn from an RNG seeded by

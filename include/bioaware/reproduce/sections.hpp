@@ -5,5 +5,6 @@
 
 namespace bioaware::reproduce {
 
+Section psychophysicsSection();  ///< ch. 4.2-4.3 (psychophysics_section.cpp)
 
 }  // namespace bioaware::reproduce

@@ -1,0 +1,121 @@
+"""Contract of `bioaware psychophysics pairwise|ranking|simulate` and `reproduce psychophysics`."""
+import json
+import math
+import os
+
+from clitest import CliTestCase, run
+
+Z = 1.96
+
+
+def write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+class PsychophysicsCli(CliTestCase):
+    def test_pairwise_means_and_intervals(self):
+        d = self.tmpdir()
+        rows = ["subject,repetition,comparison,correct"]
+        # SS1: 30 of 30 correct; SS4: 18 of 30.
+        for s in range(10):
+            for r in range(1, 4):
+                rows.append(f"S{s},{r},SS1,1")
+                rows.append(f"S{s},{r},SS4,{1 if s * 3 + r <= 18 else 0}")
+        obj = self.json_ok("psychophysics", "pairwise", "--responses",
+                           write(os.path.join(d, "p.csv"), "\n".join(rows) + "\n"), "--json")
+        c = obj["comparisons"]
+        self.assertEqual(sorted(c), ["SS1", "SS4"])
+        self.assertEqual(c["SS1"]["n"], 30)
+        self.assertEqual(c["SS1"]["mean_correct"], 1.0)
+        self.assertEqual(c["SS1"]["wald_95"], [1.0, 1.0])
+        self.assertAlmostEqual(c["SS1"]["wilson_95"][0], 30 / (30 + Z * Z), places=12)
+        self.assertEqual(c["SS1"]["wilson_95"][1], 1.0)
+        m = 0.6
+        half = Z * math.sqrt(m * (1 - m) / 30)
+        self.assertAlmostEqual(c["SS4"]["mean_correct"], m, places=12)
+        self.assertAlmostEqual(c["SS4"]["wald_95"][0], m - half, places=12)
+        self.assertAlmostEqual(c["SS4"]["wald_95"][1], m + half, places=12)
+        lo, hi = c["SS4"]["wilson_95"]
+        for p in (lo, hi):  # the score equation at both bounds
+            self.assertAlmostEqual((m - p) ** 2, Z * Z * p * (1 - p) / 30, places=12)
+
+    def test_ranking_confusion_and_accuracy(self):
+        d = self.tmpdir()
+        rows = ["subject,repetition,specimen,ranked_as"]
+        perfect = ["SS1", "SS2", "SS3", "SS4", "SS5"]
+        swapped = ["SS2", "SS1", "SS3", "SS4", "SS5"]
+        for rep, ranks in ((1, perfect), (2, swapped)):
+            for i, r in enumerate(ranks):
+                rows.append(f"A,{rep},SS{i + 1},{r}")
+        obj = self.json_ok("psychophysics", "ranking", "--responses",
+                           write(os.path.join(d, "r.csv"), "\n".join(rows) + "\n"), "--json")
+        self.assertEqual(obj["confusion"], [[1, 1, 0, 0, 0], [1, 1, 0, 0, 0], [0, 0, 2, 0, 0],
+                                            [0, 0, 0, 2, 0], [0, 0, 0, 0, 2]])
+        self.assertEqual(obj["relative_accuracy"], [0.5, 0.5, 1.0, 1.0, 1.0])
+        self.assertAlmostEqual(obj["total_accuracy"], 0.8, places=12)
+
+    def test_thesis_tables_through_the_cli(self):
+        # The reconstructed trials of tables 4.2-4.4, written by the report, analysed by the CLI.
+        out = self.tmpdir()
+        self.json_ok("reproduce", "psychophysics", "--quick", "--out", out, "--json")
+        for cond, trace in (("casr", 92), ("fyd", 123), ("fyd_vr", 126)):
+            obj = self.json_ok("psychophysics", "ranking", "--responses",
+                               os.path.join(out, f"psychophysics_{cond}_ranking.csv"), "--json")
+            self.assertAlmostEqual(obj["total_accuracy"], trace / 150, places=12)
+            self.assertEqual(sum(map(sum, obj["confusion"])), 150)
+
+    def test_bad_files(self):
+        d = self.tmpdir()
+        p = write(os.path.join(d, "p.csv"), "subject,repetition,comparison,correct\nA,1,SS1,1\nA,1,SS2,yes\n")
+        self.bad_input("psychophysics", "pairwise", "--responses", p, "--json",
+                       mentions=("p.csv:3", "correct", "'yes'"))
+        p = write(os.path.join(d, "q.csv"), "subject,repetition,correct\nA,1,1\n")
+        self.bad_input("psychophysics", "pairwise", "--responses", p, "--json", mentions=("comparison",))
+        p = write(os.path.join(d, "r.csv"),
+                  "subject,repetition,specimen,ranked_as\nA,1,SS1,SS1\nA,1,SS1,SS2\n")
+        self.bad_input("psychophysics", "ranking", "--responses", p, "--json",
+                       mentions=("r.csv:3", "specimen", "SS1 appears twice"))
+        p = write(os.path.join(d, "s.csv"), "subject,repetition,specimen,ranked_as\nA,1,SS7,SS1\n")
+        self.bad_input("psychophysics", "ranking", "--responses", p, "--json",
+                       mentions=("s.csv:2", "specimen", "'SS7'"))
+        self.bad_input("psychophysics", "ranking", "--responses", os.path.join(d, "none.csv"), "--json",
+                       mentions=("none.csv",))
+
+    def test_simulated_session_resumes(self):
+        d = self.tmpdir()
+        whole, parts = os.path.join(d, "whole.csv"), os.path.join(d, "parts.csv")
+        args = ("psychophysics", "simulate", "--protocol", "ranking", "--subjects", "4", "--seed", "7")
+        obj = self.json_ok(*args, "--out", whole, "--json")
+        self.assertTrue(obj["complete"])
+        self.assertEqual(obj["planned_trials"], 12)
+        obj = self.json_ok(*args, "--out", parts, "--stop-after", "5", "--json")
+        self.assertFalse(obj["complete"])
+        self.assertEqual(obj["new_trials"], 5)
+        with open(parts, "a") as f:
+            f.write("6,S02,3,SS2-SS1")  # torn write of the next trial
+        obj = self.json_ok(*args, "--out", parts, "--json")
+        self.assertEqual((obj["resumed_trials"], obj["new_trials"], obj["dropped_rows"]), (5, 7, 1))
+        with open(whole) as a, open(parts) as b:
+            self.assertEqual(a.read(), b.read())
+        self.json_ok("psychophysics", "ranking", "--responses", whole, "--json")
+        # A different seed's file is refused, not overwritten.
+        self.bad_input("psychophysics", "simulate", "--protocol", "ranking", "--subjects", "4", "--seed", "8",
+                       "--out", whole, "--json", mentions=("whole.csv:", "another session"))
+        self.bad_input("psychophysics", "simulate", "--protocol", "staircase", "--out", whole, "--json",
+                       mentions=("--protocol", "staircase"))
+
+    def test_reproduce_section_keys(self):
+        out = self.tmpdir()
+        obj = self.json_ok("reproduce", "psychophysics", "--quick", "--out", out, "--json")
+        p = obj["psychophysics"]
+        self.assertAlmostEqual(p["ranking"]["casr"]["total_accuracy"], 92 / 150, places=12)
+        self.assertAlmostEqual(p["ranking"]["fyd"]["total_accuracy"], 0.82, places=12)
+        self.assertAlmostEqual(p["ranking"]["fyd_vr"]["total_accuracy"], 0.84, places=12)
+        for cond in ("casr", "fyd", "fyd_vr"):
+            self.assertEqual(set(p["pairwise"][cond]["comparisons"]), {"SS1", "SS2", "SS4", "SS5"})
+        figs = {f["id"]: f for f in obj["figures"]}
+        for t in ("tab4.2.total", "tab4.3.total", "tab4.4.total"):
+            self.assertEqual(figs[t]["verdict"], "equal")
+        self.assertTrue(os.path.exists(os.path.join(out, "fig4_13.png")))

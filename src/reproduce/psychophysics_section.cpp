@@ -74,10 +74,11 @@ Json runPsychophysics(Context& ctx) {
   }
 
   const int subjects = 10, repetitions = 3;  // ch. 4.2.1: 10 subjects per experiment, 3 repetitions
-  double offset = -0.2;
   const char* colours[] = {"r", "b", "g"};
-  for (const auto& table : tables) {
-    const std::string colour = colours[(&table - &tables[0]) % 3];
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    const auto& table = tables[k];
+    const std::string colour = colours[k % 3];
+    const double offset = 0.2 * (static_cast<double>(k) - 1.0);  // side by side around SSk
     // Ranking: trials reconstructed from the table, written as a response file, read back
     // by the CLI's reader and analysed; nothing of the table's percentages is used.
     const auto trials = psy::reconstructRankingTrials(table);
@@ -110,11 +111,19 @@ Json runPsychophysics(Context& ctx) {
     observer.weber_fraction = w;
     std::vector<std::string> names;
     for (int s = 1; s <= subjects; ++s) names.push_back((s < 10 ? "S0" : "S") + std::to_string(s));
-    const std::uint64_t seed = 4130 + static_cast<std::uint64_t>(&table - &tables[0]);
+    const std::uint64_t seed = 4130 + k;
     const auto schedule = psy::pairwiseSchedule(names, repetitions, seed);
     const auto respond = psy::pairwiseObserverResponder(schedule, observer, seed);
-    std::vector<psy::PairwiseTrial> answered = schedule;
-    for (std::size_t i = 0; i < schedule.size(); ++i) answered[i].correct = (*respond(i))[0][1] == "1";
+    std::vector<psy::PairwiseTrial> answered;
+    if (write) {  // the real session runner, its file read back by the CLI's reader
+      const std::string path = ctx.outDir() + "/psychophysics_" + table.condition + "_pairwise.csv";
+      std::filesystem::remove(path);
+      psy::runSession(psy::pairwisePlan(schedule), path, respond);
+      answered = psy::readPairwiseResponses(path);
+    } else {  // the same answers without a file
+      answered = schedule;
+      for (std::size_t i = 0; i < schedule.size(); ++i) answered[i].correct = (*respond(i))[0][1] == "1";
+    }
     const auto analysis = psy::analyzePairwise(answered);
     Json model = Json::object(), cover = Json::object();
     Plot::Series mean{conditionName(table.condition) + " simulated", {}, {}, colour + "o"};
@@ -134,7 +143,6 @@ Json runPsychophysics(Context& ctx) {
       bars.x.insert(bars.x.end(), {x, x, NAN});
       bars.y.insert(bars.y.end(), {c.estimate.wilson.lo, c.estimate.wilson.hi, NAN});
     }
-    offset += 0.2;
     fig413.series.push_back(mean);
     fig413.series.push_back(bars);
     fig413.series.push_back(predicted);

@@ -119,3 +119,8 @@ class PsychophysicsCli(CliTestCase):
         for t in ("tab4.2.total", "tab4.3.total", "tab4.4.total"):
             self.assertEqual(figs[t]["verdict"], "equal")
         self.assertTrue(os.path.exists(os.path.join(out, "fig4_13.png")))
+        # The pairwise sessions the report ran are response files the CLI reproduces.
+        for cond in ("casr", "fyd", "fyd_vr"):
+            again = self.json_ok("psychophysics", "pairwise", "--responses",
+                                 os.path.join(out, f"psychophysics_{cond}_pairwise.csv"), "--json")
+            self.assertEqual(again["comparisons"], p["pairwise"][cond]["comparisons"])

@@ -24,5 +24,6 @@ struct PairedBenchmark {
 void add(PairedBenchmark paired);
 
 // Each bench file registers its entries (called from main.cpp).
+void registerFyd2Board();  ///< fyd2_board_bench.cpp
 
 }  // namespace bioaware::bench

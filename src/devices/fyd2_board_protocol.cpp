@@ -3,12 +3,27 @@
 
 namespace bioaware::devices::fyd2 {
 
-std::uint16_t crc16(const std::uint8_t* data, std::size_t n, std::uint16_t crc) {
-  for (std::size_t i = 0; i < n; ++i) {
-    crc = static_cast<std::uint16_t>(crc ^ (data[i] << 8));
+namespace {
+
+/// The CRC of each byte value shifted through the register (polynomial 0x1021, MSB first).
+constexpr std::array<std::uint16_t, 256> makeTable() {
+  std::array<std::uint16_t, 256> t{};
+  for (int v = 0; v < 256; ++v) {
+    std::uint16_t crc = static_cast<std::uint16_t>(v << 8);
     for (int b = 0; b < 8; ++b) {
       crc = (crc & 0x8000) ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021) : static_cast<std::uint16_t>(crc << 1);
     }
+    t[v] = crc;
+  }
+  return t;
+}
+constexpr auto kCrcTable = makeTable();
+
+}  // namespace
+
+std::uint16_t crc16(const std::uint8_t* data, std::size_t n, std::uint16_t crc) {
+  for (std::size_t i = 0; i < n; ++i) {
+    crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTable[((crc >> 8) ^ data[i]) & 0xFF]);
   }
   return crc;
 }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/crc.hpp>
+#include <random>
+
 #include <cstring>
 #include <vector>
 
@@ -31,6 +34,20 @@ TEST(Fyd2Protocol, Crc16CcittFalseCheckValue) {
   const char* check = "123456789";
   EXPECT_EQ(crc16(reinterpret_cast<const std::uint8_t*>(check), std::strlen(check)), 0x29B1);
   EXPECT_EQ(crc16(nullptr, 0), 0xFFFF);
+}
+
+TEST(Fyd2Protocol, Crc16AgreesWithBoostOnRandomData) {
+  // An independent implementation: Boost.CRC's crc_optimal<16, 0x1021, 0xFFFF, 0, false, false>.
+  std::mt19937 rng(3);
+  for (std::size_t n : {1u, 2u, 7u, 37u, 1000u}) {
+    std::vector<std::uint8_t> data(n);
+    for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+    boost::crc_ccitt_type peer;
+    peer.process_bytes(data.data(), data.size());
+    EXPECT_EQ(crc16(data.data(), data.size()), peer.checksum()) << n;
+    // Incremental use (the initial value carries the running CRC) gives the same.
+    EXPECT_EQ(crc16(data.data() + n / 2, n - n / 2, crc16(data.data(), n / 2)), peer.checksum()) << n;
+  }
 }
 
 TEST(Fyd2Protocol, EncodeLayout) {

@@ -90,6 +90,11 @@ Json runPsychophysics(Context& ctx) {
     Json r = psy::rankingToJson(result);
     r["table"] = table.id;
     r["weber_fraction"] = w;
+    {  // what the fitted observer would give: compare its pattern with the table's
+      psy::WeberObserver fitted;
+      fitted.weber_fraction = w;
+      r["model_confusion_fraction"] = matrixToJson(psy::expectedRankingConfusion(fitted));
+    }
     r["total_accuracy_as_printed_percent"] = psy::percentAsPrinted(result.total_accuracy);
     ranking[table.condition] = r;
 

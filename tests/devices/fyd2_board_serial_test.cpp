@@ -13,37 +13,12 @@
 
 #include "bioaware/devices/fyd2_board.hpp"
 #include "bioaware/devices/fyd2_board_sim.hpp"
+#include "devices/serial_watchdog.hpp"
 
 using namespace bioaware::devices;
 using namespace std::chrono_literals;
 
 namespace {
-
-/// Aborts the process if the test is still running after `limit`.
-class Watchdog {
- public:
-  explicit Watchdog(std::chrono::seconds limit) : thread_([this, limit] {
-      std::unique_lock<std::mutex> lock(m_);
-      if (!cv_.wait_for(lock, limit, [this] { return done_; })) {
-        std::fprintf(stderr, "watchdog: test exceeded its time bound\n");
-        std::abort();
-      }
-    }) {}
-  ~Watchdog() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      done_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool done_ = false;
-  std::thread thread_;
-};
 
 class BoardTest : public ::testing::Test {
  protected:
@@ -53,7 +28,7 @@ class BoardTest : public ::testing::Test {
     config.reply_timeout = 300ms;  // generous: the machine may be loaded
     ASSERT_EQ(board_.open(config), BoardStatus::Ok) << board_.lastError();
   }
-  Watchdog watchdog_{10s};
+  test::Watchdog watchdog_{10s};
   SimulatedFyd2Board sim_;
   SerialFyd2Board board_;
 };
@@ -204,7 +179,7 @@ TEST_F(BoardTest, DisconnectIsReportedNotHung) {
 }
 
 TEST(Fyd2BoardOpen, MissingDeviceAndClosedPort) {
-  Watchdog watchdog(10s);
+  test::Watchdog watchdog(10s);
   SerialFyd2Board board;
   Fyd2SerialConfig config;
   config.device = "/nonexistent/ttyFYD2";

@@ -7,5 +7,6 @@ namespace bioaware::reproduce {
 
 Section kinematicsSection();
 
+Section psychophysicsSection();  ///< ch. 4.2-4.3 (psychophysics_section.cpp)
 
 }  // namespace bioaware::reproduce

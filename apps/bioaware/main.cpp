@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   bioaware::cli::addReproduce(app);
+  bioaware::cli::addFtsense(app);
   // subcommands of the modules follow
 
   try {

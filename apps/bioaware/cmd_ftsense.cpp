@@ -6,11 +6,10 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/ftsense/contact.hpp"
 #include "bioaware/ftsense/surface_json.hpp"
+#include "cmd_ftsense.hpp"
 #include "commands.hpp"
 
 namespace bioaware::cli {
-
-namespace {
 
 Json contactResultToJson(const ftsense::ContactResult& r) {
   if (!r.contact()) return Json{{"contact", false}, {"reason", ftsense::describe(r.status)}};
@@ -20,6 +19,8 @@ Json contactResultToJson(const ftsense::ContactResult& r) {
               {"normal_torque_Nm", r.normal_torque},
               {"normal", toJson(r.normal)}};
 }
+
+namespace {
 
 Json runContact(const Json& request) {
   const ftsense::Surface surface = ftsense::surfaceFromJson(json::member(request, "surface", ""), "surface");
@@ -56,6 +57,8 @@ void addFtsense(CLI::App& app) {
     const std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
     emit(runContact(json::parse(text, "stdin")), *json);
   });
+
+  addFtsenseCalibration(*ft);
 
 }
 

@@ -72,3 +72,81 @@ class FtsenseContactCli(CliTestCase):
                                                      "rotation": [[2, 0, 0], [0, 1, 0], [0, 0, 1]]},
                                          "wrenches": []}),
                        mentions=("surface.rotation",))
+
+
+class FtsenseCalibrationCli(CliTestCase):
+    def rig(self, out, *args):
+        return self.json_ok("ftsense", "rig", "--out", out, *args, "--json")
+
+    def test_calibrate_evaluate_global_and_face_by_face(self):
+        d = self.tmpdir()
+        data, pairs = os.path.join(d, "global.csv"), os.path.join(d, "pairs.csv")
+        self.assertEqual(self.rig(data, "--per-set", "20")["samples"], 120)
+        with open(data) as f:
+            header = next(csv.reader(f))
+        self.assertEqual(header[0], "loaded_face")
+        self.assertEqual(header[1:7], ["f1_fx_N", "f1_fy_N", "f1_fz_N", "f1_tx_Nm", "f1_ty_Nm", "f1_tz_Nm"])
+        self.assertEqual(header[-1], "g36")
+        cal_path = os.path.join(d, "cal.yaml")
+        obj = self.json_ok("ftsense", "calibrate", "--method", "global", "--data", data, "--out", cal_path, "--json")
+        self.assertEqual(obj["method"], "global")
+        self.assertEqual(len(obj["matrix"]), 36)
+        self.assertTrue(all(len(r) == 36 for r in obj["matrix"]))
+        self.assertLess(obj["fit_rms_percent_fs"], 1.0)
+        self.rig(pairs, "--loadings", "1+3,2+4,5+2,5+3,5+4", "--per-set", "10", "--seed", "7",
+                 "--load-fraction", "0.5")
+        ev = self.json_ok("ftsense", "evaluate", "--calibration", cal_path, "--data", pairs, "--json")
+        self.assertEqual(len(ev["faces"]), 6)
+        self.assertEqual(set(ev["faces"][0]["rms_percent_fs"]), {"fx", "fy", "fz", "tx", "ty", "tz"})
+        self.assertLess(ev["overall_rms_percent_fs"], 1.0)
+
+        # face by face: faces 1-5 on flange 1 at face 6, then face 6 with the flange on face 1
+        fbf_a, fbf_b = os.path.join(d, "fbf_a.csv"), os.path.join(d, "fbf_b.csv")
+        self.rig(fbf_a, "--loadings", "1,2,3,4,5", "--flange", "frame", "--per-set", "20")
+        self.rig(fbf_b, "--loadings", "6", "--flange", "frame", "--flange-face", "1", "--per-set", "20")
+        fbf = os.path.join(d, "fbf.csv")
+        with open(fbf, "w") as out, open(fbf_a) as a, open(fbf_b) as b:
+            out.write(a.read())
+            out.write("".join(b.readlines()[1:]))
+        obj = self.json_ok("ftsense", "calibrate", "--method", "face-by-face", "--data", fbf, "--out", cal_path,
+                           "--json")
+        m = obj["matrix"]
+        self.assertEqual(m[0][6], 0.0)  # block diagonal
+        self.assertNotEqual(m[0][0], 0.0)
+        pairs_frame = os.path.join(d, "pairs_frame.csv")
+        self.rig(pairs_frame, "--loadings", "1+3,2+4,5+2,5+3,5+4", "--flange", "frame", "--per-set", "10",
+                 "--load-fraction", "0.5")
+        ev_fbf = self.json_ok("ftsense", "evaluate", "--calibration", cal_path, "--data", pairs_frame, "--json")
+        self.assertGreater(ev_fbf["overall_rms_percent_fs"], 5 * ev["overall_rms_percent_fs"])
+
+        quasi = os.path.join(d, "quasi.csv")
+        self.rig(quasi, "--loadings", "1,2,3,4,5", "--flange", "frame", "--per-set", "20")
+        obj = self.json_ok("ftsense", "calibrate", "--method", "quasi-global", "--data", quasi, "--json")
+        self.assertTrue(all(v == 0.0 for row in obj["matrix"][30:] for v in row))
+        self.assertTrue(obj["diagnostics"]["notes"])
+
+    def test_bad_datasets_and_options(self):
+        d = self.tmpdir()
+        data = os.path.join(d, "no3.csv")
+        self.rig(data, "--loadings", "1,2,4,5,6", "--per-set", "20")
+        self.bad_input("ftsense", "calibrate", "--method", "global", "--data", data, "--json",
+                       mentions=("face 3", "never loaded"))
+        self.bad_input("ftsense", "calibrate", "--method", "total", "--data", data, "--json",
+                       mentions=("--method", "total"))
+        self.bad_input("ftsense", "calibrate", "--method", "global", "--data", os.path.join(d, "none.csv"),
+                       "--json", mentions=("none.csv",))
+        bad = os.path.join(d, "bad.csv")
+        with open(data) as f:
+            lines = f.readlines()
+        cells = lines[3].split(",")
+        cells[5] = "abc"
+        lines[3] = ",".join(cells)
+        with open(bad, "w") as f:
+            f.writelines(lines)
+        self.bad_input("ftsense", "calibrate", "--method", "global", "--data", bad, "--json",
+                       mentions=("bad.csv:4", "f1_ty_Nm", "abc"))
+        self.bad_input("ftsense", "rig", "--out", data, "--loadings", "1,6", "--flange", "frame", "--json",
+                       mentions=("--loadings", "face 6"))
+        self.bad_input("ftsense", "rig", "--out", data, "--loadings", "1,9", "--json", mentions=("--loadings",))
+        self.bad_input("ftsense", "evaluate", "--calibration", os.path.join(d, "missing.yaml"), "--data", data,
+                       "--json", mentions=("missing.yaml",))

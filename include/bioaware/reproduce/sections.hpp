@@ -5,5 +5,6 @@
 
 namespace bioaware::reproduce {
 
+Section ftsenseSection();  ///< src/reproduce/ftsense_section.cpp (thesis ch. 6)
 
 }  // namespace bioaware::reproduce

@@ -1,6 +1,7 @@
 // Least-squares calibration of the 36-axis object: (6.1)-(6.3), (6.4)-(6.8), (6.9)-(6.13).
 #include "bioaware/ftsense/calibration.hpp"
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
 #include <fstream>
@@ -34,13 +35,12 @@ const char* kAxis[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 /// Numerical rank of a matrix whose rows have been scaled to comparable units.
+/// (Rank-revealing QR of the transpose: cheaper than an SVD, enough for a yes/no on rank.)
 int numericalRank(const Eigen::MatrixXd& M, double rel = 1e-9) {
   if (M.size() == 0) return 0;
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(M);
-  const auto& s = svd.singularValues();
-  int r = 0;
-  for (Eigen::Index i = 0; i < s.size(); ++i) r += s[i] > rel * s[0] ? 1 : 0;
-  return r;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M.transpose());
+  qr.setThreshold(rel);
+  return static_cast<int>(qr.rank());
 }
 
 /// One least-squares block: rows W (m x N) from gauges S (g x N), optional offset column.
@@ -69,8 +69,11 @@ Block solveBlock(const Eigen::MatrixXd& W, const Eigen::MatrixXd& S, bool offset
     scale[r] = rms > 0.0 ? rms : 1.0;
     X.row(r) /= scale[r];
   }
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(X.transpose(), Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd& sv = svd.singularValues();
+  // QR of X^T (N x unknowns); the singular values of X^T are those of its R factor, so the
+  // diagnostics cost a small SVD of R only.
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X.transpose());
+  const Eigen::MatrixXd R = qr.matrixR().topRows(unknowns).triangularView<Eigen::Upper>();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
   int rank = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-9 * sv[0] ? 1 : 0;
   if (rank < unknowns) {
@@ -86,8 +89,9 @@ Block solveBlock(const Eigen::MatrixXd& W, const Eigen::MatrixXd& S, bool offset
     diag.unknowns = static_cast<int>(unknowns);
   }
   if (sv.size() > diag.singular_values.size()) diag.singular_values = sv;
-  // (6.2)/(6.7)/(6.12): C = W S^+, here through the SVD of the scaled X^T.
-  const Eigen::MatrixXd Ct = svd.solve(W.transpose());  // unknowns x m
+  // (6.2)/(6.7)/(6.12): C = W S^+; with S of full row rank S^+ = S^T (S S^T)^-1, which is
+  // the least-squares solution of X^T C^T = W^T, solved by the QR.
+  const Eigen::MatrixXd Ct = qr.solve(W.transpose());  // unknowns x m
   Eigen::MatrixXd Cs = Ct.transpose();
   for (Eigen::Index r = 0; r < unknowns; ++r) Cs.col(r) /= scale[r];
   Block out;

@@ -36,6 +36,7 @@ include(cmake/bioaware_module.cmake)
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 #bioaware_add_module(kinematics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
+bioaware_add_module(devices DEPS bioaware_core)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

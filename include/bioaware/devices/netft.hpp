@@ -1,0 +1,106 @@
+// ATI Net F/T driver: the RDT protocol over UDP port 49152 (start/stop streaming, batches,
+// sequence numbers, status word, counts-per-force/torque), with timeouts and bad-packet handling.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace bioaware::devices {
+
+constexpr std::uint16_t kRdtHeader = 0x1234;
+constexpr std::uint16_t kNetFtPort = 49152;
+constexpr std::size_t kRdtRequestBytes = 8;   ///< uint16 header, uint16 command, uint32 sample_count
+constexpr std::size_t kRdtRecordBytes = 36;   ///< uint32 rdt_seq, ft_seq, status; int32 Fx..Tz
+constexpr int kRdtMaxRecordsPerPacket = 40;   ///< buffered mode batches (ATI: up to 40 records)
+
+/// RDT commands (ATI Net F/T manual, "RDT request").
+enum class RdtCommand : std::uint16_t {
+  Stop = 0x0000,
+  StartRealtime = 0x0002,    ///< one record per packet
+  StartBuffered = 0x0003,    ///< several records per packet
+  StartMultiUnit = 0x0004,
+  ResetThresholdLatch = 0x0041,
+  SetSoftwareBias = 0x0042,  ///< the device tares its output
+};
+
+/// One RDT record, fields as sent (big-endian on the wire).
+struct RdtRecord {
+  std::uint32_t rdt_sequence = 0;  ///< packet sequence number
+  std::uint32_t ft_sequence = 0;   ///< the sample's internal sequence number
+  std::uint32_t status = 0;        ///< system status word, 0 = healthy
+  std::array<std::int32_t, 6> counts{};  ///< Fx Fy Fz Tx Ty Tz in counts
+};
+
+std::array<std::uint8_t, kRdtRequestBytes> encodeRequest(RdtCommand command, std::uint32_t sample_count);
+/// False unless `len` is 8 and the header is 0x1234.
+bool decodeRequest(const std::uint8_t* data, std::size_t len, std::uint16_t& command, std::uint32_t& sample_count);
+void encodeRecord(const RdtRecord& record, std::uint8_t* out);
+/// Records in a packet, or -1 when malformed (empty, not a multiple of 36 bytes, too many).
+int decodeRecords(const std::uint8_t* data, std::size_t len, RdtRecord* out, int max_records);
+
+struct NetFtConfig {
+  std::string host = "192.168.1.1";  ///< the Net F/T's address (ATI's default)
+  std::uint16_t port = kNetFtPort;
+  double counts_per_force = 1e6;     ///< counts per N (the device's cfgcpf; ATI default 1000000)
+  double counts_per_torque = 1e6;    ///< counts per N·m (cfgcpt)
+  double timeout_s = 0.1;            ///< longest wait for a packet in read()
+};
+/// Parses "HOST" or "HOST:PORT" into cfg (InputError naming `field` on a bad port).
+void parseHostPort(const std::string& text, const std::string& field, NetFtConfig& cfg);
+
+struct NetFtSample {
+  std::uint32_t rdt_sequence = 0, ft_sequence = 0, status = 0;
+  Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  ///< N, N·m, minus the tare
+};
+
+/// Counters kept by the client (a real-time loop reads them instead of catching errors).
+struct NetFtStats {
+  std::uint64_t packets = 0, records = 0;
+  std::uint64_t lost = 0;        ///< packets missing from the rdt_sequence
+  std::uint64_t reordered = 0;   ///< late or duplicate packets, dropped
+  std::uint64_t malformed = 0;   ///< packets of a bad size, dropped
+  std::uint64_t timeouts = 0;
+  std::uint64_t status_errors = 0;  ///< records with a non-zero status word (delivered, flagged)
+};
+
+enum class ReadStatus { Ok, Timeout, SocketError };
+
+/// UDP client. The constructor resolves the host and opens the socket (InputError on a bad
+/// host); read() allocates nothing and never throws.
+class NetFtClient {
+ public:
+  explicit NetFtClient(const NetFtConfig& config);
+  ~NetFtClient();
+  NetFtClient(const NetFtClient&) = delete;
+  NetFtClient& operator=(const NetFtClient&) = delete;
+
+  /// Starts streaming `samples` records (0 = until stopped); buffered = batches per packet.
+  bool startStreaming(std::uint32_t samples = 0, bool buffered = false);
+  bool stopStreaming();
+  /// Asks for exactly `samples` records and stops (an RDT batch request).
+  bool requestBatch(std::uint32_t samples) { return startStreaming(samples, false); }
+  /// The device's own software bias (command 0x0042).
+  bool setSoftwareBias();
+  /// Client-side tare: `bias` is subtracted from every later sample (set it to a mean of samples).
+  void setTare(const Eigen::Matrix<double, 6, 1>& bias) { tare_ = bias; }
+  /// Next record, waiting at most timeout_s.
+  ReadStatus read(NetFtSample& out);
+  const NetFtStats& stats() const { return stats_; }
+  const NetFtConfig& config() const { return config_; }
+
+ private:
+  bool send(RdtCommand command, std::uint32_t samples);
+  NetFtConfig config_;
+  int fd_ = -1;
+  NetFtStats stats_;
+  bool have_sequence_ = false;
+  std::uint32_t last_sequence_ = 0;
+  RdtRecord pending_[kRdtMaxRecordsPerPacket];
+  int pending_count_ = 0, pending_next_ = 0;
+  Eigen::Matrix<double, 6, 1> tare_ = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+}  // namespace bioaware::devices

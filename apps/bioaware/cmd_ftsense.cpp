@@ -59,6 +59,7 @@ void addFtsense(CLI::App& app) {
   });
 
   addFtsenseCalibration(*ft);
+  addFtsenseStream(*ft);
 
 }
 

@@ -150,3 +150,89 @@ class FtsenseCalibrationCli(CliTestCase):
         self.bad_input("ftsense", "rig", "--out", data, "--loadings", "1,9", "--json", mentions=("--loadings",))
         self.bad_input("ftsense", "evaluate", "--calibration", os.path.join(d, "missing.yaml"), "--data", data,
                        "--json", mentions=("missing.yaml",))
+
+
+class FakeNetFt:
+    """A bounded fake Net F/T on loopback: answers one start request with `n` records, then exits."""
+
+    def __init__(self, n, wrench=(0.3, -0.2, -2.5, 0.0, 0.0, 0.0), cpf=1e6, cpt=1e6, drop=()):
+        import socket
+        import threading
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(10.0)
+        self.port = self.sock.getsockname()[1]
+        self.n, self.wrench, self.cpf, self.cpt, self.drop = n, wrench, cpf, cpt, set(drop)
+        self.commands = []
+        self.thread = threading.Thread(target=self.serve, daemon=True)
+        self.thread.start()
+
+    def serve(self):
+        import struct
+        import time
+        try:
+            while True:
+                data, addr = self.sock.recvfrom(64)
+                header, cmd, count = struct.unpack(">HHI", data)
+                self.commands.append(cmd)
+                if header == 0x1234 and cmd in (2, 3):
+                    break
+            counts = [round(v * (self.cpf if i < 3 else self.cpt)) for i, v in enumerate(self.wrench)]
+            for k in range(1, self.n + 1):
+                if k not in self.drop:
+                    self.sock.sendto(struct.pack(">III6i", k, k, 0, *counts), addr)
+                time.sleep(0.001)
+        except OSError:
+            pass
+        finally:
+            self.sock.close()
+
+    def join(self):
+        self.thread.join(timeout=10.0)
+
+
+class FtsenseStreamCli(CliTestCase):
+    def test_simulated_stream_is_bounded(self):
+        obj = self.json_ok("ftsense", "stream", "--samples", "30", "--json")
+        self.assertEqual(obj["samples"], 30)
+        self.assertEqual(len(obj["results"]), 30)
+        self.assertGreater(obj["contacts"], 10)
+        hits = [r for r in obj["results"] if r["contact"]]
+        self.assertTrue(all(abs(r["point_m"][2] - 0.010) < 1e-9 for r in hits))
+        self.assertTrue(any(not r["contact"] for r in obj["results"]))  # the releases
+        obj = self.json_ok("ftsense", "stream", "--samples", "100000", "--duration", "0.2", "--json")
+        self.assertEqual(obj["ended_by"], "duration")
+        self.assertLess(obj["samples"], 100000)
+
+    def test_netft_stream_from_fake_server(self):
+        server = FakeNetFt(20, cpf=1e6, cpt=1e6, drop=(5,))
+        # the press: 2.5 N down at (5, 0) mm on a plane 10 mm up
+        fx, fy, fz = 0.3, -0.2, -2.5
+        c = (0.005, 0.0, 0.010)
+        m = (c[1] * fz - c[2] * fy, c[2] * fx - c[0] * fz, c[0] * fy - c[1] * fx)
+        server.wrench = (fx, fy, fz, *m)
+        spec = json.dumps({"type": "plane", "normal": [0, 0, 1], "offset_m": 0.010})
+        obj = self.json_ok("ftsense", "stream", "--netft", f"127.0.0.1:{server.port}", "--surface", spec,
+                           "--samples", "19", "--timeout", "2", "--json")
+        server.join()
+        self.assertEqual(obj["samples"], 19)
+        self.assertEqual(obj["stats"]["lost"], 1)
+        self.assertEqual(obj["contacts"], 19)
+        for r in obj["results"]:
+            for a, b in zip(r["point_m"], c):
+                self.assertAlmostEqual(a, b, places=5)
+        self.assertIn(2, server.commands)
+
+    def test_stream_bad_input(self):
+        self.bad_input("ftsense", "stream", "--netft", "127.0.0.1:70000", "--surface",
+                       '{"type":"sphere","radius_m":0.01}', "--json",
+                       mentions=("--netft", "70000"))
+        self.bad_input("ftsense", "stream", "--netft", "127.0.0.1:9", "--json", mentions=("--surface", "required"))
+        self.bad_input("ftsense", "stream", "--samples", "0", "--json", mentions=("--samples",))
+        self.bad_input("ftsense", "stream", "--surface", '{"type":"sphere"}', "--json",
+                       mentions=("surface.radius_m", "missing"))
+        server = FakeNetFt(0)  # never answers with data
+        spec = json.dumps({"type": "sphere", "radius_m": 0.01})
+        self.bad_input("ftsense", "stream", "--netft", f"127.0.0.1:{server.port}", "--surface", spec,
+                       "--timeout", "0.2", "--json", mentions=("no data",))
+        server.join()

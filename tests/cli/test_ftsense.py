@@ -236,3 +236,21 @@ class FtsenseStreamCli(CliTestCase):
         self.bad_input("ftsense", "stream", "--netft", f"127.0.0.1:{server.port}", "--surface", spec,
                        "--timeout", "0.2", "--json", mentions=("no data",))
         server.join()
+
+
+class FtsenseReproduceCli(CliTestCase):
+    def test_section_keys_and_figures(self):
+        out_dir = self.tmpdir()
+        obj = self.json_ok("reproduce", "ftsense", "--quick", "--out", out_dir, "--json", timeout=300)
+        ft = obj["ftsense"]
+        self.assertEqual(set(ft), {"calibration", "contact_fig6_21", "noise_sensitivity", "issue_test_vector"})
+        self.assertLess(ft["issue_test_vector"]["error_m"], 1e-12)
+        cal = ft["calibration"]
+        self.assertGreater(cal["face_by_face"]["two_faces_rms_percent_fs"],
+                           5 * cal["global"]["two_faces_rms_percent_fs"])
+        figs = {f["id"]: f for f in obj["figures"]}
+        self.assertEqual(figs["fig6.21b"]["thesis"], 3.0)
+        self.assertLess(figs["fig6.21b"]["ours"], 1.0)
+        self.assertEqual(len(ft["contact_fig6_21"]["points_mm"]), 9)
+        for png in ("fig6_21.png", "fig6_7_vs_6_16.png", "ftsense_noise.png"):
+            self.assertTrue(os.path.exists(os.path.join(out_dir, png)), png)

@@ -30,8 +30,6 @@ CalibrationMethod parseMethod(const std::string& name, const std::string& field)
 
 namespace {
 
-const char* kAxis[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 /// Numerical rank of a matrix whose rows have been scaled to comparable units.

@@ -4,6 +4,9 @@
 # stated on each line, so that the simulation shows the effects the thesis reports.
 cube_side_m: 0.046          # thesis 6.3 / fig. 6.20: a face is a 46 x 46 mm square
 patch_thickness_m: 0.002    # assumed: the flat patch of fig. 6.20 stands 2 mm above the face
+patches:                    # fig. 6.2: patches that turn the object into a sphere or an ellipsoid
+  sphere_radius_m: 0.045    # assumed: a sphere about the cube's centre enclosing its corners (39.8 mm)
+  ellipsoid_semi_axes_m: [0.042, 0.045, 0.052]  # assumed: an ellipsoid enclosing the corners
 flange_face: 6              # thesis 6.1.2 / 6.1.3: "supposing to fix the flange on face 6"
 gauge:
   counts_per_N: 500.0       # assumed 16-bit ADC: full-scale force (20 N) -> 10000 counts

@@ -22,7 +22,10 @@ std::string gaugeName(int i) {
 std::string facesText(const std::vector<int>& faces) {
   if (faces.empty()) return "0";
   std::string s;
-  for (std::size_t i = 0; i < faces.size(); ++i) s += (i ? "+" : "") + std::to_string(faces[i]);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (i) s.push_back('+');
+    s.push_back(static_cast<char>('0' + faces[i]));
+  }
   return s;
 }
 
@@ -56,7 +59,13 @@ void CalibrationDataset::append(const CalibrationDataset& other) {
 std::vector<std::string> datasetColumns() {
   std::vector<std::string> cols{"loaded_face"};
   for (int f = 1; f <= kFaces; ++f) {
-    for (const char* a : kAxisNames) cols.push_back("f" + std::to_string(f) + "_" + a);
+    for (const char* a : kAxisNames) {
+      std::string name = "f";
+      name.push_back(static_cast<char>('0' + f));
+      name.push_back('_');
+      name.append(a);
+      cols.push_back(name);
+    }
   }
   for (int g = 0; g < kAxes; ++g) cols.push_back(gaugeName(g));
   return cols;

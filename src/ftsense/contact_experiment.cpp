@@ -63,6 +63,13 @@ ContactExperiment run(double height, int perPoint, const FingertipPress& press, 
 
 }  // namespace
 
+Vector6d readFaceWrench(const SensorModel& model, const Calibration& cal, int face, const Vector6d& w_face,
+                        std::mt19937_64* rng) {
+  const Eigen::VectorXd w36 = faceWrenches(model, {face}, {w_face}, Flange::Face, model.flange_face);
+  const Eigen::VectorXd est = estimateWrenches(cal, gaugeReadings(model, w36, rng));
+  return Vector6d(est.segment<6>(6 * (face - 1)));
+}
+
 ContactExperiment runNano17Experiment(const Nano17Model& nano, int perPoint, const FingertipPress& press,
                                       std::mt19937_64& rng) {
   return run(nano.patch_height_m, perPoint, press, rng,
@@ -71,11 +78,8 @@ ContactExperiment runNano17Experiment(const Nano17Model& nano, int perPoint, con
 
 ContactExperiment runSensorizedObjectExperiment(const SensorModel& model, const Calibration& cal, int face,
                                                 int perPoint, const FingertipPress& press, std::mt19937_64& rng) {
-  return run(model.patch_thickness_m, perPoint, press, rng, [&](const Vector6d& w) {
-    const Eigen::VectorXd w36 = faceWrenches(model, {face}, {w}, Flange::Face, model.flange_face);
-    const Eigen::VectorXd est = estimateWrenches(cal, gaugeReadings(model, w36, &rng));
-    return Vector6d(est.segment<6>(6 * (face - 1)));
-  });
+  return run(model.patch_thickness_m, perPoint, press, rng,
+             [&](const Vector6d& w) { return readFaceWrench(model, cal, face, w, &rng); });
 }
 
 }  // namespace bioaware::ftsense

@@ -36,6 +36,13 @@ SensorModel loadSensorModel(const std::string& path) {
   SensorModel m;
   m.cube_side_m = root["cube_side_m"].asPositive();
   m.patch_thickness_m = root["patch_thickness_m"].asNonNegative();
+  m.sphere_patch_radius_m = root["patches"]["sphere_radius_m"].asPositive();
+  m.ellipsoid_patch_semi_axes_m = root["patches"]["ellipsoid_semi_axes_m"].asVector(3);
+  for (int i = 0; i < 3; ++i) {
+    if (!(m.ellipsoid_patch_semi_axes_m[i] > 0.0)) {
+      throw InputError(root["patches"]["ellipsoid_semi_axes_m"][i].path, "must be > 0");
+    }
+  }
   m.flange_face = root["flange_face"].asInt();
   if (m.flange_face < 1 || m.flange_face > kFaces) {
     throw InputError(root["flange_face"].path, "must be a face 1..6, got " + showValue(m.flange_face));
@@ -73,6 +80,27 @@ SensorModel loadSensorModel(const std::string& path) {
   m.offset.resize(kAxes);
   for (int i = 0; i < kAxes; ++i) m.offset[i] = offsetMax * u(rng);
   return m;
+}
+
+Surface patchSurface(const SensorModel& model, int face, PatchShape shape) {
+  Surface s;
+  if (shape == PatchShape::Cube) {
+    s.shape = Plane{Eigen::Vector3d::UnitZ(), model.patch_thickness_m};
+    return s;
+  }
+  if (shape == PatchShape::Sphere) {
+    s.shape = Sphere{model.sphere_patch_radius_m};
+  } else {
+    Ellipsoid e;
+    e.A = model.ellipsoid_patch_semi_axes_m.cwiseInverse().asDiagonal();
+    e.R = 1.0;
+    s.shape = e;
+  }
+  // The body-centred shape seen from face F: X_FB = X_BF^-1.
+  const Pose& X_BF = model.faces[face - 1];
+  s.X_SF.R_SF = X_BF.R_SF.transpose();
+  s.X_SF.p_SF = -X_BF.R_SF.transpose() * X_BF.p_SF;
+  return s;
 }
 
 Eigen::VectorXd gaugeReadings(const SensorModel& model, const Eigen::VectorXd& w, std::mt19937_64* rng) {

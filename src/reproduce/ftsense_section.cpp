@@ -70,9 +70,9 @@ Json runFtsense(Context& ctx) {
     double single = 0, pair = 0;
     Evaluation pairEval;
   };
-  std::vector<Row> rows = {{"face_by_face", &fbf, Flange::Frame},
-                           {"quasi_global", &quasi, Flange::Frame},
-                           {"global", &global, Flange::Face}};
+  std::vector<Row> rows = {{"face_by_face", &fbf, Flange::Frame, 0, 0, {}},
+                           {"quasi_global", &quasi, Flange::Frame, 0, 0, {}},
+                           {"global", &global, Flange::Face, 0, 0, {}}};
   const CalibrationDataset singleFrame = simulateRig(model, kFive, nTest, 0.5, Flange::Frame, 6, rng);
   const CalibrationDataset pairFrame = simulateRig(model, kPairs, nTest, 0.5, Flange::Frame, 6, rng);
   const CalibrationDataset singleFace = simulateRig(model, kFive, nTest, 0.5, Flange::Face, 6, rng);

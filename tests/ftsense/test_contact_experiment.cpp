@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include "bioaware/ftsense/contact.hpp"
+
 using namespace bioaware::ftsense;
 
 TEST(ContactExperiment, NinePointsOnThe26mmSquare) {
@@ -34,4 +38,44 @@ TEST(ContactExperiment, Nano17AndSensorizedObject) {
   const Calibration exact = calibrate(simulateRig(m, {{1}, {2}, {3}, {4}, {5}, {6}}, 40, 0.8, Flange::Face, 6, rng),
                                       {CalibrationMethod::Global, true, 6}, m.full_scale);
   EXPECT_LT(runSensorizedObjectExperiment(m, exact, 5, 2, {}, rng).max_error_m, 1e-9);
+}
+
+TEST(ContactExperiment, CurvedPatchesOfFig62ThroughTheCalibratedObject) {
+  SensorModel m = loadSensorModel(defaultSensorModelPath());
+  std::mt19937_64 rng(10);
+  const Calibration cal = calibrate(simulateRig(m, {{1}, {2}, {3}, {4}, {5}, {6}}, 40, 0.8, Flange::Face, 6, rng),
+                                    {CalibrationMethod::Global, true, 6}, m.full_scale);
+  for (PatchShape shape : {PatchShape::Cube, PatchShape::Sphere, PatchShape::Ellipsoid}) {
+    for (int face : {1, 3, 5}) {
+      const Surface patch = patchSurface(m, face, shape);
+      // The point of the patch straight above the face centre, and one 8 mm aside.
+      for (double x : {0.0, 0.008}) {
+        Eigen::Vector3d c(x, 0.0, 0.0);
+        // walk up the face normal to the surface (S changes sign once above the face)
+        double lo = 0.0, hi = 0.06;
+        for (int k = 0; k < 80; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const Eigen::Vector3d p(x, 0.0, mid);
+          const Eigen::Vector3d pF = patch.X_SF.R_SF.transpose() * (p - patch.X_SF.p_SF);
+          (surfaceFunction(patch.shape, pF, nullptr) < 0.0 ? lo : hi) = mid;
+        }
+        c.z() = 0.5 * (lo + hi);
+        const Eigen::Vector3d n = surfaceNormal(patch, c);
+        const Eigen::Vector3d f = -2.0 * n + 0.4 * n.unitOrthogonal();
+        const Wrench w = wrenchFromContact(patch, c, f, 2e-4);
+        Vector6d w6;
+        w6 << w.f, w.m;
+        const Vector6d read = readFaceWrench(m, cal, face, w6, &rng);
+        Wrench measured;
+        measured.f = read.head<3>();
+        measured.m = read.tail<3>();
+        const ContactResult r = detectContact(patch, measured);
+        ASSERT_TRUE(r.contact()) << describe(r.status);
+        EXPECT_LT((r.point - c).norm(), 1e-3) << "face " << face;
+      }
+    }
+  }
+  // The sphere patch seen from face 5 is the sphere centred 23 mm below the face.
+  const Surface s5 = patchSurface(m, 5, PatchShape::Sphere);
+  EXPECT_TRUE(s5.X_SF.p_SF.isApprox(Eigen::Vector3d(0, 0, -0.023), 1e-12));
 }

@@ -35,6 +35,11 @@ struct ContactExperiment {
   int missed = 0;  ///< touches without a detected contact
 };
 
+/// The wrench on `face` (its frame) as the object reads it: the 36 gauges (noisy when rng is
+/// set) of the object held by flange 2, through the calibration `cal`.
+Vector6d readFaceWrench(const SensorModel& model, const Calibration& cal, int face, const Vector6d& w_face,
+                        std::mt19937_64* rng);
+
 /// (a) the patch on a Nano17: plane z = patch_height above the sensor origin.
 ContactExperiment runNano17Experiment(const Nano17Model& nano, int touches_per_point, const FingertipPress& press,
                                       std::mt19937_64& rng);

@@ -28,7 +28,17 @@ struct SensorModel {
   Vector6d full_scale;                ///< per-axis full scale of a face: N, N, N, N·m, N·m, N·m
   double reference_noise_N = 0.0, reference_noise_Nm = 0.0;  ///< the rig's ATI Delta
   std::array<Pose, kFaces> faces;     ///< frame of face i in the body frame (z out of the face)
+  double sphere_patch_radius_m = 0.045;                    ///< fig. 6.2 sphere, centred on the body
+  Eigen::Vector3d ellipsoid_patch_semi_axes_m{0.042, 0.045, 0.052};  ///< fig. 6.2 ellipsoid, body axes
 };
+
+/// The patches of fig. 6.2 that give the object its shape.
+enum class PatchShape { Cube, Sphere, Ellipsoid };
+
+/// The surface of the patch on `face` (1..6) expressed in that face's frame -- the frame its
+/// wrench is measured in: the flat patch z = patch_thickness (cube), or the body-centred
+/// sphere or ellipsoid seen from the face.
+Surface patchSurface(const SensorModel& model, int face, PatchShape shape);
 
 /// Reads models/sensors/sensorized_object.yaml (checked fields) and draws B and the offsets
 /// from its seed.

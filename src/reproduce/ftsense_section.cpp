@@ -1,6 +1,7 @@
 // `reproduce ftsense`: thesis ch. 6 in simulation -- face-by-face / quasi-global / global
 // calibration with one and two faces loaded (figs. 6.5-6.17), the contact experiment of
 // fig. 6.21 on a Nano17 and on the calibrated sensorized object, and the issue's test vector.
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "bioaware/ftsense/calibration.hpp"
@@ -159,6 +160,45 @@ Json runFtsense(Context& ctx) {
                 "Blue: sensorized object, face 5, after global calibration (model noise).";
   ctx.addPlot(pts);
 
+  // The curved patches of fig. 6.2 on face 5: presses near the top of the sphere and the
+  // ellipsoid (within 10 mm of the face centre), read through the global calibration.
+  Json patches = Json::object();
+  for (auto [name, shape] : {std::pair{"cube", PatchShape::Cube}, std::pair{"sphere", PatchShape::Sphere},
+                             std::pair{"ellipsoid", PatchShape::Ellipsoid}}) {
+    const Surface patch = patchSurface(model, 5, shape);
+    std::uniform_real_distribution<double> u(-0.010, 0.010);
+    double sum = 0.0;
+    int n = 0, missed = 0;
+    for (int k = 0; k < 9 * touches; ++k) {
+      // The patch point above (x, y) of the face, by bisection along the face normal.
+      const double x = u(rng), y = u(rng);
+      double lo = 0.0, hi = 0.08;
+      for (int it = 0; it < 80; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const Eigen::Vector3d pF = patch.X_SF.R_SF.transpose() * (Eigen::Vector3d(x, y, mid) - patch.X_SF.p_SF);
+        (surfaceFunction(patch.shape, pF, nullptr) < 0.0 ? lo : hi) = mid;
+      }
+      const Eigen::Vector3d c(x, y, 0.5 * (lo + hi));
+      const Eigen::Vector3d nrm = surfaceNormal(patch, c);
+      const Eigen::Vector3d f = -2.5 * nrm + 0.5 * nrm.unitOrthogonal();
+      const Wrench w = wrenchFromContact(patch, c, f, 2e-4);
+      Vector6d w6;
+      w6 << w.f, w.m;
+      const Vector6d read = readFaceWrench(model, global, 5, w6, &rng);
+      Wrench measured;
+      measured.f = read.head<3>();
+      measured.m = read.tail<3>();
+      const ContactResult r = detectContact(patch, measured);
+      if (r.contact()) {
+        sum += (r.point - c).norm();
+        ++n;
+      } else {
+        ++missed;
+      }
+    }
+    patches[name] = Json{{"mean_error_mm", n ? 1e3 * sum / n : NAN}, {"touches", n + missed}, {"missed", missed}};
+  }
+
   // Noise sensitivity: contact error against the gauge noise of the sensorized object.
   Plot noise{"ftsense_noise.png", "Contact error vs gauge noise (sensorized object, face 5)",
              "gauge noise (counts rms)", "mean contact error (mm)", true, {}, ""};
@@ -189,6 +229,7 @@ Json runFtsense(Context& ctx) {
                            }()},
                           {"nano17", experimentToJson(a)},
                           {"sensorized_object", experimentToJson(b)}}},
+                    {"contact_patches_fig6_2", patches},
                     {"noise_sensitivity", noiseJson},
                     {"issue_test_vector", issueTestVector()}}}};
 }

@@ -243,7 +243,8 @@ class FtsenseReproduceCli(CliTestCase):
         out_dir = self.tmpdir()
         obj = self.json_ok("reproduce", "ftsense", "--quick", "--out", out_dir, "--json", timeout=300)
         ft = obj["ftsense"]
-        self.assertEqual(set(ft), {"calibration", "contact_fig6_21", "noise_sensitivity", "issue_test_vector"})
+        self.assertEqual(set(ft), {"calibration", "contact_fig6_21", "contact_patches_fig6_2", "noise_sensitivity",
+                                   "issue_test_vector"})
         self.assertLess(ft["issue_test_vector"]["error_m"], 1e-12)
         cal = ft["calibration"]
         self.assertGreater(cal["face_by_face"]["two_faces_rms_percent_fs"],
@@ -252,5 +253,8 @@ class FtsenseReproduceCli(CliTestCase):
         self.assertEqual(figs["fig6.21b"]["thesis"], 3.0)
         self.assertLess(figs["fig6.21b"]["ours"], 1.0)
         self.assertEqual(len(ft["contact_fig6_21"]["points_mm"]), 9)
+        for shape in ("cube", "sphere", "ellipsoid"):
+            self.assertEqual(ft["contact_patches_fig6_2"][shape]["missed"], 0)
+            self.assertLess(ft["contact_patches_fig6_2"][shape]["mean_error_mm"], 1.0)
         for png in ("fig6_21.png", "fig6_7_vs_6_16.png", "ftsense_noise.png"):
             self.assertTrue(os.path.exists(os.path.join(out_dir, png)), png)

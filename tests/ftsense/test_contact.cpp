@@ -162,10 +162,10 @@ TEST(Contact, RandomSuperquadrics) {
   int solved = 0;
   for (int trial = 0; trial < 100; ++trial) {
     Superquadric q{Vector3d(rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03)),
-                   rng.uniform(0.3, 1.0), rng.uniform(0.3, 1.0)};
+                   rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0)};
     Surface s{q, rng.pose()};
-    // Barr's parametrisation, kept away from the edges where the normal turns fast.
-    const double eta = rng.uniform(-1.2, 1.2), omega = rng.uniform(-3.1, 3.1);
+    // Barr's parametrisation; eta up to +-1.4 reaches close to the boxy edges.
+    const double eta = rng.uniform(-1.4, 1.4), omega = rng.uniform(-3.1, 3.1);
     auto spow = [](double v, double e) { return (v < 0 ? -1.0 : 1.0) * std::pow(std::abs(v), e); };
     const Vector3d cF(q.a.x() * spow(std::cos(eta), q.e1) * spow(std::cos(omega), q.e2),
                       q.a.y() * spow(std::cos(eta), q.e1) * spow(std::sin(omega), q.e2),
@@ -173,12 +173,8 @@ TEST(Contact, RandomSuperquadrics) {
     ASSERT_NEAR(surfaceFunction(q, cF, nullptr), 0.0, 1e-12);
     const Vector3d c = toSensor(s.X_SF, cF);
     const Vector3d n = surfaceNormal(s, c);
-    // A force close to the normal: on a box-like superquadric a steep force can press
-    // in at a second point of the wrench line too, which would be a different contact.
-    Vector3d t = rng.unit();
-    t = (t - t.dot(n) * n).normalized();
-    const Vector3d f = -rng.uniform(1, 5) * (n + rng.uniform(0, 0.3) * t);
-    const double K = rng.uniform(-0.002, 0.002);
+    const Vector3d f = rng.pressingForce(n);  // anywhere in a friction cone mu = 0.8
+    const double K = rng.uniform(-0.005, 0.005);
     const ContactResult r = detectContact(s, wrenchFromContact(s, c, f, K));
     ASSERT_TRUE(r.contact()) << describe(r.status) << " trial " << trial;
     EXPECT_LT((r.point - c).norm(), 1e-9) << "trial " << trial;

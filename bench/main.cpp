@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   }
   registerKinematics();
   registerFyd2Board();
+  registerFtsense();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

@@ -26,5 +26,6 @@ void add(PairedBenchmark paired);
 // Each bench file registers its entries (called from main.cpp).
 void registerKinematics();
 void registerFyd2Board();  ///< fyd2_board_bench.cpp
+void registerFtsense();  // bench/ftsense_bench.cpp
 
 }  // namespace bioaware::bench

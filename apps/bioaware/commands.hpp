@@ -16,5 +16,6 @@ void emit(const Json& result, bool json);
 void addReproduce(CLI::App& app);
 void addKinematics(CLI::App& app);
 void addPsychophysics(CLI::App& app);
+void addFtsense(CLI::App& app);
 
 }  // namespace bioaware::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addReproduce(app);
   bioaware::cli::addKinematics(app);
   bioaware::cli::addPsychophysics(app);
+  bioaware::cli::addFtsense(app);
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@ const std::vector<Section>& sections() {
   static const std::vector<Section> all = {
       kinematicsSection(),
       psychophysicsSection(),
+      ftsenseSection(),
   };
   return all;
 }

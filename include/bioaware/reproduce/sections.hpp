@@ -8,5 +8,6 @@ namespace bioaware::reproduce {
 Section kinematicsSection();
 
 Section psychophysicsSection();  ///< ch. 4.2-4.3 (psychophysics_section.cpp)
+Section ftsenseSection();  ///< src/reproduce/ftsense_section.cpp (thesis ch. 6)
 
 }  // namespace bioaware::reproduce

@@ -35,6 +35,7 @@ include(cmake/bioaware_module.cmake)
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 #bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(impedance DEPS bioaware_core)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

@@ -1,0 +1,49 @@
+// Numerical derivatives of a sampled signal for the observers: the thesis's backward
+// differences (3.30) or a Savitzky-Golay least-squares polynomial fit centred in its window.
+#pragma once
+
+#include <array>
+
+namespace bioaware::impedance {
+
+enum class DerivativeKind { BackwardDifference, SavitzkyGolay };
+
+/// Settings of a derivative filter. Savitzky-Golay: window 2*half_window+1 samples, fit of
+/// `degree` (>= 3 so that derivatives up to the third exist), evaluated at the window centre,
+/// i.e. `half_window` samples late. Backward differences: lag 0.
+struct DerivativeFilterConfig {
+  DerivativeKind kind = DerivativeKind::BackwardDifference;
+  int half_window = 0;
+  int degree = 3;
+};
+
+/// FIR derivative estimator of orders 0..3 over a ring buffer; push/value allocate nothing.
+class DerivativeFilter {
+ public:
+  static constexpr int kMaxWindow = 201;
+  static constexpr int kOrders = 4;
+
+  DerivativeFilter() : DerivativeFilter(DerivativeFilterConfig{}, 1e-3) {}
+  /// Throws std::invalid_argument on a bad configuration (window too large, degree < 3,
+  /// window too short for the degree, sample_time_s <= 0).
+  DerivativeFilter(const DerivativeFilterConfig& config, double sample_time_s);
+
+  void push(double x) noexcept;
+  void reset() noexcept { count_ = 0; head_ = 0; }
+  /// True once the window holds enough samples for every order.
+  bool ready() const noexcept { return count_ >= window_; }
+  /// Estimate of the `order`-th derivative (0..3) at the sample `lag()` samples ago.
+  double value(int order) const noexcept;
+  int lag() const noexcept { return lag_; }
+  int window() const noexcept { return window_; }
+
+ private:
+  std::array<std::array<double, kMaxWindow>, kOrders> coeff_{};  ///< coeff_[d][j] multiplies x_{k-j}
+  std::array<double, kMaxWindow> buffer_{};
+  int window_ = 4;
+  int lag_ = 0;
+  int head_ = 0;   ///< index of the newest sample
+  int count_ = 0;
+};
+
+}  // namespace bioaware::impedance

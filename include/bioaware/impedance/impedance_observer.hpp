@@ -1,0 +1,83 @@
+// The full impedance observers of section 3.4: the combined EKF-stiffness observer
+// (3.22)-(3.24) with its interaction loop, and the decoupled observer (3.25)-(3.30).
+#pragma once
+
+#include <string>
+
+#include "bioaware/core/yaml.hpp"
+#include "bioaware/impedance/derivative_filter.hpp"
+#include "bioaware/impedance/impedance_log.hpp"
+#include "bioaware/impedance/link_ekf.hpp"
+#include "bioaware/impedance/stiffness_observer.hpp"
+
+namespace bioaware::impedance {
+
+/// Where the decoupled observer takes the elastic torque Sigma of its stiffness update from.
+enum class SpringTorqueSource {
+  Sensor,         ///< the torque sensor between motor and link (tau_spring)
+  MotorEquation,  ///< second of (3.10): Sigma = B1 th1'' + D1 th1' - tau1
+};
+
+struct ImpedanceObserverConfig {
+  double sample_time_s = 1e-3;
+  DerivativeFilterConfig derivative;
+  LinkEkfConfig ekf;
+  StiffnessObserverConfig stiffness;
+  SpringTorqueSource spring_torque = SpringTorqueSource::Sensor;
+  double B1 = 0.0;  ///< motor 1 inertia, kg m^2 (MotorEquation only)
+  double D1 = 0.0;  ///< motor 1 damping, N m s/rad (MotorEquation only)
+};
+
+/// An estimate and the time it describes (the sample `lag` steps before the newest one).
+struct ImpedanceEstimate {
+  double t_s = 0.0;
+  double stiffness_Nm_per_rad = 0.0;
+  double damping_Nms_per_rad = 0.0;  ///< NaN until the EKF has a positive 1/I
+  double inertia_kgm2 = 0.0;         ///< NaN until the EKF has a positive 1/I
+};
+
+enum class StepStatus {
+  Ok,                 ///< estimate updated
+  WarmingUp,          ///< derivative windows still filling: no estimate yet
+  RejectedNonFinite,  ///< a NaN/Inf input: state unchanged
+};
+
+enum class ObserverKind { Decoupled, Combined };
+
+/// Both observers share this class; `kind` selects the data flow. Construction may throw
+/// std::invalid_argument on a bad config; step() allocates nothing and never throws.
+class ImpedanceObserver {
+ public:
+  ImpedanceObserver(ObserverKind kind, const ImpedanceObserverConfig& config);
+
+  StepStatus step(const ImpedanceSample& sample) noexcept;
+  ImpedanceEstimate estimate() const noexcept;
+  ObserverKind kind() const noexcept { return kind_; }
+  /// Latency of the estimate, in samples (half the Savitzky-Golay window, 0 for (3.30)).
+  int lag() const noexcept { return filters_[0].lag(); }
+  long rejectedSamples() const noexcept { return rejected_; }
+  long covarianceRepairs() const noexcept { return repairs_; }
+
+ private:
+  enum Channel { Q, TH1, TH2, TAU1, SIGMA, TEXT, kChannels };
+  void stepDecoupled() noexcept;
+  void stepCombined() noexcept;
+
+  ObserverKind kind_;
+  ImpedanceObserverConfig config_;
+  DerivativeFilter filters_[kChannels];
+  LinkEkf ekf_;
+  StiffnessObserver stiffness_;
+  double sigma_hat_ = 0.0;  ///< combined: Sigma rebuilt by integrating (3.24)
+  bool combined_started_ = false;
+  bool started_ = false;
+  double prev_[3] = {0.0, 0.0, 0.0};  ///< combined: smoothed q, th1, th2 of the previous step
+  double t_latest_ = 0.0;
+  long rejected_ = 0;
+  long repairs_ = 0;
+};
+
+/// Reads one configuration map (e.g. `observers.improved` of models/vsa/awas.yaml).
+ImpedanceObserverConfig loadObserverConfig(const yaml::Field& f, double sample_time_s);
+
+}  // namespace bioaware::impedance

@@ -1,0 +1,53 @@
+// Extended Kalman filter on the link dynamics I q'' + N q' = u (3.25), state (3.26)
+// x = [q, q', 1/I, N/I], with the corrected discrete model of (3.27) and a Joseph-form update.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace bioaware::impedance {
+
+/// Q (4x4), R (2x2, measurements q and q'), x0 and P0 as in section 3.5.
+struct LinkEkfConfig {
+  Eigen::Matrix4d Q = 1e-3 * Eigen::Matrix4d::Identity();
+  Eigen::Matrix2d R = 1e-3 * Eigen::Matrix2d::Identity();
+  Eigen::Vector4d x0 = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d P0 = 1e4 * Eigen::Matrix4d::Identity();
+};
+
+enum class EkfStatus { Ok, NonFiniteInput, CovarianceRepaired };
+
+/// Fixed-size EKF: a step allocates nothing and never throws.
+class LinkEkf {
+ public:
+  LinkEkf(const LinkEkfConfig& config, double sample_time_s);
+
+  /// Corrects with y = [q, q'] at step k, then predicts k+1 with input u (N m) held over T.
+  /// Non-finite inputs leave the state unchanged. P is kept symmetric positive definite.
+  EkfStatus step(double u_Nm, double q_rad, double dq_rad_per_s) noexcept;
+
+  /// Sets x1 = q, x2 = q' (the observers do it at their first estimate, so that x0's zeros
+  /// for the measured states do not leak into the parameters).
+  void setKinematics(double q_rad, double dq_rad_per_s) noexcept {
+    x_[0] = q_rad;
+    x_[1] = dq_rad_per_s;
+  }
+  const Eigen::Vector4d& state() const noexcept { return x_; }
+  const Eigen::Matrix4d& covariance() const noexcept { return P_; }
+  /// I = 1/x3 and N = x4/x3; NaN while x3 <= 0 (no estimate yet).
+  double inertia() const noexcept;
+  double damping() const noexcept;
+
+  /// Corrected (3.27), with a = x3 u - x4 x2 the link acceleration of (3.25):
+  /// x1+ = x1 + T x2 + T^2 a / 2, x2+ = x2 + T a, x3+ = x3, x4+ = x4.
+  static Eigen::Vector4d transition(const Eigen::Vector4d& x, double u, double T) noexcept;
+  /// Its Jacobian with respect to x.
+  static Eigen::Matrix4d transitionJacobian(const Eigen::Vector4d& x, double u, double T) noexcept;
+
+ private:
+  LinkEkfConfig config_;
+  double T_;
+  Eigen::Vector4d x_;
+  Eigen::Matrix4d P_;
+};
+
+}  // namespace bioaware::impedance

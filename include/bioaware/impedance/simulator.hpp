@@ -1,0 +1,50 @@
+// RK4 simulation of a VSA (3.10) under the thesis's input torques, sampled through sensor
+// models: 14-bit-per-turn absolute encoders, Gaussian torque-sensor noise, seeded.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "bioaware/core/yaml.hpp"
+#include "bioaware/impedance/impedance_log.hpp"
+#include "bioaware/impedance/vsa_model.hpp"
+
+namespace bioaware::impedance {
+
+/// offset + sum of sines + a sawtooth ramp rising from 0 to `sawtooth_amplitude` each period.
+struct TorqueSignal {
+  struct Sine {
+    double amplitude_Nm = 0.0, frequency_Hz = 0.0, phase_rad = 0.0;
+  };
+  double offset_Nm = 0.0;
+  std::vector<Sine> sines;
+  double sawtooth_amplitude_Nm = 0.0;
+  double sawtooth_period_s = 1.0;
+  double at(double t_s) const;
+};
+
+struct SimulationConfig {
+  double duration_s = 10.0;
+  double internal_step_s = 1e-4;  ///< RK4 step, <= 1e-4 s
+  double sample_time_s = 1e-3;    ///< sensor sampling, a multiple of the internal step
+  int encoder_bits = 14;          ///< every angle quantized to 2*pi / 2^bits
+  double torque_noise_fraction = 0.002;  ///< sigma as a fraction of the sensor full scale
+  std::uint64_t seed = 1;
+  TorqueSignal tau1, tau2, tau_ext;
+};
+
+/// A sampled run: the sensor log and the truth at every sample.
+struct SimulatedRun {
+  std::vector<ImpedanceSample> log;
+  std::vector<double> stiffness_true_Nm_per_rad;  ///< dSigma/dq at each sample
+  double inertia_true_kgm2 = 0.0;
+  double damping_true_Nms_per_rad = 0.0;
+};
+
+/// Integrates from rest (all angles 0) and samples. Throws InputError on a bad config.
+SimulatedRun simulate(const VsaModel& model, const SimulationConfig& config);
+
+/// Reads the `experiment` map of a models/vsa/*.yaml file.
+SimulationConfig loadSimulationConfig(const yaml::Field& experiment);
+
+}  // namespace bioaware::impedance

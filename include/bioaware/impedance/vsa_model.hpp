@@ -1,0 +1,48 @@
+// Variable stiffness actuator models of thesis ch. 3: the common structure (3.10) with the
+// AwAS explicit stiffness variator (3.31)-(3.35) and the agonist-antagonist actuator (3.36)-(3.37).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "bioaware/core/yaml.hpp"
+
+namespace bioaware::impedance {
+
+enum class VsaKind { Awas, AgonistAntagonist };
+
+/// Immutable VSA description (SI units). Symbols of (3.10): link I, N; position motor B1, D1;
+/// stiffness (or second) motor B2, D2. Motor values are already scaled by the transmissions.
+struct VsaModel {
+  std::string name;
+  VsaKind kind = VsaKind::Awas;
+  double I = 0.0;   ///< link inertia, kg m^2
+  double N = 0.0;   ///< link damping, N m s/rad
+  double B1 = 0.0;  ///< motor 1 inertia, kg m^2
+  double D1 = 0.0;  ///< motor 1 damping, N m s/rad
+  double B2 = 0.0;  ///< motor 2 inertia, kg m^2
+  double D2 = 0.0;  ///< motor 2 damping, N m s/rad
+  // AwAS (3.32)-(3.35)
+  double k_s = 0.0;  ///< spring rate, N/m
+  double r0 = 0.0;   ///< lever arm at theta2 = 0, m
+  double n = 0.0;    ///< ball-screw transmission, m/rad
+  // Agonist-antagonist (3.37)
+  double K_cubic = 0.0;  ///< cubic spring constant, N m/rad^3
+  /// Full scale of the torque sensors (spring and external), N m: sets their noise.
+  double torque_full_scale_Nm = 0.0;
+};
+
+/// State of the simulated actuator: [q, dq, theta1, dtheta1, theta2, dtheta2].
+using VsaState = Eigen::Matrix<double, 6, 1>;
+
+/// Sigma of (3.10): the elastic torque acting on the link (3.32) or K1 + K2 (3.37), N m.
+double elasticTorque(const VsaModel& m, double q, double theta1, double theta2);
+/// Link stiffness dSigma/dq at fixed motor angles, N m/rad: (3.33), or 3K[(q-th1)^2+(q-th2)^2].
+double linkStiffness(const VsaModel& m, double q, double theta1, double theta2);
+/// Time derivative of the state under motor torques tau1, tau2 and external torque tau_ext.
+VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double tau2, double tau_ext);
+
+/// Reads the `model` map of a models/vsa/*.yaml file.
+VsaModel loadVsaModel(const yaml::Field& model);
+
+}  // namespace bioaware::impedance

@@ -1,0 +1,70 @@
+// Observer runs over logs and their mean relative errors.
+#include "bioaware/impedance/evaluation.hpp"
+
+#include <cmath>
+
+namespace bioaware::impedance {
+
+VsaExperiment loadVsaExperiment(const std::string& path) {
+  const auto root = yaml::loadFile(path);
+  VsaExperiment e;
+  e.model = loadVsaModel(root["model"]);
+  e.simulation = loadSimulationConfig(root["experiment"]);
+  e.baseline = loadObserverConfig(root["observers"]["baseline"], e.simulation.sample_time_s);
+  e.improved = loadObserverConfig(root["observers"]["improved"], e.simulation.sample_time_s);
+  e.baseline.B1 = e.improved.B1 = e.model.B1;
+  e.baseline.D1 = e.improved.D1 = e.model.D1;
+  return e;
+}
+
+EstimateSeries runObserver(ObserverKind kind, const ImpedanceObserverConfig& config,
+                           const std::vector<ImpedanceSample>& log) {
+  ImpedanceObserver observer(kind, config);
+  EstimateSeries out;
+  out.lag = observer.lag();
+  out.estimates.reserve(log.size());
+  for (const auto& s : log) {
+    if (observer.step(s) == StepStatus::Ok) out.estimates.push_back(observer.estimate());
+  }
+  out.rejected = observer.rejectedSamples();
+  return out;
+}
+
+namespace {
+
+double relativeError(double estimate, double truth) {
+  if (!std::isfinite(estimate)) return 1.0;
+  return std::abs(estimate - truth) / std::abs(truth);
+}
+
+ImpedanceErrors errorsFrom(const EstimateSeries& s, const SimulatedRun& run, double T, double start_s) {
+  ImpedanceErrors e;
+  long n = 0;
+  for (const auto& est : s.estimates) {
+    if (est.t_s < start_s - 1e-12) continue;
+    const long k = std::lround(est.t_s / T);
+    if (k < 0 || k >= static_cast<long>(run.stiffness_true_Nm_per_rad.size())) continue;
+    e.stiffness_mre += relativeError(est.stiffness_Nm_per_rad, run.stiffness_true_Nm_per_rad[k]);
+    e.damping_mre += relativeError(est.damping_Nms_per_rad, run.damping_true_Nms_per_rad);
+    e.inertia_mre += relativeError(est.inertia_kgm2, run.inertia_true_kgm2);
+    ++n;
+  }
+  if (n == 0) return {1.0, 1.0, 1.0};
+  e.stiffness_mre /= n;
+  e.damping_mre /= n;
+  e.inertia_mre /= n;
+  return e;
+}
+
+}  // namespace
+
+ImpedanceErrors meanRelativeErrors(const EstimateSeries& s, const SimulatedRun& run, double T, double start_s) {
+  return errorsFrom(s, run, T, start_s);
+}
+
+ImpedanceErrors tailRelativeErrors(const EstimateSeries& s, const SimulatedRun& run, double T, double from_fraction) {
+  const double end = run.log.empty() ? 0.0 : run.log.back().t_s;
+  return errorsFrom(s, run, T, from_fraction * end);
+}
+
+}  // namespace bioaware::impedance

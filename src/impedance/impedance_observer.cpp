@@ -1,0 +1,163 @@
+// Combined (3.22)-(3.24) and decoupled (3.25)-(3.30) impedance observers.
+#include "bioaware/impedance/impedance_observer.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "bioaware/core/error.hpp"
+
+namespace bioaware::impedance {
+
+ImpedanceObserver::ImpedanceObserver(ObserverKind kind, const ImpedanceObserverConfig& c)
+    : kind_(kind), config_(c), ekf_(c.ekf, c.sample_time_s), stiffness_(c.stiffness) {
+  if (!(c.sample_time_s > 0.0)) throw std::invalid_argument("sample_time_s must be > 0");
+  for (auto& f : filters_) f = DerivativeFilter(c.derivative, c.sample_time_s);
+}
+
+StepStatus ImpedanceObserver::step(const ImpedanceSample& s) noexcept {
+  const double v[kChannels] = {s.q_rad, s.theta1_rad, s.theta2_rad, s.tau1_Nm, s.tau_spring_Nm, s.tau_ext_Nm};
+  for (double x : v) {
+    if (!std::isfinite(x)) {
+      ++rejected_;
+      return StepStatus::RejectedNonFinite;
+    }
+  }
+  if (!std::isfinite(s.t_s)) {
+    ++rejected_;
+    return StepStatus::RejectedNonFinite;
+  }
+  for (int c = 0; c < kChannels; ++c) filters_[c].push(v[c]);
+  t_latest_ = s.t_s;
+  if (!filters_[0].ready()) return StepStatus::WarmingUp;
+  if (!started_) {
+    ekf_.setKinematics(filters_[Q].value(0), filters_[Q].value(1));
+    started_ = true;
+  }
+  if (kind_ == ObserverKind::Decoupled) {
+    stepDecoupled();
+  } else {
+    stepCombined();
+  }
+  return StepStatus::Ok;
+}
+
+void ImpedanceObserver::stepDecoupled() noexcept {
+  const double T = config_.sample_time_s;
+  const auto& fq = filters_[Q];
+  const auto& f1 = filters_[TH1];
+  const double dq = fq.value(1), dth1 = f1.value(1), dth2 = filters_[TH2].value(1);
+  // (3.29), corrected: the rate of Sigma measured on the motor side or by the sensor.
+  double sigma_rate;
+  if (config_.spring_torque == SpringTorqueSource::MotorEquation) {
+    // d/dt of Sigma = B1 th1'' + D1 th1' - tau1 (second of (3.10)).
+    sigma_rate = config_.B1 * f1.value(3) + config_.D1 * f1.value(2) - filters_[TAU1].value(1);
+  } else {
+    sigma_rate = filters_[SIGMA].value(1);
+  }
+  stiffness_.step(sigma_rate, dq, dth1, dth2, T);  // (3.28)
+  // (3.25): I q'' + N q' = u with u = tau_ext - Sigma, decoupled from the stiffness estimate.
+  const double u = filters_[TEXT].value(0) - filters_[SIGMA].value(0);
+  if (ekf_.step(u, fq.value(0), dq) == EkfStatus::CovarianceRepaired) ++repairs_;
+}
+
+void ImpedanceObserver::stepCombined() noexcept {
+  const double T = config_.sample_time_s;
+  const auto& fq = filters_[Q];
+  const double dq = fq.value(1), dth1 = filters_[TH1].value(1), dth2 = filters_[TH2].value(1);
+  const double q = fq.value(0), th1 = filters_[TH1].value(0), th2 = filters_[TH2].value(0);
+  if (!combined_started_) {
+    // Sigma is not measured: start from the linear-spring guess K0 (q - th1) at the first estimate.
+    sigma_hat_ = stiffness_.stiffness() * (q - th1);
+    combined_started_ = true;
+  } else {
+    // (3.24) integrated over the sample: Sigma_hat += K (dq - dth1) (+ the RLS terms), exact
+    // for a linear spring; the EKF then sees u = tau_ext - Sigma_hat = I q'' + N q'.
+    const double next = sigma_hat_ + stiffness_.predictedSigmaRate(q - prev_[0], th1 - prev_[1], th2 - prev_[2]);
+    if (std::isfinite(next)) sigma_hat_ = next;
+  }
+  prev_[0] = q;
+  prev_[1] = th1;
+  prev_[2] = th2;
+  const double u = filters_[TEXT].value(0) - sigma_hat_;
+  if (ekf_.step(u, q, dq) == EkfStatus::CovarianceRepaired) ++repairs_;
+  // (3.22)-(3.23): Sigma' = tau_ext' - I q''' - N q'' with the EKF's I and N (the loop of fig. 3.3).
+  const auto& x = ekf_.state();
+  if (x[2] > 0.0) {
+    const double sigma_rate = filters_[TEXT].value(1) - (fq.value(3) + x[3] * fq.value(2)) / x[2];
+    stiffness_.step(sigma_rate, dq, dth1, dth2, T);
+  }
+}
+
+ImpedanceEstimate ImpedanceObserver::estimate() const noexcept {
+  ImpedanceEstimate e;
+  e.t_s = t_latest_ - lag() * config_.sample_time_s;
+  e.stiffness_Nm_per_rad = stiffness_.stiffness();
+  e.damping_Nms_per_rad = ekf_.damping();
+  e.inertia_kgm2 = ekf_.inertia();
+  return e;
+}
+
+namespace {
+
+Eigen::VectorXd diagonal(const yaml::Field& f, int n) { return f.asVector(n); }
+
+}  // namespace
+
+ImpedanceObserverConfig loadObserverConfig(const yaml::Field& f, double T) {
+  ImpedanceObserverConfig c;
+  c.sample_time_s = T;
+  const auto d = f["derivative"];
+  const std::string kind = d["kind"].asString();
+  if (kind == "backward_difference") {
+    c.derivative.kind = DerivativeKind::BackwardDifference;
+  } else if (kind == "savitzky_golay") {
+    c.derivative.kind = DerivativeKind::SavitzkyGolay;
+    c.derivative.half_window = d["half_window"].asInt();
+    c.derivative.degree = d["degree"].asInt();
+    if (c.derivative.degree < 3 || c.derivative.half_window < 2 ||
+        2 * c.derivative.half_window + 1 > DerivativeFilter::kMaxWindow || 2 * c.derivative.half_window < c.derivative.degree) {
+      throw InputError(d.path, "savitzky_golay needs degree >= 3 and 2 <= half_window <= 100 with 2*half_window >= degree");
+    }
+  } else {
+    throw InputError(d.path + ".kind", "expected 'backward_difference' or 'savitzky_golay', got " + showValue(kind));
+  }
+  const auto e = f["ekf"];
+  c.ekf.Q = diagonal(e["Q_diag"], 4).asDiagonal();
+  c.ekf.R = diagonal(e["R_diag"], 2).asDiagonal();
+  c.ekf.x0 = e["x0"].asVector(4);
+  c.ekf.P0 = diagonal(e["P0_diag"], 4).asDiagonal();
+  for (int i = 0; i < 4; ++i) {
+    if (!(c.ekf.Q(i, i) >= 0.0)) throw InputError(e.path + ".Q_diag", "entries must be >= 0");
+    if (!(c.ekf.P0(i, i) > 0.0)) throw InputError(e.path + ".P0_diag", "entries must be > 0");
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!(c.ekf.R(i, i) > 0.0)) throw InputError(e.path + ".R_diag", "entries must be > 0");
+  }
+  const auto s = f["stiffness"];
+  const std::string law = s["law"].asString();
+  if (law == "gradient") {
+    c.stiffness.law = StiffnessLaw::Gradient;
+    c.stiffness.alpha = s["alpha"].asPositive();
+  } else if (law == "rls") {
+    c.stiffness.law = StiffnessLaw::RecursiveLeastSquares;
+    c.stiffness.forgetting = s["forgetting"].asPositive();
+    c.stiffness.p0 = s["p0"].asPositive();
+    c.stiffness.regressors = s["regressors"].asInt();
+    if (c.stiffness.forgetting > 1.0) throw InputError(s.path + ".forgetting", "must be in (0, 1], got " + showValue(c.stiffness.forgetting));
+    if (c.stiffness.regressors < 1 || c.stiffness.regressors > 3) throw InputError(s.path + ".regressors", "must be 1, 2 or 3");
+  } else {
+    throw InputError(s.path + ".law", "expected 'gradient' or 'rls', got " + showValue(law));
+  }
+  c.stiffness.initial_Nm_per_rad = s["initial_Nm_per_rad"].asDouble();
+  const std::string src = f["spring_torque"].asString();
+  if (src == "sensor") {
+    c.spring_torque = SpringTorqueSource::Sensor;
+  } else if (src == "motor_equation") {
+    c.spring_torque = SpringTorqueSource::MotorEquation;
+  } else {
+    throw InputError(f.path + ".spring_torque", "expected 'sensor' or 'motor_equation', got " + showValue(src));
+  }
+  return c;
+}
+
+}  // namespace bioaware::impedance

@@ -1,0 +1,77 @@
+// EKF on (3.25)-(3.27), Joseph-form covariance update, P repaired if it loses definiteness.
+#include "bioaware/impedance/link_ekf.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace bioaware::impedance {
+
+LinkEkf::LinkEkf(const LinkEkfConfig& config, double T) : config_(config), T_(T), x_(config.x0), P_(config.P0) {}
+
+Eigen::Vector4d LinkEkf::transition(const Eigen::Vector4d& x, double u, double T) noexcept {
+  Eigen::Vector4d n;
+  const double a = x[2] * u - x[3] * x[1];  // q'' = u/I - (N/I) q'
+  n[0] = x[0] + T * x[1] + 0.5 * T * T * a;
+  n[1] = x[1] + T * a;
+  n[2] = x[2];
+  n[3] = x[3];
+  return n;
+}
+
+Eigen::Matrix4d LinkEkf::transitionJacobian(const Eigen::Vector4d& x, double u, double T) noexcept {
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  // d a / d x = [0, -x4, u, -x2]
+  F(0, 1) = T - 0.5 * T * T * x[3];
+  F(0, 2) = 0.5 * T * T * u;
+  F(0, 3) = -0.5 * T * T * x[1];
+  F(1, 1) = 1.0 - T * x[3];
+  F(1, 2) = T * u;
+  F(1, 3) = -T * x[1];
+  return F;
+}
+
+EkfStatus LinkEkf::step(double u, double q, double dq) noexcept {
+  if (!std::isfinite(u) || !std::isfinite(q) || !std::isfinite(dq)) return EkfStatus::NonFiniteInput;
+  // Correction with y = H x, H = [I2 0].
+  const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + config_.R;
+  const Eigen::Matrix<double, 4, 2> PHt = P_.leftCols<2>();
+  const Eigen::Matrix<double, 4, 2> K = PHt * S.inverse();
+  const Eigen::Vector2d innovation(q - x_[0], dq - x_[1]);
+  Eigen::Vector4d x = x_ + K * innovation;
+  Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity();
+  IKH.leftCols<2>() -= K;
+  Eigen::Matrix4d P = IKH * P_ * IKH.transpose() + K * config_.R * K.transpose();  // Joseph form
+  // Prediction.
+  const Eigen::Matrix4d F = transitionJacobian(x, u, T_);
+  x = transition(x, u, T_);
+  P = F * P * F.transpose() + config_.Q;
+  P = 0.5 * (P + P.transpose());
+  P.triangularView<Eigen::StrictlyUpper>() = P.transpose();  // exactly symmetric
+  EkfStatus status = EkfStatus::Ok;
+  if (!x.allFinite() || !P.allFinite()) return EkfStatus::NonFiniteInput;
+  Eigen::LLT<Eigen::Matrix4d> llt(P);
+  if (llt.info() != Eigen::Success) {
+    // Lost definiteness to round-off: lift the spectrum above a small floor.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(P);
+    const double floor = 1e-12 * std::max(1.0, eig.eigenvalues().cwiseAbs().maxCoeff());
+    const Eigen::Vector4d lam = eig.eigenvalues().cwiseMax(floor);
+    P = eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+    P.triangularView<Eigen::StrictlyUpper>() = P.transpose();
+    status = EkfStatus::CovarianceRepaired;
+  }
+  x_ = x;
+  P_ = P;
+  return status;
+}
+
+double LinkEkf::inertia() const noexcept {
+  return x_[2] > 0.0 ? 1.0 / x_[2] : std::numeric_limits<double>::quiet_NaN();
+}
+
+double LinkEkf::damping() const noexcept {
+  return x_[2] > 0.0 ? x_[3] / x_[2] : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace bioaware::impedance

@@ -14,5 +14,6 @@ namespace bioaware::cli {
 void emit(const Json& result, bool json);
 
 void addReproduce(CLI::App& app);
+void addImpedance(CLI::App& app);
 
 }  // namespace bioaware::cli

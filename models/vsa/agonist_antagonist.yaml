@@ -55,5 +55,5 @@ observers:
       R_diag: [1.0e-8, 1.0e-4]
       x0: [0, 0, 0, 0]
       P0_diag: [1.0, 1.0, 1.0e4, 1.0e4]
-    stiffness: {law: rls, forgetting: 0.99, p0: 1.0e4, regressors: 3, initial_Nm_per_rad: 0.0}
+    stiffness: {law: rls, forgetting: 0.995, p0: 1.0e4, terms: [d1_rate, d1_d1_rate, d1sq_d1_rate, d2_rate, d2_d2_rate, d2sq_d2_rate], initial_Nm_per_rad: 0.0}
     spring_torque: sensor

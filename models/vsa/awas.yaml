@@ -68,5 +68,5 @@ observers:
       R_diag: [1.0e-8, 1.0e-4]
       x0: [0, 0, 0, 0]
       P0_diag: [1.0, 1.0, 1.0e4, 1.0e4]
-    stiffness: {law: rls, forgetting: 0.97, p0: 1.0e4, regressors: 1, initial_Nm_per_rad: 0.0}
+    stiffness: {law: rls, forgetting: 0.998, p0: 1.0e4, terms: [d1_rate, d1sq_d1_rate, theta2_d1_rate, theta2sq_d1_rate, d1_theta2_rate, theta2_d1_theta2_rate], initial_Nm_per_rad: 0.0}
     spring_torque: sensor

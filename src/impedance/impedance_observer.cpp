@@ -54,7 +54,8 @@ void ImpedanceObserver::stepDecoupled() noexcept {
   } else {
     sigma_rate = filters_[SIGMA].value(1);
   }
-  stiffness_.step(sigma_rate, dq, dth1, dth2, T);  // (3.28)
+  const JointKinematics k{fq.value(0), dq, f1.value(0), dth1, filters_[TH2].value(0), dth2};
+  stiffness_.step(sigma_rate, k, T);  // (3.28)
   // (3.25): I q'' + N q' = u with u = tau_ext - Sigma, decoupled from the stiffness estimate.
   const double u = filters_[TEXT].value(0) - filters_[SIGMA].value(0);
   if (ekf_.step(u, fq.value(0), dq) == EkfStatus::CovarianceRepaired) ++repairs_;
@@ -72,7 +73,8 @@ void ImpedanceObserver::stepCombined() noexcept {
   } else {
     // (3.24) integrated over the sample: Sigma_hat += K (dq - dth1) (+ the RLS terms), exact
     // for a linear spring; the EKF then sees u = tau_ext - Sigma_hat = I q'' + N q'.
-    const double next = sigma_hat_ + stiffness_.predictedSigmaRate(q - prev_[0], th1 - prev_[1], th2 - prev_[2]);
+    const JointKinematics increment{q, q - prev_[0], th1, th1 - prev_[1], th2, th2 - prev_[2]};
+    const double next = sigma_hat_ + stiffness_.predictedSigmaRate(increment);
     if (std::isfinite(next)) sigma_hat_ = next;
   }
   prev_[0] = q;
@@ -84,7 +86,7 @@ void ImpedanceObserver::stepCombined() noexcept {
   const auto& x = ekf_.state();
   if (x[2] > 0.0) {
     const double sigma_rate = filters_[TEXT].value(1) - (fq.value(3) + x[3] * fq.value(2)) / x[2];
-    stiffness_.step(sigma_rate, dq, dth1, dth2, T);
+    stiffness_.step(sigma_rate, JointKinematics{q, dq, th1, dth1, th2, dth2}, T);
   }
 }
 
@@ -142,9 +144,21 @@ ImpedanceObserverConfig loadObserverConfig(const yaml::Field& f, double T) {
     c.stiffness.law = StiffnessLaw::RecursiveLeastSquares;
     c.stiffness.forgetting = s["forgetting"].asPositive();
     c.stiffness.p0 = s["p0"].asPositive();
-    c.stiffness.regressors = s["regressors"].asInt();
     if (c.stiffness.forgetting > 1.0) throw InputError(s.path + ".forgetting", "must be in (0, 1], got " + showValue(c.stiffness.forgetting));
-    if (c.stiffness.regressors < 1 || c.stiffness.regressors > 3) throw InputError(s.path + ".regressors", "must be 1, 2 or 3");
+    const auto terms = s["terms"];
+    c.stiffness.terms.clear();
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      const std::string name = terms[i].asString();
+      try {
+        c.stiffness.terms.push_back(regressorTermFromName(name));
+      } catch (const std::invalid_argument&) {
+        throw InputError(terms[i].path, "unknown term " + showValue(name) +
+                                            " (see RegressorTerm in stiffness_observer.hpp)");
+      }
+    }
+    if (c.stiffness.terms.empty() || c.stiffness.terms.size() > StiffnessObserver::kMaxTerms) {
+      throw InputError(terms.path, "needs 1 to 8 terms");
+    }
   } else {
     throw InputError(s.path + ".law", "expected 'gradient' or 'rls', got " + showValue(law));
   }

@@ -34,23 +34,29 @@ Eigen::Matrix4d LinkEkf::transitionJacobian(const Eigen::Vector4d& x, double u, 
 
 EkfStatus LinkEkf::step(double u, double q, double dq) noexcept {
   if (!std::isfinite(u) || !std::isfinite(q) || !std::isfinite(dq)) return EkfStatus::NonFiniteInput;
+  Eigen::Vector4d x = x_;
+  Eigen::Matrix4d P = P_;
+  if (has_previous_input_) {
+    // Prediction from the previous sample with the input averaged over the interval
+    // (trapezoidal): holding u_(k-1) would delay the acceleration by T/2, which reads as a
+    // damping bias of I w^2 T / 2.
+    const double u_mid = 0.5 * (u_previous_ + u);
+    const Eigen::Matrix4d F = transitionJacobian(x, u_mid, T_);
+    x = transition(x, u_mid, T_);
+    P = F * P * F.transpose() + config_.Q;
+  }
   // Correction with y = H x, H = [I2 0].
-  const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + config_.R;
-  const Eigen::Matrix<double, 4, 2> PHt = P_.leftCols<2>();
-  const Eigen::Matrix<double, 4, 2> K = PHt * S.inverse();
-  const Eigen::Vector2d innovation(q - x_[0], dq - x_[1]);
-  Eigen::Vector4d x = x_ + K * innovation;
+  const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + config_.R;
+  const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
+  const Eigen::Vector2d innovation(q - x[0], dq - x[1]);
+  x += K * innovation;
   Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity();
   IKH.leftCols<2>() -= K;
-  Eigen::Matrix4d P = IKH * P_ * IKH.transpose() + K * config_.R * K.transpose();  // Joseph form
-  // Prediction.
-  const Eigen::Matrix4d F = transitionJacobian(x, u, T_);
-  x = transition(x, u, T_);
-  P = F * P * F.transpose() + config_.Q;
+  P = IKH * P * IKH.transpose() + K * config_.R * K.transpose();  // Joseph form
   P = 0.5 * (P + P.transpose());
   P.triangularView<Eigen::StrictlyUpper>() = P.transpose();  // exactly symmetric
-  EkfStatus status = EkfStatus::Ok;
   if (!x.allFinite() || !P.allFinite()) return EkfStatus::NonFiniteInput;
+  EkfStatus status = EkfStatus::Ok;
   Eigen::LLT<Eigen::Matrix4d> llt(P);
   if (llt.info() != Eigen::Success) {
     // Lost definiteness to round-off: lift the spectrum above a small floor.
@@ -63,6 +69,8 @@ EkfStatus LinkEkf::step(double u, double q, double dq) noexcept {
   }
   x_ = x;
   P_ = P;
+  u_previous_ = u;
+  has_previous_input_ = true;
   return status;
 }
 

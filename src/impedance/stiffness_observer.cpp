@@ -2,56 +2,119 @@
 #include "bioaware/impedance/stiffness_observer.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace bioaware::impedance {
 
-StiffnessObserver::StiffnessObserver(const StiffnessObserverConfig& c) : config_(c) {
-  theta_ = Eigen::Vector3d(c.initial_Nm_per_rad, 0.0, 0.0);
-  // Only the regressors in use get a covariance; the others stay exactly zero.
-  P_ = Eigen::Matrix3d::Zero();
-  P_(0, 0) = c.p0;
-  if (c.regressors >= 2) P_(2, 2) = c.p0;
-  if (c.regressors >= 3) P_(1, 1) = c.p0;
+RegressorTerm regressorTermFromName(const std::string& n) {
+  static const std::pair<const char*, RegressorTerm> names[] = {
+      {"d1_rate", RegressorTerm::D1Rate},           {"d1_d1_rate", RegressorTerm::D1TimesD1Rate},
+      {"d1sq_d1_rate", RegressorTerm::D1SquaredD1Rate}, {"d2_rate", RegressorTerm::D2Rate},
+      {"d2_d2_rate", RegressorTerm::D2TimesD2Rate},   {"d2sq_d2_rate", RegressorTerm::D2SquaredD2Rate},
+      {"theta1_rate", RegressorTerm::Theta1Rate},     {"theta2_rate", RegressorTerm::Theta2Rate},
+      {"d1_theta2_rate", RegressorTerm::D1TimesTheta2Rate},
+      {"theta2_d1_rate", RegressorTerm::Theta2D1Rate},       {"theta2sq_d1_rate", RegressorTerm::Theta2SquaredD1Rate},
+      {"theta2_d1_theta2_rate", RegressorTerm::Theta2D1Theta2Rate}};
+  for (const auto& [name, term] : names) {
+    if (n == name) return term;
+  }
+  throw std::invalid_argument("unknown regressor term '" + n + "'");
 }
 
-Eigen::Vector3d StiffnessObserver::regressor(double dq, double dth1, double dth2) const noexcept {
-  Eigen::Vector3d phi(dq - dth1, 0.0, 0.0);
-  if (config_.regressors >= 3) phi[1] = dth1;
-  if (config_.regressors >= 2) phi[2] = dth2;
+StiffnessObserver::StiffnessObserver(const StiffnessObserverConfig& c) : config_(c) {
+  if (c.law == StiffnessLaw::RecursiveLeastSquares) {
+    if (c.terms.empty() || c.terms.size() > static_cast<std::size_t>(kMaxTerms)) {
+      throw std::invalid_argument("the RLS stiffness model needs 1 to 8 terms");
+    }
+    n_ = static_cast<int>(c.terms.size());
+    for (int i = 0; i < n_; ++i) terms_[i] = c.terms[i];
+    // Start from K0 on the constant-stiffness term if present.
+    for (int i = 0; i < n_; ++i) {
+      if (terms_[i] == RegressorTerm::D1Rate) {
+        theta_[i] = c.initial_Nm_per_rad;
+        break;
+      }
+    }
+    for (int i = 0; i < n_; ++i) P_(i, i) = c.p0;  // unused terms keep exactly zero covariance
+  }
+  K_ = c.initial_Nm_per_rad;
+}
+
+StiffnessObserver::Vector StiffnessObserver::regressor(const JointKinematics& k) const noexcept {
+  Vector phi = Vector::Zero();
+  const double d1 = k.q - k.theta1, r1 = k.dq - k.dtheta1;
+  const double d2 = k.q - k.theta2, r2 = k.dq - k.dtheta2;
+  for (int i = 0; i < n_; ++i) {
+    switch (terms_[i]) {
+      case RegressorTerm::D1Rate: phi[i] = r1; break;
+      case RegressorTerm::D1TimesD1Rate: phi[i] = d1 * r1; break;
+      case RegressorTerm::D1SquaredD1Rate: phi[i] = d1 * d1 * r1; break;
+      case RegressorTerm::D2Rate: phi[i] = r2; break;
+      case RegressorTerm::D2TimesD2Rate: phi[i] = d2 * r2; break;
+      case RegressorTerm::D2SquaredD2Rate: phi[i] = d2 * d2 * r2; break;
+      case RegressorTerm::Theta1Rate: phi[i] = k.dtheta1; break;
+      case RegressorTerm::Theta2Rate: phi[i] = k.dtheta2; break;
+      case RegressorTerm::D1TimesTheta2Rate: phi[i] = d1 * k.dtheta2; break;
+      case RegressorTerm::Theta2D1Rate: phi[i] = k.theta2 * r1; break;
+      case RegressorTerm::Theta2SquaredD1Rate: phi[i] = k.theta2 * k.theta2 * r1; break;
+      case RegressorTerm::Theta2D1Theta2Rate: phi[i] = k.theta2 * d1 * k.dtheta2; break;
+    }
+  }
   return phi;
 }
 
-double StiffnessObserver::predictedSigmaRate(double dq, double dth1, double dth2) const noexcept {
-  if (config_.law == StiffnessLaw::Gradient) return theta_[0] * (dq - dth1);
-  return regressor(dq, dth1, dth2).dot(theta_);
+double StiffnessObserver::stiffnessAt(const JointKinematics& k) const noexcept {
+  // dSigma/dq: each d-term (poly(d) d') contributes poly(d); motor-rate terms contribute nothing.
+  const double d1 = k.q - k.theta1, d2 = k.q - k.theta2;
+  double K = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    switch (terms_[i]) {
+      case RegressorTerm::D1Rate: K += theta_[i]; break;
+      case RegressorTerm::D1TimesD1Rate: K += theta_[i] * d1; break;
+      case RegressorTerm::D1SquaredD1Rate: K += theta_[i] * d1 * d1; break;
+      case RegressorTerm::D2Rate: K += theta_[i]; break;
+      case RegressorTerm::D2TimesD2Rate: K += theta_[i] * d2; break;
+      case RegressorTerm::D2SquaredD2Rate: K += theta_[i] * d2 * d2; break;
+      case RegressorTerm::Theta2D1Rate: K += theta_[i] * k.theta2; break;
+      case RegressorTerm::Theta2SquaredD1Rate: K += theta_[i] * k.theta2 * k.theta2; break;
+      default: break;
+    }
+  }
+  return K;
 }
 
-bool StiffnessObserver::step(double sigma_rate, double dq, double dth1, double dth2, double T) noexcept {
-  if (!std::isfinite(sigma_rate) || !std::isfinite(dq) || !std::isfinite(dth1) || !std::isfinite(dth2) ||
-      !std::isfinite(T)) {
+double StiffnessObserver::predictedSigmaRate(const JointKinematics& k) const noexcept {
+  if (config_.law == StiffnessLaw::Gradient) return K_ * (k.dq - k.dtheta1);
+  return regressor(k).dot(theta_);
+}
+
+bool StiffnessObserver::step(double sigma_rate, const JointKinematics& k, double T) noexcept {
+  if (!std::isfinite(sigma_rate) || !std::isfinite(k.q) || !std::isfinite(k.dq) || !std::isfinite(k.theta1) ||
+      !std::isfinite(k.dtheta1) || !std::isfinite(k.theta2) || !std::isfinite(k.dtheta2) || !std::isfinite(T)) {
     return false;
   }
   if (config_.law == StiffnessLaw::Gradient) {
     // (3.28): K(k+1) = K(k) + T alpha Sigma-residual sgn(q^D - th1^D)
-    const double next = theta_[0] + T * stiffnessObserverRate(config_.alpha, theta_[0], sigma_rate, dq - dth1);
+    const double next = K_ + T * stiffnessObserverRate(config_.alpha, K_, sigma_rate, k.dq - k.dtheta1);
     if (!std::isfinite(next)) return false;
-    theta_[0] = next;
+    K_ = next;
     return true;
   }
-  const Eigen::Vector3d phi = regressor(dq, dth1, dth2);
-  const Eigen::Vector3d Pphi = P_ * phi;
+  const Vector phi = regressor(k);
+  const Vector Pphi = P_ * phi;
   const double denom = config_.forgetting + phi.dot(Pphi);
-  const Eigen::Vector3d gain = Pphi / denom;
-  const Eigen::Vector3d theta = theta_ + gain * (sigma_rate - phi.dot(theta_));
-  Eigen::Matrix3d P = (P_ - gain * Pphi.transpose()) / config_.forgetting;
+  const Vector gain = Pphi / denom;
+  const Vector theta = theta_ + gain * (sigma_rate - phi.dot(theta_));
+  Matrix P = (P_ - gain * Pphi.transpose()) / config_.forgetting;
   P = 0.5 * (P + P.transpose());
   // Covariance ceiling: no wind-up while the deflection does not move.
+  const double ceiling = n_ * config_.p0;
   const double tr = P.trace();
-  const double ceiling = config_.regressors * config_.p0;
   if (tr > ceiling) P *= ceiling / tr;
   if (!theta.allFinite() || !P.allFinite()) return false;
   theta_ = theta;
   P_ = P;
+  K_ = stiffnessAt(k);
   return true;
 }
 

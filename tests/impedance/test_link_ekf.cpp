@@ -42,8 +42,8 @@ TEST(LinkEkf, RecoversInertiaAndDampingOfALinearSystem) {
   for (int k = 0; k < 10000; ++k) {
     const double t = k * T;
     ASSERT_NE(ekf.step(u(t), q, dq), EkfStatus::NonFiniteInput);
-    for (int j = 0; j < 100; ++j) {  // u held over the sample, as the EKF's model assumes
-      const double a = (u(t) - N * dq) / I;
+    for (int j = 0; j < 100; ++j) {  // u varies continuously within the sample
+      const double a = (u(t + j * h) - N * dq) / I;
       q += h * dq + 0.5 * h * h * a;
       dq += h * a;
     }

@@ -46,7 +46,6 @@ TEST(StiffnessObserver, RlsConvergesOnConstantThenStepStiffness) {
   StiffnessObserverConfig c;
   c.law = StiffnessLaw::RecursiveLeastSquares;
   c.forgetting = 0.99;
-  c.regressors = 1;
   StiffnessObserver a(c);
   EXPECT_NEAR(runObserver(a, constantK, 1.0), 80.0, 1e-6 * 80.0);
   StiffnessObserver b(c);
@@ -58,4 +57,23 @@ TEST(StiffnessObserver, NonFiniteInputIsRejected) {
   EXPECT_FALSE(a.step(std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0, 0.0, 1e-3));
   EXPECT_FALSE(a.step(1.0, std::numeric_limits<double>::infinity(), 0.0, 0.0, 1e-3));
   EXPECT_DOUBLE_EQ(a.stiffness(), 5.0);
+}
+
+TEST(StiffnessObserver, PolynomialTermsFollowANonlinearSpring) {
+  // Sigma = k1 d + k3 d^3: stiffness k1 + 3 k3 d^2 changes within every period of the motion.
+  StiffnessObserverConfig c;
+  c.law = StiffnessLaw::RecursiveLeastSquares;
+  c.forgetting = 0.99;
+  c.terms = {RegressorTerm::D1Rate, RegressorTerm::D1TimesD1Rate, RegressorTerm::D1SquaredD1Rate};
+  StiffnessObserver obs(c);
+  const double k1 = 20.0, k3 = 300.0, T = 1e-3;
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * T, w = 2 * M_PI * 1.3;
+    const double d = 0.3 * std::sin(w * t), dd = 0.3 * w * std::cos(w * t);
+    obs.step((k1 + 3 * k3 * d * d) * dd, JointKinematics{d, dd, 0.0, 0.0, 0.0, 0.0}, T);
+    if (t > 1.0) worst = std::max(worst, std::abs(obs.stiffness() - (k1 + 3 * k3 * d * d)));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_THROW(regressorTermFromName("nonsense"), std::invalid_argument);
 }

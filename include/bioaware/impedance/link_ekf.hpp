@@ -21,7 +21,8 @@ class LinkEkf {
  public:
   LinkEkf(const LinkEkfConfig& config, double sample_time_s);
 
-  /// Corrects with y = [q, q'] at step k, then predicts k+1 with input u (N m) held over T.
+  /// Predicts from the previous sample with the input averaged over the interval (u_(k-1) + u_k)/2
+  /// (none at the first call), then corrects with y = [q, q'] at this sample.
   /// Non-finite inputs leave the state unchanged. P is kept symmetric positive definite.
   EkfStatus step(double u_Nm, double q_rad, double dq_rad_per_s) noexcept;
 
@@ -48,6 +49,8 @@ class LinkEkf {
   double T_;
   Eigen::Vector4d x_;
   Eigen::Matrix4d P_;
+  double u_previous_ = 0.0;
+  bool has_previous_input_ = false;
 };
 
 }  // namespace bioaware::impedance

@@ -3,13 +3,28 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 namespace bioaware::impedance {
 
 enum class StiffnessLaw {
   Gradient,               ///< (3.16)/(3.28): K' = alpha (Sigma' - K (q' - th1')) sgn(q' - th1')
-  RecursiveLeastSquares,  ///< Sigma' = K (q' - th1') + c1 th1' + c2 th2', exponential forgetting
+  RecursiveLeastSquares,  ///< Sigma' = sum_i c_i phi_i, exponential forgetting (see RegressorTerm)
 };
+
+/// Terms of the RLS model of Sigma' (d1 = q - th1, d2 = q - th2). The d-terms are the local
+/// polynomial expansion of a spring's stiffness in its deflection (sec. 3.2.1's "finite
+/// polynomial expansion"): Sigma' = (a + b d1 + c d1^2) d1' + ...; the motor-rate terms take
+/// Sigma_u u' of (3.14). The stiffness dSigma/dq is the sum of the d-terms' coefficients.
+enum class RegressorTerm { D1Rate, D1TimesD1Rate, D1SquaredD1Rate, D2Rate, D2TimesD2Rate, D2SquaredD2Rate,
+                           Theta1Rate, Theta2Rate, D1TimesTheta2Rate,
+                           Theta2D1Rate, Theta2SquaredD1Rate, Theta2D1Theta2Rate };
+/// "d1_rate", "d1_d1_rate", "d1sq_d1_rate", "d2_rate", "d2_d2_rate", "d2sq_d2_rate",
+/// "theta1_rate", "theta2_rate", "d1_theta2_rate", and for a stiffness set by theta2 (an ESV)
+/// "theta2_d1_rate" (th2 d1'), "theta2sq_d1_rate" (th2^2 d1'), "theta2_d1_theta2_rate" (th2 d1 th2');
+/// throws std::invalid_argument otherwise.
+RegressorTerm regressorTermFromName(const std::string& name);
 
 struct StiffnessObserverConfig {
   StiffnessLaw law = StiffnessLaw::Gradient;
@@ -17,7 +32,12 @@ struct StiffnessObserverConfig {
   double initial_Nm_per_rad = 0.0;
   double forgetting = 0.995;      ///< RLS forgetting factor lambda in (0, 1]
   double p0 = 1e4;                ///< RLS initial covariance (and its ceiling)
-  int regressors = 3;             ///< RLS: 1 = (q'-th1'), 2 = + th2', 3 = + th1' and th2'
+  std::vector<RegressorTerm> terms = {RegressorTerm::D1Rate};  ///< RLS model, at most kMaxTerms
+};
+
+/// Angles and rates at one instant (rad, rad/s).
+struct JointKinematics {
+  double q = 0.0, dq = 0.0, theta1 = 0.0, dtheta1 = 0.0, theta2 = 0.0, dtheta2 = 0.0;
 };
 
 /// sgn of (3.17).
@@ -29,22 +49,36 @@ inline double stiffnessObserverRate(double alpha, double K_hat, double sigma_rat
   return alpha * (sigma_rate - K_hat * deflection_rate) * sgn(deflection_rate);
 }
 
-/// Discrete observer; a step allocates nothing and never throws.
+/// Discrete observer; construction copies the term list, a step allocates nothing and never throws.
 class StiffnessObserver {
  public:
+  static constexpr int kMaxTerms = 8;
+  using Vector = Eigen::Matrix<double, kMaxTerms, 1>;
+  using Matrix = Eigen::Matrix<double, kMaxTerms, kMaxTerms>;
+
+  /// Throws std::invalid_argument for an empty or too long term list.
   explicit StiffnessObserver(const StiffnessObserverConfig& config);
-  /// One update with the measured elastic-torque rate (N m/s) and the angle rates (rad/s).
-  /// Returns false (state unchanged) when an input is not finite.
-  bool step(double sigma_rate, double dq, double dtheta1, double dtheta2, double T) noexcept;
-  double stiffness() const noexcept { return theta_[0]; }
-  /// The model's prediction of Sigma' (used by the combined observer to rebuild Sigma).
-  double predictedSigmaRate(double dq, double dtheta1, double dtheta2) const noexcept;
+  /// One update with the measured elastic-torque rate (N m/s). Returns false (state
+  /// unchanged) when an input is not finite.
+  bool step(double sigma_rate, const JointKinematics& k, double T) noexcept;
+  /// Convenience for a linear spring (angles 0): rates only.
+  bool step(double sigma_rate, double dq, double dtheta1, double dtheta2, double T) noexcept {
+    return step(sigma_rate, JointKinematics{0.0, dq, 0.0, dtheta1, 0.0, dtheta2}, T);
+  }
+  /// Stiffness dSigma/dq at the angles of the last step.
+  double stiffness() const noexcept { return K_; }
+  /// The model's Sigma' at `k` (with increments in place of rates: the increment of Sigma).
+  double predictedSigmaRate(const JointKinematics& k) const noexcept;
 
  private:
-  Eigen::Vector3d regressor(double dq, double dtheta1, double dtheta2) const noexcept;
+  Vector regressor(const JointKinematics& k) const noexcept;
+  double stiffnessAt(const JointKinematics& k) const noexcept;
   StiffnessObserverConfig config_;
-  Eigen::Vector3d theta_;  ///< [K, c1, c2]
-  Eigen::Matrix3d P_;
+  int n_ = 1;
+  RegressorTerm terms_[kMaxTerms] = {};
+  Vector theta_ = Vector::Zero();
+  Matrix P_ = Matrix::Zero();
+  double K_ = 0.0;
 };
 
 }  // namespace bioaware::impedance

@@ -1,0 +1,128 @@
+// `bioaware impedance observe --log FILE.csv --motor-inertia B1 --motor-damping D1
+// [--observer decoupled|combined] --out EST.csv [--json]`: runs an impedance observer over a log;
+// `bioaware impedance simulate --model M.yaml --out LOG.csv`: writes such a log from a model.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "bioaware/core/csv.hpp"
+#include "bioaware/core/error.hpp"
+#include "bioaware/impedance/evaluation.hpp"
+#include "commands.hpp"
+
+namespace bioaware::cli {
+namespace {
+
+struct ObserveOptions {
+  std::string log, out, observer = "decoupled", spring_torque = "motor_equation";
+  std::string config = std::string(BIOAWARE_SOURCE_DIR) + "/models/vsa/observer_default.yaml";
+  double B1 = 0.0, D1 = 0.0;
+  bool json = false;
+};
+
+void observe(const ObserveOptions& o) {
+  using namespace impedance;
+  if (!(o.B1 > 0.0) || !std::isfinite(o.B1)) throw InputError("--motor-inertia", "must be > 0 kg m^2, got " + showValue(o.B1));
+  if (!(o.D1 >= 0.0) || !std::isfinite(o.D1)) throw InputError("--motor-damping", "must be >= 0 N m s/rad, got " + showValue(o.D1));
+  const auto log = readImpedanceLog(o.log);
+  const double T = (log.back().t_s - log.front().t_s) / static_cast<double>(log.size() - 1);
+  auto config = loadObserverConfig(yaml::loadFile(o.config), T);
+  config.B1 = o.B1;
+  config.D1 = o.D1;
+  config.spring_torque = o.spring_torque == "sensor" ? SpringTorqueSource::Sensor : SpringTorqueSource::MotorEquation;
+  const ObserverKind kind = o.observer == "combined" ? ObserverKind::Combined : ObserverKind::Decoupled;
+  const int window = config.derivative.kind == DerivativeKind::SavitzkyGolay ? 2 * config.derivative.half_window + 1 : 4;
+  if (static_cast<int>(log.size()) < window) {
+    throw InputError(o.log, "needs at least " + std::to_string(window) + " rows for the derivative window, got " +
+                                std::to_string(log.size()));
+  }
+  const auto series = runObserver(kind, config, log);
+  CsvWriter w(o.out, {"t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"}, 1000);
+  for (const auto& e : series.estimates) w.row({e.t_s, e.stiffness_Nm_per_rad, e.damping_Nms_per_rad, e.inertia_kgm2});
+  w.flush();
+  const auto& last = series.estimates.back();
+  const Json result = {{"samples", log.size()},
+                       {"final",
+                        {{"stiffness_Nm_per_rad", numberOrNull(last.stiffness_Nm_per_rad)},
+                         {"damping_Nms_per_rad", numberOrNull(last.damping_Nms_per_rad)},
+                         {"inertia_kgm2", numberOrNull(last.inertia_kgm2)}}}};
+  if (!o.json) {
+    std::cerr << "impedance: " << series.estimates.size() << " estimates written to " << o.out << " (latency "
+              << series.lag << " samples)\n";
+  }
+  emit(result, o.json);
+}
+
+struct SimulateOptions {
+  std::string model, out, truth;
+  double duration_s = 0.0;
+  long seed = -1;
+  bool json = false;
+};
+
+void simulateLog(const SimulateOptions& o) {
+  using namespace impedance;
+  auto e = loadVsaExperiment(o.model);
+  if (o.duration_s > 0.0) e.simulation.duration_s = o.duration_s;
+  if (o.seed >= 0) e.simulation.seed = static_cast<std::uint64_t>(o.seed);
+  const auto run = simulate(e.model, e.simulation);
+  writeImpedanceLog(o.out, run.log);
+  double lo = INFINITY, hi = -INFINITY;
+  for (double k : run.stiffness_true_Nm_per_rad) {
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
+  }
+  if (!o.truth.empty()) {
+    CsvWriter w(o.truth, {"t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"}, 1000);
+    for (std::size_t i = 0; i < run.log.size(); ++i) {
+      w.row({run.log[i].t_s, run.stiffness_true_Nm_per_rad[i], run.damping_true_Nms_per_rad, run.inertia_true_kgm2});
+    }
+  }
+  emit({{"samples", run.log.size()},
+        {"model", e.model.name},
+        {"stiffness_range_Nm_per_rad", {lo, hi}},
+        {"damping_Nms_per_rad", e.model.N},
+        {"inertia_kgm2", e.model.I},
+        {"motor_inertia_kgm2", e.model.B1},
+        {"motor_damping_Nms_per_rad", e.model.D1}},
+       o.json);
+}
+
+}  // namespace
+
+void addImpedance(CLI::App& app) {
+  auto* cmd = app.add_subcommand("impedance", "Impedance observers for variable stiffness actuators (thesis ch. 3)");
+  cmd->require_subcommand(1);
+  auto o = std::make_shared<ObserveOptions>();
+  auto* obs = cmd->add_subcommand("observe", "Run an impedance observer over a recorded VSA log");
+  obs->add_option("--log", o->log, "Log CSV: t_s,q_rad,theta1_rad,theta2_rad,tau1_Nm,tau2_Nm,tau_spring_Nm,tau_ext_Nm")
+      ->required();
+  obs->add_option("--motor-inertia", o->B1, "B1: link-motor inertia (reflected), kg m^2")->required();
+  obs->add_option("--motor-damping", o->D1, "D1: link-motor damping (reflected), N m s/rad")->required();
+  obs->add_option("--observer", o->observer, "decoupled (3.25)-(3.30) or combined (3.22)-(3.24)")
+      ->check(CLI::IsMember({"decoupled", "combined"}))
+      ->capture_default_str();
+  obs->add_option("--spring-torque", o->spring_torque,
+                  "Sigma for the decoupled stiffness update: motor_equation (B1, D1, tau1) or sensor (tau_spring_Nm)")
+      ->check(CLI::IsMember({"motor_equation", "sensor"}))
+      ->capture_default_str();
+  obs->add_option("--config", o->config, "Observer tuning YAML (format of models/vsa/observer_default.yaml)")
+      ->capture_default_str();
+  obs->add_option("--out", o->out, "Estimates CSV: t_s,stiffness_Nm_per_rad,damping_Nms_per_rad,inertia_kgm2")
+      ->required();
+  obs->add_flag("--json", o->json, "Print {samples, final} as one JSON object");
+  obs->callback([o] { observe(*o); });
+
+  auto so = std::make_shared<SimulateOptions>();
+  auto* sim = cmd->add_subcommand("simulate", "Simulate a VSA model's experiment (models/vsa/*.yaml) into a log CSV");
+  sim->add_option("--model", so->model, "Model YAML, e.g. models/vsa/awas.yaml")->required();
+  sim->add_option("--out", so->out, "Log CSV in the format `impedance observe` reads")->required();
+  sim->add_option("--truth", so->truth, "Optional CSV of the true stiffness, damping and inertia");
+  sim->add_option("--duration", so->duration_s, "Duration, s (default: the model file's)")->check(CLI::PositiveNumber);
+  sim->add_option("--seed", so->seed, "Noise seed (default: the model file's)")->check(CLI::NonNegativeNumber);
+  sim->add_flag("--json", so->json, "Print the summary as one JSON object");
+  sim->callback([so] { simulateLog(*so); });
+}
+
+}  // namespace bioaware::cli

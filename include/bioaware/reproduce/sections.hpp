@@ -5,5 +5,6 @@
 
 namespace bioaware::reproduce {
 
+Section impedanceSection();  ///< thesis ch. 3 (src/reproduce/impedance_section.cpp)
 
 }  // namespace bioaware::reproduce

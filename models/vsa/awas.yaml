@@ -13,6 +13,9 @@ model:
   # n = lead / 2 pi for a 10 mm-lead ball screw (a common catalogue lead): 18.6 rad of theta2
   # moves the lever over the 27.4-57.0 mm range.
   ballscrew_ratio_m_per_rad: 0.0015915
+  # End stop of the lever: r never goes below the 30 N m/rad end of table 3.2's range
+  # (and never above r0), whatever the stiffness motor does.
+  lever_arm_min_m: 0.0274
   # Link: 0.5 kg arm of table 3.2's 0.27 m about its end (m L^2 / 3 = 0.012) plus a 0.5 kg
   # payload at 0.27 m (0.036): about 0.05 kg m^2.
   link_inertia_kgm2: 0.05
@@ -39,10 +42,11 @@ experiment:
   seed: 3
   tau1:
     sines:
-      - {amplitude_Nm: 20.0, frequency_Hz: 1.3}
-      - {amplitude_Nm: 15.0, frequency_Hz: 3.1}
+      - {amplitude_Nm: 14.0, frequency_Hz: 1.3}
+      - {amplitude_Nm: 10.0, frequency_Hz: 3.1}
   tau2:
     # tau2 = a sin(w t) moves theta2 over ~2a/(D2 w) = 17.8 rad (the full lever range) and back;
+  # tau1 (above) keeps the link within table 3.2's +-120 deg range of motion;
     # the offset balances the mean ball-screw load tau_r (3.35).
     offset_Nm: -0.01
     sines:

@@ -7,9 +7,14 @@
 
 namespace bioaware::impedance {
 
+double leverArm(const VsaModel& m, double theta2) {
+  const double r = m.r0 - m.n * theta2;  // (3.34)
+  return r < m.r_min ? m.r_min : (r > m.r0 ? m.r0 : r);
+}
+
 double elasticTorque(const VsaModel& m, double q, double theta1, double theta2) {
   if (m.kind == VsaKind::Awas) {
-    const double r = m.r0 - m.n * theta2;  // (3.34)
+    const double r = leverArm(m, theta2);  // (3.34)
     const double theta_s = q - theta1;
     return m.k_s * r * r * std::sin(2.0 * theta_s);  // (3.32)
   }
@@ -19,7 +24,7 @@ double elasticTorque(const VsaModel& m, double q, double theta1, double theta2) 
 
 double linkStiffness(const VsaModel& m, double q, double theta1, double theta2) {
   if (m.kind == VsaKind::Awas) {
-    const double r = m.r0 - m.n * theta2;
+    const double r = leverArm(m, theta2);
     return 2.0 * m.k_s * r * r * std::cos(2.0 * (q - theta1));  // (3.33)
   }
   const double d1 = q - theta1, d2 = q - theta2;
@@ -30,7 +35,7 @@ VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double t
   const double q = x[0], dq = x[1], th1 = x[2], dth1 = x[3], th2 = x[4], dth2 = x[5];
   double sigma_link, load1, load2;  // torque on the link, on motor 1 and on motor 2 (signed as in the equations)
   if (m.kind == VsaKind::Awas) {
-    const double r = m.r0 - m.n * th2;
+    const double r = leverArm(m, th2);
     const double theta_s = q - th1;
     sigma_link = m.k_s * r * r * std::sin(2.0 * theta_s);             // tau_E (3.32)
     load1 = -sigma_link;                                              // B1 th1'' + D1 th1' - tau_E = tau1
@@ -62,6 +67,8 @@ VsaModel loadVsaModel(const yaml::Field& f) {
     m.k_s = f["spring_rate_N_per_m"].asPositive();
     m.r0 = f["lever_arm_r0_m"].asPositive();
     m.n = f["ballscrew_ratio_m_per_rad"].asPositive();
+    m.r_min = f["lever_arm_min_m"].asNonNegative();
+    if (m.r_min >= m.r0) throw InputError(f.path + ".lever_arm_min_m", "must be below lever_arm_r0_m, got " + showValue(m.r_min));
   } else if (kind == "agonist_antagonist") {
     m.kind = VsaKind::AgonistAntagonist;
     m.K_cubic = f["cubic_spring_Nm_per_rad3"].asPositive();

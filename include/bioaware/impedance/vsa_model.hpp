@@ -26,6 +26,7 @@ struct VsaModel {
   double k_s = 0.0;  ///< spring rate, N/m
   double r0 = 0.0;   ///< lever arm at theta2 = 0, m
   double n = 0.0;    ///< ball-screw transmission, m/rad
+  double r_min = 0.0;  ///< end stop of the lever arm, m: (3.34) is clamped to [r_min, r0]
   // Agonist-antagonist (3.37)
   double K_cubic = 0.0;  ///< cubic spring constant, N m/rad^3
   /// Full scale of the torque sensors (spring and external), N m: sets their noise.
@@ -35,6 +36,8 @@ struct VsaModel {
 /// State of the simulated actuator: [q, dq, theta1, dtheta1, theta2, dtheta2].
 using VsaState = Eigen::Matrix<double, 6, 1>;
 
+/// AwAS lever arm (3.34) r = r0 - n theta2, held at its end stops r_min and r0.
+double leverArm(const VsaModel& m, double theta2);
 /// Sigma of (3.10): the elastic torque acting on the link (3.32) or K1 + K2 (3.37), N m.
 double elasticTorque(const VsaModel& m, double q, double theta1, double theta2);
 /// Link stiffness dSigma/dq at fixed motor angles, N m/rad: (3.33), or 3K[(q-th1)^2+(q-th2)^2].

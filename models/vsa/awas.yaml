@@ -40,13 +40,12 @@ experiment:
   encoder_bits: 14
   torque_noise_fraction: 0.002
   seed: 3
-  tau1:
+  tau1:  # amplitudes keep the link within table 3.2's +-120 deg range of motion
     sines:
       - {amplitude_Nm: 14.0, frequency_Hz: 1.3}
       - {amplitude_Nm: 10.0, frequency_Hz: 3.1}
   tau2:
     # tau2 = a sin(w t) moves theta2 over ~2a/(D2 w) = 17.8 rad (the full lever range) and back;
-  # tau1 (above) keeps the link within table 3.2's +-120 deg range of motion;
     # the offset balances the mean ball-screw load tau_r (3.35).
     offset_Nm: -0.01
     sines:

@@ -135,7 +135,13 @@ Json robustness(Context& ctx) {
   std::mt19937_64 rng(20261214);
   for (const auto& [key, file] : {std::pair{"awas", "awas.yaml"}, std::pair{"aa", "agonist_antagonist.yaml"}}) {
     const auto e = loadVsaExperiment(kModels + file);
-    int ok[2][2] = {{0, 0}, {0, 0}};  // [config][observer]
+    // The combined observer needs fair initial guesses (sec. 3.4.2): a third configuration
+    // starts both observers from the nominal model (the drawn truth is up to 30 % away).
+    ImpedanceObserverConfig warm = e.improved;
+    warm.ekf.x0 = Eigen::Vector4d(0.0, 0.0, 1.0 / e.model.I, e.model.N / e.model.I);
+    warm.ekf.P0.diagonal().tail<2>() = (spread * warm.ekf.x0.tail<2>()).array().square();
+    warm.stiffness.initial_Nm_per_rad = linkStiffness(e.model, 0.0, 0.0, 0.0);
+    int ok[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // [config][observer]
     for (int r = 0; r < runs; ++r) {
       const VsaModel m = perturbed(e.model, spread, rng);
       auto sim = e.simulation;
@@ -147,16 +153,16 @@ Json robustness(Context& ctx) {
       } catch (const std::exception&) {
         continue;  // a drawn actuator that leaves its range counts as a failure for both
       }
-      const ImpedanceObserverConfig* cfg[2] = {&e.baseline, &e.improved};
-      for (int c = 0; c < 2; ++c) {
+      const ImpedanceObserverConfig* cfg[3] = {&e.baseline, &e.improved, &warm};
+      for (int c = 0; c < 3; ++c) {
         for (int o = 0; o < 2; ++o) {
           const auto s = runObserver(o == 0 ? ObserverKind::Combined : ObserverKind::Decoupled, *cfg[c], run.log);
           ok[c][o] += converged(tailRelativeErrors(s, run, sim.sample_time_s, 0.5));
         }
       }
     }
-    const char* configs[2] = {"baseline", "improved"};
-    for (int c = 0; c < 2; ++c) {
+    const char* configs[3] = {"baseline", "improved", "improved_warm_start"};
+    for (int c = 0; c < 3; ++c) {
       out[configs[c]][key] = {{"combined", static_cast<double>(ok[c][0]) / runs},
                               {"decoupled", static_cast<double>(ok[c][1]) / runs}};
       for (int o = 0; o < 2; ++o) {

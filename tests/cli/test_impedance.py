@@ -141,3 +141,27 @@ class ImpedanceCli(CliTestCase):
         rc, _, _ = run("impedance", "observe", "--log", log, "--motor-inertia", 0.1, "--motor-damping", 1,
                        "--observer", "magic", "--out", est)
         self.assertEqual(rc, 2)
+
+
+class ReproduceImpedanceCli(CliTestCase):
+    def test_quick_section_shape(self):
+        out_dir = self.tmpdir()
+        obj = self.json_ok("reproduce", "impedance", "--quick", "--out", out_dir, "--json", timeout=300)
+        for model in ("awas", "aa"):
+            self.assertEqual(set(obj[model]), {"baseline", "improved"})
+            for config in ("baseline", "improved"):
+                self.assertEqual(set(obj[model][config]), {"stiffness_mre", "damping_mre", "inertia_mre"})
+            for v in obj[model]["improved"].values():
+                self.assertGreaterEqual(v, 0.0)
+                self.assertLess(v, 0.2)  # fractions, not percent
+        rob = obj["robustness"]
+        for config in ("baseline", "improved"):
+            for model in ("awas", "aa"):
+                for observer in ("combined", "decoupled"):
+                    self.assertTrue(0.0 <= rob[config][model][observer] <= 1.0)
+        ids = {f["id"] for f in obj["figures"]}
+        for fig in ("fig3.5", "fig3.7"):
+            for q in ("stiffness", "damping", "inertia"):
+                self.assertIn(f"{fig}.{q}", ids)
+        for name in ("fig3_5_awas_stiffness.png", "fig3_7_aa_stiffness.png"):
+            self.assertTrue(os.path.exists(os.path.join(out_dir, name)), name)

@@ -23,12 +23,13 @@ Json errorsJson(const ImpedanceErrors& e) {
 }
 
 void addFigures(Context& ctx, const std::string& fig, const std::string& model, const ImpedanceErrors& e,
-                const double thesis[3], const std::string& config) {
+                const double thesis[3], const std::string& config, const std::string& observer = "decoupled") {
   const char* what[3] = {"stiffness", "damping", "inertia"};
   const double ours[3] = {e.stiffness_mre, e.damping_mre, e.inertia_mre};
   for (int i = 0; i < 3; ++i) {
-    ctx.addFigure({fig + "." + what[i] + (config == "improved" ? "" : "." + config),
-                   model + " link " + what[i] + " mean relative error after 1 s, decoupled observer, " + config +
+    const std::string suffix = (observer == "decoupled" ? "" : "." + observer) + (config == "improved" ? "" : "." + config);
+    ctx.addFigure({fig + "." + what[i] + suffix,
+                   model + " link " + what[i] + " mean relative error after 1 s, " + observer + " observer, " + config +
                        " configuration, sensor noise on",
                    thesis[i], ours[i], "fraction", "lower"});
   }
@@ -109,6 +110,11 @@ Json runModel(Context& ctx, const std::string& file, const std::string& fig, con
   const auto clean_run = simulate(e.model, clean);
   const auto ec = meanRelativeErrors(runObserver(ObserverKind::Decoupled, e.baseline, clean_run.log), clean_run, T, kStartup_s);
   addFigures(ctx, fig, label, ec, thesis, "baseline_noise_free");
+  // The combined observer (3.22)-(3.24) on the same log, for comparison.
+  addFigures(ctx, fig, label, meanRelativeErrors(runObserver(ObserverKind::Combined, e.improved, run.log), run, T, kStartup_s),
+             thesis, "improved", "combined");
+  addFigures(ctx, fig, label, meanRelativeErrors(runObserver(ObserverKind::Combined, e.baseline, run.log), run, T, kStartup_s),
+             thesis, "baseline", "combined");
   addPlots(ctx, stem, label, fig, run, impr, base);
   return {{"baseline", errorsJson(eb)}, {"improved", errorsJson(ei)}};
 }

@@ -35,6 +35,22 @@ TEST(StiffnessObserver, ContinuousLawDrivesTheErrorDown) {
   EXPECT_DOUBLE_EQ(stiffnessObserverRate(10.0, K_hat, 1.0, 0.0), 0.0);       // sgn(0) = 0 (3.17)
 }
 
+TEST(StiffnessObserver, ContinuousLawConvergesOnALinearSpring) {
+  // Integrate (3.16) finely (RK4 in time) with the exact Sigma' = K delta': the error decays as
+  // exp(-alpha int |delta'| dt), (3.19) with u' = 0.
+  const double K = 75.0, alpha = 20.0, h = 1e-5;
+  double K_hat = 0.0;
+  const auto dd = [](double t) { return 0.5 * std::cos(2 * M_PI * t) + 0.3 * std::cos(2 * M_PI * 2.3 * t); };
+  const auto f = [&](double t, double k) { return stiffnessObserverRate(alpha, k, K * dd(t), dd(t)); };
+  for (int i = 0; i < 200000; ++i) {
+    const double t = i * h;
+    const double k1 = f(t, K_hat), k2 = f(t + h / 2, K_hat + h / 2 * k1), k3 = f(t + h / 2, K_hat + h / 2 * k2),
+                 k4 = f(t + h, K_hat + h * k3);
+    K_hat += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  EXPECT_NEAR(K_hat, K, 1e-3 * K);
+}
+
 TEST(StiffnessObserver, GradientLawConvergesOnConstantThenStepStiffness) {
   StiffnessObserver a({StiffnessLaw::Gradient, 200.0, 0.0});
   EXPECT_NEAR(runObserver(a, constantK, 3.0), 80.0, 0.01 * 80.0);

@@ -38,6 +38,7 @@ void observe(const ObserveOptions& o) {
                                 std::to_string(log.size()));
   }
   const auto series = runObserver(kind, config, log);
+  if (series.estimates.empty()) throw InputError(o.log, "the observer produced no estimate");
   CsvWriter w(o.out, {"t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"}, 1000);
   for (const auto& e : series.estimates) w.row({e.t_s, e.stiffness_Nm_per_rad, e.damping_Nms_per_rad, e.inertia_kgm2});
   w.flush();

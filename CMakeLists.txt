@@ -40,6 +40,7 @@ bioaware_add_module(kinematics DEPS bioaware_core)
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
+bioaware_add_module(impedance DEPS bioaware_core)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

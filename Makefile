@@ -25,6 +25,7 @@ demo: build
 	@echo "report: out/report/index.html"
 
 bench: build
+	@scripts/install-deps --bench
 	$(BUILD)/bin/bioaware-bench --json
 
 clean:

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   registerKinematics();
   registerFyd2Board();
   registerFtsense();
+  registerImpedance();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

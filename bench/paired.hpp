@@ -27,5 +27,6 @@ void add(PairedBenchmark paired);
 void registerKinematics();
 void registerFyd2Board();  ///< fyd2_board_bench.cpp
 void registerFtsense();  // bench/ftsense_bench.cpp
+void registerImpedance();  ///< bench/impedance_bench.cpp
 
 }  // namespace bioaware::bench

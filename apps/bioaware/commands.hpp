@@ -17,5 +17,6 @@ void addReproduce(CLI::App& app);
 void addKinematics(CLI::App& app);
 void addPsychophysics(CLI::App& app);
 void addFtsense(CLI::App& app);
+void addImpedance(CLI::App& app);
 
 }  // namespace bioaware::cli

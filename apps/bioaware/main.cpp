@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addKinematics(app);
   bioaware::cli::addPsychophysics(app);
   bioaware::cli::addFtsense(app);
+  bioaware::cli::addImpedance(app);
 
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@ const std::vector<Section>& sections() {
       kinematicsSection(),
       psychophysicsSection(),
       ftsenseSection(),
+      impedanceSection(),
   };
   return all;
 }

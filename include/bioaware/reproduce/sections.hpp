@@ -9,5 +9,6 @@ Section kinematicsSection();
 
 Section psychophysicsSection();  ///< ch. 4.2-4.3 (psychophysics_section.cpp)
 Section ftsenseSection();  ///< src/reproduce/ftsense_section.cpp (thesis ch. 6)
+Section impedanceSection();  ///< thesis ch. 3 (src/reproduce/impedance_section.cpp)
 
 }  // namespace bioaware::reproduce

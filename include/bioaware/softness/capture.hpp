@@ -1,0 +1,49 @@
+// Real frames through cv::VideoCapture (V4L2 device, video file or image sequence) with the
+// frame period, the read latency and the segmentation time measured per frame.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "bioaware/softness/contact_area.hpp"
+
+namespace bioaware::softness {
+
+/// A frame source. `source` is a device index ("0" -> /dev/video0), a device path, a video
+/// file, or an image sequence printf pattern ("frames/f_%04d.png").
+class FrameSource {
+ public:
+  /// Opens the source, optionally asking a camera for `width` x `height` (0 = as is);
+  /// throws InputError("source", ...) when OpenCV cannot open it.
+  explicit FrameSource(const std::string& source, int width = 0, int height = 0);
+  /// Next frame into `frame`; false at the end of a file or sequence, or on a read error.
+  bool read(cv::Mat& frame);
+  const std::string& source() const { return source_; }
+  std::string backend() const;
+
+ private:
+  std::string source_;
+  cv::VideoCapture capture_;
+};
+
+/// Timing and areas of a capture session.
+struct CaptureReport {
+  int frames = 0;
+  int width = 0, height = 0;
+  std::string backend;
+  double frame_period_mean_s = 0.0;  ///< mean interval between successive frames delivered
+  double frame_period_std_s = 0.0;
+  double read_latency_mean_s = 0.0;  ///< time read() blocked: the wait + decode latency seen by the loop
+  double read_latency_max_s = 0.0;
+  double segmentation_mean_s = 0.0;  ///< time of the automatic segmentation per frame
+  std::vector<double> area_mm2;      ///< one per frame (0 when no contact)
+};
+
+/// Reads up to `max_frames` frames; the first one is the background of the automatic method
+/// unless `background_first` is false. Throws InputError when no frame can be read.
+CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_area_mm2,
+                           bool background_first = true);
+
+}  // namespace bioaware::softness

@@ -1,0 +1,91 @@
+// FYD (thesis ch. 4): characterization tables and interpolation (4.1.3), the table 4.1
+// specimens, the crown controller (fig. 4.4) on a simulated DC motor / screw / potentiometer,
+// Initialization (stiffness -> crown position), and the VR geometry (4.2)-(4.6) as a mesh.
+#pragma once
+
+#include <array>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/fyd2_model.hpp"
+
+namespace bioaware::softness {
+
+struct FydSpecimen {
+  std::string name;
+  double stiffness = 0.0;  ///< N/m
+  double crown = 0.0;      ///< m
+  double casr_pressure_bar = 0.0;
+};
+
+struct FydModel {
+  std::vector<FydSpecimen> specimens;  ///< table 4.1
+  MonotoneTable stiffness;             ///< F(delta) slope [N/m] vs crown position [m]
+  double indenter_radius = 7.5e-3;     ///< m
+  ThresholdTable thresholds;           ///< binarization threshold vs crown position
+  int width = 320, height = 240;
+  double frame_area = 1.2e-3;          ///< m^2
+  // crown drive
+  double supply = 12.0, resistance = 4.0, kt = 0.02, inertia = 2e-6, viscous = 2e-5, lead = 1e-3, gear = 30.0;
+  double travel_lo = 0.0, travel_hi = 0.03, pot_noise = 2e-5, pot_quantum = 7.3e-6, rate = 1000.0;
+  double deadband = 1e-4, restart = 2e-4, vr_top_radius = 0.03;
+};
+
+FydModel loadFydModel(const std::string& path);
+FydModel defaultFydModel();
+
+/// F(delta) = k(P) delta at crown position P (linear interpolation between characterized positions).
+double fydForceFromDepth(const FydModel& m, double crown_m, double depth_m);
+/// F(A) = k(P) / (2 pi R) A, the indenter's spherical cap.
+double fydForceFromArea(const FydModel& m, double crown_m, double area_m2);
+/// The "Initialization" step: requested stiffness [N/m] -> crown reference P_ref [m]
+/// (inverse interpolation, clamped to the characterized range).
+double initializationCrown(const FydModel& m, double stiffness_N_per_m);
+
+/// The crown drive: motor speed [rad/s] and crown position [m].
+struct CrownState {
+  double omega = 0.0, position = 0.0;
+};
+/// One step of the DC motor (armature inductance neglected) driven at s * supply, s in {-1,0,1};
+/// the screw turns its rotation into crown travel, stops at the travel ends.
+void crownStep(const FydModel& m, CrownState& x, int s, double dt);
+
+/// Fig. 4.4's comparator. `deadband` false: the thesis's three levels (s = 0 only when
+/// P_ref == P_r exactly); true: s = 0 within deadband and restart only beyond restart.
+class CrownController {
+ public:
+  CrownController(const FydModel& m, bool deadband) : m_(m), deadband_(deadband) {}
+  int step(double p_ref, double p_measured);
+
+ private:
+  const FydModel& m_;
+  bool deadband_;
+  bool stopped_ = false;
+};
+
+/// Potentiometer reading of the crown position (noise, ADC quantum).
+double potentiometer(const FydModel& m, double position, std::mt19937_64& rng);
+
+/// (4.2)-(4.6): the truncated cone of the indentation. R: upper base radius, r*: contact
+/// radius sqrt(C_area / pi) (assumption a), i: indentation, h = R i / (R - r*) (4.6).
+struct IndentationCone {
+  double R = 0.0, r = 0.0, i = 0.0, h = 0.0;
+};
+/// Throws InputError when the contact is not smaller than the upper base or i < 0.
+IndentationCone indentationCone(double top_radius_m, double contact_area_m2, double indentation_m);
+
+/// A triangle mesh (vertices in m, z up, top base at z = 0).
+struct Mesh {
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+/// The lateral surface of the cone between the top base and the contact (rings x segments),
+/// closed by the contact disc at the bottom: the VR window's drawing (fig. 4.11).
+Mesh indentationMesh(const IndentationCone& cone, int segments = 48, int rings = 8);
+/// The nested cones of fig. 4.9, one per (area, indentation) pair.
+std::vector<IndentationCone> nestedCones(double top_radius_m, const std::vector<double>& areas_m2,
+                                         const std::vector<double>& indentations_m);
+
+}  // namespace bioaware::softness

@@ -1,0 +1,161 @@
+// FYD: characterization, Initialization, crown drive and comparator, VR cone geometry.
+#include "bioaware/softness/fyd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+
+namespace bioaware::softness {
+
+FydModel loadFydModel(const std::string& path) {
+  const yaml::Field root = yaml::loadFile(path);
+  FydModel m;
+  const auto sp = root["specimens"];
+  const auto names = sp["names"];
+  const auto k = sp["stiffness_N_per_mm"].asVector(int(names.size()));
+  const auto p = sp["crown_mm"].asVector(int(names.size()));
+  const auto pr = sp["casr_pressure_bar"].asVector(int(names.size()));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    m.specimens.push_back({names[i].asString(), k[int(i)] * 1e3, p[int(i)] * 1e-3, pr[int(i)]});
+  }
+  const auto ch = root["characterization"];
+  const auto cp = ch["crown_mm"].asVector();
+  const auto ck = ch["stiffness_N_per_mm"].asVector(int(cp.size()));
+  if (cp.size() < 2) throw InputError(ch["crown_mm"].path, "needs at least 2 positions");
+  for (int i = 0; i < cp.size(); ++i) {
+    if (i > 0 && !(cp[i] > cp[i - 1])) throw InputError(ch["crown_mm"][i].path, "must increase, got " + showValue(cp[i]));
+    if (i > 0 && !(ck[i] > ck[i - 1])) throw InputError(ch["stiffness_N_per_mm"][i].path, "must increase, got " + showValue(ck[i]));
+    m.stiffness.x.push_back(cp[i] * 1e-3);
+    m.stiffness.y.push_back(ck[i] * 1e3);
+  }
+  m.indenter_radius = ch["indenter_radius_mm"].asPositive() * 1e-3;
+  const auto tp = ch["threshold_crown_mm"].asVector();
+  const auto tl = ch["threshold_levels"].asVector(int(tp.size()));
+  for (int i = 0; i < tp.size(); ++i) m.thresholds.crown_m.push_back(tp[i] * 1e-3), m.thresholds.threshold.push_back(tl[i]);
+  thresholdAtCrown(m.thresholds, 0.0);  // validates the table
+  const auto cam = root["camera"];
+  const auto res = cam["resolution_px"].asVector(2);
+  m.width = int(res[0]), m.height = int(res[1]);
+  m.frame_area = cam["frame_area_mm2"].asPositive() * 1e-6;
+  const auto d = root["crown_drive"];
+  m.supply = d["supply_V"].asPositive();
+  m.resistance = d["resistance_ohm"].asPositive();
+  m.kt = d["torque_constant_N_m_per_A"].asPositive();
+  m.inertia = d["rotor_inertia_kg_m2"].asPositive();
+  m.viscous = d["viscous_N_m_s_per_rad"].asNonNegative();
+  m.lead = d["screw_lead_mm"].asPositive() * 1e-3;
+  m.gear = d["gear_ratio"].asPositive();
+  const auto tr = d["travel_mm"].asInterval();
+  m.travel_lo = tr[0] * 1e-3, m.travel_hi = tr[1] * 1e-3;
+  m.pot_noise = d["potentiometer_noise_mm"].asNonNegative() * 1e-3;
+  m.pot_quantum = d["potentiometer_quantum_mm"].asPositive() * 1e-3;
+  m.rate = d["control_rate_hz"].asPositive();
+  m.deadband = d["deadband_mm"].asNonNegative() * 1e-3;
+  m.restart = d["restart_mm"].asNonNegative() * 1e-3;
+  if (m.restart < m.deadband) throw InputError(d["restart_mm"].path, "must be >= deadband_mm");
+  m.vr_top_radius = d["vr_top_radius_mm"].asPositive() * 1e-3;
+  return m;
+}
+
+FydModel defaultFydModel() { return loadFydModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd.yaml"); }
+
+double fydForceFromDepth(const FydModel& m, double crown, double depth) {
+  return m.stiffness.at(std::clamp(crown, m.stiffness.x.front(), m.stiffness.x.back())) * std::max(0.0, depth);
+}
+
+double fydForceFromArea(const FydModel& m, double crown, double area) {
+  const double k = m.stiffness.at(std::clamp(crown, m.stiffness.x.front(), m.stiffness.x.back()));
+  return k / (2.0 * std::numbers::pi * m.indenter_radius) * std::max(0.0, area);
+}
+
+double initializationCrown(const FydModel& m, double stiffness) {
+  if (!(stiffness > 0.0)) throw InputError("stiffness_N_per_mm", "must be > 0, got " + showValue(stiffness * 1e-3));
+  return m.stiffness.inverse(stiffness);
+}
+
+void crownStep(const FydModel& m, CrownState& x, int s, double dt) {
+  const int sub = 10;
+  const double h = dt / sub;
+  const double ke = m.kt;  // SI: back-EMF constant = torque constant
+  for (int k = 0; k < sub; ++k) {
+    const double current = (s * m.supply - ke * x.omega) / m.resistance;
+    x.omega += h * (m.kt * current - m.viscous * x.omega) / m.inertia;
+    x.position += h * x.omega / m.gear * m.lead / (2.0 * std::numbers::pi);  // motor -> screw -> crown
+    if (x.position <= m.travel_lo || x.position >= m.travel_hi) {  // end stops
+      x.position = std::clamp(x.position, m.travel_lo, m.travel_hi);
+      x.omega = 0.0;
+    }
+  }
+}
+
+int CrownController::step(double p_ref, double p_r) {
+  const double e = p_ref - p_r;
+  if (!deadband_) return e > 0.0 ? 1 : (e < 0.0 ? -1 : 0);  // fig. 4.4 as written
+  if (stopped_) {
+    if (std::abs(e) <= m_.restart) return 0;
+    stopped_ = false;
+  } else if (std::abs(e) <= m_.deadband) {
+    stopped_ = true;
+    return 0;
+  }
+  return e > 0.0 ? 1 : -1;
+}
+
+double potentiometer(const FydModel& m, double position, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, m.pot_noise);
+  return std::round((position + n(rng)) / m.pot_quantum) * m.pot_quantum;
+}
+
+IndentationCone indentationCone(double R, double area, double i) {
+  if (!(R > 0.0)) throw InputError("top_radius", "must be > 0, got " + showValue(R));
+  if (!(area >= 0.0)) throw InputError("contact_area", "must be >= 0, got " + showValue(area));
+  if (!(i >= 0.0)) throw InputError("indentation", "must be >= 0, got " + showValue(i));
+  IndentationCone c;
+  c.R = R;
+  c.r = std::sqrt(area / std::numbers::pi);  // assumption (a)
+  if (!(c.r < R)) throw InputError("contact_area", "radius " + showValue(c.r) + " m is not smaller than the upper base " + showValue(R) + " m");
+  c.i = i;
+  c.h = R * i / (R - c.r);  // (4.6) = i + r* i / (R - r*), (4.4)-(4.5)
+  return c;
+}
+
+Mesh indentationMesh(const IndentationCone& c, int segments, int rings) {
+  if (segments < 3) throw InputError("segments", "must be >= 3, got " + showValue(segments));
+  if (rings < 1) throw InputError("rings", "must be >= 1, got " + showValue(rings));
+  Mesh mesh;
+  // Ring j at depth z_j = i j / rings with radius R (1 - z_j / h) on the cone of height h.
+  for (int j = 0; j <= rings; ++j) {
+    const double z = c.i * j / rings;
+    const double rad = c.h > 0.0 ? c.R * (1.0 - z / c.h) : c.R;
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / segments;
+      mesh.vertices.push_back({rad * std::cos(a), rad * std::sin(a), -z});
+    }
+  }
+  for (int j = 0; j < rings; ++j) {
+    for (int k = 0; k < segments; ++k) {
+      const int a = j * segments + k, b = j * segments + (k + 1) % segments;
+      const int a2 = a + segments, b2 = b + segments;
+      mesh.triangles.push_back({a, b, b2});
+      mesh.triangles.push_back({a, b2, a2});
+    }
+  }
+  // The contact disc: a fan around its centre.
+  const int centre = int(mesh.vertices.size());
+  mesh.vertices.push_back({0.0, 0.0, -c.i});
+  const int base = rings * segments;
+  for (int k = 0; k < segments; ++k) mesh.triangles.push_back({centre, base + (k + 1) % segments, base + k});
+  return mesh;
+}
+
+std::vector<IndentationCone> nestedCones(double R, const std::vector<double>& areas, const std::vector<double>& ind) {
+  if (areas.size() != ind.size()) throw InputError("indentations", "needs one per area: " + showValue(areas.size()) + " areas, " + showValue(ind.size()) + " indentations");
+  std::vector<IndentationCone> out;
+  for (std::size_t k = 0; k < areas.size(); ++k) out.push_back(indentationCone(R, areas[k], ind[k]));
+  return out;
+}
+
+}  // namespace bioaware::softness

@@ -6,6 +6,7 @@ namespace bioaware::reproduce {
 const std::vector<Section>& sections() {
   static const std::vector<Section> all = {
       // sections of the modules, in thesis order
+      softnessSection(),
   };
   return all;
 }

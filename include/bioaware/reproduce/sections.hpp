@@ -5,5 +5,6 @@
 
 namespace bioaware::reproduce {
 
+Section softnessSection();  // ch. 4-5 FYD, FYD-2 (src/reproduce/softness_section.cpp)
 
 }  // namespace bioaware::reproduce

@@ -1,0 +1,239 @@
+// `reproduce softness`: FYD-2 (ch. 5) stiffness and F(A) tracking with the thesis's PI loops
+// and the improved controllers, the contact-model validation of table 5.1, and FYD (ch. 4)
+// Initialization, crown control, VR geometry and segmentation on synthetic frames.
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "bioaware/reproduce/sections.hpp"
+#include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/fyd2_session.hpp"
+#include "bioaware/softness/synthetic_frame.hpp"
+
+namespace bioaware::reproduce {
+namespace {
+
+using namespace bioaware::softness;
+
+Json faJson(const SessionResult& r) {
+  return {{"within25_fraction", r.within25_fraction}, {"area_rmse_mm2", r.area_rmse_mm2},
+          {"area_rmsep", r.area_rmsep}, {"pairs", r.fa_pairs}, {"safety", toString(r.safety)}};
+}
+
+/// Table 5.1 in simulation: the characterization (indenter 1.5 mm steps to 12 mm, ch. 5.2) at
+/// each motor position, the area "measured" by rendering and segmenting a camera frame of the
+/// simulated device, compared with the model (5.5) without and with a fitted C.F.
+Json modelValidation(const Fyd2Model& m, Context& ctx) {
+  Json rows = Json::array();
+  AutoSegmenter seg;
+  SyntheticFrameSpec spec;
+  // The FYD-2 webcam's 1.3 MP frames (320x240 in quick mode).
+  spec.width = ctx.quick() ? 320 : 1280, spec.height = ctx.quick() ? 240 : 1024;
+  spec.frame_area_mm2 = m.frame_area * 1e6, spec.edge_width_px = ctx.quick() ? 1.5 : 4.0;
+  spec.noise_std = m.camera_noise;
+  seg.setBackground(syntheticBackground(spec));
+  double sum_rmsep = 0.0, sum_crmsep = 0.0;
+  int n = 0;
+  const int positions = ctx.quick() ? 2 : 8;
+  for (int p = 0; p < positions; ++p) {
+    const double theta_deg = 10.0 + 10.0 * p * (ctx.quick() ? 7 : 1);
+    std::vector<double> a_mo, a_me;
+    for (int k = 1; k <= 8; ++k) {
+      const double delta = 1.5e-3 * k;
+      const double model = modelContactArea(delta, m.finger_radius, m.half_length);
+      spec.area_mm2 = m.area_correction * model * 1e6;  // the simulated device's real area
+      spec.seed = std::uint64_t(1000 * p + k);
+      a_mo.push_back(model * 1e6);
+      a_me.push_back(seg.segment(syntheticFrame(spec), spec.frame_area_mm2).area_mm2);
+    }
+    double se = 0.0, num = 0.0, den = 0.0, max_me = 0.0;
+    for (std::size_t i = 0; i < a_mo.size(); ++i) {
+      se += (a_mo[i] - a_me[i]) * (a_mo[i] - a_me[i]);
+      num += a_mo[i] * a_me[i], den += a_mo[i] * a_mo[i];
+      max_me = std::max(max_me, a_me[i]);
+    }
+    const double cf = num / den;  // least-squares correcting factor
+    double cse = 0.0;
+    for (std::size_t i = 0; i < a_mo.size(); ++i) cse += (cf * a_mo[i] - a_me[i]) * (cf * a_mo[i] - a_me[i]);
+    const double rmse = std::sqrt(se / a_mo.size()), crmse = std::sqrt(cse / a_mo.size());
+    rows.push_back({{"theta_deg", theta_deg}, {"rmse_mm2", rmse}, {"rmsep", rmse / max_me}, {"correction_factor", cf},
+                    {"crmse_mm2", crmse}, {"crmsep", crmse / max_me}});
+    sum_rmsep += rmse / max_me, sum_crmsep += crmse / max_me, ++n;
+  }
+  ctx.addFigure({"table5.1_rmsep", "FYD-2 contact model (5.5) vs measured area, mean RMSEP over motor positions", 0.413,
+                 sum_rmsep / n, "fraction", "lower"});
+  ctx.addFigure({"table5.1_crmsep", "the same with the fitted correcting factor (CRMSEP), mean", 0.131, sum_crmsep / n,
+                 "fraction", "lower"});
+  return {{"positions", rows}, {"rmsep_mean", sum_rmsep / n}, {"crmsep_mean", sum_crmsep / n},
+          {"device_area_correction", m.area_correction},
+          {"note", "the simulated device's area is the model times a constant C.F. (mean of table 5.1), so the fitted "
+                   "C.F. recovers it and CRMSE measures only the camera chain (rendering + segmentation)"}};
+}
+
+Plot::Series series(const std::string& label, const std::vector<double>& x, const std::vector<double>& y,
+                    const std::string& style) {
+  return {label, x, y, style};
+}
+
+Plot faPlot(const std::string& file, const std::string& title, double xi_N_per_mm4, const SessionResult& thesis,
+            const SessionResult& ours) {
+  Plot p;
+  p.file = file, p.title = title, p.xlabel = "contact area [mm^2]", p.ylabel = "force [N]";
+  std::vector<double> a, f, lo, hi;
+  for (double x = 0.0; x <= 320.0; x += 5.0) {
+    a.push_back(x), f.push_back(xi_N_per_mm4 * x * x);
+    lo.push_back(0.75 * f.back()), hi.push_back(1.25 * f.back());
+  }
+  p.series = {series("reference F = xi A^2", a, f, "b-"), series("+25%", a, hi, "k--"), series("-25%", a, lo, "k--"),
+              series("thesis PI (P=5, I=0.3)", thesis.log.pair_area_mm2, thesis.log.pair_force_N, "rx"),
+              series("improved", ours.log.pair_area_mm2, ours.log.pair_force_N, "g.")};
+  p.caption = "Pairs (measured area, measured force) at every camera frame with 0.5-4.5 N, simulated FYD-2.";
+  return p;
+}
+
+Json fyd2Part(Context& ctx) {
+  const Fyd2Model m = defaultFyd2Model();
+  const double duration = ctx.quick() ? 2.5 : 12.0;
+  SessionOptions o;
+  o.duration_s = duration, o.log_every = 10;
+  ctx.progress() << "softness: FYD-2 stiffness tracking\n";
+  o.mode = TrackingMode::stiffness;
+  const SessionResult st = runSession(m, o);
+  o.improved = true;
+  const SessionResult si = runSession(m, o);
+  ctx.addFigure({"fig5.7", "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller", 0.1879, si.stiffness_rmse_N_per_mm, "N/mm", "lower"});
+  ctx.addFigure({"fig5.7_thesis_pi", "the same with the thesis's PI (P=1, I=0.01) in our simulation", 0.1879, st.stiffness_rmse_N_per_mm, "N/mm", "lower"});
+  {
+    Plot p;
+    p.file = "fig5_7.png", p.title = "Fig. 5.7: constant stiffness tracking (simulated FYD-2)";
+    p.xlabel = "time [s]", p.ylabel = "stiffness [N/mm]";
+    auto masked = [](const SessionResult& r) {
+      std::vector<double> y = r.log.stiffness_true_N_per_mm;
+      for (std::size_t i = 0; i < y.size(); ++i) if (r.log.depth_mm[i] < 3.0) y[i] = std::nan("");
+      return y;
+    };
+    p.series = {series("reference", st.log.t, st.log.stiffness_reference_N_per_mm, "r-"),
+                series("thesis PI", st.log.t, masked(st), "b-"), series("improved", si.log.t, masked(si), "g-")};
+    p.caption = "True fabric stiffness 2 lambda delta while the finger is deeper than 3 mm (where 1 N/mm is reachable).";
+    ctx.addPlot(p);
+  }
+  Json fa = Json::object();
+  const double xis[2] = {m.xi_specimen1, m.xi_specimen2};
+  const double th_within[2] = {0.75, 0.724}, th_rmse[2] = {18.05, 45.1}, th_rmsep[2] = {0.0728, 0.151};
+  const char* figs[2] = {"fig5.9", "fig5.10"};
+  for (int s = 0; s < 2; ++s) {
+    ctx.progress() << "softness: FYD-2 F(A) tracking, specimen " << s + 1 << "\n";
+    o.mode = TrackingMode::fa, o.reference = xis[s], o.seed = 11 + s;
+    o.improved = false;
+    const SessionResult t = runSession(m, o);
+    o.improved = true;
+    const SessionResult i = runSession(m, o);
+    const std::string id = figs[s], sp = " (specimen " + std::to_string(s + 1) + ")";
+    ctx.addFigure({id + "_within25", "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher"});
+    ctx.addFigure({id + "_within25_thesis_pi", "F(A) pairs within +-25%, thesis PI in our simulation" + sp, th_within[s], t.within25_fraction, "fraction", "higher"});
+    ctx.addFigure({id + "_area_rmse", "area RMSE, improved" + sp, th_rmse[s], i.area_rmse_mm2, "mm^2", "lower"});
+    ctx.addFigure({id + "_area_rmsep", "area RMSEP, improved" + sp, th_rmsep[s], i.area_rmsep, "fraction", "lower"});
+    ctx.addFigure({id + "_area_rmsep_thesis_pi", "area RMSEP, thesis PI in our simulation" + sp, th_rmsep[s], t.area_rmsep, "fraction", "lower"});
+    const double xi_mm = xis[s] * 1e-12;
+    ctx.addPlot(faPlot(s == 0 ? "fig5_9b.png" : "fig5_10.png",
+                       std::string(s == 0 ? "Fig. 5.9b" : "Fig. 5.10") + ": F(A) tracking, silicone specimen " + std::to_string(s + 1),
+                       xi_mm, t, i));
+    if (s == 0) {
+      Plot p;
+      p.file = "fig5_9a.png", p.title = "Fig. 5.9a: measured area vs reference area (specimen 1)";
+      p.xlabel = "time [s]", p.ylabel = "area [mm^2]";
+      p.series = {series("reference sqrt(F/xi), improved run", i.log.pair_t, i.log.pair_reference_area_mm2, "b."),
+                  series("measured, improved", i.log.pair_t, i.log.pair_area_mm2, "r."),
+                  series("measured, thesis PI", t.log.pair_t, t.log.pair_area_mm2, "kx")};
+      ctx.addPlot(p);
+    }
+    fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xi_mm}, {"thesis_controller", faJson(t)}, {"improved", faJson(i)}};
+  }
+  ctx.progress() << "softness: FYD-2 model validation (table 5.1)\n";
+  Json validation = modelValidation(m, ctx);
+  return {{"stiffness_tracking",
+           {{"reference_N_per_mm", m.sigma_ref * 1e-3},
+            {"duration_s", duration},
+            {"thesis_controller", {{"rmse_N_per_mm", st.stiffness_rmse_N_per_mm}, {"samples", st.stiffness_samples}, {"safety", toString(st.safety)}}},
+            {"improved", {{"rmse_N_per_mm", si.stiffness_rmse_N_per_mm}, {"samples", si.stiffness_samples}, {"safety", toString(si.safety)}}}}},
+          {"fa_tracking", fa},
+          {"model_validation", validation},
+          {"camera", {{"frame_rate_hz", m.frame_rate}, {"latency_s", m.camera_latency}, {"in_loop_resolution_px", {m.sim_width, m.sim_height}}}}};
+}
+
+Json fydPart(Context& ctx) {
+  const FydModel m = defaultFydModel();
+  Json init = Json::object();
+  double max_err = 0.0;
+  for (const auto& s : m.specimens) {
+    const double p = initializationCrown(m, s.stiffness);
+    max_err = std::max(max_err, std::abs(p - s.crown));
+    init[s.name] = {{"stiffness_N_per_mm", s.stiffness * 1e-3}, {"crown_mm", p * 1e3}, {"table41_crown_mm", s.crown * 1e3}};
+  }
+  ctx.addFigure({"table4.1_initialization", "FYD Initialization from the 5 mm characterization grid: max crown error vs table 4.1",
+                 std::nullopt, max_err * 1e3, "mm", "lower"});
+  // Crown control to SS4 with the thesis comparator and with the deadband.
+  auto crown = [&](bool deadband) {
+    CrownController c(m, deadband);
+    CrownState x;
+    std::mt19937_64 rng(3);
+    const double ref = initializationCrown(m, m.specimens[3].stiffness), dt = 1.0 / m.rate;
+    int switches = 0, last = 0;
+    double settle = -1.0;
+    std::vector<double> t, pos;
+    for (int k = 0; k < int(8.0 * m.rate); ++k) {
+      const int s = c.step(ref, potentiometer(m, x.position, rng));
+      if (k * dt > 6.0 && s != last) ++switches;
+      if (settle < 0.0 && std::abs(x.position - ref) < 0.3e-3) settle = k * dt;
+      last = s;
+      crownStep(m, x, s, dt);
+      if (k % 20 == 0) t.push_back(k * dt), pos.push_back(x.position * 1e3);
+    }
+    return std::make_tuple(switches / 2.0, std::abs(x.position - ref) * 1e3, settle, t, pos);
+  };
+  const auto [sw_plain, err_plain, settle_plain, t_plain, p_plain] = crown(false);
+  const auto [sw_band, err_band, settle_band, t_band, p_band] = crown(true);
+  ctx.addFigure({"fig4.4_chatter", "FYD crown: motor direction switches per second at rest, with the deadband (thesis comparator: see fyd.crown_control)",
+                 std::nullopt, sw_band, "1/s", "lower"});
+  // Segmentation on synthetic FYD frames (320x240) with varying light: thesis threshold vs automatic.
+  const int frames = ctx.quick() ? 6 : 30;
+  double e_thesis = 0.0, e_auto = 0.0;
+  AutoSegmenter seg;
+  for (int k = 0; k < frames; ++k) {
+    SyntheticFrameSpec s;
+    s.width = m.width, s.height = m.height, s.frame_area_mm2 = m.frame_area * 1e6;
+    s.area_mm2 = 40.0 + 260.0 * k / std::max(1, frames - 1);
+    s.vignetting = 0.2 + 0.3 * (k % 3) / 2.0;
+    s.contact_level = 140.0 + 20.0 * (k % 4);
+    s.seed = 100 + k;
+    const double crown_mm = 30.0 * (k % 5) / 4.0;
+    seg.setBackground(syntheticBackground(s));
+    const cv::Mat f = syntheticFrame(s);
+    e_thesis += std::abs(segmentThesis(f, thresholdAtCrown(m.thresholds, crown_mm * 1e-3), s.frame_area_mm2).area_mm2 - s.area_mm2) / s.area_mm2;
+    e_auto += std::abs(seg.segment(f, s.frame_area_mm2).area_mm2 - s.area_mm2) / s.area_mm2;
+  }
+  ctx.addFigure({"fig4.6_thesis_method", "contact area relative error, thesis fixed threshold (synthetic frames, varied light)",
+                 std::nullopt, e_thesis / frames, "fraction", "lower"});
+  ctx.addFigure({"fig4.6_automatic", "contact area relative error, automatic method (same frames)", std::nullopt, e_auto / frames, "fraction", "lower"});
+  const IndentationCone cone = indentationCone(m.vr_top_radius, 150e-6, 5e-3);
+  const Mesh mesh = indentationMesh(cone);
+  return {{"initialization", init},
+          {"initialization_max_error_mm", max_err * 1e3},
+          {"crown_control",
+           {{"thesis_comparator", {{"switches_per_s_at_rest", sw_plain}, {"final_error_mm", err_plain}, {"settle_s", settle_plain}}},
+            {"deadband", {{"switches_per_s_at_rest", sw_band}, {"final_error_mm", err_band}, {"settle_s", settle_band}}}}},
+          {"segmentation",
+           {{"frames", frames}, {"thesis_method_mean_relative_error", e_thesis / frames}, {"automatic_mean_relative_error", e_auto / frames}}},
+          {"vr_example", {{"contact_area_mm2", 150.0}, {"indentation_mm", 5.0}, {"cone_height_mm", cone.h * 1e3},
+                          {"contact_radius_mm", cone.r * 1e3}, {"mesh_vertices", mesh.vertices.size()}, {"mesh_triangles", mesh.triangles.size()}}}};
+}
+
+}  // namespace
+
+Section softnessSection() {
+  return {"softness", "FYD and FYD-2 softness displays (ch. 4-5): tracking, contact model, segmentation",
+          [](Context& ctx) -> Json { return {{"fyd2", fyd2Part(ctx)}, {"fyd", fydPart(ctx)}}; }};
+}
+
+}  // namespace bioaware::reproduce

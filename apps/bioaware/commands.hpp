@@ -14,5 +14,6 @@ namespace bioaware::cli {
 void emit(const Json& result, bool json);
 
 void addReproduce(CLI::App& app);
+void addSoftness(CLI::App& app);  // cmd_softness.cpp
 
 }  // namespace bioaware::cli

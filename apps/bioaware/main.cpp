@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 
   bioaware::cli::addReproduce(app);
   // subcommands of the modules follow
+  bioaware::cli::addSoftness(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,233 @@
+// `bioaware softness area|capture|synth|track|init`: contact area from a frame, camera capture
+// timing, synthetic frames, FYD-2 tracking sessions (simulated), FYD Initialization.
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "bioaware/core/csv.hpp"
+#include "bioaware/core/error.hpp"
+#include "bioaware/softness/capture.hpp"
+#include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/fyd2_session.hpp"
+#include "bioaware/softness/synthetic_frame.hpp"
+#include "commands.hpp"
+
+namespace bioaware::cli {
+namespace {
+
+using namespace bioaware::softness;
+
+std::string defaultModel(const char* name) { return std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/" + name; }
+
+cv::Mat readImage(const std::string& path, const std::string& option) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(option, "no such file " + showValue(path));
+  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  if (img.empty()) throw InputError(option, "cannot decode image " + showValue(path));
+  return img;
+}
+
+void positive(double v, const std::string& option) {
+  if (!(v > 0.0)) throw InputError(option, "must be > 0, got " + showValue(v));
+}
+
+void addArea(CLI::App& parent) {
+  struct Opts {
+    std::string image, background, fyd_model = defaultModel("fyd.yaml");
+    double frame_area = 0.0, crown = -1.0, threshold = -1.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("area", "Contact area of one camera frame (4.1): thesis threshold or automatic");
+  cmd->add_option("--image", o->image, "Frame (PNG, JPEG, ...)")->required();
+  cmd->add_option("--frame-area-mm2", o->frame_area, "Fabric area the frame covers, A_c of (4.1)")->required();
+  auto* crown = cmd->add_option("--crown-mm", o->crown, "Crown position: threshold from the FYD model's table (thesis method)");
+  auto* thr = cmd->add_option("--threshold", o->threshold, "Red-channel threshold 0..255 (thesis method)");
+  crown->excludes(thr);
+  cmd->add_option("--background", o->background, "Frame without finger for the automatic method");
+  cmd->add_option("--fyd-model", o->fyd_model, "FYD model (threshold table)")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o, crown, thr] {
+    positive(o->frame_area, "--frame-area-mm2");
+    const cv::Mat img = readImage(o->image, "--image");
+    AreaResult r;
+    std::string method;
+    if (*thr || *crown) {
+      double t = o->threshold;
+      if (*crown) {
+        if (!(o->crown >= 0.0)) throw InputError("--crown-mm", "must be >= 0, got " + showValue(o->crown));
+        t = thresholdAtCrown(loadFydModel(o->fyd_model).thresholds, o->crown * 1e-3);
+      }
+      if (!(t >= 0.0 && t <= 255.0)) throw InputError("--threshold", "must be in 0..255, got " + showValue(t));
+      r = segmentThesis(img, t, o->frame_area);
+      method = "thesis";
+    } else {
+      AutoSegmenter seg;
+      if (!o->background.empty()) {
+        const cv::Mat bg = readImage(o->background, "--background");
+        if (bg.size() != img.size()) throw InputError("--background", "size differs from --image");
+        seg.setBackground(bg);
+      }
+      r = seg.segment(img, o->frame_area);
+      method = "automatic";
+    }
+    emit({{"area_mm2", r.area_mm2}, {"pixels", r.pixels}, {"threshold", r.threshold}, {"method", method},
+          {"found", r.found}, {"width", img.cols}, {"height", img.rows}},
+         o->json);
+  });
+}
+
+void addSynth(CLI::App& parent) {
+  struct Opts {
+    SyntheticFrameSpec spec;
+    std::string out, background_out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("synth", "Write a synthetic fabric frame with a contact of known area");
+  cmd->add_option("--out", o->out, "Output image (PNG)")->required();
+  cmd->add_option("--background-out", o->background_out, "Also write the frame without contact");
+  cmd->add_option("--area-mm2", o->spec.area_mm2, "Contact area")->capture_default_str();
+  cmd->add_option("--frame-area-mm2", o->spec.frame_area_mm2, "Fabric area covered by the frame")->capture_default_str();
+  cmd->add_option("--width", o->spec.width, "Pixels")->capture_default_str();
+  cmd->add_option("--height", o->spec.height, "Pixels")->capture_default_str();
+  cmd->add_option("--vignetting", o->spec.vignetting, "LED fall-off at the corners")->capture_default_str();
+  cmd->add_option("--noise", o->spec.noise_std, "Sensor noise, levels")->capture_default_str();
+  cmd->add_option("--seed", o->spec.seed, "Noise seed")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    const cv::Mat f = syntheticFrame(o->spec);
+    if (!cv::imwrite(o->out, f)) throw InputError("--out", "cannot write " + showValue(o->out));
+    if (!o->background_out.empty() && !cv::imwrite(o->background_out, syntheticBackground(o->spec))) {
+      throw InputError("--background-out", "cannot write " + showValue(o->background_out));
+    }
+    emit({{"out", o->out}, {"area_mm2", o->spec.area_mm2}, {"frame_area_mm2", o->spec.frame_area_mm2},
+          {"width", o->spec.width}, {"height", o->spec.height}},
+         o->json);
+  });
+}
+
+void addCapture(CLI::App& parent) {
+  struct Opts {
+    std::string source;
+    int frames = 100, width = 0, height = 0;
+    double frame_area = 0.0;
+    bool json = false, no_background = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("capture", "Read frames from a camera, video or image sequence; time them, segment them");
+  cmd->add_option("--source", o->source, "Device index (0), device path, video file or pattern (f_%04d.png)")->required();
+  cmd->add_option("--frames", o->frames, "Frames to read at most")->capture_default_str();
+  cmd->add_option("--frame-area-mm2", o->frame_area, "Fabric area the frame covers")->required();
+  cmd->add_option("--width", o->width, "Ask the camera for this width (320 FYD, 1280 FYD-2)");
+  cmd->add_option("--height", o->height, "Ask the camera for this height");
+  cmd->add_flag("--no-background", o->no_background, "Do not take the first frame as background");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    positive(o->frame_area, "--frame-area-mm2");
+    if (o->frames < 1) throw InputError("--frames", "must be >= 1, got " + showValue(o->frames));
+    FrameSource src(o->source, o->width, o->height);
+    const CaptureReport r = captureAreas(src, o->frames, o->frame_area, !o->no_background);
+    emit({{"source", o->source}, {"backend", r.backend}, {"frames", r.frames}, {"width", r.width}, {"height", r.height},
+          {"frame_period_mean_s", r.frame_period_mean_s}, {"frame_period_std_s", r.frame_period_std_s},
+          {"read_latency_mean_s", r.read_latency_mean_s}, {"read_latency_max_s", r.read_latency_max_s},
+          {"segmentation_mean_s", r.segmentation_mean_s}, {"area_mm2", r.area_mm2}},
+         o->json);
+  });
+}
+
+void addTrack(CLI::App& parent) {
+  struct Opts {
+    std::string mode, controller = "improved", model = defaultModel("fyd2.yaml"), csv;
+    int specimen = 1;
+    double duration = 10.0, reference = 0.0;
+    std::uint64_t seed = 1;
+    bool json = false, no_render = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("track", "FYD-2 tracking session on the simulated device (ch. 5.3.2-5.3.3)");
+  cmd->add_option("--mode", o->mode, "stiffness (sigma_r) or fa (F = xi A^2)")->required();
+  cmd->add_option("--controller", o->controller, "thesis (PI of the thesis) or improved")->capture_default_str();
+  cmd->add_option("--specimen", o->specimen, "fa mode: silicone specimen 1 or 2 (fig. 5.8)")->capture_default_str();
+  cmd->add_option("--reference", o->reference, "sigma_r in N/mm (stiffness) or xi in N/mm^4 (fa); overrides the default");
+  cmd->add_option("--duration-s", o->duration, "Session length")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
+  cmd->add_option("--model", o->model, "FYD-2 model YAML")->capture_default_str();
+  cmd->add_option("--csv", o->csv, "Write the log (t, depth, force, stretch, stiffness) to this CSV");
+  cmd->add_flag("--no-render", o->no_render, "Camera reports the true area + 1% noise instead of segmenting frames");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    SessionOptions so;
+    if (o->mode == "stiffness") so.mode = TrackingMode::stiffness;
+    else if (o->mode == "fa") so.mode = TrackingMode::fa;
+    else throw InputError("--mode", "must be 'stiffness' or 'fa', got " + showValue(o->mode));
+    if (o->controller != "thesis" && o->controller != "improved") {
+      throw InputError("--controller", "must be 'thesis' or 'improved', got " + showValue(o->controller));
+    }
+    if (o->specimen != 1 && o->specimen != 2) throw InputError("--specimen", "must be 1 or 2, got " + showValue(o->specimen));
+    positive(o->duration, "--duration-s");
+    if (o->duration > 600.0) throw InputError("--duration-s", "must be <= 600, got " + showValue(o->duration));
+    if (o->reference != 0.0) positive(o->reference, "--reference");
+    const Fyd2Model m = loadFyd2Model(o->model);
+    so.improved = o->controller == "improved";
+    so.duration_s = o->duration, so.seed = o->seed, so.render_frames = !o->no_render;
+    if (so.mode == TrackingMode::stiffness) so.reference = o->reference > 0.0 ? o->reference * 1e3 : m.sigma_ref;
+    else so.reference = o->reference > 0.0 ? o->reference * 1e12 : (o->specimen == 1 ? m.xi_specimen1 : m.xi_specimen2);
+    const SessionResult r = runSession(m, so);
+    if (!o->csv.empty()) {
+      CsvWriter w(o->csv, {"t_s", "depth_mm", "force_N", "stretch_deg", "stiffness_N_per_mm"}, 1000);
+      for (std::size_t i = 0; i < r.log.t.size(); ++i) {
+        w.row({r.log.t[i], r.log.depth_mm[i], r.log.force_N[i], r.log.stretch_deg[i], r.log.stiffness_true_N_per_mm[i]});
+      }
+    }
+    Json out{{"mode", o->mode}, {"controller", o->controller}, {"simulated", true}, {"duration_s", o->duration},
+             {"presses", r.presses}, {"safety", toString(r.safety)}};
+    if (so.mode == TrackingMode::stiffness) {
+      out["reference_N_per_mm"] = so.reference * 1e-3;
+      out["rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
+      out["samples"] = r.stiffness_samples;
+    } else {
+      out["specimen"] = o->specimen;
+      out["xi_N_per_mm4"] = so.reference * 1e-12;
+      out["within25_fraction"] = r.within25_fraction;
+      out["area_rmse_mm2"] = r.area_rmse_mm2;
+      out["area_rmsep"] = r.area_rmsep;
+      out["pairs"] = r.fa_pairs;
+    }
+    emit(out, o->json);
+  });
+}
+
+void addInit(CLI::App& parent) {
+  struct Opts {
+    double stiffness = 0.0;
+    std::string model = defaultModel("fyd.yaml");
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("init", "FYD Initialization: stiffness coefficient -> crown position (ch. 4.1.4)");
+  cmd->add_option("--stiffness-N-per-mm", o->stiffness, "Requested stiffness coefficient")->required();
+  cmd->add_option("--model", o->model, "FYD model YAML")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    const FydModel m = loadFydModel(o->model);
+    const double p = initializationCrown(m, o->stiffness * 1e3);
+    emit({{"stiffness_N_per_mm", o->stiffness}, {"crown_mm", p * 1e3},
+          {"fa_slope_N_per_mm2", fydForceFromArea(m, p, 1e-6)},
+          {"threshold", thresholdAtCrown(m.thresholds, p)}},
+         o->json);
+  });
+}
+
+}  // namespace
+
+void addSoftness(CLI::App& app) {
+  auto* cmd = app.add_subcommand("softness", "FYD / FYD-2 softness displays (thesis ch. 4-5)");
+  cmd->require_subcommand(1);
+  addArea(*cmd);
+  addSynth(*cmd);
+  addCapture(*cmd);
+  addTrack(*cmd);
+  addInit(*cmd);
+}
+
+}  // namespace bioaware::cli

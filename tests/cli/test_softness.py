@@ -1,0 +1,108 @@
+"""Contract of `bioaware softness area|synth|capture|track|init` and `reproduce softness`."""
+import json
+import os
+
+from clitest import CliTestCase, run
+
+
+class SoftnessCli(CliTestCase):
+    def frame(self, area, name="f.png", **kw):
+        d = self.tmpdir()
+        path = os.path.join(d, name)
+        bg = os.path.join(d, "bg_" + name)
+        args = ["softness", "synth", "--out", path, "--background-out", bg, "--area-mm2", area]
+        for k, v in kw.items():
+            args += ["--" + k.replace("_", "-"), v]
+        self.json_ok(*args, "--json")
+        return path, bg
+
+    def test_area_automatic_thesis_and_crown(self):
+        img, bg = self.frame(150)
+        auto = self.json_ok("softness", "area", "--image", img, "--frame-area-mm2", 1200, "--json")
+        self.assertEqual(set(auto) >= {"area_mm2", "pixels", "threshold"}, True)
+        self.assertAlmostEqual(auto["area_mm2"], 150.0, delta=3.0)
+        self.assertAlmostEqual(auto["pixels"], auto["area_mm2"] * 320 * 240 / 1200, delta=1e-6)
+        with_bg = self.json_ok("softness", "area", "--image", img, "--background", bg,
+                               "--frame-area-mm2", 1200, "--json")
+        self.assertAlmostEqual(with_bg["area_mm2"], 150.0, delta=1.5)
+        thesis = self.json_ok("softness", "area", "--image", img, "--frame-area-mm2", 1200,
+                              "--threshold", 115, "--json")
+        self.assertEqual(thesis["threshold"], 115)
+        self.assertEqual(thesis["method"], "thesis")
+        # (4.1): integer pixels times A_c / S_p
+        self.assertEqual(thesis["pixels"], round(thesis["pixels"]))
+        self.assertAlmostEqual(thesis["area_mm2"], thesis["pixels"] * 1200 / (320 * 240), places=9)
+        crown = self.json_ok("softness", "area", "--image", img, "--frame-area-mm2", 1200,
+                             "--crown-mm", 15, "--json")
+        self.assertAlmostEqual(crown["threshold"], 118.0)  # models/softness/fyd.yaml table at 15 mm
+
+    def test_area_bad_inputs(self):
+        img, _ = self.frame(100)
+        self.bad_input("softness", "area", "--image", "/no/such.png", "--frame-area-mm2", 1200, "--json",
+                       mentions=("--image", "/no/such.png"))
+        self.bad_input("softness", "area", "--image", img, "--frame-area-mm2", -5, "--json",
+                       mentions=("--frame-area-mm2", "-5"))
+        self.bad_input("softness", "area", "--image", img, "--frame-area-mm2", 1200, "--threshold", 300,
+                       "--json", mentions=("--threshold", "300"))
+        rc, _, _ = run("softness", "area", "--image", img, "--frame-area-mm2", 1200, "--threshold", 100,
+                       "--crown-mm", 3, "--json")
+        self.assertEqual(rc, 2)
+        text = os.path.join(self.tmpdir(), "x.png")
+        with open(text, "w") as f:
+            f.write("not an image")
+        self.bad_input("softness", "area", "--image", text, "--frame-area-mm2", 1200, "--json",
+                       mentions=("--image", "decode"))
+
+    def test_capture_image_sequence(self):
+        d = self.tmpdir()
+        areas = [0, 60, 120, 180]
+        for i, a in enumerate(areas):
+            self.json_ok("softness", "synth", "--out", os.path.join(d, "f_%03d.png" % i), "--area-mm2", a,
+                         "--seed", i + 1, "--json")
+        obj = self.json_ok("softness", "capture", "--source", os.path.join(d, "f_%03d.png"),
+                           "--frame-area-mm2", 1200, "--json")
+        self.assertEqual(obj["frames"], 4)
+        self.assertGreater(obj["frame_period_mean_s"], 0.0)
+        self.assertGreater(obj["read_latency_mean_s"], 0.0)
+        for got, want in zip(obj["area_mm2"][1:], areas[1:]):
+            self.assertAlmostEqual(got, want, delta=0.03 * want)
+        self.bad_input("softness", "capture", "--source", os.path.join(d, "missing_%03d.png"),
+                       "--frame-area-mm2", 1200, "--json", mentions=("source",))
+
+    def test_track_modes(self):
+        st = self.json_ok("softness", "track", "--mode", "stiffness", "--duration-s", 3, "--no-render", "--json")
+        self.assertTrue(st["simulated"])
+        self.assertLess(st["rmse_N_per_mm"], 0.05)
+        self.assertEqual(st["safety"], "ok")
+        csv = os.path.join(self.tmpdir(), "log.csv")
+        fa = self.json_ok("softness", "track", "--mode", "fa", "--specimen", 2, "--controller", "thesis",
+                          "--duration-s", 2, "--csv", csv, "--json")
+        for k in ("within25_fraction", "area_rmse_mm2", "area_rmsep", "pairs"):
+            self.assertIn(k, fa)
+        with open(csv) as f:
+            self.assertTrue(f.readline().startswith("t_s,depth_mm,force_N"))
+        self.bad_input("softness", "track", "--mode", "bogus", "--json", mentions=("--mode", "bogus"))
+        self.bad_input("softness", "track", "--mode", "fa", "--specimen", 3, "--json", mentions=("--specimen", "3"))
+        self.bad_input("softness", "track", "--mode", "fa", "--duration-s", 0, "--json", mentions=("--duration-s",))
+
+    def test_init(self):
+        obj = self.json_ok("softness", "init", "--stiffness-N-per-mm", 0.171, "--json")
+        self.assertAlmostEqual(obj["crown_mm"], 23.3, delta=1.0)  # SS5 of table 4.1
+        self.bad_input("softness", "init", "--stiffness-N-per-mm", -1, "--json", mentions=("stiffness_N_per_mm",))
+
+    def test_reproduce_softness_keys(self):
+        out = self.tmpdir()
+        obj = self.json_ok("reproduce", "softness", "--quick", "--out", out, "--json", timeout=600)
+        st = obj["fyd2"]["stiffness_tracking"]
+        self.assertIn("rmse_N_per_mm", st["thesis_controller"])
+        self.assertIn("rmse_N_per_mm", st["improved"])
+        for sp in ("specimen1", "specimen2"):
+            for c in ("thesis_controller", "improved"):
+                for k in ("within25_fraction", "area_rmse_mm2", "area_rmsep"):
+                    v = obj["fyd2"]["fa_tracking"][sp][c][k]
+                    self.assertGreaterEqual(v, 0.0)
+                self.assertLessEqual(obj["fyd2"]["fa_tracking"][sp][c]["within25_fraction"], 1.0)
+        self.assertIn("model_validation", obj["fyd2"])
+        self.assertIn("initialization", obj["fyd"])
+        for png in ("fig5_7.png", "fig5_9b.png", "fig5_10.png"):
+            self.assertTrue(os.path.exists(os.path.join(out, png)), png)

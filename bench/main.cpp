@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     }
   }
   // modules register their paired benchmarks here
+  registerSoftness();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

@@ -24,5 +24,6 @@ struct PairedBenchmark {
 void add(PairedBenchmark paired);
 
 // Each bench file registers its entries (called from main.cpp).
+void registerSoftness();  // softness_bench.cpp
 
 }  // namespace bioaware::bench

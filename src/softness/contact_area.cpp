@@ -107,23 +107,52 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
     signal_ = red;
   }
   const int k = options_.blur_kernel_px;
-  cv::GaussianBlur(signal_, blurred_, {k, k}, 0.0);
-  r.threshold = cv::threshold(blurred_, binary_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  // Coarse pass on a frame of at most ~320 columns: Otsu, contrast check, the largest
+  // component's bounding box. The fine pass then works only around that box, so the cost
+  // follows the contact, not the 1.3 MP frame.
+  const int f = std::max(1, (signal_.cols + 319) / 320);
+  cv::Mat coarse = signal_;
+  if (f > 1) {
+    cv::resize(signal_, small_, {signal_.cols / f, signal_.rows / f}, 0.0, 0.0, cv::INTER_AREA);
+    coarse = small_;
+  }
+  cv::GaussianBlur(coarse, blurred_, {k, k}, 0.0);
+  cv::threshold(blurred_, binary_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   const double m1 = cv::mean(blurred_, binary_)[0];
   cv::bitwise_not(binary_, band_);
   const double m0 = cv::mean(blurred_, band_)[0];
   if (!(m1 - m0 >= options_.min_contrast)) return r;  // a single class: no contact
-
   cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
-  cv::morphologyEx(binary_, binary_, cv::MORPH_CLOSE, kernel_);
-  const int n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
+  int n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
   int best = 0, best_area = 0;
   for (int i = 1; i < n; ++i) {
     const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
     if (a > best_area) best_area = a, best = i;
   }
   if (best == 0) return r;
-  cv::compare(labels_, best, component_, cv::CMP_EQ);
+  const int pad = 2 * k + options_.morphology_px + 8;
+  cv::Rect roi(stats_.at<int>(best, cv::CC_STAT_LEFT) * f - pad, stats_.at<int>(best, cv::CC_STAT_TOP) * f - pad,
+               (stats_.at<int>(best, cv::CC_STAT_WIDTH) + 1) * f + 2 * pad,
+               (stats_.at<int>(best, cv::CC_STAT_HEIGHT) + 1) * f + 2 * pad);
+  roi &= cv::Rect(0, 0, signal_.cols, signal_.rows);
+
+  // Fine pass inside the box at full resolution.
+  const cv::Mat sig = signal_(roi);
+  cv::GaussianBlur(sig, blurred_, {k, k}, 0.0, 0.0, cv::BORDER_REPLICATE);
+  r.threshold = cv::threshold(blurred_, binary_, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
+  cv::morphologyEx(binary_, binary_, cv::MORPH_CLOSE, kernel_);
+  n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
+  best = 0, best_area = 0;
+  for (int i = 1; i < n; ++i) {
+    const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
+    if (a > best_area) best_area = a, best = i;
+  }
+  if (best == 0) return r;
+  cv::compare(labels_, best, component_roi_, cv::CMP_EQ);
+  component_.create(signal_.size(), CV_8U);
+  component_.setTo(0);
+  component_roi_.copyTo(component_(roi));
   r.found = true;
   double pixels = best_area;
   if (options_.subpixel) {
@@ -133,8 +162,8 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
     const int b = 2 * (k / 2) + 3;
     const cv::Mat band_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, {b, b});
     const cv::Mat ring_kernel = cv::getStructuringElement(cv::MORPH_RECT, {5, 5});
-    cv::erode(component_, inner_, band_kernel);
-    cv::dilate(component_, outer_, band_kernel);
+    cv::erode(component_roi_, inner_, band_kernel);
+    cv::dilate(component_roi_, outer_, band_kernel);
     cv::subtract(outer_, inner_, band_);
     cv::Mat ring;
     cv::erode(inner_, ring, ring_kernel);

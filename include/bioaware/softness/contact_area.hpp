@@ -47,7 +47,9 @@ struct AutoSegmentationOptions {
 /// The automatic method: red channel minus a background frame (no finger; optional),
 /// Gaussian blur, Otsu threshold, opening and closing, the largest connected component,
 /// and a sub-pixel area (interior pixels plus the fractional coverage of the boundary
-/// band, linear between the two Otsu class means). Workspaces are kept between frames.
+/// band, linear between the local levels inside and outside). A coarse pass (at most ~320
+/// columns) finds the contact's box; the fine pass works at full resolution inside it only.
+/// Workspaces are kept between frames.
 class AutoSegmenter {
  public:
   explicit AutoSegmenter(AutoSegmentationOptions options = {});
@@ -61,8 +63,8 @@ class AutoSegmenter {
  private:
   AutoSegmentationOptions options_;
   cv::Mat background_;  // CV_16S red channel of the background
-  cv::Mat red_, signal_, blurred_, binary_, labels_, stats_, centroids_, component_, inner_,
-      outer_, band_, kernel_;
+  cv::Mat red_, signal_, small_, blurred_, binary_, labels_, stats_, centroids_, component_, component_roi_,
+      inner_, outer_, band_, kernel_;
 };
 
 /// The red channel of an 8-bit BGR frame (the frame itself when single-channel).

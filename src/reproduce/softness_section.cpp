@@ -57,6 +57,16 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
     double cse = 0.0;
     for (std::size_t i = 0; i < a_mo.size(); ++i) cse += (cf * a_mo[i] - a_me[i]) * (cf * a_mo[i] - a_me[i]);
     const double rmse = std::sqrt(se / a_mo.size()), crmse = std::sqrt(cse / a_mo.size());
+    if (p == 0) {
+      Plot fig;
+      fig.file = "fig5_5.png", fig.title = "Fig. 5.5: model (5.5) vs measured contact area";
+      fig.xlabel = "indentation [mm]", fig.ylabel = "contact area [mm^2]";
+      std::vector<double> d, corrected;
+      for (std::size_t i = 0; i < a_mo.size(); ++i) d.push_back(1.5 * double(i + 1)), corrected.push_back(cf * a_mo[i]);
+      fig.series = {{"A_mo (5.5)", d, a_mo, "b-"}, {"A_me (segmented frame)", d, a_me, "ro"}, {"C.F. x A_mo", d, corrected, "g--"}};
+      fig.caption = "Indenter in 1.5 mm steps (ch. 5.2); the simulated device's area is the model times table 5.1's mean C.F.";
+      ctx.addPlot(fig);
+    }
     rows.push_back({{"theta_deg", theta_deg}, {"rmse_mm2", rmse}, {"rmsep", rmse / max_me}, {"correction_factor", cf},
                     {"crmse_mm2", crmse}, {"crmsep", crmse / max_me}});
     sum_rmsep += rmse / max_me, sum_crmsep += crmse / max_me, ++n;

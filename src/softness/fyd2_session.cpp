@@ -60,7 +60,8 @@ SessionResult runSession(const Fyd2Model& model, const SessionOptions& o) {
     ctl = o.improved ? std::unique_ptr<Fyd2Controller>(new ImprovedFaController(model, ref, model.improved_lead, model.improved_kappa_gain))
                      : std::unique_ptr<Fyd2Controller>(new ThesisFaController(model, ref));
   }
-  Fyd2Simulator sim(model, o.seed, o.render_frames);
+  // The stiffness loops do not use the camera: render frames only for F(A).
+  Fyd2Simulator sim(model, o.seed, o.render_frames && !stiff);
   SafetySupervisor safety(model);
   FingerProfile finger(model);
   const double dt = sim.dt();

@@ -19,7 +19,7 @@ struct SessionOptions {
   double reference = 0.0;    ///< sigma_r [N/m] or xi_r [N/m^4]; 0 = the model's default / specimen 1
   double duration_s = 10.0;
   std::uint64_t seed = 1;
-  bool render_frames = true;
+  bool render_frames = true; ///< F(A) mode: render and segment every frame (stiffness mode never does)
   int log_every = 10;        ///< board ticks between logged samples
 };
 

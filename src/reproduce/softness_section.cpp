@@ -160,6 +160,19 @@ Json fyd2Part(Context& ctx) {
     }
     fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xi_mm}, {"thesis_controller", faJson(t)}, {"improved", faJson(i)}};
   }
+  // Robustness: the fabric 10% stiffer than its characterization.
+  ctx.progress() << "softness: FYD-2 with a 10% fabric mismatch\n";
+  Fyd2Model mm = m;
+  mm.plant_mismatch = 0.1;
+  SessionOptions ro;
+  ro.duration_s = duration, ro.improved = true;
+  const SessionResult rs = runSession(mm, ro);
+  ro.mode = TrackingMode::fa, ro.reference = m.xi_specimen1;
+  const SessionResult rf = runSession(mm, ro);
+  Json robustness{{"fabric_mismatch", mm.plant_mismatch},
+                  {"stiffness_improved_rmse_N_per_mm", rs.stiffness_rmse_N_per_mm},
+                  {"fa_specimen1_improved", faJson(rf)},
+                  {"note", "sigma_a from (5.3) cannot see a lambda mismatch (bias ~ sqrt(1+m)-1); the F(A) loop's kappa absorbs it"}};
   ctx.progress() << "softness: FYD-2 model validation (table 5.1)\n";
   Json validation = modelValidation(m, ctx);
   return {{"stiffness_tracking",
@@ -169,6 +182,7 @@ Json fyd2Part(Context& ctx) {
             {"improved", {{"rmse_N_per_mm", si.stiffness_rmse_N_per_mm}, {"samples", si.stiffness_samples}, {"safety", toString(si.safety)}}}}},
           {"fa_tracking", fa},
           {"model_validation", validation},
+          {"robustness", robustness},
           {"camera", {{"frame_rate_hz", m.frame_rate}, {"latency_s", m.camera_latency}, {"in_loop_resolution_px", {m.sim_width, m.sim_height}}}}};
 }
 

@@ -73,7 +73,7 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
   }
   ctx.addFigure({"table5.1_rmsep", "FYD-2 contact model (5.5) vs measured area, mean RMSEP over motor positions", 0.413,
                  sum_rmsep / n, "fraction", "lower"});
-  ctx.addFigure({"table5.1_crmsep", "the same with the fitted correcting factor (CRMSEP), mean", 0.131, sum_crmsep / n,
+  ctx.addFigure({"table5.1_crmsep", "the same with the fitted correcting factor (CRMSEP), mean; simulated device = model x constant C.F., so this measures only the camera chain", 0.131, sum_crmsep / n,
                  "fraction", "lower"});
   return {{"positions", rows}, {"rmsep_mean", sum_rmsep / n}, {"crmsep_mean", sum_crmsep / n},
           {"device_area_correction", m.area_correction},

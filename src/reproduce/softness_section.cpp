@@ -240,6 +240,23 @@ Json fydPart(Context& ctx) {
   ctx.addFigure({"fig4.6_thesis_method", "contact area relative error, thesis fixed threshold (synthetic frames, varied light)",
                  std::nullopt, e_thesis / frames, "fraction", "lower"});
   ctx.addFigure({"fig4.6_automatic", "contact area relative error, automatic method (same frames)", std::nullopt, e_auto / frames, "fraction", "lower"});
+  {
+    // Fig. 4.9: the nested truncated cones at SS3 for growing indentations (cross-sections).
+    Plot p;
+    p.file = "fig4_9.png", p.title = "Fig. 4.9: nested truncated cones of the VR window (SS3)";
+    p.xlabel = "radius [mm]", p.ylabel = "height [mm]";
+    const double crown = initializationCrown(m, m.specimens[2].stiffness);
+    for (double i_mm : {1.0, 2.0, 3.0, 4.0, 5.0}) {
+      // Area from the characterization: F(delta) and F(A) at the same force give A (ch. 4.1.3).
+      const double f = fydForceFromDepth(m, crown, i_mm * 1e-3);
+      const double area = f / fydForceFromArea(m, crown, 1.0);
+      const IndentationCone c = indentationCone(m.vr_top_radius, area, i_mm * 1e-3);
+      p.series.push_back({"i = " + std::to_string(int(i_mm)) + " mm, h = " + std::to_string(c.h * 1e3).substr(0, 4) + " mm",
+                          {c.R * 1e3, c.r * 1e3, 0.0}, {0.0, -c.i * 1e3, -c.i * 1e3}, "-"});
+    }
+    p.caption = "Lateral surface from the upper base R to the contact radius sqrt(C_area/pi), then the contact disc; h from (4.6).";
+    ctx.addPlot(p);
+  }
   const IndentationCone cone = indentationCone(m.vr_top_radius, 150e-6, 5e-3);
   const Mesh mesh = indentationMesh(cone);
   return {{"initialization", init},

@@ -115,13 +115,15 @@ double SafetySupervisor::filter(double requested, const Fyd2Reading& r, double d
     last_force_t_ = r.t;
     last_cmd_ = std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max);
   }
-  if (r.force_fresh) last_force_t_ = r.t;
+  // A non-finite reading is no reading: it counts as silence.
+  const bool sane = std::isfinite(r.force) && std::isfinite(r.stretch_measured);
+  if (r.force_fresh && sane) last_force_t_ = r.t;
   if (status_ == SafetyStatus::ok) {
-    if (r.force_fresh && r.overrange) {
+    if (r.force_fresh && sane && r.overrange) {
       status_ = SafetyStatus::overrange;
     } else if (r.t - last_force_t_ > m_.silent_timeout) {
       status_ = SafetyStatus::load_cell_silent;
-      hold_ = std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max);
+      hold_ = std::isfinite(r.stretch_measured) ? std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max) : last_cmd_;
     }
   }
   double target = requested;

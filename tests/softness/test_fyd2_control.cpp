@@ -99,6 +99,18 @@ TEST(Safety, SilentLoadCellHoldsTheMotors) {
   EXPECT_STREQ(toString(s.status()), "load_cell_silent");
 }
 
+TEST(Safety, NonFiniteReadingsCountAsSilence) {
+  const Fyd2Model m = defaultFyd2Model();
+  SafetySupervisor s(m);
+  Fyd2Reading r;
+  r.stretch_measured = 30 * kDeg, r.force_fresh = true, r.force = 1.0;
+  double c = s.filter(30 * kDeg, r, 1e-3);
+  r.force = std::nan("");
+  for (int k = 1; k < 100; ++k) r.t = k * 1e-3, c = s.filter(60 * kDeg, r, 1e-3);
+  EXPECT_EQ(s.status(), SafetyStatus::load_cell_silent);
+  EXPECT_NEAR(c, 30 * kDeg, 1e-12);  // held where the encoders say the motors are
+}
+
 TEST(Controllers, DepthEstimatorInvertsTheCharacterization) {
   const Fyd2Model m = defaultFyd2Model();
   DepthEstimator e(m);

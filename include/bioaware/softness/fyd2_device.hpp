@@ -79,7 +79,7 @@ const char* toString(SafetyStatus s);
 
 /// Sits between a controller and the board: clamps the stretch command to the characterized
 /// range and its rate, relaxes the fabric (stretch_min) when the load cell reaches its range,
-/// holds the motors when the load cell has been silent for `silent_timeout`. A fault latches
+/// holds the motors when the load cell has been silent (or non-finite) for `silent_timeout`. A fault latches
 /// until `reset()`. Never throws, never allocates.
 class SafetySupervisor {
  public:

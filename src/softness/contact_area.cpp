@@ -122,19 +122,22 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
   cv::bitwise_not(binary_, band_);
   const double m0 = cv::mean(blurred_, band_)[0];
   if (!(m1 - m0 >= options_.min_contrast)) return r;  // a single class: no contact
-  cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
-  int n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
-  int best = 0, best_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
-    if (a > best_area) best_area = a, best = i;
+  int n = 0, best = 0, best_area = 0;
+  cv::Rect roi(0, 0, signal_.cols, signal_.rows);
+  if (f > 1) {  // small frames go straight to the fine pass on the whole frame
+    cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
+    n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
+    for (int i = 1; i < n; ++i) {
+      const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
+      if (a > best_area) best_area = a, best = i;
+    }
+    if (best == 0) return r;
+    const int pad = 2 * k + options_.morphology_px + 8;
+    roi = cv::Rect(stats_.at<int>(best, cv::CC_STAT_LEFT) * f - pad, stats_.at<int>(best, cv::CC_STAT_TOP) * f - pad,
+                   (stats_.at<int>(best, cv::CC_STAT_WIDTH) + 1) * f + 2 * pad,
+                   (stats_.at<int>(best, cv::CC_STAT_HEIGHT) + 1) * f + 2 * pad);
+    roi &= cv::Rect(0, 0, signal_.cols, signal_.rows);
   }
-  if (best == 0) return r;
-  const int pad = 2 * k + options_.morphology_px + 8;
-  cv::Rect roi(stats_.at<int>(best, cv::CC_STAT_LEFT) * f - pad, stats_.at<int>(best, cv::CC_STAT_TOP) * f - pad,
-               (stats_.at<int>(best, cv::CC_STAT_WIDTH) + 1) * f + 2 * pad,
-               (stats_.at<int>(best, cv::CC_STAT_HEIGHT) + 1) * f + 2 * pad);
-  roi &= cv::Rect(0, 0, signal_.cols, signal_.rows);
 
   // Fine pass inside the box at full resolution.
   const cv::Mat sig = signal_(roi);
@@ -143,7 +146,7 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
   cv::morphologyEx(binary_, binary_, cv::MORPH_OPEN, kernel_);
   cv::morphologyEx(binary_, binary_, cv::MORPH_CLOSE, kernel_);
   n = cv::connectedComponentsWithStats(binary_, labels_, stats_, centroids_, 8, CV_32S);
-  best = 0, best_area = 0;
+  best = 0, best_area = 0;  // fine pass
   for (int i = 1; i < n; ++i) {
     const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
     if (a > best_area) best_area = a, best = i;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bioaware::softness {
 
@@ -25,7 +26,7 @@ void Fyd2Simulator::commandStretch(double theta_s) { command_ = theta_s; }
 
 void Fyd2Simulator::physics(double h) {
   const Fyd2Model& m = model_;
-  const double q = 2.0 * M_PI / double(1 << m.encoder_bits);
+  const double q = 2.0 * std::numbers::pi / double(1 << m.encoder_bits);
   const double th1_enc = std::round(truth_.theta1 / q) * q, th2_enc = std::round(truth_.theta2 / q) * q;
   // Board PD on each motor towards +-command, torque limited by the motor's speed-torque line.
   auto torque = [&](double target, double enc, double omega) {
@@ -87,7 +88,7 @@ const Fyd2Reading& Fyd2Simulator::tick() {
   for (int i = 0; i < sub; ++i) physics(h);
   ++ticks_;
   reading_.t = ticks_ * dt();
-  const double q = 2.0 * M_PI / double(1 << model_.encoder_bits);
+  const double q = 2.0 * std::numbers::pi / double(1 << model_.encoder_bits);
   reading_.stretch_measured = 0.5 * (std::round(truth_.theta1 / q) - std::round(truth_.theta2 / q)) * q;
   const int every = std::max(1, int(std::lround(model_.board_rate / model_.load_cell_rate)));
   reading_.force_fresh = !load_cell_silent_ && ticks_ % every == 0;

@@ -11,7 +11,8 @@
 namespace bioaware::softness {
 
 /// A controller runs every `period()` seconds on the latest reading and returns the stretch
-/// angle command theta_s [rad]. Steps never allocate nor throw.
+/// angle command theta_s [rad]. Steps never allocate nor throw. Controllers keep a reference
+/// to the model, which must outlive them.
 class Fyd2Controller {
  public:
   virtual ~Fyd2Controller() = default;

@@ -41,7 +41,7 @@ class Fyd2Simulator {
   /// true area plus 1% noise).
   Fyd2Simulator(const Fyd2Model& model, std::uint64_t seed, bool render_frames = true);
   /// Set-point of the board's position loop, as stretch angle (motor 1 at +theta_s,
-  /// motor 2 at -theta_s, ch. 5.1); `hold` keeps both motors where they are.
+  /// motor 2 at -theta_s, ch. 5.1).
   void commandStretch(double theta_s);
   /// The finger's indentation (kinematic: the subject moves it).
   void setFingerDepth(double depth_m) { finger_depth_ = depth_m; }
@@ -80,7 +80,7 @@ const char* toString(SafetyStatus s);
 /// Sits between a controller and the board: clamps the stretch command to the characterized
 /// range and its rate, relaxes the fabric (stretch_min) when the load cell reaches its range,
 /// holds the motors when the load cell has been silent (or non-finite) for `silent_timeout`. A fault latches
-/// until `reset()`. Never throws, never allocates.
+/// until `reset()`. Never throws, never allocates. `model` must outlive the supervisor.
 class SafetySupervisor {
  public:
   explicit SafetySupervisor(const Fyd2Model& model) : m_(model) {}

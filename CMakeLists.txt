@@ -27,6 +27,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -41,6 +42,7 @@ bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
+bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

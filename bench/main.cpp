@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   registerFyd2Board();
   registerFtsense();
   registerImpedance();
+  registerSoftness();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

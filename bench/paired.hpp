@@ -28,5 +28,6 @@ void registerKinematics();
 void registerFyd2Board();  ///< fyd2_board_bench.cpp
 void registerFtsense();  // bench/ftsense_bench.cpp
 void registerImpedance();  ///< bench/impedance_bench.cpp
+void registerSoftness();  // softness_bench.cpp
 
 }  // namespace bioaware::bench

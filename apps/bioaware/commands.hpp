@@ -18,5 +18,6 @@ void addKinematics(CLI::App& app);
 void addPsychophysics(CLI::App& app);
 void addFtsense(CLI::App& app);
 void addImpedance(CLI::App& app);
+void addSoftness(CLI::App& app);  // cmd_softness.cpp
 
 }  // namespace bioaware::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addPsychophysics(app);
   bioaware::cli::addFtsense(app);
   bioaware::cli::addImpedance(app);
+  bioaware::cli::addSoftness(app);
 
   try {
     app.parse(argc, argv);

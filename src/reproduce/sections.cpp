@@ -9,6 +9,7 @@ const std::vector<Section>& sections() {
       psychophysicsSection(),
       ftsenseSection(),
       impedanceSection(),
+      softnessSection(),
   };
   return all;
 }

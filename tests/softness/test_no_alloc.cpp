@@ -1,0 +1,40 @@
+// The real-time steps (controllers, depth estimator, safety supervisor) allocate nothing:
+// counted by the malloc interposer of tests/alloc_count.cpp (sees new and Eigen alike).
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "alloc_count.hpp"
+#include "bioaware/softness/fyd2_control.hpp"
+
+namespace bioaware::softness {
+namespace {
+
+TEST(RealTime, ControllerAndSafetyStepsDoNotAllocate) {
+  const Fyd2Model m = defaultFyd2Model();
+  ThesisStiffnessController a(m, m.sigma_ref);
+  ThesisFaController b(m, m.xi_specimen1);
+  ImprovedStiffnessController c(m, m.sigma_ref, m.improved_lead, m.improved_trim_gain);
+  ImprovedFaController d(m, m.xi_specimen1, m.improved_lead, m.improved_kappa_gain);
+  SafetySupervisor s(m);
+  Fyd2Reading r;
+  r.stretch_measured = 30.0 * std::numbers::pi / 180.0;
+  double sink = 0.0;
+  const long allocations = bioaware::test::countAllocations([&] {
+    for (int k = 0; k < 2000; ++k) {
+      r.t = k * 1e-3;
+      r.force_fresh = true;
+      r.force = 0.002 * k;
+      r.frame_ready = k % 33 == 0;
+      r.area = 1e-6 * k / 10.0;
+      r.frame_capture_t = r.t - 0.1;
+      sink += a.step(r) + b.step(r) + c.step(r) + d.step(r);
+      sink += s.filter(sink, r, 1e-3);
+    }
+  });
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(sink, 0.0);
+}
+
+}  // namespace
+}  // namespace bioaware::softness

@@ -25,6 +25,8 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
+find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -35,6 +37,7 @@ include(cmake/bioaware_module.cmake)
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 #bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(grasp DEPS bioaware_core NLopt::nlopt Qhull::qhull_r)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

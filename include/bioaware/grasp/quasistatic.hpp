@@ -1,0 +1,52 @@
+// The quasi-static grasp system (2.6) over (δw, δτ, δf, δq, δu) with Ω and U, and its
+// solution δy_i = W_i δw + Q_i δq (2.7) by a complete orthogonal decomposition.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace bioaware::grasp {
+
+/// The linearised grasp at the reference configuration (Table 2.1). Sizes: c contact
+/// components, nq joints. Forces in the palm frame, G's moments about the object centre.
+struct GraspLinearization {
+  Eigen::MatrixXd G;      ///< 6 × c grasp matrix
+  Eigen::MatrixXd J;      ///< c × nq hand Jacobian
+  Eigen::MatrixXd Kc;     ///< c × c contact stiffness (N/m; N·m/rad on soft-finger torsion)
+  Eigen::MatrixXd Omega;  ///< nq × nq, ∂(Jᵀf)/∂q at the preload (zero without preload)
+  Eigen::MatrixXd U;      ///< nq × 6, ∂(Jᵀf)/∂u (zero: contact points fixed on the links)
+  int contacts() const { return static_cast<int>(G.cols()); }
+  int joints() const { return static_cast<int>(J.cols()); }
+};
+
+/// Fills Omega and U with zeros of the right size when empty; checks every size
+/// (InputError naming the matrix with expected and actual sizes).
+void validate(GraspLinearization& grasp);
+
+/// (2.6): A (6+nq+c) × (6+nq+c+nq+6), columns ordered (δw, δτ, δf, δq, δu).
+Eigen::MatrixXd quasiStaticMatrix(const GraspLinearization& grasp);
+
+enum class QuasiStaticStatus {
+  kOk,                    ///< δτ, δf, δu unique functions of δw, δq
+  kObjectUnderconstrained ///< G Kc Gᵀ singular: some object motions meet no contact spring;
+                          ///< the minimum-norm solution is returned and `free_object_motions`
+                          ///< spans the undetermined δu
+};
+const char* toString(QuasiStaticStatus status);
+
+/// (2.7): δy_i = W_i δw + Q_i δq for i = τ, f, u.
+struct QuasiStaticSolution {
+  QuasiStaticStatus status = QuasiStaticStatus::kOk;
+  Eigen::MatrixXd W_tau, Q_tau;  ///< nq × 6, nq × nq
+  Eigen::MatrixXd W_f, Q_f;      ///< c × 6,  c × nq
+  Eigen::MatrixXd W_u, Q_u;      ///< 6 × 6,  6 × nq
+  int rank = 0;                  ///< rank of the dependent block (full: nq + c + 6)
+  Eigen::MatrixXd free_object_motions;  ///< 6 × d, empty when kOk
+};
+
+/// Solves (2.6) for (δτ, δf, δu) as functions of (δw, δq): the dependent block of A is
+/// square; a complete orthogonal decomposition gives its (pseudo-)inverse without forming
+/// (G Kc Gᵀ)⁻¹ explicitly, so an ill-conditioned grasp degrades gracefully.
+QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
+
+}  // namespace bioaware::grasp

@@ -1,0 +1,61 @@
+// Soft synergies (2.10)–(2.18) and adaptive synergies (2.19)–(2.24) acting on a grasp:
+// the joint displacement per synergy input, and the whole response through (2.8).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "bioaware/grasp/quasistatic.hpp"
+
+namespace bioaware::grasp {
+
+enum class SynergyStatus {
+  kOk,
+  kSingular,    ///< a matrix the equation inverts is singular (the reason names it)
+  kImpossible,  ///< no matrix of the requested kind exists (the reason says why)
+};
+const char* toString(SynergyStatus status);
+
+/// δq = dq_per_input · input, with the matrix the equation inverted on the way.
+struct SynergyMap {
+  SynergyStatus status = SynergyStatus::kOk;
+  std::string reason;             ///< empty when kOk
+  Eigen::MatrixXd dq_per_input;   ///< #q × #σ (or #z): Ŝ of (2.25) / R̂ᵀ of (2.31)
+  /// Soft: δε per δσ (2.16), #σ × #σ. Adaptive: δη per δz (2.23), #z × #z. Force-controlled
+  /// forms: its inverse (δσ per δε, δz per δη).
+  Eigen::MatrixXd force_per_position;
+  bool ok() const { return status == SynergyStatus::kOk; }
+};
+
+/// (2.14) position-controlled soft synergies: δq = (Ks + Qτ)⁻¹ Ks S δσ; also (2.16).
+SynergyMap softPositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
+                           const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                           const Eigen::Ref<const Eigen::MatrixXd>& S);
+/// (2.18) force-controlled soft synergies: δq = Ŝ (Sᵀ Qτ Ŝ)⁻¹ δε with Ŝ of (2.14).
+SynergyMap softForceMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
+                        const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                        const Eigen::Ref<const Eigen::MatrixXd>& S);
+/// (2.22) force-controlled adaptive synergies: δq = (Ka + Qτ)⁻¹ Rᵀ δη.
+SynergyMap adaptiveForceMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
+                            const Eigen::Ref<const Eigen::MatrixXd>& Ka,
+                            const Eigen::Ref<const Eigen::MatrixXd>& R);
+/// (2.24) position-controlled adaptive synergies: δq = P (R P)⁻¹ δz, P = (Ka + Qτ)⁻¹ Rᵀ;
+/// force_per_position is (2.23).
+SynergyMap adaptivePositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
+                               const Eigen::Ref<const Eigen::MatrixXd>& Ka,
+                               const Eigen::Ref<const Eigen::MatrixXd>& R);
+
+/// (2.8) evaluated for one δq (and δw): every variation of the grasp.
+struct GraspResponse {
+  Eigen::VectorXd dq, dtau, df, du;
+};
+GraspResponse graspResponse(const QuasiStaticSolution& solution,
+                            const Eigen::Ref<const Eigen::VectorXd>& dq,
+                            const Eigen::Ref<const Eigen::VectorXd>& dw);
+
+/// x = M⁻¹ B by full-pivot LU with a rank test; false (x untouched) when M is singular.
+/// `rank` receives M's numerical rank.
+bool solveRegular(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                  const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& x, int& rank);
+
+}  // namespace bioaware::grasp

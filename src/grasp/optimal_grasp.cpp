@@ -1,0 +1,249 @@
+// The optimal compliant grasp (1.33)–(1.35) with NLopt SLSQP and analytic gradients.
+#include "bioaware/grasp/optimal_grasp.hpp"
+
+#include <nlopt.h>
+
+#include <Eigen/QR>
+#include <cmath>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/grasp/analysis.hpp"
+
+namespace bioaware::grasp {
+
+namespace {
+
+void checkSize(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* name) {
+  if (m.rows() != rows || m.cols() != cols) {
+    throw InputError(name, "expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " +
+                               std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
+  }
+  if (!m.allFinite()) throw InputError(name, "must be finite");
+}
+
+/// Row offset of each contact in f.
+std::vector<int> contactOffsets(const std::vector<Contact>& contacts) {
+  std::vector<int> off;
+  int o = 0;
+  for (const auto& k : contacts) {
+    off.push_back(o);
+    o += contactRows(k.type);
+  }
+  return off;
+}
+
+struct Data {
+  const OptimalGraspProblem* p;
+  Eigen::MatrixXd basis;
+};
+
+double costThunk(unsigned n, const double* x, double* grad, void* data) {
+  const auto* d = static_cast<const Data*>(data);
+  const Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x, n);
+  Eigen::VectorXd g;
+  const double v = optimalGraspCost(*d->p, xv, grad ? &g : nullptr);
+  if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
+  return v;
+}
+
+void copyJacobian(const Eigen::MatrixXd& jac, double* grad) {
+  // NLopt wants grad[i*n + j] = ∂c_i/∂x_j (row-major).
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(grad, jac.rows(), jac.cols()) = jac;
+}
+
+void equalityThunk(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  const auto* d = static_cast<const Data*>(data);
+  Eigen::MatrixXd jac;
+  const Eigen::VectorXd r =
+      optimalGraspEqualities(*d->p, d->basis, Eigen::Map<const Eigen::VectorXd>(x, n), grad ? &jac : nullptr);
+  Eigen::Map<Eigen::VectorXd>(result, m) = r;
+  if (grad) copyJacobian(jac, grad);
+}
+
+void inequalityThunk(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  const auto* d = static_cast<const Data*>(data);
+  Eigen::MatrixXd jac;
+  const Eigen::VectorXd r = optimalGraspInequalities(*d->p, Eigen::Map<const Eigen::VectorXd>(x, n), grad ? &jac : nullptr);
+  Eigen::Map<Eigen::VectorXd>(result, m) = r;
+  if (grad) copyJacobian(jac, grad);
+}
+
+}  // namespace
+
+double optimalGraspCost(const OptimalGraspProblem& p, const Eigen::VectorXd& x, Eigen::VectorXd* grad) {
+  const Eigen::Index n = p.q_t.size();
+  const Eigen::VectorXd tau = p.Ktau * (x.tail(n) - x.head(n));  // (1.29)
+  if (grad) {
+    const Eigen::VectorXd g = 2.0 * p.Ktau.transpose() * tau;
+    grad->resize(2 * n);
+    *grad << -g, g;
+  }
+  return tau.squaredNorm();  // (1.33) squared
+}
+
+Eigen::VectorXd optimalGraspEqualities(const OptimalGraspProblem& p, const Eigen::MatrixXd& basis,
+                                       const Eigen::VectorXd& x, Eigen::MatrixXd* jac) {
+  const Eigen::Index n = p.q_t.size(), r = basis.cols();
+  const Eigen::MatrixXd A = p.Kf * p.J;  // f = A (q − q_t)  (1.28)
+  const Eigen::VectorXd dq = x.head(n) - p.q_t;
+  const Eigen::VectorXd f = A * dq;
+  Eigen::VectorXd out(r + n);
+  out.head(r) = basis.transpose() * (p.G * f + p.external_wrench);                  // (1.34) first row, with w_e
+  out.tail(n) = p.Ktau * (x.tail(n) - x.head(n)) - p.J.transpose() * f;            // (1.34) second row
+  if (jac) {
+    jac->setZero(r + n, 2 * n);
+    jac->block(0, 0, r, n) = basis.transpose() * p.G * A;
+    jac->block(r, 0, n, n) = -p.Ktau - p.J.transpose() * A;
+    jac->block(r, n, n, n) = p.Ktau;
+  }
+  return out;
+}
+
+Eigen::VectorXd optimalGraspInequalities(const OptimalGraspProblem& p, const Eigen::VectorXd& x, Eigen::MatrixXd* jac) {
+  const Eigen::Index n = p.q_t.size();
+  const Eigen::MatrixXd A = p.Kf * p.J;
+  const Eigen::VectorXd f = A * (x.head(n) - p.q_t);
+  const auto off = contactOffsets(p.contacts);
+  int rows = 0;
+  for (const auto& k : p.contacts) rows += k.type == ContactType::kFrictionless ? 1 : 2;
+  Eigen::VectorXd out(rows);
+  if (jac) jac->setZero(rows, 2 * n);
+  int row = 0;
+  const double mu2 = p.mu * p.mu;
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    const Contact& k = p.contacts[i];
+    const int o = off[i];
+    if (k.type == ContactType::kFrictionless) {
+      out(row) = p.min_normal_force_N - f(o);  // f_n ≥ f_min
+      if (jac) jac->block(row, 0, 1, n) = -A.row(o);
+      ++row;
+      continue;
+    }
+    const Eigen::Vector3d nrm = k.normal.normalized();
+    const Eigen::Vector3d fi = f.segment<3>(o);
+    const double fn = nrm.dot(fi);
+    const auto Ai = A.middleRows(o, 3);
+    out(row) = fi.squaredNorm() - (1.0 + mu2) * fn * fn;  // (1.35) ‖f_t‖² − μ² f_n²
+    out(row + 1) = p.min_normal_force_N - fn;             // (1.35) −f_n ≤ 0, raised to f_min
+    if (jac) {
+      jac->block(row, 0, 1, n) = 2.0 * (fi.transpose() * Ai) - 2.0 * (1.0 + mu2) * fn * (nrm.transpose() * Ai);
+      jac->block(row + 1, 0, 1, n) = -(nrm.transpose() * Ai);
+    }
+    row += 2;
+  }
+  return out;
+}
+
+OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const OptimalGraspOptions& options) {
+  const Eigen::Index n = p.q_t.size();
+  const Eigen::Index c = contactComponents(p.contacts);
+  if (p.contacts.empty()) throw InputError("contacts", "at least one contact is needed");
+  checkSize(p.G, 6, c, "G");
+  checkSize(p.J, c, n, "J");
+  checkSize(p.Kf, c, c, "Kf");
+  checkSize(p.Ktau, n, n, "Ktau");
+  if (!p.q_t.allFinite()) throw InputError("q_t", "must be finite");
+  if (!(p.mu >= 0) || !std::isfinite(p.mu)) throw InputError("mu", "must be >= 0, got " + showValue(p.mu));
+  if (!(p.min_normal_force_N >= 0) || !std::isfinite(p.min_normal_force_N)) {
+    throw InputError("min_normal_force_N", "must be >= 0, got " + showValue(p.min_normal_force_N));
+  }
+  if (!p.external_wrench.allFinite()) throw InputError("external_wrench", "must be finite");
+
+  OptimalGraspResult res;
+  res.solver_status = "not_run";
+  const Eigen::MatrixXd A = p.Kf * p.J;
+  const Eigen::MatrixXd GA = p.G * A;
+  Data data{&p, rangeBasis(GA)};
+  // The balance is solvable only if w_e lies in range(G Kf J).
+  const Eigen::VectorXd w = p.external_wrench;
+  const Eigen::VectorXd w_out = w - data.basis * (data.basis.transpose() * w);
+  if (w_out.norm() > options.constraint_tolerance * std::max(1.0, w.norm())) {
+    res.reason = "the external wrench has a component of " + showValue(w_out.norm()) +
+                 " outside the wrenches the contacts can apply (range of G Kf J): no balance exists";
+    res.q = p.q_t;
+    res.q_r = p.q_t;
+    res.f = Eigen::VectorXd::Zero(c);
+    res.tau = Eigen::VectorXd::Zero(n);
+    res.max_violation = w_out.norm();
+    return res;
+  }
+
+  // Start: balance the wrench with every normal force at f_min + 1 N (least squares).
+  const auto off = contactOffsets(p.contacts);
+  Eigen::MatrixXd Nrows = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p.contacts.size()), c);
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    const Contact& k = p.contacts[i];
+    if (k.type == ContactType::kFrictionless) {
+      Nrows(static_cast<Eigen::Index>(i), off[i]) = 1.0;
+    } else {
+      Nrows.block(static_cast<Eigen::Index>(i), off[i], 1, 3) = k.normal.normalized().transpose();
+    }
+  }
+  Eigen::MatrixXd M(6 + Nrows.rows(), n);
+  M << GA, Nrows * A;
+  Eigen::VectorXd rhs(6 + Nrows.rows());
+  rhs << -w, Eigen::VectorXd::Constant(Nrows.rows(), p.min_normal_force_N + 1.0);
+  const Eigen::VectorXd dq0 = M.completeOrthogonalDecomposition().solve(rhs);
+  Eigen::VectorXd x(2 * n);
+  x.head(n) = p.q_t + dq0;
+  x.tail(n) = x.head(n) + p.Ktau.colPivHouseholderQr().solve(p.J.transpose() * (A * dq0));
+
+  const unsigned neq = static_cast<unsigned>(data.basis.cols() + n);
+  const Eigen::VectorXd ineq0 = optimalGraspInequalities(p, x, nullptr);
+  const unsigned nineq = static_cast<unsigned>(ineq0.size());
+  nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(2 * n));
+  nlopt_set_min_objective(opt, costThunk, &data);
+  const std::vector<double> tol_eq(neq, options.constraint_tolerance * 0.1);
+  const std::vector<double> tol_in(nineq, options.constraint_tolerance * 0.1);
+  nlopt_add_equality_mconstraint(opt, neq, equalityThunk, &data, tol_eq.data());
+  nlopt_add_inequality_mconstraint(opt, nineq, inequalityThunk, &data, tol_in.data());
+  nlopt_set_xtol_rel(opt, options.xtol_rel);
+  nlopt_set_ftol_rel(opt, 1e-14);
+  nlopt_set_maxeval(opt, options.max_evaluations);
+  double minf = 0;
+  const nlopt_result code = nlopt_optimize(opt, x.data(), &minf);
+  res.evaluations = nlopt_get_numevals(opt);
+  nlopt_destroy(opt);
+  res.solver_status = nlopt_result_to_string(code);
+
+  res.q = x.head(n);
+  res.q_r = x.tail(n);
+  res.f = A * (res.q - p.q_t);
+  res.tau = p.Ktau * (res.q_r - res.q);
+  res.cost = res.tau.norm();
+  const Eigen::VectorXd eq = optimalGraspEqualities(p, data.basis, x, nullptr);
+  const Eigen::VectorXd in = optimalGraspInequalities(p, x, nullptr);
+  // Report the balance unprojected (6 rows) so every component is visible.
+  const Eigen::VectorXd balance = p.G * res.f + w;
+  for (int i = 0; i < 6; ++i) res.residuals.push_back({"balance[" + std::to_string(i) + "]", balance(i), true});
+  for (Eigen::Index i = 0; i < n; ++i) {
+    res.residuals.push_back({"torque[" + std::to_string(i) + "]", eq(data.basis.cols() + i), true});
+  }
+  int row = 0;
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    if (p.contacts[i].type != ContactType::kFrictionless) {
+      // Report the cone as printed in (1.35): ‖f_t‖ − μ f_n.
+      const Eigen::Vector3d nrm = p.contacts[i].normal.normalized();
+      const Eigen::Vector3d fi = res.f.segment<3>(off[i]);
+      const double fn = nrm.dot(fi);
+      res.residuals.push_back({"cone[" + std::to_string(i) + "]", (fi - fn * nrm).norm() - p.mu * fn, false});
+      ++row;
+    }
+    res.residuals.push_back({"normal[" + std::to_string(i) + "]", in(row), false});
+    ++row;
+  }
+  double viol = 0;
+  for (const auto& r : res.residuals) viol = std::max(viol, r.equality ? std::abs(r.value) : std::max(0.0, r.value));
+  res.max_violation = viol;
+  const double scale = std::max({1.0, w.norm(), p.min_normal_force_N});
+  // ROUNDOFF_LIMITED: SLSQP stopped at the optimum to working precision; the residuals decide.
+  const bool converged = code > 0 || code == NLOPT_ROUNDOFF_LIMITED;
+  res.feasible = converged && viol <= options.constraint_tolerance * scale * 100;
+  if (!res.feasible) {
+    res.reason = converged ? "the solver stopped with a constraint violated by " + showValue(viol)
+                          : std::string("the solver failed: ") + res.solver_status;
+  }
+  return res;
+}
+
+}  // namespace bioaware::grasp

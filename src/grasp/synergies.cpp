@@ -1,0 +1,124 @@
+// Soft (2.14)–(2.18) and adaptive (2.22)–(2.24) synergy control of a grasp.
+#include "bioaware/grasp/synergies.hpp"
+
+#include <Eigen/LU>
+
+#include "bioaware/core/error.hpp"
+
+namespace bioaware::grasp {
+
+namespace {
+void checkShapes(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& K,
+                 Eigen::Index synergy_rows, Eigen::Index synergy_q, const char* kname, const char* sname) {
+  const Eigen::Index nq = Q_tau.rows();
+  if (Q_tau.cols() != nq) throw InputError("Q_tau", "must be square");
+  if (K.rows() != nq || K.cols() != nq) {
+    throw InputError(kname, "expected " + std::to_string(nq) + "x" + std::to_string(nq) + ", got " +
+                                std::to_string(K.rows()) + "x" + std::to_string(K.cols()));
+  }
+  if (synergy_q != nq) {
+    throw InputError(sname, "must have " + std::to_string(nq) + " joint entries per synergy, got " +
+                                std::to_string(synergy_q) + " (" + std::to_string(synergy_rows) +
+                                " synergies)");
+  }
+}
+
+SynergyMap singular(const std::string& equation, const std::string& matrix, int rank, Eigen::Index n) {
+  SynergyMap m;
+  m.status = SynergyStatus::kSingular;
+  m.reason = equation + ": " + matrix + " is singular (rank " + std::to_string(rank) + " of " +
+             std::to_string(n) + ")";
+  return m;
+}
+}  // namespace
+
+const char* toString(SynergyStatus status) {
+  switch (status) {
+    case SynergyStatus::kOk: return "ok";
+    case SynergyStatus::kSingular: return "singular";
+    case SynergyStatus::kImpossible: return "impossible";
+  }
+  return "?";
+}
+
+bool solveRegular(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
+                  Eigen::MatrixXd& x, int& rank) {
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  lu.setThreshold(1e-11);
+  rank = static_cast<int>(lu.rank());
+  if (!lu.isInvertible()) return false;
+  x = lu.solve(B);
+  return true;
+}
+
+SynergyMap softPositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                           const Eigen::Ref<const Eigen::MatrixXd>& S) {
+  checkShapes(Q_tau, Ks, S.cols(), S.rows(), "Ks", "S");
+  SynergyMap m;
+  int rank = 0;
+  if (!solveRegular(Ks + Q_tau, Ks * S, m.dq_per_input, rank)) {  // (2.14)
+    return singular("(2.14)", "Ks + Q_tau", rank, Q_tau.rows());
+  }
+  m.force_per_position = S.transpose() * Q_tau * m.dq_per_input;  // (2.16)
+  return m;
+}
+
+SynergyMap softForceMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                        const Eigen::Ref<const Eigen::MatrixXd>& S) {
+  SynergyMap pos = softPositionMap(Q_tau, Ks, S);
+  if (!pos.ok()) return pos;
+  SynergyMap m;
+  int rank = 0;
+  Eigen::MatrixXd sigma_per_eps;  // (2.17)
+  const Eigen::Index ns = S.cols();
+  if (!solveRegular(pos.force_per_position, Eigen::MatrixXd::Identity(ns, ns), sigma_per_eps, rank)) {
+    SynergyMap bad = singular("(2.17)", "S^T Q_tau (Ks + Q_tau)^-1 Ks S", rank, ns);
+    bad.reason += ": these synergies meet no contact stiffness, so a synergy force does not fix their position";
+    return bad;
+  }
+  m.dq_per_input = pos.dq_per_input * sigma_per_eps;  // (2.18)
+  m.force_per_position = sigma_per_eps;
+  return m;
+}
+
+SynergyMap adaptiveForceMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ka,
+                            const Eigen::Ref<const Eigen::MatrixXd>& R) {
+  checkShapes(Q_tau, Ka, R.rows(), R.cols(), "Ka", "R");
+  SynergyMap m;
+  int rank = 0;
+  if (!solveRegular(Ka + Q_tau, R.transpose(), m.dq_per_input, rank)) {  // (2.22)
+    return singular("(2.22)", "Ka + Q_tau", rank, Q_tau.rows());
+  }
+  const Eigen::MatrixXd z_per_eta = R * m.dq_per_input;  // (2.19) with (2.22)
+  Eigen::MatrixXd eta_per_z;
+  if (!solveRegular(z_per_eta, Eigen::MatrixXd::Identity(R.rows(), R.rows()), eta_per_z, rank)) {
+    return singular("(2.23)", "R (Ka + Q_tau)^-1 R^T", rank, R.rows());
+  }
+  m.force_per_position = z_per_eta;  // δz per δη
+  return m;
+}
+
+SynergyMap adaptivePositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
+                               const Eigen::Ref<const Eigen::MatrixXd>& Ka,
+                               const Eigen::Ref<const Eigen::MatrixXd>& R) {
+  SynergyMap force = adaptiveForceMap(Q_tau, Ka, R);
+  if (!force.ok()) return force;
+  SynergyMap m;
+  int rank = 0;
+  const Eigen::Index nz = R.rows();
+  solveRegular(force.force_per_position, Eigen::MatrixXd::Identity(nz, nz), m.force_per_position, rank);  // (2.23)
+  m.dq_per_input = force.dq_per_input * m.force_per_position;  // (2.24)
+  return m;
+}
+
+GraspResponse graspResponse(const QuasiStaticSolution& s, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                            const Eigen::Ref<const Eigen::VectorXd>& dw) {
+  GraspResponse r;
+  r.dq = dq;
+  r.dtau = s.Q_tau * dq + s.W_tau * dw;  // (2.7)
+  r.df = s.Q_f * dq + s.W_f * dw;
+  r.du = s.Q_u * dq + s.W_u * dw;
+  return r;
+}
+
+}  // namespace bioaware::grasp

@@ -4,6 +4,7 @@
 #include <nlopt.h>
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 
 #include "bioaware/core/error.hpp"
@@ -32,18 +33,27 @@ std::vector<int> contactOffsets(const std::vector<Contact>& contacts) {
   return off;
 }
 
+/// SLSQP works on ξ = (x − x0) / step with every function divided by its typical size:
+/// the physical x (rad) and the forces (N) differ by orders of magnitude otherwise.
 struct Data {
   const OptimalGraspProblem* p;
   Eigen::MatrixXd basis;
+  Eigen::VectorXd x0;        ///< (q_t, q_t)
+  double step = 1;           ///< rad per unit of ξ
+  double cost_scale = 1;     ///< divides ‖τ‖²
+  Eigen::VectorXd eq_scale;  ///< divides each equality
+  Eigen::VectorXd in_scale;  ///< divides each inequality
+  Eigen::VectorXd physical(const double* xi, unsigned n) const {
+    return x0 + step * Eigen::Map<const Eigen::VectorXd>(xi, n);
+  }
 };
 
-double costThunk(unsigned n, const double* x, double* grad, void* data) {
+double costThunk(unsigned n, const double* xi, double* grad, void* data) {
   const auto* d = static_cast<const Data*>(data);
-  const Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x, n);
   Eigen::VectorXd g;
-  const double v = optimalGraspCost(*d->p, xv, grad ? &g : nullptr);
-  if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
-  return v;
+  const double v = optimalGraspCost(*d->p, d->physical(xi, n), grad ? &g : nullptr);
+  if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g * (d->step / d->cost_scale);
+  return v / d->cost_scale;
 }
 
 void copyJacobian(const Eigen::MatrixXd& jac, double* grad) {
@@ -51,21 +61,20 @@ void copyJacobian(const Eigen::MatrixXd& jac, double* grad) {
   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(grad, jac.rows(), jac.cols()) = jac;
 }
 
-void equalityThunk(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+void equalityThunk(unsigned m, double* result, unsigned n, const double* xi, double* grad, void* data) {
   const auto* d = static_cast<const Data*>(data);
   Eigen::MatrixXd jac;
-  const Eigen::VectorXd r =
-      optimalGraspEqualities(*d->p, d->basis, Eigen::Map<const Eigen::VectorXd>(x, n), grad ? &jac : nullptr);
-  Eigen::Map<Eigen::VectorXd>(result, m) = r;
-  if (grad) copyJacobian(jac, grad);
+  const Eigen::VectorXd r = optimalGraspEqualities(*d->p, d->basis, d->physical(xi, n), grad ? &jac : nullptr);
+  Eigen::Map<Eigen::VectorXd>(result, m) = r.cwiseQuotient(d->eq_scale);
+  if (grad) copyJacobian(d->eq_scale.cwiseInverse().asDiagonal() * jac * d->step, grad);
 }
 
-void inequalityThunk(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+void inequalityThunk(unsigned m, double* result, unsigned n, const double* xi, double* grad, void* data) {
   const auto* d = static_cast<const Data*>(data);
   Eigen::MatrixXd jac;
-  const Eigen::VectorXd r = optimalGraspInequalities(*d->p, Eigen::Map<const Eigen::VectorXd>(x, n), grad ? &jac : nullptr);
-  Eigen::Map<Eigen::VectorXd>(result, m) = r;
-  if (grad) copyJacobian(jac, grad);
+  const Eigen::VectorXd r = optimalGraspInequalities(*d->p, d->physical(xi, n), grad ? &jac : nullptr);
+  Eigen::Map<Eigen::VectorXd>(result, m) = r.cwiseQuotient(d->in_scale);
+  if (grad) copyJacobian(d->in_scale.cwiseInverse().asDiagonal() * jac * d->step, grad);
 }
 
 }  // namespace
@@ -153,7 +162,9 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   res.solver_status = "not_run";
   const Eigen::MatrixXd A = p.Kf * p.J;
   const Eigen::MatrixXd GA = p.G * A;
-  Data data{&p, rangeBasis(GA)};
+  Data data;
+  data.p = &p;
+  data.basis = rangeBasis(GA);
   // The balance is solvable only if w_e lies in range(G Kf J).
   const Eigen::VectorXd w = p.external_wrench;
   const Eigen::VectorXd w_out = w - data.basis * (data.basis.transpose() * w);
@@ -191,6 +202,21 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   const unsigned neq = static_cast<unsigned>(data.basis.cols() + n);
   const Eigen::VectorXd ineq0 = optimalGraspInequalities(p, x, nullptr);
   const unsigned nineq = static_cast<unsigned>(ineq0.size());
+  // Typical sizes: a force F (N), the joint step that makes it, the torque ‖J‖ F.
+  const double F = std::max({1.0, w.norm(), p.min_normal_force_N});
+  const double Jn = std::max(p.J.norm(), 1e-12);
+  data.x0.resize(2 * n);
+  data.x0 << p.q_t, p.q_t;
+  data.step = F / std::max(A.norm(), 1e-12);
+  data.cost_scale = (Jn * F) * (Jn * F);
+  data.eq_scale.resize(neq);
+  data.eq_scale << Eigen::VectorXd::Constant(data.basis.cols(), F), Eigen::VectorXd::Constant(n, Jn * F);
+  data.in_scale.resize(nineq);
+  for (unsigned i = 0, row = 0; i < p.contacts.size(); ++i) {
+    if (p.contacts[i].type != ContactType::kFrictionless) data.in_scale(row++) = F * F;
+    data.in_scale(row++) = F;
+  }
+  Eigen::VectorXd xi = (x - data.x0) / data.step;
   nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(2 * n));
   nlopt_set_min_objective(opt, costThunk, &data);
   const std::vector<double> tol_eq(neq, options.constraint_tolerance * 0.1);
@@ -198,10 +224,11 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   nlopt_add_equality_mconstraint(opt, neq, equalityThunk, &data, tol_eq.data());
   nlopt_add_inequality_mconstraint(opt, nineq, inequalityThunk, &data, tol_in.data());
   nlopt_set_xtol_rel(opt, options.xtol_rel);
-  nlopt_set_ftol_rel(opt, 1e-14);
+  nlopt_set_ftol_rel(opt, 1e-15);
   nlopt_set_maxeval(opt, options.max_evaluations);
   double minf = 0;
-  const nlopt_result code = nlopt_optimize(opt, x.data(), &minf);
+  const nlopt_result code = nlopt_optimize(opt, xi.data(), &minf);
+  x = data.physical(xi.data(), static_cast<unsigned>(2 * n));
   res.evaluations = nlopt_get_numevals(opt);
   nlopt_destroy(opt);
   res.solver_status = nlopt_result_to_string(code);

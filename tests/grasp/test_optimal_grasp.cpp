@@ -74,7 +74,7 @@ TEST(OptimalGrasp, TwoFingerSphereByHand) {
     const double fn = std::max(W / (2 * mu), fmin);
     Eigen::VectorXd f(6);
     f << fn, 0, W / 2, -fn, 0, W / 2;
-    EXPECT_TRUE(matricesNear(r.f, f, 1e-5 * (1 + fn))) << "W " << W << " mu " << mu << " fmin " << fmin;
+    EXPECT_TRUE(matricesNear(r.f, f, 1e-5 * (1 + fn))) << "W " << W << " mu " << mu << " fmin " << fmin << " " << r.solver_status << " evals " << r.evaluations;
     EXPECT_NEAR(r.cost, f.norm(), 1e-5);
     EXPECT_TRUE(matricesNear(r.tau, p.J.transpose() * r.f, 1e-6));
     EXPECT_TRUE(matricesNear(r.q - p.q_t, r.f / 3000.0, 1e-9));  // (1.28) with J = I

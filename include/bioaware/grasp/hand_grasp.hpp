@@ -1,0 +1,55 @@
+// A grasp by a hand model (kinematics module): contacts attached to finger links, their
+// Jacobians J̃ from the FK frames, G and J at a configuration, and Ω under a preload.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bioaware/grasp/contact.hpp"
+#include "bioaware/kinematics/hand_model.hpp"
+
+namespace bioaware::grasp {
+
+/// Where a contact is: a finger, a link of it and optionally a point and normal.
+struct ContactSpec {
+  std::string finger;
+  ContactType type = ContactType::kHardFinger;
+  int link = -1;  ///< 1..n: the link after joint `link`; −1: the last link (fingertip)
+  std::optional<Eigen::Vector3d> point_m;  ///< palm frame at q; default: the link frame's origin
+                                           ///< (for the tip link, the fingertip)
+  std::optional<Eigen::Vector3d> normal;   ///< palm frame, into the object; default: towards
+                                           ///< the object centre
+};
+
+/// The contacts at the reference configuration q̄, each attached to its link.
+struct HandGrasp {
+  std::vector<Contact> contacts;        ///< palm frame at q̄
+  std::vector<int> finger, link;        ///< per contact: finger index, link 1..n
+  std::vector<Eigen::Vector3d> p_link;  ///< contact point in its link frame
+  Eigen::Vector3d object_center = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd G;        ///< 6 × c
+  Eigen::MatrixXd J_tilde;  ///< 6k × nq
+  Eigen::MatrixXd J;        ///< c × nq
+};
+
+/// Builds the grasp at hand joints q (nq). InputError names `field` + "[i]..." for an
+/// unknown finger, a link out of range or a zero normal; "q_joints_rad" for a wrong size.
+HandGrasp buildHandGrasp(const kinematics::HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const std::vector<ContactSpec>& specs, const std::optional<Eigen::Vector3d>& object_center,
+                         const std::string& field = "contacts");
+
+/// J̃ (6k × nq) at joints q with the contact points fixed on their links: for a point p on
+/// link k, column j ≤ k is [z_{j−1} × (p − o_{j−1}); z_{j−1}] in the palm frame.
+Eigen::MatrixXd contactJacobians(const kinematics::HandModel& model, const HandGrasp& grasp,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q);
+/// Contact points (3 × k, palm frame) at joints q, fixed on their links.
+Eigen::MatrixXd contactPoints(const kinematics::HandModel& model, const HandGrasp& grasp,
+                              const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Ω = ∂(J(q)ᵀ f̄)/∂q at q (nq × nq) for the preload f̄ (c), by central differences of the
+/// analytic J (H kept at q̄): the geometric stiffness (2.4) that matters under preload.
+Eigen::MatrixXd preloadOmega(const kinematics::HandModel& model, const HandGrasp& grasp,
+                             const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& preload);
+
+}  // namespace bioaware::grasp

@@ -15,5 +15,6 @@ void emit(const Json& result, bool json);
 
 void addReproduce(CLI::App& app);
 void addKinematics(CLI::App& app);
+void addGrasp(CLI::App& app);
 
 }  // namespace bioaware::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 
   bioaware::cli::addReproduce(app);
   bioaware::cli::addKinematics(app);
+  bioaware::cli::addGrasp(app);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@ namespace bioaware::reproduce {
 const std::vector<Section>& sections() {
   static const std::vector<Section> all = {
       kinematicsSection(),
+      graspSection(),
   };
   return all;
 }

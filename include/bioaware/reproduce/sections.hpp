@@ -6,6 +6,7 @@
 namespace bioaware::reproduce {
 
 Section kinematicsSection();
+Section graspSection();
 
 
 }  // namespace bioaware::reproduce

@@ -1,0 +1,249 @@
+// `reproduce grasp`: the optimal compliant ball grasp of ch. 1.5.2 (thumb and index at the
+// q_t of (1.36)), a five-fingertip soft-synergy grasp of THE First Hand (2.6)–(2.18), and
+// the maps between soft and adaptive synergies (2.25)–(2.34) on it.
+#include "bioaware/grasp/analysis.hpp"
+#include "bioaware/grasp/ferrari_canny.hpp"
+#include "bioaware/grasp/hand_grasp.hpp"
+#include "bioaware/grasp/optimal_grasp.hpp"
+#include "bioaware/grasp/synergy_maps.hpp"
+#include "bioaware/kinematics/hand_model.hpp"
+#include "bioaware/reproduce/sections.hpp"
+
+#ifndef BIOAWARE_SOURCE_DIR
+#define BIOAWARE_SOURCE_DIR "."
+#endif
+
+namespace bioaware::reproduce {
+namespace {
+
+using namespace grasp;
+namespace kin = bioaware::kinematics;
+
+/// The ball grasp of ch. 1.5.2 at q_t (1.36): thumb and index fingertips, hard fingers.
+OptimalGraspProblem ballProblem(const kin::HandModel& hand, double Kf_N_per_m, double weight_N, double fmin_N,
+                                HandGrasp& hg, std::vector<int>& joints) {
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(hand.nu);
+  const kin::Finger& thumb = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("thumb"))];
+  const kin::Finger& index = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("index"))];
+  sigma.segment(thumb.dof_offset, 4) << 0.1164, 1.0472, 1.5708, 1.2392;  // (1.36)
+  sigma.segment(index.dof_offset, 3) << 0, 0, 0.9599;
+  const Eigen::VectorXd q = hand.jointsFromDofs(sigma);
+  hg = buildHandGrasp(hand, q, {ContactSpec{"thumb"}, ContactSpec{"index"}}, std::nullopt);
+  joints.clear();
+  for (const kin::Finger* f : {&thumb, &index})
+    for (int j = 0; j < f->joints(); ++j) joints.push_back(f->joint_offset + j);
+  OptimalGraspProblem p;
+  p.contacts = hg.contacts;
+  p.G = hg.G;
+  const int n = static_cast<int>(joints.size());
+  p.J.resize(hg.J.rows(), n);
+  p.q_t.resize(n);
+  for (int k = 0; k < n; ++k) {
+    p.J.col(k) = hg.J.col(joints[static_cast<std::size_t>(k)]);
+    p.q_t(k) = q(joints[static_cast<std::size_t>(k)]);
+  }
+  p.Kf = Kf_N_per_m * Eigen::MatrixXd::Identity(hg.J.rows(), hg.J.rows());
+  p.Ktau = 300.0 * Eigen::MatrixXd::Identity(n, n);  // Kτ = 300 N·m/rad (ch. 1.5.2)
+  p.mu = 1.5;                                        // μ = 1.5 (ch. 1.5.2)
+  p.external_wrench(2) = -weight_N;                  // weight along −z of the palm frame
+  p.min_normal_force_N = fmin_N;
+  return p;
+}
+
+Json ballGrasp(Context& ctx, const kin::HandModel& hand) {
+  HandGrasp hg;
+  std::vector<int> joints;
+  // Kf as printed (3 N/m) and as 3 N/mm; a 100 g ball (0.981 N) and f_n ≥ 0.5 N.
+  Json out = Json::object();
+  for (const double Kf : {3.0, 3000.0}) {
+    const OptimalGraspProblem p = ballProblem(hand, Kf, 0.981, 0.5, hg, joints);
+    const OptimalGraspResult r = solveOptimalGrasp(p);
+    const std::string key = Kf == 3.0 ? "Kf_3_N_per_m" : "Kf_3000_N_per_m";
+    out[key] = {{"feasible", r.feasible},
+                {"solver_status", r.solver_status},
+                {"cost_Nm", r.cost},
+                {"f_N", toJson(r.f)},
+                {"max_abs_q_minus_q_t_rad", (r.q - p.q_t).cwiseAbs().maxCoeff()},
+                {"max_violation", r.max_violation},
+                {"evaluations", r.evaluations}};
+    if (Kf == 3000.0) {
+      ctx.addFigure({"sec1.5.2-ball-cost", "ball grasp (thumb+index, q_t of (1.36), 0.981 N, f_n >= 0.5 N): optimal ||tau||",
+                     std::nullopt, r.cost, "N·m", "lower"});
+      ctx.addFigure({"sec1.5.2-ball-violation", "ball grasp: largest constraint residual of (1.34)-(1.35)", std::nullopt,
+                     r.max_violation, "N", "lower"});
+    } else {
+      ctx.addFigure({"sec1.5.2-ball-deflection-printedKf",
+                     "ball grasp with Kf = 3 N/m as printed: largest |q - q_t| (a linearisation far outside its range)",
+                     std::nullopt, (r.q - p.q_t).cwiseAbs().maxCoeff(), "rad", "lower"});
+    }
+  }
+  // The trivial optimum of the problem as printed (no weight, no minimum normal force).
+  const OptimalGraspResult trivial = solveOptimalGrasp(ballProblem(hand, 3000.0, 0.0, 0.0, hg, joints));
+  out["as_printed_cost_Nm"] = trivial.cost;
+  // Sweep the weight: cost and normal forces.
+  Plot plot;
+  plot.file = "grasp_ball_weight_sweep.png";
+  plot.title = "Optimal compliant ball grasp (1.33)-(1.35) vs object weight";
+  plot.xlabel = "object weight (N)";
+  plot.ylabel = "N·m or N";
+  plot.caption = "Thumb and index at q_t of (1.36), mu = 1.5, Ktau = 300 N·m/rad, Kf = 3000 N/m, f_n >= 0.5 N.";
+  Plot::Series cost{"optimal ||tau|| (N·m)", {}, {}, "-"}, fn_thumb{"thumb f_n (N)", {}, {}, "--"},
+      fn_index{"index f_n (N)", {}, {}, ":"};
+  const int steps = ctx.quick() ? 6 : 21;
+  Json sweep = Json::array();
+  for (int i = 0; i < steps; ++i) {
+    const double W = 2.0 * i / (steps - 1);
+    const OptimalGraspProblem p = ballProblem(hand, 3000.0, W, 0.5, hg, joints);
+    const OptimalGraspResult r = solveOptimalGrasp(p);
+    cost.x.push_back(W);
+    cost.y.push_back(r.cost);
+    fn_thumb.x.push_back(W);
+    fn_thumb.y.push_back(p.contacts[0].normal.dot(r.f.segment<3>(0)));
+    fn_index.x.push_back(W);
+    fn_index.y.push_back(p.contacts[1].normal.dot(r.f.segment<3>(3)));
+    sweep.push_back({{"weight_N", W}, {"cost_Nm", r.cost}, {"feasible", r.feasible}});
+  }
+  plot.series = {cost, fn_thumb, fn_index};
+  ctx.addPlot(plot);
+  out["weight_sweep"] = sweep;
+  return out;
+}
+
+/// Five fingertips around a ~60 mm object: a power-grasp-like pose of THE First Hand.
+HandGrasp fiveFingertipGrasp(const kin::HandModel& hand, Eigen::VectorXd& q) {
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(hand.nu);
+  const auto set = [&](const char* name, std::initializer_list<double> v) {
+    const kin::Finger& f = hand.fingers[static_cast<std::size_t>(hand.fingerIndex(name))];
+    int k = 0;
+    for (double x : v) sigma(f.dof_offset + k++) = x;
+  };
+  set("thumb", {0.3, 1.0, 0.9, 0.6});
+  set("index", {0.05, 0.9, 0.7});
+  set("medium", {0.9, 0.7});
+  set("ring", {-0.05, 0.9, 0.7});
+  set("little", {0.1, -0.1, 0.9, 0.7});
+  q = hand.jointsFromDofs(sigma);
+  std::vector<ContactSpec> specs;
+  for (const char* f : {"thumb", "index", "medium", "ring", "little"}) specs.push_back(ContactSpec{f});
+  return buildHandGrasp(hand, q, specs, std::nullopt);
+}
+
+Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
+  Eigen::VectorXd q;
+  const HandGrasp hg = fiveFingertipGrasp(hand, q);
+  const int nq = hand.nq, c = static_cast<int>(hg.G.cols());
+  GraspLinearization g;
+  g.G = hg.G;
+  g.J = hg.J;
+  g.Kc = 1000.0 * Eigen::MatrixXd::Identity(c, c);
+  // A 1 N squeeze at every contact along its normal (an internal preload) gives Ω.
+  Eigen::VectorXd preload(c);
+  for (int i = 0; i < 5; ++i) preload.segment<3>(3 * i) = hg.contacts[static_cast<std::size_t>(i)].normal;
+  const Eigen::VectorXd squeeze = internalForcesBasis(g.G) * (internalForcesBasis(g.G).transpose() * preload);
+  g.Omega = preloadOmega(hand, hg, q, squeeze);
+  const QuasiStaticSolution qs = solveQuasiStatic(g);
+  const Eigen::MatrixXd Ks = 2.0 * Eigen::MatrixXd::Identity(nq, nq);
+  // A "first synergy": every flexion joint closes together, abductions still (the hand's
+  // own coupling k on the distal pairs).
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(nq, 1);
+  for (const auto& f : hand.fingers) {
+    for (int j = 0; j < f.joints(); ++j) {
+      const bool abduction = (f.name == "index" || f.name == "ring" || f.name == "little") && j == 0;
+      const bool palm = (f.name == "thumb" || f.name == "little") && j == (f.name == "thumb" ? 0 : 1);
+      S(f.joint_offset + j, 0) = abduction ? 0.0 : (palm ? 0.3 : 1.0);
+    }
+  }
+  const SynergyMap soft = softPositionMap(qs.Q_tau, Ks, S);
+  const SynergyMap softF = softForceMap(qs.Q_tau, Ks, S);
+  const FerrariCannyResult eps = ferrariCannyEpsilon(hg.contacts, hg.object_center, {});
+  const GraspMatrixQuality gq = graspMatrixQuality(g.G);
+  ctx.addFigure({"ch2-five-finger-sigma-min-G", "five-fingertip grasp of THE First Hand: sigma_min(G)", std::nullopt,
+                 gq.min_singular_value, "m", "higher"});
+  ctx.addFigure({"ch2-five-finger-epsilon", "five-fingertip grasp: Ferrari-Canny epsilon (mu = 0.5, 8-edge cones)",
+                 std::nullopt, eps.epsilon, "N/N", "higher"});
+
+  Json out = {{"object_status", toString(qs.status)},
+              {"sigma_min_G", gq.min_singular_value},
+              {"isotropy_G", gq.isotropy},
+              {"ferrari_canny_epsilon", eps.epsilon},
+              {"soft_position_dq_per_sigma", toJson(soft.dq_per_input.col(0))},
+              {"soft_force_ok", softF.ok()},
+              {"controllable_internal_forces", controllableInternalForces(qs, soft.dq_per_input).cols()}};
+
+  // The maps (2.25)–(2.34): residual ‖δq_imitation − δq_original‖ / ‖δq_original‖.
+  const Eigen::MatrixXd Ka = 1.5 * Eigen::MatrixXd::Identity(nq, nq);
+  const double alpha = 1.0;
+  const auto rel = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / b.norm(); };
+  Json maps = Json::object();
+  const MapResult R227 = adaptiveFromSoftForceControlled(soft.dq_per_input, Ka, qs.Q_tau, alpha);
+  const double r227 = rel(adaptiveForceMap(qs.Q_tau, Ka, R227.matrix).dq_per_input, alpha * soft.dq_per_input);
+  const Eigen::MatrixXd R233 = adaptiveFromSoftEqualStiffness(S, Ks, alpha);
+  const double r233 = rel(adaptiveForceMap(qs.Q_tau, Ks, R233).dq_per_input, alpha * soft.dq_per_input);
+  const MapResult Rpos = adaptiveFromSoftPositionControlled(soft.dq_per_input, Ka, qs.Q_tau, alpha);
+  const SynergyMap adaptivePos = adaptivePositionMap(qs.Q_tau, Ka, Rpos.matrix);
+  const double rpos = rel(adaptivePos.dq_per_input, alpha * soft.dq_per_input);
+  const MapResult c230 = thesisCondition230(soft.dq_per_input, Rpos.matrix, alpha);
+  const Eigen::MatrixXd Rgiven = R233;
+  const SynergyMap adaptiveF = adaptiveForceMap(qs.Q_tau, Ka, Rgiven);
+  const MapResult S232 = softFromAdaptivePositionControlled(adaptiveF.dq_per_input, Ks, qs.Q_tau, 1.0);
+  const double r232 = rel(softPositionMap(qs.Q_tau, Ks, S232.matrix).dq_per_input, adaptiveF.dq_per_input);
+  const MapResult Sforce = softFromAdaptiveForceControlled(adaptiveF.dq_per_input, Ks, qs.Q_tau, 1.0);
+  double rforce = -1;
+  if (Sforce.ok()) rforce = rel(softForceMap(qs.Q_tau, Ks, Sforce.matrix).dq_per_input, adaptiveF.dq_per_input);
+  const MapResult c234 = thesisCondition234(adaptiveF.dq_per_input, S, qs.Q_tau, 1.0);
+  maps["soft_to_adaptive_force_2_27_residual"] = r227;
+  maps["equal_stiffness_2_33_residual"] = r233;
+  maps["soft_to_adaptive_position_constructive_residual"] = rpos;
+  maps["thesis_condition_2_30"] = {{"status", toString(c230.status)}, {"reason", c230.reason}};
+  maps["adaptive_to_soft_position_2_32_residual"] = r232;
+  maps["adaptive_to_soft_force_constructive"] = {{"status", toString(Sforce.status)}, {"residual", rforce},
+                                                 {"reason", Sforce.reason}};
+  maps["thesis_condition_2_34"] = {{"status", toString(c234.status)}, {"reason", c234.reason}};
+  ctx.addFigure({"eq2.27-imitation", "force-controlled adaptive synergy from (2.27): relative delta-q error vs the soft synergy",
+                 std::nullopt, r227, "fraction", "lower"});
+  ctx.addFigure({"eq2.33-imitation", "(2.33) R^T = alpha Kq S: relative delta-q error (Ks = Ka)", std::nullopt, r233, "fraction", "lower"});
+  ctx.addFigure({"eq2.32-imitation", "(2.32) soft synergy imitating an adaptive one: relative delta-q error", std::nullopt, r232,
+                 "fraction", "lower"});
+  ctx.addFigure({"eq2.30-counterexample",
+                 "position-controlled adaptive imitating soft (thesis: impossible by (2.30)); our R: relative delta-q error",
+                 std::nullopt, rpos, "fraction", "lower"});
+  out["maps"] = maps;
+
+  Plot plot;
+  plot.file = "grasp_synergy_maps.png";
+  plot.title = "delta-q per unit synergy input: soft synergy and its adaptive imitations";
+  plot.xlabel = "joint index";
+  plot.ylabel = "delta-q (rad per unit input)";
+  plot.caption = "Five-fingertip grasp of THE First Hand with preload; (2.14) soft, (2.27) and constructive (2.28) adaptive.";
+  Plot::Series a{"soft, position-controlled (2.14)", {}, {}, "o"}, b{"adaptive force-controlled via (2.27)", {}, {}, "x"},
+      d{"adaptive position-controlled, constructive (2.28)", {}, {}, "+"};
+  const Eigen::MatrixXd A2 = adaptiveForceMap(qs.Q_tau, Ka, R227.matrix).dq_per_input;
+  for (int j = 0; j < nq; ++j) {
+    a.x.push_back(j);
+    a.y.push_back(soft.dq_per_input(j, 0));
+    b.x.push_back(j);
+    b.y.push_back(A2(j, 0));
+    d.x.push_back(j);
+    d.y.push_back(adaptivePos.dq_per_input(j, 0));
+  }
+  plot.series = {a, b, d};
+  ctx.addPlot(plot);
+  return out;
+}
+
+Json runGrasp(Context& ctx) {
+  const kin::HandModel hand = kin::loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
+  Json out;
+  out["ball"] = ballGrasp(ctx, hand);
+  out["five_fingertip_soft"] = synergyGrasp(ctx, hand);
+  out["softhand"] = "not reproduced: the PISA/IIT SoftHand model and closure controller are not implemented yet";
+  return {{"grasp", out}};
+}
+
+}  // namespace
+
+Section graspSection() {
+  return {"grasp", "Optimal compliant ball grasp (1.5.2), soft/adaptive synergy grasp analysis and maps (ch. 2)", runGrasp};
+}
+
+}  // namespace bioaware::reproduce

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     }
   }
   registerKinematics();
+  registerGrasp();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

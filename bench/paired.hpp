@@ -25,5 +25,6 @@ void add(PairedBenchmark paired);
 
 // Each bench file registers its entries (called from main.cpp).
 void registerKinematics();
+void registerGrasp();
 
 }  // namespace bioaware::bench

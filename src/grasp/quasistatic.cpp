@@ -57,7 +57,45 @@ Eigen::MatrixXd quasiStaticMatrix(const GraspLinearization& g) {
   return A;
 }
 
+namespace {
+Eigen::MatrixXd objectNullSpace(const Eigen::MatrixXd& M, int& rank) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
+  const double tol = 1e-10 * std::max(1.0, svd.singularValues()(0));
+  rank = 0;
+  for (Eigen::Index i = 0; i < 6; ++i) rank += svd.singularValues()(i) > tol ? 1 : 0;
+  return svd.matrixU().rightCols(6 - rank);
+}
+}  // namespace
+
 QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp) {
+  GraspLinearization g = grasp;
+  validate(g);
+  const Eigen::Index c = g.G.cols(), nq = g.J.cols();
+  const Eigen::MatrixXd KcGt = g.Kc * g.G.transpose();  // c × 6
+  const Eigen::MatrixXd KcJ = g.Kc * g.J;               // c × nq
+  const Eigen::Matrix<double, 6, 6> M = g.G * KcGt;     // (2.5) into (2.2)
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 6>> cod(M);
+  cod.setThreshold(1e-10);
+  QuasiStaticSolution s;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> rhs(6, 6 + nq);
+  rhs << Eigen::Matrix<double, 6, 6>::Identity(), g.G * KcJ;
+  const Eigen::MatrixXd X = cod.solve(rhs);  // δu = W_u δw + Q_u δq
+  s.W_u = X.leftCols(6);
+  s.Q_u = X.rightCols(nq);
+  s.W_f = -KcGt * s.W_u;        // (2.5)
+  s.Q_f = KcJ - KcGt * s.Q_u;
+  s.W_tau = g.U * s.W_u + g.J.transpose() * s.W_f;            // (2.4)
+  s.Q_tau = g.Omega + g.U * s.Q_u + g.J.transpose() * s.Q_f;
+  s.rank = static_cast<int>(nq + c + cod.rank());
+  if (cod.rank() < 6) {
+    s.status = QuasiStaticStatus::kObjectUnderconstrained;
+    int rank = 0;
+    s.free_object_motions = objectNullSpace(M, rank);
+  }
+  return s;
+}
+
+QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp) {
   GraspLinearization g = grasp;
   validate(g);
   const Eigen::Index c = g.G.cols(), nq = g.J.cols();
@@ -82,11 +120,8 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp) {
   if (s.rank < nd) {
     s.status = QuasiStaticStatus::kObjectUnderconstrained;
     // δu the contacts cannot feel: the null space of G Kc Gᵀ.
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(g.G * g.Kc * g.G.transpose(), Eigen::ComputeFullU);
-    const double tol = 1e-10 * std::max(1.0, svd.singularValues()(0));
     int rank = 0;
-    for (Eigen::Index i = 0; i < 6; ++i) rank += svd.singularValues()(i) > tol ? 1 : 0;
-    s.free_object_motions = svd.matrixU().rightCols(6 - rank);
+    s.free_object_motions = objectNullSpace(g.G * g.Kc * g.G.transpose(), rank);
   }
   return s;
 }

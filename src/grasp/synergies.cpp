@@ -43,6 +43,14 @@ const char* toString(SynergyStatus status) {
 
 bool solveRegular(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
                   Eigen::MatrixXd& x, int& rank) {
+  // Fast path: partial pivoting with a condition estimate; the rank-revealing full-pivot LU
+  // only when the matrix looks singular.
+  Eigen::PartialPivLU<Eigen::MatrixXd> plu(M);
+  if (M.size() > 0 && M.allFinite() && plu.rcond() > 1e-12) {
+    rank = static_cast<int>(M.rows());
+    x = plu.solve(B);
+    return true;
+  }
   Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
   lu.setThreshold(1e-11);
   rank = static_cast<int>(lu.rank());

@@ -2,6 +2,7 @@
 // q_t of (1.36)), a five-fingertip soft-synergy grasp of THE First Hand (2.6)–(2.18), and
 // the maps between soft and adaptive synergies (2.25)–(2.34) on it.
 #include "bioaware/grasp/analysis.hpp"
+#include "bioaware/grasp/examples.hpp"
 #include "bioaware/grasp/ferrari_canny.hpp"
 #include "bioaware/grasp/hand_grasp.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
@@ -18,37 +19,6 @@ namespace {
 
 using namespace grasp;
 namespace kin = bioaware::kinematics;
-
-/// The ball grasp of ch. 1.5.2 at q_t (1.36): thumb and index fingertips, hard fingers.
-OptimalGraspProblem ballProblem(const kin::HandModel& hand, double Kf_N_per_m, double weight_N, double fmin_N,
-                                HandGrasp& hg, std::vector<int>& joints) {
-  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(hand.nu);
-  const kin::Finger& thumb = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("thumb"))];
-  const kin::Finger& index = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("index"))];
-  sigma.segment(thumb.dof_offset, 4) << 0.1164, 1.0472, 1.5708, 1.2392;  // (1.36)
-  sigma.segment(index.dof_offset, 3) << 0, 0, 0.9599;
-  const Eigen::VectorXd q = hand.jointsFromDofs(sigma);
-  hg = buildHandGrasp(hand, q, {ContactSpec{"thumb"}, ContactSpec{"index"}}, std::nullopt);
-  joints.clear();
-  for (const kin::Finger* f : {&thumb, &index})
-    for (int j = 0; j < f->joints(); ++j) joints.push_back(f->joint_offset + j);
-  OptimalGraspProblem p;
-  p.contacts = hg.contacts;
-  p.G = hg.G;
-  const int n = static_cast<int>(joints.size());
-  p.J.resize(hg.J.rows(), n);
-  p.q_t.resize(n);
-  for (int k = 0; k < n; ++k) {
-    p.J.col(k) = hg.J.col(joints[static_cast<std::size_t>(k)]);
-    p.q_t(k) = q(joints[static_cast<std::size_t>(k)]);
-  }
-  p.Kf = Kf_N_per_m * Eigen::MatrixXd::Identity(hg.J.rows(), hg.J.rows());
-  p.Ktau = 300.0 * Eigen::MatrixXd::Identity(n, n);  // Kτ = 300 N·m/rad (ch. 1.5.2)
-  p.mu = 1.5;                                        // μ = 1.5 (ch. 1.5.2)
-  p.external_wrench(2) = -weight_N;                  // weight along −z of the palm frame
-  p.min_normal_force_N = fmin_N;
-  return p;
-}
 
 Json ballGrasp(Context& ctx, const kin::HandModel& hand) {
   HandGrasp hg;
@@ -107,25 +77,6 @@ Json ballGrasp(Context& ctx, const kin::HandModel& hand) {
   ctx.addPlot(plot);
   out["weight_sweep"] = sweep;
   return out;
-}
-
-/// Five fingertips around a ~60 mm object: a power-grasp-like pose of THE First Hand.
-HandGrasp fiveFingertipGrasp(const kin::HandModel& hand, Eigen::VectorXd& q) {
-  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(hand.nu);
-  const auto set = [&](const char* name, std::initializer_list<double> v) {
-    const kin::Finger& f = hand.fingers[static_cast<std::size_t>(hand.fingerIndex(name))];
-    int k = 0;
-    for (double x : v) sigma(f.dof_offset + k++) = x;
-  };
-  set("thumb", {0.3, 1.0, 0.9, 0.6});
-  set("index", {0.05, 0.9, 0.7});
-  set("medium", {0.9, 0.7});
-  set("ring", {-0.05, 0.9, 0.7});
-  set("little", {0.1, -0.1, 0.9, 0.7});
-  q = hand.jointsFromDofs(sigma);
-  std::vector<ContactSpec> specs;
-  for (const char* f : {"thumb", "index", "medium", "ring", "little"}) specs.push_back(ContactSpec{f});
-  return buildHandGrasp(hand, q, specs, std::nullopt);
 }
 
 Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {

@@ -26,7 +26,7 @@ TEST(QuasiStatic, SolutionLiesInTheNullSpaceOfA) {
   for (bool preload : {false, true}) {
     GraspLinearization g = test::randomGrasp(4, 9, rng, preload);
     g.U = test::randomMatrix(9, 6, rng, 0.2);
-    const QuasiStaticSolution s = solveQuasiStatic(g);
+    for (const QuasiStaticSolution& s : {solveQuasiStatic(g), solveQuasiStaticDense(g)}) {
     ASSERT_EQ(s.status, QuasiStaticStatus::kOk);
     const Eigen::MatrixXd A = quasiStaticMatrix(g);
     // Thesis: c_a − r_a columns of the null space; that is #w + #q (printed "#w − #q").
@@ -37,6 +37,7 @@ TEST(QuasiStatic, SolutionLiesInTheNullSpaceOfA) {
       const Eigen::VectorXd y = stack(dw, s.W_tau * dw + s.Q_tau * dq, s.W_f * dw + s.Q_f * dq, dq,
                                       s.W_u * dw + s.Q_u * dq);
       EXPECT_LT((A * y).norm(), 1e-9 * (1 + y.norm()));
+    }
     }
   }
 }
@@ -61,6 +62,19 @@ TEST(QuasiStatic, MatchesTheClosedFormElimination) {
   EXPECT_LT((g.G * s.Q_f).norm(), 1e-8);
 }
 
+TEST(QuasiStatic, BlockEliminationAgreesWithTheDenseSolve) {
+  std::mt19937 rng(13);
+  GraspLinearization g = test::randomGrasp(5, 20, rng, true);
+  g.U = test::randomMatrix(20, 6, rng, 0.2);
+  const QuasiStaticSolution a = solveQuasiStatic(g), b = solveQuasiStaticDense(g);
+  EXPECT_EQ(a.rank, b.rank);
+  EXPECT_TRUE(matricesNear(a.Q_tau, b.Q_tau, 1e-8 * b.Q_tau.norm()));
+  EXPECT_TRUE(matricesNear(a.W_tau, b.W_tau, 1e-8 * b.W_tau.norm()));
+  EXPECT_TRUE(matricesNear(a.Q_f, b.Q_f, 1e-8 * b.Q_f.norm()));
+  EXPECT_TRUE(matricesNear(a.Q_u, b.Q_u, 1e-8 * b.Q_u.norm()));
+  EXPECT_TRUE(matricesNear(a.W_u, b.W_u, 1e-8 * b.W_u.norm()));
+}
+
 TEST(QuasiStatic, TwoFingerSphereLeavesTheSpinFree) {
   GraspLinearization g;
   const auto contacts = test::sphereContacts(0.03);
@@ -69,6 +83,7 @@ TEST(QuasiStatic, TwoFingerSphereLeavesTheSpinFree) {
   g.Kc = 1000.0 * Eigen::MatrixXd::Identity(6, 6);
   const QuasiStaticSolution s = solveQuasiStatic(g);
   EXPECT_EQ(s.status, QuasiStaticStatus::kObjectUnderconstrained);
+  EXPECT_EQ(solveQuasiStaticDense(g).status, QuasiStaticStatus::kObjectUnderconstrained);
   ASSERT_EQ(s.free_object_motions.cols(), 1);
   Eigen::VectorXd spin = Eigen::VectorXd::Zero(6);
   spin(3) = 1;  // rotation about x, the line of the contacts

@@ -44,9 +44,14 @@ struct QuasiStaticSolution {
   Eigen::MatrixXd free_object_motions;  ///< 6 × d, empty when kOk
 };
 
-/// Solves (2.6) for (δτ, δf, δu) as functions of (δw, δq): the dependent block of A is
-/// square; a complete orthogonal decomposition gives its (pseudo-)inverse without forming
-/// (G Kc Gᵀ)⁻¹ explicitly, so an ill-conditioned grasp degrades gracefully.
+/// Solves (2.6) for (δτ, δf, δu) as functions of (δw, δq) by block Gauss elimination (the
+/// route of GEROME-B [46]): (2.5) into (2.2) leaves the 6 × 6 G Kc Gᵀ δu = δw + G Kc J δq,
+/// solved by a rank-revealing complete orthogonal decomposition (never an explicit
+/// inverse), then δf from (2.5) and δτ from (2.4). A singular G Kc Gᵀ gives
+/// kObjectUnderconstrained and the minimum-norm δu.
 QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
+/// The same from the whole of A: its square dependent block (δτ, δf, δu) by a complete
+/// orthogonal decomposition. Slower; a second method for the tests.
+QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp);
 
 }  // namespace bioaware::grasp

@@ -1,0 +1,139 @@
+// Paired benchmarks of the grasp module: the quasi-static soft-synergy analysis of a
+// five-fingertip grasp of THE First Hand ((2.6) → (2.7) → (2.14)–(2.15)) against the same
+// equations in Octave (bench/peers/grasp_quasistatic_soft.m), and the optimal ball grasp.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "bioaware/grasp/analysis.hpp"
+#include "bioaware/grasp/examples.hpp"
+#include "bioaware/grasp/synergies.hpp"
+#include "bioaware/kinematics/hand_model.hpp"
+#include "paired.hpp"
+
+#ifndef BIOAWARE_SOURCE_DIR
+#define BIOAWARE_SOURCE_DIR "."
+#endif
+
+namespace bioaware::bench {
+namespace {
+
+namespace kin = bioaware::kinematics;
+using namespace bioaware::grasp;
+
+struct SoftCase {
+  GraspLinearization g;
+  Eigen::MatrixXd Ks, S;
+  Eigen::VectorXd dsigma;
+};
+
+const SoftCase& softCase() {
+  static const SoftCase c = [] {
+    const kin::HandModel hand = kin::loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
+    Eigen::VectorXd q;
+    const HandGrasp hg = fiveFingertipGrasp(hand, q);
+    SoftCase s;
+    s.g.G = hg.G;
+    s.g.J = hg.J;
+    s.g.Kc = 1000.0 * Eigen::MatrixXd::Identity(hg.G.cols(), hg.G.cols());
+    Eigen::VectorXd preload(hg.G.cols());
+    for (int i = 0; i < 5; ++i) preload.segment<3>(3 * i) = hg.contacts[static_cast<std::size_t>(i)].normal;
+    const Eigen::MatrixXd E = internalForcesBasis(hg.G);
+    s.g.Omega = preloadOmega(hand, hg, q, E * (E.transpose() * preload));
+    validate(s.g);
+    s.Ks = 2.0 * Eigen::MatrixXd::Identity(hand.nq, hand.nq);
+    s.S = Eigen::MatrixXd::Zero(hand.nq, 2);
+    for (int j = 0; j < hand.nq; ++j) {
+      s.S(j, 0) = 1.0;
+      s.S(j, 1) = (j % 4) * 0.25;
+    }
+    s.dsigma = Eigen::Vector2d(0.05, -0.02);
+    return s;
+  }();
+  return c;
+}
+
+Eigen::VectorXd oursSoft(const SoftCase& c) {
+  const QuasiStaticSolution qs = solveQuasiStatic(c.g);
+  const SynergyMap m = softPositionMap(qs.Q_tau, c.Ks, c.S);
+  const Eigen::VectorXd dq = m.dq_per_input * c.dsigma;
+  return graspResponse(qs, dq, Eigen::VectorXd::Zero(6)).dq;
+}
+
+void writeMatrix(const std::filesystem::path& file, const Eigen::MatrixXd& m) {
+  std::ofstream out(file);
+  out.precision(17);
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index k = 0; k < m.cols(); ++k) out << (k ? " " : "") << m(r, k);
+    out << "\n";
+  }
+}
+
+std::string octaveProgram() {
+  for (const char* p : {"/usr/bin/octave-cli", "/usr/bin/octave"}) {
+    if (std::filesystem::exists(p)) return p;
+  }
+  return "";
+}
+
+double octaveSoftNs() {
+  const SoftCase& c = softCase();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bioaware_grasp_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  writeMatrix(dir / "G.txt", c.g.G);
+  writeMatrix(dir / "J.txt", c.g.J);
+  writeMatrix(dir / "Kc.txt", c.g.Kc);
+  writeMatrix(dir / "Omega.txt", c.g.Omega);
+  writeMatrix(dir / "Ks.txt", c.Ks);
+  writeMatrix(dir / "S.txt", c.S);
+  writeMatrix(dir / "dsigma.txt", c.dsigma);
+  const std::string cmd = octaveProgram() + " --no-gui --quiet --no-window-system --eval \"addpath('" +
+                          std::string(BIOAWARE_SOURCE_DIR) + "/bench/peers'); grasp_quasistatic_soft('" + dir.string() +
+                          "', 300)\" 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof buf, pipe)) text += buf;
+  if (pipe) ::pclose(pipe);
+  std::filesystem::remove_all(dir);
+  std::istringstream in(text);
+  std::string word;
+  double ns = std::nan("");
+  Eigen::VectorXd dq(c.g.J.cols());
+  int got = 0;
+  while (in >> word) {
+    if (word == "ns_per_op") in >> ns;
+    if (word == "dq") {
+      for (Eigen::Index i = 0; i < dq.size() && in >> dq(i); ++i) ++got;
+    }
+  }
+  const Eigen::VectorXd ours = oursSoft(c);
+  if (got != dq.size() || !(ns > 0)) {
+    std::cerr << "bench: grasp/quasistatic_soft: Octave output not understood:\n" << text << "\n";
+    return std::nan("");
+  }
+  const double diff = (dq - ours).norm() / ours.norm();
+  std::cerr << "bench: grasp/quasistatic_soft: Octave and bioaware dq agree to " << diff << " (relative)\n";
+  if (diff > 1e-8) return std::nan("");
+  return ns;
+}
+
+}  // namespace
+
+void registerGrasp() {
+  if (octaveProgram().empty()) {
+    std::cerr << "bench: grasp/quasistatic_soft skipped: octave not found (apt-get install octave)\n";
+  } else {
+    add({"grasp/quasistatic_soft", "Octave (same equations, bench/peers/grasp_quasistatic_soft.m)",
+         [](benchmark::State& state) {
+           const SoftCase& c = softCase();
+           for (auto _ : state) benchmark::DoNotOptimize(oursSoft(c));
+         },
+         nullptr, octaveSoftNs});
+  }
+}
+
+}  // namespace bioaware::bench

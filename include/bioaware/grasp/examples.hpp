@@ -1,0 +1,23 @@
+// The grasps of the thesis's experiments, shared by `reproduce grasp`, the bench and the
+// tests: the ch. 1.5.2 ball grasp at q_t (1.36) and a five-fingertip grasp of THE First Hand.
+#pragma once
+
+#include <vector>
+
+#include "bioaware/grasp/hand_grasp.hpp"
+#include "bioaware/grasp/optimal_grasp.hpp"
+
+namespace bioaware::grasp {
+
+/// The ball grasp of ch. 1.5.2: thumb and index fingertips (hard fingers) at the q_t of
+/// (1.36), μ = 1.5, Kτ = 300 N·m/rad, contact stiffness Kf (N/m), the object's weight
+/// along −z of the palm frame and a minimum normal force. `hg` receives the grasp and
+/// `joints` the hand joint index of each problem variable (thumb's then index's joints).
+OptimalGraspProblem ballProblem(const kinematics::HandModel& hand, double Kf_N_per_m, double weight_N, double fmin_N,
+                                HandGrasp& hg, std::vector<int>& joints);
+
+/// Five fingertips around a ~60 mm object: a power-grasp-like pose of THE First Hand;
+/// `q` receives the hand joints.
+HandGrasp fiveFingertipGrasp(const kinematics::HandModel& hand, Eigen::VectorXd& q);
+
+}  // namespace bioaware::grasp

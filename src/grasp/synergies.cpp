@@ -42,7 +42,11 @@ const char* toString(SynergyStatus status) {
 }
 
 bool solveRegular(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
-                  Eigen::MatrixXd& x, int& rank) {
+                  Eigen::MatrixXd& x, int& rank, double scale) {
+  if (scale > 0 && M.norm() < 1e-10 * scale) {
+    rank = 0;
+    return false;
+  }
   // Fast path: partial pivoting with a condition estimate; the rank-revealing full-pivot LU
   // only when the matrix looks singular.
   Eigen::PartialPivLU<Eigen::MatrixXd> plu(M);
@@ -79,7 +83,8 @@ SynergyMap softForceMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Ei
   int rank = 0;
   Eigen::MatrixXd sigma_per_eps;  // (2.17)
   const Eigen::Index ns = S.cols();
-  if (!solveRegular(pos.force_per_position, Eigen::MatrixXd::Identity(ns, ns), sigma_per_eps, rank)) {
+  const double scale = (S.transpose() * Ks * S).norm();
+  if (!solveRegular(pos.force_per_position, Eigen::MatrixXd::Identity(ns, ns), sigma_per_eps, rank, scale)) {
     SynergyMap bad = singular("(2.17)", "S^T Q_tau (Ks + Q_tau)^-1 Ks S", rank, ns);
     bad.reason += ": these synergies meet no contact stiffness, so a synergy force does not fix their position";
     return bad;

@@ -82,7 +82,8 @@ MapResult softFromAdaptiveForceControlled(const Eigen::Ref<const Eigen::MatrixXd
   }
   const Eigen::MatrixXd M = R_hat_T.transpose() * Q_tau.transpose() * A_inv * R_hat_T;
   Eigen::MatrixXd T;
-  if (!solveRegular(M, Eigen::MatrixXd::Identity(nz, nz) / beta, T, rank)) {
+  const double scale = (R_hat_T.transpose() * (Ks + Q_tau) * R_hat_T).norm();
+  if (!solveRegular(M, Eigen::MatrixXd::Identity(nz, nz) / beta, T, rank, scale)) {
     return fail(SynergyStatus::kImpossible,
                 "(2.18): R_hat Q_tau^T A^-1 R_hat^T is singular (rank " + std::to_string(rank) + " of " +
                     std::to_string(nz) + "): the contacts' stiffness does not react to these joint motions, so "

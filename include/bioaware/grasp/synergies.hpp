@@ -53,9 +53,10 @@ GraspResponse graspResponse(const QuasiStaticSolution& solution,
                             const Eigen::Ref<const Eigen::VectorXd>& dq,
                             const Eigen::Ref<const Eigen::VectorXd>& dw);
 
-/// x = M⁻¹ B by full-pivot LU with a rank test; false (x untouched) when M is singular.
-/// `rank` receives M's numerical rank.
+/// x = M⁻¹ B with a rank test; false (x untouched) when M is singular. `rank` receives M's
+/// numerical rank. `scale` > 0: the size of the matrices M is built from; M is also
+/// singular when ‖M‖ < 1e-10·scale (a product that is zero up to round-off).
 bool solveRegular(const Eigen::Ref<const Eigen::MatrixXd>& M,
-                  const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& x, int& rank);
+                  const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& x, int& rank, double scale = 0);
 
 }  // namespace bioaware::grasp

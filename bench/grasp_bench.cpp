@@ -1,6 +1,7 @@
 // Paired benchmarks of the grasp module: the quasi-static soft-synergy analysis of a
 // five-fingertip grasp of THE First Hand ((2.6) → (2.7) → (2.14)–(2.15)) against the same
 // equations in Octave (bench/peers/grasp_quasistatic_soft.m), and the optimal ball grasp.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "bioaware/grasp/analysis.hpp"
 #include "bioaware/grasp/examples.hpp"
+#include "bioaware/grasp/optimal_grasp.hpp"
 #include "bioaware/grasp/synergies.hpp"
 #include "bioaware/kinematics/hand_model.hpp"
 #include "paired.hpp"
@@ -121,11 +123,73 @@ double octaveSoftNs() {
   return ns;
 }
 
+struct BallCase {
+  OptimalGraspProblem p;
+};
+
+const BallCase& ballCase() {
+  static const BallCase c = [] {
+    const kin::HandModel hand = kin::loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
+    HandGrasp hg;
+    std::vector<int> joints;
+    return BallCase{ballProblem(hand, 3000.0, 0.981, 0.5, hg, joints)};
+  }();
+  return c;
+}
+
+std::string runOctave(const std::string& function, const std::filesystem::path& dir, int iterations) {
+  const std::string cmd = octaveProgram() + " --no-gui --quiet --no-window-system --eval \"addpath('" +
+                          std::string(BIOAWARE_SOURCE_DIR) + "/bench/peers'); " + function + "('" + dir.string() +
+                          "', " + std::to_string(iterations) + ")\" 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof buf, pipe)) text += buf;
+  if (pipe) ::pclose(pipe);
+  return text;
+}
+
+double octaveBallNs() {
+  const OptimalGraspProblem& p = ballCase().p;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bioaware_grasp_ball_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  writeMatrix(dir / "G.txt", p.G);
+  writeMatrix(dir / "J.txt", p.J);
+  writeMatrix(dir / "Kf.txt", p.Kf);
+  writeMatrix(dir / "Ktau.txt", p.Ktau);
+  writeMatrix(dir / "q_t.txt", p.q_t);
+  Eigen::MatrixXd N(static_cast<Eigen::Index>(p.contacts.size()), 3);
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) N.row(static_cast<Eigen::Index>(i)) = p.contacts[i].normal.transpose();
+  writeMatrix(dir / "normals.txt", N);
+  writeMatrix(dir / "params.txt", Eigen::Vector2d(p.mu, p.min_normal_force_N));
+  writeMatrix(dir / "w.txt", p.external_wrench);
+  writeMatrix(dir / "basis.txt", rangeBasis(p.G * p.Kf * p.J));
+  const std::string text = runOctave("grasp_optimal_ball", dir, 20);
+  std::filesystem::remove_all(dir);
+  std::istringstream in(text);
+  std::string word;
+  double ns = std::nan(""), cost = std::nan("");
+  while (in >> word) {
+    if (word == "ns_per_op") in >> ns;
+    if (word == "cost") in >> cost;
+  }
+  const OptimalGraspResult ours = solveOptimalGrasp(p);
+  if (!(ns > 0) || !std::isfinite(cost)) {
+    std::cerr << "bench: grasp/optimal_ball: Octave output not understood:\n" << text << "\n";
+    return std::nan("");
+  }
+  const double diff = std::abs(cost - ours.cost) / ours.cost;
+  std::cerr << "bench: grasp/optimal_ball: Octave sqp cost " << cost << " N·m, ours " << ours.cost
+            << " N·m (relative difference " << diff << ")\n";
+  if (diff > 1e-4) return std::nan("");
+  return ns;
+}
+
 }  // namespace
 
 void registerGrasp() {
   if (octaveProgram().empty()) {
-    std::cerr << "bench: grasp/quasistatic_soft skipped: octave not found (apt-get install octave)\n";
+    std::cerr << "bench: grasp/quasistatic_soft and grasp/optimal_ball skipped: octave not found (apt-get install octave)\n";
   } else {
     add({"grasp/quasistatic_soft", "Octave (same equations, bench/peers/grasp_quasistatic_soft.m)",
          [](benchmark::State& state) {
@@ -133,6 +197,12 @@ void registerGrasp() {
            for (auto _ : state) benchmark::DoNotOptimize(oursSoft(c));
          },
          nullptr, octaveSoftNs});
+    add({"grasp/optimal_ball", "Octave sqp (same problem and start, bench/peers/grasp_optimal_ball.m)",
+         [](benchmark::State& state) {
+           const OptimalGraspProblem& p = ballCase().p;
+           for (auto _ : state) benchmark::DoNotOptimize(solveOptimalGrasp(p).cost);
+         },
+         nullptr, octaveBallNs});
   }
 }
 

@@ -13,6 +13,9 @@ namespace bioaware::grasp {
 
 /// Where a contact is: a finger, a link of it and optionally a point and normal.
 struct ContactSpec {
+  ContactSpec() = default;
+  explicit ContactSpec(std::string finger_name, ContactType contact_type = ContactType::kHardFinger, int link_index = -1)
+      : finger(std::move(finger_name)), type(contact_type), link(link_index) {}
   std::string finger;
   ContactType type = ContactType::kHardFinger;
   int link = -1;  ///< 1..n: the link after joint `link`; −1: the last link (fingertip)

@@ -1,6 +1,7 @@
 // `grasp analyze` and `grasp optimal` requests: parsing, solving, result objects.
 #include "bioaware/grasp/request.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 

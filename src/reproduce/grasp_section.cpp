@@ -162,7 +162,7 @@ Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
 
   Plot plot;
   plot.file = "grasp_synergy_maps.png";
-  plot.title = "delta-q per unit synergy input: soft synergy and its adaptive imitations";
+  plot.title = "delta-q per unit input: soft synergy and adaptive imitations";
   plot.xlabel = "joint index";
   plot.ylabel = "delta-q (rad per unit input)";
   plot.caption = "Five-fingertip grasp of THE First Hand with preload; (2.14) soft, (2.27) and constructive (2.28) adaptive.";

@@ -28,6 +28,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
+find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -38,6 +40,7 @@ include(cmake/bioaware_module.cmake)
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)

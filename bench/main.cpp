@@ -59,10 +59,11 @@ int main(int argc, char** argv) {
     }
   }
   registerKinematics();
-  registerFyd2Board();
-  registerFtsense();
+  registerGrasp();
   registerImpedance();
   registerSoftness();
+  registerFyd2Board();
+  registerFtsense();
 
   for (auto& p : registry()) {
     benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);

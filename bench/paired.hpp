@@ -24,10 +24,11 @@ struct PairedBenchmark {
 void add(PairedBenchmark paired);
 
 // Each bench file registers its entries (called from main.cpp).
-void registerKinematics();
-void registerFyd2Board();  ///< fyd2_board_bench.cpp
-void registerFtsense();  // bench/ftsense_bench.cpp
-void registerImpedance();  ///< bench/impedance_bench.cpp
-void registerSoftness();  // softness_bench.cpp
+void registerKinematics();  ///< kinematics_bench.cpp
+void registerGrasp();       ///< grasp_bench.cpp
+void registerImpedance();   ///< impedance_bench.cpp
+void registerSoftness();    ///< softness_bench.cpp
+void registerFyd2Board();   ///< fyd2_board_bench.cpp
+void registerFtsense();     ///< ftsense_bench.cpp
 
 }  // namespace bioaware::bench

@@ -13,11 +13,12 @@ namespace bioaware::cli {
 /// Prints `result`: the JSON object when `json`, else a readable rendering of it.
 void emit(const Json& result, bool json);
 
-void addReproduce(CLI::App& app);
-void addKinematics(CLI::App& app);
-void addPsychophysics(CLI::App& app);
-void addFtsense(CLI::App& app);
-void addImpedance(CLI::App& app);
-void addSoftness(CLI::App& app);  // cmd_softness.cpp
+void addReproduce(CLI::App& app);      // cmd_reproduce.cpp
+void addKinematics(CLI::App& app);     // cmd_kinematics.cpp
+void addGrasp(CLI::App& app);          // cmd_grasp.cpp
+void addImpedance(CLI::App& app);      // cmd_impedance.cpp
+void addSoftness(CLI::App& app);       // cmd_softness.cpp
+void addPsychophysics(CLI::App& app);  // cmd_psychophysics.cpp
+void addFtsense(CLI::App& app);        // cmd_ftsense*.cpp
 
 }  // namespace bioaware::cli

@@ -17,11 +17,12 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   bioaware::cli::addReproduce(app);
-  bioaware::cli::addKinematics(app);
-  bioaware::cli::addPsychophysics(app);
-  bioaware::cli::addFtsense(app);
-  bioaware::cli::addImpedance(app);
-  bioaware::cli::addSoftness(app);
+  bioaware::cli::addKinematics(app);     // ch. 1
+  bioaware::cli::addGrasp(app);          // ch. 1.5.2, ch. 2
+  bioaware::cli::addImpedance(app);      // ch. 3
+  bioaware::cli::addSoftness(app);       // ch. 4-5
+  bioaware::cli::addPsychophysics(app);  // ch. 4.2-4.3
+  bioaware::cli::addFtsense(app);        // ch. 6
 
   try {
     app.parse(argc, argv);

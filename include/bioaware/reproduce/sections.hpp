@@ -5,11 +5,12 @@
 
 namespace bioaware::reproduce {
 
-Section kinematicsSection();
-
-Section psychophysicsSection();  ///< ch. 4.2-4.3 (psychophysics_section.cpp)
-Section ftsenseSection();  ///< src/reproduce/ftsense_section.cpp (thesis ch. 6)
-Section impedanceSection();  ///< thesis ch. 3 (src/reproduce/impedance_section.cpp)
-Section softnessSection();  // ch. 4-5 FYD, FYD-2 (src/reproduce/softness_section.cpp)
+// One per module, defined in src/reproduce/<module>_section.cpp; listed in sections.cpp.
+Section kinematicsSection();     ///< ch. 1 THE First Hand
+Section graspSection();          ///< ch. 1.5.2, ch. 2 synergies
+Section impedanceSection();      ///< ch. 3 VSA impedance observer
+Section softnessSection();       ///< ch. 4-5 FYD, FYD-2
+Section psychophysicsSection();  ///< ch. 4.2-4.3 experiments
+Section ftsenseSection();        ///< ch. 6 sensorized object
 
 }  // namespace bioaware::reproduce

@@ -8,19 +8,14 @@
 #include <cmath>
 
 #include "bioaware/core/error.hpp"
+#include "check_size.hpp"
 #include "bioaware/grasp/analysis.hpp"
 
 namespace bioaware::grasp {
 
 namespace {
 
-void checkSize(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* name) {
-  if (m.rows() != rows || m.cols() != cols) {
-    throw InputError(name, "expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " +
-                               std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
-  }
-  if (!m.allFinite()) throw InputError(name, "must be finite");
-}
+using detail::checkSize;
 
 /// Row offset of each contact in f.
 std::vector<int> contactOffsets(const std::vector<Contact>& contacts) {

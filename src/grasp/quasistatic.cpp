@@ -5,17 +5,12 @@
 #include <Eigen/SVD>
 
 #include "bioaware/core/error.hpp"
+#include "check_size.hpp"
 
 namespace bioaware::grasp {
 
 namespace {
-void checkSize(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* name) {
-  if (m.rows() != rows || m.cols() != cols) {
-    throw InputError(name, "expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " +
-                               std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
-  }
-  if (!m.allFinite()) throw InputError(name, "must be finite");
-}
+using detail::checkSize;
 }  // namespace
 
 const char* toString(QuasiStaticStatus status) {

@@ -337,7 +337,7 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data, const Eigen::Vect
     if (!std::isfinite(sigma_start[c])) throw InputError("start[" + std::to_string(c) + "]", "must be finite, got " + showValue(sigma_start[c]));
   }
   if (!target_m.allFinite()) throw InputError("target", "must be finite");
-  const DistalPair pair = findDistalPair(finger);
+  const DistalPair pair = options.method == IkMethod::kFictitious ? findDistalPair(finger) : DistalPair{};
 
   IkResult result;
   std::vector<double>* history = options.record_history ? &result.error_history_m : nullptr;
@@ -361,8 +361,9 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data, const Eigen::Vect
   result.q = finger.S * result.sigma;
   result.position_m = best.p;
   result.residual_m = best.error;
-  // Leave the workspace at the returned configuration.
-  fingerForwardKinematics(finger, data, result.q);
+  // Leave the workspace at the returned configuration: a converged start returned right
+  // after evaluating its σ, so only a stalled or unfinished one needs the FK again.
+  if (best.status != IkStatus::kConverged) fingerForwardKinematics(finger, data, result.q);
   fingerJacobian(finger, data);
   return result;
 }

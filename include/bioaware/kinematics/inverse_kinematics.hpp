@@ -55,6 +55,7 @@ struct IkResult {
 /// Solves fingertip position `target_m` (palm frame) for `finger` from `sigma_start`
 /// (m DoF). Never throws on a bad target: an unreachable one gives kUnreachable and the
 /// closest point found. `sigma_start` must have m entries (checked; InputError).
+/// On return `data` holds the frames and Jacobians at the returned configuration.
 IkResult solveFingerIk(const Finger& finger, FingerData& data,
                        const Eigen::Vector3d& target_m,
                        const Eigen::Ref<const Eigen::VectorXd>& sigma_start,

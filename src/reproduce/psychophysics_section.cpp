@@ -175,7 +175,7 @@ Json runPsychophysics(Context& ctx) {
 
 Section psychophysicsSection() {
   return {"psychophysics", "ranking tables 4.2-4.4 recomputed from trials; pairwise (fig. 4.13) by fitted observers",
-          runPsychophysics};
+          runPsychophysics, "softness"};
 }
 
 }  // namespace bioaware::reproduce

@@ -153,10 +153,10 @@ Json run(const RunOptions& options, std::ostream& progress) {
   results["sections"] = Json::array();
   std::vector<std::pair<std::string, Plot>> plots;
   for (const auto& section : all) {
-    if (!options.only.empty() &&
-        std::find(options.only.begin(), options.only.end(), section.name) == options.only.end()) {
-      continue;
-    }
+    const auto asked = [&](const std::string& name) {
+      return !name.empty() && std::find(options.only.begin(), options.only.end(), name) != options.only.end();
+    };
+    if (!options.only.empty() && !asked(section.name) && !asked(section.part_of)) continue;
     progress << "reproduce: " << section.name << " ..." << std::endl;
     const auto start = std::chrono::steady_clock::now();
     Context ctx(dir.string(), options.quick, progress);

@@ -104,5 +104,9 @@ class SoftnessCli(CliTestCase):
                 self.assertLessEqual(obj["fyd2"]["fa_tracking"][sp][c]["within25_fraction"], 1.0)
         self.assertIn("model_validation", obj["fyd2"])
         self.assertIn("initialization", obj["fyd"])
+        # The object holds the psychophysics of ch. 4.2-4.3 beside the displays.
+        self.assertIn("psychophysics", obj)
+        only = self.json_ok("reproduce", "psychophysics", "--quick", "--out", self.tmpdir(), "--json")
+        self.assertNotIn("fyd2", only)
         for png in ("fig5_7.png", "fig5_9b.png", "fig5_10.png"):
             self.assertTrue(os.path.exists(os.path.join(out, png)), png)

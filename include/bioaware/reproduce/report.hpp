@@ -66,6 +66,9 @@ struct Section {
   std::string name;     ///< CLI name: "kinematics", "impedance", ...
   std::string summary;  ///< one line for --help and the report
   std::function<Json(Context&)> run;
+  /// A section this one also belongs to: `reproduce softness` runs psychophysics too, as
+  /// the thesis's ch. 4 holds both (empty: none).
+  std::string part_of = {};
 };
 
 /// Every registered section, in report order (src/reproduce/sections.cpp).

@@ -44,6 +44,26 @@ CsvTable CsvTable::read(const std::string& path) {
   return parse(text.str(), path);
 }
 
+CsvTable CsvTable::readRecording(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseRecording(text.str(), path);
+}
+
+CsvTable CsvTable::parseRecording(const std::string& text, const std::string& source) {
+  const std::size_t end = text.rfind('\n');
+  const bool partial = !text.empty() && text.back() != '\n';
+  CsvTable t = parse(partial ? text.substr(0, end == std::string::npos ? 0 : end + 1) : text, source);
+  t.partial_ = partial;
+  return t;
+}
+
+bool CsvTable::isEmpty(std::size_t row, std::size_t col) const {
+  return cells_.at(row).at(col).find_first_not_of(" \t\r") == std::string::npos;
+}
+
 CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
   CsvTable t;
   t.source_ = source;
@@ -124,7 +144,10 @@ void CsvWriter::row(const std::vector<double>& values) {
     throw std::invalid_argument(path_ + ": row of " + std::to_string(values.size()) +
                                 " values for " + std::to_string(columns_) + " columns");
   }
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out_ << ',';
+    if (std::isfinite(values[i])) out_ << values[i];  // empty: no value (NaN, inf)
+  }
   out_ << '\n';
   if (++pending_ >= flush_every_) {
     out_.flush();

@@ -93,7 +93,9 @@ class ImpedanceCli(CliTestCase):
         with open(est) as f:
             table = list(csv.reader(f))
         self.assertEqual(table[0], EST)
-        est_rows = [[float(x) for x in r] for r in table[1:]]
+        # An empty cell is "no estimate yet" (the EKF's 1/I not yet positive): never the text "nan".
+        self.assertFalse(any("nan" in x.lower() for r in table[1:] for x in r))
+        est_rows = [[float(x) if x else math.nan for x in r] for r in table[1:]]
         self.assertAlmostEqual(est_rows[-1][1], obj["final"]["stiffness_Nm_per_rad"], places=6)
         # Mean relative stiffness error after 1 s, against the truth at the time each estimate describes.
         errs = [abs(r[1] - truth[int(round(r[0] / 1e-3))]) / truth[int(round(r[0] / 1e-3))]

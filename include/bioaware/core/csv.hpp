@@ -15,6 +15,14 @@ class CsvTable {
   static CsvTable read(const std::string& path);
   /// Parses CSV text (tests, stdin); `source` names it in messages.
   static CsvTable parse(const std::string& text, const std::string& source);
+  /// Reads a recording that may have been cut short (its writer killed): a last line without
+  /// its newline is a partial row, dropped (partialLineDropped() says so); the rest as read().
+  static CsvTable readRecording(const std::string& path);
+  /// Same from text.
+  static CsvTable parseRecording(const std::string& text, const std::string& source);
+  bool partialLineDropped() const { return partial_; }
+  /// True when the cell is empty: the writer's mark for a value that does not exist (NaN).
+  bool isEmpty(std::size_t row, std::size_t col) const;
 
   const std::vector<std::string>& header() const { return header_; }
   std::size_t rows() const { return cells_.size(); }
@@ -35,9 +43,15 @@ class CsvTable {
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> cells_;
   std::vector<std::size_t> lines_;
+  bool partial_ = false;
 };
 
-/// Writes a CSV with a header, one row at a time, flushed every `flush_every` rows.
+/// Writes a CSV with a header, one row at a time, flushed every `flush_every` rows. A
+/// non-finite value is written as an empty cell (no estimate yet), never as "nan". With
+/// flush_every = 1 each row reaches the file in one write(2): a killed writer loses no
+/// complete row and leaves no partial line; with flush_every = F it loses at most the F - 1
+/// rows since the last flush and may leave one partial last line (CsvTable::readRecording
+/// drops it).
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& header,

@@ -26,12 +26,27 @@ StepStatus ImpedanceObserver::step(const ImpedanceSample& s) noexcept {
     ++rejected_;
     return StepStatus::RejectedNonFinite;
   }
+  StepStatus status = StepStatus::WarmingUp;
+  if (have_time_) {
+    const double dt = s.t_s - t_latest_, T = config_.sample_time_s;
+    if (!(dt >= 0.5 * T && dt <= 1.5 * T)) {
+      for (auto& f : filters_) f.reset();
+      ++resyncs_;
+      restart_ekf_ = started_;
+      status = StepStatus::Resynchronized;
+    }
+  }
+  have_time_ = true;
   for (int c = 0; c < kChannels; ++c) filters_[c].push(v[c]);
   t_latest_ = s.t_s;
-  if (!filters_[0].ready()) return StepStatus::WarmingUp;
+  if (!filters_[0].ready()) return status;
   if (!started_) {
     ekf_.setKinematics(filters_[Q].value(0), filters_[Q].value(1));
     started_ = true;
+  }
+  if (restart_ekf_) {
+    ekf_.restartAt(filters_[Q].value(0), filters_[Q].value(1));
+    restart_ekf_ = false;
   }
   if (kind_ == ObserverKind::Decoupled) {
     stepDecoupled();

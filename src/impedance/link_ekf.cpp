@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -67,6 +68,9 @@ EkfStatus LinkEkf::step(double u, double q, double dq) noexcept {
     P.triangularView<Eigen::StrictlyUpper>() = P.transpose();
     status = EkfStatus::CovarianceRepaired;
   }
+  // 1/I > 0 once it has been estimated (a physical bound; see the header).
+  x3_max_ = std::max(x3_max_, x[2]);
+  if (x3_max_ > 0.0 && x[2] < 1e-3 * x3_max_) x[2] = 1e-3 * x3_max_;
   x_ = x;
   P_ = P;
   u_previous_ = u;

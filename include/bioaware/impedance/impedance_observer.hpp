@@ -40,6 +40,8 @@ enum class StepStatus {
   Ok,                 ///< estimate updated
   WarmingUp,          ///< derivative windows still filling: no estimate yet
   RejectedNonFinite,  ///< a NaN/Inf input: state unchanged
+  Resynchronized,     ///< the time stamp jumped (a gap, or the clock went back): the derivative
+                      ///< windows restart, no estimate until they are full again
 };
 
 enum class ObserverKind { Decoupled, Combined };
@@ -50,6 +52,9 @@ class ImpedanceObserver {
  public:
   ImpedanceObserver(ObserverKind kind, const ImpedanceObserverConfig& config);
 
+  /// A sample whose time stamp is not within [0.5, 1.5] sample times after the previous
+  /// accepted one (dropped samples, a disconnect, a clock jump) restarts the derivative
+  /// windows (they assume even sampling) and the EKF's kinematics; the estimates are kept.
   StepStatus step(const ImpedanceSample& sample) noexcept;
   ImpedanceEstimate estimate() const noexcept;
   ObserverKind kind() const noexcept { return kind_; }
@@ -57,6 +62,8 @@ class ImpedanceObserver {
   int lag() const noexcept { return filters_[0].lag(); }
   long rejectedSamples() const noexcept { return rejected_; }
   long covarianceRepairs() const noexcept { return repairs_; }
+  /// Times the derivative windows were restarted because the time stamps jumped (see step()).
+  long timeResyncs() const noexcept { return resyncs_; }
 
  private:
   enum Channel { Q, TH1, TH2, TAU1, SIGMA, TEXT, kChannels };
@@ -71,10 +78,12 @@ class ImpedanceObserver {
   double sigma_hat_ = 0.0;  ///< combined: Sigma rebuilt by integrating (3.24)
   bool combined_started_ = false;
   bool started_ = false;
+  bool have_time_ = false, restart_ekf_ = false;
   double prev_[3] = {0.0, 0.0, 0.0};  ///< combined: smoothed q, th1, th2 of the previous step
   double t_latest_ = 0.0;
   long rejected_ = 0;
   long repairs_ = 0;
+  long resyncs_ = 0;
 };
 
 /// Reads one configuration map (e.g. `observers.improved` of models/vsa/awas.yaml).

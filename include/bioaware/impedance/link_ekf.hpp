@@ -24,6 +24,9 @@ class LinkEkf {
   /// Predicts from the previous sample with the input averaged over the interval (u_(k-1) + u_k)/2
   /// (none at the first call), then corrects with y = [q, q'] at this sample.
   /// Non-finite inputs leave the state unchanged. P is kept symmetric positive definite.
+  /// Once 1/I (x3) has been positive it is kept >= 1e-3 of the largest value it has had, so
+  /// that a faulty measurement cannot make I and N non-finite (the estimate recovers from
+  /// there; it cannot from a negative inertia, which flips the sign of the dynamics).
   EkfStatus step(double u_Nm, double q_rad, double dq_rad_per_s) noexcept;
 
   /// Sets x1 = q, x2 = q' (the observers do it at their first estimate, so that x0's zeros
@@ -31,6 +34,11 @@ class LinkEkf {
   void setKinematics(double q_rad, double dq_rad_per_s) noexcept {
     x_[0] = q_rad;
     x_[1] = dq_rad_per_s;
+  }
+  /// After a gap in the samples: sets x1 = q, x2 = q' and predicts nothing across the gap.
+  void restartAt(double q_rad, double dq_rad_per_s) noexcept {
+    setKinematics(q_rad, dq_rad_per_s);
+    has_previous_input_ = false;
   }
   const Eigen::Vector4d& state() const noexcept { return x_; }
   const Eigen::Matrix4d& covariance() const noexcept { return P_; }
@@ -51,6 +59,7 @@ class LinkEkf {
   Eigen::Matrix4d P_;
   double u_previous_ = 0.0;
   bool has_previous_input_ = false;
+  double x3_max_ = 0.0;  ///< largest 1/I so far (the floor's reference)
 };
 
 }  // namespace bioaware::impedance

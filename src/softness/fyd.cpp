@@ -92,6 +92,8 @@ void crownStep(const FydModel& m, CrownState& x, int s, double dt) {
 }
 
 int CrownController::step(double p_ref, double p_r) {
+  // A NaN position would fall through both comparisons to -1 (drive down) with the deadband.
+  if (!std::isfinite(p_ref) || !std::isfinite(p_r)) return 0;
   const double e = p_ref - p_r;
   if (!deadband_) return e > 0.0 ? 1 : (e < 0.0 ? -1 : 0);  // fig. 4.4 as written
   if (stopped_) {

@@ -3,17 +3,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace bioaware::softness {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // "no request": the supervisor holds
 }
 
 ThesisStiffnessController::ThesisStiffnessController(const Fyd2Model& m, double sigma_ref)
     : m_(m), sigma_ref_(sigma_ref) {}
 
 double ThesisStiffnessController::step(const Fyd2Reading& r) {
+  // A non-finite reading would make the command NaN for good: hold (the supervisor reports it).
+  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured)) return started_ ? cmd_deg_ * kDeg : kNaN;
   if (!started_) started_ = true, cmd_deg_ = r.stretch_measured / kDeg;
   const double rho_a = 2.0 * m_.lambda.at(r.stretch_measured);            // rho = 2 lambda (5.1)
   const double delta = indentationFromForce(r.force, 0.5 * rho_a);          // (5.3)
@@ -29,6 +33,9 @@ double ThesisStiffnessController::step(const Fyd2Reading& r) {
 ThesisFaController::ThesisFaController(const Fyd2Model& m, double xi_ref) : m_(m), xi_ref_(xi_ref) {}
 
 double ThesisFaController::step(const Fyd2Reading& r) {
+  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured) || !std::isfinite(r.area)) {
+    return started_ ? cmd_deg_ * kDeg : kNaN;  // as the stiffness loop
+  }
   if (!started_) started_ = true, cmd_deg_ = r.stretch_measured / kDeg;
   area_ = r.area;  // the latest camera frame's area (the reading holds it between frames)
   // No contact (no area or no force): nothing to regulate, hold.
@@ -44,6 +51,9 @@ double ThesisFaController::step(const Fyd2Reading& r) {
 
 void DepthEstimator::update(const Fyd2Reading& r) {
   if (!r.force_fresh) return;
+  // A non-finite sample would poison the rate filter for good: skip it (the supervisor
+  // reports the sensor).
+  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured) || !std::isfinite(r.t)) return;
   const double d = indentationFromForce(r.force, m_.lambda.at(r.stretch_measured));  // (5.3)
   if (last_t_ >= 0.0 && r.t > last_t_) {
     const double raw = (d - depth_) / (r.t - last_t_);

@@ -98,7 +98,39 @@ const Fyd2Reading& Fyd2Simulator::tick() {
     reading_.force = std::clamp(f, 0.0, model_.load_cell_range);
   }
   camera();
+  if (faults_) injectFaults();
   return reading_;
+}
+
+const std::vector<std::string>& Fyd2Simulator::faultChannels() {
+  static const std::vector<std::string> c = {"force_N", "stretch_rad", "area_m2"};
+  return c;
+}
+
+void Fyd2Simulator::setFaultPlan(const FaultPlan& plan) {
+  faults_.emplace(plan, faultChannels(), dt());
+  delivered_stretch_ = reading_.stretch_measured;
+  delivered_force_ = reading_.force;
+}
+
+void Fyd2Simulator::injectFaults() {
+  // The sensors' raw values go through the plan; a load-cell sample that is not fresh keeps
+  // the value it had (the plan still sees it, so that a freeze or a delay has a history).
+  double v[3] = {reading_.force, reading_.stretch_measured, reading_.area};
+  const FaultEffect e = faults_->apply(reading_.t, v);
+  reading_.t = e.t_s;
+  if (!e.deliver) {
+    reading_.force_fresh = false;
+    reading_.frame_ready = false;
+    reading_.force = delivered_force_;
+    reading_.stretch_measured = delivered_stretch_;
+    return;
+  }
+  reading_.force = v[0];
+  reading_.stretch_measured = v[1];
+  if (reading_.frame_ready) reading_.area = v[2];
+  delivered_force_ = reading_.force;
+  delivered_stretch_ = reading_.stretch_measured;
 }
 
 const char* toString(SafetyStatus s) {
@@ -106,31 +138,58 @@ const char* toString(SafetyStatus s) {
     case SafetyStatus::ok: return "ok";
     case SafetyStatus::overrange: return "load_cell_overrange";
     case SafetyStatus::load_cell_silent: return "load_cell_silent";
+    case SafetyStatus::load_cell_frozen: return "load_cell_frozen";
+    case SafetyStatus::load_cell_out_of_range: return "load_cell_out_of_range";
+    case SafetyStatus::encoder_fault: return "encoder_fault";
   }
   return "unknown";
 }
 
 double SafetySupervisor::filter(double requested, const Fyd2Reading& r, double dt) {
+  // Own clock: the sum of dt (a reading's time stamp may jump; see the header).
   if (!started_) {
     started_ = true;
-    last_force_t_ = r.t;
-    last_cmd_ = std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max);
+    now_ = 0.0;
+    last_force_t_ = last_change_t_ = 0.0;
+    last_force_ = -1.0;
+    last_cmd_ = std::isfinite(r.stretch_measured) ? std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max)
+                                                  : m_.stretch_min;
+  } else if (std::isfinite(dt) && dt > 0.0) {
+    now_ += dt;
   }
+  const bool encoder_ok = std::isfinite(r.stretch_measured) &&
+                          r.stretch_measured >= m_.stretch_min - kEncoderMargin_rad &&
+                          r.stretch_measured <= m_.stretch_max + kEncoderMargin_rad;
   // A non-finite reading is no reading: it counts as silence.
   const bool sane = std::isfinite(r.force) && std::isfinite(r.stretch_measured);
-  if (r.force_fresh && sane) last_force_t_ = r.t;
+  const bool fresh = r.force_fresh && sane;
+  if (fresh) {
+    last_force_t_ = now_;
+    if (r.force != last_force_) last_change_t_ = now_, last_force_ = r.force;
+  }
+  const bool inside = r.force > 0.0 && r.force < m_.load_cell_range;
   if (status_ == SafetyStatus::ok) {
-    if (r.force_fresh && sane && r.overrange) {
+    SafetyStatus hold_for = SafetyStatus::ok;
+    if (fresh && r.overrange) {
       status_ = SafetyStatus::overrange;
-    } else if (r.t - last_force_t_ > m_.silent_timeout) {
-      status_ = SafetyStatus::load_cell_silent;
-      hold_ = std::isfinite(r.stretch_measured) ? std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max) : last_cmd_;
+    } else if (!encoder_ok) {
+      hold_for = SafetyStatus::encoder_fault;
+    } else if (fresh && (r.force < -kForceMargin * m_.load_cell_range || r.force > m_.load_cell_range)) {
+      hold_for = SafetyStatus::load_cell_out_of_range;
+    } else if (now_ - last_force_t_ > m_.silent_timeout) {
+      hold_for = SafetyStatus::load_cell_silent;
+    } else if (fresh && inside && m_.load_cell_noise > 0.0 && now_ - last_change_t_ > m_.silent_timeout) {
+      hold_for = SafetyStatus::load_cell_frozen;
+    }
+    if (hold_for != SafetyStatus::ok) {
+      status_ = hold_for;
+      hold_ = encoder_ok ? std::clamp(r.stretch_measured, m_.stretch_min, m_.stretch_max) : last_cmd_;
     }
   }
   double target = requested;
   if (!std::isfinite(target)) target = last_cmd_;
-  if (status_ == SafetyStatus::overrange) target = m_.stretch_min;         // relax the fabric
-  if (status_ == SafetyStatus::load_cell_silent) target = hold_;           // hold still
+  if (status_ == SafetyStatus::overrange) target = m_.stretch_min;  // relax the fabric
+  if (status_ != SafetyStatus::ok && status_ != SafetyStatus::overrange) target = hold_;  // hold still
   target = std::clamp(target, m_.stretch_min, m_.stretch_max);
   if (status_ == SafetyStatus::ok) {
     const double step = m_.max_stretch_rate * dt;

@@ -5,8 +5,10 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 
+#include "bioaware/core/fault_plan.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
@@ -52,6 +54,14 @@ class Fyd2Simulator {
   // Fault injection for the tests.
   void silenceLoadCell(bool silent) { load_cell_silent_ = silent; }
   void addExternalForce(double f) { external_force_ = f; }
+  /// The sensor channels a fault plan may name: "force_N" (load cell), "stretch_rad"
+  /// (encoders), "area_m2" (camera).
+  static const std::vector<std::string>& faultChannels();
+  /// Applies `plan` to every later reading (none by default): values as the plan says, a
+  /// dropped or disconnected tick delivers no load-cell sample and no frame and repeats the
+  /// last encoder reading, a clock jump shifts the reading's time stamp. Throws InputError
+  /// for a channel the device does not have.
+  void setFaultPlan(const FaultPlan& plan);
 
  private:
   void physics(double h);
@@ -72,17 +82,33 @@ class Fyd2Simulator {
   SyntheticFrameSpec spec_;
   AutoSegmenter segmenter_;
   std::uint64_t frame_seed_ = 1;
+  std::optional<FaultInjector> faults_;
+  double delivered_stretch_ = 0.0, delivered_force_ = 0.0;
+  void injectFaults();
 };
 
-enum class SafetyStatus { ok = 0, overrange, load_cell_silent };
+enum class SafetyStatus {
+  ok = 0,
+  overrange,               ///< the load cell reads its full range: the fabric is relaxed
+  load_cell_silent,        ///< no (finite) load-cell sample for silent_timeout: motors held
+  load_cell_frozen,        ///< the same load-cell value repeated for silent_timeout: motors held
+  load_cell_out_of_range,  ///< a load-cell value outside [0, range] (impossible): motors held
+  encoder_fault,           ///< stretch reading not finite or outside the travel: motors held
+};
 const char* toString(SafetyStatus s);
 
 /// Sits between a controller and the board: clamps the stretch command to the characterized
 /// range and its rate, relaxes the fabric (stretch_min) when the load cell reaches its range,
-/// holds the motors when the load cell has been silent (or non-finite) for `silent_timeout`. A fault latches
-/// until `reset()`. Never throws, never allocates. `model` must outlive the supervisor.
+/// holds the motors when the load cell has been silent (or non-finite) for `silent_timeout`,
+/// has repeated one value strictly inside its range that long (a stuck cell: a live one is
+/// noisy), or reads outside [-kForceMargin range, range], and when the encoders read NaN or more than
+/// kEncoderMargin_rad outside [stretch_min, stretch_max]. Timeouts run on the supervisor's
+/// own clock (the sum of `dt`), so a jump of the readings' time stamps cannot hide a silence.
+/// A fault latches until `reset()`. Never throws, never allocates. `model` must outlive the supervisor.
 class SafetySupervisor {
  public:
+  static constexpr double kEncoderMargin_rad = 0.1;  ///< PD overshoot allowed past the travel
+  static constexpr double kForceMargin = 0.05;        ///< a tared cell may read this much of its range below 0
   explicit SafetySupervisor(const Fyd2Model& model) : m_(model) {}
   /// The command to send this tick.
   double filter(double requested, const Fyd2Reading& r, double dt);
@@ -94,6 +120,7 @@ class SafetySupervisor {
   SafetyStatus status_ = SafetyStatus::ok;
   bool started_ = false;
   double last_force_t_ = 0.0, last_cmd_ = 0.0, hold_ = 0.0;
+  double now_ = 0.0, last_change_t_ = 0.0, last_force_ = -1.0;
 };
 
 }  // namespace bioaware::softness

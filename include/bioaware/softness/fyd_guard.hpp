@@ -1,0 +1,43 @@
+// The FYD crown drive's watchdog (ch. 4): between the comparator of fig. 4.4 and the motor,
+// it switches the motor off when the potentiometer goes silent, reads NaN, leaves the travel
+// or stops changing while the motor is driven (a stuck wiper or a jammed screw).
+#pragma once
+
+#include "bioaware/softness/fyd.hpp"
+
+namespace bioaware::softness {
+
+enum class CrownStatus { ok = 0, pot_silent, pot_non_finite, pot_out_of_range, pot_frozen };
+const char* toString(CrownStatus s);
+
+/// Latches the first fault until reset(); once latched the motor stays off (s = 0). Never
+/// throws, never allocates. `model` must outlive the guard.
+class CrownGuard {
+ public:
+  /// No fresh potentiometer sample for this long stops the motor, s.
+  static constexpr double kSilentTimeout_s = 0.05;
+  /// A driven motor moves the crown by many ADC quanta in this time; an unchanged reading means
+  /// the wiper or the screw is stuck, s.
+  static constexpr double kFrozenTimeout_s = 0.1;
+  /// Readings this far outside [travel_lo, travel_hi] are impossible, m (noise is 20 um).
+  static constexpr double kTravelMargin_m = 1e-3;
+
+  explicit CrownGuard(const FydModel& model) : m_(model) {}
+  /// `s` from the comparator, the potentiometer reading (`fresh`: a new sample this step),
+  /// the step `dt` (the guard's own clock). Returns the drive level to apply.
+  int filter(int s, double p_measured, bool fresh, double dt) noexcept;
+  CrownStatus status() const noexcept { return status_; }
+  void reset() noexcept {
+    status_ = CrownStatus::ok;
+    now_ = last_fresh_t_ = last_change_t_ = 0.0;
+    have_p_ = false;
+  }
+
+ private:
+  const FydModel& m_;
+  CrownStatus status_ = CrownStatus::ok;
+  double now_ = 0.0, last_fresh_t_ = 0.0, last_change_t_ = 0.0, last_p_ = 0.0;
+  bool have_p_ = false;
+};
+
+}  // namespace bioaware::softness

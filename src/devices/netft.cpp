@@ -7,6 +7,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -116,6 +118,7 @@ bool NetFtClient::send(RdtCommand command, std::uint32_t samples) {
 
 bool NetFtClient::startStreaming(std::uint32_t samples, bool buffered) {
   have_sequence_ = false;
+  have_candidate_ = false;
   pending_count_ = pending_next_ = 0;
   return send(buffered ? RdtCommand::StartBuffered : RdtCommand::StartRealtime, samples);
 }
@@ -125,9 +128,20 @@ bool NetFtClient::stopStreaming() { return send(RdtCommand::Stop, 0); }
 bool NetFtClient::setSoftwareBias() { return send(RdtCommand::SetSoftwareBias, 0); }
 
 ReadStatus NetFtClient::read(NetFtSample& out) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(config_.timeout_s));
+  bool first = true;
   while (pending_next_ >= pending_count_) {
+    const auto now = Clock::now();
+    if (!first && now >= deadline) {
+      ++stats_.timeouts;
+      return ReadStatus::Timeout;
+    }
+    first = false;
+    const double left_ms = std::chrono::duration<double, std::milli>(deadline - now).count();
     pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(config_.timeout_s * 1000.0)));
+    const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(std::max(0.0, left_ms))));
     if (ready == 0) {
       ++stats_.timeouts;
       return ReadStatus::Timeout;
@@ -145,12 +159,24 @@ ReadStatus NetFtClient::read(NetFtSample& out) {
     const std::uint32_t seq = pending_[0].rdt_sequence;
     if (have_sequence_) {
       const auto ahead = static_cast<std::int32_t>(seq - last_sequence_);  // wraps correctly
-      if (ahead <= 0) {
+      if (ahead <= 0 && ahead > -kRdtReorderWindow) {
         ++stats_.reordered;  // late or duplicated: its successor was already delivered
         continue;
       }
-      stats_.lost += static_cast<std::uint64_t>(ahead - 1);
+      if (ahead <= -kRdtReorderWindow || ahead > kRdtLossWindow) {
+        // Garbage, or the device restarted its count: believe it when the next packet follows.
+        if (!(have_candidate_ && seq == candidate_ + 1u)) {
+          have_candidate_ = true;
+          candidate_ = seq;
+          ++stats_.implausible;
+          continue;
+        }
+        ++stats_.resyncs;
+      } else {
+        stats_.lost += static_cast<std::uint64_t>(ahead - 1);
+      }
     }
+    have_candidate_ = false;
     have_sequence_ = true;
     last_sequence_ = seq;
     pending_count_ = n;

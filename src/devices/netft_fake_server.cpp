@@ -14,7 +14,7 @@
 namespace bioaware::devices {
 
 FakeNetFtServer::FakeNetFtServer(Source source, double cpf, double cpt, FakeNetFtFaults faults, int per_packet,
-                                 double period_s, double lifetime_s)
+                                 double period_s, double lifetime_s, std::uint16_t port)
     : source_(std::move(source)), cpf_(cpf), cpt_(cpt), faults_(faults),
       per_packet_(std::max(1, std::min(per_packet, kRdtMaxRecordsPerPacket))), period_s_(period_s),
       lifetime_s_(lifetime_s) {
@@ -22,7 +22,7 @@ FakeNetFtServer::FakeNetFtServer(Source source, double cpf, double cpt, FakeNetF
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  addr.sin_port = 0;
+  addr.sin_port = htons(port);
   socklen_t len = sizeof addr;
   if (fd_ < 0 || ::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
       ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
@@ -56,6 +56,7 @@ void FakeNetFtServer::serve() {
   int packetIndex = 0;
   Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
   std::vector<std::uint8_t> held;  // a packet held back for a swap
+  std::uint64_t junkState = 0x2545F4914F6CDD1DULL;
 
   auto makePacket = [&](int records, std::uint32_t status) {
     std::vector<std::uint8_t> pkt(kRdtRecordBytes * static_cast<std::size_t>(records));
@@ -112,7 +113,20 @@ void FakeNetFtServer::serve() {
     int records = buffered ? per_packet_ : 1;
     if (bounded) records = static_cast<int>(std::min<std::uint32_t>(remaining, static_cast<std::uint32_t>(records)));
     const int k = packetIndex++;
+    if (k == faults_.stall_at) std::this_thread::sleep_for(std::chrono::duration<double>(faults_.stall_s));
+    if (k == faults_.sequence_jump_at) rdtSeq += static_cast<std::uint32_t>(faults_.sequence_jump);
     if (k == faults_.malformed_at) sendTo(std::vector<std::uint8_t>(kRdtRecordBytes - 1, 0xAB));
+    if (faults_.garbage_every > 0 && k > 0 && k % faults_.garbage_every == 0) {
+      // Junk from a deterministic generator: a record-sized packet with a random sequence
+      // number half of the time (it decodes), else a random length.
+      const int j = k / faults_.garbage_every;
+      std::vector<std::uint8_t> junk(j % 2 == 0 ? kRdtRecordBytes : 1 + static_cast<std::size_t>(junkState % 300));
+      for (auto& b : junk) {
+        junkState = junkState * 6364136223846793005ULL + 1442695040888963407ULL;
+        b = static_cast<std::uint8_t>(junkState >> 56);
+      }
+      sendTo(junk);
+    }
     const auto pkt = makePacket(records, k == faults_.status_at ? faults_.status_word : 0u);
     if (bounded) remaining -= static_cast<std::uint32_t>(records);
     const bool drop = faults_.drop_every > 0 && k > 0 && k % faults_.drop_every == 0;

@@ -64,7 +64,14 @@ struct NetFtStats {
   std::uint64_t malformed = 0;   ///< packets of a bad size, dropped
   std::uint64_t timeouts = 0;
   std::uint64_t status_errors = 0;  ///< records with a non-zero status word (delivered, flagged)
+  std::uint64_t implausible = 0;    ///< packets whose sequence jumped too far, dropped (garbage)
+  std::uint64_t resyncs = 0;        ///< sequence restarts accepted (two consecutive jumped packets)
 };
+
+/// A packet more than this many behind the last one is not late but a restart or garbage.
+constexpr std::int32_t kRdtReorderWindow = 64;
+/// A packet more than this many ahead is garbage or a restart (at 7 kHz: 150 s of loss).
+constexpr std::int32_t kRdtLossWindow = 1 << 20;
 
 enum class ReadStatus { Ok, Timeout, SocketError };
 
@@ -86,7 +93,10 @@ class NetFtClient {
   bool setSoftwareBias();
   /// Client-side tare: `bias` is subtracted from every later sample (set it to a mean of samples).
   void setTare(const Eigen::Matrix<double, 6, 1>& bias) { tare_ = bias; }
-  /// Next record, waiting at most timeout_s.
+  /// Next record, waiting at most timeout_s in all (a flood of bad packets cannot hold it
+  /// longer). A packet whose sequence jumps outside (-kRdtReorderWindow, kRdtLossWindow] of
+  /// the last one is dropped unless the next packet continues from it (then the stream is
+  /// taken as restarted: a device reboot or a new startStreaming on the device's side).
   ReadStatus read(NetFtSample& out);
   const NetFtStats& stats() const { return stats_; }
   const NetFtConfig& config() const { return config_; }
@@ -98,6 +108,8 @@ class NetFtClient {
   NetFtStats stats_;
   bool have_sequence_ = false;
   std::uint32_t last_sequence_ = 0;
+  bool have_candidate_ = false;
+  std::uint32_t candidate_ = 0;
   RdtRecord pending_[kRdtMaxRecordsPerPacket];
   int pending_count_ = 0, pending_next_ = 0;
   Eigen::Matrix<double, 6, 1> tare_ = Eigen::Matrix<double, 6, 1>::Zero();

@@ -22,14 +22,21 @@ struct FakeNetFtFaults {
   int malformed_at = -1;     ///< send a 35-byte packet before packet k
   int status_at = -1;        ///< set the status word of packet k
   std::uint32_t status_word = 0x80000000u;
+  int stall_at = -1;           ///< before packet k, send nothing for stall_s (a stalled sensor)
+  double stall_s = 0.0;
+  int garbage_every = 0;       ///< before every k-th packet (k > 0), a junk datagram (every other one 36 bytes)
+  int sequence_jump_at = -1;   ///< from packet k on, rdt_sequence shifted by sequence_jump (a reboot)
+  std::int32_t sequence_jump = 0;
 };
 
 class FakeNetFtServer {
  public:
   using Source = std::function<Eigen::Matrix<double, 6, 1>(std::uint32_t ft_sequence)>;
   /// Binds 127.0.0.1 on a free port and serves until destroyed or `lifetime_s` has passed.
+  /// `port` 0: a free port; else that port (a restarted device keeps its address).
   FakeNetFtServer(Source source, double counts_per_force, double counts_per_torque, FakeNetFtFaults faults = {},
-                  int records_per_buffered_packet = 4, double period_s = 0.0005, double lifetime_s = 20.0);
+                  int records_per_buffered_packet = 4, double period_s = 0.0005, double lifetime_s = 20.0,
+                  std::uint16_t port = 0);
   ~FakeNetFtServer();
   FakeNetFtServer(const FakeNetFtServer&) = delete;
   FakeNetFtServer& operator=(const FakeNetFtServer&) = delete;

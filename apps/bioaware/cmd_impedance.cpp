@@ -1,6 +1,6 @@
 // `bioaware impedance observe --log FILE.csv --motor-inertia B1 --motor-damping D1
 // [--observer decoupled|combined] --out EST.csv [--json]`: runs an impedance observer over a log;
-// `bioaware impedance simulate --model M.yaml --out LOG.csv`: writes such a log from a model.
+// `bioaware impedance simulate --model M.yaml --out LOG.csv [--faults PLAN]`: writes such a log from a model.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
 #include "bioaware/impedance/evaluation.hpp"
+#include "bioaware/impedance/faulty_sensors.hpp"
 #include "commands.hpp"
 
 namespace bioaware::cli {
@@ -26,7 +27,11 @@ void observe(const ObserveOptions& o) {
   if (!(o.B1 > 0.0) || !std::isfinite(o.B1)) throw InputError("--motor-inertia", "must be > 0 kg m^2, got " + showValue(o.B1));
   if (!(o.D1 >= 0.0) || !std::isfinite(o.D1)) throw InputError("--motor-damping", "must be >= 0 N m s/rad, got " + showValue(o.D1));
   const auto log = readImpedanceLog(o.log);
-  const double T = (log.back().t_s - log.front().t_s) / static_cast<double>(log.size() - 1);
+  // The sample time: the median step (the mean would be stretched by samples a device dropped).
+  std::vector<double> steps(log.size() - 1);
+  for (std::size_t i = 1; i < log.size(); ++i) steps[i - 1] = log[i].t_s - log[i - 1].t_s;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double T = steps[steps.size() / 2];
   auto config = loadObserverConfig(yaml::loadFile(o.config), T);
   config.B1 = o.B1;
   config.D1 = o.D1;
@@ -56,7 +61,7 @@ void observe(const ObserveOptions& o) {
 }
 
 struct SimulateOptions {
-  std::string model, out, truth;
+  std::string model, out, truth, faults;
   double duration_s = 0.0;
   long seed = -1;
   bool json = false;
@@ -68,7 +73,15 @@ void simulateLog(const SimulateOptions& o) {
   if (o.duration_s > 0.0) e.simulation.duration_s = o.duration_s;
   if (o.seed >= 0) e.simulation.seed = static_cast<std::uint64_t>(o.seed);
   const auto run = simulate(e.model, e.simulation);
-  writeImpedanceLog(o.out, run.log);
+  Json faults;
+  if (o.faults.empty()) {
+    writeImpedanceLog(o.out, run.log);
+  } else {
+    // The sensors behind a fault plan (docs/faults.md); the truth stays the true one.
+    const auto faulty = applyFaults(run.log, loadFaultPlan(o.faults), e.simulation.sample_time_s);
+    writeImpedanceLog(o.out, faulty.samples);
+    faults = {{"plan", o.faults}, {"delivered", faulty.samples.size()}, {"dropped", run.log.size() - faulty.samples.size()}};
+  }
   double lo = INFINITY, hi = -INFINITY;
   for (double k : run.stiffness_true_Nm_per_rad) {
     lo = std::min(lo, k);
@@ -80,14 +93,15 @@ void simulateLog(const SimulateOptions& o) {
       w.row({run.log[i].t_s, run.stiffness_true_Nm_per_rad[i], run.damping_true_Nms_per_rad, run.inertia_true_kgm2});
     }
   }
-  emit({{"samples", run.log.size()},
-        {"model", e.model.name},
-        {"stiffness_range_Nm_per_rad", {lo, hi}},
-        {"damping_Nms_per_rad", e.model.N},
-        {"inertia_kgm2", e.model.I},
-        {"motor_inertia_kgm2", e.model.B1},
-        {"motor_damping_Nms_per_rad", e.model.D1}},
-       o.json);
+  Json result = {{"samples", run.log.size()},
+                 {"model", e.model.name},
+                 {"stiffness_range_Nm_per_rad", {lo, hi}},
+                 {"damping_Nms_per_rad", e.model.N},
+                 {"inertia_kgm2", e.model.I},
+                 {"motor_inertia_kgm2", e.model.B1},
+                 {"motor_damping_Nms_per_rad", e.model.D1}};
+  if (!faults.is_null()) result["faults"] = faults;
+  emit(result, o.json);
 }
 
 }  // namespace
@@ -122,6 +136,8 @@ void addImpedance(CLI::App& app) {
   sim->add_option("--truth", so->truth, "Optional CSV of the true stiffness, damping and inertia");
   sim->add_option("--duration", so->duration_s, "Duration, s (default: the model file's)")->check(CLI::PositiveNumber);
   sim->add_option("--seed", so->seed, "Noise seed (default: the model file's)")->check(CLI::NonNegativeNumber);
+  sim->add_option("--faults", so->faults,
+                  "Fault plan YAML/JSON applied to the sensors (docs/faults.md; channels: the log's columns)");
   sim->add_flag("--json", so->json, "Print the summary as one JSON object");
   sim->callback([so] { simulateLog(*so); });
 }

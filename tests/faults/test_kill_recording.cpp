@@ -64,7 +64,9 @@ KillResult writeAndKill(std::size_t flush_every, long kill_after) {
         ::nanosleep(&pause, nullptr);
       }
     }
-    ::_exit(0);  // not reached in the test: killed before
+    // On a loaded machine the parent may be late: wait for the kill with the writer still
+    // open (its unflushed rows unflushed), as a recorder would wait for its next sample.
+    for (;;) ::pause();
   }
   ::close(pipefd[1]);
   KillResult r;
@@ -73,7 +75,7 @@ KillResult writeAndKill(std::size_t flush_every, long kill_after) {
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child ended before the kill";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child did not die of the kill";
   while (::read(pipefd[0], &n, sizeof n) == sizeof n) r.reported = n;  // what it said before dying
   ::close(pipefd[0]);
 

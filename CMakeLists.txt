@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # the module libraries also go into the Python extension
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -74,3 +75,6 @@ add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
           $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
+
+# Python bindings (pybind11): build/python/bioaware, tests through pytest (docs/python.md).
+add_subdirectory(python)

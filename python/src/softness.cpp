@@ -1,0 +1,388 @@
+// bioaware.softness: contact-area segmentation on NumPy images (4.1), synthetic frames, the FYD
+// (ch. 4: characterization, Initialization, crown control, (4.2)-(4.6) cones) and the FYD-2
+// (ch. 5: contact model (5.1)-(5.11), simulator, controllers, safety, tracking sessions).
+#include <random>
+
+#include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/fyd2_session.hpp"
+#include "bioaware/softness/synthetic_frame.hpp"
+#include "common.hpp"
+
+namespace bioaware::python {
+
+using namespace bioaware::softness;
+
+namespace {
+
+/// A uint8 H x W or H x W x 3 (BGR) image as a cv::Mat over the array's memory (no copy when
+/// C-contiguous). The returned array keeps the memory alive.
+cv::Mat imageMat(const py::object& obj, const std::string& field, py::array& keep) {
+  py::array raw = py::array::ensure(obj);
+  if (!raw) throw InputError(field, "expected a NumPy image");
+  if (!raw.dtype().is(py::dtype::of<std::uint8_t>())) {
+    throw InputError(field, "expected dtype uint8 (8-bit levels), got '" + std::string(py::str(raw.dtype())) + "'");
+  }
+  if (!(raw.ndim() == 2 || (raw.ndim() == 3 && raw.shape(2) == 3))) {
+    throw InputError(field, "expected shape (H, W) or (H, W, 3) BGR, got " + shapeText(raw));
+  }
+  if (raw.shape(0) < 1 || raw.shape(1) < 1) throw InputError(field, "is empty: " + shapeText(raw));
+  keep = py::array_t<std::uint8_t, py::array::c_style>::ensure(raw);
+  const int type = raw.ndim() == 2 ? CV_8UC1 : CV_8UC3;
+  return cv::Mat(static_cast<int>(raw.shape(0)), static_cast<int>(raw.shape(1)), type,
+                 const_cast<void*>(keep.data()));
+}
+
+py::array_t<std::uint8_t> matToArray(const cv::Mat& m) {
+  std::vector<py::ssize_t> shape = {m.rows, m.cols};
+  if (m.channels() > 1) shape.push_back(m.channels());
+  py::array_t<std::uint8_t> out(shape);
+  const cv::Mat c = m.isContinuous() ? m : m.clone();
+  std::memcpy(out.mutable_data(), c.data, c.total() * c.elemSize());
+  return out;
+}
+
+py::dict areaDict(const AreaResult& r) {
+  py::dict d;
+  d["area_mm2"] = r.area_mm2;
+  d["pixels"] = r.pixels;
+  d["threshold"] = r.threshold;
+  d["found"] = r.found;
+  return d;
+}
+
+double checkedThreshold(double t) {
+  if (!(t >= 0.0 && t <= 255.0)) throw InputError("threshold", "must be in [0, 255], got " + showValue(t));
+  return t;
+}
+
+TrackingMode parseMode(const std::string& s) {
+  if (s == "stiffness") return TrackingMode::stiffness;
+  if (s == "fa") return TrackingMode::fa;
+  throw InputError("mode", "expected 'stiffness' or 'fa', got " + showValue(s));
+}
+
+}  // namespace
+
+void bindSoftness(py::module_& m) {
+  // --- segmentation (ch. 4.1.2) -----------------------------------------------------------------
+  m.def("segment_thesis",
+        [](const py::object& image, double threshold, double frame_area_mm2) {
+          py::array keep;
+          const cv::Mat frame = imageMat(image, "image", keep);
+          return areaDict(segmentThesis(frame, checkedThreshold(threshold), positive(frame_area_mm2, "frame_area_mm2")));
+        },
+        py::arg("image"), py::arg("threshold"), py::arg("frame_area_mm2"),
+        "(4.1) C_area = N_p A_c / S_p: red-channel pixels above threshold. image: uint8 (H, W) or (H, W, 3) BGR.");
+  m.def("segment_thesis_naive",
+        [](const py::object& image, double threshold, double frame_area_mm2) {
+          py::array keep;
+          const cv::Mat frame = imageMat(image, "image", keep);
+          return areaDict(segmentThesisNaive(frame, checkedThreshold(threshold), positive(frame_area_mm2, "frame_area_mm2")));
+        },
+        py::arg("image"), py::arg("threshold"), py::arg("frame_area_mm2"), "The same count by a per-pixel loop.");
+
+  py::class_<AutoSegmenter>(m, "AutoSegmenter",
+                            "Automatic segmentation: background subtraction, blur, Otsu, morphology, largest\n"
+                            "component, sub-pixel area. Workspaces kept between frames.")
+      .def(py::init([](int blur, int morph, bool subpixel, double min_contrast) {
+             auto odd = [](int v, const char* f) {
+               if (v < 1 || v % 2 == 0) throw InputError(f, "must be an odd number >= 1, got " + std::to_string(v));
+               return v;
+             };
+             AutoSegmentationOptions o;
+             o.blur_kernel_px = odd(blur, "blur_kernel_px");
+             o.morphology_px = odd(morph, "morphology_px");
+             o.subpixel = subpixel;
+             o.min_contrast = finite(min_contrast, "min_contrast");
+             return AutoSegmenter(o);
+           }),
+           py::arg("blur_kernel_px") = 5, py::arg("morphology_px") = 5, py::arg("subpixel") = true,
+           py::arg("min_contrast") = 12.0)
+      .def("set_background",
+           [](AutoSegmenter& s, const py::object& image) {
+             py::array keep;
+             s.setBackground(imageMat(image, "image", keep).clone());
+           },
+           py::arg("image"), "The fabric without a finger (same size and channels as the frames).")
+      .def_property_readonly("has_background", &AutoSegmenter::hasBackground)
+      .def("segment",
+           [](AutoSegmenter& s, const py::object& image, double frame_area_mm2) {
+             py::array keep;
+             const cv::Mat frame = imageMat(image, "image", keep);
+             return areaDict(s.segment(frame, positive(frame_area_mm2, "frame_area_mm2")));
+           },
+           py::arg("image"), py::arg("frame_area_mm2"))
+      .def_property_readonly("last_mask", [](const AutoSegmenter& s) { return matToArray(s.lastMask()); },
+                             "uint8 mask (255 inside) of the last contact region.");
+
+  m.def("synthetic_frame",
+        [](int width, int height, double frame_area_mm2, double area_mm2, double cx, double cy, double ecc,
+           double background_level, double contact_level, double vignetting, double texture, double noise,
+           std::uint64_t seed, bool background) {
+          if (width < 8 || height < 8 || width > 8192 || height > 8192) {
+            throw InputError("width/height", "must be in [8, 8192], got " + std::to_string(width) + "x" + std::to_string(height));
+          }
+          SyntheticFrameSpec s;
+          s.width = width;
+          s.height = height;
+          s.frame_area_mm2 = positive(frame_area_mm2, "frame_area_mm2");
+          if (!(area_mm2 >= 0.0) || !(area_mm2 < frame_area_mm2)) {
+            throw InputError("area_mm2", "must be in [0, frame_area_mm2), got " + showValue(area_mm2));
+          }
+          s.area_mm2 = area_mm2;
+          s.center_x_px = finite(cx, "center_x_px");
+          s.center_y_px = finite(cy, "center_y_px");
+          s.eccentricity = positive(ecc, "eccentricity");
+          s.background_level = finite(background_level, "background_level");
+          s.contact_level = finite(contact_level, "contact_level");
+          s.vignetting = finite(vignetting, "vignetting");
+          s.texture_amplitude = finite(texture, "texture_amplitude");
+          if (!(noise >= 0.0) || !std::isfinite(noise)) throw InputError("noise_std", "must be >= 0, got " + showValue(noise));
+          s.noise_std = noise;
+          s.seed = seed;
+          return matToArray(background ? syntheticBackground(s) : syntheticFrame(s));
+        },
+        py::arg("width") = 320, py::arg("height") = 240, py::arg("frame_area_mm2") = 1200.0, py::arg("area_mm2") = 100.0,
+        py::arg("center_x_px") = -1.0, py::arg("center_y_px") = -1.0, py::arg("eccentricity") = 1.0,
+        py::arg("background_level") = 70.0, py::arg("contact_level") = 160.0, py::arg("vignetting") = 0.35,
+        py::arg("texture_amplitude") = 6.0, py::arg("noise_std") = 3.0, py::arg("seed") = 1,
+        py::arg("background") = false,
+        "A synthetic uint8 (H, W, 3) BGR frame of the fabric's underside with a contact disc of area_mm2\n"
+        "(its expected covered area is exactly area_mm2); background=True: the same scene without contact.");
+
+  // --- FYD (ch. 4) -------------------------------------------------------------------------------
+  py::class_<FydModel>(m, "FydModel", "The FYD: table 4.1 specimens, characterization k(P), crown drive.")
+      .def_property_readonly("specimens", [](const FydModel& f) {
+        py::list l;
+        for (const auto& s : f.specimens) {
+          py::dict d;
+          d["name"] = s.name;
+          d["stiffness_N_per_m"] = s.stiffness;
+          d["crown_m"] = s.crown;
+          d["casr_pressure_bar"] = s.casr_pressure_bar;
+          l.append(d);
+        }
+        return l;
+      })
+      .def_readonly("indenter_radius_m", &FydModel::indenter_radius)
+      .def_readonly("frame_area_m2", &FydModel::frame_area)
+      .def_readonly("rate_hz", &FydModel::rate)
+      .def_readonly("vr_top_radius_m", &FydModel::vr_top_radius);
+  m.def("default_fyd_model", &defaultFydModel, "models/softness/fyd.yaml.");
+  m.def("load_fyd_model", &loadFydModel, py::arg("path"));
+  m.def("fyd_force_from_depth",
+        [](const FydModel& f, const DArg& a, const DArg& b) {
+          return py::vectorize([&f](double x, double y) { return fydForceFromDepth(f, x, y); })(a, b);
+        },
+        py::arg("model"), py::arg("crown_m"),
+        py::arg("depth_m"), "F(delta) = k(P) delta (N); vectorised.");
+  m.def("fyd_force_from_area",
+        [](const FydModel& f, const DArg& a, const DArg& b) {
+          return py::vectorize([&f](double x, double y) { return fydForceFromArea(f, x, y); })(a, b);
+        },
+        py::arg("model"), py::arg("crown_m"),
+        py::arg("area_m2"), "F(A) = k(P) / (2 pi R) A (N); vectorised.");
+  m.def("initialization_crown",
+        [](const FydModel& f, const DArg& k) { return py::vectorize([&f](double x) { return initializationCrown(f, x); })(k); },
+        py::arg("model"), py::arg("stiffness_N_per_m"),
+        "'Initialization': stiffness -> crown reference P_ref (m); vectorised.");
+  m.def("simulate_crown",
+        [](const FydModel& f, double p_ref, double duration_s, bool deadband, std::uint64_t seed) {
+          finite(p_ref, "p_ref_m");
+          const double dt = 1.0 / f.rate;
+          const long n = static_cast<long>(positive(duration_s, "duration_s") * f.rate);
+          if (n > 10'000'000) throw InputError("duration_s", "too long (more than 1e7 steps)");
+          CrownController c(f, deadband);
+          CrownState x;
+          std::mt19937_64 rng(seed);
+          std::vector<double> t(static_cast<std::size_t>(n)), pos(t.size()), meas(t.size());
+          std::vector<int> cmd(t.size());
+          for (long k = 0; k < n; ++k) {
+            const double p = potentiometer(f, x.position, rng);
+            const int s = c.step(p_ref, p);
+            crownStep(f, x, s, dt);
+            t[static_cast<std::size_t>(k)] = (k + 1) * dt;
+            pos[static_cast<std::size_t>(k)] = x.position;
+            meas[static_cast<std::size_t>(k)] = p;
+            cmd[static_cast<std::size_t>(k)] = s;
+          }
+          py::dict d;
+          d["t_s"] = fromStdVector(t);
+          d["position_m"] = fromStdVector(pos);
+          d["measured_m"] = fromStdVector(meas);
+          d["command"] = fromStdVector(cmd);
+          return d;
+        },
+        py::arg("model"), py::arg("p_ref_m"), py::arg("duration_s"), py::arg("deadband") = true, py::arg("seed") = 1,
+        "The crown drive under fig. 4.4's comparator (deadband=False: the thesis's three levels), read\n"
+        "through the noisy potentiometer at the model's rate.");
+  m.def("indentation_cone",
+        [](double R, double A, double i) {
+          const IndentationCone c = indentationCone(finite(R, "top_radius_m"), finite(A, "contact_area_m2"),
+                                                    finite(i, "indentation_m"));
+          py::dict d;
+          d["R_m"] = c.R;
+          d["r_m"] = c.r;
+          d["i_m"] = c.i;
+          d["h_m"] = c.h;
+          return d;
+        },
+        py::arg("top_radius_m"), py::arg("contact_area_m2"), py::arg("indentation_m"),
+        "(4.2)-(4.6): the truncated cone; r = sqrt(A / pi), h = R i / (R - r).");
+  m.def("indentation_mesh",
+        [](double R, double A, double i, int segments, int rings) {
+          if (segments < 3 || rings < 1) throw InputError("segments/rings", "need segments >= 3 and rings >= 1");
+          const Mesh mesh = indentationMesh(indentationCone(finite(R, "top_radius_m"), finite(A, "contact_area_m2"),
+                                                            finite(i, "indentation_m")),
+                                            segments, rings);
+          py::array_t<double> v({static_cast<py::ssize_t>(mesh.vertices.size()), py::ssize_t{3}});
+          py::array_t<std::int32_t> t({static_cast<py::ssize_t>(mesh.triangles.size()), py::ssize_t{3}});
+          std::memcpy(v.mutable_data(), mesh.vertices.data(), mesh.vertices.size() * sizeof(mesh.vertices[0]));
+          for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
+            for (int j = 0; j < 3; ++j) t.mutable_data()[3 * k + j] = mesh.triangles[k][static_cast<std::size_t>(j)];
+          return py::make_tuple(v, t);
+        },
+        py::arg("top_radius_m"), py::arg("contact_area_m2"), py::arg("indentation_m"), py::arg("segments") = 48,
+        py::arg("rings") = 8, "(vertices (n, 3) m, triangles (k, 3)) of the VR window's cone (fig. 4.11).");
+
+  // --- FYD-2 (ch. 5) -----------------------------------------------------------------------------
+  py::class_<Fyd2Model>(m, "Fyd2Model", "FYD-2 parameters (models/softness/fyd2.yaml), SI units.")
+      .def_readonly("finger_radius_m", &Fyd2Model::finger_radius)
+      .def_readonly("half_length_m", &Fyd2Model::half_length)
+      .def_readonly("board_rate_hz", &Fyd2Model::board_rate)
+      .def_readonly("sigma_ref_N_per_m", &Fyd2Model::sigma_ref)
+      .def_readonly("xi_specimen1_N_per_m4", &Fyd2Model::xi_specimen1)
+      .def_readonly("xi_specimen2_N_per_m4", &Fyd2Model::xi_specimen2)
+      .def_readonly("stretch_min_rad", &Fyd2Model::stretch_min)
+      .def_readonly("stretch_max_rad", &Fyd2Model::stretch_max)
+      .def("lambda_at", [](const Fyd2Model& f, double th) { return f.lambda.at(finite(th, "theta_s_rad")); },
+           py::arg("theta_s_rad"), "The characterization lambda(theta_s), N/m^2 (5.1).");
+  m.def("default_fyd2_model", &defaultFyd2Model, "models/softness/fyd2.yaml.");
+  m.def("load_fyd2_model", &loadFyd2Model, py::arg("path"));
+  m.def("indentation_from_force", py::vectorize(&indentationFromForce), py::arg("force_N"), py::arg("lambda_N_per_m2"),
+        "(5.3) delta = sqrt(F / lambda); vectorised.");
+  m.def("stiffness_at", py::vectorize(&stiffnessAt), py::arg("lambda_N_per_m2"), py::arg("delta_m"),
+        "(5.1) sigma = 2 lambda delta; vectorised.");
+  m.def("fabric_angle", py::vectorize(&fabricAngle), py::arg("delta_m"), py::arg("half_length_m"), "(5.4).");
+  m.def("contact_angle", py::vectorize(&contactAngle), py::arg("delta_m"), py::arg("finger_radius_m"),
+        py::arg("half_length_m"), "phi of fig. 5.4 in closed form; vectorised.");
+  m.def("contact_angle_tangent_formula", py::vectorize(&contactAngleTangentFormula), py::arg("delta_m"),
+        py::arg("finger_radius_m"), py::arg("half_length_m"), "(5.11) as corrected (docs/softness.md).");
+  m.def("contact_angle_as_printed", py::vectorize(&contactAngleAsPrinted), py::arg("delta_m"),
+        py::arg("finger_radius_m"), py::arg("half_length_m"), "(5.11) exactly as printed.");
+  m.def("model_contact_area", py::vectorize(&modelContactArea), py::arg("delta_m"), py::arg("finger_radius_m"),
+        py::arg("half_length_m"), "(5.5) A_mo = pi (R_f sin phi)^2 (m^2); vectorised.");
+
+  py::class_<Fyd2Reading>(m, "Fyd2Reading", "What the device's sensors report at one board tick.")
+      .def(py::init<>())
+      .def_readwrite("t", &Fyd2Reading::t)
+      .def_readwrite("stretch_measured", &Fyd2Reading::stretch_measured)
+      .def_readwrite("force", &Fyd2Reading::force)
+      .def_readwrite("force_fresh", &Fyd2Reading::force_fresh)
+      .def_readwrite("overrange", &Fyd2Reading::overrange)
+      .def_readwrite("frame_ready", &Fyd2Reading::frame_ready)
+      .def_readwrite("area", &Fyd2Reading::area)
+      .def_readwrite("frame_capture_t", &Fyd2Reading::frame_capture_t);
+  py::class_<Fyd2Truth>(m, "Fyd2Truth", "Ground truth of the simulated device.")
+      .def_readonly("theta1", &Fyd2Truth::theta1).def_readonly("theta2", &Fyd2Truth::theta2)
+      .def_readonly("depth", &Fyd2Truth::depth).def_readonly("force", &Fyd2Truth::force)
+      .def_readonly("area", &Fyd2Truth::area).def_readonly("lambda_", &Fyd2Truth::lambda)
+      .def_property_readonly("stiffness", &Fyd2Truth::stiffness);
+
+  py::class_<Fyd2Simulator>(m, "Fyd2Simulator", "Simulated FYD-2 (5.2): motors, fabric, encoders, load cell, camera.")
+      .def(py::init<const Fyd2Model&, std::uint64_t, bool>(), py::arg("model"), py::arg("seed") = 1,
+           py::arg("render_frames") = false)
+      .def("command_stretch", [](Fyd2Simulator& s, double th) { s.commandStretch(finite(th, "theta_s_rad")); },
+           py::arg("theta_s_rad"))
+      .def("set_finger_depth", [](Fyd2Simulator& s, double d) { s.setFingerDepth(finite(d, "depth_m")); },
+           py::arg("depth_m"))
+      .def("tick", [](Fyd2Simulator& s) { return s.tick(); }, "Advances one board tick; returns a copy of the reading.")
+      .def_property_readonly("truth", [](const Fyd2Simulator& s) { return s.truth(); })
+      .def_property_readonly("dt", &Fyd2Simulator::dt);
+
+  py::class_<Fyd2Controller>(m, "Fyd2Controller", "A stretch-angle controller: step(reading) -> theta_s (rad).")
+      .def("step", &Fyd2Controller::step, py::arg("reading"))
+      .def_property_readonly("period", &Fyd2Controller::period);
+  py::class_<ThesisStiffnessController, Fyd2Controller>(m, "ThesisStiffnessController", "Fig. 5.6a, (5.3), (5.12).")
+      .def(py::init([](const Fyd2Model& f, double s) { return new ThesisStiffnessController(f, positive(s, "sigma_ref_N_per_m")); }),
+           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::keep_alive<1, 2>())
+      .def_property_readonly("sigma_actual", &ThesisStiffnessController::sigmaActual);
+  py::class_<ThesisFaController, Fyd2Controller>(m, "ThesisFaController", "Fig. 5.6b: F(A) = xi A^2.")
+      .def(py::init([](const Fyd2Model& f, double x) { return new ThesisFaController(f, positive(x, "xi_ref_N_per_m4")); }),
+           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::keep_alive<1, 2>());
+  py::class_<ImprovedStiffnessController, Fyd2Controller>(m, "ImprovedStiffnessController",
+                                                          "Feed-forward from the characterization + trim, 1 kHz.")
+      .def(py::init([](const Fyd2Model& f, double s, double lead, double gain) {
+             return new ImprovedStiffnessController(f, positive(s, "sigma_ref_N_per_m"), finite(lead, "lead_s"),
+                                                    finite(gain, "trim_gain_per_s"));
+           }),
+           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::arg("lead_s") = 0.03, py::arg("trim_gain_per_s") = 2.0,
+           py::keep_alive<1, 2>());
+  py::class_<ImprovedFaController, Fyd2Controller>(m, "ImprovedFaController",
+                                                   "Contact-model feed-forward, latency-compensated area, 1 kHz.")
+      .def(py::init([](const Fyd2Model& f, double x, double lead, double gain) {
+             return new ImprovedFaController(f, positive(x, "xi_ref_N_per_m4"), finite(lead, "lead_s"),
+                                             finite(gain, "kappa_gain"));
+           }),
+           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::arg("lead_s") = 0.03, py::arg("kappa_gain") = 0.3,
+           py::keep_alive<1, 2>())
+      .def_property_readonly("kappa", &ImprovedFaController::kappa);
+  py::class_<SafetySupervisor>(m, "SafetySupervisor", "Clamps commands, relaxes on overrange, holds on a silent load cell.")
+      .def(py::init<const Fyd2Model&>(), py::arg("model"), py::keep_alive<1, 2>())
+      .def("filter",
+           [](SafetySupervisor& s, double requested, const Fyd2Reading& r, double dt) {
+             return s.filter(requested, r, positive(dt, "dt"));
+           },
+           py::arg("requested"), py::arg("reading"), py::arg("dt"))
+      .def_property_readonly("status", [](const SafetySupervisor& s) { return toString(s.status()); })
+      .def("reset", &SafetySupervisor::reset);
+
+  m.def("run_session",
+        [](const Fyd2Model& f, const std::string& mode, bool improved, double reference, double duration_s,
+           std::uint64_t seed, bool render_frames, int log_every) {
+          SessionOptions o;
+          o.mode = parseMode(mode);
+          o.improved = improved;
+          o.reference = finite(reference, "reference");
+          o.duration_s = finite(duration_s, "duration_s");
+          if (o.duration_s > 3600.0) throw InputError("duration_s", "must be <= 3600 s");
+          o.seed = seed;
+          o.render_frames = render_frames;
+          if (log_every < 1) throw InputError("log_every", "must be >= 1, got " + std::to_string(log_every));
+          o.log_every = log_every;
+          SessionResult r;
+          {
+            py::gil_scoped_release release;
+            r = runSession(f, o);
+          }
+          py::dict log;
+          log["t_s"] = fromStdVector(r.log.t);
+          log["depth_mm"] = fromStdVector(r.log.depth_mm);
+          log["force_N"] = fromStdVector(r.log.force_N);
+          log["stretch_deg"] = fromStdVector(r.log.stretch_deg);
+          log["stiffness_true_N_per_mm"] = fromStdVector(r.log.stiffness_true_N_per_mm);
+          log["stiffness_reference_N_per_mm"] = fromStdVector(r.log.stiffness_reference_N_per_mm);
+          log["pair_area_mm2"] = fromStdVector(r.log.pair_area_mm2);
+          log["pair_force_N"] = fromStdVector(r.log.pair_force_N);
+          log["pair_reference_area_mm2"] = fromStdVector(r.log.pair_reference_area_mm2);
+          log["pair_t_s"] = fromStdVector(r.log.pair_t);
+          py::dict d;
+          d["log"] = log;
+          d["stiffness_rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
+          d["stiffness_samples"] = r.stiffness_samples;
+          d["within25_fraction"] = r.within25_fraction;
+          d["area_rmse_mm2"] = r.area_rmse_mm2;
+          d["area_rmsep"] = r.area_rmsep;
+          d["fa_pairs"] = r.fa_pairs;
+          d["safety"] = toString(r.safety);
+          d["presses"] = r.presses;
+          return d;
+        },
+        py::arg("model"), py::arg("mode") = "stiffness", py::arg("improved") = false, py::arg("reference") = 0.0,
+        py::arg("duration_s") = 10.0, py::arg("seed") = 1, py::arg("render_frames") = true, py::arg("log_every") = 10,
+        "A tracking session on the simulated FYD-2 (ch. 5.3): mode 'stiffness' (sigma_r, N/m) or 'fa'\n"
+        "(xi_r, N/m^4; 0 = the model's default), thesis or improved controller behind the safety supervisor.");
+}
+
+}  // namespace bioaware::python

@@ -27,7 +27,7 @@ demo: build
 bench: build
 	@scripts/install-deps --bench
 	$(BUILD)/bin/bioaware-bench --json
-	PYTHONPATH=$(BUILD)/python /usr/bin/python3 python/bench_contact.py --json
+	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_contact.py --json
 
 clean:
 	rm -rf $(BUILD) out

@@ -9,8 +9,8 @@ import pytest
 import bioaware.ftsense as ft
 from conftest import run_cli
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
-from bench_contact import ellipsoid_of, numpy_contact, random_wrenches  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "bench"))
+from python_contact import ellipsoid_of, numpy_contact, random_wrenches  # noqa: E402
 
 ISSUE_ELLIPSOID = {"type": "ellipsoid", "A": [[1.0, 0, 0], [0, 10.0 / 12, 0], [0, 0, 0.5]], "R": 0.010}
 WRENCHES = [[1, 0.5, -5, -0.01, 0.02, 0.002], [0, 0, 1e-4, 0, 0, 0], [0, 0, -2, 0, 0.1, 0]]

@@ -6,7 +6,7 @@ implementation of the same closed form, (6.14)-(6.16) on the ellipsoid patch of 
 object (fig. 6.2, face 1; ref. [81]'s closed form as src/ftsense/contact.cpp writes it).
 Both results are checked equal first; then the best of several runs of each is timed.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/bench_contact.py [--n 100000] [--json]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_contact.py [--n 100000] [--json]
 """
 import argparse
 import json

@@ -24,7 +24,11 @@ std::vector<Contact> contactsFrom(const py::object& points, const py::object& no
   if (py::isinstance<py::str>(types)) {
     names.assign(static_cast<std::size_t>(P.rows()), types.cast<std::string>());
   } else {
-    names = types.cast<std::vector<std::string>>();
+    try {
+      names = types.cast<std::vector<std::string>>();
+    } catch (const py::cast_error&) {
+      throw InputError("types", "expected a contact type name or a list of them ('hard_finger', 'soft_finger', 'frictionless')");
+    }
     if (names.size() != static_cast<std::size_t>(P.rows())) {
       throw InputError("types", "expected " + std::to_string(P.rows()) + " contact types, got " +
                                     std::to_string(names.size()));
@@ -33,7 +37,9 @@ std::vector<Contact> contactsFrom(const py::object& points, const py::object& no
   std::vector<Contact> contacts(static_cast<std::size_t>(P.rows()));
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
     auto& c = contacts[static_cast<std::size_t>(i)];
-    const std::string at = "[" + std::to_string(i) + "]";
+    std::string at = "[";  // appended, not "[" + ...: GCC 12 warns -Wrestrict on that
+    at += std::to_string(i);
+    at += ']';
     c.type = parseContactType(names[static_cast<std::size_t>(i)], "types" + at);
     c.p_PC = P.row(i).transpose();
     const double n = N.row(i).norm();

@@ -141,7 +141,11 @@ void bindImpedance(py::module_& m) {
         [](const VsaExperiment& e, const py::object& duration_s, const py::object& seed) {
           SimulationConfig c = e.simulation;
           if (!duration_s.is_none()) c.duration_s = positive(duration_s.cast<double>(), "duration_s");
-          if (!seed.is_none()) c.seed = seed.cast<std::uint64_t>();
+          if (!seed.is_none()) {
+            const long long s = seed.cast<long long>();
+            if (s < 0) throw InputError("seed", "must be >= 0, got " + std::to_string(s));
+            c.seed = static_cast<std::uint64_t>(s);
+          }
           py::gil_scoped_release release;
           return simulate(e.model, c);
         },

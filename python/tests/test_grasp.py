@@ -136,6 +136,8 @@ def test_bad_inputs():
         grasp.grasp_matrix(P, np.ones((2, 3)), "sticky")
     with pytest.raises(ValueError, match="points_m"):
         grasp.grasp_matrix([[0, np.nan, 0]], [[1, 0, 0]])
+    with pytest.raises(ValueError, match="types"):
+        grasp.grasp_matrix([[0, 0, 0]], [[1, 0, 0]], [3])
     with pytest.raises(ValueError, match="Kc"):
         grasp.solve_quasi_static(np.zeros((6, 3)), np.zeros((3, 4)), np.zeros((2, 2)))
     with pytest.raises(ValueError, match="J"):

@@ -101,6 +101,8 @@ def test_bad_inputs(tmp_path, experiment):
         imp.run_observer("kalman", experiment.improved, np.zeros((10, 8)))
     with pytest.raises(ValueError, match="duration_s"):
         imp.simulate(experiment, duration_s=-1.0)
+    with pytest.raises(ValueError, match="seed"):
+        imp.simulate(experiment, duration_s=0.1, seed=-1)
     with pytest.raises(ValueError, match="x"):
         imp.vsa_dynamics(experiment.model, np.zeros(5), 0, 0, 0)
     with pytest.raises(ValueError, match="nope.yaml"):

@@ -23,6 +23,7 @@ const char* statusName(StepStatus s) {
     case StepStatus::Ok: return "ok";
     case StepStatus::WarmingUp: return "warming_up";
     case StepStatus::RejectedNonFinite: return "rejected_non_finite";
+    case StepStatus::Resynchronized: return "resynchronized";
   }
   return "unknown";
 }
@@ -195,7 +196,7 @@ void bindImpedance(py::module_& m) {
            },
            py::arg("t_s"), py::arg("q_rad"), py::arg("theta1_rad"), py::arg("theta2_rad"), py::arg("tau1_Nm"),
            py::arg("tau2_Nm"), py::arg("tau_spring_Nm"), py::arg("tau_ext_Nm"),
-           "One sample; returns 'ok', 'warming_up' or 'rejected_non_finite'.")
+           "One sample; returns 'ok', 'warming_up', 'rejected_non_finite' or 'resynchronized' (a time-stamp jump).")
       .def("step_row",
            [](ImpedanceObserver& o, const py::object& row) {
              const DoubleArray a = asDoubleArray(row, "row");

@@ -90,6 +90,9 @@ Finger readFinger(const yaml::Field& f) {
     }
   }
 
+  // The per-DoF tendon routing of THE First Hand (1.1)–(1.7); optional, since a hand driven
+  // otherwise (the PISA/IIT SoftHand's single adaptive-synergy tendon) has none.
+  if (!f.has("tendons")) return finger;
   const yaml::Field tendons = f["tendons"];
   const yaml::Field joints = tendons["joints"];
   if (static_cast<int>(joints.size()) != n) {

@@ -27,6 +27,15 @@ double dofTakeUp(const Finger& f, int d, double sigma_d) {
   return w;
 }
 
+/// The servo maps need every finger's tendon routing (the `tendons` block is optional).
+void requireTendons(const HandModel& model) {
+  for (const Finger& f : model.fingers) {
+    if (f.tendons.empty()) {
+      throw InputError("hand", model.name + ": finger '" + f.name + "' has no per-DoF tendon routing (no 'tendons' block)");
+    }
+  }
+}
+
 /// The only joint a DoF drives, or −1 when it drives several (a coupled pair).
 int singleJoint(const Finger& f, int d) {
   int joint = -1;
@@ -80,6 +89,7 @@ Eigen::VectorXd servoAnglesFromDofs(const HandModel& model, const Eigen::Ref<con
   if (sigma.size() != model.nu) {
     throw InputError("q", "expected " + std::to_string(model.nu) + " actuated DoF values, got " + std::to_string(sigma.size()));
   }
+  requireTendons(model);
   Eigen::VectorXd servo(model.nu);
   for (const Finger& f : model.fingers) {
     for (int d = 0; d < f.dofs(); ++d) {
@@ -106,6 +116,7 @@ Eigen::VectorXd dofsFromServoAngles(const HandModel& model, const Eigen::Ref<con
   if (servo.size() != model.nu) {
     throw InputError("servo", "expected " + std::to_string(model.nu) + " servo angles, got " + std::to_string(servo.size()));
   }
+  requireTendons(model);
   Eigen::VectorXd sigma(model.nu);
   for (const Finger& f : model.fingers) {
     for (int d = 0; d < f.dofs(); ++d) {

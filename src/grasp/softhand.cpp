@@ -1,0 +1,127 @@
+// Loading the PISA/IIT SoftHand model and its free closure along the adaptive synergy.
+#include "bioaware/grasp/softhand.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+
+namespace bioaware::grasp {
+
+namespace kin = bioaware::kinematics;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+double positiveOrZero(const yaml::Field& f) { return f.asNonNegative(); }
+
+SoftHandModel readSoftHand(const yaml::Field& root, kin::HandModel hand) {
+  SoftHandModel m;
+  m.hand = std::move(hand);
+  const int n = m.hand.nu;
+  const yaml::Field s = root["softhand"];
+  m.first_synergy_pose = s["first_synergy_closed_pose_deg"].asVector(n) * kDeg;
+  const Eigen::VectorXd radius_mm = s["pulley_radius_mm"].asVector(n);
+  m.band_stiffness_N_per_m = s["band_stiffness_N_per_m"].asPositive();
+  const Eigen::VectorXd bias_mm = s["band_bias_mm"].asVector(n);
+  m.R.resize(n);
+  m.ka.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!(radius_mm[i] >= 0)) throw InputError(s["pulley_radius_mm"].path + at, "must be >= 0, got " + showValue(radius_mm[i]));
+    if (!(bias_mm[i] > 0)) throw InputError(s["band_bias_mm"].path + at, "must be positive, got " + showValue(bias_mm[i]));
+    m.R[i] = radius_mm[i] * 1e-3;                                         // (2.19): m per rad
+    m.ka[i] = m.band_stiffness_N_per_m * std::pow(bias_mm[i] * 1e-3, 2);  // Ka_i = k_band b_i²
+  }
+  if (!(m.R.maxCoeff() > 0)) throw InputError(s["pulley_radius_mm"].path, "the tendon must cross at least one joint");
+  m.spool_radius_m = s["spool_radius_mm"].asPositive() * 1e-3;
+
+  const yaml::Field mo = s["motor"];
+  m.motor.supply_V = mo["supply_V"].asPositive();
+  m.motor.resistance_ohm = mo["resistance_ohm"].asPositive();
+  m.motor.torque_constant_Nm_per_A = mo["torque_constant_Nm_per_A"].asPositive();
+  m.motor.rotor_inertia_kg_m2 = mo["rotor_inertia_kg_m2"].asPositive();
+  m.motor.viscous_friction_Nm_s_per_rad = positiveOrZero(mo["viscous_friction_Nm_s_per_rad"]);
+  m.motor.gear_ratio = mo["gear_ratio"].asPositive();
+  m.motor.gear_efficiency = mo["gear_efficiency"].asPositive();
+  if (m.motor.gear_efficiency > 1) {
+    throw InputError(mo["gear_efficiency"].path, "must be in (0, 1], got " + showValue(m.motor.gear_efficiency));
+  }
+  m.motor.encoder_counts_per_rev = mo["encoder_counts_per_rev"].asInt();
+  if (m.motor.encoder_counts_per_rev < 1) {
+    throw InputError(mo["encoder_counts_per_rev"].path, "must be >= 1, got " + std::to_string(m.motor.encoder_counts_per_rev));
+  }
+  const yaml::Field c = s["controller"];
+  m.pid.kp = c["kp_V_per_rad"].asNonNegative();
+  m.pid.ki = c["ki_V_per_rad_s"].asNonNegative();
+  m.pid.kd = c["kd_V_s_per_rad"].asNonNegative();
+  m.pid.period_s = c["period_s"].asPositive();
+  m.pid.u_max = m.motor.supply_V;
+
+  m.friction_coefficient = s["friction_coefficient"].asPositive();
+  m.contact_stiffness_N_per_m = s["contact_stiffness_N_per_m"].asPositive();
+  m.link_radius_m = s["link_radius_mm"].asPositive() * 1e-3;
+
+  // DH angles from joint angles: each finger's coupling S, block-diagonal.
+  m.S_joints = Eigen::MatrixXd::Zero(m.hand.nq, n);
+  for (const auto& f : m.hand.fingers) m.S_joints.block(f.joint_offset, f.dof_offset, f.joints(), f.dofs()) = f.S;
+
+  // 100 % closure: the tension at which the free closure first reaches a joint limit.
+  double T100 = INFINITY;
+  for (const auto& f : m.hand.fingers) {
+    for (int d = 0; d < f.dofs(); ++d) {
+      const int i = f.dof_offset + d;
+      if (m.R[i] > 0) T100 = std::min(T100, f.dof_limits_rad(d, 1) * m.ka[i] / m.R[i]);
+    }
+  }
+  m.full_closure_tension_N = T100;
+  m.full_closure_tendon_m = T100 / m.freeTendonStiffness();
+  return m;
+}
+
+}  // namespace
+
+double GearMotorModel::stallOutputTorque() const {
+  return torque_constant_Nm_per_A * supply_V / resistance_ohm * gear_ratio * gear_efficiency;
+}
+
+double SoftHandModel::freeTendonStiffness() const {
+  return 1.0 / (R.array().square() / ka.transpose().array()).sum();
+}
+
+SoftHandModel loadSoftHand(const std::string& path) {
+  return readSoftHand(yaml::loadFile(path), kin::loadHandModel(path));
+}
+
+SoftHandModel parseSoftHand(const std::string& yaml_text, const std::string& source) {
+  return readSoftHand(yaml::loadString(yaml_text, source), kin::parseHandModel(yaml_text, source));
+}
+
+Eigen::VectorXd freeClosurePose(const SoftHandModel& m, double T) {
+  Eigen::VectorXd q(m.joints());
+  for (const auto& f : m.hand.fingers) {
+    for (int d = 0; d < f.dofs(); ++d) {
+      const int i = f.dof_offset + d;
+      const double free = m.R[i] * T / m.ka[i];  // Ka q = Rᵀ η (2.19) with η = T
+      q[i] = std::clamp(free, f.dof_limits_rad(d, 0), f.dof_limits_rad(d, 1));
+    }
+  }
+  return q;
+}
+
+Eigen::VectorXd dhAngles(const SoftHandModel& m, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (q.size() != m.joints()) {
+    throw InputError("q_rad", "expected " + std::to_string(m.joints()) + " joint angles, got " + std::to_string(q.size()));
+  }
+  return m.S_joints * q;
+}
+
+double tendonFromClosure(const SoftHandModel& m, double p) { return p / 100.0 * m.full_closure_tendon_m; }
+double outputAngleFromClosure(const SoftHandModel& m, double p) { return tendonFromClosure(m, p) / m.spool_radius_m; }
+double closureFromOutputAngle(const SoftHandModel& m, double a) {
+  return 100.0 * a * m.spool_radius_m / m.full_closure_tendon_m;
+}
+
+}  // namespace bioaware::grasp

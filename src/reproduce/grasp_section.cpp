@@ -1,11 +1,17 @@
 // `reproduce grasp`: the optimal compliant ball grasp of ch. 1.5.2 (thumb and index at the
-// q_t of (1.36)), a five-fingertip soft-synergy grasp of THE First Hand (2.6)–(2.18), and
-// the maps between soft and adaptive synergies (2.25)–(2.34) on it.
+// q_t of (1.36)), a five-fingertip soft-synergy grasp of THE First Hand (2.6)–(2.18), the
+// maps between soft and adaptive synergies (2.25)–(2.34) on it, and the PISA/IIT SoftHand's
+// closure controller and grasps of the ch. 2.3 cylinder and disk.
+#include <algorithm>
+#include <cmath>
+
+#include "bioaware/core/error.hpp"
 #include "bioaware/grasp/analysis.hpp"
 #include "bioaware/grasp/examples.hpp"
 #include "bioaware/grasp/ferrari_canny.hpp"
 #include "bioaware/grasp/hand_grasp.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
+#include "bioaware/grasp/softhand_experiment.hpp"
 #include "bioaware/grasp/synergy_maps.hpp"
 #include "bioaware/kinematics/hand_model.hpp"
 #include "bioaware/reproduce/sections.hpp"
@@ -182,19 +188,116 @@ Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
   return out;
 }
 
+Json softHand(Context& ctx) {
+  const SoftHandModel m = loadSoftHand(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml");
+  const CylinderObject cylinder = thesisCylinder(m), disk = thesisDisk(m);
+  const SoftHandTrial cyl = runSoftHandTrial(m, cylinder, 100.0);
+  const SoftHandTrial dsk = runSoftHandTrial(m, disk, 100.0);
+  // The free-hand closure step (no object): the controller's own figure.
+  const TendonLoad free = TendonLoad::freeHand(m);
+  ClosureLoop loop;
+  Plot step;
+  step.file = "softhand_closure_step.png";
+  step.title = "PISA/IIT SoftHand closure controller: step to 100 % (PID, 516:1 gear motor, 1024-count encoder)";
+  step.xlabel = "time (s)";
+  step.ylabel = "closure (%) or tendon tension (N)";
+  step.caption = "Free hand and grasping the 45 mm cylinder; the tension settles where the grasp's tendon stiffness meets the commanded travel.";
+  Plot::Series free_closure{"closure, free hand (%)", {}, {}, "-"}, free_tension{"tension, free hand (N)", {}, {}, ":"};
+  const int steps = static_cast<int>(8.0 / m.pid.period_s);
+  for (int k = 0; k < steps; ++k) {
+    closureStep(m, free, loop, 100.0);
+    if (k % 20 == 0) {
+      free_closure.x.push_back((k + 1) * m.pid.period_s);
+      free_closure.y.push_back(loopClosure(m, loop));
+      free_tension.x.push_back((k + 1) * m.pid.period_s);
+      free_tension.y.push_back(loop.tension_N);
+    }
+  }
+  const double target = outputAngleFromClosure(m, 100.0) * m.motor.gear_ratio;
+  const double error_counts = std::abs(loop.motor.theta_rad - target) / countAngle(m.motor);
+  Plot::Series cyl_closure{"closure, cylinder (%)", cyl.t_s, cyl.closure, "--"}, cyl_tension{"tension, cylinder (N)", cyl.t_s, cyl.tension_N, "-."};
+  step.series = {free_closure, free_tension, cyl_closure, cyl_tension};
+  ctx.addPlot(step);
+
+  // Force and torque against the commanded closure: the settled tension min(T(z), stall).
+  const TendonLoad cyl_load = graspTendonLoad(m, graspObject(m, cylinder, cyl.stall_tension_N));
+  const TendonLoad dsk_load = graspTendonLoad(m, graspObject(m, disk, dsk.stall_tension_N));
+  Plot sweep;
+  sweep.file = "softhand_force_vs_closure.png";
+  sweep.title = "PISA/IIT SoftHand: grip force and holding torque vs closure (quasi-static, (2.6)-(2.8))";
+  sweep.xlabel = "commanded closure (%)";
+  sweep.ylabel = "N or N·m";
+  sweep.caption = "Cylinder 45 mm: force pressing it into the palm; disk 95 mm: friction-limited torque about its axis. "
+                  "Thesis (measured at full closure): 25-28 N and 3-3.5 N·m.";
+  Plot::Series sq{"cylinder squeeze (N)", {}, {}, "o-"}, tot{"cylinder total normal force (N)", {}, {}, "x--"},
+      tq{"disk holding torque (N·m)", {}, {}, "s-"};
+  Json sweep_json = Json::array();
+  const int points = ctx.quick() ? 5 : 21;
+  for (int i = 0; i < points; ++i) {
+    const double p = 100.0 * i / (points - 1);
+    const double Tc = std::min(cyl_load.tension(tendonFromClosure(m, p)), cyl.stall_tension_N);
+    const double Td = std::min(dsk_load.tension(tendonFromClosure(m, p)), dsk.stall_tension_N);
+    double squeeze = 0, total = 0, torque = 0;
+    try {
+      const SoftHandGraspResult g = graspObject(m, cylinder, Tc);
+      squeeze = g.squeeze_N;
+      total = g.total_normal_force_N;
+    } catch (const InputError&) {
+      // no contact yet at this closure
+    }
+    try {
+      torque = graspObject(m, disk, Td).holding_torque_friction_Nm;
+    } catch (const InputError&) {
+    }
+    sq.x.push_back(p);
+    sq.y.push_back(squeeze);
+    tot.x.push_back(p);
+    tot.y.push_back(total);
+    tq.x.push_back(p);
+    tq.y.push_back(torque);
+    sweep_json.push_back({{"closure_percent", p}, {"cylinder_tension_N", Tc}, {"cylinder_squeeze_N", squeeze},
+                          {"disk_tension_N", Td}, {"disk_holding_torque_Nm", torque}});
+  }
+  sweep.series = {sq, tot, tq};
+  ctx.addPlot(sweep);
+
+  ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z)",
+                 26.5, cyl.grasp.squeeze_N, "N", "higher"});
+  ctx.addFigure({"sec2.3-grip-total-normal", "SoftHand, 45 mm cylinder at 100 % closure: sum of all contact normal forces",
+                 std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher"});
+  ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m)",
+                 3.25, dsk.grasp.holding_torque_friction_Nm, "N·m", "higher"});
+  ctx.addFigure({"sec2.3-holding-torque-cylinder", "SoftHand, 45 mm cylinder at 100 % closure: friction-limited torque about its axis",
+                 std::nullopt, cyl.grasp.holding_torque_friction_Nm, "N·m", "higher"});
+  ctx.addFigure({"sec2.3-closure-error", "SoftHand closure PID, free hand, step to 100 %: steady-state error after 8 s",
+                 std::nullopt, error_counts, "encoder counts", "lower"});
+  return {{"model", {{"joints", m.joints()},
+                     {"dh_rows", m.hand.nq},
+                     {"R_m_per_rad", toJson(m.R.transpose())},
+                     {"Ka_Nm_per_rad", toJson(m.ka)},
+                     {"full_closure_tension_N", m.full_closure_tension_N},
+                     {"full_closure_tendon_m", m.full_closure_tendon_m},
+                     {"stall_tension_N", cyl.stall_tension_N}}},
+          {"free_step_error_counts", error_counts},
+          {"cylinder_45mm", softHandTrialJson(m, cyl)},
+          {"disk_95mm", softHandTrialJson(m, dsk)},
+          {"closure_sweep", sweep_json},
+          {"thesis", {{"grip_force_N", {25, 28}}, {"holding_torque_Nm", {3, 3.5}}}}};
+}
+
 Json runGrasp(Context& ctx) {
   const kin::HandModel hand = kin::loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
   Json out;
   out["ball"] = ballGrasp(ctx, hand);
   out["five_fingertip_soft"] = synergyGrasp(ctx, hand);
-  out["softhand"] = "not reproduced: the PISA/IIT SoftHand model and closure controller are not implemented yet";
+  out["softhand"] = softHand(ctx);
   return {{"grasp", out}};
 }
 
 }  // namespace
 
 Section graspSection() {
-  return {"grasp", "Optimal compliant ball grasp (1.5.2), soft/adaptive synergy grasp analysis and maps (ch. 2)", runGrasp};
+  return {"grasp", "Optimal compliant ball grasp (1.5.2), soft/adaptive synergy grasp analysis and maps, PISA/IIT SoftHand (ch. 2)", runGrasp};
 }
 
 }  // namespace bioaware::reproduce

@@ -1,5 +1,5 @@
 // Paired benchmarks of the grasp module: the quasi-static soft-synergy analysis of a
-// five-fingertip grasp of THE First Hand ((2.6) → (2.7) → (2.14)–(2.15)) against the same
+// five-fingertip grasp of THE First Hand ((2.6) → (2.7) → (2.14)–(2.15), workspace API) against the same
 // equations in Octave (bench/peers/grasp_quasistatic_soft.m), and the optimal ball grasp.
 #include <cmath>
 #include <cstdio>
@@ -58,11 +58,26 @@ const SoftCase& softCase() {
   return c;
 }
 
+/// The workspaces of one solve, allocated once: (2.6) → (2.7) → (2.14) → (2.15) with no heap
+/// allocation per solve.
+struct SoftSolver {
+  explicit SoftSolver(const SoftCase& c) : qs_ws(c.g.G.cols(), c.g.J.cols()), soft_ws(c.g.J.cols()), dw(Eigen::VectorXd::Zero(6)) {}
+  QuasiStaticWorkspace qs_ws;
+  QuasiStaticSolution qs;
+  SoftPositionWorkspace soft_ws;
+  Eigen::VectorXd dq, dw;
+  GraspResponse response;
+  const Eigen::VectorXd& solve(const SoftCase& c) {
+    solveQuasiStatic(c.g, qs_ws, qs);
+    softPositionResponse(qs.Q_tau, c.Ks, c.S, c.dsigma, soft_ws, dq);
+    graspResponse(qs, dq, dw, response);
+    return response.dq;
+  }
+};
+
 Eigen::VectorXd oursSoft(const SoftCase& c) {
-  const QuasiStaticSolution qs = solveQuasiStatic(c.g);
-  const SynergyMap m = softPositionMap(qs.Q_tau, c.Ks, c.S);
-  const Eigen::VectorXd dq = m.dq_per_input * c.dsigma;
-  return graspResponse(qs, dq, Eigen::VectorXd::Zero(6)).dq;
+  SoftSolver solver(c);
+  return solver.solve(c);
 }
 
 void writeMatrix(const std::filesystem::path& file, const Eigen::MatrixXd& m) {
@@ -194,7 +209,8 @@ void registerGrasp() {
     add({"grasp/quasistatic_soft", "Octave (same equations, bench/peers/grasp_quasistatic_soft.m)",
          [](benchmark::State& state) {
            const SoftCase& c = softCase();
-           for (auto _ : state) benchmark::DoNotOptimize(oursSoft(c));
+           SoftSolver solver(c);
+           for (auto _ : state) benchmark::DoNotOptimize(solver.solve(c).data());
          },
          nullptr, octaveSoftNs});
     add({"grasp/optimal_ball", "Octave sqp (same problem and start, bench/peers/grasp_optimal_ball.m)",

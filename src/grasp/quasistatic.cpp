@@ -3,6 +3,7 @@
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "bioaware/core/error.hpp"
 #include "check_size.hpp"
@@ -88,6 +89,93 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp) {
     s.free_object_motions = objectNullSpace(M, rank);
   }
   return s;
+}
+
+QuasiStaticWorkspace::QuasiStaticWorkspace(Eigen::Index c_, Eigen::Index nq_)
+    : c(c_), nq(nq_), KcGt(c_, 6), KcJ(c_, nq_), cod(6, 6) {
+  if (c < 1) throw InputError("G", "at least one contact component is needed");
+  if (nq < 1 || nq > kMaxJoints) {
+    throw InputError("J", "the workspace solve takes 1 to " + std::to_string(kMaxJoints) + " joints, got " + std::to_string(nq));
+  }
+  rhs.resize(6, 6 + nq);
+  X.resize(6, 6 + nq);
+  Y.resize(c, 6 + nq);
+  Z.resize(nq, 6 + nq);
+  cod.setThreshold(1e-10);
+}
+
+namespace {
+bool isDiagonal(const Eigen::MatrixXd& K) {
+  for (Eigen::Index j = 0; j < K.cols(); ++j)
+    for (Eigen::Index i = 0; i < K.rows(); ++i)
+      if (i != j && K(i, j) != 0.0) return false;
+  return true;
+}
+void sizeOutput(QuasiStaticSolution& s, Eigen::Index c, Eigen::Index nq) {
+  s.W_tau.resize(nq, 6);
+  s.Q_tau.resize(nq, nq);
+  s.W_f.resize(c, 6);
+  s.Q_f.resize(c, nq);
+  s.W_u.resize(6, 6);
+  s.Q_u.resize(6, nq);
+}
+}  // namespace
+
+namespace {
+/// checkSize with a vectorised finiteness test: Σ (x − x) is 0 when every x is finite, NaN otherwise.
+void checkSizeFast(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* name) {
+  if (m.rows() != rows || m.cols() != cols || !std::isfinite((m.array() - m.array()).sum())) checkSize(m, rows, cols, name);
+}
+}  // namespace
+
+void solveQuasiStatic(const GraspLinearization& g, QuasiStaticWorkspace& ws, QuasiStaticSolution& s) {
+  const Eigen::Index c = ws.c, nq = ws.nq;
+  checkSizeFast(g.G, 6, c, "G");
+  checkSizeFast(g.J, c, nq, "J");
+  checkSizeFast(g.Kc, c, c, "Kc");
+  const bool has_omega = g.Omega.size() != 0, has_u = g.U.size() != 0 && !g.U.isZero(0.0);
+  if (has_omega) checkSizeFast(g.Omega, nq, nq, "Omega");
+  if (g.U.size() != 0) checkSizeFast(g.U, nq, 6, "U");
+  sizeOutput(s, c, nq);  // no allocation once sized
+  if (isDiagonal(g.Kc)) {
+    ws.KcGt.noalias() = g.Kc.diagonal().asDiagonal() * g.G.transpose();
+    ws.KcJ.noalias() = g.Kc.diagonal().asDiagonal() * g.J;
+  } else {
+    ws.KcGt.noalias() = g.Kc * g.G.transpose();
+    ws.KcJ.noalias() = g.Kc * g.J;
+  }
+  ws.M.noalias() = g.G * ws.KcGt;  // (2.5) into (2.2)
+  ws.cod.compute(ws.M);
+  // δu = W_u δw + Q_u δq: the factorisation applied once, to the 6 columns of I (W_u = M⁺),
+  // and reused for Q_u = M⁺ G Kc J. X = [W_u Q_u].
+  ws.X.leftCols<6>() = ws.cod.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  ws.rhs.rightCols(nq).noalias() = g.G * ws.KcJ;
+  ws.X.rightCols(nq).noalias() = ws.X.leftCols<6>() * ws.rhs.rightCols(nq);
+  // (2.5) for both blocks in one product: Y = [W_f Q_f] = [0 KcJ] − Kc Gᵀ X.
+  ws.Y.leftCols<6>().setZero();
+  ws.Y.rightCols(nq) = ws.KcJ;
+  ws.Y.noalias() -= ws.KcGt * ws.X;
+  // (2.4) likewise: Z = [W_tau Q_tau] = [0 Ω] + U X + Jᵀ Y.
+  ws.Z.leftCols<6>().setZero();
+  if (has_omega) ws.Z.rightCols(nq) = g.Omega;
+  else ws.Z.rightCols(nq).setZero();
+  if (has_u) ws.Z.noalias() += g.U * ws.X;
+  ws.Z.noalias() += g.J.transpose() * ws.Y;
+  s.W_u = ws.X.leftCols<6>();
+  s.Q_u = ws.X.rightCols(nq);
+  s.W_f = ws.Y.leftCols<6>();
+  s.Q_f = ws.Y.rightCols(nq);
+  s.W_tau = ws.Z.leftCols<6>();
+  s.Q_tau = ws.Z.rightCols(nq);
+  s.rank = static_cast<int>(nq + c + ws.cod.rank());
+  if (ws.cod.rank() < 6) {
+    s.status = QuasiStaticStatus::kObjectUnderconstrained;
+    int rank = 0;
+    s.free_object_motions = objectNullSpace(ws.M, rank);
+  } else {
+    s.status = QuasiStaticStatus::kOk;
+    s.free_object_motions.resize(0, 0);
+  }
 }
 
 QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp) {

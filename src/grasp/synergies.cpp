@@ -124,6 +124,45 @@ SynergyMap adaptivePositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
   return m;
 }
 
+SoftPositionWorkspace::SoftPositionWorkspace(Eigen::Index n) : K(n, n), rhs(n), S_dsigma(n), lu(n) {}
+
+SynergyStatus softPositionResponse(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::VectorXd>& dsigma,
+                                   SoftPositionWorkspace& ws, Eigen::VectorXd& dq) {
+  const Eigen::Index nq = Q_tau.rows();
+  if (ws.K.rows() != nq || S.cols() != dsigma.size() || Ks.rows() != nq || Ks.cols() != nq || S.rows() != nq) {
+    checkShapes(Q_tau, Ks, S.cols(), S.rows(), "Ks", "S");
+    if (S.cols() != dsigma.size()) {
+      throw InputError("input", "expected " + std::to_string(S.cols()) + " synergy inputs, got " + std::to_string(dsigma.size()));
+    }
+    throw InputError("workspace", "sized for " + std::to_string(ws.K.rows()) + " joints, the grasp has " + std::to_string(nq));
+  }
+  ws.K = Ks + Q_tau;
+  ws.S_dsigma.noalias() = S * dsigma;
+  ws.rhs.noalias() = Ks * ws.S_dsigma;
+  ws.lu.compute(ws.K);
+  const auto d = ws.lu.matrixLU().diagonal().cwiseAbs();
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  if (ws.K.allFinite() && hi > 0 && lo > 1e-6 * hi) {
+    dq = ws.lu.solve(ws.rhs);  // (2.14)
+    return SynergyStatus::kOk;
+  }
+  const SynergyMap m = softPositionMap(Q_tau, Ks, S);
+  if (m.ok()) dq = m.dq_per_input * dsigma;
+  return m.status;
+}
+
+void graspResponse(const QuasiStaticSolution& s, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                   const Eigen::Ref<const Eigen::VectorXd>& dw, GraspResponse& r) {
+  r.dq = dq;
+  r.dtau.noalias() = s.Q_tau * dq;  // (2.7)
+  r.dtau.noalias() += s.W_tau * dw;
+  r.df.noalias() = s.Q_f * dq;
+  r.df.noalias() += s.W_f * dw;
+  r.du.noalias() = s.Q_u * dq;
+  r.du.noalias() += s.W_u * dw;
+}
+
 GraspResponse graspResponse(const QuasiStaticSolution& s, const Eigen::Ref<const Eigen::VectorXd>& dq,
                             const Eigen::Ref<const Eigen::VectorXd>& dw) {
   GraspResponse r;

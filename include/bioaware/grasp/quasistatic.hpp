@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 #include <string>
 
 namespace bioaware::grasp {
@@ -50,6 +51,27 @@ struct QuasiStaticSolution {
 /// inverse), then δf from (2.5) and δτ from (2.4). A singular G Kc Gᵀ gives
 /// kObjectUnderconstrained and the minimum-norm δu.
 QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
+/// Preallocated storage of the workspace solve below, sized once for c contact components
+/// and nq ≤ kMaxJoints joints.
+struct QuasiStaticWorkspace {
+  static constexpr int kMaxJoints = 64;
+  using Rhs = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6 + kMaxJoints>;
+  QuasiStaticWorkspace(Eigen::Index contact_components, Eigen::Index joints);
+  Eigen::Index c, nq;
+  Eigen::MatrixXd KcGt, KcJ;  ///< c × 6, c × nq
+  Eigen::Matrix<double, 6, 6> M;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 6>> cod;
+  Rhs rhs, X;                 ///< 6 × (6 + nq): [I G Kc J], [W_u Q_u]
+  Eigen::MatrixXd Y, Z;       ///< c × (6 + nq) [W_f Q_f], nq × (6 + nq) [W_tau Q_tau]
+};
+
+/// solveQuasiStatic(grasp) into `out` with no heap allocation when the grasp is kOk (the
+/// free object motions of kObjectUnderconstrained are allocated): the same block elimination,
+/// work in a fixed order on the workspace, skipping the products with a zero U and using the
+/// diagonal of a diagonal Kc (both exact: the skipped terms are zeros). `grasp` must have
+/// the workspace's sizes; empty Omega or U mean zero. InputError as solveQuasiStatic.
+void solveQuasiStatic(const GraspLinearization& grasp, QuasiStaticWorkspace& workspace, QuasiStaticSolution& out);
+
 /// The same from the whole of A: its square dependent block (δτ, δf, δu) by a complete
 /// orthogonal decomposition. Slower; a second method for the tests.
 QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <string>
 
 #include "bioaware/grasp/quasistatic.hpp"
@@ -45,6 +46,22 @@ SynergyMap adaptivePositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
                                const Eigen::Ref<const Eigen::MatrixXd>& Ka,
                                const Eigen::Ref<const Eigen::MatrixXd>& R);
 
+/// Preallocated storage of softPositionResponse for nq joints.
+struct SoftPositionWorkspace {
+  explicit SoftPositionWorkspace(Eigen::Index joints);
+  Eigen::MatrixXd K;     ///< Ks + Qτ
+  Eigen::VectorXd rhs;   ///< Ks S δσ
+  Eigen::VectorXd S_dsigma;  ///< S δσ
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+/// (2.14) for one δσ: δq = (Ks + Qτ)⁻¹ Ks S δσ, the same partial-pivoting LU as
+/// softPositionMap, allocation-free. A matrix whose LU pivots span more than 1e6 (a possibly
+/// singular one) goes through softPositionMap's rank-revealing path instead (that call
+/// allocates), so the singular/regular decision is softPositionMap's there.
+SynergyStatus softPositionResponse(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ks,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::VectorXd>& dsigma,
+                                   SoftPositionWorkspace& workspace, Eigen::VectorXd& dq);
+
 /// (2.8) evaluated for one δq (and δw): every variation of the grasp.
 struct GraspResponse {
   Eigen::VectorXd dq, dtau, df, du;
@@ -52,6 +69,9 @@ struct GraspResponse {
 GraspResponse graspResponse(const QuasiStaticSolution& solution,
                             const Eigen::Ref<const Eigen::VectorXd>& dq,
                             const Eigen::Ref<const Eigen::VectorXd>& dw);
+/// The same into `out` (allocation-free once its vectors have the sizes).
+void graspResponse(const QuasiStaticSolution& solution, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                   const Eigen::Ref<const Eigen::VectorXd>& dw, GraspResponse& out);
 
 /// x = M⁻¹ B with a rank test; false (x untouched) when M is singular. `rank` receives M's
 /// numerical rank. `scale` > 0: the size of the matrices M is built from; M is also

@@ -261,11 +261,11 @@ Json softHand(Context& ctx) {
   sweep.series = {sq, tot, tq};
   ctx.addPlot(sweep);
 
-  ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z)",
+  ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z; a model vs a measurement: the verdict only says which is larger)",
                  26.5, cyl.grasp.squeeze_N, "N", "higher"});
   ctx.addFigure({"sec2.3-grip-total-normal", "SoftHand, 45 mm cylinder at 100 % closure: sum of all contact normal forces",
                  std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher"});
-  ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m)",
+  ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m; the verdict only says which is larger)",
                  3.25, dsk.grasp.holding_torque_friction_Nm, "N·m", "higher"});
   ctx.addFigure({"sec2.3-holding-torque-cylinder", "SoftHand, 45 mm cylinder at 100 % closure: friction-limited torque about its axis",
                  std::nullopt, cyl.grasp.holding_torque_friction_Nm, "N·m", "higher"});

@@ -30,6 +30,10 @@ find_package(orocos_kdl REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
 find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
+find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -46,6 +50,7 @@ bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+bioaware_add_module(server DEPS bioaware_softness Boost::boost Threads::Threads PkgConfig::MATIO)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)
@@ -74,3 +79,22 @@ add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
           $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
+
+# The dashboard's front end (web/: Vite) into build/web, rebuilt when its sources change.
+file(GLOB_RECURSE BIOAWARE_WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*
+     ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/package.json
+     ${CMAKE_SOURCE_DIR}/web/package-lock.json ${CMAKE_SOURCE_DIR}/web/vite.config.js)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/web/index.html
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/build-web ${CMAKE_BINARY_DIR}/web
+  DEPENDS ${BIOAWARE_WEB_SOURCES} ${CMAKE_SOURCE_DIR}/scripts/build-web
+  COMMENT "Building the dashboard front end (scripts/build-web)")
+add_custom_target(web ALL DEPENDS ${CMAKE_BINARY_DIR}/web/index.html)
+
+# Dashboard: the server's contract over raw sockets, and the end-to-end test in chromium.
+add_test(NAME dashboard_server
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/dashboard/test_server.py $<TARGET_FILE:bioaware>)
+set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
+add_test(NAME dashboard_e2e
+  COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e.mjs $<TARGET_FILE:bioaware>
+          ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
+set_tests_properties(dashboard_e2e PROPERTIES TIMEOUT 300 LABELS dashboard)

@@ -20,5 +20,6 @@ void addImpedance(CLI::App& app);      // cmd_impedance.cpp
 void addSoftness(CLI::App& app);       // cmd_softness.cpp
 void addPsychophysics(CLI::App& app);  // cmd_psychophysics.cpp
 void addFtsense(CLI::App& app);        // cmd_ftsense*.cpp
+void addServe(CLI::App& app);          // cmd_serve.cpp
 
 }  // namespace bioaware::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addSoftness(app);       // ch. 4-5
   bioaware::cli::addPsychophysics(app);  // ch. 4.2-4.3
   bioaware::cli::addFtsense(app);        // ch. 6
+  bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
 
   try {
     app.parse(argc, argv);

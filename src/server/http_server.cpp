@@ -1,0 +1,468 @@
+// Beast HTTP + WebSocket server on one io_context thread; the device loop runs elsewhere.
+#include "bioaware/server/http_server.hpp"
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <sstream>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/server/protocol.hpp"
+#include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/synthetic_frame.hpp"
+
+namespace bioaware::server {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+class WsSession;
+
+struct Server::Impl {
+  DeviceLoop& loop;
+  const softness::FydModel& fyd;
+  ServerOptions opt;
+  std::function<Json()> recording;
+  net::io_context ioc{1};
+  tcp::acceptor acceptor{ioc};
+  net::steady_timer timer{ioc};
+  net::signal_set signals{ioc};
+  std::set<std::shared_ptr<WsSession>> clients;
+  std::size_t ws_live = 0, connections = 0;
+  int signal = 0;
+  unsigned short bound_port = 0;
+  bool stopping = false;
+  ProtocolContext ctx;
+  std::vector<Sample> batch;
+  Sample last;
+  std::uint64_t frame_seed = 1;
+  std::vector<unsigned char> frame_png, mask_png;
+  double frame_area_mm2 = 0.0, frame_threshold = 0.0;
+  Json current_init;
+
+  Impl(DeviceLoop& l, const softness::FydModel& f, ServerOptions o, std::function<Json()> rec)
+      : loop(l), fyd(f), opt(std::move(o)), recording(std::move(rec)) {
+    ctx.token = opt.token;
+    ctx.max_bytes = opt.max_message;
+    ctx.fyd = &fyd;
+    current_init = initializationJson(loop.model(), fyd, ControlMode::stiffness, loop.model().sigma_ref, "");
+    batch.reserve(DeviceLoop::kStreamRing);
+  }
+  void accept();
+  void tick();
+  void broadcast(const std::string& text);
+  void handleMessage(WsSession& s, const std::string& text);
+  Json state();
+  void renderCamera();
+  http::response<http::string_body> respond(const http::request<http::string_body>& req);
+  void shutdown();
+};
+
+// ---------------------------------------------------------------- WebSocket session
+class WsSession : public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(tcp::socket&& socket, Server::Impl& srv) : ws_(std::move(socket)), srv_(srv) { ++srv_.ws_live; }
+  ~WsSession() { --srv_.ws_live; --srv_.connections; }
+
+  void run(http::request<http::string_body> req) {
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.read_message_max(srv_.opt.max_frame);
+    ws_.async_accept(req, beast::bind_front_handler(&WsSession::onAccept, shared_from_this()));
+  }
+
+  void send(std::shared_ptr<const std::string> text) {
+    if (closed_) return;
+    if (queue_.size() >= 128) {  // a client that does not read: drop it, never buffer without bound
+      drop();
+      return;
+    }
+    queue_.push_back(std::move(text));
+    if (queue_.size() == 1) write();
+  }
+  void send(const Json& j) { send(std::make_shared<const std::string>(j.dump())); }
+
+  void drop() {
+    if (closed_) return;
+    closed_ = true;
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().close(ec);
+    srv_.clients.erase(shared_from_this());
+  }
+
+ private:
+  void onAccept(beast::error_code ec) {
+    if (ec || srv_.stopping) return;
+    srv_.clients.insert(shared_from_this());
+    Json hello = helloJson(srv_.loop, srv_.fyd, !srv_.opt.token.empty());
+    hello["init"] = srv_.current_init;
+    send(hello);
+    read();
+  }
+  void read() { ws_.async_read(buffer_, beast::bind_front_handler(&WsSession::onRead, shared_from_this())); }
+  void onRead(beast::error_code ec, std::size_t) {
+    if (ec) {
+      if (ec == websocket::error::message_too_big) {
+        // Beyond the frame limit: close with 1009 (the message is not read, nothing changes).
+        ws_.async_close(websocket::close_reason(websocket::close_code::too_big),
+                        [self = shared_from_this()](beast::error_code) { self->drop(); });
+        return;
+      }
+      drop();
+      return;
+    }
+    const std::string text = beast::buffers_to_string(buffer_.data());
+    buffer_.consume(buffer_.size());
+    if (!ws_.got_text()) send(errorJson("message", "binary messages are not accepted"));
+    else srv_.handleMessage(*this, text);
+    if (!closed_) read();
+  }
+  void write() {
+    ws_.text(true);
+    ws_.async_write(net::buffer(*queue_.front()), beast::bind_front_handler(&WsSession::onWrite, shared_from_this()));
+  }
+  void onWrite(beast::error_code ec, std::size_t) {
+    if (ec) {
+      drop();
+      return;
+    }
+    queue_.pop_front();
+    if (!queue_.empty() && !closed_) write();
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  Server::Impl& srv_;
+  beast::flat_buffer buffer_;
+  std::deque<std::shared_ptr<const std::string>> queue_;
+  bool closed_ = false;
+};
+
+// ---------------------------------------------------------------- HTTP session
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket&& socket, Server::Impl& srv) : stream_(std::move(socket)), srv_(srv) {}
+  ~HttpSession() {
+    if (!upgraded_) --srv_.connections;
+  }
+  void run() { read(); }
+
+ private:
+  void read() {
+    parser_.emplace();
+    parser_->header_limit(8192);
+    parser_->body_limit(8192);
+    stream_.expires_after(std::chrono::seconds(30));
+    http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::onRead, shared_from_this()));
+  }
+  void onRead(beast::error_code ec, std::size_t) {
+    if (ec) {
+      if (ec == http::error::body_limit || ec == http::error::header_limit) {
+        auto res = std::make_shared<http::response<http::string_body>>(http::status::payload_too_large, 11);
+        res->body() = "request too large\n";
+        res->prepare_payload();
+        res->keep_alive(false);
+        writeResponse(res);
+        return;
+      }
+      beast::error_code ignored;
+      stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+      return;
+    }
+    http::request<http::string_body> req = parser_->release();
+    if (websocket::is_upgrade(req)) {
+      if (req.target() != "/ws") return writeResponse(text(req, http::status::not_found, "WebSocket endpoint is /ws\n"));
+      if (srv_.ws_live >= srv_.opt.max_clients || srv_.stopping)
+        return writeResponse(text(req, http::status::service_unavailable, "too many clients\n"));
+      stream_.expires_never();
+      upgraded_ = true;
+      std::make_shared<WsSession>(stream_.release_socket(), srv_)->run(std::move(req));
+      return;
+    }
+    writeResponse(std::make_shared<http::response<http::string_body>>(srv_.respond(req)));
+  }
+  static std::shared_ptr<http::response<http::string_body>> text(const http::request<http::string_body>& req,
+                                                                 http::status st, const std::string& body) {
+    auto res = std::make_shared<http::response<http::string_body>>(st, req.version());
+    res->set(http::field::content_type, "text/plain");
+    res->body() = body;
+    res->keep_alive(false);
+    res->prepare_payload();
+    return res;
+  }
+  void writeResponse(std::shared_ptr<http::response<http::string_body>> res) {
+    http::async_write(stream_, *res, [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
+      if (!ec && res->keep_alive()) return self->read();
+      beast::error_code ignored;
+      self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    });
+  }
+
+  beast::tcp_stream stream_;
+  Server::Impl& srv_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  bool upgraded_ = false;
+};
+
+// ---------------------------------------------------------------- server
+namespace {
+
+std::string mimeType(const std::string& path) {
+  const auto ext = std::filesystem::path(path).extension().string();
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript";
+  if (ext == ".css") return "text/css";
+  if (ext == ".json") return "application/json";
+  if (ext == ".png") return "image/png";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".ico") return "image/x-icon";
+  return "application/octet-stream";
+}
+
+}  // namespace
+
+void Server::Impl::accept() {
+  acceptor.async_accept(ioc, [this](beast::error_code ec, tcp::socket socket) {
+    if (stopping) return;
+    if (!ec) {
+      if (connections >= opt.max_connections) {
+        beast::error_code ignored;
+        socket.close(ignored);
+      } else {
+        ++connections;
+        std::make_shared<HttpSession>(std::move(socket), *this)->run();
+      }
+    }
+    accept();
+  });
+}
+
+void Server::Impl::broadcast(const std::string& text) {
+  auto msg = std::make_shared<const std::string>(text);
+  // Copy: a send may drop a client and erase it from the set.
+  const auto snapshot = clients;
+  for (const auto& c : snapshot) c->send(msg);
+}
+
+void Server::Impl::tick() {
+  batch.clear();
+  Sample s;
+  while (loop.popStream(s)) batch.push_back(s);
+  if (!batch.empty()) last = batch.back();
+  CommandReply r;
+  while (loop.popReply(r)) {
+    broadcast(replyJson(r).dump());
+    if (r.accepted && r.type == Command::Type::configure) {
+      // The loop took the new reference: every page shows its Initialization mapping.
+      std::string specimen;
+      for (const auto& sp : fyd.specimens)
+        if (r.mode == ControlMode::stiffness && sp.stiffness == r.value) specimen = sp.name;
+      current_init = initializationJson(loop.model(), fyd, r.mode, r.value, specimen);
+      broadcast(current_init.dump());
+    }
+  }
+  if (!batch.empty() && !clients.empty()) {
+    StreamStatus st;
+    st.rate_hz = loop.rateHz();
+    st.worst_period_s = loop.worstPeriod();
+    st.worst_recent_s = loop.worstPeriodRecent();
+    st.ticks = loop.ticks();
+    st.record_dropped = loop.recordDropped();
+    st.stream_dropped = loop.streamDropped();
+    st.clients = int(clients.size());
+    if (recording) {
+      const Json rec = recording();
+      if (rec.contains("samples")) st.recorded = rec["samples"].get<std::uint64_t>();
+    }
+    broadcast(samplesJson(batch, last, st, loop.model()).dump());
+  }
+  if (stopping) return;
+  timer.expires_after(std::chrono::microseconds(long(1e6 / opt.stream_hz)));
+  timer.async_wait([this](beast::error_code ec) {
+    if (!ec) tick();
+  });
+}
+
+void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
+  Message m;
+  try {
+    m = parseMessage(text, ctx);
+  } catch (const InputError& e) {
+    s.send(errorJson(e.field(), e.what()));
+    return;
+  }
+  if (m.kind == Message::Kind::ping) {
+    s.send(Json{{"type", "pong"}, {"id", m.command.id}});
+    return;
+  }
+  if (!loop.submit(m.command)) {
+    s.send(errorJson("message", "command queue full, try again"));
+    return;
+  }
+}
+
+Json Server::Impl::state() {
+  Json j{{"type", "state"},
+         {"device", "FYD-2 (simulated)"},
+         {"state", toString(LoopState(last.state))},
+         {"mode", toString(ControlMode(last.mode))},
+         {"safety", softness::toString(softness::SafetyStatus(last.safety))},
+         {"t_s", last.t},
+         {"loop", {{"rate_Hz", loop.rateHz()}, {"worst_period_ms", loop.worstPeriod() * 1e3},
+                   {"worst_period_recent_ms", loop.worstPeriodRecent() * 1e3}, {"ticks", loop.ticks()},
+                   {"record_dropped", loop.recordDropped()}, {"stream_dropped", loop.streamDropped()}}},
+         {"clients", clients.size()},
+         {"max_clients", opt.max_clients},
+         {"token_required", !opt.token.empty()}};
+  if (recording) j["recording"] = recording();
+  return j;
+}
+
+void Server::Impl::renderCamera() {
+  // The camera view of the Measurement page: the frame the simulated camera would show for
+  // the latest measured area, and its binarization by the thesis's red-channel threshold (4.1).
+  const softness::Fyd2Model& m = loop.model();
+  softness::SyntheticFrameSpec spec;
+  spec.width = m.sim_width;
+  spec.height = m.sim_height;
+  spec.frame_area_mm2 = m.frame_area * 1e6;
+  spec.area_mm2 = std::min(last.area * 1e6, 0.8 * spec.frame_area_mm2);
+  spec.seed = ++frame_seed;
+  const cv::Mat frame = softness::syntheticFrame(spec);
+  frame_threshold = 0.5 * (spec.background_level + spec.contact_level);
+  const softness::AreaResult a = softness::segmentThesis(frame, frame_threshold, spec.frame_area_mm2);
+  frame_area_mm2 = a.area_mm2;
+  cv::Mat mask;
+  cv::threshold(softness::redChannel(frame), mask, frame_threshold, 255, cv::THRESH_BINARY);
+  cv::imencode(".png", frame, frame_png);
+  cv::imencode(".png", mask, mask_png);
+}
+
+http::response<http::string_body> Server::Impl::respond(const http::request<http::string_body>& req) {
+  auto make = [&](http::status st, const std::string& type, std::string body) {
+    http::response<http::string_body> res{st, req.version()};
+    res.set(http::field::content_type, type);
+    res.set(http::field::cache_control, "no-store");
+    res.keep_alive(req.keep_alive());
+    res.body() = std::move(body);
+    res.prepare_payload();
+    return res;
+  };
+  if (req.method() != http::verb::get && req.method() != http::verb::head)
+    return make(http::status::method_not_allowed, "text/plain", "only GET\n");
+  std::string target(req.target());
+  if (const auto q = target.find('?'); q != std::string::npos) target.resize(q);
+  if (target == "/api/state") return make(http::status::ok, "application/json", state().dump());
+  if (target == "/api/frame.png" || target == "/api/mask.png") {
+    if (target == "/api/frame.png" || frame_png.empty()) renderCamera();
+    auto res = make(http::status::ok, "image/png",
+                    target == "/api/frame.png" ? std::string(frame_png.begin(), frame_png.end())
+                                               : std::string(mask_png.begin(), mask_png.end()));
+    res.set("X-Area-mm2", std::to_string(frame_area_mm2));
+    res.set("X-Threshold", std::to_string(frame_threshold));
+    return res;
+  }
+  if (target.empty() || target[0] != '/' || target.find("..") != std::string::npos || target.find('\\') != std::string::npos)
+    return make(http::status::bad_request, "text/plain", "bad path\n");
+  if (target == "/") target = "/index.html";
+  const std::filesystem::path file = std::filesystem::path(opt.web_root) / target.substr(1);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    if (target == "/index.html")
+      return make(http::status::not_found, "text/plain",
+                  "front end not built in " + opt.web_root + ": run scripts/build-web (or make build)\n");
+    return make(http::status::not_found, "text/plain", "not found\n");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream body;
+  body << in.rdbuf();
+  return make(http::status::ok, mimeType(file.string()), body.str());
+}
+
+void Server::Impl::shutdown() {
+  if (stopping) return;
+  stopping = true;
+  beast::error_code ec;
+  acceptor.close(ec);
+  timer.cancel();
+  signals.cancel(ec);
+  const auto snapshot = clients;
+  for (const auto& c : snapshot) c->drop();
+  ioc.stop();
+}
+
+void parseBind(const std::string& bind, std::string& host, unsigned short& port) {
+  const auto colon = bind.rfind(':');
+  if (colon == std::string::npos || colon + 1 == bind.size())
+    throw InputError("--bind", "must be host:port, got " + showValue(bind));
+  host = bind.substr(0, colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  const std::string p = bind.substr(colon + 1);
+  if (p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos || std::stol(p) > 65535)
+    throw InputError("--bind", "port must be 0..65535, got " + showValue(p));
+  port = static_cast<unsigned short>(std::stol(p));
+  isLoopbackAddress(host);  // validates the address
+}
+
+bool isLoopbackAddress(const std::string& host) {
+  beast::error_code ec;
+  const auto a = net::ip::make_address(host, ec);
+  if (ec) throw InputError("--bind", "not an IP address " + showValue(host));
+  return a.is_loopback();
+}
+
+Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions options, std::function<Json()> recording)
+    : impl_(std::make_unique<Impl>(loop, fyd, std::move(options), std::move(recording))) {
+  Impl& s = *impl_;
+  beast::error_code ec;
+  const auto address = net::ip::make_address(s.opt.address, ec);
+  if (ec) throw InputError("--bind", "not an IP address " + showValue(s.opt.address));
+  const tcp::endpoint ep{address, s.opt.port};
+  s.acceptor.open(ep.protocol(), ec);
+  if (!ec) s.acceptor.set_option(net::socket_base::reuse_address(true), ec);
+  if (!ec) s.acceptor.bind(ep, ec);
+  if (!ec) s.acceptor.listen(net::socket_base::max_listen_connections, ec);
+  if (!ec) s.bound_port = s.acceptor.local_endpoint(ec).port();
+  if (ec) throw InputError("--bind", "cannot listen on " + s.opt.address + ":" + std::to_string(s.opt.port) + ": " + ec.message());
+}
+
+Server::~Server() = default;
+
+unsigned short Server::port() const { return impl_->bound_port; }
+
+int Server::run() {
+  Impl& s = *impl_;
+  if (s.opt.handle_signals) {
+    s.signals.add(SIGINT);
+    s.signals.add(SIGTERM);
+    s.signals.async_wait([&s](beast::error_code ec, int sig) {
+      if (ec) return;
+      s.signal = sig;
+      s.shutdown();
+    });
+  }
+  s.accept();
+  s.tick();
+  s.ioc.run();
+  return s.signal;
+}
+
+void Server::stop() {
+  net::post(impl_->ioc, [this] { impl_->shutdown(); });
+}
+
+}  // namespace bioaware::server

@@ -1,0 +1,100 @@
+// The one WebSocket connection and the data every page reads: the server's hello (model,
+// limits), the latest status, a 10 s history of the samples, the F(A) pairs and the
+// Initialization mapping. Pages subscribe to 'samples', 'status', 'init', 'hello', 'reply'.
+const HISTORY_S = 10;
+const DECIMATE = 4; // keep every 4th 1 kHz sample for the plots (250 Hz)
+
+const listeners = new Map();
+export function on(event, fn) {
+  if (!listeners.has(event)) listeners.set(event, new Set());
+  listeners.get(event).add(fn);
+  return () => listeners.get(event).delete(fn);
+}
+function fire(event, data) {
+  for (const fn of listeners.get(event) || []) fn(data);
+}
+
+export const store = {
+  connected: false,
+  hello: null,
+  status: null,
+  init: null,
+  cone: null,
+  cones: [],          // nested cones of the current press (4.2)-(4.6)
+  token: new URLSearchParams(location.search).get('token') || '',
+  hist: { t: [], force: [], area: [], depthEst: [], depthTrue: [], m1: [], m2: [], cmd: [], meas: [], stiff: [] },
+  pairs: { area: [], force: [] },
+  batches: 0,
+  pairsTotal: 0,
+};
+
+let ws = null;
+let nextId = 1;
+let decim = 0;
+
+export function send(msg) {
+  if (!ws || ws.readyState !== WebSocket.OPEN) return false;
+  const m = { ...msg, id: nextId++ };
+  if (store.token && m.type !== 'stop') m.token = store.token;
+  ws.send(JSON.stringify(m));
+  return m.id;
+}
+
+function trim(h) {
+  if (!h.t.length) return;
+  const t0 = h.t[h.t.length - 1] - HISTORY_S;
+  let k = 0;
+  while (k < h.t.length && h.t[k] < t0) k++;
+  if (k > 0) for (const key of Object.keys(h)) h[key].splice(0, k);
+}
+
+function onSamples(b) {
+  const h = store.hist;
+  for (let i = 0; i < b.t_s.length; i++) {
+    if (decim++ % DECIMATE) continue;
+    h.t.push(b.t_s[i]); h.force.push(b.force_N[i]); h.area.push(b.area_mm2[i]);
+    h.depthEst.push(b.depth_est_mm[i]); h.depthTrue.push(b.depth_true_mm[i]);
+    h.m1.push(b.motor1_deg[i]); h.m2.push(b.motor2_deg[i]);
+    h.cmd.push(b.stretch_cmd_deg[i]); h.meas.push(b.stretch_measured_deg[i]);
+    h.stiff.push(b.stiffness_true_N_per_mm[i]);
+  }
+  trim(h);
+  for (let i = 0; i < b.pair_area_mm2.length; i++) {
+    store.pairs.area.push(b.pair_area_mm2[i]);
+    store.pairs.force.push(b.pair_force_N[i]);
+    store.pairsTotal++;
+  }
+  if (store.pairs.area.length > 4000) { store.pairs.area.splice(0, 1000); store.pairs.force.splice(0, 1000); }
+  store.cone = b.cone;
+  if (b.cone) {
+    const last = store.cones[store.cones.length - 1];
+    if (!last || Math.abs(b.cone.i_mm - last.i_mm) >= 0.5) store.cones.push(b.cone);
+    if (store.cones.length > 40) store.cones.shift();
+  } else {
+    store.cones = [];
+  }
+  store.status = b.status;
+  store.batches++;
+  fire('samples', b);
+  fire('status', b.status);
+}
+
+export function connect() {
+  const url = (location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws';
+  ws = new WebSocket(url);
+  ws.onopen = () => { store.connected = true; fire('connection', true); };
+  ws.onclose = () => {
+    store.connected = false;
+    fire('connection', false);
+    setTimeout(connect, 1000);
+  };
+  ws.onmessage = (ev) => {
+    let m;
+    try { m = JSON.parse(ev.data); } catch { return; }
+    if (m.type === 'samples') onSamples(m);
+    else if (m.type === 'hello') { store.hello = m; if (!store.init) store.init = m.init; fire('hello', m); if (m.init) fire('init', m.init); }
+    else if (m.type === 'init') { store.init = m; store.pairs = { area: [], force: [] }; fire('init', m); }
+    else if (m.type === 'reply') fire('reply', m);
+    else if (m.type === 'error') fire('error', m);
+  };
+}

@@ -67,11 +67,13 @@ function onSamples(b) {
   if (store.pairs.area.length > 4000) { store.pairs.area.splice(0, 1000); store.pairs.force.splice(0, 1000); }
   store.cone = b.cone;
   if (b.cone) {
+    if (!store.inContact) store.cones = []; // a new press: the previous one's cones stay shown until now
+    store.inContact = true;
     const last = store.cones[store.cones.length - 1];
-    if (!last || Math.abs(b.cone.i_mm - last.i_mm) >= 0.5) store.cones.push(b.cone);
+    if (!last || Math.abs(b.cone.i_mm - last.i_mm) >= 1.0) store.cones.push(b.cone);
     if (store.cones.length > 40) store.cones.shift();
   } else {
-    store.cones = [];
+    store.inContact = false;
   }
   store.status = b.status;
   store.batches++;

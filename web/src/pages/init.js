@@ -11,7 +11,7 @@ export default function init(root) {
       <div class="row" id="specimens"></div>
       <div class="row">stiffness <input type="number" step="0.001" id="k" value="0.118"> N/mm
         <button id="apply-k">Apply</button></div>
-      <div class="row">silicone F = &xi; A&sup2;, &xi; <input type="number" step="0.000001" id="xi" value="0.000073"> N/mm&sup4;
+      <div class="row">silicone F = &xi; A&sup2;, &xi; <input type="number" step="0.000001" id="xi" value="0.000073"> N/mm⁴
         <button id="apply-xi">Apply</button> <span id="silicones"></span></div>
       <p class="hint" id="limits"></p>
       <table>
@@ -41,7 +41,7 @@ export default function init(root) {
     const h = store.hello;
     if (!h) return;
     $('#specimens').innerHTML = h.fyd.specimens.map((s) =>
-      `<button data-testid="specimen-${s.name}" data-name="${s.name}">${s.name} · ${s.stiffness_N_per_mm} N/mm</button>`).join('');
+      `<button data-testid="specimen-${s.name}" data-name="${s.name}">${s.name} · ${fmt(s.stiffness_N_per_mm)} N/mm</button>`).join('');
     for (const b of $('#specimens').querySelectorAll('button')) b.onclick = () => configure({ specimen: b.dataset.name });
     $('#silicones').innerHTML = h.fyd2.xi_specimens_N_per_mm4.map((x, i) =>
       `<button data-xi="${x}">silicone ${i + 1}</button>`).join(' ');
@@ -66,8 +66,8 @@ export default function init(root) {
       const lx = [...new Set([...lamX, ...i.stretch_deg])].sort((a, b) => a - b);
       pLam.setData([lx, lx.map((x) => interp(lamX, h.fyd2.lambda_N_per_mm2, x)),
         lx.map((x) => { const k = i.stretch_deg.indexOf(x); return k >= 0 ? i.lambda_N_per_mm2[k] : null; })]);
-      $('[data-testid=selected]').textContent = i.specimen ? `${i.specimen} (${i.stiffness_N_per_mm} N/mm)`
-        : i.mode === 'stiffness' ? `stiffness ${i.stiffness_N_per_mm} N/mm` : `F(A): ξ = ${i.xi_N_per_mm4} N/mm⁴`;
+      $('[data-testid=selected]').textContent = i.specimen ? `${i.specimen} (${fmt(i.stiffness_N_per_mm)} N/mm)`
+        : i.mode === 'stiffness' ? `stiffness ${fmt(i.stiffness_N_per_mm)} N/mm` : `F(A): ξ = ${fmt(i.xi_N_per_mm4)} N/mm⁴`;
       $('[data-testid=crown]').textContent = i.crown_mm != null ? `${i.crown_mm.toFixed(2)} mm` : '– (F(A) mode: FYD-2 only)';
       $('#faslope').textContent = i.fa_slope_N_per_mm2 != null ? `${i.fa_slope_N_per_mm2.toFixed(5)} N/mm²` : '–';
       $('#motors').textContent = [2, 5, 8].map((k) => `${i.stretch_deg[k].toFixed(1)}°`).join(' / ');
@@ -81,6 +81,8 @@ export default function init(root) {
   renderInit();
   return { destroy() { offs.forEach((f) => f()); pFyd.destroy(); pFyd2.destroy(); pLam.destroy(); } };
 }
+
+const fmt = (x) => String(+x.toPrecision(6));
 
 function interp(x, y, q) {
   if (q <= x[0]) return y[0] + (y[1] - y[0]) * (q - x[0]) / (x[1] - x[0]);

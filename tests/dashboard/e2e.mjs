@@ -1,0 +1,156 @@
+// End-to-end test of the dashboard in Debian's chromium (playwright-core from web/'s npm
+// packages): Home -> Start -> Initialization SS3 -> Measurement press (plots and F(A) pairs
+// update) -> Virtual Reality canvas draws -> STOP. A screenshot of each page goes to the
+// artifacts directory. Usage: node e2e.mjs <bioaware binary> <web root> <artifacts dir>
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const [bin, webRoot, artifacts] = process.argv.slice(2);
+if (!bin || !webRoot || !artifacts) {
+  console.error('usage: node e2e.mjs <bioaware> <web root> <artifacts dir>');
+  process.exit(2);
+}
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const require = createRequire(path.join(repo, 'web', 'package.json'));
+const { chromium } = require('playwright-core');
+fs.mkdirSync(artifacts, { recursive: true });
+
+function check(cond, what) {
+  if (!cond) throw new Error('check failed: ' + what);
+  console.log('ok -', what);
+}
+
+function startServer() {
+  const record = fs.mkdtempSync(path.join(os.tmpdir(), 'bioaware-e2e-rec-'));
+  const proc = spawn(bin, ['serve', '--bind', '127.0.0.1:0', '--web-root', webRoot, '--record', record, '--json'],
+    { stdio: ['ignore', 'pipe', 'pipe'] });
+  let out = '';
+  proc.stdout.on('data', (d) => { out += d; });
+  return new Promise((resolve, reject) => {
+    let err = '';
+    const timer = setTimeout(() => reject(new Error('server did not start: ' + err)), 20000);
+    proc.stderr.on('data', (d) => {
+      err += d;
+      const m = err.match(/127\.0\.0\.1:(\d+)\//);
+      if (m) { clearTimeout(timer); resolve({ proc, port: Number(m[1]), output: () => out }); }
+    });
+    proc.on('exit', (code) => reject(new Error(`server exited ${code}: ${err}`)));
+  });
+}
+
+const server = await startServer();
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'bioaware-e2e-chromium-'));
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath: '/usr/bin/chromium',
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+  viewport: { width: 1500, height: 1000 },
+});
+let failed = false;
+const pageErrors = [];
+const page = context.pages()[0] || (await context.newPage());
+try {
+  page.on('pageerror', (e) => pageErrors.push(String(e)));
+  const base = `http://127.0.0.1:${server.port}/`;
+  const shot = (name) => page.screenshot({ path: path.join(artifacts, name + '.png'), fullPage: true });
+  const store = (expr) => page.evaluate(`(() => { const s = window.__bioaware; return ${expr}; })()`);
+
+  // Home: the device, its state and the measured loop rate.
+  await page.goto(base + '#/home');
+  await page.waitForFunction(() => /Hz/.test(document.querySelector('[data-testid=rate]')?.textContent || ''));
+  await page.waitForFunction(() => window.__bioaware.status && window.__bioaware.status.loop_rate_Hz > 0, null, { timeout: 15000 });
+  check((await page.textContent('#devices')).includes('FYD-2'), 'Home lists the simulated FYD-2');
+  await page.click('[data-testid=start]');
+  await page.waitForFunction(() => document.querySelector('[data-testid=state]')?.textContent === 'running');
+  check(true, 'Start: the device runs');
+  await shot('home');
+
+  // Initialization: SS3 and where it maps on the characterization curves.
+  await page.click('#nav a[data-page=init]');
+  await page.waitForSelector('[data-testid=specimen-SS3]');
+  await page.click('[data-testid=specimen-SS3]');
+  await page.waitForFunction(() => (document.querySelector('[data-testid=selected]')?.textContent || '').includes('SS3'));
+  const crown = await page.textContent('[data-testid=crown]');
+  check(/\d+\.\d+ mm/.test(crown), `SS3 maps to the FYD crown position ${crown}`);
+  await page.waitForFunction(() => {
+    const s = window.__bioaware;
+    return s.init.specimen === 'SS3' && Math.abs(s.status.reference.stiffness_N_per_mm - 0.118) < 1e-9;
+  });
+  check(true, 'the loop runs with SS3\'s 0.118 N/mm');
+  await shot('initialization');
+
+  // Measurement: a simulated press; the plots and the F(A) pairs update.
+  await page.click('#nav a[data-page=measure]');
+  await page.waitForSelector('[data-testid=press]');
+  const batches0 = await store('s.batches');
+  const pairs0 = await store('s.pairsTotal');
+  await page.fill('#pf', '3.5');
+  await page.fill('#pc', '3');
+  await page.click('[data-testid=press]');
+  await page.waitForFunction(() => window.__bioaware.pairsTotal >= 5, null, { timeout: 30000 });
+  await page.waitForFunction(() => Math.max(...window.__bioaware.hist.force) > 1.0, null, { timeout: 20000 });
+  check((await store('s.batches')) > batches0 + 10, 'samples stream in');
+  check((await store('s.pairsTotal')) > pairs0, 'F(A) pairs arrive during the press');
+  await page.waitForFunction(() => /[1-9]\d* F\(A\) pairs/.test(document.querySelector('[data-testid=pairs-count]').textContent));
+  check(await page.evaluate(() => document.querySelectorAll('#p-force canvas, #p-fa canvas').length >= 2), 'uPlot plots are drawn');
+  await page.waitForFunction(() => document.querySelector('#frame').naturalWidth > 0 && document.querySelector('#mask').naturalWidth > 0);
+  check(true, 'camera frame and binarization shown');
+  await page.waitForTimeout(500);
+  await shot('measurement');
+
+  // Virtual Reality: the nested cones drawn while the presses go on.
+  await page.click('#nav a[data-page=vr]');
+  await page.click('[data-testid=vr-press]');
+  await page.waitForFunction(() => window.__vr && window.__vr.frames > 20 && window.__vr.cones > 2 && window.__bioaware.cone,
+    null, { timeout: 30000 });
+  const drawn = await page.evaluate(() => {
+    const c = document.querySelector('[data-testid=vr-canvas]');
+    const t = document.createElement('canvas');
+    t.width = c.width; t.height = c.height;
+    const g = t.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const d = g.getImageData(0, 0, t.width, t.height).data;
+    let n = 0;
+    // The cone's lateral surface and contact disc are the only warm (orange, red) pixels.
+    for (let i = 0; i < d.length; i += 4) if (d[i] > d[i + 2] + 40) n++;
+    return n / (d.length / 4);
+  });
+  check(drawn > 0.005, `the VR canvas draws the indentation cone (${(100 * drawn).toFixed(1)} % of its pixels)`);
+  await shot('virtual-reality');
+
+  // STOP: from any page, the device goes idle and the finger withdraws.
+  await page.click('[data-testid=stop]');
+  await page.waitForFunction(() => window.__bioaware.status.state === 'idle');
+  await page.click('#nav a[data-page=home]');
+  await page.waitForFunction(() => document.querySelector('[data-testid=state]')?.textContent === 'idle');
+  check(true, 'STOP: the device is idle');
+  check(pageErrors.length === 0, 'no page errors ' + pageErrors.join('; '));
+} catch (e) {
+  failed = true;
+  console.error('FAIL:', e.message);
+  console.error('page errors:', pageErrors.join('; ') || 'none');
+  try {
+    console.error('vr:', await page.evaluate(() => JSON.stringify(window.__vr || null)));
+    await page.screenshot({ path: path.join(artifacts, 'failure.png'), fullPage: true });
+  } catch { /* the page is gone */ }
+} finally {
+  await context.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+  server.proc.kill('SIGINT');
+  const code = await new Promise((r) => server.proc.on('exit', r));
+  try {
+    const summary = JSON.parse(server.output());
+    console.log(`server: ${summary.ticks} ticks, ${summary.recorded_samples} recorded, loop ${summary.loop_rate_Hz.toFixed(1)} Hz, worst period ${summary.worst_period_ms.toFixed(2)} ms`);
+    if (code !== 0 || summary.recorded_samples !== summary.ticks) failed = true;
+  } catch {
+    failed = true;
+    console.error('FAIL: no server summary');
+  }
+}
+process.exit(failed ? 1 : 0);

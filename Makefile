@@ -30,3 +30,8 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) out
+
+# The live dashboard on the simulated FYD-2: http://127.0.0.1:8080/ (docs/dashboard.md).
+.PHONY: serve
+serve: build
+	$(BUILD)/bin/bioaware serve

@@ -18,6 +18,7 @@ const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..')
 const require = createRequire(path.join(repo, 'web', 'package.json'));
 const { chromium } = require('playwright-core');
 fs.mkdirSync(artifacts, { recursive: true });
+fs.rmSync(path.join(artifacts, 'failure.png'), { force: true });
 
 function check(cond, what) {
   if (!cond) throw new Error('check failed: ' + what);

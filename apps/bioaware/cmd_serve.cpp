@@ -10,6 +10,7 @@
 #include "bioaware/server/device_loop.hpp"
 #include "bioaware/server/http_server.hpp"
 #include "bioaware/server/recorder.hpp"
+#include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "commands.hpp"
 
@@ -45,7 +46,7 @@ void addServe(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("serve", "Live dashboard on the simulated FYD-2 (HTTP + WebSocket)");
-  cmd->add_option("--config", o->config, "YAML: fyd2_model, fyd_model, controller (improved|thesis), render_frames, seed, max_clients");
+  cmd->add_option("--config", o->config, "YAML: fyd2_model, fyd_model, vsa_model, controller (improved|thesis), render_frames, seed, max_clients");
   cmd->add_option("--bind", o->bind, "host:port; beyond loopback --token is required")->capture_default_str();
   cmd->add_option("--token", o->token, "Shared secret every control message must carry");
   cmd->add_option("--web-root", o->web_root, "The built front end (default: build/web)");
@@ -56,6 +57,7 @@ void addServe(CLI::App& app) {
   cmd->callback([o] {
     std::string fyd2_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd2.yaml";
     std::string fyd_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd.yaml";
+    std::string vsa_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/vsa/awas.yaml";
     server::LoopOptions lo;
     int max_clients = o->max_clients;
     if (!o->config.empty()) {
@@ -64,6 +66,7 @@ void addServe(CLI::App& app) {
         throw InputError(cfg["device"].path, "only 'fyd2-sim' is served so far, got " + showValue(cfg["device"].asString()));
       if (cfg.has("fyd2_model")) fyd2_path = cfg["fyd2_model"].asString();
       if (cfg.has("fyd_model")) fyd_path = cfg["fyd_model"].asString();
+      if (cfg.has("vsa_model")) vsa_path = cfg["vsa_model"].asString();
       if (cfg.has("controller")) {
         const std::string c = cfg["controller"].asString();
         if (c != "improved" && c != "thesis") throw InputError(cfg["controller"].path, "must be improved or thesis, got " + showValue(c));
@@ -92,8 +95,11 @@ void addServe(CLI::App& app) {
     server::Server srv(loop, fyd, so, [&recorder] {
       return Json{{"csv", recorder.csvPath()}, {"mat", recorder.matPath()}, {"samples", recorder.samples()}};
     });
+    server::VsaReplay vsa(vsa_path);
+    srv.setImpedance(&vsa);
     recorder.start();
     loop.startThread();
+    vsa.startThread();
     std::cerr << "serve: dashboard on http://" << (so.address.find(':') != std::string::npos ? "[" + so.address + "]" : so.address)
               << ":" << srv.port() << "/  (recording to " << recorder.csvPath() << ")" << std::endl;
     std::thread timer;
@@ -104,6 +110,7 @@ void addServe(CLI::App& app) {
       });
     const int sig = srv.run();
     if (timer.joinable()) timer.join();
+    vsa.stopThread();
     loop.stopThread();   // no tick after this
     recorder.finish();   // every sample the loop produced, CSV closed, .mat written
     Json out{{"port", srv.port()}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},

@@ -20,6 +20,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/server/protocol.hpp"
+#include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 
@@ -54,6 +55,9 @@ struct Server::Impl {
   std::vector<unsigned char> frame_png, mask_png;
   double frame_area_mm2 = 0.0, frame_threshold = 0.0;
   Json current_init;
+  VsaReplay* impedance = nullptr;
+  std::vector<ImpedancePoint> imp_batch;
+  std::uint64_t imp_count = 0;
 
   Impl(DeviceLoop& l, const softness::FydModel& f, ServerOptions o, std::function<Json()> rec)
       : loop(l), fyd(f), opt(std::move(o)), recording(std::move(rec)) {
@@ -110,6 +114,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     srv_.clients.insert(shared_from_this());
     Json hello = helloJson(srv_.loop, srv_.fyd, !srv_.opt.token.empty());
     hello["init"] = srv_.current_init;
+    if (srv_.impedance)
+      hello["devices"].push_back({{"name", "VSA (" + srv_.impedance->modelName() + ")"}, {"kind", "vsa"},
+                                  {"simulated", true}, {"controller", "impedance observer (ch. 3, decoupled, improved)"},
+                                  {"loop_rate_target_Hz", 1000.0}});
     send(hello);
     read();
   }
@@ -290,6 +298,28 @@ void Server::Impl::tick() {
     }
     broadcast(samplesJson(batch, last, st, loop.model()).dump());
   }
+  if (impedance) {
+    imp_batch.clear();
+    ImpedancePoint p;
+    while (impedance->pop(p))
+      if (imp_count++ % 10 == 0) imp_batch.push_back(p);  // 100 Hz is plenty for the page
+    if (!imp_batch.empty() && !clients.empty()) {
+      Json t = Json::array(), ke = Json::array(), kt = Json::array(), de = Json::array(), dt = Json::array(),
+           ie = Json::array(), it = Json::array();
+      for (const auto& q : imp_batch) {
+        t.push_back(q.t);
+        ke.push_back(q.stiffness_est);
+        kt.push_back(q.stiffness_true);
+        de.push_back(numberOrNull(q.damping_est));
+        dt.push_back(q.damping_true);
+        ie.push_back(numberOrNull(q.inertia_est));
+        it.push_back(q.inertia_true);
+      }
+      broadcast(Json{{"type", "impedance"}, {"t_s", t}, {"stiffness_est_Nm_per_rad", ke}, {"stiffness_true_Nm_per_rad", kt},
+                     {"damping_est_Nms_per_rad", de}, {"damping_true_Nms_per_rad", dt},
+                     {"inertia_est_kgm2", ie}, {"inertia_true_kgm2", it}}.dump());
+    }
+  }
   if (stopping) return;
   timer.expires_after(std::chrono::microseconds(long(1e6 / opt.stream_hz)));
   timer.async_wait([this](beast::error_code ec) {
@@ -441,6 +471,8 @@ Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions op
 }
 
 Server::~Server() = default;
+
+void Server::setImpedance(VsaReplay* replay) { impl_->impedance = replay; }
 
 unsigned short Server::port() const { return impl_->bound_port; }
 

@@ -189,7 +189,7 @@ Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& 
   // The reference of the F(A) plane (fig. 5.9b), parametric in delta with A = kappa A_mo(delta):
   // stiffness mode F = sigma delta / 2 (lambda = sigma / (2 delta) in (5.1)); F(A) mode F = xi A^2.
   Json ref_a = Json::array(), ref_f = Json::array();
-  for (int i = 1; i <= 60; ++i) {
+  for (int i = 1; i * 0.25e-3 <= m.finger_max_depth + 1e-12; ++i) {
     const double d = i * 0.25e-3;
     const double a = m.area_correction * softness::modelContactArea(d, m.finger_radius, m.half_length);
     const double f = mode == ControlMode::stiffness ? 0.5 * reference * d : reference * a * a;

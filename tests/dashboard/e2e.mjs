@@ -125,6 +125,13 @@ try {
   check(drawn > 0.005, `the VR canvas draws the indentation cone (${(100 * drawn).toFixed(1)} % of its pixels)`);
   await shot('virtual-reality');
 
+  // Impedance: the simulated VSA's estimates against the truth, live.
+  await page.click('#nav a[data-page=impedance]');
+  await page.waitForFunction(() => window.__bioaware.imp.t.length > 100, null, { timeout: 30000 });
+  await page.waitForFunction(() => document.querySelectorAll('#imp-table tr').length === 4);
+  check(await page.evaluate(() => document.querySelectorAll('#p-k canvas').length > 0), 'Impedance: estimated vs true stiffness plotted');
+  await shot('impedance');
+
   // STOP: from any page, the device goes idle and the finger withdraws.
   await page.click('[data-testid=stop]');
   await page.waitForFunction(() => window.__bioaware.status.state === 'idle');

@@ -6,8 +6,9 @@ import home from './pages/home.js';
 import init from './pages/init.js';
 import measure from './pages/measure.js';
 import vr from './pages/vr.js';
+import impedance from './pages/impedance.js';
 
-const pages = { home, init, measure, vr };
+const pages = { home, init, measure, vr, impedance };
 const app = document.getElementById('app');
 let current = null;
 

@@ -24,6 +24,7 @@ export const store = {
   token: new URLSearchParams(location.search).get('token') || '',
   hist: { t: [], force: [], area: [], depthEst: [], depthTrue: [], m1: [], m2: [], cmd: [], meas: [], stiff: [] },
   pairs: { area: [], force: [] },
+  imp: { t: [], kEst: [], kTrue: [], dEst: [], dTrue: [], iEst: [], iTrue: [] },
   batches: 0,
   pairsTotal: 0,
 };
@@ -81,6 +82,22 @@ function onSamples(b) {
   fire('status', b.status);
 }
 
+function onImpedance(m) {
+  const h = store.imp;
+  if (h.t.length && m.t_s.length && m.t_s[0] < h.t[h.t.length - 1]) for (const k of Object.keys(h)) h[k].length = 0;
+  for (let i = 0; i < m.t_s.length; i++) {
+    h.t.push(m.t_s[i]);
+    h.kEst.push(m.stiffness_est_Nm_per_rad[i]); h.kTrue.push(m.stiffness_true_Nm_per_rad[i]);
+    h.dEst.push(m.damping_est_Nms_per_rad[i]); h.dTrue.push(m.damping_true_Nms_per_rad[i]);
+    h.iEst.push(m.inertia_est_kgm2[i]); h.iTrue.push(m.inertia_true_kgm2[i]);
+  }
+  const t0 = h.t[h.t.length - 1] - 20;
+  let k = 0;
+  while (k < h.t.length && h.t[k] < t0) k++;
+  if (k > 0) for (const key of Object.keys(h)) h[key].splice(0, k);
+  fire('impedance', m);
+}
+
 export function connect() {
   const url = (location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws';
   ws = new WebSocket(url);
@@ -97,6 +114,7 @@ export function connect() {
     else if (m.type === 'hello') { store.hello = m; if (!store.init) store.init = m.init; fire('hello', m); if (m.init) fire('init', m.init); }
     else if (m.type === 'init') { store.init = m; store.pairs = { area: [], force: [] }; fire('init', m); }
     else if (m.type === 'reply') fire('reply', m);
+    else if (m.type === 'impedance') onImpedance(m);
     else if (m.type === 'error') fire('error', m);
   };
 }

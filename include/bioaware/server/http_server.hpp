@@ -40,6 +40,8 @@ class Server {
          std::function<Json()> recording = {});
   ~Server();
   unsigned short port() const;
+  /// Streams this simulated VSA's estimates too ("impedance" messages). Call before run().
+  void setImpedance(class VsaReplay* replay);
   /// Serves until stop() or a signal; returns the signal number (0 for stop()).
   int run();
   /// Thread-safe.

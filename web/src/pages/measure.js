@@ -83,7 +83,7 @@ export default function measure(root) {
       const mblob = await m.blob();
       swap($('#frame'), blob);
       swap($('#mask'), mblob);
-      $('#cam-area').textContent = `binarized area ${Number(r.headers.get('X-Area-mm2')).toFixed(1)} mm² at red threshold ${r.headers.get('X-Threshold')}`;
+      $('#cam-area').textContent = `binarized area ${Number(r.headers.get('X-Area-mm2')).toFixed(1)} mm² at red threshold ${Number(r.headers.get('X-Threshold'))}`;
     } catch { /* the server went away: the next frame retries */ }
     camBusy = false;
   };

@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/server/contact_demo.hpp"
 #include "bioaware/server/protocol.hpp"
 #include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/contact_area.hpp"
@@ -56,6 +57,8 @@ struct Server::Impl {
   double frame_area_mm2 = 0.0, frame_threshold = 0.0;
   Json current_init;
   VsaReplay* impedance = nullptr;
+  ContactDemo contact;
+  std::uint64_t contact_ticks = 0;
   std::vector<ImpedancePoint> imp_batch;
   std::uint64_t imp_count = 0;
 
@@ -320,6 +323,8 @@ void Server::Impl::tick() {
                      {"inertia_est_kgm2", ie}, {"inertia_true_kgm2", it}}.dump());
     }
   }
+  // The Contact view at 20 Hz (its own simulated sensor; cheap, so on this thread).
+  if (!clients.empty() && contact_ticks++ % 3 == 0) broadcast(contact.at(double(contact_ticks) / opt.stream_hz).dump());
   if (stopping) return;
   timer.expires_after(std::chrono::microseconds(long(1e6 / opt.stream_hz)));
   timer.async_wait([this](beast::error_code ec) {

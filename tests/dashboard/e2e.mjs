@@ -132,6 +132,13 @@ try {
   check(await page.evaluate(() => document.querySelectorAll('#p-k canvas').length > 0), 'Impedance: estimated vs true stiffness plotted');
   await shot('impedance');
 
+  // Contact: the patch, the detected point and the force arrow.
+  await page.click('#nav a[data-page=contact]');
+  await page.waitForFunction(() => window.__contact && window.__contact.drawn && window.__contact.frames > 10 &&
+    window.__bioaware.contact && window.__bioaware.contact.contact, null, { timeout: 30000 });
+  check((await page.textContent('#ct-info')).includes('error'), 'Contact: the detected point and its error are shown');
+  await shot('contact');
+
   // STOP: from any page, the device goes idle and the finger withdraws.
   await page.click('[data-testid=stop]');
   await page.waitForFunction(() => window.__bioaware.status.state === 'idle');

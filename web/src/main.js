@@ -7,8 +7,9 @@ import init from './pages/init.js';
 import measure from './pages/measure.js';
 import vr from './pages/vr.js';
 import impedance from './pages/impedance.js';
+import contact from './pages/contact.js';
 
-const pages = { home, init, measure, vr, impedance };
+const pages = { home, init, measure, vr, impedance, contact };
 const app = document.getElementById('app');
 let current = null;
 

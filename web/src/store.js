@@ -115,6 +115,7 @@ export function connect() {
     else if (m.type === 'init') { store.init = m; store.pairs = { area: [], force: [] }; fire('init', m); }
     else if (m.type === 'reply') fire('reply', m);
     else if (m.type === 'impedance') onImpedance(m);
+    else if (m.type === 'contact') { store.contact = m; fire('contact', m); }
     else if (m.type === 'error') fire('error', m);
   };
 }

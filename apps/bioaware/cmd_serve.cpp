@@ -85,6 +85,7 @@ void addServe(CLI::App& app) {
     if (!o->token.empty() && o->token.size() < 8) throw InputError("--token", "must have at least 8 characters");
     so.token = o->token;
     so.max_clients = std::size_t(max_clients);
+    so.psy_dir = o->record;
     so.web_root = o->web_root.empty() ? defaultWebRoot() : o->web_root;
 
     const auto fyd2 = softness::loadFyd2Model(fyd2_path);

@@ -9,6 +9,8 @@
 #include <boost/beast/websocket.hpp>
 
 #include <chrono>
+#include <ctime>
+#include <random>
 #include <csignal>
 #include <deque>
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/server/contact_demo.hpp"
 #include "bioaware/server/protocol.hpp"
+#include "bioaware/server/psychophysics_session.hpp"
 #include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
@@ -61,6 +64,7 @@ struct Server::Impl {
   std::uint64_t contact_ticks = 0;
   std::vector<ImpedancePoint> imp_batch;
   std::uint64_t imp_count = 0;
+  PsychophysicsSession psy{opt.psy_dir};
 
   Impl(DeviceLoop& l, const softness::FydModel& f, ServerOptions o, std::function<Json()> rec)
       : loop(l), fyd(f), opt(std::move(o)), recording(std::move(rec)) {
@@ -117,6 +121,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     srv_.clients.insert(shared_from_this());
     Json hello = helloJson(srv_.loop, srv_.fyd, !srv_.opt.token.empty());
     hello["init"] = srv_.current_init;
+    hello["psychophysics"] = srv_.psy.json();
     if (srv_.impedance)
       hello["devices"].push_back({{"name", "VSA (" + srv_.impedance->modelName() + ")"}, {"kind", "vsa"},
                                   {"simulated", true}, {"controller", "impedance observer (ch. 3, decoupled, improved)"},
@@ -342,6 +347,30 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
   }
   if (m.kind == Message::Kind::ping) {
     s.send(Json{{"type", "pong"}, {"id", m.command.id}});
+    return;
+  }
+  if (m.kind == Message::Kind::psy) {
+    // The Psychophysics page: recorded by the session runner, every client sees the state.
+    Json out;
+    try {
+      if (m.psy.kind == PsyRequest::Kind::start) {
+        PsyRequest r = m.psy;
+        if (!r.seeded) r.seed = std::random_device{}() & 0x7fffffffU;
+        char stamp[32];
+        const std::time_t now = std::time(nullptr);
+        std::tm tm{};
+        localtime_r(&now, &tm);
+        std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+        out = psy.start(r, stamp);
+      } else {
+        out = psy.answer(m.psy);
+      }
+    } catch (const InputError& e) {
+      s.send(errorJson(e.field(), e.what()));
+      return;
+    }
+    out["id"] = m.command.id;
+    broadcast(out.dump());
     return;
   }
   if (!loop.submit(m.command)) {

@@ -80,6 +80,11 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
     if (!j.contains("token")) throw InputError("token", "required by this server (bound beyond loopback)");
     if (!sameToken(j["token"].get<std::string>(), ctx.token)) throw InputError("token", "does not match");
   }
+  if (type == "psy_start" || type == "psy_answer") {
+    m.kind = Message::Kind::psy;
+    m.psy = parsePsychophysics(j, type);
+    return m;
+  }
   if (type == "start" || type == "reset") {
     onlyKeys(j, {}, type);
     c.type = type == "start" ? Command::Type::start : Command::Type::reset;

@@ -25,6 +25,7 @@ struct ServerOptions {
   std::size_t max_frame = 65536;      ///< bytes; larger WebSocket messages close the connection (1009)
   double stream_hz = 60.0;
   bool handle_signals = true;         ///< SIGINT / SIGTERM end run()
+  std::string psy_dir = "out/sessions";  ///< the Psychophysics page's answer CSVs
 };
 
 /// "host:port" or "[v6]:port" -> host and port. Throws InputError naming --bind.

@@ -7,6 +7,7 @@
 
 #include "bioaware/core/json.hpp"
 #include "bioaware/server/device_loop.hpp"
+#include "bioaware/server/psychophysics_session.hpp"
 #include "bioaware/softness/fyd.hpp"
 
 namespace bioaware::server {
@@ -18,9 +19,10 @@ struct ProtocolContext {
 };
 
 struct Message {
-  enum class Kind { command, ping } kind = Kind::command;
+  enum class Kind { command, ping, psy } kind = Kind::command;
   Command command;
   std::string specimen;  ///< configure by specimen name (SS1..SS5), else empty
+  PsyRequest psy;        ///< kind psy: a psy_start / psy_answer (Psychophysics page)
 };
 
 /// Validates one browser message: size, JSON object, "type", the keys each type allows,

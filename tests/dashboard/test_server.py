@@ -307,6 +307,79 @@ class Recording(unittest.TestCase):
         self.assertAlmostEqual(forces[-1], float(rows[-1]["force_N"]), places=5)
 
 
+class Psychophysics(unittest.TestCase):
+    """The Psychophysics page's messages: malformed answers refused, a session answered, its
+    CSV re-analysed by `bioaware psychophysics` to the same numbers the page shows."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.s = Serve()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.finish()
+
+    def error(self, ws, msg):
+        ws.send(msg)
+        return ws.recv("error")
+
+    def cli(self, kind, path):
+        out = subprocess.run([BIN, "psychophysics", kind, "--responses", path, "--json"],
+                             capture_output=True, text=True, timeout=30)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        return json.loads(out.stdout)
+
+    def test_pairwise_session_malformed_answers_and_cli_reanalysis(self):
+        ws = self.s.ws()
+        hello = ready(ws)
+        self.assertIsNone(hello["psychophysics"]["mode"])
+        m = self.error(ws, {"type": "psy_answer", "trial": 1, "softer_interval": 1})
+        self.assertEqual(m["field"], "trial")
+        self.assertIn("no psychophysics session", m["error"])
+        for msg, field in [({"type": "psy_start", "mode": "pairwise"}, "subject"),
+                           ({"type": "psy_start", "mode": "odd", "subject": "s1"}, "mode"),
+                           ({"type": "psy_start", "mode": "pairwise", "subject": "s1", "repetitions": 99}, "repetitions")]:
+            self.assertEqual(self.error(ws, msg)["field"], field, msg)
+        ws.send({"type": "psy_start", "mode": "pairwise", "subject": "s1", "seed": 7, "id": 4})
+        p = ws.recv("psy")
+        self.assertEqual((p["id"], p["trials"], p["answered"]), (4, 4, 0))
+        for msg, field in [({"type": "psy_answer", "trial": 1, "softer_interval": 3}, "softer_interval"),
+                           ({"type": "psy_answer", "trial": 1, "softer_interval": "1"}, "softer_interval"),
+                           ({"type": "psy_answer", "trial": 2, "softer_interval": 1}, "trial"),
+                           ({"type": "psy_answer", "trial": 1, "ranking": ["SS1", "SS2", "SS3", "SS4", "SS5"]}, "ranking"),
+                           ({"type": "psy_answer", "trial": 1, "softer_interval": 1, "extra": 0}, "extra")]:
+            self.assertEqual(self.error(ws, msg)["field"], field, msg)
+        seen = set()
+        while p["trial"] is not None:
+            t = p["trial"]
+            seen.update(t["intervals"])
+            ws.send({"type": "psy_answer", "trial": t["trial"], "softer_interval": 2})
+            p = ws.recv("psy")
+        self.assertTrue(p["complete"])
+        self.assertEqual(seen, {"SS1", "SS2", "SS3", "SS4", "SS5"})
+        self.assertEqual(self.error(ws, {"type": "psy_answer", "trial": 5, "softer_interval": 1})["field"], "trial")
+        cli = self.cli("pairwise", p["csv"])["comparisons"]
+        for c in p["results"]["comparisons"]:
+            self.assertAlmostEqual(cli[c["comparison"]]["mean_correct"], c["mean_correct"])
+            self.assertEqual(cli[c["comparison"]]["wald_95"], c["wald_95"])
+        self.assertEqual(sum(map(sum, p["results"]["confusion"]["counts"])), 4)
+        ws.close()
+
+    def test_ranking_session_cli_reanalysis(self):
+        ws = self.s.ws()
+        ready(ws)
+        ws.send({"type": "psy_start", "mode": "ranking", "subject": "s2", "repetitions": 2, "seed": 3})
+        p = ws.recv("psy")
+        while p["trial"] is not None:
+            ws.send({"type": "psy_answer", "trial": p["trial"]["trial"], "ranking": p["trial"]["presentation"]})
+            p = ws.recv("psy")
+        cli = self.cli("ranking", p["csv"])
+        self.assertEqual(cli["confusion"], p["results"]["confusion"])
+        self.assertEqual(cli["rankings"], 2)
+        self.assertAlmostEqual(cli["total_accuracy"], p["results"]["total_accuracy"])
+        ws.close()
+
+
 if __name__ == "__main__":
     BIN = sys.argv.pop(1)
     unittest.main(verbosity=2)

@@ -1,6 +1,6 @@
 // End-to-end test of the dashboard in Debian's chromium (playwright-core from web/'s npm
 // packages): Home -> Start -> Initialization SS3 -> Measurement press (plots and F(A) pairs
-// update) -> Virtual Reality canvas draws -> STOP. A screenshot of each page goes to the
+// update) -> Virtual Reality canvas draws -> Impedance -> Contact -> Psychophysics sessions -> STOP. A screenshot of each page goes to the
 // artifacts directory. Usage: node e2e.mjs <bioaware binary> <web root> <artifacts dir>
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
@@ -138,6 +138,36 @@ try {
     window.__bioaware.contact && window.__bioaware.contact.contact, null, { timeout: 30000 });
   check((await page.textContent('#ct-info')).includes('error'), 'Contact: the detected point and its error are shown');
   await shot('contact');
+
+  // Psychophysics: a pairwise session (4 trials) answered by clicks, results with intervals and
+  // the confusion matrix; then a one-trial ranking with its 5x5 confusion matrix.
+  await page.click('#nav a[data-page=psy]');
+  await page.selectOption('[data-testid=psy-mode]', 'pairwise');
+  await page.fill('[data-testid=psy-reps]', '1');
+  await page.click('[data-testid=psy-start]');
+  await page.waitForFunction(() => window.__bioaware.psy && window.__bioaware.psy.mode === 'pairwise' && window.__bioaware.psy.trials === 4);
+  for (let k = 0; k < 4; k++) {
+    await page.waitForFunction((n) => window.__bioaware.psy.answered === n, k);
+    await page.click(`[data-testid=psy-softer-${1 + (k % 2)}]`);
+  }
+  await page.waitForSelector('[data-testid=psy-done]');
+  const pw = await page.evaluate(() => window.__bioaware.psy);
+  const cells = await page.$$eval('[data-testid=psy-confusion] td', (tds) => tds.map((td) => Number(td.textContent)));
+  check(cells.length === 8 && cells.reduce((a, b) => a + b, 0) === 4, 'Psychophysics: pairwise confusion matrix counts the 4 answers');
+  check(pw.results.comparisons.length === 4 && (await page.textContent('[data-testid=psy-results]')).includes('Wald 95 %'),
+    `Psychophysics: accuracies with (4.7) intervals shown (total ${pw.results.total_accuracy_estimate.mean_correct}); CSV ${pw.csv}`);
+  await shot('psychophysics-pairwise');
+  await page.selectOption('[data-testid=psy-mode]', 'ranking');
+  await page.click('[data-testid=psy-start]');
+  await page.waitForFunction(() => window.__bioaware.psy.mode === 'ranking' && window.__bioaware.psy.trial);
+  for (const s of ['SS1', 'SS2', 'SS4', 'SS3', 'SS5']) await page.click(`[data-testid=psy-rank-${s}]`);
+  await page.click('[data-testid=psy-rank-submit]');
+  await page.waitForSelector('[data-testid=psy-done]');
+  const rk = await page.evaluate(() => window.__bioaware.psy.results);
+  const rcells = await page.$$eval('[data-testid=psy-confusion] tr', (trs) => trs.length);
+  check(rk.confusion[2][3] === 1 && rk.confusion[3][2] === 1 && rk.total_accuracy === 0.6 && rcells === 6,
+    'Psychophysics: ranking confusion matrix (SS3/SS4 swapped) and total accuracy 0.6 shown');
+  await shot('psychophysics');
 
   // STOP: from any page, the device goes idle and the finger withdraws.
   await page.click('[data-testid=stop]');

@@ -8,8 +8,9 @@ import measure from './pages/measure.js';
 import vr from './pages/vr.js';
 import impedance from './pages/impedance.js';
 import contact from './pages/contact.js';
+import psy from './pages/psy.js';
 
-const pages = { home, init, measure, vr, impedance, contact };
+const pages = { home, init, measure, vr, impedance, contact, psy };
 const app = document.getElementById('app');
 let current = null;
 

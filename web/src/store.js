@@ -111,11 +111,12 @@ export function connect() {
     let m;
     try { m = JSON.parse(ev.data); } catch { return; }
     if (m.type === 'samples') onSamples(m);
-    else if (m.type === 'hello') { store.hello = m; if (!store.init) store.init = m.init; fire('hello', m); if (m.init) fire('init', m.init); }
+    else if (m.type === 'hello') { store.hello = m; store.psy = m.psychophysics; if (!store.init) store.init = m.init; fire('hello', m); if (m.init) fire('init', m.init); }
     else if (m.type === 'init') { store.init = m; store.pairs = { area: [], force: [] }; fire('init', m); }
     else if (m.type === 'reply') fire('reply', m);
     else if (m.type === 'impedance') onImpedance(m);
     else if (m.type === 'contact') { store.contact = m; fire('contact', m); }
+    else if (m.type === 'psy') { store.psy = m; fire('psy', m); }
     else if (m.type === 'error') fire('error', m);
   };
 }

@@ -368,6 +368,9 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
     } catch (const InputError& e) {
       s.send(errorJson(e.field(), e.what()));
       return;
+    } catch (const std::exception& e) {  // e.g. the file system: the server keeps serving
+      s.send(errorJson("psychophysics", e.what()));
+      return;
     }
     out["id"] = m.command.id;
     broadcast(out.dump());

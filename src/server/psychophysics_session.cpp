@@ -100,13 +100,16 @@ Json PsychophysicsSession::start(const PsyRequest& r, const std::string& stamp) 
   // pair's presentation, or the presentation order of the five specimens.
   if (ranking_) rankings_ = psy::rankingSchedule({subject_}, repetitions_, seed_);
   else pairwise_ = psy::pairwiseSchedule({subject_}, repetitions_, seed_);
-  std::filesystem::create_directories(dir_);
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_, "cannot create the session directory: " + ec.message());
   const std::string base = dir_ + "/psychophysics-" + (ranking_ ? "ranking-" : "pairwise-") + subject_ + "-" + stamp;
   csv_ = base + ".csv";
   for (int k = 2; std::filesystem::exists(csv_); ++k) csv_ = base + "-" + std::to_string(k) + ".csv";
   answered_ = 0;
+  active_ = false;
+  write();  // the header (throws InputError when the file cannot be written: no session then)
   active_ = true;
-  write();  // the header
   return json();
 }
 

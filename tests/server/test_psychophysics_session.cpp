@@ -136,3 +136,12 @@ TEST(PsychophysicsSession, RankingConfusionMatrixFromTheFile) {
   EXPECT_EQ(back[1].ranked_as[1], 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST(PsychophysicsSession, UnwritableDirectoryIsAnErrorAndNoSession) {
+  PsychophysicsSession s("/proc/bioaware-no-such-dir");  // nobody, not even root, creates this
+  test::expectInputError([&] { s.start(msg(R"({"type":"psy_start","mode":"ranking","subject":"s"})"), "t"); },
+                         "/proc/bioaware-no-such-dir", "cannot create");
+  EXPECT_TRUE(s.json()["mode"].is_null());
+  test::expectInputError([&] { s.answer(msg(R"({"type":"psy_answer","trial":1,"softer_interval":1})")); }, "trial",
+                         "no psychophysics session");
+}

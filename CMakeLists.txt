@@ -32,6 +32,7 @@ find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
 find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ, BIOAWARE_BENCH
 
 include(CTest)
 include(GoogleTest)
@@ -62,15 +63,22 @@ target_compile_definitions(bioaware PRIVATE
   BIOAWARE_VERSION="${PROJECT_VERSION}" BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Benchmarks against peers measured in the same run.
+if(BIOAWARE_BENCH)
 file(GLOB BIOAWARE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bioaware-bench ${BIOAWARE_BENCH_SOURCES})
 target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
   benchmark::benchmark orocos-kdl)
 target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # CLI contract tests: run the real binary, check its JSON and exit codes.
 add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
           $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
+
+# Fuzz targets over every input boundary and their corpus regression tests (BIOAWARE_FUZZ).
+if(BIOAWARE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

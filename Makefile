@@ -19,6 +19,7 @@ build: deps configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
+	$(MAKE) sanitize
 
 demo: build
 	$(BUILD)/bin/bioaware reproduce --out out/report
@@ -30,3 +31,28 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) out
+
+# Reliability (docs/reliability.md): the whole suite under ASan+UBSan (with leaks) in a second
+# tree built by clang, which also holds the libFuzzer targets; `make fuzz` runs each of them
+# for FUZZ_SECONDS (their corpus regression is part of `make sanitize`).
+SAN_BUILD    ?= build-asan
+SAN_CXX      ?= clang++-14
+FUZZ_SECONDS ?= 60
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
+          UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+          LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0
+
+.PHONY: sanitize sanitize-build fuzz
+
+$(SAN_BUILD)/build.ninja:
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=$(SAN_CXX) \
+	  -DBIOAWARE_SANITIZE=ON -DBIOAWARE_FUZZ=ON -DBIOAWARE_BENCH=OFF
+
+sanitize-build: deps $(SAN_BUILD)/build.ninja
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+
+sanitize: sanitize-build
+	cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS) --timeout 900
+
+fuzz: sanitize-build
+	$(SAN_ENV) scripts/fuzz $(SAN_BUILD) $(FUZZ_SECONDS)

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cstddef>
 
+#ifndef BIOAWARE_SANITIZE  // ASan interposes malloc itself: no second interposer there
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -50,3 +52,11 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
 namespace bioaware::test {
 long allocationsSoFar() { return g_allocations.load(std::memory_order_relaxed); }
 }  // namespace bioaware::test
+
+#else
+
+namespace bioaware::test {
+long allocationsSoFar() { return 0; }  // unavailable: tests check kAllocationCounting first
+}  // namespace bioaware::test
+
+#endif

@@ -6,6 +6,14 @@
 
 namespace bioaware::test {
 
+/// False in the sanitizer build (BIOAWARE_SANITIZE): ASan owns malloc, so the interposer of
+/// alloc_count.cpp is compiled out there and allocation counts are unavailable.
+#ifdef BIOAWARE_SANITIZE
+inline constexpr bool kAllocationCounting = false;
+#else
+inline constexpr bool kAllocationCounting = true;
+#endif
+
 /// Total heap allocations (malloc, calloc, realloc, aligned variants, new) so far.
 long allocationsSoFar();
 
@@ -17,3 +25,11 @@ inline long countAllocations(const std::function<void()>& fn) {
 }
 
 }  // namespace bioaware::test
+
+/// First statement of a test (or just before its counts) that needs allocation counting:
+/// skips the rest under the sanitizer build, with the reason; the normal build runs it.
+#define BIOAWARE_REQUIRE_ALLOC_COUNT()                                                      \
+  if (!::bioaware::test::kAllocationCounting)                                               \
+  GTEST_SKIP() << "allocation counting is compiled out under AddressSanitizer (it owns "   \
+                  "malloc); this check runs in the normal build"
+

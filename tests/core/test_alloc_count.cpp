@@ -8,6 +8,7 @@
 #include <vector>
 
 TEST(AllocCount, SeesEigenAndNewAndNothingElse) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   EXPECT_GE(bioaware::test::countAllocations([] {
               Eigen::VectorXd v(100);
               v.setZero();

@@ -4,12 +4,16 @@
 #include <cstdlib>
 #include <new>
 
+#include "alloc_count.hpp"
+
 #include "bioaware/devices/netft.hpp"
 #include "bioaware/devices/netft_fake_server.hpp"
 
 namespace {
 thread_local long g_allocations = 0;
 }
+
+#ifndef BIOAWARE_SANITIZE  // ASan replaces operator new itself (BIOAWARE_REQUIRE_ALLOC_COUNT skips)
 
 void* operator new(std::size_t n) {
   ++g_allocations;
@@ -18,10 +22,12 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using namespace bioaware::devices;
 
 TEST(NetFtNoAlloc, ReadAllocatesNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   FakeNetFtServer server([](std::uint32_t k) { return Eigen::Matrix<double, 6, 1>::Constant(0.001 * k); }, 1e6, 1e6,
                          {}, 3);
   NetFtConfig c;

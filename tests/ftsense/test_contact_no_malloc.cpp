@@ -10,6 +10,7 @@
 using namespace bioaware::ftsense;
 
 TEST(ContactNoMalloc, ClosedFormsAndIterative) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   Ellipsoid e;
   e.A = Eigen::Vector3d(1.0, 10.0 / 12, 0.5).asDiagonal();
   e.R = 0.01;

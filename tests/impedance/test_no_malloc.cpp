@@ -12,6 +12,7 @@
 using namespace bioaware::impedance;
 
 TEST(NoMalloc, ObserverStepsAllocateNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   const auto run = test::linearSpringRun([](double t) { return t < 0.5 ? 40.0 : 90.0; }, 1.0);
   for (auto kind : {ObserverKind::Decoupled, ObserverKind::Combined}) {
     for (auto deriv : {DerivativeKind::BackwardDifference, DerivativeKind::SavitzkyGolay}) {

@@ -145,11 +145,12 @@ TEST(ForwardKinematics, HandLevelAndNoAllocation) {
   for (const Finger& f : hand.fingers) sigma.segment(f.dof_offset, f.dofs()) = test::randomDofs(f, rng);
   const Eigen::VectorXd q = hand.jointsFromDofs(sigma);
   const long allocations = test::countAllocations([&] { handForwardKinematics(hand, data, q); });
-  EXPECT_EQ(allocations, 0);
+  if (test::kAllocationCounting) EXPECT_EQ(allocations, 0);
   for (std::size_t k = 0; k < hand.fingers.size(); ++k) {
     const Finger& f = hand.fingers[k];
     EXPECT_TRUE(test::matricesNear(data.fingers[k].tip(f.joints()).p,
                                    fingertipPosition(f, q.segment(f.joint_offset, f.joints())), 0.0));
   }
   test::expectInputError([&] { handForwardKinematics(hand, data, Eigen::VectorXd::Zero(19)); }, "q_joints", "expected 20");
+  BIOAWARE_REQUIRE_ALLOC_COUNT();  // the rest ran; only the count above needs the interposer
 }

@@ -11,6 +11,7 @@ namespace bioaware::softness {
 namespace {
 
 TEST(RealTime, ControllerAndSafetyStepsDoNotAllocate) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   const Fyd2Model m = defaultFyd2Model();
   ThesisStiffnessController a(m, m.sigma_ref);
   ThesisFaController b(m, m.xi_specimen1);

@@ -274,8 +274,13 @@ void saveCalibration(const Calibration& cal, const std::string& path) {
   if (!out) throw InputError(path, "write failed");
 }
 
-Calibration loadCalibration(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static Calibration readCalibration(const yaml::Field& root);
+Calibration loadCalibration(const std::string& path) { return readCalibration(yaml::loadFile(path)); }
+Calibration parseCalibration(const std::string& yaml_text, const std::string& source) {
+  return readCalibration(yaml::loadString(yaml_text, source));
+}
+
+static Calibration readCalibration(const yaml::Field& root) {
   Calibration cal;
   cal.method = parseMethod(root["method"].asString(), root["method"].path);
   cal.flange_face = root["flange_face"].asInt();

@@ -31,8 +31,13 @@ std::array<Pose, kFaces> cubeFaces(double side) {
 
 }  // namespace
 
-SensorModel loadSensorModel(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static SensorModel readSensorModel(const yaml::Field& root);
+SensorModel loadSensorModel(const std::string& path) { return readSensorModel(yaml::loadFile(path)); }
+SensorModel parseSensorModel(const std::string& yaml_text, const std::string& source) {
+  return readSensorModel(yaml::loadString(yaml_text, source));
+}
+
+static SensorModel readSensorModel(const yaml::Field& root) {
   SensorModel m;
   m.cube_side_m = root["cube_side_m"].asPositive();
   m.patch_thickness_m = root["patch_thickness_m"].asNonNegative();
@@ -121,8 +126,13 @@ Vector6d transformWrench(const Pose& X_OA, const Pose& X_OB, const Vector6d& w_A
   return w_B;
 }
 
-Nano17Model loadNano17Model(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static Nano17Model readNano17Model(const yaml::Field& root);
+Nano17Model loadNano17Model(const std::string& path) { return readNano17Model(yaml::loadFile(path)); }
+Nano17Model parseNano17Model(const std::string& yaml_text, const std::string& source) {
+  return readNano17Model(yaml::loadString(yaml_text, source));
+}
+
+static Nano17Model readNano17Model(const yaml::Field& root) {
   Nano17Model m;
   const double fxy = root["range"]["force_xy_N"].asPositive(), fz = root["range"]["force_z_N"].asPositive();
   const double t = root["range"]["torque_Nm"].asPositive();

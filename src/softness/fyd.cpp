@@ -10,8 +10,13 @@
 
 namespace bioaware::softness {
 
-FydModel loadFydModel(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static FydModel readFydModel(const yaml::Field& root);
+FydModel loadFydModel(const std::string& path) { return readFydModel(yaml::loadFile(path)); }
+FydModel parseFydModel(const std::string& yaml_text, const std::string& source) {
+  return readFydModel(yaml::loadString(yaml_text, source));
+}
+
+static FydModel readFydModel(const yaml::Field& root) {
   FydModel m;
   const auto sp = root["specimens"];
   const auto names = sp["names"];

@@ -77,8 +77,13 @@ double modelContactArea(double delta, double Rf, double l) {
   return std::numbers::pi * s * s;  // (5.5)
 }
 
-Fyd2Model loadFyd2Model(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static Fyd2Model readFyd2Model(const yaml::Field& root);
+Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
+Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
+  return readFyd2Model(yaml::loadString(yaml_text, source));
+}
+
+static Fyd2Model readFyd2Model(const yaml::Field& root) {
   Fyd2Model m;
   const auto fab = root["fabric"];
   const auto st = fab["stretch_deg"].asVector();

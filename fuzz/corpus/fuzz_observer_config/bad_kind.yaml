@@ -1,0 +1,1 @@
+derivative: {kind: magic}

@@ -3,6 +3,7 @@
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
+#include "bioaware/softness/model_text.hpp"
 #include "fuzz_util.hpp"
 
 using namespace bioaware;

@@ -1,7 +1,7 @@
 // Fuzz target: the F/T sensor model YAMLs (ftsense parseSensorModel, parseNano17Model) and a
 // calibration file (parseCalibration), chosen by the first byte; accepted models are finite.
 #include "bioaware/ftsense/calibration.hpp"
-#include "bioaware/ftsense/sensor_model.hpp"
+#include "bioaware/ftsense/model_text.hpp"
 #include "fuzz_util.hpp"
 
 using namespace bioaware;

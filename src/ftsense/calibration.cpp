@@ -1,5 +1,6 @@
 // Least-squares calibration of the 36-axis object: (6.1)-(6.3), (6.4)-(6.8), (6.9)-(6.13).
 #include "bioaware/ftsense/calibration.hpp"
+#include "bioaware/ftsense/model_text.hpp"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>

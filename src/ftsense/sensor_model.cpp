@@ -1,5 +1,6 @@
 // The sensorized-object and Nano17 models: loading, gauge readings, wrench transforms.
 #include "bioaware/ftsense/sensor_model.hpp"
+#include "bioaware/ftsense/model_text.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,5 +1,6 @@
 // FYD: characterization, Initialization, crown drive and comparator, VR cone geometry.
 #include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/model_text.hpp"
 
 #include <algorithm>
 #include <cmath>

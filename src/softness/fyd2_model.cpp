@@ -1,5 +1,6 @@
 // FYD-2 characterization tables, contact-area model (5.3)-(5.11) and model loading.
 #include "bioaware/softness/fyd2_model.hpp"
+#include "bioaware/softness/model_text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -63,7 +63,5 @@ double overallRmsPercentFs(const Evaluation& e, const std::vector<int>& faces);
 
 void saveCalibration(const Calibration& cal, const std::string& path);
 Calibration loadCalibration(const std::string& path);
-/// The same from YAML text (`source` names it in messages).
-Calibration parseCalibration(const std::string& yaml_text, const std::string& source);
 
 }  // namespace bioaware::ftsense

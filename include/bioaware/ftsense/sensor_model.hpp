@@ -43,8 +43,6 @@ Surface patchSurface(const SensorModel& model, int face, PatchShape shape);
 /// Reads models/sensors/sensorized_object.yaml (checked fields) and draws B and the offsets
 /// from its seed.
 SensorModel loadSensorModel(const std::string& path);
-/// The same from YAML text (`source` names it in messages; fuzz targets, tests).
-SensorModel parseSensorModel(const std::string& yaml_text, const std::string& source);
 
 /// Default model file in the source tree.
 std::string defaultSensorModelPath();
@@ -63,7 +61,6 @@ struct Nano17Model {
   double patch_height_m = 0.01;
 };
 Nano17Model loadNano17Model(const std::string& path);
-Nano17Model parseNano17Model(const std::string& yaml_text, const std::string& source);
 /// True wrench + Gaussian noise of `resolution` rms, rounded to the resolution.
 Vector6d nano17Reading(const Nano17Model& model, const Vector6d& w, std::mt19937_64& rng);
 

@@ -34,8 +34,6 @@ struct FydModel {
 };
 
 FydModel loadFydModel(const std::string& path);
-/// The same from YAML text (`source` names it in messages).
-FydModel parseFydModel(const std::string& yaml_text, const std::string& source);
 FydModel defaultFydModel();
 
 /// F(delta) = k(P) delta at crown position P (linear interpolation between characterized positions).

@@ -46,8 +46,6 @@ struct Fyd2Model {
 
 /// Loads models/softness/fyd2.yaml-style files; every error names the field.
 Fyd2Model loadFyd2Model(const std::string& path);
-/// The same from YAML text (`source` names it in messages).
-Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source);
 /// The default model shipped in models/softness/fyd2.yaml.
 Fyd2Model defaultFyd2Model();
 

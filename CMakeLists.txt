@@ -82,3 +82,7 @@ set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
 if(BIOAWARE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+if(BIOAWARE_SANITIZE)   # after every module's gtest_discover_tests include (docs/reliability.md)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_SOURCE_DIR}/cmake/sanitizer_test_exceptions.cmake)
+endif()

@@ -115,9 +115,13 @@ void requireExcited(const Eigen::MatrixXd& W6, const Vector6d& fs, int face, con
   }
 }
 
-Eigen::MatrixXd columns(const Eigen::MatrixXd& M, const std::vector<Eigen::Index>& cols) {
-  Eigen::MatrixXd out(M.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t i = 0; i < cols.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = M.col(cols[i]);
+/// Face f's 6 rows of the columns `cols` of M. Built directly: a row block of an empty
+/// (36 x 0, null-data) matrix is undefined behaviour (UBSan: offset applied to a null pointer).
+Eigen::MatrixXd faceColumns(const Eigen::MatrixXd& M, const std::vector<Eigen::Index>& cols, int f) {
+  Eigen::MatrixXd out(6, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    for (Eigen::Index r = 0; r < 6; ++r) out(r, static_cast<Eigen::Index>(i)) = M(6 * (f - 1) + r, cols[i]);
+  }
   return out;
 }
 
@@ -153,9 +157,9 @@ Calibration calibrate(const CalibrationDataset& data, const CalibrationOptions& 
       for (std::size_t k = 0; k < data.samples(); ++k) {
         if (data.loaded[k].size() == 1 && data.loaded[k][0] == f) cols.push_back(static_cast<Eigen::Index>(k));
       }
-      const Eigen::MatrixXd W = columns(data.W, cols).middleRows(6 * (f - 1), 6);
+      const Eigen::MatrixXd W = faceColumns(data.W, cols, f);
       requireExcited(W, full_scale, f, method);
-      const Eigen::MatrixXd S = columns(data.S, cols).middleRows(6 * (f - 1), 6);
+      const Eigen::MatrixXd S = faceColumns(data.S, cols, f);
       const Block b = solveBlock(W, S, o.estimate_offsets, method + ", face " + std::to_string(f), diag);
       cal.C.block<6, 6>(6 * (f - 1), 6 * (f - 1)) = b.C;
       cal.bias.segment<6>(6 * (f - 1)) = b.b;
@@ -170,7 +174,7 @@ Calibration calibrate(const CalibrationDataset& data, const CalibrationOptions& 
       for (std::size_t k = 0; k < data.samples(); ++k) {
         if (contains(data.loaded[k], f)) cols.push_back(static_cast<Eigen::Index>(k));
       }
-      requireExcited(columns(data.W, cols).middleRows(6 * (f - 1), 6), full_scale, f, method);
+      requireExcited(faceColumns(data.W, cols, f), full_scale, f, method);
       fittedFaces.push_back(f);
     }
     Eigen::MatrixXd W(6 * static_cast<Eigen::Index>(fittedFaces.size()), data.W.cols());

@@ -21,7 +21,7 @@ std::string slurp(const std::string& path) {
 const std::string kModels = std::string(BIOAWARE_SOURCE_DIR) + "/models/sensors/";
 }  // namespace
 
-TEST(ModelText, SensorModelsMatchTheFiles) {
+TEST(FtsenseModelText, SensorModelsMatchTheFiles) {
   const SensorModel a = loadSensorModel(kModels + "sensorized_object.yaml");
   const SensorModel b = parseSensorModel(slurp(kModels + "sensorized_object.yaml"), "text");
   EXPECT_EQ(a.B, b.B);
@@ -33,7 +33,7 @@ TEST(ModelText, SensorModelsMatchTheFiles) {
   EXPECT_EQ(c.resolution, d.resolution);
 }
 
-TEST(ModelText, ErrorsNameTheSource) {
+TEST(FtsenseModelText, ErrorsNameTheSource) {
   test::expectInputError([] { parseSensorModel("cube_side_m: -1\n", "request"); }, "request: cube_side_m", "-1");
   test::expectInputError([] { parseNano17Model("[", "request"); }, "request", "invalid YAML");
   test::expectInputError([] { parseCalibration("method: magic\n", "cal"); }, "cal: method", "magic");

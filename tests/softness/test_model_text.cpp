@@ -21,7 +21,7 @@ std::string slurp(const std::string& path) {
 const std::string kModels = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/";
 }  // namespace
 
-TEST(ModelText, FydModelsMatchTheFiles) {
+TEST(SoftnessModelText, FydModelsMatchTheFiles) {
   const FydModel a = loadFydModel(kModels + "fyd.yaml");
   const FydModel b = parseFydModel(slurp(kModels + "fyd.yaml"), "text");
   EXPECT_EQ(a.thresholds.crown_m, b.thresholds.crown_m);
@@ -34,7 +34,7 @@ TEST(ModelText, FydModelsMatchTheFiles) {
   EXPECT_EQ(c.finger_radius, d.finger_radius);
 }
 
-TEST(ModelText, ErrorsNameTheSource) {
+TEST(SoftnessModelText, ErrorsNameTheSource) {
   test::expectInputError([] { parseFydModel("specimens: 3\n", "request"); }, "request: specimens", "mapping");
   test::expectInputError([] { parseFyd2Model("fabric: {stretch_deg: [1], lambda_N_per_mm2: [1]}\n", "req"); },
                          "req: fabric.stretch_deg", "at least 2");

@@ -37,6 +37,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ, BIOAWARE_BENCH
 
 include(CTest)
 include(GoogleTest)
@@ -69,12 +70,14 @@ target_compile_definitions(bioaware PRIVATE
   BIOAWARE_VERSION="${PROJECT_VERSION}" BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Benchmarks against peers measured in the same run.
+if(BIOAWARE_BENCH)
 file(GLOB BIOAWARE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bioaware-bench ${BIOAWARE_BENCH_SOURCES})
 target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
   benchmark::benchmark orocos-kdl)
 target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # CLI contract tests: run the real binary, check its JSON and exit codes.
 add_test(NAME cli_contract
@@ -83,7 +86,10 @@ add_test(NAME cli_contract
 set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
 
 # Python bindings (pybind11): build/python/bioaware, tests through pytest (docs/python.md).
-add_subdirectory(python)
+# Not in the sanitizer tree: an ASan extension cannot load into Debian's uninstrumented python3.
+if(NOT BIOAWARE_SANITIZE)
+  add_subdirectory(python)
+endif()
 # The dashboard's front end (web/: Vite) into build/web, rebuilt when its sources change.
 file(GLOB_RECURSE BIOAWARE_WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*
      ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/package.json
@@ -98,7 +104,19 @@ add_custom_target(web ALL DEPENDS ${CMAKE_BINARY_DIR}/web/index.html)
 add_test(NAME dashboard_server
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/dashboard/test_server.py $<TARGET_FILE:bioaware>)
 set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
-add_test(NAME dashboard_e2e
-  COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e.mjs $<TARGET_FILE:bioaware>
-          ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
-set_tests_properties(dashboard_e2e PROPERTIES TIMEOUT 300 LABELS dashboard)
+# The browser run once, in the main tree; the sanitizer tree runs the server tests above.
+if(NOT BIOAWARE_SANITIZE)
+  add_test(NAME dashboard_e2e
+    COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e.mjs $<TARGET_FILE:bioaware>
+            ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
+  set_tests_properties(dashboard_e2e PROPERTIES TIMEOUT 300 LABELS dashboard)
+endif()
+
+# Fuzz targets over every input boundary and their corpus regression tests (BIOAWARE_FUZZ).
+if(BIOAWARE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(BIOAWARE_SANITIZE)   # after every module's gtest_discover_tests include (docs/reliability.md)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_SOURCE_DIR}/cmake/sanitizer_test_exceptions.cmake)
+endif()

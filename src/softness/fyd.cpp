@@ -1,5 +1,6 @@
 // FYD: characterization, Initialization, crown drive and comparator, VR cone geometry.
 #include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/model_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,13 @@
 
 namespace bioaware::softness {
 
-FydModel loadFydModel(const std::string& path) {
-  const yaml::Field root = yaml::loadFile(path);
+static FydModel readFydModel(const yaml::Field& root);
+FydModel loadFydModel(const std::string& path) { return readFydModel(yaml::loadFile(path)); }
+FydModel parseFydModel(const std::string& yaml_text, const std::string& source) {
+  return readFydModel(yaml::loadString(yaml_text, source));
+}
+
+static FydModel readFydModel(const yaml::Field& root) {
   FydModel m;
   const auto sp = root["specimens"];
   const auto names = sp["names"];

@@ -9,10 +9,17 @@ BIN = os.environ.get("BIOAWARE_BIN", "build/bin/bioaware")
 SRC = os.environ.get("BIOAWARE_SRC", ".")
 
 
-def run(*args, stdin=None, timeout=300):
-    """Runs `bioaware ARGS...`; returns (exit status, stdout, stderr)."""
+# For a command whose failure path runs OpenCV's camera-backend probing: under the sanitizer
+# tree (make sanitize) that probing leaks libusb device lists inside Debian's libraries, from
+# a module OpenCV unloads so no LSan suppression can name it (docs/reliability.md). Leak
+# checking only is off for such a command; ASan and UBSan stay on.
+NO_LEAK_CHECK = {"ASAN_OPTIONS": os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0"}
+
+
+def run(*args, stdin=None, timeout=300, env=None):
+    """Runs `bioaware ARGS...` (extra environment `env`); returns (exit status, stdout, stderr)."""
     p = subprocess.run([BIN, *map(str, args)], input=stdin, capture_output=True, text=True,
-                       timeout=timeout, cwd=SRC)
+                       timeout=timeout, cwd=SRC, env={**os.environ, **(env or {})})
     return p.returncode, p.stdout, p.stderr
 
 
@@ -27,9 +34,9 @@ class CliTestCase(unittest.TestCase):
         self.assertIsInstance(obj, dict)
         return obj
 
-    def bad_input(self, *args, stdin=None, mentions=()):
+    def bad_input(self, *args, stdin=None, mentions=(), env=None):
         """Asserts exit 2, nothing on stdout, and a message on stderr naming each of `mentions`."""
-        rc, out, err = run(*args, stdin=stdin)
+        rc, out, err = run(*args, stdin=stdin, env=env)
         self.assertEqual(rc, 2, f"expected exit 2, got {rc}; stderr: {err}")
         self.assertEqual(out.strip(), "", "bad input must print nothing on stdout")
         for m in mentions:

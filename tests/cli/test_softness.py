@@ -2,7 +2,7 @@
 import json
 import os
 
-from clitest import CliTestCase, run
+from clitest import NO_LEAK_CHECK, CliTestCase, run
 
 
 class SoftnessCli(CliTestCase):
@@ -67,7 +67,7 @@ class SoftnessCli(CliTestCase):
         for got, want in zip(obj["area_mm2"][1:], areas[1:]):
             self.assertAlmostEqual(got, want, delta=0.03 * want)
         self.bad_input("softness", "capture", "--source", os.path.join(d, "missing_%03d.png"),
-                       "--frame-area-mm2", 1200, "--json", mentions=("source",))
+                       "--frame-area-mm2", 1200, "--json", mentions=("source",), env=NO_LEAK_CHECK)
 
     def test_track_modes(self):
         st = self.json_ok("softness", "track", "--mode", "stiffness", "--duration-s", 3, "--no-render", "--json")

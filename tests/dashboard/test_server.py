@@ -73,7 +73,7 @@ class Protocol(unittest.TestCase):
         cls.s.finish()
 
     def test_hello_then_samples_with_loop_rate(self):
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         hello = ready(ws)
         self.assertEqual(hello["devices"][0]["name"], "FYD-2")
         self.assertEqual([s["name"] for s in hello["fyd"]["specimens"]], ["SS1", "SS2", "SS3", "SS4", "SS5"])
@@ -88,7 +88,7 @@ class Protocol(unittest.TestCase):
         ws.close()
 
     def test_malformed_messages_get_errors_and_change_nothing(self):
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         ready(ws)
         before = self.s.state()
         cases = [
@@ -118,7 +118,7 @@ class Protocol(unittest.TestCase):
         ws.close()
 
     def test_oversized_messages(self):
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         ready(ws)
         ws.send('{"type": "ping", "pad": "' + "x" * 5000 + '"}')  # beyond 4 KiB: error, still open
         self.assertIn("too large", ws.recv("error")["error"])
@@ -139,7 +139,7 @@ class Protocol(unittest.TestCase):
         self.assertEqual(self.s.state()["type"], "state")  # the server lives on
 
     def test_commands_beyond_the_limits_are_refused_by_the_loop(self):
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         hello = ready(ws)
         lim = hello["limits"]
         ws.send({"type": "configure", "stiffness_N_per_mm": lim["stiffness_N_per_mm"][1] * 10, "id": 11})
@@ -167,24 +167,24 @@ class Protocol(unittest.TestCase):
 
     def test_clients_that_vanish(self):
         for _ in range(3):
-            ws = self.s.ws()
+            ws = self.connect_retrying()
             ws.sock.close()  # no close frame
         raw = socket.create_connection(("127.0.0.1", self.s.port))
         raw.sendall(b"GET /ws HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\n")  # half a handshake
         raw.close()
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         ready(ws)
         ws.sock.shutdown(socket.SHUT_RDWR)  # vanish mid-stream
         ws.sock.close()
         time.sleep(0.5)
-        ws = self.s.ws()
+        ws = self.connect_retrying()
         ready(ws)
         ws.send({"type": "ping", "id": 3})
         self.assertEqual(ws.recv("pong")["id"], 3)
         ws.close()
 
     def connect_retrying(self):
-        deadline = time.time() + 5
+        deadline = time.time() + 15   # generous: the sanitizer build notices closed sockets slowly
         while True:  # clients of the other tests may take a moment to be gone
             try:
                 return self.s.ws()

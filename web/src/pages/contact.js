@@ -2,6 +2,7 @@
 // detected from the wrench (6.14)-(6.16), the true one, and the force arrow, live.
 import * as THREE from 'three';
 import { on, store } from '../store.js';
+import { fitToCanvas } from '../three_view.js';
 
 export default function contact(root) {
   root.innerHTML = `<div class="card"><h3>Contact: detected contact point and force on the fingertip patch</h3>
@@ -63,12 +64,7 @@ export default function contact(root) {
   if (store.contact) update(store.contact);
   const loop = () => {
     raf = requestAnimationFrame(loop);
-    const w = canvas.clientWidth, h = canvas.clientHeight;
-    if (canvas.width !== w || canvas.height !== h) {
-      renderer.setSize(w, h, false);
-      camera.aspect = w / h;
-      camera.updateProjectionMatrix();
-    }
+    fitToCanvas(renderer, camera, canvas);
     renderer.render(scene, camera);
     window.__contact = { frames: ++frames, drawn: !!patch };
   };

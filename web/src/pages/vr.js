@@ -2,6 +2,7 @@
 // cones; the server sends R, r* = sqrt(C_area / pi), i and h = R i / (R - r*) of (4.2)-(4.6).
 import * as THREE from 'three';
 import { send, store } from '../store.js';
+import { fitToCanvas } from '../three_view.js';
 
 export default function vr(root) {
   root.innerHTML = `<div class="card"><h3>Virtual Reality: indentation as nested truncated cones (4.2)–(4.6)</h3>
@@ -67,12 +68,7 @@ export default function vr(root) {
   };
   const loop = () => {
     raf = requestAnimationFrame(loop);
-    const w = canvas.clientWidth, h = canvas.clientHeight;
-    if (canvas.width !== w || canvas.height !== h) {
-      renderer.setSize(w, h, false);
-      camera.aspect = w / h;
-      camera.updateProjectionMatrix();
-    }
+    fitToCanvas(renderer, camera, canvas);
     rebuild();
     fabric.rotation.y += 0.003;
     renderer.render(scene, camera);

@@ -16,9 +16,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  # base_dir makes cached objects hit across clones (CI builds a fresh clone each run).
+  # base_dir makes cached objects hit across clones (CI builds a fresh clone each run);
+  # nohashdir keeps that true where debug info is on (the sanitizer tree's line tables would
+  # otherwise put the clone's directory into every hash).
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
-      ${CCACHE_PROGRAM})
+      CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

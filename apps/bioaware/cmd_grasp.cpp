@@ -24,7 +24,7 @@ struct SoftHandOptions {
   std::string hand = std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml";
   std::string object = "all";
   double closure_percent = 100;
-  double duration_s = 8;
+  double duration_s = 20;
 };
 
 Json softHand(const SoftHandOptions& o) {

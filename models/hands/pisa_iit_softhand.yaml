@@ -139,6 +139,10 @@ softhand:
                  4, 5.3524, 4.7203, 5.3524,  4, 5.3524, 4.7203, 5.3524]
   # The tendon spool on the gearbox output: 10 mm radius, chosen (not in the thesis).
   spool_radius_mm: 10
+  # The tendon's own elasticity in series with the hand (a braided UHMWPE line of about
+  # 0.5 mm^2, EA of order 10-20 kN, routed about 1 m through the five digits): chosen. It
+  # keeps the tendon finite when every joint it crosses is blocked by a contact or a limit.
+  tendon_stiffness_N_per_m: 15000
   # Motor (thesis 2.3: "516:1 12 V DC gear motor, HEDS 5540 digital encoder (1024 counts per
   # turn)"). The thesis names no motor; the electrical and inertial values are those of a
   # small 12 V brushed DC motor (order of magnitude of 16-20 mm precious-metal-brush motor
@@ -152,6 +156,11 @@ softhand:
     gear_ratio: 516                    # thesis 2.3
     gear_efficiency: 0.6               # typical of a 3-4 stage spur/planetary gearbox: chosen
     encoder_counts_per_rev: 1024       # thesis 2.3 (HEDS 5540 on the motor shaft)
+    # The driver's current limit, which sets the largest tendon tension (k_t i N eta / r_spool
+    # = 43.1 N): the one value here fitted to the thesis, so that the cylinder's palm force
+    # at 100 % closure is the middle of the measured 25-28 N (docs/grasp.md). The disk's
+    # holding torque is then a prediction.
+    current_limit_A: 0.1856
   # Discrete PID on the motor position (thesis 2.3: "a PID control implemented on the motor
   # position"); gains are ours (the thesis gives none), tuned for a fast non-oscillating step.
   controller:

@@ -34,7 +34,9 @@ PidStatus pidStep(const PidGains& g, PidState& s, double setpoint, double y, dou
 }
 
 double motorTorque(const GearMotorModel& m, double V, double omega) {
-  return m.torque_constant_Nm_per_A * (V - m.torque_constant_Nm_per_A * omega) / m.resistance_ohm;
+  // The driver limits the winding current (the SoftHand's board has a current limit).
+  const double i = std::clamp((V - m.torque_constant_Nm_per_A * omega) / m.resistance_ohm, -m.current_limit_A, m.current_limit_A);
+  return m.torque_constant_Nm_per_A * i;
 }
 
 void motorStep(const GearMotorModel& m, MotorState& s, double V, double load_output_Nm, double dt) {

@@ -37,6 +37,7 @@ SoftHandModel readSoftHand(const yaml::Field& root, kin::HandModel hand) {
   }
   if (!(m.R.maxCoeff() > 0)) throw InputError(s["pulley_radius_mm"].path, "the tendon must cross at least one joint");
   m.spool_radius_m = s["spool_radius_mm"].asPositive() * 1e-3;
+  if (s.has("tendon_stiffness_N_per_m")) m.tendon_stiffness_N_per_m = s["tendon_stiffness_N_per_m"].asPositive();
 
   const yaml::Field mo = s["motor"];
   m.motor.supply_V = mo["supply_V"].asPositive();
@@ -49,6 +50,7 @@ SoftHandModel readSoftHand(const yaml::Field& root, kin::HandModel hand) {
   if (m.motor.gear_efficiency > 1) {
     throw InputError(mo["gear_efficiency"].path, "must be in (0, 1], got " + showValue(m.motor.gear_efficiency));
   }
+  if (mo.has("current_limit_A")) m.motor.current_limit_A = mo["current_limit_A"].asPositive();
   m.motor.encoder_counts_per_rev = mo["encoder_counts_per_rev"].asInt();
   if (m.motor.encoder_counts_per_rev < 1) {
     throw InputError(mo["encoder_counts_per_rev"].path, "must be >= 1, got " + std::to_string(m.motor.encoder_counts_per_rev));
@@ -84,11 +86,15 @@ SoftHandModel readSoftHand(const yaml::Field& root, kin::HandModel hand) {
 }  // namespace
 
 double GearMotorModel::stallOutputTorque() const {
-  return torque_constant_Nm_per_A * supply_V / resistance_ohm * gear_ratio * gear_efficiency;
+  return torque_constant_Nm_per_A * std::min(supply_V / resistance_ohm, current_limit_A) * gear_ratio * gear_efficiency;
 }
 
 double SoftHandModel::freeTendonStiffness() const {
-  return 1.0 / (R.array().square() / ka.transpose().array()).sum();
+  return 1.0 / ((R.array().square() / ka.transpose().array()).sum() + 1.0 / tendon_stiffness_N_per_m);
+}
+
+double SoftHandModel::tendonTravel(const Eigen::Ref<const Eigen::VectorXd>& q, double T) const {
+  return R.dot(q) + T / tendon_stiffness_N_per_m;
 }
 
 SoftHandModel loadSoftHand(const std::string& path) {

@@ -13,7 +13,7 @@ SoftHandTrial runSoftHandTrial(const SoftHandModel& m, const CylinderObject& o, 
   SoftHandTrial t;
   t.closure_percent = closure;
   t.stall_tension_N = m.motor.stallOutputTorque() / m.spool_radius_m;
-  const TendonLoad load = graspTendonLoad(m, graspObject(m, o, t.stall_tension_N));
+  const TendonLoad load = graspTendonLoad(m, o, t.stall_tension_N);
   ClosureLoop loop;
   const int steps = static_cast<int>(std::ceil(duration / m.pid.period_s));
   const int every = std::max(1, static_cast<int>(std::lround(sample / m.pid.period_s)));
@@ -53,6 +53,7 @@ Json softHandGraspJson(const SoftHandModel& m, const SoftHandGraspResult& g) {
           {"holding_torque_first_slip_Nm", g.holding_torque_first_slip_Nm},
           {"contacts_outside_friction_cone", g.contacts_outside_cone},
           {"opening_contacts", g.opening_contacts},
+          {"joints_at_limit", g.joints_at_limit},
           {"closure_percent_at_last_contact", g.closure_percent_at_contact},
           {"tendon_travel_m", g.tendon_travel_m},
           {"tendon_stiffness_N_per_m", g.tendon_stiffness_N_per_m},

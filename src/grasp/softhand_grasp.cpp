@@ -189,18 +189,18 @@ CylinderObject thesisCylinder(const SoftHandModel& m) {
 }
 
 CylinderObject thesisDisk(const SoftHandModel& m) {
-  // Ø95 mm × 20 mm (ch. 2.3) lying on the palm (axis along z), its rim just inside the MCP
-  // row and clear of the thumb; the fingers close over its upper face.
+  // Ø95 mm × 20 mm (ch. 2.3), parallel to the palm (axis along z) and held by the hand
+  // alone: in the torque test the disk sits on the sensor's mount, so it need not rest on
+  // the palm. Its lower face 44 mm above the palm, centred on the palm's midline 4 mm
+  // proximal of the palm centre: of a grid of placements (docs/grasp.md), the one at which
+  // all five digits touch it, every contact is inside its friction cone at 100 % closure,
+  // and it holds the largest torque — as the experimenter places it for the best grip.
   CylinderObject o;
   o.name = "disk_95mm";
   o.radius_m = 0.0475;
   o.height_m = 0.020;
   o.axis = Eigen::Vector3d::UnitZ();
-  o.center = Eigen::Vector3d(-0.008, -0.015, m.link_radius_m + 0.5 * o.height_m);
-  for (const double a : {90.0, 210.0, 330.0}) {
-    const double r = 0.025, t = a * M_PI / 180.0;
-    o.palm_points.emplace_back(o.center.x() + r * std::cos(t), o.center.y() + r * std::sin(t), m.link_radius_m);
-  }
+  o.center = Eigen::Vector3d(0.0, -0.004, m.link_radius_m + 0.044 + 0.5 * o.height_m);
   return o;
 }
 
@@ -218,7 +218,7 @@ SoftHandGraspResult graspObject(const SoftHandModel& m, const CylinderObject& o,
   }
   double last = 0;
   for (const auto& c : r.contacts) last = std::max(last, c.tension_N);
-  r.closure_percent_at_contact = 100.0 * m.R.dot(closingPose(m, r, last)) / m.full_closure_tendon_m;
+  r.closure_percent_at_contact = 100.0 * m.tendonTravel(closingPose(m, r, last), last) / m.full_closure_tendon_m;
 
   // The grasp at q_c: finger contacts on their links, palm contacts fixed.
   std::vector<ContactSpec> specs;
@@ -241,39 +241,124 @@ SoftHandGraspResult graspObject(const SoftHandModel& m, const CylinderObject& o,
   r.G = graspMatrix(all, o.center);
   r.J = Eigen::MatrixXd::Zero(c, n);
   r.J.topRows(hg.J.rows()) = hg.J * m.S_joints;  // J of the 19 joints: J_DH · ∂q_DH/∂q
-  GraspLinearization g;
-  g.G = r.G;
-  g.J = r.J;
-  g.Kc = m.contact_stiffness_N_per_m * Eigen::MatrixXd::Identity(c, c);
-  validate(g);
-  const QuasiStaticSolution qs = solveQuasiStatic(g);
-  r.status = qs.status;
 
-  // (2.22) with the tension as the input, from q_c where the contacts carry no force yet.
-  const Eigen::MatrixXd Ka = m.Ka();
-  const Eigen::MatrixXd K = Ka + qs.Q_tau;
-  const Eigen::VectorXd rhs = m.R.transpose() * T - Ka * r.q_contact;
-  Eigen::MatrixXd X;
-  int rank = 0;
-  Eigen::MatrixXd B(n, 1 + 1 + 6);
-  B << rhs, m.R.transpose(), qs.W_tau;
-  if (!solveRegular(K, B, X, rank)) throw InputError("softhand", "Ka + Q_tau is singular (rank " + std::to_string(rank) + ")");
-  r.dq = X.col(0);
-  r.f = qs.Q_f * r.dq;
-  r.tendon_stiffness_N_per_m = 1.0 / m.R.dot(X.col(1));
-  r.tendon_travel_m = m.R.dot(r.q_contact + r.dq);
-  r.force_balance_residual_N = (r.G * r.f).norm();
-  r.joint_balance_residual_Nm = (m.R.transpose() * T - Ka * (r.q_contact + r.dq) - r.J.transpose() * r.f).norm();
+  // Joint limits (the joint's own range, from the finger's DoF limits).
+  Eigen::VectorXd q_lo(n), q_hi(n);
+  for (const auto& f : m.hand.fingers) {
+    for (int d = 0; d < f.dofs(); ++d) {
+      q_lo[f.dof_offset + d] = f.dof_limits_rad(d, 0);
+      q_hi[f.dof_offset + d] = f.dof_limits_rad(d, 1);
+    }
+  }
 
+  // (2.22) with the tension as the input, from q_c where the contacts carry no force yet,
+  // under two unilateral conditions the linear model of (2.6) does not have: a contact can
+  // only push (one whose normal force comes out negative is released and the grasp solved
+  // again without it), and a joint stops at its limit (a joint the squeeze would drive past
+  // it is locked there, δq_i = q_limit − q_c,i, its stop taking the torque; a locked joint
+  // whose stop would have to pull is freed). Active sets, one change at a time.
   const std::size_t nc = all.size();
+  std::vector<bool> active(nc, true);
+  std::vector<int> lock(static_cast<std::size_t>(n), 0);  // 0 free, +1 at q_hi, −1 at q_lo
+  const Eigen::MatrixXd Ka = m.Ka();
+  const Eigen::VectorXd rhs = m.R.transpose() * T - Ka * r.q_contact;
+  QuasiStaticSolution qs;
+  Eigen::MatrixXd X;  // n × 8: δq, ∂δq/∂T, ∂δq/∂w
+  Eigen::VectorXd stop_torque = Eigen::VectorXd::Zero(n);
+  const int max_changes = 4 * (n + static_cast<int>(nc));
+  int changes = 0;
+  for (;; ++changes) {
+    if (changes > max_changes) throw InputError("softhand", "the contact/joint-limit active set does not settle for " + o.name);
+    GraspLinearization g;
+    g.G = r.G;
+    g.J = r.J;
+    for (std::size_t i = 0; i < nc; ++i) {
+      if (!active[i]) {
+        g.G.middleCols<3>(3 * static_cast<Eigen::Index>(i)).setZero();
+        g.J.middleRows<3>(3 * static_cast<Eigen::Index>(i)).setZero();
+      }
+    }
+    g.Kc = m.contact_stiffness_N_per_m * Eigen::MatrixXd::Identity(c, c);
+    for (std::size_t i = 0; i < nc; ++i) {
+      // A released contact has no stiffness: its rows carry nothing.
+      if (!active[i]) g.Kc.block<3, 3>(3 * static_cast<Eigen::Index>(i), 3 * static_cast<Eigen::Index>(i)).setZero();
+    }
+    validate(g);
+    qs = solveQuasiStatic(g);
+    const Eigen::MatrixXd K = Ka + qs.Q_tau;
+    // Free joints F solve K_FF δq_F = rhs_F − K_FL δq_L; locked ones sit at their limit.
+    std::vector<Eigen::Index> F, L;
+    for (Eigen::Index i = 0; i < n; ++i) (lock[static_cast<std::size_t>(i)] == 0 ? F : L).push_back(i);
+    Eigen::VectorXd dq_L(static_cast<Eigen::Index>(L.size()));
+    for (std::size_t k = 0; k < L.size(); ++k) {
+      const Eigen::Index i = L[k];
+      dq_L[static_cast<Eigen::Index>(k)] = (lock[static_cast<std::size_t>(i)] > 0 ? q_hi[i] : q_lo[i]) - r.q_contact[i];
+    }
+    const auto nF = static_cast<Eigen::Index>(F.size());
+    Eigen::MatrixXd K_FF(nF, nF), B(nF, 1 + 1 + 6);
+    for (Eigen::Index a = 0; a < nF; ++a) {
+      for (Eigen::Index b = 0; b < nF; ++b) K_FF(a, b) = K(F[a], F[b]);
+      double coupled = 0;
+      for (std::size_t k = 0; k < L.size(); ++k) coupled += K(F[a], L[k]) * dq_L[static_cast<Eigen::Index>(k)];
+      B(a, 0) = rhs[F[a]] - coupled;
+      B(a, 1) = m.R[F[a]];
+      B.row(a).tail<6>() = qs.W_tau.row(F[a]);
+    }
+    Eigen::MatrixXd X_F;
+    int rank = 0;
+    if (!solveRegular(K_FF, B, X_F, rank)) throw InputError("softhand", "Ka + Q_tau is singular (rank " + std::to_string(rank) + ")");
+    X = Eigen::MatrixXd::Zero(n, 8);
+    for (Eigen::Index a = 0; a < nF; ++a) X.row(F[a]) = X_F.row(a);
+    for (std::size_t k = 0; k < L.size(); ++k) X(L[k], 0) = dq_L[static_cast<Eigen::Index>(k)];
+    r.dq = X.col(0);
+    r.f = qs.Q_f * r.dq;
+    stop_torque = rhs - K * r.dq;  // what the stops hold (zero on free joints up to round-off)
+
+    // The worst violation, if any: a pulling contact, a joint past its limit, a stop pulling.
+    double worst = 1e-9;
+    int kind = 0;
+    std::size_t which = 0;
+    for (std::size_t i = 0; i < nc; ++i) {
+      if (!active[i]) continue;
+      const double fn = r.f.segment<3>(3 * static_cast<Eigen::Index>(i)).dot(all[i].normal);
+      if (-fn > worst) worst = -fn, kind = 1, which = i;
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      const double q = r.q_contact[i] + r.dq[i];
+      if (lock[u] == 0) {
+        // Radians against newtons: violations are compared in N·m through the joint stiffness.
+        const double over = std::max(q - q_hi[i], q_lo[i] - q) * m.ka[i];
+        if (over > worst) worst = over, kind = 2, which = u;
+      } else if (lock[u] * stop_torque[i] < -worst) {
+        worst = -lock[u] * stop_torque[i], kind = 3, which = u;
+      }
+    }
+    if (kind == 0) break;
+    if (kind == 1) active[which] = false;
+    if (kind == 2) lock[which] = r.q_contact[static_cast<Eigen::Index>(which)] + r.dq[static_cast<Eigen::Index>(which)] > q_hi[static_cast<Eigen::Index>(which)] ? 1 : -1;
+    if (kind == 3) lock[which] = 0;
+  }
+  r.status = qs.status;
+  for (std::size_t i = 0; i < nc; ++i) r.opening_contacts += active[i] ? 0 : 1;
+  for (const int l : lock) r.joints_at_limit += l != 0 ? 1 : 0;
+  // The hand's (2.23) in series with the tendon's own stretch.
+  r.tendon_stiffness_N_per_m = 1.0 / (m.R.dot(X.col(1)) + 1.0 / m.tendon_stiffness_N_per_m);
+  r.tendon_travel_m = m.tendonTravel(r.q_contact + r.dq, T);
+  r.force_balance_residual_N = (r.G * r.f).norm();
+  // Joints at a limit: their stop takes the rest.
+  Eigen::VectorXd residual = m.R.transpose() * T - Ka * (r.q_contact + r.dq) - r.J.transpose() * r.f;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (lock[static_cast<std::size_t>(i)] != 0) residual[i] = 0;
+  }
+  r.joint_balance_residual_Nm = residual.norm();
+
   r.normal_force.resize(static_cast<Eigen::Index>(nc));
-  std::vector<bool> active(nc);
   for (std::size_t i = 0; i < nc; ++i) {
     const double fn = r.f.segment<3>(3 * static_cast<Eigen::Index>(i)).dot(all[i].normal);
     r.normal_force[static_cast<Eigen::Index>(i)] = fn;
-    active[i] = fn > 0;
+    active[i] = active[i] && fn > 0;
     if (fn > 0) r.total_normal_force_N += fn;
-    else r.opening_contacts += 1;
     const Eigen::Vector3d fi = r.f.segment<3>(3 * static_cast<Eigen::Index>(i));
     if (fn > 0 && (fi - fn * all[i].normal).norm() > m.friction_coefficient * fn) r.contacts_outside_cone += 1;
     if (i >= finger_contacts) r.squeeze_N += fn;
@@ -330,19 +415,27 @@ Eigen::VectorXd closingPose(const SoftHandModel& m, const SoftHandGraspResult& g
   return q;
 }
 
-TendonLoad graspTendonLoad(const SoftHandModel& m, const SoftHandGraspResult& g) {
+TendonLoad graspTendonLoad(const SoftHandModel& m, const CylinderObject& o, double T_max) {
+  const SoftHandGraspResult g = graspObject(m, o, T_max);
   double last = 0;
   for (const auto& c : g.contacts) last = std::max(last, c.tension_N);
   TendonLoad load;
-  const int closing = TendonLoad::kMaxPoints - 1;
+  const int closing = 40, squeezing = TendonLoad::kMaxPoints - closing;
   for (int k = 0; k < closing; ++k) {
     const double T = last * k / (closing - 1);
-    load.z_m[static_cast<std::size_t>(k)] = m.R.dot(closingPose(m, g, T));
+    load.z_m[static_cast<std::size_t>(k)] = m.tendonTravel(closingPose(m, g, T), T);
     load.T_N[static_cast<std::size_t>(k)] = T;
   }
-  // Past the last contact: the grasp's tendon stiffness (2.23).
-  load.z_m[closing] = load.z_m[closing - 1] + (g.tension_N - last) / g.tendon_stiffness_N_per_m + 1e-3;
-  load.T_N[closing] = last + g.tendon_stiffness_N_per_m * (load.z_m[closing] - load.z_m[closing - 1]);
+  // Past the last contact the travel of the quasi-static grasp at each tension: the distal
+  // joints still closing, the contacts and the joint stops (their active sets change with
+  // T), the tendon's stretch. Beyond T_max the last slope continues.
+  for (int k = 1; k <= squeezing; ++k) {
+    const double T = last + (T_max - last) * k / squeezing;
+    const auto i = static_cast<std::size_t>(closing - 1 + k);
+    const double z = k == squeezing ? g.tendon_travel_m : graspObject(m, o, T).tendon_travel_m;
+    load.z_m[i] = std::max(z, load.z_m[i - 1] + 1e-9);  // a tendon load is monotone (round-off)
+    load.T_N[i] = T;
+  }
   load.points = TendonLoad::kMaxPoints;
   return load;
 }

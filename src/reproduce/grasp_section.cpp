@@ -201,9 +201,10 @@ Json softHand(Context& ctx) {
   step.title = "PISA/IIT SoftHand closure controller: step to 100 % (PID, 516:1 gear motor, 1024-count encoder)";
   step.xlabel = "time (s)";
   step.ylabel = "closure (%) or tendon tension (N)";
-  step.caption = "Free hand and grasping the 45 mm cylinder; the tension settles where the grasp's tendon stiffness meets the commanded travel.";
+  step.caption = "Free hand and grasping the 45 mm cylinder; the tension settles where the grasp's tendon load meets the commanded travel, "
+                 "or at the driver's current limit (the cylinder: the motor stalls short of 100 %).";
   Plot::Series free_closure{"closure, free hand (%)", {}, {}, "-"}, free_tension{"tension, free hand (N)", {}, {}, ":"};
-  const int steps = static_cast<int>(8.0 / m.pid.period_s);
+  const int steps = static_cast<int>(20.0 / m.pid.period_s);
   for (int k = 0; k < steps; ++k) {
     closureStep(m, free, loop, 100.0);
     if (k % 20 == 0) {
@@ -220,8 +221,8 @@ Json softHand(Context& ctx) {
   ctx.addPlot(step);
 
   // Force and torque against the commanded closure: the settled tension min(T(z), stall).
-  const TendonLoad cyl_load = graspTendonLoad(m, graspObject(m, cylinder, cyl.stall_tension_N));
-  const TendonLoad dsk_load = graspTendonLoad(m, graspObject(m, disk, dsk.stall_tension_N));
+  const TendonLoad cyl_load = graspTendonLoad(m, cylinder, cyl.stall_tension_N);
+  const TendonLoad dsk_load = graspTendonLoad(m, disk, dsk.stall_tension_N);
   Plot sweep;
   sweep.file = "softhand_force_vs_closure.png";
   sweep.title = "PISA/IIT SoftHand: grip force and holding torque vs closure (quasi-static, (2.6)-(2.8))";
@@ -261,15 +262,15 @@ Json softHand(Context& ctx) {
   sweep.series = {sq, tot, tq};
   ctx.addPlot(sweep);
 
-  ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z; a model vs a measurement: the verdict only says which is larger)",
+  ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z; calibration, not a prediction: the driver's current limit is fitted to it)",
                  26.5, cyl.grasp.squeeze_N, "N", "higher"});
   ctx.addFigure({"sec2.3-grip-total-normal", "SoftHand, 45 mm cylinder at 100 % closure: sum of all contact normal forces",
                  std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher"});
-  ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m; the verdict only says which is larger)",
+  ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m; predicted with the current limit fitted on the cylinder; the verdict only says which is larger)",
                  3.25, dsk.grasp.holding_torque_friction_Nm, "N·m", "higher"});
   ctx.addFigure({"sec2.3-holding-torque-cylinder", "SoftHand, 45 mm cylinder at 100 % closure: friction-limited torque about its axis",
                  std::nullopt, cyl.grasp.holding_torque_friction_Nm, "N·m", "higher"});
-  ctx.addFigure({"sec2.3-closure-error", "SoftHand closure PID, free hand, step to 100 %: steady-state error after 8 s",
+  ctx.addFigure({"sec2.3-closure-error", "SoftHand closure PID, free hand, step to 100 %: steady-state error after 20 s",
                  std::nullopt, error_counts, "encoder counts", "lower"});
   return {{"model", {{"joints", m.joints()},
                      {"dh_rows", m.hand.nq},

@@ -114,8 +114,12 @@ TEST(SoftHand, SynergyFromPulleyRadiiClosesAlongTheFirstSynergy) {
   EXPECT_LT((at100 - m.first_synergy_pose).norm() / m.first_synergy_pose.norm(), 1e-4);
   // Linear below the limits, and the travel at 100 % is R q.
   EXPECT_TRUE(test::matricesNear(freeClosurePose(m, 5.0), at100 * 0.25, 1e-5));
-  EXPECT_NEAR(m.full_closure_tendon_m, m.R.dot(at100), 1e-9);
+  // The travel at 100 % is R q plus the tendon's own stretch T / k_tendon, in series.
+  EXPECT_NEAR(m.full_closure_tendon_m, m.R.dot(at100) + m.full_closure_tension_N / m.tendon_stiffness_N_per_m, 1e-9);
   EXPECT_NEAR(m.freeTendonStiffness(), m.full_closure_tension_N / m.full_closure_tendon_m, 1e-9);
+  double compliance = 1.0 / m.tendon_stiffness_N_per_m;
+  for (int i = 0; i < 19; ++i) compliance += m.R[i] * m.R[i] / m.ka[i];
+  EXPECT_NEAR(m.freeTendonStiffness(), 1.0 / compliance, 1e-9);
   EXPECT_NEAR(tendonFromClosure(m, 50), 0.5 * m.full_closure_tendon_m, 1e-15);
   EXPECT_NEAR(closureFromOutputAngle(m, outputAngleFromClosure(m, 37.0)), 37.0, 1e-12);
   // Pulleys 6–8 mm, mean about 7 mm (thesis 2.2.2).

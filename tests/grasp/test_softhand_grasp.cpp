@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "bioaware/grasp/softhand_grasp.hpp"
 #include "bioaware/kinematics/forward_kinematics.hpp"
@@ -62,15 +63,42 @@ TEST_P(ThesisObjects, ForcesBalanceTheObjectAndTheJoints) {
   }
   EXPECT_LT(F.norm(), 1e-9 * T);
   EXPECT_LT(M.norm(), 1e-9 * T);
-  // The joints: tendon torque R_i T = band torque ka_i q_i + contact torque (Jᵀ f)_i.
+  // The joints: tendon torque R_i T = band torque ka_i q_i + contact torque (Jᵀ f)_i, or,
+  // on a joint standing at a limit, the difference is what its stop holds: it must push
+  // the joint into the limit, never pull it off.
   const Eigen::VectorXd q = r.q_contact + r.dq;
   const Eigen::VectorXd contact_torque = r.J.transpose() * r.f;
-  for (int i = 0; i < m.joints(); ++i) EXPECT_NEAR(m.R[i] * T, m.ka[i] * q[i] + contact_torque[i], 1e-9) << i;
+  int at_limit = 0;
+  for (const auto& f : m.hand.fingers) {
+    for (int d = 0; d < f.dofs(); ++d) {
+      const int i = f.dof_offset + d;
+      const double lo = f.dof_limits_rad(d, 0), hi = f.dof_limits_rad(d, 1);
+      EXPECT_GE(q[i], lo - 1e-12) << i;
+      EXPECT_LE(q[i], hi + 1e-12) << i;
+      const double stop = m.R[i] * T - m.ka[i] * q[i] - contact_torque[i];
+      if (std::abs(q[i] - hi) < 1e-12 && std::abs(stop) > 1e-9) {
+        EXPECT_GT(stop, 0) << i;
+        ++at_limit;
+      } else if (std::abs(q[i] - lo) < 1e-12 && std::abs(stop) > 1e-9) {
+        EXPECT_LT(stop, 0) << i;
+        ++at_limit;
+      } else {
+        EXPECT_NEAR(stop, 0, 1e-9) << i;
+      }
+    }
+  }
+  EXPECT_EQ(at_limit, r.joints_at_limit);
   EXPECT_LT(r.force_balance_residual_N, 1e-9 * T);
   EXPECT_LT(r.joint_balance_residual_Nm, 1e-9);
-  // The contacts press: the palm carries what the fingers push.
-  EXPECT_EQ(r.opening_contacts, 0);
-  EXPECT_GT(r.squeeze_N, 0);
+  // Contacts only push; a released one carries nothing.
+  int released = 0;
+  for (Eigen::Index i = 0; i < r.normal_force.size(); ++i) {
+    EXPECT_GE(r.normal_force[i], -1e-9) << i;
+    if (r.f.segment<3>(3 * i).norm() < 1e-12) ++released;
+  }
+  EXPECT_EQ(released, r.opening_contacts);
+  EXPECT_LT(r.opening_contacts, static_cast<int>(r.contacts.size()) / 2);
+  if (!o.palm_points.empty()) EXPECT_GT(r.squeeze_N, 0);  // the palm carries what the fingers push
   EXPECT_GT(r.holding_torque_friction_Nm, 0);
 }
 
@@ -106,30 +134,73 @@ TEST_P(ThesisObjects, ContactsLieOnTheObjectAndOnTheirLinks) {
   }
 }
 
-TEST_P(ThesisObjects, ForcesAreAffineInTheTensionPastTheLastContact) {
+TEST_P(ThesisObjects, ForcesAreAffineInTheTensionWhileNoContactOrLimitChanges) {
   const SoftHandModel& m = model();
   const CylinderObject o = object();
-  const SoftHandGraspResult a = graspObject(m, o, 40), b = graspObject(m, o, 80), c = graspObject(m, o, 140);
-  ASSERT_EQ(a.contacts.size(), c.contacts.size());
-  EXPECT_TRUE(test::matricesNear(c.f, a.f + (140.0 - 40.0) / (80.0 - 40.0) * (b.f - a.f), 1e-9));
-  EXPECT_NEAR(c.tendon_travel_m - a.tendon_travel_m, (140.0 - 40.0) / a.tendon_stiffness_N_per_m, 1e-12);
+  // The active sets change with T: test every interval [T, T + 2.5] over which they do not.
+  int intervals = 0;
+  for (double T = 24; T <= 60; T += 4) {
+    const SoftHandGraspResult a = graspObject(m, o, T), b = graspObject(m, o, T + 1), c = graspObject(m, o, T + 2.5);
+    if (a.contacts.size() != c.contacts.size() || a.joints_at_limit != c.joints_at_limit || a.joints_at_limit != b.joints_at_limit ||
+        a.opening_contacts != c.opening_contacts || a.opening_contacts != b.opening_contacts) {
+      continue;
+    }
+    ++intervals;
+    EXPECT_TRUE(test::matricesNear(c.f, a.f + 2.5 * (b.f - a.f), 1e-9)) << T;
+    EXPECT_NEAR(c.tendon_travel_m - a.tendon_travel_m, 2.5 / a.tendon_stiffness_N_per_m, 1e-12) << T;
+  }
+  EXPECT_GE(intervals, 3);
+}
+
+TEST(SoftHandGrasp, JointLimitsAndReleasedContactsStiffenTheTendon) {
+  // Up to the stall tension the active sets only grow stiffer: the tendon stiffness (2.23)
+  // with the series tendon never falls below its value at a lower tension, and never
+  // exceeds the tendon's own stiffness.
+  const SoftHandModel& m = model();
+  for (const CylinderObject& o : {thesisCylinder(m), thesisDisk(m)}) {
+    double last = 0;
+    for (const double T : {30.0, 60.0, 120.0, 180.0}) {
+      const SoftHandGraspResult g = graspObject(m, o, T);
+      EXPECT_LE(g.tendon_stiffness_N_per_m, m.tendon_stiffness_N_per_m * (1 + 1e-12)) << o.name << " " << T;
+      EXPECT_GE(g.tendon_stiffness_N_per_m, last * (1 - 1e-9)) << o.name << " " << T;
+      last = g.tendon_stiffness_N_per_m;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(CylinderAndDisk, ThesisObjects, ::testing::Values(0, 1));
 
 TEST(SoftHandGrasp, ClosureLoopOnTheGraspSettlesOnTheTendonLoad) {
   const SoftHandModel& m = model();
-  const SoftHandGraspResult g = graspObject(m, thesisCylinder(m), m.motor.stallOutputTorque() / m.spool_radius_m);
-  const TendonLoad load = graspTendonLoad(m, g);
-  // The load table passes through the closing poses and continues with the grasp stiffness.
+  const double stall = m.motor.stallOutputTorque() / m.spool_radius_m;
+  const SoftHandGraspResult g = graspObject(m, thesisCylinder(m), stall);
+  const TendonLoad load = graspTendonLoad(m, thesisCylinder(m), stall);
+  // The load table passes through the closing poses, then through the quasi-static grasps:
+  // at the last point the travel of the grasp at the stall tension, and between points the
+  // grasp at that tension agrees with the table to the table's resolution.
   EXPECT_NEAR(load.tension(load.z_m[10]), load.T_N[10], 1e-12);
-  const double z_last = load.z_m[TendonLoad::kMaxPoints - 2];
-  EXPECT_NEAR(load.tension(z_last + 1e-3) - load.tension(z_last), g.tendon_stiffness_N_per_m * 1e-3, 1e-9);
+  EXPECT_NEAR(load.z_m[TendonLoad::kMaxPoints - 1], g.tendon_travel_m, 1e-12);
+  const double T_mid = 0.5 * (load.T_N[50] + load.T_N[51]);
+  EXPECT_NEAR(load.tension(graspObject(m, thesisCylinder(m), T_mid).tendon_travel_m), T_mid, 0.05);
+  for (int k = 1; k < TendonLoad::kMaxPoints; ++k) EXPECT_GT(load.z_m[k], load.z_m[k - 1]) << k;
+  // Without the driver's current limit the loop settles where the load meets 100 % travel.
+  SoftHandModel unlimited = m;
+  unlimited.motor.current_limit_A = std::numeric_limits<double>::infinity();
+  const TendonLoad load_u = graspTendonLoad(unlimited, thesisCylinder(m), unlimited.motor.stallOutputTorque() / m.spool_radius_m);
   ClosureLoop loop;
-  for (int k = 0; k < 15000; ++k) closureStep(m, load, loop, 100);
-  const double expect = load.tension(tendonFromClosure(m, 100));
-  ASSERT_LT(expect, m.motor.stallOutputTorque() / m.spool_radius_m);
+  for (int k = 0; k < 15000; ++k) closureStep(unlimited, load_u, loop, 100);
+  const double expect = load_u.tension(tendonFromClosure(m, 100));
+  ASSERT_LT(expect, unlimited.motor.stallOutputTorque() / m.spool_radius_m);
   EXPECT_NEAR(loop.tension_N, expect, 0.01 * expect);
+  // With it the motor stalls at k_t i_max N η / r_spool before reaching that travel.
+  const double limit = m.motor.torque_constant_Nm_per_A * m.motor.current_limit_A * m.motor.gear_ratio * m.motor.gear_efficiency / m.spool_radius_m;
+  EXPECT_NEAR(m.motor.stallOutputTorque() / m.spool_radius_m, limit, 1e-9);
+  ASSERT_GT(expect, limit);
+  const TendonLoad disk_load = graspTendonLoad(m, thesisDisk(m), limit);
+  ClosureLoop limited;
+  for (int k = 0; k < 15000; ++k) closureStep(m, disk_load, limited, 100);
+  EXPECT_NEAR(limited.tension_N, limit, 0.01 * limit);
+  EXPECT_EQ(limited.status, PidStatus::kSaturated);
 }
 
 TEST(SoftHandGrasp, BadInputs) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "bioaware/kinematics/hand_model.hpp"
@@ -19,7 +20,9 @@ struct GearMotorModel {
   double gear_ratio = 516;
   double gear_efficiency = 1;
   int encoder_counts_per_rev = 1024;
-  /// Stall torque at the gearbox output (N·m) at the full supply.
+  /// The driver's current limit (A); infinity: none, the winding's V/R only.
+  double current_limit_A = std::numeric_limits<double>::infinity();
+  /// Stall torque at the gearbox output (N·m) at the full supply, or at the current limit.
   double stallOutputTorque() const;
 };
 
@@ -40,6 +43,7 @@ struct SoftHandModel {
   Eigen::MatrixXd S_joints;            ///< 33 × 19: DH angles from joint angles (equal-angle pairs)
   double band_stiffness_N_per_m = 0;
   double spool_radius_m = 0;
+  double tendon_stiffness_N_per_m = std::numeric_limits<double>::infinity();  ///< the tendon's own EA / L (series)
   GearMotorModel motor;
   PidGains pid;
   double friction_coefficient = 0;
@@ -50,8 +54,11 @@ struct SoftHandModel {
 
   int joints() const { return hand.nu; }
   Eigen::MatrixXd Ka() const { return ka.asDiagonal(); }
-  /// Free-hand tendon stiffness dT/dz = 1 / (R Ka⁻¹ Rᵀ) (N/m), below any joint limit.
+  /// Free-hand tendon stiffness dT/dz = 1 / (R Ka⁻¹ Rᵀ + 1/k_tendon) (N/m), below any joint limit.
   double freeTendonStiffness() const;
+  /// Tendon travel at the spool for joint angles q under tension T: R q (2.19) plus the
+  /// tendon's own stretch T / k_tendon.
+  double tendonTravel(const Eigen::Ref<const Eigen::VectorXd>& q, double tension_N) const;
 };
 
 /// Loads models/hands/pisa_iit_softhand.yaml: the fingers by kinematics::loadHandModel and

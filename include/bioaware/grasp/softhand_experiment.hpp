@@ -23,7 +23,7 @@ struct SoftHandTrial {
 /// object's tendon load (graspTendonLoad at the stall tension), then graspObject at the tension
 /// it settled at. InputError for a closure outside 0–100 or a non-positive duration.
 SoftHandTrial runSoftHandTrial(const SoftHandModel& model, const CylinderObject& object, double closure_percent,
-                               double duration_s = 8.0, double sample_s = 0.02);
+                               double duration_s = 20.0, double sample_s = 0.02);
 
 /// The grasp as JSON (units in the names).
 Json softHandGraspJson(const SoftHandModel& model, const SoftHandGraspResult& grasp);

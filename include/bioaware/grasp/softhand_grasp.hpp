@@ -59,14 +59,16 @@ struct SoftHandGraspResult {
   double closure_percent_at_contact = 0; ///< closure of the free-hand tendon travel when the last contact formed
   double tendon_travel_m = 0;            ///< z = R (q_c + δq)
   double tendon_stiffness_N_per_m = 0;   ///< dT/dz of the grasp, 1 / (R (Ka + Qτ)⁻¹ Rᵀ) (2.23)
-  int opening_contacts = 0;              ///< contacts with a negative normal force
+  int opening_contacts = 0;              ///< contacts released by the squeeze (they would have to pull)
+  int joints_at_limit = 0;               ///< joints the squeeze drives onto a limit (locked there)
   int contacts_outside_cone = 0;         ///< pressing contacts whose |f_t| > μ f_n (they would slide)
   Eigen::VectorXd freeze_tension_N;      ///< 19: tension at which each joint stopped (inf: never)
 };
 
 /// Closes the free hand along the synergy (tension 0 → T) until each finger's links touch
 /// `object`, freezing the joints proximal to a touching link (the others keep closing), then
-/// solves the quasi-static grasp at T: δq = (Ka + Qτ)⁻¹ (Rᵀ T − Ka q_c), f = Q_f δq.
+/// solves the quasi-static grasp at T: δq = (Ka + Qτ)⁻¹ (Rᵀ T − Ka q_c), f = Q_f δq, with
+/// contacts that would pull released and joints that would pass a limit locked at it.
 /// InputError when the object overlaps the open hand or T is not positive.
 SoftHandGraspResult graspObject(const SoftHandModel& model, const CylinderObject& object, double tension_N);
 
@@ -74,8 +76,9 @@ SoftHandGraspResult graspObject(const SoftHandModel& model, const CylinderObject
 /// joints at their contact angle, the others on the free closure.
 Eigen::VectorXd closingPose(const SoftHandModel& model, const SoftHandGraspResult& grasp, double tension_N);
 
-/// The tendon's tension vs travel of this grasp for the closure controller: the closing
-/// (kinematic) part, then the grasp's stiffness (2.23) past the last contact.
-TendonLoad graspTendonLoad(const SoftHandModel& model, const SoftHandGraspResult& grasp);
+/// The tendon's tension vs travel of a grasp of `object` for the closure controller, up to
+/// `max_tension_N`: the closing (kinematic) part, then the quasi-static grasp's travel at
+/// each tension past the last contact (its slope is the grasp stiffness (2.23)).
+TendonLoad graspTendonLoad(const SoftHandModel& model, const CylinderObject& object, double max_tension_N);
 
 }  // namespace bioaware::grasp

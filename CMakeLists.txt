@@ -55,7 +55,7 @@ bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
-bioaware_add_module(server DEPS bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
+bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)
@@ -102,9 +102,14 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/web/index.html
   COMMENT "Building the dashboard front end (scripts/build-web)")
 add_custom_target(web ALL DEPENDS ${CMAKE_BINARY_DIR}/web/index.html)
 
+# Test peers for serve's real-device configurations: the FYD-2 board on a pty, a fake Net F/T.
+add_executable(bioaware-fake-devices tests/peers/fake_devices.cpp)
+target_link_libraries(bioaware-fake-devices PRIVATE bioaware_devices Threads::Threads)
+
 # Dashboard: the server's contract over raw sockets, and the end-to-end test in chromium.
 add_test(NAME dashboard_server
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/dashboard/test_server.py $<TARGET_FILE:bioaware>)
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/dashboard/test_server.py $<TARGET_FILE:bioaware>
+          $<TARGET_FILE:bioaware-fake-devices>)
 set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
 # The browser run once, in the main tree; the sanitizer tree runs the server tests above.
 if(NOT BIOAWARE_SANITIZE)

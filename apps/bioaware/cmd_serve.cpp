@@ -1,5 +1,6 @@
 // `bioaware serve`: the live dashboard (thesis ch. 4.1.4's FYD GUI in the browser) on the
-// simulated FYD-2: device loop at 1 kHz on its own thread, recorder, Beast HTTP/WebSocket.
+// device of --config (simulated FYD-2, simulated FYD, FYD-2 board): device loop on its own
+// thread, recorder, Beast HTTP/WebSocket, the VSA and F/T sensor pages beside it.
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -8,11 +9,15 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/server/device_loop.hpp"
+#include "bioaware/server/fyd_device.hpp"
 #include "bioaware/server/http_server.hpp"
+#include "bioaware/server/netft_contact.hpp"
+#include "bioaware/server/protocol.hpp"
 #include "bioaware/server/recorder.hpp"
 #include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "commands.hpp"
+#include "serve_config.hpp"
 
 namespace bioaware::cli {
 namespace {
@@ -35,6 +40,20 @@ std::string stamp() {
   return buf;
 }
 
+/// Opens the FYD-2 board of `c.serial` and checks that it answers (InputError naming
+/// serial.port otherwise), then brings the fabric to stretch_min (the loop's idle command).
+void openBoard(devices::SerialFyd2Board& board, const ServeConfig& c, const softness::Fyd2Model& m) {
+  const std::string where = showValue(c.serial.device);
+  if (board.open(c.serial) != devices::BoardStatus::Ok)
+    throw InputError("serial.port", "cannot open " + where + ": " + board.lastError());
+  std::uint8_t protocol = 0, firmware = 0;
+  const devices::BoardStatus s = board.ping(protocol, firmware);
+  if (s != devices::BoardStatus::Ok)
+    throw InputError("serial.port", "no FYD-2 board answers on " + where + " (" + devices::toString(s) + ")");
+  constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
+  board.setMotorPositions({c.motor_zero_counts[0] * turn + m.stretch_min, c.motor_zero_counts[1] * turn - m.stretch_min});
+}
+
 }  // namespace
 
 void addServe(CLI::App& app) {
@@ -45,8 +64,12 @@ void addServe(CLI::App& app) {
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd = app.add_subcommand("serve", "Live dashboard on the simulated FYD-2 (HTTP + WebSocket)");
-  cmd->add_option("--config", o->config, "YAML: fyd2_model, fyd_model, vsa_model, controller (improved|thesis), render_frames, seed, max_clients");
+  auto* cmd = app.add_subcommand("serve", "Live dashboard (HTTP + WebSocket) on the simulated FYD-2 (default), the simulated FYD, or the FYD-2 board over serial");
+  cmd->add_option("--config", o->config,
+                  "YAML: device (fyd2-sim | fyd-sim | fyd2-board), serial {port, baud, reply_timeout_ms, attempts, "
+                  "motor_zero_counts}, rate_hz (board), ft_sensor (sim | netft | none), netft {host, counts_per_force, "
+                  "counts_per_torque, timeout_ms, min_force_N, bias, sphere_radius_mm, sphere_centre_mm}, vsa (sim | none), "
+                  "fyd2_model, fyd_model, vsa_model, controller (improved | thesis), render_frames, seed, max_clients");
   cmd->add_option("--bind", o->bind, "host:port; beyond loopback --token is required")->capture_default_str();
   cmd->add_option("--token", o->token, "Shared secret every control message must carry");
   cmd->add_option("--web-root", o->web_root, "The built front end (default: build/web)");
@@ -55,27 +78,16 @@ void addServe(CLI::App& app) {
   cmd->add_option("--duration-s", o->duration, "Stop after this many seconds (0: until Ctrl-C)");
   cmd->add_flag("--json", o->json, "Print the closing summary as one JSON object");
   cmd->callback([o] {
-    std::string fyd2_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd2.yaml";
-    std::string fyd_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd.yaml";
-    std::string vsa_path = std::string(BIOAWARE_SOURCE_DIR) + "/models/vsa/awas.yaml";
+    ServeConfig c;
+    c.fyd2_model = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd2.yaml";
+    c.fyd_model = std::string(BIOAWARE_SOURCE_DIR) + "/models/softness/fyd.yaml";
+    c.vsa_model = std::string(BIOAWARE_SOURCE_DIR) + "/models/vsa/awas.yaml";
+    if (!o->config.empty()) loadServeConfig(o->config, c);
     server::LoopOptions lo;
-    int max_clients = o->max_clients;
-    if (!o->config.empty()) {
-      const yaml::Field cfg = yaml::loadFile(o->config);
-      if (cfg.has("device") && cfg["device"].asString() != "fyd2-sim")
-        throw InputError(cfg["device"].path, "only 'fyd2-sim' is served so far, got " + showValue(cfg["device"].asString()));
-      if (cfg.has("fyd2_model")) fyd2_path = cfg["fyd2_model"].asString();
-      if (cfg.has("fyd_model")) fyd_path = cfg["fyd_model"].asString();
-      if (cfg.has("vsa_model")) vsa_path = cfg["vsa_model"].asString();
-      if (cfg.has("controller")) {
-        const std::string c = cfg["controller"].asString();
-        if (c != "improved" && c != "thesis") throw InputError(cfg["controller"].path, "must be improved or thesis, got " + showValue(c));
-        lo.improved = c == "improved";
-      }
-      if (cfg.has("render_frames")) lo.render_frames = cfg["render_frames"].asBool();
-      if (cfg.has("seed")) lo.seed = std::uint64_t(cfg["seed"].asInt());
-      if (cfg.has("max_clients")) max_clients = cfg["max_clients"].asInt();
-    }
+    lo.improved = c.improved;
+    lo.render_frames = c.render_frames;
+    lo.seed = c.seed;
+    const int max_clients = c.max_clients >= 0 ? c.max_clients : o->max_clients;
     if (max_clients < 1 || max_clients > 256) throw InputError("--max-clients", "must be in 1..256, got " + showValue(max_clients));
     if (!(o->duration >= 0.0)) throw InputError("--duration-s", "must be >= 0, got " + showValue(o->duration));
     server::ServerOptions so;
@@ -88,19 +100,49 @@ void addServe(CLI::App& app) {
     so.psy_dir = o->record;
     so.web_root = o->web_root.empty() ? defaultWebRoot() : o->web_root;
 
-    const auto fyd2 = softness::loadFyd2Model(fyd2_path);
-    const auto fyd = softness::loadFydModel(fyd_path);
-    auto loopp = std::make_unique<server::DeviceLoop>(fyd2, lo);
+    const auto fyd2 = softness::loadFyd2Model(c.fyd2_model);
+    const auto fyd = softness::loadFydModel(c.fyd_model);
+    // Every device is opened before anything is recorded: a device that cannot be opened
+    // leaves no empty session behind.
+    devices::SerialFyd2Board board;
+    std::unique_ptr<server::Device> device;
+    if (c.device == "fyd-sim") {
+      device = std::make_unique<server::FydDevice>(fyd, c.seed);
+      lo.rate_hz = fyd.rate;
+    } else if (c.device == "fyd2-board") {
+      openBoard(board, c, fyd2);
+      server::DeviceInfo info;
+      info.name = "FYD-2";
+      info.kind = "fyd2";
+      info.simulated = false;
+      info.controller = std::string(c.improved ? "improved" : "thesis PI") + " (" + std::to_string(int(c.rate_hz)) + " Hz)";
+      info.link = c.serial.device + " @ " + std::to_string(c.serial.baud) + " Bd";
+      info.finger = false;  // the subject presses
+      info.camera = false;  // no camera is read: no contact area, no F(A) tracking
+      constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
+      auto plant = std::make_unique<server::BoardFyd2Plant>(
+          board, c.rate_hz, std::array<double, 2>{c.motor_zero_counts[0] * turn, c.motor_zero_counts[1] * turn});
+      device = std::make_unique<server::Fyd2Device>(fyd2, std::move(plant), c.improved, std::move(info));
+      lo.rate_hz = c.rate_hz;
+    }
+    std::unique_ptr<server::NetFtContact> netft;
+    if (c.ft_sensor == "netft") netft = std::make_unique<server::NetFtContact>(c.netft);
+    std::unique_ptr<server::VsaReplay> vsa;
+    if (c.vsa == "sim") vsa = std::make_unique<server::VsaReplay>(c.vsa_model);
+    auto loopp = device ? std::make_unique<server::DeviceLoop>(fyd2, std::move(device), lo)
+                        : std::make_unique<server::DeviceLoop>(fyd2, lo);
     server::DeviceLoop& loop = *loopp;
     server::Recorder recorder(loop, o->record, stamp());
     server::Server srv(loop, fyd, so, [&recorder] {
       return Json{{"csv", recorder.csvPath()}, {"mat", recorder.matPath()}, {"samples", recorder.samples()}};
     });
-    server::VsaReplay vsa(vsa_path);
-    srv.setImpedance(&vsa);
+    srv.setImpedance(vsa.get());
+    if (c.ft_sensor == "none") srv.setContact(nullptr);
+    if (netft) srv.setContact(netft.get());
     recorder.start();
     loop.startThread();
-    vsa.startThread();
+    if (vsa) vsa->startThread();
+    if (netft) netft->startThread();
     std::cerr << "serve: dashboard on http://" << (so.address.find(':') != std::string::npos ? "[" + so.address + "]" : so.address)
               << ":" << srv.port() << "/  (recording to " << recorder.csvPath() << ")" << std::endl;
     std::thread timer;
@@ -111,10 +153,11 @@ void addServe(CLI::App& app) {
       });
     const int sig = srv.run();
     if (timer.joinable()) timer.join();
-    vsa.stopThread();
+    if (netft) netft->stopThread();
+    if (vsa) vsa->stopThread();
     loop.stopThread();   // no tick after this
     recorder.finish();   // every sample the loop produced, CSV closed, .mat written
-    Json out{{"port", srv.port()}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},
+    Json out{{"port", srv.port()}, {"device", server::deviceJson(loop)}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},
              {"record_dropped", loop.recordDropped()}, {"loop_rate_Hz", loop.rateHz()},
              {"worst_period_ms", loop.worstPeriod() * 1e3}, {"csv", recorder.csvPath()}, {"mat", recorder.matPath()}};
     emit(out, o->json);

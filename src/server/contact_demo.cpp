@@ -15,6 +15,11 @@ constexpr double kForceNoise = 2e-3;         // N, per axis
 constexpr double kTorqueNoise = 5e-5;        // N m, per axis
 }  // namespace
 
+Json ContactDemo::describe() const {
+  return Json{{"name", "F/T sensor"}, {"kind", "ft"}, {"simulated", true}, {"link", ""},
+              {"controller", "contact detection (6.14)-(6.16)"}};
+}
+
 Json ContactDemo::at(double t) {
   ftsense::Surface surface{ftsense::Sphere{kRadius}, {}};
   surface.X_SF.p_SF = Eigen::Vector3d(0.0, 0.0, kCentreZ);

@@ -1,5 +1,5 @@
-// The 1 kHz device loop: commands from the ring, the finger, the controller behind the
-// safety supervisor, the simulated FYD-2, and one Sample per tick into the rings.
+// The device loop: commands from the ring, the finger, one tick of the Device (its controller
+// behind its safety), and one Sample per tick into the rings.
 #include "bioaware/server/device_loop.hpp"
 
 #include <algorithm>
@@ -29,98 +29,63 @@ const char* toString(ControlMode m) {
   return "?";
 }
 
-DeviceLimits deviceLimits(const Fyd2Model& m) {
-  DeviceLimits l;
-  l.reference_depth = m.stiffness_eval_min_depth;
-  const double d = l.reference_depth;
-  const double lam_lo = m.lambda.at(m.stretch_min), lam_hi = m.lambda.at(m.stretch_max);
-  // Constant stiffness sigma = 2 lambda delta (5.1) attainable at the reference depth.
-  l.sigma_min = 2.0 * lam_lo * d;
-  l.sigma_max = 2.0 * lam_hi * d;
-  // F(A) = xi A^2 with A = kappa A_mo(delta) (5.5) and F = lambda delta^2 (5.1):
-  // lambda* = xi (kappa A_mo)^2 / delta^2 must lie within the characterization at some depth
-  // of a press (1 mm to the finger's maximum, 0.5 mm grid).
-  l.xi_min = std::numeric_limits<double>::infinity();
-  l.xi_max = 0.0;
-  for (double dfa = 1e-3; dfa <= m.finger_max_depth + 1e-12; dfa += 0.5e-3) {
-    const double a = m.area_correction * modelContactArea(dfa, m.finger_radius, m.half_length);
-    if (!(a > 0.0)) continue;
-    l.xi_min = std::min(l.xi_min, lam_lo * dfa * dfa / (a * a));
-    l.xi_max = std::max(l.xi_max, lam_hi * dfa * dfa / (a * a));
-  }
-  l.stretch_min = m.stretch_min;
-  l.stretch_max = m.stretch_max;
-  l.force_max = m.finger_max_force;
-  return l;
+namespace {
+std::unique_ptr<Device> simulatedFyd2(const Fyd2Model& model, const LoopOptions& o) {
+  DeviceInfo info;
+  info.name = "FYD-2";
+  info.kind = "fyd2";
+  info.simulated = true;
+  info.controller = o.improved ? "improved (1 kHz)" : "thesis PI (100 Hz)";
+  return std::make_unique<Fyd2Device>(model, std::make_unique<SimulatedFyd2Plant>(model, o.seed, o.render_frames),
+                                      o.improved, std::move(info));
 }
+}  // namespace
 
 DeviceLoop::DeviceLoop(const Fyd2Model& model, LoopOptions options)
+    : DeviceLoop(model, simulatedFyd2(model, options), options) {}
+
+DeviceLoop::DeviceLoop(const Fyd2Model& model, std::unique_ptr<Device> device, LoopOptions options)
     : model_(model),
       options_(options),
-      limits_(deviceLimits(model_)),
-      sim_(model_, options.seed, options.render_frames),
-      safety_(model_),
+      device_(std::move(device)),
       recordp_(std::make_unique<RecordRing>()),
       streamp_(std::make_unique<StreamRing>()),
       record_(*recordp_),
       stream_(*streamp_) {
-  reference_ = model_.sigma_ref;
-  manual_stretch_ = model_.stretch_min;
-  reading_ = sim_.tick();
-  request_ = cmd_ = model_.stretch_min;
-  configureController();
+  reference_ = device_->initialReference();
+  manual_stretch_ = limits().stretch_min;
+  device_->configure(ControlMode::stiffness, reference_);
 }
 
 DeviceLoop::~DeviceLoop() { stopThread(); }
 
-void DeviceLoop::configureController() {
-  // emplace constructs in place: no allocation, so this may run inside the loop.
-  const Fyd2Model& m = model_;
-  if (mode_ == ControlMode::stiffness) {
-    if (options_.improved) improved_stiffness_.emplace(m, reference_, m.improved_lead, m.improved_trim_gain);
-    else thesis_stiffness_.emplace(m, reference_);
-  } else if (mode_ == ControlMode::fa) {
-    if (options_.improved) improved_fa_.emplace(m, reference_, m.improved_lead, m.improved_kappa_gain);
-    else thesis_fa_.emplace(m, reference_);
-  }
-  const double period = options_.improved ? 1.0 / m.improved_rate : 1.0 / m.thesis_rate;
-  ctl_every_ = std::max(1, int(std::lround(period / sim_.dt())));
-}
-
-double DeviceLoop::controllerStep(const Fyd2Reading& r) {
-  switch (mode_) {
-    case ControlMode::stiffness:
-      return options_.improved ? improved_stiffness_->step(r) : thesis_stiffness_->step(r);
-    case ControlMode::fa:
-      return options_.improved ? improved_fa_->step(r) : thesis_fa_->step(r);
-    case ControlMode::manual:
-      return manual_stretch_;
-  }
-  return model_.stretch_min;
-}
-
 const char* DeviceLoop::refuse(const Command& c) const {
   const auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  const DeviceLimits& lim = limits();
   switch (c.type) {
     case Command::Type::stop:
     case Command::Type::reset:
       return nullptr;  // always possible
     case Command::Type::start:
-      return safety_.status() != SafetyStatus::ok ? "safety fault latched: reset first" : nullptr;
+      return device_->safety() != 0 ? "safety fault latched: reset first" : nullptr;
     case Command::Type::configure:
+      if (c.mode != ControlMode::stiffness && c.mode != ControlMode::fa) return "configure takes stiffness or fa";
+      if (const char* why = device_->refuseMode(c.mode)) return why;
       if (c.mode == ControlMode::stiffness)
-        return within(c.value, limits_.sigma_min, limits_.sigma_max) ? nullptr
+        return within(c.value, lim.sigma_min, lim.sigma_max) ? nullptr
                                                                       : "stiffness beyond the device's range";
       if (c.mode == ControlMode::fa)
-        return within(c.value, limits_.xi_min, limits_.xi_max) ? nullptr : "F(A) coefficient beyond the device's range";
+        return within(c.value, lim.xi_min, lim.xi_max) ? nullptr : "F(A) coefficient beyond the device's range";
       return "configure takes stiffness or fa";
     case Command::Type::press:
+      if (!device_->info().finger) return "no simulated finger on this device: the subject presses";
       if (state_ != LoopState::running) return "device not running: start first";
-      if (!within(std::isnan(c.value) ? limits_.force_max : c.value, 0.05, limits_.force_max)) return "press force beyond the finger's range";
+      if (!within(std::isnan(c.value) ? lim.force_max : c.value, 0.05, lim.force_max)) return "press force beyond the finger's range";
       if (c.count < 1 || c.count > 100) return "press count beyond 1..100";
       return nullptr;
     case Command::Type::manual:
-      return within(c.value, limits_.stretch_min, limits_.stretch_max) ? nullptr
+      if (const char* why = device_->refuseMode(ControlMode::manual)) return why;
+      return within(c.value, lim.stretch_min, lim.stretch_max) ? nullptr
                                                                         : "stretch beyond the characterized range";
   }
   return "unknown command";
@@ -137,7 +102,7 @@ void DeviceLoop::apply(const Command& c) {
   switch (c.type) {
     case Command::Type::start:
       state_ = LoopState::running;
-      configureController();
+      device_->restart();
       break;
     case Command::Type::stop:
       if (state_ == LoopState::running) state_ = LoopState::idle;
@@ -145,22 +110,23 @@ void DeviceLoop::apply(const Command& c) {
       if (finger_phase_ == FingerPhase::press || finger_phase_ == FingerPhase::hold) finger_phase_ = FingerPhase::release;
       break;
     case Command::Type::reset:
-      safety_.reset();
+      device_->resetSafety();
       state_ = LoopState::idle;
       break;
     case Command::Type::configure:
       mode_ = c.mode;
       reference_ = c.value;
-      configureController();
+      device_->configure(mode_, reference_);
       break;
     case Command::Type::press:
-      press_force_ = std::isnan(c.value) ? limits_.force_max : c.value;  // NaN: the finger's maximum
+      press_force_ = std::isnan(c.value) ? limits().force_max : c.value;  // NaN: the finger's maximum
       presses_left_ = c.count;
       if (finger_phase_ == FingerPhase::rest) finger_phase_ = FingerPhase::pause, finger_timer_ = model_.pause;
       break;
     case Command::Type::manual:
       mode_ = ControlMode::manual;
       manual_stretch_ = c.value;
+      device_->configure(ControlMode::manual, manual_stretch_);
       break;
   }
   replies_.push(reply);
@@ -173,7 +139,7 @@ void DeviceLoop::fingerStep(double force, double dt) {
       break;
     case FingerPhase::press:
       finger_depth_ += m.finger_speed * dt;
-      if (force >= press_force_ || finger_depth_ >= m.finger_max_depth) finger_phase_ = FingerPhase::hold, finger_timer_ = 0.0;
+      if (force >= press_force_ || finger_depth_ >= limits().finger_max_depth) finger_phase_ = FingerPhase::hold, finger_timer_ = 0.0;
       break;
     case FingerPhase::hold:
       if ((finger_timer_ += dt) >= m.hold) finger_phase_ = FingerPhase::release;
@@ -198,53 +164,48 @@ void DeviceLoop::fingerStep(double force, double dt) {
 void DeviceLoop::tickOnce(double measured_period_s) {
   Command c;
   while (commands_.pop(c)) apply(c);
-  const double dt = sim_.dt();
+  const double dt = device_->dt();
   fingerStep(reading_.force, dt);
-  sim_.setFingerDepth(finger_depth_);
-  if (state_ == LoopState::running) {
-    if (tick_ % std::uint64_t(ctl_every_) == 0 || mode_ == ControlMode::manual) request_ = controllerStep(reading_);
-  } else {
-    request_ = model_.stretch_min;  // idle or fault: relax the fabric
-  }
-  cmd_ = safety_.filter(request_, reading_, dt);
-  if (safety_.status() != SafetyStatus::ok && state_ == LoopState::running) {
+  device_->tick(state_ == LoopState::running, finger_depth_, reading_);
+  const int safety = device_->safety();
+  if (safety != 0 && state_ == LoopState::running) {
     state_ = LoopState::fault;
     presses_left_ = 0;
     if (finger_phase_ == FingerPhase::press || finger_phase_ == FingerPhase::hold) finger_phase_ = FingerPhase::release;
   }
-  sim_.commandStretch(cmd_);
-  reading_ = sim_.tick();
-  const Fyd2Truth& tr = sim_.truth();
-  const long k_now = std::lround(reading_.t / dt);
-  force_hist_[std::size_t(k_now) % force_hist_.size()] = reading_.force;
+  const DeviceReading& r = reading_;
+  const long k_now = std::lround(r.t / dt);
+  force_hist_[std::size_t(k_now) % force_hist_.size()] = r.force;
 
   Sample s;
   s.tick = tick_;
-  s.t = reading_.t;
+  s.t = r.t;
   s.period = measured_period_s;
   s.state = int(state_);
   s.mode = int(mode_);
-  s.safety = int(safety_.status());
+  s.safety = safety;
   s.presses = presses_done_;
   s.reference = mode_ == ControlMode::manual ? manual_stretch_ : reference_;
-  s.finger_depth = finger_depth_;
-  s.depth_true = tr.depth;
-  s.depth_est = indentationFromForce(reading_.force, model_.lambda.at(reading_.stretch_measured));  // (5.3)
-  s.force = reading_.force;
-  s.area = reading_.area;
-  s.stretch_cmd = cmd_;
-  s.stretch_measured = reading_.stretch_measured;
-  s.theta1 = tr.theta1;
-  s.theta2 = tr.theta2;
-  s.stiffness_true = tr.depth > 0.0 ? tr.stiffness() : 0.0;
-  s.frame = reading_.frame_ready;
-  if (reading_.frame_ready && reading_.area > 0.0) {
-    const long kc = std::lround(reading_.frame_capture_t / dt);
+  s.finger_depth = device_->info().finger ? finger_depth_ : std::numeric_limits<double>::quiet_NaN();
+  s.depth_true = r.depth_true;
+  s.depth_est = r.depth_est;
+  s.force = r.force;
+  s.area = r.area;
+  s.stretch_cmd = r.stretch_cmd;
+  s.stretch_measured = r.stretch_measured;
+  s.theta1 = r.theta1;
+  s.theta2 = r.theta2;
+  s.stiffness_true = r.stiffness_true;
+  s.crown = r.crown;
+  s.crown_ref = r.crown_ref;
+  s.frame = r.frame;
+  if (r.frame && r.area > 0.0) {
+    const long kc = std::lround(r.frame_capture_t / dt);
     if (kc <= k_now && k_now - kc < long(force_hist_.size())) {
       const double f = force_hist_[std::size_t(kc) % force_hist_.size()];
       if (f >= model_.fa_force_lo && f <= model_.fa_force_hi) {
         s.pair = true;
-        s.pair_area = reading_.area;
+        s.pair_area = r.area;
         s.pair_force = f;
       }
     }

@@ -60,7 +60,8 @@ struct Server::Impl {
   double frame_area_mm2 = 0.0, frame_threshold = 0.0;
   Json current_init;
   VsaReplay* impedance = nullptr;
-  ContactDemo contact;
+  ContactDemo demo;
+  ContactSource* contact = &demo;  ///< the Contact page's sensor (nullptr: none)
   std::uint64_t contact_ticks = 0;
   std::vector<ImpedancePoint> imp_batch;
   std::uint64_t imp_count = 0;
@@ -71,7 +72,7 @@ struct Server::Impl {
     ctx.token = opt.token;
     ctx.max_bytes = opt.max_message;
     ctx.fyd = &fyd;
-    current_init = initializationJson(loop.model(), fyd, ControlMode::stiffness, loop.model().sigma_ref, "");
+    current_init = initializationJson(loop.model(), fyd, ControlMode::stiffness, loop.device().initialReference(), "");
     batch.reserve(DeviceLoop::kStreamRing);
   }
   void accept();
@@ -126,6 +127,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       hello["devices"].push_back({{"name", "VSA (" + srv_.impedance->modelName() + ")"}, {"kind", "vsa"},
                                   {"simulated", true}, {"controller", "impedance observer (ch. 3, decoupled, improved)"},
                                   {"loop_rate_target_Hz", 1000.0}});
+    if (srv_.contact) hello["devices"].push_back(srv_.contact->describe());
     send(hello);
     read();
   }
@@ -304,7 +306,7 @@ void Server::Impl::tick() {
       const Json rec = recording();
       if (rec.contains("samples")) st.recorded = rec["samples"].get<std::uint64_t>();
     }
-    broadcast(samplesJson(batch, last, st, loop.model()).dump());
+    broadcast(samplesJson(batch, last, st, loop).dump());
   }
   if (impedance) {
     imp_batch.clear();
@@ -329,7 +331,7 @@ void Server::Impl::tick() {
     }
   }
   // The Contact view at 20 Hz (its own simulated sensor; cheap, so on this thread).
-  if (!clients.empty() && contact_ticks++ % 3 == 0) broadcast(contact.at(double(contact_ticks) / opt.stream_hz).dump());
+  if (contact && !clients.empty() && contact_ticks++ % 3 == 0) broadcast(contact->at(double(contact_ticks) / opt.stream_hz).dump());
   if (stopping) return;
   timer.expires_after(std::chrono::microseconds(long(1e6 / opt.stream_hz)));
   timer.async_wait([this](beast::error_code ec) {
@@ -384,10 +386,10 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
 
 Json Server::Impl::state() {
   Json j{{"type", "state"},
-         {"device", "FYD-2 (simulated)"},
+         {"device", deviceJson(loop)},
          {"state", toString(LoopState(last.state))},
          {"mode", toString(ControlMode(last.mode))},
-         {"safety", softness::toString(softness::SafetyStatus(last.safety))},
+         {"safety", loop.safetyName(last.safety)},
          {"t_s", last.t},
          {"loop", {{"rate_Hz", loop.rateHz()}, {"worst_period_ms", loop.worstPeriod() * 1e3},
                    {"worst_period_recent_ms", loop.worstPeriodRecent() * 1e3}, {"ticks", loop.ticks()},
@@ -510,6 +512,8 @@ Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions op
 Server::~Server() = default;
 
 void Server::setImpedance(VsaReplay* replay) { impl_->impedance = replay; }
+
+void Server::setContact(ContactSource* source) { impl_->contact = source; }
 
 unsigned short Server::port() const { return impl_->bound_port; }
 

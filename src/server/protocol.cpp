@@ -140,6 +140,14 @@ Json replyJson(const CommandReply& r) {
               {"reason", r.reason}};
 }
 
+Json deviceJson(const DeviceLoop& loop) {
+  const DeviceInfo& d = loop.device().info();
+  return Json{{"name", d.name}, {"kind", d.kind}, {"simulated", d.simulated}, {"controller", d.controller},
+              {"link", d.link}, {"finger", d.finger}, {"camera", d.camera},
+              {"cone_top_radius_mm", d.cone_top_radius * 1e3},
+              {"loop_rate_target_Hz", loop.options().rate_hz}};
+}
+
 Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token_required) {
   const softness::Fyd2Model& m = loop.model();
   const DeviceLimits& l = loop.limits();
@@ -160,9 +168,8 @@ Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token
       {"type", "hello"},
       {"protocol", 1},
       {"token_required", token_required},
-      {"devices", Json::array({{{"name", "FYD-2"}, {"kind", "fyd2"}, {"simulated", true},
-                                {"controller", loop.options().improved ? "improved (1 kHz)" : "thesis PI (100 Hz)"},
-                                {"loop_rate_target_Hz", loop.options().rate_hz}}})},
+      {"device", deviceJson(loop)},
+      {"devices", Json::array({deviceJson(loop)})},
       {"fyd2", {{"stretch_deg", lam_deg}, {"lambda_N_per_mm2", lam},
                 {"finger_radius_mm", m.finger_radius * 1e3}, {"half_length_mm", m.half_length * 1e3},
                 {"area_correction", m.area_correction}, {"frame_area_mm2", m.frame_area * 1e6},
@@ -174,6 +181,7 @@ Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token
                   {"xi_N_per_mm4", {l.xi_min * 1e-12, l.xi_max * 1e-12}},
                   {"stretch_deg", {l.stretch_min * kDeg, l.stretch_max * kDeg}},
                   {"press_force_N", {0.05, l.force_max}},
+                  {"finger_max_depth_mm", l.finger_max_depth * 1e3},
                   {"reference_depth_mm", l.reference_depth * 1e3}}},
   };
 }
@@ -217,11 +225,10 @@ Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& 
   return out;
 }
 
-Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const StreamStatus& st,
-                 const softness::Fyd2Model& m) {
+Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const StreamStatus& st, const DeviceLoop& loop) {
   Json t = Json::array(), f = Json::array(), a = Json::array(), de = Json::array(), dt = Json::array(),
        sc = Json::array(), sm = Json::array(), m1 = Json::array(), m2 = Json::array(), k = Json::array(),
-       pa = Json::array(), pf = Json::array(), per = Json::array();
+       pa = Json::array(), pf = Json::array(), per = Json::array(), cr = Json::array(), crr = Json::array();
   for (const Sample& s : batch) {
     t.push_back(s.t);
     f.push_back(s.force);
@@ -234,13 +241,15 @@ Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const Str
     m2.push_back(s.theta2 * kDeg);
     k.push_back(s.stiffness_true * 1e-3);
     per.push_back(s.period * 1e3);
+    cr.push_back(s.crown * 1e3);
+    crr.push_back(s.crown_ref * 1e3);
     if (s.pair) {
       pa.push_back(s.pair_area * 1e6);
       pf.push_back(s.pair_force);
     }
   }
   Json cone = nullptr;
-  const double R = m.half_length;
+  const double R = loop.device().info().cone_top_radius;
   if (last.area > 0.0 && last.depth_est > 0.0 && std::sqrt(last.area / std::numbers::pi) < R) {
     const auto c = softness::indentationCone(R, last.area, last.depth_est);  // (4.2)-(4.6)
     cone = {{"R_mm", c.R * 1e3}, {"r_mm", c.r * 1e3}, {"i_mm", c.i * 1e3}, {"h_mm", c.h * 1e3}};
@@ -254,11 +263,11 @@ Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const Str
       {"type", "samples"},
       {"t_s", t}, {"force_N", f}, {"area_mm2", a}, {"depth_est_mm", de}, {"depth_true_mm", dt},
       {"stretch_cmd_deg", sc}, {"stretch_measured_deg", sm}, {"motor1_deg", m1}, {"motor2_deg", m2},
-      {"stiffness_true_N_per_mm", k}, {"period_ms", per},
+      {"stiffness_true_N_per_mm", k}, {"period_ms", per}, {"crown_mm", cr}, {"crown_ref_mm", crr},
       {"pair_area_mm2", pa}, {"pair_force_N", pf},
       {"cone", cone},
       {"status", {{"state", toString(LoopState(last.state))}, {"mode", toString(mode)}, {"reference", ref},
-                  {"safety", softness::toString(softness::SafetyStatus(last.safety))},
+                  {"safety", loop.safetyName(last.safety)},
                   {"presses", last.presses}, {"t_s", last.t},
                   {"loop_rate_Hz", st.rate_hz}, {"worst_period_ms", st.worst_period_s * 1e3},
                   {"worst_period_recent_ms", st.worst_recent_s * 1e3}, {"ticks", st.ticks},

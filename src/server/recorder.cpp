@@ -20,7 +20,7 @@ const std::vector<std::string>& recordColumns() {
       "tick", "t_s", "period_ms", "state", "mode", "safety", "presses", "reference_SI",
       "finger_depth_mm", "depth_true_mm", "depth_est_mm", "force_N", "area_mm2",
       "stretch_cmd_deg", "stretch_measured_deg", "motor1_deg", "motor2_deg",
-      "stiffness_true_N_per_mm", "frame", "pair_area_mm2", "pair_force_N"};
+      "stiffness_true_N_per_mm", "frame", "pair_area_mm2", "pair_force_N", "crown_mm", "crown_ref_mm"};
   return c;
 }
 
@@ -31,7 +31,7 @@ void sampleRow(const Sample& s, std::vector<double>& r) {
             double(s.presses), s.reference, s.finger_depth * 1e3, s.depth_true * 1e3, s.depth_est * 1e3,
             s.force, s.area * 1e6, s.stretch_cmd * deg, s.stretch_measured * deg, s.theta1 * deg,
             s.theta2 * deg, s.stiffness_true * 1e-3, s.frame ? 1.0 : 0.0, s.pair ? s.pair_area * 1e6 : nan,
-            s.pair ? s.pair_force : nan});
+            s.pair ? s.pair_force : nan, s.crown * 1e3, s.crown_ref * 1e3});
 }
 
 void writeMat(const std::string& path, const std::vector<std::string>& names,

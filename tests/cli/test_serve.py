@@ -29,3 +29,57 @@ class ServeCli(CliTestCase):
         with open(cfg, "w") as f:
             f.write("controller: fancy\n")
         self.bad_input("serve", "--config", cfg, "--bind", "127.0.0.1:0", mentions=("controller", "fancy"))
+
+    def write(self, text):
+        d = self.tmpdir()
+        cfg = os.path.join(d, "c.yaml")
+        with open(cfg, "w") as f:
+            f.write(text)
+        return d, cfg
+
+    def test_bad_devices_name_the_field_and_value(self):
+        cases = [
+            ("device: fyd3\n", ("device", "fyd3")),
+            ("colour: red\n", ("colour", "unknown key")),
+            ("device: fyd2-board\n", ("serial.port", "missing")),
+            ("device: fyd2-board\nserial: {port: /dev/ttyUSB0, parity: odd}\n", ("serial.parity", "unknown key")),
+            ("device: fyd2-board\nserial: {port: /dev/ttyUSB0, baud: 12345}\n", ("serial.baud", "12345")),
+            ("device: fyd2-board\nrate_hz: 0\nserial: {port: /dev/ttyUSB0}\n", ("rate_hz", "0")),
+            ("serial: {port: /dev/ttyUSB0}\n", ("serial", "fyd2-board")),
+            ("rate_hz: 200\n", ("rate_hz", "fyd2-board")),
+            ("ft_sensor: ati\n", ("ft_sensor", "ati")),
+            ("ft_sensor: netft\n", ("netft.host", "missing")),
+            ("ft_sensor: netft\nnetft: {host: '127.0.0.1:99999'}\n", ("netft.host", "99999")),
+            ("ft_sensor: netft\nnetft: {host: '127.0.0.1', counts_per_force: -1}\n", ("netft.counts_per_force",)),
+            ("ft_sensor: netft\nnetft: {host: no.such.host.invalid}\n", ("netft.host", "no.such.host.invalid")),
+            ("netft: {host: 127.0.0.1}\n", ("netft", "ft_sensor")),
+            ("vsa: real\n", ("vsa", "real")),
+        ]
+        for text, mentions in cases:
+            with self.subTest(config=text):
+                d, cfg = self.write(text)
+                rec = os.path.join(d, "rec")
+                self.bad_input("serve", "--config", cfg, "--bind", "127.0.0.1:0", "--record", rec, "--duration-s", "1",
+                               mentions=mentions)
+                self.assertFalse(os.path.exists(rec), "nothing is recorded for a bad configuration")
+
+    def test_a_serial_port_that_does_not_exist(self):
+        d, cfg = self.write("device: fyd2-board\nserial: {port: /dev/no-such-tty-bioaware}\n")
+        rec = os.path.join(d, "rec")
+        self.bad_input("serve", "--config", cfg, "--bind", "127.0.0.1:0", "--record", rec, "--duration-s", "1",
+                       mentions=("serial.port", "/dev/no-such-tty-bioaware"))
+        self.assertFalse(os.path.exists(rec), "no empty session is left behind")
+
+    def test_timed_fyd_session(self):
+        d, cfg = self.write("device: fyd-sim\nvsa: none\nft_sensor: none\n")
+        out = self.json_ok("serve", "--config", cfg, "--bind", "127.0.0.1:0", "--record", d, "--duration-s", "1", "--json")
+        self.assertEqual((out["device"]["name"], out["device"]["kind"], out["device"]["simulated"]), ("FYD", "fyd", True))
+        self.assertEqual(out["recorded_samples"], out["ticks"])
+        with open(out["csv"]) as f:
+            header = f.readline().strip().split(",")
+            first = dict(zip(header, f.readline().strip().split(",")))
+        self.assertIn("crown_mm", header)
+        self.assertIn("crown_ref_mm", header)
+        # SS3 (0.118 N/mm) on the characterization of models/softness/fyd.yaml, inverted by hand
+        # between its 5 mm and 10 mm steps (0.1036 and 0.1204 N/mm); table 4.1 says 8.6 mm.
+        self.assertAlmostEqual(float(first["crown_ref_mm"]), 5 + 5 * (0.118 - 0.1036) / (0.1204 - 0.1036), delta=1e-6)

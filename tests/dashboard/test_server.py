@@ -1,6 +1,8 @@
 """Contract of `bioaware serve` over raw sockets: hello and samples, malformed and oversized
 messages, commands beyond the device's limits, vanishing clients, the client limit, the
-token, and a recording that keeps every sample through SIGINT (CSV and .mat)."""
+token, and a recording that keeps every sample through SIGINT (CSV and .mat); the other
+devices: the simulated FYD (F = k/(2 pi R) A), the FYD-2 board on a pty (a disconnect is a
+fault, not a hang), a fake Net F/T feeding the Contact page."""
 import csv
 import json
 import os
@@ -19,13 +21,19 @@ sys.path.insert(0, os.path.dirname(__file__))
 from wsclient import WS, HandshakeRefused  # noqa: E402
 
 BIN = None
+PEERS = None  # bioaware-fake-devices: the FYD-2 board on a pty, a fake Net F/T
 
 
 class Serve:
     """A server on a free loopback port (or `bind`), its recording in a temporary directory."""
 
-    def __init__(self, *args, bind="127.0.0.1:0"):
+    def __init__(self, *args, bind="127.0.0.1:0", config=None):
         self.dir = tempfile.mkdtemp(prefix="bioaware-serve-")
+        if config is not None:
+            path = os.path.join(self.dir, "serve.yaml")
+            with open(path, "w") as f:
+                f.write(config)
+            args = ("--config", path, *args)
         self.proc = subprocess.Popen([BIN, "serve", "--bind", bind, "--record", self.dir, "--json", *args],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         line = self.proc.stderr.readline()
@@ -380,6 +388,185 @@ class Psychophysics(unittest.TestCase):
         ws.close()
 
 
+class Peers:
+    """bioaware-fake-devices with `flags`: the addresses it printed, by name."""
+
+    def __init__(self, *flags):
+        self.proc = subprocess.Popen([PEERS, *flags], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        self.addr = {}
+        for line in self.proc.stdout:
+            if line.strip() == "ready":
+                break
+            name, value = line.split()
+            self.addr[name] = value
+
+    def tell(self, line):
+        self.proc.stdin.write(line + "\n")
+        self.proc.stdin.flush()
+
+    def close(self):
+        self.proc.stdin.close()
+        self.proc.wait(timeout=10)
+        self.proc.stdout.close()
+
+
+def samples_until(ws, pred, timeout=15.0):
+    """Reads messages until a samples batch satisfies `pred`; returns it."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        m = ws.recv()
+        if m["type"] == "samples" and pred(m):
+            return m
+    raise AssertionError("no samples batch satisfied the condition")
+
+
+class FydSim(unittest.TestCase):
+    """device: fyd-sim — the FYD of ch. 4: crown from the stiffness, F = k/(2 pi R) A."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.s = Serve(config="device: fyd-sim\n")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.s.finish()
+
+    def test_hello_and_state_name_the_device(self):
+        ws = self.s.ws()
+        hello = ready(ws)
+        self.assertEqual((hello["device"]["name"], hello["device"]["kind"], hello["device"]["simulated"]), ("FYD", "fyd", True))
+        self.assertEqual(hello["devices"][0]["kind"], "fyd")
+        self.assertAlmostEqual(hello["device"]["cone_top_radius_mm"], 30.0)
+        st = self.s.state()["device"]
+        self.assertEqual((st["name"], st["kind"], st["simulated"]), ("FYD", "fyd", True))
+        ws.send({"type": "configure", "xi_N_per_mm4": 5e-5, "id": 1})
+        r = reply(ws, 1)
+        self.assertFalse(r["accepted"])
+        self.assertIn("FYD-2", r["reason"])
+        ws.send({"type": "manual", "stretch_deg": 30, "id": 2})
+        self.assertFalse(reply(ws, 2)["accepted"])
+        ws.close()
+
+    def test_a_press_gives_force_over_area_of_the_indenter_cap(self):
+        ws = self.s.ws()
+        hello = ready(ws)
+        ss3 = [sp for sp in hello["fyd"]["specimens"] if sp["name"] == "SS3"][0]
+        ws.send({"type": "configure", "specimen": "SS3", "id": 1})
+        self.assertTrue(reply(ws, 1)["accepted"])
+        ws.send({"type": "start", "id": 2})
+        self.assertTrue(reply(ws, 2)["accepted"])
+        # The crown goes to P_ref: SS3's stiffness on the characterization (hello.fyd), inverted
+        # here by linear interpolation.
+        ch_p, ch_k = hello["fyd"]["crown_mm"], hello["fyd"]["stiffness_N_per_mm"]
+        k = ss3["stiffness_N_per_mm"]
+        j = next(i for i in range(1, len(ch_k)) if ch_k[i] >= k)
+        p_ref = ch_p[j - 1] + (ch_p[j] - ch_p[j - 1]) * (k - ch_k[j - 1]) / (ch_k[j] - ch_k[j - 1])
+        b = samples_until(ws, lambda m: abs(m["crown_mm"][-1] - p_ref) < 0.4)
+        self.assertAlmostEqual(b["crown_ref_mm"][-1], p_ref, places=6)
+        # 0.8 N: SS3's k R = 0.89 N is the most a press to the indenter's hemisphere gives.
+        ws.send({"type": "press", "force_N": 0.8, "count": 2, "id": 3})
+        self.assertTrue(reply(ws, 3)["accepted"])
+        # k / (2 pi R) from table 4.1 and the indenter radius, N/mm^2.
+        slope = ss3["stiffness_N_per_mm"] / (2 * 3.141592653589793 * hello["fyd"]["indenter_radius_mm"])
+        pairs, fmax, deadline = [], 0.0, time.time() + 12
+        while time.time() < deadline and len(pairs) < 12:
+            m = ws.recv()
+            if m["type"] != "samples":
+                continue
+            fmax = max([fmax] + m["force_N"])
+            pairs += list(zip(m["pair_area_mm2"], m["pair_force_N"]))
+        self.assertGreaterEqual(len(pairs), 6, pairs)
+        for a, f in pairs:  # 1 % area noise, 10 mN force noise at >= 0.5 N
+            self.assertAlmostEqual(f / a, slope, delta=0.06 * slope)
+        self.assertAlmostEqual(fmax, 0.8, delta=0.05)
+        ws.send({"type": "stop", "id": 4})
+        reply(ws, 4)
+        ws.close()
+
+
+class Fyd2Board(unittest.TestCase):
+    """device: fyd2-board on the simulated board's pty: motors commanded, load cell read, no
+    simulated finger, a pulled cable becomes a fault the page shows, the recording complete."""
+
+    def test_board_session_and_disconnect(self):
+        if PEERS is None:
+            self.skipTest("needs bioaware-fake-devices (the second argument)")
+        peers = Peers("--fyd2-board")
+        try:
+            s = Serve(config="device: fyd2-board\nrate_hz: 100\nserial: {port: %s, baud: 115200, reply_timeout_ms: 30}\n"
+                      % peers.addr["fyd2_board"])
+            ws = s.ws()
+            hello = ready(ws)
+            d = hello["device"]
+            self.assertEqual((d["kind"], d["simulated"], d["finger"], d["camera"]), ("fyd2", False, False, False))
+            self.assertIn(peers.addr["fyd2_board"], d["link"])
+            self.assertEqual(d["loop_rate_target_Hz"], 100.0)
+            ws.send({"type": "start", "id": 1})
+            self.assertTrue(reply(ws, 1)["accepted"])
+            ws.send({"type": "press", "id": 2})
+            self.assertIn("subject", reply(ws, 2)["reason"])
+            ws.send({"type": "configure", "xi_N_per_mm4": 5e-5, "id": 3})
+            self.assertIn("camera", reply(ws, 3)["reason"])
+            # The subject's press (0..150 g) reaches the load cell; the encoders follow the command.
+            b = samples_until(ws, lambda m: m["force_N"] and max(m["force_N"]) > 1.0)
+            self.assertEqual(b["status"]["safety"], "ok")
+            for cmd, meas in zip(b["stretch_cmd_deg"], b["stretch_measured_deg"]):
+                self.assertAlmostEqual(cmd, meas, delta=360 / 4096 + 2.0)  # one count + one tick of 200 deg/s
+            peers.tell("disconnect")
+            b = samples_until(ws, lambda m: m["status"]["safety"] != "ok", timeout=5)
+            self.assertEqual(b["status"]["safety"], "board_disconnected")
+            self.assertEqual(b["status"]["state"], "fault")
+            self.assertEqual(s.state()["safety"], "board_disconnected")
+            ws.send({"type": "ping", "id": 4})
+            self.assertEqual(ws.recv("pong")["id"], 4)  # the server lives on
+            samples_until(ws, lambda m: m["status"]["ticks"] > b["status"]["ticks"] + 50)  # and the loop ticks on
+            ws.close()
+            code, out, err = s.finish()
+            self.assertEqual(code, 0, err)
+            summary = json.loads(out)
+            self.assertEqual(summary["recorded_samples"], summary["ticks"])
+            self.assertEqual(summary["device"]["kind"], "fyd2")
+        finally:
+            peers.close()
+
+
+class NetFt(unittest.TestCase):
+    """ft_sensor: netft on a fake Net F/T: the Contact page's point from its wrench."""
+
+    def test_contact_from_the_netft(self):
+        if PEERS is None:
+            self.skipTest("needs bioaware-fake-devices (the second argument)")
+        peers = Peers("--netft")
+        try:
+            s = Serve(config="ft_sensor: netft\nvsa: none\nnetft: {host: \"%s\", counts_per_force: 1000000, counts_per_torque: 1000000}\n"
+                      % peers.addr["netft"])
+            ws = s.ws()
+            hello = ready(ws)
+            kinds = [(d["kind"], d["simulated"]) for d in hello["devices"]]
+            self.assertIn(("ft", False), kinds)
+            self.assertNotIn("vsa", [k for k, _ in kinds])
+            deadline, c = time.time() + 10, None
+            while time.time() < deadline:
+                m = ws.recv()
+                if m["type"] == "contact" and m["contact"]:
+                    c = m
+                    break
+            self.assertIsNotNone(c, "no contact detected from the Net F/T")
+            self.assertIsNone(c["true_point_mm"])
+            # The peer's contact: polar angle 0.5 rad in the y-z plane of the 10 mm sphere at z = 20 mm.
+            import math
+            truth = (0.0, 10 * math.sin(0.5), 20 + 10 * math.cos(0.5))
+            for got, want in zip(c["point_mm"], truth):
+                self.assertAlmostEqual(got, want, delta=0.05)
+            ws.close()
+            code, _, err = s.finish()
+            self.assertEqual(code, 0, err)
+        finally:
+            peers.close()
+
+
 if __name__ == "__main__":
     BIN = sys.argv.pop(1)
+    if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
+        PEERS = sys.argv.pop(1)
     unittest.main(verbosity=2)

@@ -22,7 +22,7 @@ export const store = {
   cone: null,
   cones: [],          // nested cones of the current press (4.2)-(4.6)
   token: new URLSearchParams(location.search).get('token') || '',
-  hist: { t: [], force: [], area: [], depthEst: [], depthTrue: [], m1: [], m2: [], cmd: [], meas: [], stiff: [] },
+  hist: { t: [], force: [], area: [], depthEst: [], depthTrue: [], m1: [], m2: [], cmd: [], meas: [], stiff: [], crown: [], crownRef: [] },
   pairs: { area: [], force: [] },
   imp: { t: [], kEst: [], kTrue: [], dEst: [], dTrue: [], iEst: [], iTrue: [] },
   batches: 0,
@@ -58,6 +58,7 @@ function onSamples(b) {
     h.m1.push(b.motor1_deg[i]); h.m2.push(b.motor2_deg[i]);
     h.cmd.push(b.stretch_cmd_deg[i]); h.meas.push(b.stretch_measured_deg[i]);
     h.stiff.push(b.stiffness_true_N_per_mm[i]);
+    h.crown.push(b.crown_mm[i]); h.crownRef.push(b.crown_ref_mm[i]);
   }
   trim(h);
   for (let i = 0; i < b.pair_area_mm2.length; i++) {

@@ -9,12 +9,24 @@
 
 namespace bioaware::server {
 
-class ContactDemo {
+/// What feeds the Contact page: a "contact" message at time t [s] (sphere, force, detected
+/// point and normal when found, the true point and error when known). Lengths mm, forces N.
+/// Called on the server's thread at 20 Hz.
+class ContactSource {
+ public:
+  virtual ~ContactSource() = default;
+  virtual Json at(double t_s) = 0;
+  /// The sensor as listed in hello.devices.
+  virtual Json describe() const = 0;
+};
+
+class ContactDemo final : public ContactSource {
  public:
   explicit ContactDemo(std::uint64_t seed = 1) : rng_(seed) {}
   /// The state at time t [s]: {"type":"contact", sphere, true and detected point, force, normal,
   /// status, error}. Lengths in mm, forces in N.
-  Json at(double t_s);
+  Json at(double t_s) override;
+  Json describe() const override;
 
  private:
   std::mt19937_64 rng_;

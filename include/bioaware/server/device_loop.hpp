@@ -1,23 +1,23 @@
-// The dashboard's device session: the simulated FYD-2 (thesis ch. 5) with its controller,
-// safety supervisor and a simulated finger, run at 1 kHz on its own thread. Commands come in
-// and samples go out through lock-free SPSC rings: the loop never waits for the network.
+// The dashboard's device session: a Device (the simulated FYD-2 of ch. 5 by default, the FYD-2
+// board, the simulated FYD of ch. 4) and a simulated finger, run on its own thread. Commands come
+// in and samples go out through lock-free SPSC rings: the loop never waits for the network.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <thread>
 
+#include "bioaware/server/device.hpp"
+#include "bioaware/server/fyd2_device.hpp"
 #include "bioaware/server/spsc_ring.hpp"
-#include "bioaware/softness/fyd2_control.hpp"
-#include "bioaware/softness/fyd2_device.hpp"
-#include "bioaware/softness/fyd2_session.hpp"
+#include "bioaware/softness/fyd2_model.hpp"
 
 namespace bioaware::server {
 
 enum class LoopState : int { idle = 0, running = 1, fault = 2 };
-enum class ControlMode : int { stiffness = 0, fa = 1, manual = 2 };
 const char* toString(LoopState s);
 const char* toString(ControlMode m);
 
@@ -53,9 +53,10 @@ struct Sample {
   double depth_est = 0.0;        ///< (5.3) from the load cell and the measured stretch, m
   double force = 0.0;            ///< load cell, N
   double area = 0.0;             ///< latest camera contact area, m^2
-  double stretch_cmd = 0.0, stretch_measured = 0.0;  ///< theta_s, rad
-  double theta1 = 0.0, theta2 = 0.0;                 ///< motor angles, rad
-  double stiffness_true = 0.0;   ///< 2 lambda delta (5.1), N/m
+  double stretch_cmd = 0.0, stretch_measured = 0.0;  ///< FYD-2 theta_s, rad (NaN on the FYD)
+  double theta1 = 0.0, theta2 = 0.0;                 ///< FYD-2 motor angles, rad (NaN on the FYD)
+  double stiffness_true = 0.0;   ///< the simulator's stiffness: 2 lambda delta (5.1) or k(P), N/m (NaN: real device)
+  double crown = 0.0, crown_ref = 0.0;  ///< FYD crown position (potentiometer) and reference, m (NaN on the FYD-2)
   bool frame = false;            ///< a camera frame arrived this tick
   bool pair = false;             ///< an F(A) pair was formed: pair_area, pair_force
   double pair_area = 0.0, pair_force = 0.0;  ///< m^2, N (force at the frame's exposure)
@@ -66,18 +67,8 @@ struct LoopOptions {
   bool improved = true;          ///< the improved 1 kHz controllers (else the thesis's 100 Hz PI)
   bool render_frames = false;    ///< render and segment every camera frame inside the loop
   std::uint64_t seed = 1;
-  double rate_hz = 1000.0;       ///< wall-clock rate of the loop (the board's tick is 1 / board_rate)
+  double rate_hz = 1000.0;       ///< wall-clock rate of the loop (the device's tick is its dt())
 };
-
-/// The device's command limits, from its model (what the loop refuses beyond).
-struct DeviceLimits {
-  double sigma_min = 0.0, sigma_max = 0.0;  ///< N/m: attainable at the reference depth
-  double xi_min = 0.0, xi_max = 0.0;        ///< N/m^4: lambda* within the characterization
-  double stretch_min = 0.0, stretch_max = 0.0;  ///< rad
-  double force_max = 0.0;                   ///< press force, N (the finger's maximum)
-  double reference_depth = 0.0;             ///< m, the depth the limits are evaluated at
-};
-DeviceLimits deviceLimits(const softness::Fyd2Model& m);
 
 class DeviceLoop {
  public:
@@ -86,7 +77,10 @@ class DeviceLoop {
   using RecordRing = SpscRing<Sample, kRecordRing>;
   using StreamRing = SpscRing<Sample, kStreamRing>;
 
+  /// The simulated FYD-2 of `model`.
   DeviceLoop(const softness::Fyd2Model& model, LoopOptions options);
+  /// `device` driven by the loop; `model` is the FYD-2 the pages' Initialization maps onto.
+  DeviceLoop(const softness::Fyd2Model& model, std::unique_ptr<Device> device, LoopOptions options);
   ~DeviceLoop();
   DeviceLoop(const DeviceLoop&) = delete;
   DeviceLoop& operator=(const DeviceLoop&) = delete;
@@ -115,26 +109,22 @@ class DeviceLoop {
   bool running() const { return thread_running_.load(std::memory_order_acquire); }
 
   const softness::Fyd2Model& model() const { return model_; }
-  const DeviceLimits& limits() const { return limits_; }
+  const DeviceLimits& limits() const { return device_->limits(); }
   const LoopOptions& options() const { return options_; }
+  const Device& device() const { return *device_; }
+  Device& device() { return *device_; }
+  /// The name of a Sample's safety code on this device.
+  const char* safetyName(int code) const { return device_->safetyName(code); }
 
  private:
   void apply(const Command& c);
   const char* refuse(const Command& c) const;  ///< nullptr when within the limits
-  void configureController();
-  double controllerStep(const softness::Fyd2Reading& r);
   void run();
 
   softness::Fyd2Model model_;
   LoopOptions options_;
-  DeviceLimits limits_;
-  softness::Fyd2Simulator sim_;
-  softness::SafetySupervisor safety_;
-  std::optional<softness::ImprovedStiffnessController> improved_stiffness_;
-  std::optional<softness::ImprovedFaController> improved_fa_;
-  std::optional<softness::ThesisStiffnessController> thesis_stiffness_;
-  std::optional<softness::ThesisFaController> thesis_fa_;
-  softness::Fyd2Reading reading_;
+  std::unique_ptr<Device> device_;
+  DeviceReading reading_;
 
   // Finger: press at finger_speed to the force target, hold, release to 2 mm above, pause.
   enum class FingerPhase { rest, press, hold, release, pause } finger_phase_ = FingerPhase::rest;
@@ -144,8 +134,7 @@ class DeviceLoop {
 
   LoopState state_ = LoopState::idle;
   ControlMode mode_ = ControlMode::stiffness;
-  double reference_ = 0.0, manual_stretch_ = 0.0, request_ = 0.0, cmd_ = 0.0;
-  int ctl_every_ = 1;
+  double reference_ = 0.0, manual_stretch_ = 0.0;
   std::uint64_t tick_ = 0;
   std::array<double, 512> force_hist_{};  // force per tick, for pairing frames with their exposure
 

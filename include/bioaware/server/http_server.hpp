@@ -43,6 +43,9 @@ class Server {
   unsigned short port() const;
   /// Streams this simulated VSA's estimates too ("impedance" messages). Call before run().
   void setImpedance(class VsaReplay* replay);
+  /// The Contact page's sensor (default: the simulated ContactDemo; nullptr: no Contact data).
+  /// Call before run(); `source` must outlive the server.
+  void setContact(class ContactSource* source);
   /// Serves until stop() or a signal; returns the signal number (0 for stop()).
   int run();
   /// Thread-safe.

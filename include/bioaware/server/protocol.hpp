@@ -39,6 +39,8 @@ const char* toString(Command::Type t);
 Json errorJson(const std::string& field, const std::string& problem);
 /// {"type":"reply","id","command","accepted","reason"}
 Json replyJson(const CommandReply& r);
+/// The device the loop drives: name, kind, simulated, controller, link, finger, camera, rate.
+Json deviceJson(const DeviceLoop& loop);
 /// The first message to a client: device, model curves, specimens, limits, protocol.
 Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token_required);
 /// Initialization (ch. 4.1.4): a reference mapped onto the characterization curves: the
@@ -54,7 +56,6 @@ struct StreamStatus {
 };
 /// One ~60 Hz batch: columns of the samples (units in the names), the F(A) pairs formed,
 /// the latest state and the VR cone (4.2)-(4.6) of the latest sample.
-Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const StreamStatus& st,
-                 const softness::Fyd2Model& m);
+Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const StreamStatus& st, const DeviceLoop& loop);
 
 }  // namespace bioaware::server

@@ -41,7 +41,9 @@ export default function contact(root) {
       patch.position.copy(v(c.sphere.centre_mm));
       scene.add(patch);
     }
-    truth.position.copy(v(c.true_point_mm));
+    // A real sensor has no truth: only the detected point is drawn.
+    truth.visible = !!c.true_point_mm;
+    if (c.true_point_mm) truth.position.copy(v(c.true_point_mm));
     const f = v(c.force_N);
     if (c.contact) {
       const p = v(c.point_mm);
@@ -52,8 +54,9 @@ export default function contact(root) {
       arrow.setDirection(f.clone().normalize());
       arrow.setLength(len, 3, 2);
       arrow.position.copy(p.clone().sub(f.clone().normalize().multiplyScalar(len)));
-      info.textContent = `detected (red) ${c.point_mm.map((x) => x.toFixed(2)).join(', ')} mm, true (green) ` +
-        `${c.true_point_mm.map((x) => x.toFixed(2)).join(', ')} mm, error ${c.error_mm.toFixed(3)} mm, |f| = ${f.length().toFixed(2)} N`;
+      info.textContent = `detected (red) ${c.point_mm.map((x) => x.toFixed(2)).join(', ')} mm, ` +
+        (c.true_point_mm ? `true (green) ${c.true_point_mm.map((x) => x.toFixed(2)).join(', ')} mm, error ${c.error_mm.toFixed(3)} mm, `
+          : `Net F/T (${c.samples} records), `) + `|f| = ${f.length().toFixed(2)} N`;
     } else {
       detected.visible = false;
       info.textContent = c.status;

@@ -32,12 +32,17 @@ export default function home(root) {
   const render = () => {
     const h = store.hello, s = store.status;
     if (!h) return;
-    const rows = h.devices.map((d) => d.kind === 'fyd2'
-      ? `<tr><td>${d.name}${d.simulated ? ' (simulated)' : ''}</td><td>${d.kind}</td>
-      <td>${d.controller}</td><td data-testid="state">${s ? s.state : '–'}</td><td>${s ? s.safety : '–'}</td>
+    const label = (d) => `${d.name} (${d.simulated ? 'simulated' : 'real'}${d.link ? ', ' + d.link : ''})`;
+    const rows = h.devices.map((d, k) => k === 0
+      ? `<tr><td data-testid="device">${label(d)}</td><td>${d.kind}</td>
+      <td>${d.controller}</td><td data-testid="state">${s ? s.state : '–'}</td>
+      <td data-testid="safety" class="${s && s.safety !== 'ok' ? 'fault' : ''}">${s ? s.safety : '–'}</td>
       <td>${s ? s.mode : '–'}</td></tr>`
-      : `<tr><td>${d.name}${d.simulated ? ' (simulated)' : ''}</td><td>${d.kind}</td><td>${d.controller}</td>
-      <td>replaying</td><td>–</td><td>observer (see Impedance)</td></tr>`).join('');
+      : d.kind === 'vsa'
+        ? `<tr><td>${label(d)}</td><td>${d.kind}</td><td>${d.controller}</td>
+      <td>replaying</td><td>–</td><td>observer (see Impedance)</td></tr>`
+        : `<tr><td>${label(d)}</td><td>${d.kind}</td><td>${d.controller}</td>
+      <td>streaming</td><td>–</td><td>see Contact</td></tr>`).join('');
     $('#devices').innerHTML = '<tr><th>device</th><th>kind</th><th>controller</th><th>state</th><th>safety</th><th>mode</th></tr>' + rows;
     if (!s) return;
     $('[data-testid=rate]').textContent = `${s.loop_rate_Hz.toFixed(1)} Hz`;

@@ -8,6 +8,7 @@ export default function measure(root) {
   root.innerHTML = `
   <div class="row">
     <button class="primary" data-testid="press">Simulated press</button>
+    <span class="hint" id="no-finger" hidden>the subject presses (no simulated finger on this device)</span>
     force <input type="number" id="pf" value="3.5" step="0.1"> N, presses <input type="number" id="pc" value="1" step="1">
     <span class="hint" id="pairs-count" data-testid="pairs-count">0 F(A) pairs</span>
     <span class="hint" id="batches" data-testid="batches"></span>
@@ -16,7 +17,8 @@ export default function measure(root) {
     <div class="card"><h3>Force</h3><div id="p-force"></div></div>
     <div class="card"><h3>Contact area</h3><div id="p-area"></div></div>
     <div class="card"><h3>Indentation</h3><div id="p-depth"></div></div>
-    <div class="card"><h3>Motor positions</h3><div id="p-motors"></div></div>
+    <div class="card" id="c-motors"><h3>Motor positions</h3><div id="p-motors"></div></div>
+    <div class="card" id="c-crown" hidden><h3>FYD crown position (fig. 4.4)</h3><div id="p-crown"></div></div>
     <div class="card"><h3>F(A) plane (fig. 5.9b)</h3><div id="p-fa"></div>
       <p class="hint" id="within"></p></div>
     <div class="card"><h3>Camera and binarization (4.1)</h3>
@@ -30,6 +32,17 @@ export default function measure(root) {
   const pArea = timePlot($('#p-area'), '', 'A [mm²]', ['camera']);
   const pDepth = timePlot($('#p-depth'), '', 'δ [mm]', ['estimated (5.3)', 'true (simulator)']);
   const pMotors = timePlot($('#p-motors'), '', 'angle [deg]', ['motor 1', 'motor 2', 'θs command', 'θs measured']);
+  const pCrown = timePlot($('#p-crown'), '', 'P [mm]', ['potentiometer', 'reference P_ref']);
+  // The FYD has a crown instead of the FYD-2's motors; a real board has no simulated finger.
+  const device = () => (store.hello && store.hello.device) || { kind: 'fyd2', finger: true };
+  const showDevice = () => {
+    const d = device();
+    $('#c-motors').hidden = d.kind === 'fyd';
+    $('#c-crown').hidden = d.kind !== 'fyd';
+    $('[data-testid=press]').disabled = !d.finger;
+    $('#no-finger').hidden = d.finger;
+  };
+  showDevice();
   const band = 'rgba(245, 158, 11, 0.25)';
   const pFa = xyPlot($('#p-fa'), '', 'A [mm²]', 'F [N]', [
     { label: '−25 %', stroke: '#f59e0b', width: 1, spanGaps: true },
@@ -40,7 +53,13 @@ export default function measure(root) {
 
   const faData = () => {
     const i = store.init, p = store.pairs;
-    const ra = i ? i.reference_area_mm2 : [], rf = i ? i.reference_force_N : [];
+    let ra = i ? i.reference_area_mm2 : [], rf = i ? i.reference_force_N : [];
+    if (device().kind === 'fyd' && i && i.fa_slope_N_per_mm2) {
+      // The FYD's F(A) is the indenter cap's line F = k/(2 pi R) A (ch. 4.1.3), up to the hemisphere.
+      const R = store.hello.fyd.indenter_radius_mm, amax = 2 * Math.PI * R * R;
+      ra = Array.from({ length: 21 }, (_, k) => (k + 1) * amax / 21);
+      rf = ra.map((a) => i.fa_slope_N_per_mm2 * a);
+    }
     const xs = [...ra, ...p.area];
     const order = xs.map((_, k) => k).sort((a, b) => xs[a] - xs[b]);
     const x = [], lo = [], ref = [], hi = [], pts = [];
@@ -69,6 +88,7 @@ export default function measure(root) {
     pArea.setData([h.t, h.area]);
     pDepth.setData([h.t, h.depthEst, h.depthTrue]);
     pMotors.setData([h.t, h.m1, h.m2, h.cmd, h.meas]);
+    pCrown.setData([h.t, h.crown, h.crownRef]);
     pFa.setData(faData());
     $('#pairs-count').textContent = `${store.pairs.area.length} F(A) pairs`;
     $('#batches').textContent = `${store.batches} batches received`;
@@ -87,13 +107,13 @@ export default function measure(root) {
     } catch { /* the server went away: the next frame retries */ }
     camBusy = false;
   };
-  const offs = [on('samples', () => { dirty = true; }), on('init', () => { dirty = true; })];
+  const offs = [on('samples', () => { dirty = true; }), on('init', () => { dirty = true; }), on('hello', showDevice)];
   raf = requestAnimationFrame(draw);
   return {
     destroy() {
       cancelAnimationFrame(raf);
       offs.forEach((f) => f());
-      [pForce, pArea, pDepth, pMotors, pFa].forEach((p) => p.destroy());
+      [pForce, pArea, pDepth, pMotors, pCrown, pFa].forEach((p) => p.destroy());
     },
   };
 }

@@ -36,7 +36,7 @@ export default function vr(root) {
     if (key === lastKey) return;
     lastKey = key;
     for (const c of [...fabric.children]) { fabric.remove(c); c.geometry.dispose(); c.material.dispose(); }
-    const R = store.hello ? store.hello.fyd2.half_length_mm : 20;
+    const R = store.hello ? (store.hello.device ? store.hello.device.cone_top_radius_mm : store.hello.fyd2.half_length_mm) : 20;
     // The fabric's top base (z = 0) around the indentation.
     const ring = new THREE.Mesh(new THREE.RingGeometry(R, R * 1.4, 64),
       new THREE.MeshStandardMaterial({ color: 0xb7c4d9, side: THREE.DoubleSide }));

@@ -1,0 +1,116 @@
+// The serve configuration: top-level keys, the serial block (fyd2-board) and the netft block.
+#include "serve_config.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+
+namespace bioaware::cli {
+namespace {
+
+void onlyKeys(const yaml::Field& f, const std::set<std::string>& allowed) {
+  if (f.node.IsNull()) return;  // an empty file
+  if (!f.node.IsMap()) throw InputError(f.path, "must be a mapping of keys to values");
+  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string known;
+      for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
+      throw InputError(f.path + (f.path.size() >= 2 && f.path.substr(f.path.size() - 2) == ": " ? "" : ".") + key,
+                       "unknown key " + showValue(key) + " (known: " + known + ")");
+    }
+  }
+}
+
+std::string oneOf(const yaml::Field& f, const std::set<std::string>& values) {
+  const std::string v = f.asString();
+  if (!values.count(v)) {
+    std::string known;
+    for (const auto& k : values) known += (known.empty() ? "" : " | ") + k;
+    throw InputError(f.path, "must be " + known + ", got " + showValue(v));
+  }
+  return v;
+}
+
+}  // namespace
+
+void loadServeConfig(const std::string& path, ServeConfig& cfg) {
+  const yaml::Field root = yaml::loadFile(path);
+  onlyKeys(root, {"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
+                  "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "vsa"});
+  if (root.node.IsNull()) return;
+  if (root.has("device")) cfg.device = oneOf(root["device"], {"fyd2-sim", "fyd-sim", "fyd2-board"});
+  if (root.has("fyd2_model")) cfg.fyd2_model = root["fyd2_model"].asString();
+  if (root.has("fyd_model")) cfg.fyd_model = root["fyd_model"].asString();
+  if (root.has("vsa_model")) cfg.vsa_model = root["vsa_model"].asString();
+  if (root.has("controller")) cfg.improved = oneOf(root["controller"], {"improved", "thesis"}) == "improved";
+  if (root.has("render_frames")) cfg.render_frames = root["render_frames"].asBool();
+  if (root.has("seed")) cfg.seed = std::uint64_t(root["seed"].asInt());
+  if (root.has("max_clients")) cfg.max_clients = root["max_clients"].asInt();
+  const bool board = cfg.device == "fyd2-board";
+  if (root.has("rate_hz")) {
+    if (!board) throw InputError(root["rate_hz"].path, "only with device fyd2-board (the simulations run at their model's rate)");
+    const double r = root["rate_hz"].asDouble();
+    if (!(r >= 1.0 && r <= 1000.0)) throw InputError(root["rate_hz"].path, "must be in 1..1000 Hz, got " + showValue(r));
+    cfg.rate_hz = r;
+  }
+  if (root.has("serial")) {
+    const yaml::Field s = root["serial"];
+    if (!board) throw InputError(s.path, "only with device fyd2-board, got device " + showValue(cfg.device));
+    onlyKeys(s, {"port", "baud", "reply_timeout_ms", "attempts", "motor_zero_counts"});
+    if (s.has("port")) cfg.serial.device = s["port"].asString();
+    if (s.has("baud")) {
+      const int b = s["baud"].asInt();
+      static const std::set<int> rates = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
+      if (!rates.count(b)) throw InputError(s["baud"].path, "must be one of 9600 .. 921600 (standard rates), got " + showValue(b));
+      cfg.serial.baud = b;
+    }
+    if (s.has("reply_timeout_ms")) {
+      const int t = s["reply_timeout_ms"].asInt();
+      if (t < 1 || t > 1000) throw InputError(s["reply_timeout_ms"].path, "must be in 1..1000, got " + showValue(t));
+      cfg.serial.reply_timeout = std::chrono::milliseconds(t);
+    }
+    if (s.has("attempts")) {
+      const int a = s["attempts"].asInt();
+      if (a < 1 || a > 5) throw InputError(s["attempts"].path, "must be in 1..5, got " + showValue(a));
+      cfg.serial.attempts = a;
+    }
+    if (s.has("motor_zero_counts")) {
+      const auto z = s["motor_zero_counts"].asVector(2);
+      for (int i = 0; i < 2; ++i) {
+        if (z[i] != double(int(z[i])) || std::abs(z[i]) > 1e8)
+          throw InputError(s["motor_zero_counts"][std::size_t(i)].path, "must be an integer count, got " + showValue(z[i]));
+        cfg.motor_zero_counts[std::size_t(i)] = int(z[i]);
+      }
+    }
+  }
+  if (board && cfg.serial.device.empty())
+    throw InputError(root.path + "serial.port", "missing: device fyd2-board needs serial: {port: /dev/ttyUSB0}");
+  if (root.has("ft_sensor")) cfg.ft_sensor = oneOf(root["ft_sensor"], {"sim", "netft", "none"});
+  if (root.has("netft")) {
+    const yaml::Field n = root["netft"];
+    if (cfg.ft_sensor != "netft") throw InputError(n.path, "only with ft_sensor: netft");
+    onlyKeys(n, {"host", "counts_per_force", "counts_per_torque", "timeout_ms", "min_force_N", "bias",
+                 "sphere_radius_mm", "sphere_centre_mm"});
+    if (n.has("host")) devices::parseHostPort(n["host"].asString(), n["host"].path, cfg.netft.netft);
+    if (n.has("counts_per_force")) cfg.netft.netft.counts_per_force = n["counts_per_force"].asPositive();
+    if (n.has("counts_per_torque")) cfg.netft.netft.counts_per_torque = n["counts_per_torque"].asPositive();
+    if (n.has("timeout_ms")) {
+      const double t = n["timeout_ms"].asPositive();
+      if (t > 1000.0) throw InputError(n["timeout_ms"].path, "must be in (0, 1000], got " + showValue(t));
+      cfg.netft.netft.timeout_s = t * 1e-3;
+    }
+    if (n.has("min_force_N")) cfg.netft.min_force_N = n["min_force_N"].asNonNegative();
+    if (n.has("bias")) cfg.netft.bias = n["bias"].asBool();
+    if (n.has("sphere_radius_mm")) cfg.netft.sphere_radius = n["sphere_radius_mm"].asPositive() * 1e-3;
+    if (n.has("sphere_centre_mm")) cfg.netft.sphere_centre = n["sphere_centre_mm"].asVector(3) * 1e-3;
+  }
+  if (cfg.ft_sensor == "netft" && !(root.has("netft") && root["netft"].has("host")))
+    throw InputError(root.path + "netft.host", "missing: ft_sensor netft needs netft: {host: HOST[:PORT]}");
+  if (root.has("vsa")) cfg.vsa = oneOf(root["vsa"], {"sim", "none"});
+}
+
+}  // namespace bioaware::cli

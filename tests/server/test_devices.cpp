@@ -1,0 +1,252 @@
+// The devices the dashboard's loop drives besides the simulated FYD-2: the simulated FYD (crown
+// to the table 4.1 position, F = k/(2 pi R) A, F(A) refused), the FYD-2 motor board over a pty
+// (targets at +-theta_s, load cell, faults latched without hanging), and the Net F/T Contact source.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <thread>
+
+#include "alloc_count.hpp"
+#include "bioaware/core/error.hpp"
+#include "bioaware/devices/fyd2_board_sim.hpp"
+#include "bioaware/devices/netft_fake_server.hpp"
+#include "bioaware/server/device_loop.hpp"
+#include "bioaware/server/fyd_device.hpp"
+#include "bioaware/server/netft_contact.hpp"
+#include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/fyd2_model.hpp"
+
+using namespace bioaware::server;
+using bioaware::softness::defaultFyd2Model;
+using bioaware::softness::defaultFydModel;
+
+namespace {
+
+Command cmd(Command::Type t, double value = 0.0, ControlMode mode = ControlMode::stiffness) {
+  Command c;
+  c.type = t;
+  c.value = value;
+  c.mode = mode;
+  return c;
+}
+
+CommandReply run(DeviceLoop& loop, Command c) {
+  EXPECT_TRUE(loop.submit(c));
+  loop.tickOnce(1e-3);
+  CommandReply r;
+  EXPECT_TRUE(loop.popReply(r));
+  return r;
+}
+
+Sample drain(DeviceLoop& loop) {
+  Sample s, last;
+  while (loop.popRecord(s)) last = s;
+  return last;
+}
+
+std::unique_ptr<DeviceLoop> fydLoop() {
+  const auto fyd = defaultFydModel();
+  LoopOptions o;
+  o.rate_hz = fyd.rate;
+  return std::make_unique<DeviceLoop>(defaultFyd2Model(), std::make_unique<FydDevice>(fyd, 5), o);
+}
+
+}  // namespace
+
+TEST(FydDevice, CrownGoesToTheTable41PositionOfTheSpecimen) {
+  const auto fyd = defaultFydModel();
+  auto loop = fydLoop();
+  EXPECT_EQ(loop->device().info().kind, "fyd");
+  // Table 4.1: SS5 = 0.171 N/mm at crown 23.3 mm (the thesis's own pair, not our inverse).
+  EXPECT_TRUE(run(*loop, cmd(Command::Type::configure, 171.0)).accepted);
+  EXPECT_TRUE(run(*loop, cmd(Command::Type::start)).accepted);
+  for (int k = 0; k < 10000; ++k) loop->tickOnce(1e-3);  // 10 s: ~3 mm/s over 15 mm
+  const Sample s = drain(*loop);
+  EXPECT_NEAR(s.crown_ref, 23.3e-3, 5e-6);  // the characterization is tabulated to 0.1 um/mm (4 digits)
+  EXPECT_NEAR(s.crown, 23.3e-3, fyd.restart + 1e-4);  // within the comparator's restart band + noise
+  EXPECT_TRUE(std::isnan(s.stretch_cmd) && std::isnan(s.theta1));  // no FYD-2 motors
+  EXPECT_EQ(s.safety, 0);
+}
+
+TEST(FydDevice, APressGivesForceOverAreaOfTheIndenterCap) {
+  auto loop = fydLoop();
+  run(*loop, cmd(Command::Type::start));  // SS3 by default: 0.118 N/mm at 8.6 mm
+  EXPECT_TRUE(run(*loop, cmd(Command::Type::press, 0.8)).accepted);
+  const double slope = 118.0 / (2.0 * std::numbers::pi * 7.5e-3);  // k / (2 pi R), N/m^2 (table 4.1, R = 7.5 mm)
+  int pairs = 0;
+  double fmax = 0.0;
+  Sample s;
+  for (int k = 0; k < 3000; ++k) {
+    loop->tickOnce(1e-3);
+    while (loop->popRecord(s)) {
+      fmax = std::max(fmax, s.force);
+      if (!s.pair) continue;
+      ++pairs;
+      // 1 % area noise and 10 mN of force noise at >= 0.5 N: within 5 %.
+      EXPECT_NEAR(s.pair_force / s.pair_area, slope, 0.05 * slope) << s.pair_force << " N, " << s.pair_area * 1e6 << " mm2";
+    }
+  }
+  EXPECT_GT(pairs, 3);
+  EXPECT_NEAR(fmax, 0.8, 0.1);  // the finger stops at the requested force
+}
+
+TEST(FydDevice, RefusesFaManualAndBeyondItsRange) {
+  auto loop = fydLoop();
+  const auto fa = run(*loop, cmd(Command::Type::configure, 5e7, ControlMode::fa));
+  EXPECT_FALSE(fa.accepted);
+  EXPECT_NE(std::strstr(fa.reason, "FYD-2"), nullptr) << fa.reason;
+  EXPECT_FALSE(run(*loop, cmd(Command::Type::manual, 0.5)).accepted);
+  EXPECT_FALSE(run(*loop, cmd(Command::Type::configure, 1000.0)).accepted);  // 1 N/mm: beyond k(P) of the crown
+  run(*loop, cmd(Command::Type::start));
+  EXPECT_FALSE(run(*loop, cmd(Command::Type::press, 3.0)).accepted);  // beyond k_max R
+}
+
+TEST(FydDevice, TicksDoNotAllocate) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
+  auto loop = fydLoop();
+  run(*loop, cmd(Command::Type::start));
+  run(*loop, cmd(Command::Type::press, 0.8));
+  for (int k = 0; k < 100; ++k) loop->tickOnce(1e-3);
+  const long n = bioaware::test::countAllocations([&] {
+    loop->submit(cmd(Command::Type::configure, 67.0));
+    for (int k = 0; k < 1000; ++k) loop->tickOnce(1e-3);
+  });
+  EXPECT_EQ(n, 0);
+}
+
+namespace {
+
+struct BoardRig {
+  bioaware::devices::SimulatedFyd2Board sim;
+  bioaware::devices::SerialFyd2Board board;
+  std::unique_ptr<DeviceLoop> loop;
+  explicit BoardRig(double rate = 100.0) {
+    bioaware::devices::Fyd2SerialConfig c;
+    c.device = sim.devicePath();
+    c.reply_timeout = std::chrono::milliseconds(30);
+    EXPECT_EQ(board.open(c), bioaware::devices::BoardStatus::Ok) << board.lastError();
+    const auto m = defaultFyd2Model();
+    board.setMotorPositions({m.stretch_min, -m.stretch_min});  // as `serve` does before the loop
+    DeviceInfo info;
+    info.name = "FYD-2";
+    info.kind = "fyd2";
+    info.simulated = false;
+    info.finger = false;
+    info.camera = false;
+    LoopOptions o;
+    o.rate_hz = rate;
+    loop = std::make_unique<DeviceLoop>(m, std::make_unique<Fyd2Device>(m, std::make_unique<BoardFyd2Plant>(board, rate), true, info), o);
+  }
+};
+
+int counts(double rad) { return int(std::lround(rad * 4096.0 / (2.0 * std::numbers::pi))); }
+
+}  // namespace
+
+TEST(Fyd2Board, MotorsAtPlusMinusThetaAndTheLoadCellRead) {
+  BoardRig rig;
+  DeviceLoop& loop = *rig.loop;
+  EXPECT_FALSE(run(loop, cmd(Command::Type::configure, 5e7, ControlMode::fa)).accepted);  // no camera
+  EXPECT_TRUE(run(loop, cmd(Command::Type::start)).accepted);
+  const auto press = run(loop, cmd(Command::Type::press, 1.0));
+  EXPECT_FALSE(press.accepted);
+  EXPECT_NE(std::strstr(press.reason, "subject"), nullptr) << press.reason;
+  EXPECT_TRUE(run(loop, cmd(Command::Type::manual, 40.0 * std::numbers::pi / 180.0)).accepted);
+  for (int k = 0; k < 60; ++k) loop.tickOnce(1e-2);  // 0.6 s: 200 deg/s rate limit from 10 deg
+  rig.sim.setLoad_g(100.0);
+  loop.tickOnce(1e-2);
+  loop.tickOnce(1e-2);
+  const Sample s = drain(loop);
+  const auto st = rig.sim.state();
+  EXPECT_EQ(s.safety, 0) << loop.safetyName(s.safety);
+  EXPECT_NEAR(s.stretch_cmd, 40.0 * std::numbers::pi / 180.0, 1e-9);
+  // Motor 1 at +theta_s, motor 2 at -theta_s, in encoder counts on the wire.
+  EXPECT_EQ(st.target_counts[0], counts(s.stretch_cmd));
+  EXPECT_EQ(st.target_counts[1], -counts(s.stretch_cmd));
+  EXPECT_NEAR(s.stretch_measured, s.stretch_cmd, 2.0 * std::numbers::pi / 4096.0);  // one count
+  EXPECT_NEAR(s.theta2, -s.theta1, 1e-12);
+  EXPECT_NEAR(s.force, 0.1 * 9.80665, 1e-3);
+  EXPECT_TRUE(std::isnan(s.depth_true));  // a real device: no truth
+  rig.sim.setLoad_g(0.0);
+}
+
+TEST(Fyd2Board, ASilentBoardBecomesAFaultWithoutHanging) {
+  BoardRig rig;
+  DeviceLoop& loop = *rig.loop;
+  run(loop, cmd(Command::Type::start));
+  bioaware::devices::Fyd2SimFaults f;
+  f.silent = true;
+  rig.sim.setFaults(f);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < 5; ++k) loop.tickOnce(1e-2);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Sample s = drain(loop);
+  EXPECT_EQ(LoopState(s.state), LoopState::fault);
+  EXPECT_STREQ(loop.safetyName(s.safety), "board_timeout");
+  EXPECT_LT(took, 2.0);  // a watchdog bound, not a timing assertion: one timeout, then the board is left alone
+  EXPECT_FALSE(run(loop, cmd(Command::Type::start)).accepted);  // latched
+  rig.sim.setFaults({});
+  EXPECT_TRUE(run(loop, cmd(Command::Type::reset)).accepted);
+  for (int k = 0; k < 3; ++k) loop.tickOnce(1e-2);
+  EXPECT_EQ(drain(loop).safety, 0);  // the board answers again
+}
+
+TEST(Fyd2Board, ADisconnectedBoardBecomesAFault) {
+  BoardRig rig;
+  DeviceLoop& loop = *rig.loop;
+  run(loop, cmd(Command::Type::start));
+  loop.tickOnce(1e-2);
+  rig.sim.disconnect();
+  for (int k = 0; k < 5; ++k) loop.tickOnce(1e-2);
+  const Sample s = drain(loop);
+  EXPECT_EQ(LoopState(s.state), LoopState::fault);
+  EXPECT_STREQ(loop.safetyName(s.safety), "board_disconnected");
+  EXPECT_TRUE(run(loop, cmd(Command::Type::stop)).accepted);  // stop always works
+}
+
+TEST(NetFtContact, DetectsTheContactOfTheFakeSensorsWrench) {
+  // A 1 N press with a tangential part at a known point of the default patch (sphere of
+  // 10 mm centred 20 mm above the sensor).
+  const Eigen::Vector3d c(0.0, 0.010 * std::sin(0.5), 0.020 + 0.010 * std::cos(0.5));
+  const Eigen::Vector3d f(0.2, -0.3, -1.0);
+  const Eigen::Vector3d m = c.cross(f);
+  bioaware::devices::FakeNetFtServer server(
+      [&](std::uint32_t) {
+        Eigen::Matrix<double, 6, 1> w;
+        w << f, m;
+        return w;
+      },
+      1e6, 1e6);
+  NetFtContactOptions o;
+  o.netft.host = "127.0.0.1";
+  o.netft.port = server.port();
+  NetFtContact source(o);
+  EXPECT_FALSE(source.at(0.0)["contact"].get<bool>());  // nothing yet
+  source.startThread();
+  for (int i = 0; i < 200 && source.samples() < 10; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GE(source.samples(), 10u);
+  const auto j = source.at(1.0);
+  source.stopThread();
+  ASSERT_TRUE(j["contact"].get<bool>()) << j.dump();
+  const auto& p = j["point_mm"];
+  EXPECT_NEAR(p[0].get<double>(), c.x() * 1e3, 0.05);  // counts of 1 uN: exact but for quantization
+  EXPECT_NEAR(p[1].get<double>(), c.y() * 1e3, 0.05);
+  EXPECT_NEAR(p[2].get<double>(), c.z() * 1e3, 0.05);
+  EXPECT_TRUE(j["true_point_mm"].is_null());
+  EXPECT_EQ(source.describe()["simulated"], false);
+}
+
+TEST(NetFtContact, ABadHostNamesTheField) {
+  NetFtContactOptions o;
+  o.netft.host = "no.such.host.invalid";
+  try {
+    NetFtContact source(o);
+    FAIL() << "a bad host was accepted";
+  } catch (const bioaware::InputError& e) {
+    EXPECT_EQ(e.field(), "netft.host");
+  }
+}

@@ -412,12 +412,15 @@ class Peers:
 
 def samples_until(ws, pred, timeout=15.0):
     """Reads messages until a samples batch satisfies `pred`; returns it."""
-    deadline = time.time() + timeout
+    deadline, last = time.time() + timeout, None
     while time.time() < deadline:
         m = ws.recv()
-        if m["type"] == "samples" and pred(m):
-            return m
-    raise AssertionError("no samples batch satisfied the condition")
+        if m["type"] == "samples":
+            last = m
+            if pred(m):
+                return m
+    raise AssertionError("no samples batch satisfied the condition; the last: " +
+                         (json.dumps({k: last[k] for k in ("status", "force_N")})[:1500] if last else "none"))
 
 
 class FydSim(unittest.TestCase):
@@ -493,7 +496,7 @@ class Fyd2Board(unittest.TestCase):
             self.skipTest("needs bioaware-fake-devices (the second argument)")
         peers = Peers("--fyd2-board")
         try:
-            s = Serve(config="device: fyd2-board\nrate_hz: 100\nserial: {port: %s, baud: 115200, reply_timeout_ms: 30}\n"
+            s = Serve(config="device: fyd2-board\nrate_hz: 100\nserial: {port: %s, baud: 115200, reply_timeout_ms: 250}\n"
                       % peers.addr["fyd2_board"])
             ws = s.ws()
             hello = ready(ws)

@@ -2,57 +2,21 @@
 // packages): Home -> Start -> Initialization SS3 -> Measurement press (plots and F(A) pairs
 // update) -> Virtual Reality canvas draws -> Impedance -> Contact -> Psychophysics sessions -> STOP. A screenshot of each page goes to the
 // artifacts directory. Usage: node e2e.mjs <bioaware binary> <web root> <artifacts dir>
-import { spawn } from 'node:child_process';
-import { createRequire } from 'node:module';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { check, finishServer, launchBrowser, startServer } from './e2e_common.mjs';
 
 const [bin, webRoot, artifacts] = process.argv.slice(2);
 if (!bin || !webRoot || !artifacts) {
   console.error('usage: node e2e.mjs <bioaware> <web root> <artifacts dir>');
   process.exit(2);
 }
-const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const require = createRequire(path.join(repo, 'web', 'package.json'));
-const { chromium } = require('playwright-core');
 fs.mkdirSync(artifacts, { recursive: true });
 fs.rmSync(path.join(artifacts, 'failure.png'), { force: true });
 
-function check(cond, what) {
-  if (!cond) throw new Error('check failed: ' + what);
-  console.log('ok -', what);
-}
-
-function startServer() {
-  const record = fs.mkdtempSync(path.join(os.tmpdir(), 'bioaware-e2e-rec-'));
-  const proc = spawn(bin, ['serve', '--bind', '127.0.0.1:0', '--web-root', webRoot, '--record', record, '--json'],
-    { stdio: ['ignore', 'pipe', 'pipe'] });
-  let out = '';
-  proc.stdout.on('data', (d) => { out += d; });
-  return new Promise((resolve, reject) => {
-    let err = '';
-    const timer = setTimeout(() => reject(new Error('server did not start: ' + err)), 20000);
-    proc.stderr.on('data', (d) => {
-      err += d;
-      const m = err.match(/127\.0\.0\.1:(\d+)\//);
-      if (m) { clearTimeout(timer); resolve({ proc, port: Number(m[1]), output: () => out }); }
-    });
-    proc.on('exit', (code) => reject(new Error(`server exited ${code}: ${err}`)));
-  });
-}
-
-const server = await startServer();
-const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'bioaware-e2e-chromium-'));
-const context = await chromium.launchPersistentContext(userDataDir, {
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
-  viewport: { width: 1500, height: 1000 },
-});
+const server = await startServer(bin, webRoot);
+const browser = await launchBrowser();
+const context = browser.context;
 let failed = false;
 const pageErrors = [];
 const page = context.pages()[0] || (await context.newPage());
@@ -185,17 +149,7 @@ try {
     await page.screenshot({ path: path.join(artifacts, 'failure.png'), fullPage: true });
   } catch { /* the page is gone */ }
 } finally {
-  await context.close();
-  fs.rmSync(userDataDir, { recursive: true, force: true });
-  server.proc.kill('SIGINT');
-  const code = await new Promise((r) => server.proc.on('exit', r));
-  try {
-    const summary = JSON.parse(server.output());
-    console.log(`server: ${summary.ticks} ticks, ${summary.recorded_samples} recorded, loop ${summary.loop_rate_Hz.toFixed(1)} Hz, worst period ${summary.worst_period_ms.toFixed(2)} ms`);
-    if (code !== 0 || summary.recorded_samples !== summary.ticks) failed = true;
-  } catch {
-    failed = true;
-    console.error('FAIL: no server summary');
-  }
+  await browser.close();
+  if (!(await finishServer(server))) failed = true;
 }
 process.exit(failed ? 1 : 0);

@@ -45,3 +45,9 @@ window.addEventListener('hashchange', route);
 window.__bioaware = store; // for the end-to-end test
 connect();
 route();
+
+// The header names the device the server runs (FYD-2, FYD; "real" for hardware, Home says the rest).
+on('hello', (h) => {
+  const d = h.device;
+  if (d) document.querySelector('.brand').textContent = `bioaware · ${d.name}${d.simulated ? '' : ' · real'}`;
+});

@@ -174,6 +174,23 @@ TEST(Fyd2Board, MotorsAtPlusMinusThetaAndTheLoadCellRead) {
   rig.sim.setLoad_g(0.0);
 }
 
+TEST(Fyd2Board, TicksDoNotAllocate) {
+  // Three serial transactions a tick: the driver's "no allocation after open()"
+  // (docs/devices.md), measured here through the loop; the counter is process-wide, so it
+  // covers the simulated board's thread too.
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
+  BoardRig rig;
+  DeviceLoop& loop = *rig.loop;
+  run(loop, cmd(Command::Type::start));
+  for (int k = 0; k < 10; ++k) loop.tickOnce(1e-2);
+  const long n = bioaware::test::countAllocations([&] {
+    loop.submit(cmd(Command::Type::configure, 500.0));
+    for (int k = 0; k < 100; ++k) loop.tickOnce(1e-2);
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_EQ(drain(loop).safety, 0);
+}
+
 TEST(Fyd2Board, ASilentBoardBecomesAFaultWithoutHanging) {
   BoardRig rig;
   DeviceLoop& loop = *rig.loop;

@@ -41,6 +41,9 @@ export default function measure(root) {
     $('#c-crown').hidden = d.kind !== 'fyd';
     $('[data-testid=press]').disabled = !d.finger;
     $('#no-finger').hidden = d.finger;
+    // The FYD's estimate is F / k(P) at the measured crown, not the FYD-2's (5.3).
+    for (const l of root.querySelectorAll('#p-depth .u-label'))
+      if (/^estimated/.test(l.textContent)) l.textContent = d.kind === 'fyd' ? 'estimated F / k(P)' : 'estimated (5.3)';
   };
   showDevice();
   const band = 'rgba(245, 158, 11, 0.25)';

@@ -23,7 +23,8 @@ const page = context.pages()[0] || (await context.newPage());
 try {
   page.on('pageerror', (e) => pageErrors.push(String(e)));
   const base = `http://127.0.0.1:${server.port}/`;
-  const shot = (name) => page.screenshot({ path: path.join(artifacts, name + '.png'), fullPage: true });
+  // Generous: under load a WebGL page renders in software slowly, and the shot waits for a frame.
+  const shot = (name) => page.screenshot({ path: path.join(artifacts, name + '.png'), fullPage: true, timeout: 120000 });
   const store = (expr) => page.evaluate(`(() => { const s = window.__bioaware; return ${expr}; })()`);
 
   // Home: the device, its state and the measured loop rate.

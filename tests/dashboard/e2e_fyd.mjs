@@ -23,7 +23,8 @@ const pageErrors = [];
 const page = browser.context.pages()[0] || (await browser.context.newPage());
 try {
   page.on('pageerror', (e) => pageErrors.push(String(e)));
-  const shot = (name) => page.screenshot({ path: path.join(artifacts, name + '.png'), fullPage: true });
+  // Generous: under load a WebGL page renders in software slowly, and the shot waits for a frame.
+  const shot = (name) => page.screenshot({ path: path.join(artifacts, name + '.png'), fullPage: true, timeout: 120000 });
   await page.goto(`http://127.0.0.1:${server.port}/#/home`);
   await page.waitForFunction(() => window.__bioaware.status && window.__bioaware.status.loop_rate_Hz > 0, null, { timeout: 15000 });
   check((await page.textContent('[data-testid=device]')).includes('FYD (simulated'), 'Home names the simulated FYD');

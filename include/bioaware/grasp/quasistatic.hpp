@@ -3,8 +3,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <string>
+#include <vector>
 
 namespace bioaware::grasp {
 
@@ -55,21 +57,31 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
 /// and nq ≤ kMaxJoints joints.
 struct QuasiStaticWorkspace {
   static constexpr int kMaxJoints = 64;
-  using Rhs = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6 + kMaxJoints>;
   QuasiStaticWorkspace(Eigen::Index contact_components, Eigen::Index joints);
   Eigen::Index c, nq;
-  Eigen::MatrixXd KcGt, KcJ;  ///< c × 6, c × nq
-  Eigen::Matrix<double, 6, 6> M;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> KcGt;  ///< c × 6: Kc Gᵀ
+  Eigen::Matrix<double, 6, Eigen::Dynamic> GKcJ;  ///< 6 × nq: G Kc J
+  Eigen::MatrixXd Jt;                             ///< nq × c: Jᵀ
+  Eigen::Matrix<double, 6, 6> M, W_u;             ///< G Kc Gᵀ and M⁺
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt;
   Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 6>> cod;
-  Rhs rhs, X;                 ///< 6 × (6 + nq): [I G Kc J], [W_u Q_u]
-  Eigen::MatrixXd Y, Z;       ///< c × (6 + nq) [W_f Q_f], nq × (6 + nq) [W_tau Q_tau]
+  /// Columns [col, col + cols) of J and of Kc J are zero outside rows [row, row + rows): a
+  /// finger's joints move only its own contacts.
+  struct JointBlock {
+    Eigen::Index col, cols, row, rows;
+  };
+  std::vector<JointBlock> blocks;  ///< capacity nq, reserved once
 };
 
 /// solveQuasiStatic(grasp) into `out` with no heap allocation when the grasp is kOk (the
-/// free object motions of kObjectUnderconstrained are allocated): the same block elimination,
-/// work in a fixed order on the workspace, skipping the products with a zero U and using the
-/// diagonal of a diagonal Kc (both exact: the skipped terms are zeros). `grasp` must have
-/// the workspace's sizes; empty Omega or U mean zero. InputError as solveQuasiStatic.
+/// free object motions of kObjectUnderconstrained are allocated). The same block elimination,
+/// arranged for small hands (docs/grasp.md, "Bench"): J's block sparsity found per call (the
+/// products skip only exact zeros), Q_tau = Ω + Jᵀ Kc J + (U − Jᵀ Kc Gᵀ) Q_u and
+/// W_tau = (U − Jᵀ Kc Gᵀ) W_u (the same (2.4)–(2.5) regrouped), a diagonal Kc used as a
+/// diagonal, and M = G Kc Gᵀ by Cholesky when Kc is symmetric and M comes out positive
+/// definite with cond₁(M) < 1e7, the complete orthogonal decomposition otherwise (the rank
+/// decision is the decomposition's in both cases). `grasp` must have the workspace's sizes;
+/// empty Omega or U mean zero. InputError as solveQuasiStatic.
 void solveQuasiStatic(const GraspLinearization& grasp, QuasiStaticWorkspace& workspace, QuasiStaticSolution& out);
 
 /// The same from the whole of A: its square dependent block (δτ, δf, δu) by a complete

@@ -49,15 +49,16 @@ SynergyMap adaptivePositionMap(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau,
 /// Preallocated storage of softPositionResponse for nq joints.
 struct SoftPositionWorkspace {
   explicit SoftPositionWorkspace(Eigen::Index joints);
-  Eigen::MatrixXd K;     ///< Ks + Qτ
-  Eigen::VectorXd rhs;   ///< Ks S δσ
+  Eigen::MatrixXd K;         ///< Ks + Qτ, then its LU factors
+  Eigen::VectorXd rhs;       ///< Ks S δσ
   Eigen::VectorXd S_dsigma;  ///< S δσ
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXi pivots;    ///< row k swapped with row pivots(k) at elimination step k
 };
-/// (2.14) for one δσ: δq = (Ks + Qτ)⁻¹ Ks S δσ, the same partial-pivoting LU as
-/// softPositionMap, allocation-free. A matrix whose LU pivots span more than 1e6 (a possibly
-/// singular one) goes through softPositionMap's rank-revealing path instead (that call
-/// allocates), so the singular/regular decision is softPositionMap's there.
+/// (2.14) for one δσ: δq = (Ks + Qτ)⁻¹ Ks S δσ by Gaussian elimination with partial pivoting
+/// (PartialPivLU's algorithm, unblocked: at a hand's size the blocking costs more than it
+/// saves), allocation-free. A matrix whose pivots span more than 1e6 (a possibly singular one)
+/// goes through softPositionMap's rank-revealing path instead (that call allocates), so the
+/// singular/regular decision is softPositionMap's there.
 SynergyStatus softPositionResponse(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Ref<const Eigen::MatrixXd>& Ks,
                                    const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::VectorXd>& dsigma,
                                    SoftPositionWorkspace& workspace, Eigen::VectorXd& dq);

@@ -59,7 +59,9 @@ const SoftCase& softCase() {
 }
 
 /// The workspaces of one solve, allocated once: (2.6) → (2.7) → (2.14) → (2.15) with no heap
-/// allocation per solve.
+/// allocation per solve. Every iteration redoes the whole solve from the grasp (G, J, Kc, Ω):
+/// nothing of (2.7) is kept between iterations; the solve itself finds J's finger blocks and
+/// Kc's diagonal each time (docs/grasp.md, "Bench", for what it exploits).
 struct SoftSolver {
   explicit SoftSolver(const SoftCase& c) : qs_ws(c.g.G.cols(), c.g.J.cols()), soft_ws(c.g.J.cols()), dw(Eigen::VectorXd::Zero(6)) {}
   QuasiStaticWorkspace qs_ws;

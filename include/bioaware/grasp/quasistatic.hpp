@@ -75,13 +75,13 @@ struct QuasiStaticWorkspace {
 
 /// solveQuasiStatic(grasp) into `out` with no heap allocation when the grasp is kOk (the
 /// free object motions of kObjectUnderconstrained are allocated). The same block elimination,
-/// arranged for small hands (docs/grasp.md, "Bench"): J's block sparsity found per call (the
-/// products skip only exact zeros), Q_tau = Ω + Jᵀ Kc J + (U − Jᵀ Kc Gᵀ) Q_u and
-/// W_tau = (U − Jᵀ Kc Gᵀ) W_u (the same (2.4)–(2.5) regrouped), a diagonal Kc used as a
-/// diagonal, and M = G Kc Gᵀ by Cholesky when Kc is symmetric and M comes out positive
-/// definite with cond₁(M) < 1e7, the complete orthogonal decomposition otherwise (the rank
-/// decision is the decomposition's in both cases). `grasp` must have the workspace's sizes;
-/// empty Omega or U mean zero. InputError as solveQuasiStatic.
+/// arranged for small hands (docs/grasp.md, "Bench"): J's finger blocks found per call (the
+/// products skip only exact zeros) for G Kc J and Jᵀ [W_f Q_f], small-product kernels instead
+/// of Eigen's GEMM, a diagonal Kc used as a diagonal, a zero U skipped, and M = G Kc Gᵀ by
+/// Cholesky when Kc is symmetric and M comes out positive definite with cond₁(M) < 1e7 — the
+/// complete orthogonal decomposition otherwise (the rank decision is the decomposition's in
+/// both cases). `grasp` must have the workspace's sizes; empty Omega or U mean zero.
+/// InputError as solveQuasiStatic.
 void solveQuasiStatic(const GraspLinearization& grasp, QuasiStaticWorkspace& workspace, QuasiStaticSolution& out);
 
 /// The same from the whole of A: its square dependent block (δτ, δf, δu) by a complete

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "alloc_count.hpp"
 #include "bioaware/grasp/quasistatic.hpp"
 #include "bioaware/grasp/synergies.hpp"
 #include "grasp_fixtures.hpp"
@@ -145,6 +146,28 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
   expectAgree(g, "non-symmetric Kc");
   g.Kc(1, 0) = 30.0;
   expectAgree(g, "symmetric Kc");
+}
+
+TEST(WorkspaceStructure, TheBlockAndCholeskyPathsAllocateNothing) {
+  std::mt19937 rng(34);
+  GraspLinearization g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kHardFinger, rng);
+  const Eigen::MatrixXd B = test::randomMatrix(20, 20, rng, 0.3);
+  g.Omega = B + B.transpose();
+  QuasiStaticWorkspace ws(g.G.cols(), g.J.cols());
+  QuasiStaticSolution s;
+  SoftPositionWorkspace sw(20);
+  const Eigen::MatrixXd Ks = 2.0 * Eigen::MatrixXd::Identity(20, 20), S = test::randomMatrix(20, 2, rng, 1.0);
+  Eigen::VectorXd dq;
+  solveQuasiStatic(g, ws, s);  // sizes the outputs
+  softPositionResponse(s.Q_tau, Ks, S, Eigen::Vector2d(0.05, -0.02), sw, dq);
+  ASSERT_EQ(s.status, QuasiStaticStatus::kOk);
+  EXPECT_EQ(bioaware::test::countAllocations([&] {
+              for (int k = 0; k < 10; ++k) {
+                solveQuasiStatic(g, ws, s);
+                softPositionResponse(s.Q_tau, Ks, S, Eigen::Vector2d(0.05, -0.02), sw, dq);
+              }
+            }),
+            0);
 }
 
 TEST(WorkspaceStructure, SoftPositionResponseAgreesWithPartialPivLu) {

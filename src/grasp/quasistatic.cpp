@@ -73,8 +73,12 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp) {
   const Eigen::MatrixXd KcGt = g.Kc * g.G.transpose();  // c × 6
   const Eigen::MatrixXd KcJ = g.Kc * g.J;               // c × nq
   const Eigen::Matrix<double, 6, 6> M = g.G * KcGt;     // (2.5) into (2.2)
-  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 6>> cod(M);
+  // The threshold before the decomposition: its Z factor is built for the rank found then
+  // (set afterwards, a matrix of rank 5 by 1e-10 but 6 by the default threshold was solved
+  // with Z coefficients never computed).
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, 6, 6>> cod(6, 6);
   cod.setThreshold(1e-10);
+  cod.compute(M);
   QuasiStaticSolution s;
   Eigen::Matrix<double, 6, Eigen::Dynamic> rhs(6, 6 + nq);
   rhs << Eigen::Matrix<double, 6, 6>::Identity(), g.G * KcJ;
@@ -278,8 +282,9 @@ QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp) {
   A_dep << A.middleCols(6, nq + c), A.rightCols(6);
   A_free << A.leftCols(6), A.middleCols(6 + nq + c, nq);
 
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A_dep);
-  cod.setThreshold(1e-12);
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A_dep.rows(), A_dep.cols());
+  cod.setThreshold(1e-12);  // before compute, as above
+  cod.compute(A_dep);
   const Eigen::MatrixXd X = cod.solve(-A_free);  // δy_dep = X [δw; δq]
 
   QuasiStaticSolution s;

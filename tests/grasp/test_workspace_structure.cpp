@@ -129,6 +129,9 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
     EXPECT_EQ(a.status, QuasiStaticStatus::kObjectUnderconstrained);
     EXPECT_EQ(s.status, a.status);
     EXPECT_EQ(s.rank, a.rank);
+    // Both the minimum-norm solution of the rank-5 problem (truncated at the same threshold).
+    EXPECT_TRUE(matricesNear(s.W_u, a.W_u, 1e-6 * a.W_u.cwiseAbs().maxCoeff()));
+    EXPECT_TRUE(matricesNear(s.Q_f, a.Q_f, 1e-6 * a.Q_f.cwiseAbs().maxCoeff()));
   }
   // Exactly collinear: the spin is free (kObjectUnderconstrained), diagonal Kc.
   line[1].p_PC.y() = 0.0;

@@ -263,7 +263,7 @@ Json softHand(Context& ctx) {
   ctx.addPlot(sweep);
 
   ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z; calibration, not a prediction: the driver's current limit is fitted to it)",
-                 26.5, cyl.grasp.squeeze_N, "N", "higher"});
+                 26.5, cyl.grasp.squeeze_N, "N", "fitted"});
   ctx.addFigure({"sec2.3-grip-total-normal", "SoftHand, 45 mm cylinder at 100 % closure: sum of all contact normal forces",
                  std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher"});
   ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m; predicted with the current limit fitted on the cylinder; the verdict only says which is larger)",

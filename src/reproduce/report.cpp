@@ -21,6 +21,7 @@ namespace {
 
 std::string verdict(const Figure& f) {
   if (!f.thesis) return "no thesis value";
+  if (f.better == "fitted") return "fitted to the thesis";  // a model parameter was chosen to match it
   const bool lower = f.better == "lower";
   if (f.ours == *f.thesis) return "equal";
   return (lower ? f.ours < *f.thesis : f.ours > *f.thesis) ? "ours better" : "thesis better";

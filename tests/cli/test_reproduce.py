@@ -36,3 +36,18 @@ class ReproduceCli(CliTestCase):
         for fig in obj["figures"]:
             for key in ("id", "thesis", "ours", "unit", "better", "verdict"):
                 self.assertIn(key, fig)
+            # The verdict recomputed from its own fields (docs/reproduce.md).
+            self.assertIn(fig["better"], ("lower", "higher", "fitted"))
+            self.assertIsNotNone(fig["ours"], fig["id"])  # every figure is computed (finite)
+            if fig["thesis"] is None:
+                expect = "no thesis value"
+            elif fig["better"] == "fitted":
+                expect = "fitted to the thesis"
+            elif fig["ours"] == fig["thesis"]:
+                expect = "equal"
+            else:
+                ours_better = fig["ours"] < fig["thesis"] if fig["better"] == "lower" else fig["ours"] > fig["thesis"]
+                expect = "ours better" if ours_better else "thesis better"
+            self.assertEqual(fig["verdict"], expect, fig["id"])
+        by_id = {fig["id"]: fig for fig in obj["figures"]}
+        self.assertEqual(by_id["sec2.3-grip-force"]["better"], "fitted")

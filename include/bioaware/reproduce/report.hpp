@@ -20,7 +20,7 @@ struct Figure {
   std::optional<double> thesis;  ///< the thesis's value in `unit`, if it states one
   double ours = 0.0;
   std::string unit;             ///< e.g. "fraction", "m", "N/mm"
-  std::string better = "lower"; ///< "lower" or "higher"
+  std::string better = "lower"; ///< "lower", "higher", or "fitted" (a calibration target, not a result)
 };
 
 /// A line plot rendered to PNG by scripts/plot.py (matplotlib).

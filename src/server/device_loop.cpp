@@ -178,8 +178,8 @@ void DeviceLoop::tickOnce(double measured_period_s) {
   force_hist_[std::size_t(k_now) % force_hist_.size()] = r.force;
 
   Sample s;
+  static_cast<DeviceReading&>(s) = r;
   s.tick = tick_;
-  s.t = r.t;
   s.period = measured_period_s;
   s.state = int(state_);
   s.mode = int(mode_);
@@ -187,18 +187,6 @@ void DeviceLoop::tickOnce(double measured_period_s) {
   s.presses = presses_done_;
   s.reference = mode_ == ControlMode::manual ? manual_stretch_ : reference_;
   s.finger_depth = device_->info().finger ? finger_depth_ : std::numeric_limits<double>::quiet_NaN();
-  s.depth_true = r.depth_true;
-  s.depth_est = r.depth_est;
-  s.force = r.force;
-  s.area = r.area;
-  s.stretch_cmd = r.stretch_cmd;
-  s.stretch_measured = r.stretch_measured;
-  s.theta1 = r.theta1;
-  s.theta2 = r.theta2;
-  s.stiffness_true = r.stiffness_true;
-  s.crown = r.crown;
-  s.crown_ref = r.crown_ref;
-  s.frame = r.frame;
   if (r.frame && r.area > 0.0) {
     const long kc = std::lround(r.frame_capture_t / dt);
     if (kc <= k_now && k_now - kc < long(force_hist_.size())) {

@@ -8,27 +8,15 @@
 #include "alloc_count.hpp"
 #include "bioaware/server/device_loop.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
+#include "loop_commands.hpp"
 
 using namespace bioaware::server;
 using bioaware::softness::defaultFyd2Model;
 
 namespace {
 
-CommandReply run(DeviceLoop& loop, Command c, int ticks = 1) {
-  EXPECT_TRUE(loop.submit(c));
-  for (int i = 0; i < ticks; ++i) loop.tickOnce(1e-3);
-  CommandReply r;
-  EXPECT_TRUE(loop.popReply(r));
-  return r;
-}
-
-Command cmd(Command::Type t, double value = 0.0, ControlMode mode = ControlMode::stiffness) {
-  Command c;
-  c.type = t;
-  c.value = value;
-  c.mode = mode;
-  return c;
-}
+using bioaware::server::test::cmd;
+using bioaware::server::test::run;
 
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include "bioaware/server/netft_contact.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
+#include "loop_commands.hpp"
 
 using namespace bioaware::server;
 using bioaware::softness::defaultFyd2Model;
@@ -26,21 +27,8 @@ using bioaware::softness::defaultFydModel;
 
 namespace {
 
-Command cmd(Command::Type t, double value = 0.0, ControlMode mode = ControlMode::stiffness) {
-  Command c;
-  c.type = t;
-  c.value = value;
-  c.mode = mode;
-  return c;
-}
-
-CommandReply run(DeviceLoop& loop, Command c) {
-  EXPECT_TRUE(loop.submit(c));
-  loop.tickOnce(1e-3);
-  CommandReply r;
-  EXPECT_TRUE(loop.popReply(r));
-  return r;
-}
+using bioaware::server::test::cmd;
+using bioaware::server::test::run;
 
 Sample drain(DeviceLoop& loop) {
   Sample s, last;

@@ -42,22 +42,14 @@ struct CommandReply {
 };
 
 /// One control-loop tick (SI units; what the recorder writes and the stream carries).
-struct Sample {
+/// The device's measurements (DeviceReading: force, area, depths, FYD-2 stretch and motor
+/// angles or the FYD crown, NaN where the device has none) and the loop's state around them.
+struct Sample : DeviceReading {
   std::uint64_t tick = 0;
-  double t = 0.0;                ///< device time, s
   double period = 0.0;           ///< measured wall-clock period of this tick, s
   int state = 0, mode = 0, safety = 0, presses = 0;
   double reference = 0.0;        ///< sigma_r [N/m] or xi_r [N/m^4] (manual: theta_s [rad])
   double finger_depth = 0.0;     ///< commanded finger position (negative above the fabric), m
-  double depth_true = 0.0;       ///< true indentation, m
-  double depth_est = 0.0;        ///< (5.3) from the load cell and the measured stretch, m
-  double force = 0.0;            ///< load cell, N
-  double area = 0.0;             ///< latest camera contact area, m^2
-  double stretch_cmd = 0.0, stretch_measured = 0.0;  ///< FYD-2 theta_s, rad (NaN on the FYD)
-  double theta1 = 0.0, theta2 = 0.0;                 ///< FYD-2 motor angles, rad (NaN on the FYD)
-  double stiffness_true = 0.0;   ///< the simulator's stiffness: 2 lambda delta (5.1) or k(P), N/m (NaN: real device)
-  double crown = 0.0, crown_ref = 0.0;  ///< FYD crown position (potentiometer) and reference, m (NaN on the FYD-2)
-  bool frame = false;            ///< a camera frame arrived this tick
   bool pair = false;             ///< an F(A) pair was formed: pair_area, pair_force
   double pair_area = 0.0, pair_force = 0.0;  ///< m^2, N (force at the frame's exposure)
 };

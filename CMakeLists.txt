@@ -43,6 +43,8 @@ find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
 find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)   # kinematics: URDF import (urdfdom 3, TinyXML inside)
+find_package(mujoco 2.2 REQUIRED)   # kinematics: MJCF import; physics: MuJoCo scenes
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
 
@@ -55,7 +57,7 @@ include(cmake/bioaware_module.cmake)
 
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(kinematics DEPS bioaware_core urdfdom::urdfdom_model mujoco::mujoco)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)

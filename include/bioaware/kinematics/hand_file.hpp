@@ -1,0 +1,34 @@
+// A hand model file of any format: the YAML DH hands (also as a tree), URDF (urdfdom) and
+// MJCF (MuJoCo), told apart by extension and, for .xml, by the root element.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "bioaware/kinematics/hand_model.hpp"
+#include "bioaware/kinematics/hand_tree.hpp"
+#include "bioaware/kinematics/kinematic_tree.hpp"
+
+namespace bioaware::kinematics {
+
+enum class HandFormat { kYaml, kUrdf, kMjcf };
+const char* toString(HandFormat format);
+
+/// .yaml/.yml → YAML; .urdf → URDF; .xml → URDF if its root element is <robot>, else MJCF.
+HandFormat handFormat(const std::string& path);
+
+struct HandFile {
+  std::string path;
+  HandFormat format = HandFormat::kYaml;
+  std::optional<HandModel> dh;  ///< the DH hand of a YAML file
+  KinematicTree tree;           ///< every format (YAML: treeFromHand)
+};
+
+/// Loads `path` (already resolved, e.g. by findModel). A YAML hand's tree gets the geometry of
+/// models/hands/hand_geometry.yaml under its file stem (defaults when that file is absent).
+HandFile loadHandFile(const std::string& path);
+
+/// The geometry hand_geometry.yaml gives the hand of file `path` (by its stem).
+HandGeometry handGeometryFor(const std::string& path);
+
+}  // namespace bioaware::kinematics

@@ -1,0 +1,73 @@
+// Hand files of any format, read into a DH hand and/or a kinematic tree.
+#include "bioaware/kinematics/hand_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/core/model_path.hpp"
+#include "bioaware/kinematics/mjcf.hpp"
+#include "bioaware/kinematics/urdf.hpp"
+
+namespace bioaware::kinematics {
+
+namespace fs = std::filesystem;
+
+const char* toString(HandFormat format) {
+  switch (format) {
+    case HandFormat::kYaml: return "yaml";
+    case HandFormat::kUrdf: return "urdf";
+    case HandFormat::kMjcf: return "mjcf";
+  }
+  return "?";
+}
+
+HandFormat handFormat(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".urdf") return HandFormat::kUrdf;
+  if (ext == ".xml") {
+    // The first element's name decides (MuJoCo itself reads both).
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t at = 0;
+    while ((at = text.find('<', at)) != std::string::npos) {
+      const char next = at + 1 < text.size() ? text[at + 1] : '\0';
+      if (next == '?' || next == '!') {
+        at = text.find('>', at);
+        if (at == std::string::npos) break;
+        continue;
+      }
+      return text.compare(at + 1, 5, "robot") == 0 ? HandFormat::kUrdf : HandFormat::kMjcf;
+    }
+    return HandFormat::kMjcf;
+  }
+  return HandFormat::kYaml;
+}
+
+HandGeometry handGeometryFor(const std::string& path) {
+  fs::path file;
+  try {
+    file = findModel("hands/hand_geometry.yaml", "hand geometry");
+  } catch (const InputError&) {
+    return {};
+  }
+  return loadHandGeometry(file.string(), fs::path(path).stem().string());
+}
+
+HandFile loadHandFile(const std::string& path) {
+  HandFile h;
+  h.path = path;
+  h.format = handFormat(path);
+  switch (h.format) {
+    case HandFormat::kYaml:
+      h.dh = loadHandModel(path);
+      h.tree = treeFromHand(*h.dh, handGeometryFor(path));
+      break;
+    case HandFormat::kUrdf: h.tree = loadUrdf(path); break;
+    case HandFormat::kMjcf: h.tree = loadMjcf(path); break;
+  }
+  return h;
+}
+
+}  // namespace bioaware::kinematics

@@ -1,0 +1,174 @@
+// KinematicTree: validation, coordinates of the independent joints, mimic chains resolved.
+#include "bioaware/kinematics/kinematic_tree.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "bioaware/core/error.hpp"
+
+namespace bioaware::kinematics {
+
+const char* toString(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return "fixed";
+    case JointType::kRevolute: return "revolute";
+    case JointType::kPrismatic: return "prismatic";
+  }
+  return "?";
+}
+
+int KinematicTree::findLink(const std::string& link_name) const {
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == link_name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int KinematicTree::linkIndex(const std::string& link_name, const std::string& field) const {
+  const int i = findLink(link_name);
+  if (i >= 0) return i;
+  std::string names;
+  const std::size_t shown = std::min<std::size_t>(links.size(), 12);
+  for (std::size_t k = 0; k < shown; ++k) names += (k ? ", " : "") + links[k].name;
+  if (shown < links.size()) names += ", ... (" + std::to_string(links.size()) + " links)";
+  throw InputError(field, "unknown link '" + link_name + "' (model has: " + names + ")");
+}
+
+std::vector<std::string> KinematicTree::jointNames() const {
+  std::vector<std::string> names;
+  names.reserve(coordinate_links.size());
+  for (int l : coordinate_links) names.push_back(links[static_cast<std::size_t>(l)].joint.name);
+  return names;
+}
+
+Eigen::MatrixX2d KinematicTree::coordinateLimits() const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixX2d L(nq, 2);
+  for (int c = 0; c < nq; ++c) {
+    const TreeJoint& j = links[static_cast<std::size_t>(coordinate_links[static_cast<std::size_t>(c)])].joint;
+    L(c, 0) = j.limited ? j.lower : -inf;
+    L(c, 1) = j.limited ? j.upper : inf;
+  }
+  return L;
+}
+
+Eigen::VectorXd KinematicTree::jointsFromInputs(const Eigen::Ref<const Eigen::VectorXd>& sigma) const {
+  if (sigma.size() != inputs()) {
+    throw InputError("q", "expected " + std::to_string(inputs()) + " inputs, got " + std::to_string(sigma.size()));
+  }
+  return S.size() == 0 ? Eigen::VectorXd(sigma) : Eigen::VectorXd(S * sigma);
+}
+
+Eigen::RowVectorXd KinematicTree::tendonMatrixRow(const FixedTendon& tendon) const {
+  Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(nq);
+  for (std::size_t k = 0; k < tendon.links.size(); ++k) {
+    const TreeJoint& j = links[static_cast<std::size_t>(tendon.links[k])].joint;
+    row[j.coordinate] += tendon.coefficients[k] * j.multiplier;
+  }
+  return row;
+}
+
+void finalizeTree(KinematicTree& tree, const std::string& source) {
+  const auto fail = [&](const std::string& what, const std::string& problem) {
+    throw InputError(source + ": " + what, problem);
+  };
+  if (tree.links.empty()) fail("links", "a tree needs at least one link");
+  std::map<std::string, int> link_of_name, link_of_joint;
+  for (std::size_t i = 0; i < tree.links.size(); ++i) {
+    TreeLink& l = tree.links[i];
+    const std::string at = "link '" + l.name + "'";
+    if (l.name.empty()) fail("links[" + std::to_string(i) + "]", "a link needs a name");
+    if (!link_of_name.emplace(l.name, static_cast<int>(i)).second) fail(at, "duplicate link name");
+    if (i == 0) {
+      if (l.parent != -1) fail(at, "the root link has no parent");
+      continue;
+    }
+    if (l.parent < 0 || l.parent >= static_cast<int>(i)) {
+      fail(at, "its parent must come before it (parent index " + std::to_string(l.parent) + ")");
+    }
+    TreeJoint& j = l.joint;
+    if (j.name.empty()) j.name = l.name + "_joint";
+    const std::string jat = "joint '" + j.name + "'";
+    if (!link_of_joint.emplace(j.name, static_cast<int>(i)).second) fail(jat, "duplicate joint name");
+    if (!j.X_PJ.matrix().allFinite()) fail(jat, "origin must be finite");
+    if (j.isMoving()) {
+      const double n = j.axis.norm();
+      if (!(n > 1e-12) || !std::isfinite(n)) fail(jat + " axis", "must be a non-zero finite vector, got [" +
+                                                                    showValue(j.axis.x()) + ", " + showValue(j.axis.y()) +
+                                                                    ", " + showValue(j.axis.z()) + "]");
+      j.axis /= n;
+      if (j.limited && !(j.lower <= j.upper)) {
+        fail(jat + " limits", "lower " + showValue(j.lower) + " > upper " + showValue(j.upper));
+      }
+      if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset)) fail(jat + " mimic", "multiplier and offset must be finite");
+    } else if (j.isMimic()) {
+      fail(jat + " mimic", "a fixed joint cannot mimic another");
+    }
+    if (j.stiffness < 0 || j.damping < 0) fail(jat, "stiffness and damping must be >= 0");
+  }
+
+  // Coordinates: every moving non-mimic joint, in link order.
+  tree.coordinate_links.clear();
+  for (std::size_t i = 1; i < tree.links.size(); ++i) {
+    TreeJoint& j = tree.links[i].joint;
+    j.coordinate = -1;
+    if (!j.isMoving()) continue;
+    if (!j.isMimic()) {
+      j.coordinate = static_cast<int>(tree.coordinate_links.size());
+      j.multiplier = 1;
+      j.offset = 0;
+      tree.coordinate_links.push_back(static_cast<int>(i));
+    }
+  }
+  tree.nq = static_cast<int>(tree.coordinate_links.size());
+
+  // Mimic chains: follow masters to an independent joint, composing v = a v_m + b.
+  for (std::size_t i = 1; i < tree.links.size(); ++i) {
+    TreeJoint& j = tree.links[i].joint;
+    if (!j.isMoving() || !j.isMimic()) continue;
+    double a = j.multiplier, b = j.offset;
+    std::string master = j.mimic_of;
+    std::vector<std::string> seen{j.name};
+    while (true) {
+      const auto it = link_of_joint.find(master);
+      if (it == link_of_joint.end()) fail("joint '" + j.name + "' mimic", "unknown master joint '" + master + "'");
+      const TreeJoint& m = tree.links[static_cast<std::size_t>(it->second)].joint;
+      if (!m.isMoving()) fail("joint '" + j.name + "' mimic", "master joint '" + master + "' is fixed");
+      for (const auto& s : seen) {
+        if (s == master) fail("joint '" + j.name + "' mimic", "the mimic chain loops through '" + master + "'");
+      }
+      if (!m.isMimic()) {
+        j.coordinate = m.coordinate;
+        j.multiplier = a;
+        j.offset = b;
+        j.mimic_of = master;
+        break;
+      }
+      seen.push_back(master);
+      // v_j = a v_m + b with v_m = a' v_m' + b'.
+      b = a * m.offset + b;
+      a = a * m.multiplier;
+      master = m.mimic_of;
+    }
+  }
+
+  if (tree.S.size() != 0 && tree.S.rows() != tree.nq) {
+    fail("synergy", "expected " + std::to_string(tree.nq) + " rows (one per independent joint), got " +
+                        std::to_string(tree.S.rows()));
+  }
+  if (tree.S.size() != 0 && !tree.S.allFinite()) fail("synergy", "must be finite");
+  for (const FixedTendon& t : tree.tendons) {
+    const std::string at = "tendon '" + t.name + "'";
+    if (t.links.size() != t.coefficients.size() || t.links.empty()) fail(at, "needs one coefficient per joint, at least one joint");
+    for (std::size_t k = 0; k < t.links.size(); ++k) {
+      const int l = t.links[k];
+      if (l <= 0 || l >= static_cast<int>(tree.links.size()) || !tree.links[static_cast<std::size_t>(l)].joint.isMoving()) {
+        fail(at, "crosses a joint that is not a moving joint of this tree");
+      }
+      if (!std::isfinite(t.coefficients[k])) fail(at, "coefficients must be finite");
+    }
+  }
+}
+
+}  // namespace bioaware::kinematics

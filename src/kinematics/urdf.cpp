@@ -1,0 +1,411 @@
+// URDF ↔ KinematicTree: the structure checked element by element (TinyXML, the library urdfdom
+// itself parses with), the values read by urdfdom, bioaware's extensions, and the writer.
+#include "bioaware/kinematics/urdf.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "bioaware/core/error.hpp"
+#include "xml_text.hpp"
+
+namespace bioaware::kinematics {
+namespace {
+
+/// Collects urdfdom's console_bridge errors while it parses (it reports problems only there).
+class CollectErrors : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+std::string attr(const TiXmlElement* e, const char* name) {
+  const char* v = e ? e->Attribute(name) : nullptr;
+  return v ? v : "";
+}
+
+Eigen::Vector3d parseTriple(const std::string& text, const std::string& field) {
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  Eigen::Vector3d v;
+  if (!(in >> v.x() >> v.y() >> v.z())) throw InputError(field, "expected three numbers, got '" + text + "'");
+  return v;
+}
+
+/// The structure urdfdom would only half explain: every joint's links exist, one parent per
+/// link, no cycle, one root, axes non-zero, limits on revolute and prismatic joints.
+void checkStructure(const TiXmlElement* robot, const std::string& source) {
+  std::set<std::string> links;
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const std::string name = attr(l, "name");
+    if (name.empty()) throw InputError(source + ": <link>", "a link needs a name attribute");
+    if (!links.insert(name).second) throw InputError(source + ": link '" + name + "'", "duplicate link name");
+  }
+  if (links.empty()) throw InputError(source + ": <robot>", "no <link> elements");
+  std::map<std::string, std::string> parent_of, joint_of;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string name = attr(j, "name");
+    const std::string at = source + ": joint '" + name + "'";
+    const std::string type = attr(j, "type");
+    if (type == "floating" || type == "planar") throw InputError(at, "type '" + type + "' is not supported (revolute, continuous, prismatic, fixed)");
+    if (type != "revolute" && type != "continuous" && type != "prismatic" && type != "fixed") {
+      throw InputError(at, "unknown joint type '" + type + "'");
+    }
+    const std::string parent = attr(j->FirstChildElement("parent"), "link");
+    const std::string child = attr(j->FirstChildElement("child"), "link");
+    if (!links.count(parent)) throw InputError(at + " <parent>", "unknown parent link '" + parent + "'");
+    if (!links.count(child)) throw InputError(at + " <child>", "unknown child link '" + child + "'");
+    if (parent_of.count(child)) {
+      throw InputError(at, "link '" + child + "' already has parent '" + parent_of[child] + "' (through joint '" +
+                               joint_of[child] + "'): a link has one parent in a tree");
+    }
+    parent_of[child] = parent;
+    joint_of[child] = name;
+    if (type != "fixed") {
+      if (const TiXmlElement* axis = j->FirstChildElement("axis")) {
+        const Eigen::Vector3d a = parseTriple(attr(axis, "xyz"), at + " <axis xyz>");
+        if (!(a.norm() > 1e-12)) throw InputError(at + " <axis xyz>", "zero axis '" + attr(axis, "xyz") + "'");
+      }
+    }
+    if ((type == "revolute" || type == "prismatic") && !j->FirstChildElement("limit")) {
+      throw InputError(at, "a " + type + " joint needs <limit lower upper effort velocity> (use 'continuous' for an unlimited revolute)");
+    }
+  }
+  // A cycle: walking up from some link comes back to it.
+  for (const auto& [child, parent] : parent_of) {
+    std::set<std::string> seen{child};
+    for (auto it = parent_of.find(child); it != parent_of.end(); it = parent_of.find(it->second)) {
+      if (!seen.insert(it->second).second) {
+        throw InputError(source + ": joint '" + joint_of[it->first] + "'", "closes a cycle through link '" + it->second + "'");
+      }
+    }
+  }
+  std::vector<std::string> roots;
+  for (const auto& l : links) {
+    if (!parent_of.count(l)) roots.push_back(l);
+  }
+  if (roots.size() != 1) {
+    std::string names;
+    for (const auto& r : roots) names += (names.empty() ? "" : ", ") + r;
+    throw InputError(source + ": <robot>", "expected one root link, got " + std::to_string(roots.size()) + " (" + names + ")");
+  }
+}
+
+Eigen::Isometry3d pose(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+/// The shapes of one link: cylinders become capsules of their length, spheres at a cylinder's
+/// end with its radius are its caps (how writeUrdf writes a capsule), other spheres are
+/// zero-length capsules, boxes are boxes.
+void readShapes(const urdf::Link& link, TreeLink& out) {
+  struct Sphere {
+    Eigen::Vector3d c;
+    double r;
+  };
+  std::vector<Sphere> spheres;
+  for (const auto& col : link.collision_array) {
+    if (!col || !col->geometry) continue;
+    const Eigen::Isometry3d X = pose(col->origin);
+    switch (col->geometry->type) {
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(*col->geometry);
+        const Eigen::Vector3d half = X.linear().col(2) * (c.length / 2);
+        out.capsules.push_back({X.translation() - half, X.translation() + half, c.radius});
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        spheres.push_back({X.translation(), static_cast<const urdf::Sphere&>(*col->geometry).radius});
+        break;
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*col->geometry);
+        LinkBox box;
+        box.center_m = X.translation();
+        box.half_size_m = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z) / 2;
+        box.R = X.linear();
+        out.boxes.push_back(box);
+        break;
+      }
+      default:
+        break;  // meshes carry no parameters we use
+    }
+  }
+  for (const Sphere& s : spheres) {
+    bool cap = false;
+    for (const LinkCapsule& c : out.capsules) {
+      cap |= std::abs(c.radius_m - s.r) < 1e-12 && ((c.from_m - s.c).norm() < 1e-9 || (c.to_m - s.c).norm() < 1e-9);
+    }
+    if (!cap) out.capsules.push_back({s.c, s.c, s.r});
+  }
+}
+
+/// bioaware/Tendon and bioaware/Synergy transmissions (docs/kinematics.md, "URDF").
+void readTransmissions(const TiXmlElement* robot, KinematicTree& tree, const std::string& source) {
+  std::map<std::string, int> link_of_joint;
+  for (std::size_t i = 1; i < tree.links.size(); ++i) link_of_joint[tree.links[i].joint.name] = static_cast<int>(i);
+  for (const TiXmlElement* t = robot->FirstChildElement("transmission"); t; t = t->NextSiblingElement("transmission")) {
+    const TiXmlElement* type_el = t->FirstChildElement("type");
+    const std::string type = type_el && type_el->GetText() ? type_el->GetText() : "";
+    const std::string name = attr(t, "name");
+    const std::string at = source + ": transmission '" + name + "'";
+    if (type != "bioaware/Tendon" && type != "bioaware/Synergy") continue;  // ROS transmissions: not kinematics
+    if (type == "bioaware/Tendon") {
+      FixedTendon tendon;
+      tendon.name = name;
+      for (const TiXmlElement* j = t->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+        const std::string jn = attr(j, "name");
+        const auto it = link_of_joint.find(jn);
+        if (it == link_of_joint.end()) throw InputError(at, "unknown joint '" + jn + "'");
+        const TiXmlElement* c = j->FirstChildElement("bioaware:coefficient_m_per_rad");
+        if (!c || !c->GetText()) throw InputError(at + " joint '" + jn + "'", "needs <bioaware:coefficient_m_per_rad>");
+        char* end = nullptr;
+        const double v = std::strtod(c->GetText(), &end);
+        if (*end != '\0' || !std::isfinite(v)) throw InputError(at + " joint '" + jn + "'", "coefficient must be a number, got '" + std::string(c->GetText()) + "'");
+        tendon.links.push_back(it->second);
+        tendon.coefficients.push_back(v);
+      }
+      tree.tendons.push_back(tendon);
+      continue;
+    }
+    // bioaware/Synergy: one <bioaware:row> per independent joint, q = S σ.
+    std::map<int, Eigen::VectorXd> rows;
+    int cols = -1;
+    for (const TiXmlElement* j = t->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const std::string jn = attr(j, "name");
+      const auto it = link_of_joint.find(jn);
+      if (it == link_of_joint.end()) throw InputError(at, "unknown joint '" + jn + "'");
+      const TreeJoint& tj = tree.links[static_cast<std::size_t>(it->second)].joint;
+      if (tj.coordinate < 0 || tj.isMimic()) throw InputError(at + " joint '" + jn + "'", "a synergy row belongs to an independent joint");
+      const TiXmlElement* r = j->FirstChildElement("bioaware:row");
+      if (!r || !r->GetText()) throw InputError(at + " joint '" + jn + "'", "needs <bioaware:row>");
+      std::istringstream in(r->GetText());
+      in.imbue(std::locale::classic());
+      std::vector<double> v;
+      double x;
+      while (in >> x) v.push_back(x);
+      if (!in.eof() || v.empty()) throw InputError(at + " joint '" + jn + "' <bioaware:row>", "expected numbers, got '" + std::string(r->GetText()) + "'");
+      if (cols >= 0 && static_cast<int>(v.size()) != cols) {
+        throw InputError(at + " joint '" + jn + "' <bioaware:row>", "expected " + std::to_string(cols) + " numbers, got " + std::to_string(v.size()));
+      }
+      cols = static_cast<int>(v.size());
+      rows[tj.coordinate] = Eigen::Map<Eigen::VectorXd>(v.data(), cols);
+    }
+    if (static_cast<int>(rows.size()) != tree.nq) {
+      for (int c = 0; c < tree.nq; ++c) {
+        if (!rows.count(c)) throw InputError(at, "no row for independent joint '" + tree.jointNames()[static_cast<std::size_t>(c)] + "'");
+      }
+    }
+    tree.S.resize(tree.nq, cols);
+    for (const auto& [c, row] : rows) tree.S.row(c) = row.transpose();
+  }
+}
+
+/// Links depth first from the root (parents before children), with their joints.
+void addSubtree(const urdf::ModelInterface& model, const urdf::Link& link, int parent, KinematicTree& tree,
+                const TiXmlElement* robot) {
+  TreeLink out;
+  out.name = link.name;
+  out.parent = parent;
+  if (link.parent_joint) {
+    const urdf::Joint& j = *link.parent_joint;
+    TreeJoint& tj = out.joint;
+    tj.name = j.name;
+    tj.X_PJ = pose(j.parent_to_joint_origin_transform);
+    tj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE: tj.type = JointType::kRevolute; break;
+      case urdf::Joint::CONTINUOUS: tj.type = JointType::kRevolute; break;
+      case urdf::Joint::PRISMATIC: tj.type = JointType::kPrismatic; break;
+      default: tj.type = JointType::kFixed; break;
+    }
+    if (j.limits && j.type != urdf::Joint::CONTINUOUS && tj.isMoving()) {
+      tj.limited = true;
+      tj.lower = j.limits->lower;
+      tj.upper = j.limits->upper;
+    }
+    if (j.mimic) {
+      tj.mimic_of = j.mimic->joint_name;
+      tj.multiplier = j.mimic->multiplier;
+      tj.offset = j.mimic->offset;
+    }
+    if (j.dynamics) tj.damping = j.dynamics->damping;
+    for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+      if (attr(e, "name") != j.name) continue;
+      if (const TiXmlElement* s = e->FirstChildElement("bioaware:stiffness")) {
+        char* end = nullptr;
+        const std::string text = attr(s, "value");
+        tj.stiffness = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0') throw InputError("joint '" + j.name + "' <bioaware:stiffness value>", "expected a number, got '" + text + "'");
+      }
+    }
+  }
+  if (link.inertial) {
+    const urdf::Inertial& in = *link.inertial;
+    const Eigen::Isometry3d X = pose(in.origin);
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    out.inertia.mass_kg = in.mass;
+    out.inertia.com_m = X.translation();
+    out.inertia.inertia_kg_m2 = X.linear() * I * X.linear().transpose();
+  }
+  readShapes(link, out);
+  tree.links.push_back(out);
+  const int me = static_cast<int>(tree.links.size()) - 1;
+  // Children in the order of their joints in the file (urdfdom keeps joints sorted by name),
+  // so the coordinates follow the file.
+  std::vector<std::pair<int, const urdf::Link*>> children;
+  for (const auto& child : link.child_links) {
+    int order = 0;
+    for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint"), ++order) {
+      if (attr(e, "name") == child->parent_joint->name) break;
+    }
+    children.emplace_back(order, child.get());
+  }
+  std::sort(children.begin(), children.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [order, child] : children) addSubtree(model, *child, me, tree, robot);
+}
+
+}  // namespace
+
+KinematicTree parseUrdf(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    throw InputError(source, std::string("not valid XML: ") + doc.ErrorDesc() + " at line " + std::to_string(doc.ErrorRow()));
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw InputError(source, "no <robot> element: not a URDF");
+  checkStructure(robot, source);
+
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    // console_bridge's handler is process-wide: one parse at a time.
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    CollectErrors errors;
+    console_bridge::useOutputHandler(&errors);
+    model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    if (!model) throw InputError(source, "urdfdom refused the file: " + (errors.first.empty() ? "no reason given" : errors.first));
+  }
+  KinematicTree tree;
+  tree.name = model->getName();
+  addSubtree(*model, *model->getRoot(), -1, tree, robot);
+  finalizeTree(tree, source);
+  readTransmissions(robot, tree, source);
+  finalizeTree(tree, source);
+  return tree;
+}
+
+KinematicTree loadUrdf(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseUrdf(text.str(), path);
+}
+
+std::string writeUrdf(const KinematicTree& tree) {
+  using xml::escape;
+  using xml::num;
+  using xml::vec;
+  std::ostringstream o;
+  const auto origin = [](const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+    return "<origin xyz=\"" + vec(p) + "\" rpy=\"" + vec(xml::rpy(R)) + "\"/>";
+  };
+  o << "<?xml version=\"1.0\"?>\n";
+  o << "<!-- " << escape(tree.name) << ": written by bioaware (docs/kinematics.md). -->\n";
+  o << "<robot name=\"" << escape(tree.name) << "\" xmlns:bioaware=\"urn:bioaware:urdf:1\">\n";
+  for (const TreeLink& l : tree.links) {
+    o << "  <link name=\"" << escape(l.name) << "\">\n";
+    if (l.inertia.mass_kg > 0) {
+      const Eigen::Matrix3d& I = l.inertia.inertia_kg_m2;
+      o << "    <inertial>" << origin(l.inertia.com_m, Eigen::Matrix3d::Identity()) << "<mass value=\"" << num(l.inertia.mass_kg)
+        << "\"/><inertia ixx=\"" << num(I(0, 0)) << "\" ixy=\"" << num(I(0, 1)) << "\" ixz=\"" << num(I(0, 2)) << "\" iyy=\""
+        << num(I(1, 1)) << "\" iyz=\"" << num(I(1, 2)) << "\" izz=\"" << num(I(2, 2)) << "\"/></inertial>\n";
+    }
+    for (const char* kind : {"visual", "collision"}) {
+      for (const LinkCapsule& c : l.capsules) {
+        const Eigen::Vector3d d = c.to_m - c.from_m;
+        const double len = d.norm();
+        if (len > 1e-12) {
+          // The cylinder's z along the segment.
+          const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / len).toRotationMatrix();
+          o << "    <" << kind << ">" << origin(0.5 * (c.from_m + c.to_m), R) << "<geometry><cylinder radius=\"" << num(c.radius_m)
+            << "\" length=\"" << num(len) << "\"/></geometry></" << kind << ">\n";
+        }
+        // The caps (one sphere for a zero-length capsule).
+        for (int end = 0; end < (len > 1e-12 ? 2 : 1); ++end) {
+          o << "    <" << kind << ">" << origin(end ? c.to_m : c.from_m, Eigen::Matrix3d::Identity())
+            << "<geometry><sphere radius=\"" << num(c.radius_m) << "\"/></geometry></" << kind << ">\n";
+        }
+      }
+      for (const LinkBox& b : l.boxes) {
+        o << "    <" << kind << ">" << origin(b.center_m, b.R) << "<geometry><box size=\"" << vec(2 * b.half_size_m)
+          << "\"/></geometry></" << kind << ">\n";
+      }
+    }
+    o << "  </link>\n";
+  }
+  for (std::size_t i = 1; i < tree.links.size(); ++i) {
+    const TreeLink& l = tree.links[i];
+    const TreeJoint& j = l.joint;
+    const char* type = j.type == JointType::kFixed ? "fixed"
+                       : j.type == JointType::kPrismatic ? "prismatic"
+                       : (j.limited ? "revolute" : "continuous");
+    o << "  <joint name=\"" << escape(j.name) << "\" type=\"" << type << "\">\n";
+    o << "    <parent link=\"" << escape(tree.links[static_cast<std::size_t>(l.parent)].name) << "\"/><child link=\""
+      << escape(l.name) << "\"/>\n";
+    o << "    " << origin(j.X_PJ.translation(), j.X_PJ.linear()) << "\n";
+    if (j.isMoving()) {
+      o << "    <axis xyz=\"" << vec(j.axis) << "\"/>\n";
+      if (j.limited) {
+        o << "    <limit lower=\"" << num(j.lower) << "\" upper=\"" << num(j.upper) << "\" effort=\"0\" velocity=\"0\"/>\n";
+      } else if (j.type == JointType::kPrismatic) {
+        o << "    <limit lower=\"-1e300\" upper=\"1e300\" effort=\"0\" velocity=\"0\"/>\n";
+      }
+      if (j.isMimic()) {
+        o << "    <mimic joint=\"" << escape(j.mimic_of) << "\" multiplier=\"" << num(j.multiplier) << "\" offset=\""
+          << num(j.offset) << "\"/>\n";
+      }
+      if (j.damping > 0) o << "    <dynamics damping=\"" << num(j.damping) << "\"/>\n";
+      if (j.stiffness > 0) o << "    <bioaware:stiffness value=\"" << num(j.stiffness) << "\"/>\n";
+    }
+    o << "  </joint>\n";
+  }
+  for (const FixedTendon& t : tree.tendons) {
+    o << "  <transmission name=\"" << escape(t.name) << "\">\n    <type>bioaware/Tendon</type>\n";
+    for (std::size_t k = 0; k < t.links.size(); ++k) {
+      o << "    <joint name=\"" << escape(tree.links[static_cast<std::size_t>(t.links[k])].joint.name)
+        << "\"><bioaware:coefficient_m_per_rad>" << num(t.coefficients[k]) << "</bioaware:coefficient_m_per_rad></joint>\n";
+    }
+    o << "  </transmission>\n";
+  }
+  if (tree.S.size() != 0) {
+    o << "  <transmission name=\"synergy\">\n    <type>bioaware/Synergy</type>\n";
+    const auto names = tree.jointNames();
+    for (int c = 0; c < tree.nq; ++c) {
+      o << "    <joint name=\"" << escape(names[static_cast<std::size_t>(c)]) << "\"><bioaware:row>";
+      for (int k = 0; k < tree.S.cols(); ++k) o << (k ? " " : "") << num(tree.S(c, k));
+      o << "</bioaware:row></joint>\n";
+    }
+    o << "  </transmission>\n";
+  }
+  o << "</robot>\n";
+  return o.str();
+}
+
+}  // namespace bioaware::kinematics

@@ -1,0 +1,151 @@
+// URDF: hand-written files with mimic joints, branches and odd axes against FK derived by hand;
+// the refusals, each naming its element; YAML → URDF → import giving the same FK (1e-12).
+#include "bioaware/kinematics/urdf.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "tree_fixture.hpp"
+
+using namespace bioaware;
+using namespace bioaware::kinematics;
+using bioaware::test::matricesNear;
+
+namespace {
+
+// base → arm (revolute z, 0.1 up) → slider (prismatic along (1,1,0)/√2, origin 0.2 along x,
+// turned 90° about z); arm → branch (revolute y, mimic 2·shoulder + 0.1, turned 90° about x)
+// → tip (fixed 0.05 along z); arm → spin (continuous about (0,0,−2)).
+const char* kTwig = R"(<?xml version="1.0"?>
+<robot name="twig">
+  <link name="base"/><link name="arm"/><link name="slider"/><link name="branch"/><link name="tip"/><link name="spin"/>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="arm"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/>
+  </joint>
+  <joint name="slide" type="prismatic">
+    <parent link="arm"/><child link="slider"/>
+    <origin xyz="0.2 0 0" rpy="0 0 1.5707963267948966"/><axis xyz="1 1 0"/>
+    <limit lower="0" upper="0.1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="elbow" type="revolute">
+    <parent link="arm"/><child link="branch"/>
+    <origin xyz="0 0.05 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-7" upper="7" effort="1" velocity="1"/>
+    <mimic joint="shoulder" multiplier="2" offset="0.1"/>
+  </joint>
+  <joint name="tip_joint" type="fixed">
+    <parent link="branch"/><child link="tip"/><origin xyz="0 0 0.05"/>
+  </joint>
+  <joint name="wrist" type="continuous">
+    <parent link="arm"/><child link="spin"/><origin xyz="0 0 0.02"/><axis xyz="0 0 -2"/>
+  </joint>
+</robot>)";
+
+std::string twigWith(const std::string& from, const std::string& to) {
+  std::string s = kTwig;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(Urdf, HandWrittenTreeMatchesFkDerivedByHand) {
+  const KinematicTree t = parseUrdf(kTwig, "twig.urdf");
+  ASSERT_EQ(t.nq, 3);
+  EXPECT_EQ(t.jointNames(), (std::vector<std::string>{"shoulder", "slide", "wrist"}));
+  const Eigen::MatrixX2d L = t.coordinateLimits();
+  EXPECT_EQ(L(0, 0), -3);
+  EXPECT_EQ(L(1, 1), 0.1);
+  EXPECT_TRUE(std::isinf(L(2, 1)));  // continuous
+  TreeData d(t);
+  for (const double qs : {0.0, 0.3, -1.2, 2.5}) {
+    for (const double qp : {0.0, 0.07}) {
+      const double qw = 0.8;
+      treeForwardKinematics(t, d, Eigen::Vector3d(qs, qp, qw));
+      const double s = std::sin(qs), c = std::cos(qs), qe = 2 * qs + 0.1;
+      // slider: p_J = (0.2 c, 0.2 s, 0.1), its axis Rz(qs + π/2)(1,1,0)/√2 = (−s − c, c − s, 0)/√2.
+      const Eigen::Vector3d slider(0.2 * c + qp * (-s - c) / std::sqrt(2.0), 0.2 * s + qp * (c - s) / std::sqrt(2.0), 0.1);
+      EXPECT_TRUE(matricesNear(d.X[static_cast<std::size_t>(t.linkIndex("slider"))].p, slider, 1e-15));
+      // tip: the branch at (−0.05 s, 0.05 c, 0.1); Rz(qs) Rx(π/2) Ry(qe) (0, 0, 0.05) = (0.05 sin(qe+qs), −0.05 cos(qe+qs), 0).
+      const Eigen::Vector3d tip(-0.05 * s + 0.05 * std::sin(qe + qs), 0.05 * c - 0.05 * std::cos(qe + qs), 0.1);
+      EXPECT_TRUE(matricesNear(d.X[static_cast<std::size_t>(t.linkIndex("tip"))].p, tip, 1e-15));
+      // spin: about −z by qw: Rz(qs − qw).
+      EXPECT_TRUE(matricesNear(d.X[static_cast<std::size_t>(t.linkIndex("spin"))].R,
+                               Eigen::AngleAxisd(qs - qw, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-15));
+    }
+  }
+}
+
+TEST(Urdf, RefusalsNameTheElement) {
+  using test::expectInputError;
+  expectInputError([] { parseUrdf(twigWith(R"(<parent link="arm"/><child link="slider"/>)", R"(<parent link="arn"/><child link="slider"/>)"), "x.urdf"); },
+                   "joint 'slide' <parent>", "unknown parent link 'arn'");
+  expectInputError([] { parseUrdf(twigWith(R"(<axis xyz="1 1 0"/>)", R"(<axis xyz="0 0 0"/>)"), "x.urdf"); },
+                   "joint 'slide' <axis xyz>", "zero axis");
+  expectInputError([] { parseUrdf(twigWith(R"(<limit lower="-3" upper="3" effort="1" velocity="1"/>)", ""), "x.urdf"); },
+                   "joint 'shoulder'", "needs <limit");
+  expectInputError([] { parseUrdf(twigWith(R"(<mimic joint="shoulder")", R"(<mimic joint="knee")"), "x.urdf"); },
+                   "joint 'elbow' mimic", "unknown master joint 'knee'");
+  expectInputError([] { parseUrdf(twigWith(R"(type="continuous")", R"(type="floating")"), "x.urdf"); },
+                   "joint 'wrist'", "'floating' is not supported");
+  expectInputError([] { parseUrdf(twigWith(R"(<child link="spin"/>)", R"(<child link="tip"/>)"), "x.urdf"); },
+                   "joint 'wrist'", "link 'tip' already has parent 'branch'");
+  // A loop: arm → branch → tip → arm.
+  expectInputError([] { parseUrdf(twigWith(R"(<parent link="base"/><child link="arm"/>)", R"(<parent link="tip"/><child link="arm"/>)"), "x.urdf"); },
+                   "x.urdf: joint '", "closes a cycle");
+  expectInputError([] { parseUrdf("<robot name='r'><link name='a'/><link name='b'/></robot>", "x.urdf"); }, "<robot>",
+                   "expected one root link, got 2");
+  expectInputError([] { parseUrdf("<robot><link", "x.urdf"); }, "x.urdf", "not valid XML");
+  expectInputError([] { parseUrdf("<mujoco/>", "x.urdf"); }, "x.urdf", "no <robot>");
+  expectInputError([] { loadUrdf("/nonexistent/hand.urdf"); }, "/nonexistent/hand.urdf", "cannot read");
+}
+
+TEST(Urdf, YamlHandsRoundTripWithIdenticalFk) {
+  std::mt19937 rng(11);
+  for (const std::string stem : {"the_first_hand", "pisa_iit_softhand"}) {
+    const KinematicTree& a = test::yamlHand(stem).tree;
+    const KinematicTree b = parseUrdf(writeUrdf(a), stem + ".urdf");
+    ASSERT_EQ(b.nq, a.nq);
+    EXPECT_EQ(b.jointNames(), a.jointNames());
+    EXPECT_TRUE(matricesNear(b.coordinateLimits(), a.coordinateLimits(), 0));
+    for (int trial = 0; trial < 100; ++trial) {
+      EXPECT_LE(test::linkPoseDifference(a, b, test::randomCoordinates(a, rng)), 1e-12) << stem;
+    }
+    for (std::size_t i = 0; i < a.links.size(); ++i) {
+      const TreeLink& la = a.links[i];
+      const TreeLink& lb = b.links[static_cast<std::size_t>(b.linkIndex(la.name))];
+      EXPECT_EQ(lb.joint.mimic_of, la.joint.mimic_of);
+      EXPECT_DOUBLE_EQ(lb.joint.multiplier, la.joint.multiplier);
+      EXPECT_NEAR(lb.inertia.mass_kg, la.inertia.mass_kg, 1e-15);
+      EXPECT_TRUE(matricesNear(lb.inertia.inertia_kg_m2, la.inertia.inertia_kg_m2, 1e-15));
+      EXPECT_EQ(lb.capsules.size(), la.capsules.size()) << la.name;
+      EXPECT_EQ(lb.boxes.size(), la.boxes.size()) << la.name;
+    }
+  }
+}
+
+TEST(Urdf, TendonsStiffnessAndSynergiesSurviveTheRoundTrip) {
+  // A hand whose coupling is no mimic (index q1 follows two DoFs): the tree carries S.
+  HandModel hand = *test::yamlHand("the_first_hand").dh;
+  Finger& index = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("index"))];
+  index.S(0, 1) = 0.1;
+  KinematicTree a = treeFromHand(hand);
+  ASSERT_EQ(a.nq, hand.nq);
+  ASSERT_EQ(a.S.cols(), hand.nu);
+  a.links[3].joint.stiffness = 0.25;
+  a.links[3].joint.damping = 0.01;
+  a.tendons.push_back({"flexor", {2, 3}, {0.006, -0.007}});
+  finalizeTree(a, "edited");
+  const KinematicTree b = parseUrdf(writeUrdf(a), "edited.urdf");
+  EXPECT_TRUE(matricesNear(b.S, a.S, 0));
+  ASSERT_EQ(b.tendons.size(), 1u);
+  EXPECT_EQ(b.tendons[0].name, "flexor");
+  EXPECT_TRUE(matricesNear(b.tendonMatrixRow(b.tendons[0]), a.tendonMatrixRow(a.tendons[0]), 0));
+  EXPECT_EQ(b.links[3].joint.stiffness, 0.25);
+  EXPECT_EQ(b.links[3].joint.damping, 0.01);
+}

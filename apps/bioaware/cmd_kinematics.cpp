@@ -1,12 +1,19 @@
-// `bioaware kinematics describe|fk|ik|tendon`: THE First Hand's model, forward and inverse
-// kinematics and tendon maps on the command line (contract in docs/kinematics.md).
+// `bioaware kinematics describe|fk|ik|tendon|export`: hand models (YAML DH hands, URDF, MJCF),
+// forward and inverse kinematics, tendon maps and export (contract in docs/kinematics.md).
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "args.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/grasp/softhand_tree.hpp"
 #include "bioaware/kinematics/forward_kinematics.hpp"
 #include "bioaware/kinematics/inverse_kinematics.hpp"
+#include "bioaware/kinematics/mjcf.hpp"
 #include "bioaware/kinematics/tendons.hpp"
+#include "bioaware/kinematics/tree_ik.hpp"
+#include "bioaware/kinematics/tree_json.hpp"
+#include "bioaware/kinematics/urdf.hpp"
 #include "commands.hpp"
 
 namespace bioaware::cli {
@@ -44,17 +51,96 @@ Json forward(const HandModel& model, const Eigen::VectorXd& q) {
   return {{"fingertips", tips}, {"jacobians", jacobians}};
 }
 
+/// The DH joints' names in the order of `--joints` for a YAML hand: `<finger>_j<i>`.
+std::vector<std::string> dhJointNames(const HandModel& model) {
+  std::vector<std::string> names;
+  for (const Finger& f : model.fingers) {
+    for (int i = 1; i <= f.joints(); ++i) names.push_back(f.name + "_j" + std::to_string(i));
+  }
+  return names;
+}
+
+Json treePoses(const KinematicTree& tree, const Eigen::VectorXd& q) {
+  TreeData data(tree);
+  treeForwardKinematicsChecked(tree, data, q, "--joints");
+  return linkPosesJson(tree, data);
+}
+
 struct KinematicsArgs {
   std::string model = "the_first_hand";
   bool json = false;
-  std::string q, joints, servo, finger, target, start, method = "dls";
+  std::string q, joints, servo, finger, link, point, target, start, method = "dls";
   double tolerance_m = 1e-6;
   int max_iterations = 200;
   bool history = false;
+  std::string format, out;
 };
 
+HandFile loadModel(const KinematicsArgs& a) { return grasp::loadHandWithActuation(modelFile(a.model, "--model")); }
+
+/// The file at `path` replaced by `text` only once it is fully written (a temporary beside it,
+/// then a rename), so that a failed export leaves the previous file whole.
+void writeReplacing(const std::string& path, const std::string& text, const std::string& field) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.empty() || fs::is_directory(target)) throw InputError(field, "is a directory or empty: '" + path + "'");
+  const fs::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InputError(field, "cannot write '" + path + "'");
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw InputError(field, "cannot write '" + path + "'");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(field, "cannot write '" + path + "'");
+  }
+}
+
+Json treeIk(const HandFile& h, const KinematicsArgs& a) {
+  const KinematicTree& tree = h.tree;
+  std::string link_name = a.link;
+  if (link_name.empty()) {
+    if (a.finger.empty()) throw InputError("--link", "give --link NAME (or --finger F for the link F_tip)");
+    link_name = a.finger + "_tip";
+  }
+  const int link = tree.linkIndex(link_name, a.link.empty() ? "--finger" : "--link");
+  if (a.method != "dls") throw InputError("--method", "a kinematic tree is solved by damped least squares ('dls'), got '" + a.method + "'");
+  IkOptions o;
+  if (!(a.tolerance_m > 0)) throw InputError("--tolerance-m", "must be positive, got " + showValue(a.tolerance_m));
+  if (a.max_iterations < 1) throw InputError("--max-iterations", "must be at least 1, got " + std::to_string(a.max_iterations));
+  o.tolerance_m = a.tolerance_m;
+  o.max_iterations = a.max_iterations;
+  o.record_history = a.history;
+  const Eigen::Vector3d target = parseNumberList(a.target, "--target", 3);
+  const Eigen::Vector3d point = a.point.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(parseNumberList(a.point, "--point", 3));
+  const Eigen::MatrixX2d L = tree.coordinateLimits();
+  const Eigen::VectorXd start = a.start.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(tree.nq).cwiseMax(L.col(0)).cwiseMin(L.col(1)))
+                                                : parseNumberList(a.start, "--start", tree.nq);
+  TreeData data(tree);
+  const TreeIkResult r = solveTreeIk(tree, data, link, point, target, start, o);
+  Json out{{"status", toString(r.status)},
+           {"q", toJson(r.q)},
+           {"residual_m", r.residual_m},
+           {"iterations", r.iterations},
+           {"link", link_name},
+           {"method", "dls"},
+           {"position_m", toJson(r.position_m)},
+           {"starts", r.starts},
+           {"joint_names", tree.jointNames()}};
+  if (a.history) out["error_history_m"] = r.error_history_m;
+  return out;
+}
+
 void addModelAndJson(CLI::App* cmd, KinematicsArgs& a) {
-  cmd->add_option("--model", a.model, "Hand model: a YAML file or a model name")->capture_default_str();
+  cmd->add_option("--model", a.model, "Hand model: a YAML, URDF or MJCF file, or a model name")->capture_default_str();
   cmd->add_flag("--json", a.json, "Print one JSON object on stdout");
 }
 
@@ -65,26 +151,54 @@ void addKinematics(CLI::App& app) {
   auto* kin = app.add_subcommand("kinematics", "THE First Hand: model, FK, IK, tendons (thesis ch. 1)");
   kin->require_subcommand(1);
 
-  auto* describe_cmd = kin->add_subcommand("describe", "The model's fingers: base, DH rows, limits, synergy");
+  auto* describe_cmd = kin->add_subcommand("describe", "The model: fingers (YAML: base, DH rows, limits, synergy) or links and joints (URDF, MJCF)");
   addModelAndJson(describe_cmd, *a);
-  describe_cmd->callback([a] { emit(describe(loadHandModel(modelFile(a->model, "--model"))), a->json); });
-
-  auto* fk = kin->add_subcommand("fk", "Fingertip poses (palm frame) and Jacobians J·S (6 × dof)");
-  addModelAndJson(fk, *a);
-  auto* fk_q = fk->add_option("--q", a->q, "Actuated DoF, comma-separated, fingers in describe order (rad)");
-  auto* fk_joints = fk->add_option("--joints", a->joints, "All joint angles instead of --q (rad)");
-  fk_q->excludes(fk_joints);
-  fk->callback([a] {
-    const HandModel model = loadHandModel(modelFile(a->model, "--model"));
-    if (a->q.empty() && a->joints.empty()) throw InputError("--q", "give --q (actuated DoF) or --joints");
-    const Eigen::VectorXd q = a->joints.empty() ? model.jointsFromDofs(parseNumberList(a->q, "--q", model.nu))
-                                                : parseNumberList(a->joints, "--joints", model.nq);
-    emit(forward(model, q), a->json);
+  describe_cmd->callback([a] {
+    const HandFile h = loadModel(*a);
+    Json out;
+    if (h.dh) {
+      out = describe(*h.dh);
+      out["joint_names"] = dhJointNames(*h.dh);
+    } else {
+      out = treeDescriptionJson(h.tree);
+    }
+    out["format"] = toString(h.format);
+    if (h.dh) out["tree"] = treeDescriptionJson(h.tree);
+    emit(out, a->json);
   });
 
-  auto* ik = kin->add_subcommand("ik", "Fingertip position → the finger's actuated DoF (CLIK)");
+  auto* fk = kin->add_subcommand("fk", "Link poses (root frame); YAML hands also fingertips and Jacobians J·S (6 × dof)");
+  addModelAndJson(fk, *a);
+  auto* fk_q = fk->add_option("--q", a->q, "Actuated DoF (YAML) or synergy inputs (URDF/MJCF), comma-separated (rad, m)");
+  auto* fk_joints = fk->add_option("--joints", a->joints, "Joint values instead of --q: YAML all DH joints, URDF/MJCF the joint_names of describe");
+  fk_q->excludes(fk_joints);
+  fk->callback([a] {
+    const HandFile h = loadModel(*a);
+    if (a->q.empty() && a->joints.empty()) throw InputError("--q", "give --q (actuated DoF) or --joints");
+    if (h.dh) {
+      const HandModel& model = *h.dh;
+      const Eigen::VectorXd q = a->joints.empty() ? model.jointsFromDofs(parseNumberList(a->q, "--q", model.nu))
+                                                  : parseNumberList(a->joints, "--joints", model.nq);
+      Json out = forward(model, q);
+      out["links"] = treePoses(h.tree, treeCoordinatesFromHandJoints(model, h.tree, q));
+      emit(out, a->json);
+      return;
+    }
+    const KinematicTree& tree = h.tree;
+    const Eigen::VectorXd q = a->joints.empty() ? tree.jointsFromInputs(parseNumberList(a->q, "--q", tree.inputs()))
+                                                : parseNumberList(a->joints, "--joints", tree.nq);
+    TreeData data(tree);
+    treeForwardKinematicsChecked(tree, data, q, "--joints");
+    emit({{"links", linkPosesJson(tree, data)}, {"joint_names", tree.jointNames()}, {"q_joints", toJson(q)},
+          {"joints", jointValuesJson(tree, data)}},
+         a->json);
+  });
+
+  auto* ik = kin->add_subcommand("ik", "Fingertip (or any link's point) position → the finger's actuated DoF (CLIK)");
   addModelAndJson(ik, *a);
-  ik->add_option("--finger", a->finger, "Finger name")->required();
+  ik->add_option("--finger", a->finger, "Finger name (URDF/MJCF: the link <finger>_tip)");
+  ik->add_option("--link", a->link, "A link of the tree instead of a finger (solved on the tree)");
+  ik->add_option("--point", a->point, "x,y,z of the point in the link's frame (m; default its origin)");
   ik->add_option("--target", a->target, "x,y,z in the palm frame (m)")->required();
   ik->add_option("--method", a->method, "pinv | dls | fictitious | synergy")->capture_default_str();
   ik->add_option("--start", a->start, "Start DoF, comma-separated (default: rest pose, clamped to limits)");
@@ -92,7 +206,13 @@ void addKinematics(CLI::App& app) {
   ik->add_option("--max-iterations", a->max_iterations, "Iterations per start")->capture_default_str();
   ik->add_flag("--history", a->history, "Include the error of every iteration");
   ik->callback([a] {
-    const HandModel model = loadHandModel(modelFile(a->model, "--model"));
+    const HandFile h = loadModel(*a);
+    if (!h.dh || !a->link.empty() || !a->point.empty()) {
+      emit(treeIk(h, *a), a->json);
+      return;
+    }
+    if (a->finger.empty()) throw InputError("--finger", "give --finger NAME (or --link NAME)");
+    const HandModel& model = *h.dh;
     const Finger& f = model.fingers[static_cast<std::size_t>(model.fingerIndex(a->finger))];
     IkOptions o;
     o.method = parseIkMethod(a->method);
@@ -124,7 +244,9 @@ void addKinematics(CLI::App& app) {
   auto* t_servo = tendon->add_option("--servo", a->servo, "Servo angles, comma-separated (rad)");
   t_q->excludes(t_servo);
   tendon->callback([a] {
-    const HandModel model = loadHandModel(modelFile(a->model, "--model"));
+    const HandFile h = loadModel(*a);
+    if (!h.dh) throw InputError("--model", std::string("tendon maps need a YAML hand with tendons and a servo, got a ") + toString(h.format) + " model");
+    const HandModel& model = *h.dh;
     if (!a->q.empty()) {
       const Eigen::VectorXd sigma = parseNumberList(a->q, "--q", model.nu);
       const Eigen::VectorXd servo = servoAnglesFromDofs(model, sigma);
@@ -136,6 +258,35 @@ void addKinematics(CLI::App& app) {
     } else {
       throw InputError("--q", "give --q (actuated DoF) or --servo (servo angles)");
     }
+  });
+
+  auto* exp = kin->add_subcommand("export", "The model as URDF or MJCF (any model, the YAML hands included)");
+  addModelAndJson(exp, *a);
+  exp->add_option("--format", a->format, "urdf | mjcf")->required();
+  exp->add_option("--out", a->out, "File to write")->required();
+  exp->callback([a] {
+    if (a->format != "urdf" && a->format != "mjcf") throw InputError("--format", "expected 'urdf' or 'mjcf', got '" + a->format + "'");
+    const HandFile h = loadModel(*a);
+    const KinematicTree& tree = h.tree;
+    const std::string text = a->format == "urdf" ? writeUrdf(tree) : writeMjcf(tree);
+    writeReplacing(a->out, text, "--out");
+    int moving = 0, mimic = 0;
+    for (const TreeLink& l : tree.links) {
+      moving += l.joint.isMoving() && l.parent >= 0;
+      mimic += l.joint.isMimic();
+    }
+    Json tendons = Json::array();
+    for (const FixedTendon& t : tree.tendons) tendons.push_back(t.name);
+    emit({{"format", a->format},
+          {"out", a->out},
+          {"model", tree.name},
+          {"links", tree.links.size()},
+          {"moving_joints", moving},
+          {"mimic_joints", mimic},
+          {"joint_names", tree.jointNames()},
+          {"tendons", tendons},
+          {"bytes", text.size()}},
+         a->json);
   });
 }
 

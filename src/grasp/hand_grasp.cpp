@@ -3,6 +3,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/kinematics/forward_kinematics.hpp"
+#include "bioaware/kinematics/tree_kinematics.hpp"
 
 namespace bioaware::grasp {
 
@@ -122,6 +123,79 @@ Eigen::MatrixXd preloadOmega(const kin::HandModel& model, const HandGrasp& g, co
     qp(k) = q(k) + h;
     qm(k) = q(k) - h;
     Omega.col(k) = (contactJacobians(model, g, qp).transpose() * Hf - contactJacobians(model, g, qm).transpose() * Hf) / (2 * h);
+    qp(k) = qm(k) = q(k);
+  }
+  return Omega;
+}
+
+TreeGrasp buildTreeGrasp(const kin::KinematicTree& tree, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const std::vector<LinkContactSpec>& specs, const std::optional<Eigen::Vector3d>& center,
+                         const std::string& field) {
+  kin::TreeData data(tree);
+  kin::treeForwardKinematicsChecked(tree, data, q, "q_joints_rad");
+  if (specs.empty()) throw InputError(field, "at least one contact is needed");
+  TreeGrasp g;
+  std::vector<bool> moving(static_cast<std::size_t>(tree.nq), false);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const LinkContactSpec& s = specs[i];
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const int link = tree.linkIndex(s.link, at + ".link");
+    const Eigen::Vector3d p_L = s.point_m ? *s.point_m : Eigen::Vector3d::Zero();
+    Contact c;
+    c.type = s.type;
+    c.p_PC = kin::treePoint(data, link, p_L);
+    g.contacts.push_back(c);
+    g.link.push_back(link);
+    g.p_link.push_back(p_L);
+    for (int l = link; l > 0; l = tree.links[static_cast<std::size_t>(l)].parent) {
+      const int coordinate = tree.links[static_cast<std::size_t>(l)].joint.coordinate;
+      if (coordinate >= 0) moving[static_cast<std::size_t>(coordinate)] = true;
+    }
+  }
+  for (int k = 0; k < tree.nq; ++k) {
+    if (moving[static_cast<std::size_t>(k)]) g.moving_coordinates.push_back(k);
+  }
+  g.object_center = center ? *center : contactCentroid(g.contacts);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const Eigen::Vector3d n = specs[i].normal ? *specs[i].normal : Eigen::Vector3d(g.object_center - g.contacts[i].p_PC);
+    if (!(n.norm() > 1e-12)) {
+      throw InputError(at + ".normal", specs[i].normal ? "must be non-zero" : "the contact point is the object centre; give a normal");
+    }
+    g.contacts[i].normal = n.normalized();
+  }
+  g.G = graspMatrix(g.contacts, g.object_center);
+  g.J_tilde = treeContactJacobians(tree, g, q);
+  g.J = handJacobian(g.contacts, g.J_tilde);
+  return g;
+}
+
+Eigen::MatrixXd treeContactJacobians(const kin::KinematicTree& tree, const TreeGrasp& g, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  kin::TreeData data(tree);
+  kin::treeForwardKinematicsChecked(tree, data, q, "q_joints_rad");
+  Eigen::MatrixXd Jt(6 * static_cast<Eigen::Index>(g.contacts.size()), tree.nq);
+  Eigen::MatrixXd J(6, tree.nq);
+  for (std::size_t i = 0; i < g.contacts.size(); ++i) {
+    kin::treeJacobian(tree, data, g.link[i], g.p_link[i], J);
+    Jt.middleRows(6 * static_cast<Eigen::Index>(i), 6) = J;
+  }
+  return Jt;
+}
+
+Eigen::MatrixXd treePreloadOmega(const kin::KinematicTree& tree, const TreeGrasp& g, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& preload) {
+  const Eigen::MatrixXd H = selectionMatrix(g.contacts);
+  if (preload.size() != H.rows()) {
+    throw InputError("preload_N", "expected " + std::to_string(H.rows()) + " contact force components, got " + std::to_string(preload.size()));
+  }
+  const Eigen::VectorXd Hf = H.transpose() * preload;
+  Eigen::MatrixXd Omega(tree.nq, tree.nq);
+  const double h = 1e-6;
+  Eigen::VectorXd qp = q, qm = q;
+  for (int k = 0; k < tree.nq; ++k) {
+    qp(k) = q(k) + h;
+    qm(k) = q(k) - h;
+    Omega.col(k) = (treeContactJacobians(tree, g, qp).transpose() * Hf - treeContactJacobians(tree, g, qm).transpose() * Hf) / (2 * h);
     qp(k) = qm(k) = q(k);
   }
   return Omega;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 
 #include "bioaware/core/error.hpp"
@@ -12,6 +14,7 @@
 #include "bioaware/grasp/hand_grasp.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
 #include "bioaware/grasp/synergies.hpp"
+#include "bioaware/kinematics/hand_file.hpp"
 #include "bioaware/kinematics/hand_model.hpp"
 
 namespace bioaware::grasp {
@@ -25,10 +28,17 @@ const Json* optionalMember(const Json& j, const std::string& key) {
   return it == j.end() || it->is_null() ? nullptr : &*it;
 }
 
-kin::HandModel loadHand(const Json& request) {
-  const std::string path = json::string(json::member(request, "hand", ""), "hand");
-  return kin::loadHandModel(findModel(path, "hand").string());
-}
+/// What the analyses need of a grasp, from a YAML (DH) hand or a kinematic tree (URDF, MJCF).
+struct RequestGrasp {
+  int nq = 0;                 ///< the hand's joints (YAML: DH joints; trees: independent joints)
+  std::string hand_name;
+  Eigen::VectorXd q;
+  std::vector<Contact> contacts;
+  Eigen::Vector3d object_center = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd G, J;
+  std::vector<int> contact_joints;  ///< joints that move some contact (the optimal grasp's variables)
+  std::function<Eigen::MatrixXd(const Eigen::VectorXd&)> omega;  ///< Ω under a preload (2.4)
+};
 
 /// A stiffness given as a positive number or an n × n matrix.
 Eigen::MatrixXd stiffness(const Json& j, int n, const std::string& field) {
@@ -36,17 +46,26 @@ Eigen::MatrixXd stiffness(const Json& j, int n, const std::string& field) {
   return stiffnessMatrix(json::matrix(j, field, n, n), n, field);
 }
 
-std::vector<ContactSpec> contactSpecs(const Json& request) {
+ContactType contactType(const Json& c, const std::string& at) {
+  return c.contains("type") ? parseContactType(json::string(c["type"], at + ".type"), at + ".type") : ContactType::kHardFinger;
+}
+
+const Json& contactList(const Json& request) {
   const Json& list = json::member(request, "contacts", "");
   if (!list.is_array() || list.empty()) throw InputError("contacts", "expected a non-empty array of contacts");
+  return list;
+}
+
+/// Contacts on a DH hand's fingers: {"finger", "link": 1..n, "point_m" (palm frame), "normal", "type"}.
+std::vector<ContactSpec> contactSpecs(const Json& request) {
+  const Json& list = contactList(request);
   std::vector<ContactSpec> specs;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = "contacts[" + std::to_string(i) + "]";
     const Json& c = list[i];
     ContactSpec s;
     s.finger = json::string(json::member(c, "finger", at), at + ".finger");
-    s.type = c.contains("type") ? parseContactType(json::string(c["type"], at + ".type"), at + ".type")
-                                : ContactType::kHardFinger;
+    s.type = contactType(c, at);
     if (const Json* l = optionalMember(c, "link")) {
       const double v = json::number(*l, at + ".link");
       if (v != std::floor(v)) throw InputError(at + ".link", "must be an integer, got " + showValue(v));
@@ -59,18 +78,70 @@ std::vector<ContactSpec> contactSpecs(const Json& request) {
   return specs;
 }
 
-HandGrasp graspFromRequest(const kin::HandModel& model, const Json& request, Eigen::VectorXd& q) {
-  q = json::vector(json::member(request, "q_joints_rad", ""), "q_joints_rad", model.nq);
-  std::optional<Eigen::Vector3d> center;
-  if (const Json* o = optionalMember(request, "object_center_m")) {
-    center = Eigen::Vector3d(json::vector(*o, "object_center_m", 3));
+/// Contacts on a tree's links: {"link": NAME, "point_m" (in the link's frame), "normal" (root frame), "type"}.
+std::vector<LinkContactSpec> linkContactSpecs(const Json& request) {
+  const Json& list = contactList(request);
+  std::vector<LinkContactSpec> specs;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    const Json& c = list[i];
+    if (c.is_object() && c.contains("finger")) {
+      throw InputError(at + ".finger", "a URDF/MJCF hand takes contacts by link name: {\"link\": NAME, \"point_m\": [x,y,z] in that link's frame}");
+    }
+    LinkContactSpec s;
+    s.link = json::string(json::member(c, "link", at), at + ".link");
+    s.type = contactType(c, at);
+    if (const Json* p = optionalMember(c, "point_m")) s.point_m = Eigen::Vector3d(json::vector(*p, at + ".point_m", 3));
+    if (const Json* n = optionalMember(c, "normal")) s.normal = Eigen::Vector3d(json::vector(*n, at + ".normal", 3));
+    specs.push_back(s);
   }
-  return buildHandGrasp(model, q, contactSpecs(request), center);
+  return specs;
 }
 
-Json contactsJson(const HandGrasp& g) {
+RequestGrasp graspFromRequest(const Json& request) {
+  const std::string path = findModel(json::string(json::member(request, "hand", ""), "hand"), "hand").string();
+  std::optional<Eigen::Vector3d> center;
+  if (const Json* o = optionalMember(request, "object_center_m")) center = Eigen::Vector3d(json::vector(*o, "object_center_m", 3));
+  RequestGrasp r;
+  if (kin::handFormat(path) == kin::HandFormat::kYaml) {
+    auto model = std::make_shared<const kin::HandModel>(kin::loadHandModel(path));
+    r.nq = model->nq;
+    r.hand_name = model->name;
+    r.q = json::vector(json::member(request, "q_joints_rad", ""), "q_joints_rad", model->nq);
+    auto hg = std::make_shared<const HandGrasp>(buildHandGrasp(*model, r.q, contactSpecs(request), center));
+    r.contacts = hg->contacts;
+    r.object_center = hg->object_center;
+    r.G = hg->G;
+    r.J = hg->J;
+    // The joints of the fingers in contact.
+    std::vector<bool> used(model->fingers.size(), false);
+    for (int f : hg->finger) used[static_cast<std::size_t>(f)] = true;
+    for (std::size_t f = 0; f < model->fingers.size(); ++f) {
+      if (!used[f]) continue;
+      for (int j = 0; j < model->fingers[f].joints(); ++j) r.contact_joints.push_back(model->fingers[f].joint_offset + j);
+    }
+    const Eigen::VectorXd q = r.q;
+    r.omega = [model, hg, q](const Eigen::VectorXd& preload) { return preloadOmega(*model, *hg, q, preload); };
+    return r;
+  }
+  auto tree = std::make_shared<const kin::KinematicTree>(kin::loadHandFile(path).tree);
+  r.nq = tree->nq;
+  r.hand_name = tree->name;
+  r.q = json::vector(json::member(request, "q_joints_rad", ""), "q_joints_rad", tree->nq);
+  auto tg = std::make_shared<const TreeGrasp>(buildTreeGrasp(*tree, r.q, linkContactSpecs(request), center));
+  r.contacts = tg->contacts;
+  r.object_center = tg->object_center;
+  r.G = tg->G;
+  r.J = tg->J;
+  r.contact_joints = tg->moving_coordinates;
+  const Eigen::VectorXd q = r.q;
+  r.omega = [tree, tg, q](const Eigen::VectorXd& preload) { return treePreloadOmega(*tree, *tg, q, preload); };
+  return r;
+}
+
+Json contactsJson(const std::vector<Contact>& contacts) {
   Json out = Json::array();
-  for (const auto& c : g.contacts) {
+  for (const auto& c : contacts) {
     out.push_back({{"type", toString(c.type)}, {"point_m", toJson(c.p_PC)}, {"normal", toJson(c.normal)}});
   }
   return out;
@@ -80,10 +151,8 @@ Json contactsJson(const HandGrasp& g) {
 
 Json analyzeGrasp(const Json& request) {
   if (!request.is_object()) throw InputError("request", "expected a JSON object");
-  const kin::HandModel model = loadHand(request);
-  Eigen::VectorXd q;
-  const HandGrasp hg = graspFromRequest(model, request, q);
-  const int c = static_cast<int>(hg.G.cols()), nq = model.nq;
+  const RequestGrasp hg = graspFromRequest(request);
+  const int c = static_cast<int>(hg.G.cols()), nq = hg.nq;
 
   GraspLinearization g;
   g.G = hg.G;
@@ -92,7 +161,7 @@ Json analyzeGrasp(const Json& request) {
   const Eigen::MatrixXd Kq = stiffness(json::member(request, "joint_stiffness_Nm_per_rad", ""), nq, "joint_stiffness_Nm_per_rad");
   Eigen::VectorXd preload = Eigen::VectorXd::Zero(c);
   if (const Json* p = optionalMember(request, "preload_N")) preload = json::vector(*p, "preload_N", c);
-  g.Omega = preloadOmega(model, hg, q, preload);
+  g.Omega = hg.omega(preload);
   validate(g);
   const QuasiStaticSolution qs = solveQuasiStatic(g);
 
@@ -152,7 +221,7 @@ Json analyzeGrasp(const Json& request) {
   out["internal_forces_basis"] = matrixToJson(controllableInternalForces(qs, map.dq_per_input));
   out["quality"] = quality;
   out["object_center_m"] = toJson(hg.object_center);
-  out["contacts"] = contactsJson(hg);
+  out["contacts"] = contactsJson(hg.contacts);
   out["object_status"] = toString(qs.status);
   out["control"] = control;
   out["synergy_force_per_input"] = matrixToJson(map.force_per_position);
@@ -166,19 +235,12 @@ Json analyzeGrasp(const Json& request) {
 
 Json optimalGrasp(const Json& request) {
   if (!request.is_object()) throw InputError("request", "expected a JSON object");
-  const kin::HandModel model = loadHand(request);
-  Eigen::VectorXd q;
-  const HandGrasp hg = graspFromRequest(model, request, q);
+  const RequestGrasp hg = graspFromRequest(request);
   const int c = static_cast<int>(hg.G.cols());
+  const Eigen::VectorXd& q = hg.q;
 
-  // Only the joints of the fingers in contact are variables.
-  std::vector<int> joints;
-  std::vector<bool> used(model.fingers.size(), false);
-  for (int f : hg.finger) used[static_cast<std::size_t>(f)] = true;
-  for (std::size_t f = 0; f < model.fingers.size(); ++f) {
-    if (!used[f]) continue;
-    for (int j = 0; j < model.fingers[f].joints(); ++j) joints.push_back(model.fingers[f].joint_offset + j);
-  }
+  // Only the joints that move a contact are variables (for a DH hand: the fingers in contact).
+  const std::vector<int>& joints = hg.contact_joints;
   const int n = static_cast<int>(joints.size());
   OptimalGraspProblem p;
   p.contacts = hg.contacts;
@@ -192,8 +254,8 @@ Json optimalGrasp(const Json& request) {
   const Json* kc = optionalMember(request, "contact_stiffness_N_per_m");
   p.Kf = kc ? stiffness(*kc, c, "contact_stiffness_N_per_m") : 3000.0 * Eigen::MatrixXd::Identity(c, c);
   const Json* kq = optionalMember(request, "joint_stiffness_Nm_per_rad");
-  const Eigen::MatrixXd Kall = kq ? stiffness(*kq, model.nq, "joint_stiffness_Nm_per_rad")
-                                  : 300.0 * Eigen::MatrixXd::Identity(model.nq, model.nq);
+  const Eigen::MatrixXd Kall = kq ? stiffness(*kq, hg.nq, "joint_stiffness_Nm_per_rad")
+                                  : 300.0 * Eigen::MatrixXd::Identity(hg.nq, hg.nq);
   p.Ktau.resize(n, n);
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) p.Ktau(a, b) = Kall(joints[static_cast<std::size_t>(a)], joints[static_cast<std::size_t>(b)]);
@@ -221,7 +283,7 @@ Json optimalGrasp(const Json& request) {
   }
   const OptimalGraspResult r = solveOptimalGrasp(p);
 
-  Eigen::VectorXd q_full = q, qr_full = q, tau_full = Eigen::VectorXd::Zero(model.nq);
+  Eigen::VectorXd q_full = q, qr_full = q, tau_full = Eigen::VectorXd::Zero(hg.nq);
   for (int k = 0; k < n; ++k) {
     const int j = joints[static_cast<std::size_t>(k)];
     q_full(j) = r.q(k);
@@ -249,7 +311,7 @@ Json optimalGrasp(const Json& request) {
   out["evaluations"] = r.evaluations;
   out["residuals"] = residuals;
   out["external_wrench"] = toJson(p.external_wrench);
-  out["contacts"] = contactsJson(hg);
+  out["contacts"] = contactsJson(hg.contacts);
   out["G"] = matrixToJson(p.G);
   out["J"] = matrixToJson(hg.J);
   return out;

@@ -8,6 +8,7 @@
 
 #include "bioaware/grasp/contact.hpp"
 #include "bioaware/kinematics/hand_model.hpp"
+#include "bioaware/kinematics/kinematic_tree.hpp"
 
 namespace bioaware::grasp {
 
@@ -54,5 +55,37 @@ Eigen::MatrixXd contactPoints(const kinematics::HandModel& model, const HandGras
 /// analytic J (H kept at q̄): the geometric stiffness (2.4) that matters under preload.
 Eigen::MatrixXd preloadOmega(const kinematics::HandModel& model, const HandGrasp& grasp,
                              const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& preload);
+
+/// A contact on a link of a kinematic tree (URDF, MJCF): the link by name, the point in that
+/// link's frame, the normal in the root frame.
+struct LinkContactSpec {
+  std::string link;
+  ContactType type = ContactType::kHardFinger;
+  std::optional<Eigen::Vector3d> point_m;  ///< link frame; default: the link frame's origin
+  std::optional<Eigen::Vector3d> normal;   ///< root frame, into the object; default: towards the object centre
+};
+
+/// The contacts on a tree at its coordinates q̄ (nq): G, J̃ (6k × nq), J (c × nq) in the root frame.
+struct TreeGrasp {
+  std::vector<Contact> contacts;        ///< root frame at q̄
+  std::vector<int> link;                ///< per contact: link index
+  std::vector<Eigen::Vector3d> p_link;  ///< contact point in its link frame
+  Eigen::Vector3d object_center = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd G, J_tilde, J;
+  /// The coordinates that move some contact (ancestor joints of the contact links), ascending.
+  std::vector<int> moving_coordinates;
+};
+
+/// InputError names `field` + "[i].link" for an unknown link, "[i].normal" for a zero normal and
+/// "q_joints_rad" for a wrong size or a non-finite value.
+TreeGrasp buildTreeGrasp(const kinematics::KinematicTree& tree, const Eigen::Ref<const Eigen::VectorXd>& q,
+                         const std::vector<LinkContactSpec>& specs, const std::optional<Eigen::Vector3d>& object_center,
+                         const std::string& field = "contacts");
+/// J̃ (6k × nq) at coordinates q with the contact points fixed on their links (the tree's point Jacobians).
+Eigen::MatrixXd treeContactJacobians(const kinematics::KinematicTree& tree, const TreeGrasp& grasp,
+                                     const Eigen::Ref<const Eigen::VectorXd>& q);
+/// Ω = ∂(J(q)ᵀ f̄)/∂q (nq × nq), central differences of the analytic J as preloadOmega.
+Eigen::MatrixXd treePreloadOmega(const kinematics::KinematicTree& tree, const TreeGrasp& grasp,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& preload);
 
 }  // namespace bioaware::grasp

@@ -45,6 +45,7 @@ find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)   # kinematics: URDF import (urdfdom 3, TinyXML inside)
 find_package(mujoco 2.2 REQUIRED)   # kinematics: MJCF import; physics: MuJoCo scenes
+find_package(OpenGL REQUIRED COMPONENTS EGL)   # physics: MuJoCo's offscreen renderer without a display
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
 
@@ -59,6 +60,7 @@ include(cmake/bioaware_module.cmake)
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 bioaware_add_module(kinematics DEPS bioaware_core urdfdom::urdfdom_model mujoco::mujoco)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
+bioaware_add_module(physics DEPS bioaware_grasp mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc)   # layer 3: MuJoCo scenes of the models
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)

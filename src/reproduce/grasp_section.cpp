@@ -4,6 +4,9 @@
 // closure controller and grasps of the ch. 2.3 cylinder and disk.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
@@ -13,8 +16,13 @@
 #include "bioaware/grasp/hand_grasp.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
 #include "bioaware/grasp/softhand_experiment.hpp"
+#include "bioaware/grasp/hand_view.hpp"
+#include "bioaware/grasp/softhand_tree.hpp"
 #include "bioaware/grasp/synergy_maps.hpp"
+#include "bioaware/kinematics/hand_file.hpp"
 #include "bioaware/kinematics/hand_model.hpp"
+#include "bioaware/physics/render.hpp"
+#include "bioaware/physics/softhand_trial.hpp"
 #include "bioaware/reproduce/sections.hpp"
 
 namespace bioaware::reproduce {
@@ -185,8 +193,174 @@ Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
   return out;
 }
 
+/// Σ normal force per digit (thumb … little, then the palm): the comparison plot's y values.
+std::vector<double> forcesByDigit(const std::vector<std::string>& digits, const std::vector<std::pair<std::string, double>>& contacts) {
+  std::vector<double> sum(digits.size(), 0.0);
+  for (const auto& [digit, f] : contacts) {
+    for (std::size_t k = 0; k < digits.size(); ++k) {
+      if (digits[k] == digit) sum[k] += f;
+    }
+  }
+  return sum;
+}
+
+/// The ch. 2.3 trials in MuJoCo (docs/grasp.md, "The SoftHand in MuJoCo"): the cylinder's palm
+/// force and the disk's holding torque, both predictions (the actuator, the one fitted value, is
+/// the quasi-static model's), beside the quasi-static grasps; renders of the grasps.
+Json softHandMujoco(Context& ctx, const SoftHandModel& m, const std::string& hand_path, const SoftHandTrial& cyl_qs,
+                    const SoftHandTrial& dsk_qs) {
+  physics::SoftHandPhysics p = physics::loadSoftHandPhysics(findModel("physics/softhand_mujoco.yaml").string());
+  if (ctx.quick()) p.closure_duration_s = std::min(p.closure_duration_s, 8.0);
+  const kin::KinematicTree tree = softHandTree(m, kin::handGeometryFor(hand_path));
+  ctx.progress() << "reproduce: grasp: SoftHand in MuJoCo, cylinder ..." << std::endl;
+  const physics::SoftHandSimulation cyl = physics::simulateSoftHandTrial(m, tree, p, thesisCylinder(m), 100.0, !ctx.quick());
+  // The disk where the quasi-static model holds it (44 mm) and, in the full run, the sweep of
+  // heights: the best grip is the figure, as the experimenter places the disk.
+  std::vector<double> heights = {0.044};
+  if (!ctx.quick()) heights.assign(p.disk_sweep_lower_face_above_palm_m.data(),
+                                   p.disk_sweep_lower_face_above_palm_m.data() + p.disk_sweep_lower_face_above_palm_m.size());
+  std::vector<physics::SoftHandSimulation> disks;
+  Json sweep = Json::array();
+  std::size_t best = 0, same = 0;
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    ctx.progress() << "reproduce: grasp: SoftHand in MuJoCo, disk " << heights[k] * 1e3 << " mm above the palm ..." << std::endl;
+    disks.push_back(physics::simulateSoftHandTrial(m, tree, p, physics::diskAt(m, heights[k]), 100.0, true));
+    const physics::SoftHandSimulation& d = disks.back();
+    sweep.push_back({{"lower_face_above_palm_mm", heights[k] * 1e3}, {"holding_torque_Nm", d.holding_torque_Nm}, {"slipped", d.slipped},
+                     {"rotation_at_slip_rad", d.rotation_at_slip_rad}, {"total_normal_force_N", d.total_normal_force_N},
+                     {"tension_N", d.tension_N}, {"contacts", d.contacts.size()}, {"object_drift_m", d.object_drift_m}});
+    if (d.holding_torque_Nm > disks[best].holding_torque_Nm) best = k;
+    if (std::abs(heights[k] - 0.044) < 1e-9) same = k;
+  }
+  const physics::SoftHandSimulation& dsk = disks[best];
+
+  ctx.addFigure({"sec2.3-grip-force.mujoco",
+                 "SoftHand in MuJoCo, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z). A prediction: "
+                 "nothing is fitted in MuJoCo; the motor, PID, gear and current limit are those of grasp softhand",
+                 26.5, cyl.palm_force_N, "N", "higher", "prediction", "mujoco"});
+  ctx.addFigure({"sec2.3-holding-torque.mujoco",
+                 "SoftHand in MuJoCo, 95 mm disk at 100 % closure: torque about its axis at which it slips (thesis: 3-3.5 N·m), at the best of "
+                 "the placements tried (results.json grasp.softhand.mujoco.disk_sweep). A prediction",
+                 3.25, dsk.holding_torque_Nm, "N·m", "higher", "prediction", "mujoco"});
+  ctx.addFigure({"sec2.3-holding-torque.mujoco-same-placement",
+                 "SoftHand in MuJoCo, 95 mm disk placed as in the quasi-static model (lower face 44 mm above the palm): slip torque", 3.25,
+                 disks[same].holding_torque_Nm, "N·m", "higher", "prediction", "mujoco"});
+  ctx.addFigure({"sec2.3-total-normal.mujoco", "SoftHand in MuJoCo, 45 mm cylinder: sum of all contact normal forces", std::nullopt,
+                 cyl.total_normal_force_N, "N", "higher", "prediction", "mujoco"});
+
+  // Quasi-static vs MuJoCo contact forces of the same grasps, digit by digit.
+  const std::vector<std::string> digits = {"thumb", "index", "middle", "ring", "little", "palm"};
+  const auto qsForces = [&](const SoftHandGraspResult& g) {
+    std::vector<std::pair<std::string, double>> c;
+    for (std::size_t i = 0; i < g.contacts.size(); ++i) {
+      const int f = g.contacts[i].finger;
+      c.emplace_back(f < 0 ? std::string("palm") : m.hand.fingers[static_cast<std::size_t>(f)].name, g.normal_force[static_cast<Eigen::Index>(i)]);
+    }
+    return forcesByDigit(digits, c);
+  };
+  const auto mjForces = [&](const physics::SoftHandSimulation& sim) {
+    std::vector<std::pair<std::string, double>> c;
+    for (const auto& contact : sim.contacts) c.emplace_back(contact.finger, contact.normal_force_N);
+    return forcesByDigit(digits, c);
+  };
+  Plot forces;
+  forces.file = "softhand_contact_forces_mujoco.png";
+  forces.title = "SoftHand, 100 % closure: normal force per digit, quasi-static vs MuJoCo";
+  forces.xlabel = "digit: 0 thumb, 1 index, 2 middle, 3 ring, 4 little, 5 palm";
+  forces.ylabel = "sum of normal forces (N)";
+  forces.caption = "The same grasps in both models: the 45 mm cylinder across the palm and the 95 mm disk with its lower face 44 mm above "
+                   "the palm. Quasi-static: point contacts, joints frozen at first touch. MuJoCo: soft contacts on every capsule and palm pad.";
+  Plot::Series a{"cylinder, quasi-static", {}, qsForces(cyl_qs.grasp), "o-"}, b{"cylinder, MuJoCo", {}, mjForces(cyl), "s--"},
+      c{"disk 44 mm, quasi-static", {}, qsForces(dsk_qs.grasp), "^-"}, d{"disk 44 mm, MuJoCo", {}, mjForces(disks[same]), "v--"};
+  for (Plot::Series* series : {&a, &b, &c, &d}) {
+    for (std::size_t k = 0; k < digits.size(); ++k) series->x.push_back(static_cast<double>(k));
+  }
+  forces.series = {a, b, c, d};
+  ctx.addPlot(forces);
+
+  Plot torque;
+  torque.file = "softhand_disk_placement_mujoco.png";
+  torque.title = "SoftHand in MuJoCo: the disk's slip torque vs its height above the palm";
+  torque.xlabel = "lower face above the palm (mm)";
+  torque.ylabel = "torque about the disk's axis (N·m)";
+  torque.caption = "Torque ramped at 1 N·m/s after the grasp settles; slip when the disk spins faster than 1 rad/s. "
+                   "Thesis: 3-3.5 N·m measured; the quasi-static model's friction-limited torque at 44 mm for comparison.";
+  Plot::Series sim{"MuJoCo slip torque", {}, {}, "o-"}, qs{"quasi-static, friction limit (44 mm)", {44.0}, {dsk_qs.grasp.holding_torque_friction_Nm}, "s"},
+      lo{"thesis 3 N·m", {}, {}, ":"}, hi{"thesis 3.5 N·m", {}, {}, ":"};
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    sim.x.push_back(heights[k] * 1e3);
+    sim.y.push_back(disks[k].holding_torque_Nm);
+  }
+  for (const double h : {0.0, 44.0}) {
+    lo.x.push_back(h);
+    lo.y.push_back(3.0);
+    hi.x.push_back(h);
+    hi.y.push_back(3.5);
+  }
+  torque.series = {sim, qs, lo, hi};
+  ctx.addPlot(torque);
+
+  Plot closing;
+  closing.file = "softhand_closure_mujoco.png";
+  closing.title = "SoftHand in MuJoCo: closing on the 45 mm cylinder";
+  closing.xlabel = "time (s)";
+  closing.ylabel = "N or %";
+  closing.caption = "The closure PID drives the motor, the tendon's series stiffness gives the tension, MuJoCo the contacts. The object "
+                    "is held where it was placed until the end of the closing, then released.";
+  closing.series = {{"tendon tension (N)", cyl.t_s, cyl.tension, "-"}, {"palm force (N)", cyl.t_s, cyl.palm_force, "--"},
+                    {"closure (%)", cyl.t_s, cyl.closure, ":"}};
+  ctx.addPlot(closing);
+
+  // The view of the hands in each grasp: MuJoCo's offscreen renderer when an OpenGL context can
+  // be made (EGL), and always the link poses for the dashboard's three.js Hands page.
+  Json render = {{"method", "none"}};
+  namespace fs = std::filesystem;
+  if (fs::is_directory(ctx.outDir())) {
+    std::vector<HandView> views;
+    const auto mjView = [&](const physics::SoftHandSimulation& s, const CylinderObject& o, const std::string& title) {
+      HandView v{title, s.link_poses, o, s.object_pose};
+      return v;
+    };
+    views.push_back(mjView(cyl, thesisCylinder(m), "MuJoCo: 45 mm cylinder, 100 % closure"));
+    views.push_back(mjView(dsk, physics::diskAt(m, heights[best]), "MuJoCo: 95 mm disk, 100 % closure"));
+    views.push_back(softHandGraspView(m, tree, cyl_qs.grasp, thesisCylinder(m), "quasi-static: 45 mm cylinder, 100 % closure"));
+    views.push_back(softHandGraspView(m, tree, dsk_qs.grasp, thesisDisk(m), "quasi-static: 95 mm disk, 100 % closure"));
+    std::ofstream(fs::path(ctx.outDir()) / "hands_view.json") << handViewJson(tree, views).dump() << '\n';
+    std::string why;
+    bool rendered = true;
+    const std::vector<std::pair<const physics::SoftHandSimulation*, std::string>> shots = {
+        {&cyl, "softhand_view_cylinder_mujoco.png"}, {&dsk, "softhand_view_disk_mujoco.png"}};
+    for (const auto& [sim_ptr, file] : shots) {
+      physics::RenderCamera camera;
+      if (!physics::renderPng(sim_ptr->scene_xml, sim_ptr->qpos_settled, camera, (fs::path(ctx.outDir()) / file).string(), why)) {
+        rendered = false;
+        break;
+      }
+      Plot view;
+      view.file = file;
+      view.title = sim_ptr == &cyl ? "SoftHand grasping the 45 mm cylinder (MuJoCo, the grasp of sec2.3-grip-force.mujoco)"
+                                   : "SoftHand holding the 95 mm disk (MuJoCo, the grasp of sec2.3-holding-torque.mujoco)";
+      view.caption = view.title + ": rendered by MuJoCo's offscreen renderer from the exported model at the settled grasp.";
+      view.prerendered = true;
+      ctx.addPlot(view);
+    }
+    render = rendered ? Json{{"method", "mujoco"}, {"views", "hands_view.json"}}
+                      : Json{{"method", "three.js"}, {"reason", why}, {"views", "hands_view.json"},
+                             {"note", "no OpenGL context: open the dashboard's Hands page and load hands_view.json"}};
+  }
+  return {{"cylinder_45mm", physics::softHandSimulationJson(cyl, tree)},
+          {"disk_95mm", physics::softHandSimulationJson(dsk, tree)},
+          {"disk_95mm_same_placement", physics::softHandSimulationJson(disks[same], tree)},
+          {"disk_sweep", sweep},
+          {"best_disk_lower_face_above_palm_mm", heights[best] * 1e3},
+          {"physics", {{"friction_coefficient", p.friction_coefficient}, {"closure_duration_s", p.closure_duration_s},
+                       {"timestep_s", p.timestep_s}, {"joint_damping_Nms_per_rad", p.joint_damping_Nms_per_rad}}},
+          {"render", render}};
+}
+
 Json softHand(Context& ctx) {
-  const SoftHandModel m = loadSoftHand(findModel("hands/pisa_iit_softhand.yaml").string());
+  const std::string hand_path = findModel("hands/pisa_iit_softhand.yaml").string();
+  const SoftHandModel m = loadSoftHand(hand_path);
   const CylinderObject cylinder = thesisCylinder(m), disk = thesisDisk(m);
   const SoftHandTrial cyl = runSoftHandTrial(m, cylinder, 100.0);
   const SoftHandTrial dsk = runSoftHandTrial(m, disk, 100.0);
@@ -280,6 +454,7 @@ Json softHand(Context& ctx) {
           {"cylinder_45mm", softHandTrialJson(m, cyl)},
           {"disk_95mm", softHandTrialJson(m, dsk)},
           {"closure_sweep", sweep_json},
+          {"mujoco", softHandMujoco(ctx, m, hand_path, cyl, dsk)},
           {"thesis", {{"grip_force_N", {25, 28}}, {"holding_torque_Nm", {3, 3.5}}}}};
 }
 

@@ -60,9 +60,11 @@ Json plotToJson(const Plot& p) {
 
 /// Renders every plot with Debian's matplotlib; a missing interpreter is reported, not fatal.
 bool renderPlots(const std::vector<Plot>& plots, const fs::path& dir, std::ostream& progress) {
-  if (plots.empty()) return true;
   Json spec = Json::array();
-  for (const auto& p : plots) spec.push_back(plotToJson(p));
+  for (const auto& p : plots) {
+    if (!p.prerendered) spec.push_back(plotToJson(p));
+  }
+  if (spec.empty()) return true;
   const fs::path spec_file = dir / "plots.json";
   std::ofstream(spec_file) << spec.dump();
   const std::string script = findShareFile("scripts/plot.py", "reproduce: plot script").string();

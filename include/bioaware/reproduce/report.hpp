@@ -43,6 +43,8 @@ struct Plot {
   bool logy = false;
   std::vector<Series> series;
   std::string caption;
+  /// The section wrote `file` itself (a rendered picture): plot.py leaves it alone.
+  bool prerendered = false;
 };
 
 /// Handed to a section while it runs.

@@ -1,0 +1,33 @@
+// The hands as a viewer draws them (the report's and the dashboard's views): a tree's shapes
+// and, per view, every link's pose and the grasped object, from FK or from a MuJoCo trial.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bioaware/core/json.hpp"
+#include "bioaware/grasp/softhand_grasp.hpp"
+#include "bioaware/kinematics/forward_kinematics.hpp"
+#include "bioaware/kinematics/kinematic_tree.hpp"
+
+namespace bioaware::grasp {
+
+struct HandView {
+  std::string title;
+  std::vector<kinematics::Frame> links;  ///< one per tree link, palm frame
+  std::optional<CylinderObject> object;  ///< its radius and height
+  kinematics::Frame object_pose;         ///< the object's frame, z along its axis
+};
+
+/// The view of a tree at coordinates q (nq).
+HandView treeView(const kinematics::KinematicTree& tree, const Eigen::Ref<const Eigen::VectorXd>& q, std::string title);
+/// The view of a quasi-static SoftHand grasp (graspObject's q_contact + dq) on the SoftHand's tree.
+HandView softHandGraspView(const SoftHandModel& model, const kinematics::KinematicTree& tree, const SoftHandGraspResult& grasp,
+                           const CylinderObject& object, std::string title);
+
+/// {"hand","shapes":{"capsules","boxes"},"links":[names],"views":[{"title","links":{name:{"position_m",
+/// "rotation"}},"object":{"radius_m","height_m","position_m","rotation"}|null}]} (the Hands page's input).
+Json handViewJson(const kinematics::KinematicTree& tree, const std::vector<HandView>& views);
+
+}  // namespace bioaware::grasp

@@ -347,6 +347,13 @@ SoftHandSimulation simulateSoftHandTrial(const SoftHandModel& model, const kin::
     }
     s.holding_torque_Nm = torque;
     s.rotation_at_slip_rad = turned;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      if (c.efc_address < 0 || (c.geom1 != geom && c.geom2 != geom)) continue;
+      mj_contactForce(m, d, i, c6);
+      s.total_normal_force_at_slip_N += c6[0];
+      ++s.contacts_at_slip;
+    }
     for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * body + i] = 0;
   }
   s.simulated_s = d->time;
@@ -384,6 +391,8 @@ Json softHandSimulationJson(const SoftHandSimulation& s, const kin::KinematicTre
               {"holding_torque_Nm", s.torque_tested ? Json(s.holding_torque_Nm) : Json()},
               {"slipped", s.slipped},
               {"rotation_at_slip_rad", s.rotation_at_slip_rad},
+              {"total_normal_force_at_slip_N", s.total_normal_force_at_slip_N},
+              {"contacts_at_slip", s.contacts_at_slip},
               {"joint_names", tree.jointNames()},
               {"q_joints", toJson(s.q)},
               {"links", poses},

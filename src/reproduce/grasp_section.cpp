@@ -228,6 +228,7 @@ Json softHandMujoco(Context& ctx, const SoftHandModel& m, const std::string& han
     const physics::SoftHandSimulation& d = disks.back();
     sweep.push_back({{"lower_face_above_palm_mm", heights[k] * 1e3}, {"holding_torque_Nm", d.holding_torque_Nm}, {"slipped", d.slipped},
                      {"rotation_at_slip_rad", d.rotation_at_slip_rad}, {"total_normal_force_N", d.total_normal_force_N},
+                     {"total_normal_force_at_slip_N", d.total_normal_force_at_slip_N}, {"contacts_at_slip", d.contacts_at_slip},
                      {"tension_N", d.tension_N}, {"contacts", d.contacts.size()}, {"object_drift_m", d.object_drift_m}});
     if (d.holding_torque_Nm > disks[best].holding_torque_Nm) best = k;
     if (std::abs(heights[k] - 0.044) < 1e-9) same = k;

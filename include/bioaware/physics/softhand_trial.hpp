@@ -69,6 +69,8 @@ struct SoftHandSimulation {
   double holding_torque_Nm = 0;        ///< applied torque about the object's axis when it slipped
   bool slipped = false;                ///< false: held up to torque_ramp_max_Nm
   double rotation_at_slip_rad = 0;     ///< the object's turn about its axis during the ramp, at slip
+  double total_normal_force_at_slip_N = 0;  ///< Σ normal forces on the object when it slipped (the grasp tightens as it turns)
+  int contacts_at_slip = 0;
   Eigen::VectorXd q;                   ///< the tree's coordinates at the settled grasp
   std::vector<kinematics::Frame> link_poses;  ///< the tree's links at the settled grasp (palm frame)
   kinematics::Frame object_pose;             ///< the object at the settled grasp (its z = its axis)

@@ -67,7 +67,7 @@ bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
-bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
+bioaware_add_module(server DEPS bioaware_devices bioaware_grasp bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

@@ -1,6 +1,10 @@
 // Views of the hands: link poses and objects as JSON for the report and the dashboard.
 #include "bioaware/grasp/hand_view.hpp"
 
+#include "bioaware/core/model_path.hpp"
+#include "bioaware/grasp/examples.hpp"
+#include "bioaware/grasp/softhand_tree.hpp"
+#include "bioaware/kinematics/hand_file.hpp"
 #include "bioaware/kinematics/hand_tree.hpp"
 #include "bioaware/kinematics/tree_json.hpp"
 #include "bioaware/kinematics/tree_kinematics.hpp"
@@ -42,6 +46,28 @@ Json handViewJson(const kin::KinematicTree& tree, const std::vector<HandView>& v
     list.push_back({{"title", v.title}, {"links", links}, {"object", object}});
   }
   return {{"hand", tree.name}, {"shapes", kin::treeShapesJson(tree)}, {"links", names}, {"views", list}};
+}
+
+Json defaultHandViews() {
+  const std::string soft_path = findModel("hands/pisa_iit_softhand.yaml").string();
+  const SoftHandModel soft = loadSoftHand(soft_path);
+  const kin::KinematicTree soft_tree = softHandTree(soft, kin::handGeometryFor(soft_path));
+  const double T = soft.motor.stallOutputTorque() / soft.spool_radius_m;
+  std::vector<HandView> soft_views = {treeView(soft_tree, Eigen::VectorXd::Zero(soft_tree.nq), "open")};
+  for (const CylinderObject& o : {thesisCylinder(soft), thesisDisk(soft)}) {
+    soft_views.push_back(softHandGraspView(soft, soft_tree, graspObject(soft, o, T), o, "quasi-static grasp: " + o.name + " at the stall tension"));
+  }
+  const kin::HandFile first = kin::loadHandFile(findModel("hands/the_first_hand.yaml").string());
+  // (1.36): q_t of the thumb and the index (the ball grasp of ch. 1.5.2); the other fingers at rest.
+  HandGrasp ball;
+  std::vector<int> joints;
+  const OptimalGraspProblem problem = ballProblem(*first.dh, 3000, 0, 0, ball, joints);
+  Eigen::VectorXd q_dh = Eigen::VectorXd::Zero(first.dh->nq);
+  for (std::size_t k = 0; k < joints.size(); ++k) q_dh[joints[k]] = problem.q_t[static_cast<Eigen::Index>(k)];
+  const std::vector<HandView> first_views = {
+      treeView(first.tree, Eigen::VectorXd::Zero(first.tree.nq), "open"),
+      treeView(first.tree, kin::treeCoordinatesFromHandJoints(*first.dh, first.tree, q_dh), "thumb and index at q_t of (1.36)")};
+  return {{"hands", Json::array({handViewJson(soft_tree, soft_views), handViewJson(first.tree, first_views)})}};
 }
 
 }  // namespace bioaware::grasp

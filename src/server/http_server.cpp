@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/grasp/hand_view.hpp"
 #include "bioaware/server/contact_demo.hpp"
 #include "bioaware/server/protocol.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
@@ -436,6 +437,15 @@ http::response<http::string_body> Server::Impl::respond(const http::request<http
   std::string target(req.target());
   if (const auto q = target.find('?'); q != std::string::npos) target.resize(q);
   if (target == "/api/state") return make(http::status::ok, "application/json", state().dump());
+  if (target == "/api/hands/view.json") {
+    // The Hands page: computed once (about a second), then served from memory.
+    try {
+      static const std::string views = grasp::defaultHandViews().dump();
+      return make(http::status::ok, "application/json", views);
+    } catch (const std::exception& e) {
+      return make(http::status::internal_server_error, "text/plain", std::string("hands view: ") + e.what() + "\n");
+    }
+  }
   if (target == "/api/frame.png" || target == "/api/mask.png") {
     if (target == "/api/frame.png" || frame_png.empty()) renderCamera();
     auto res = make(http::status::ok, "image/png",

@@ -1,6 +1,6 @@
 // End-to-end test of the dashboard in Debian's chromium (playwright-core from web/'s npm
 // packages): Home -> Start -> Initialization SS3 -> Measurement press (plots and F(A) pairs
-// update) -> Virtual Reality canvas draws -> Impedance -> Contact -> Psychophysics sessions -> STOP. A screenshot of each page goes to the
+// update) -> Virtual Reality canvas draws -> Impedance -> Contact -> Psychophysics sessions -> Hands -> STOP. A screenshot of each page goes to the
 // artifacts directory. Usage: node e2e.mjs <bioaware binary> <web root> <artifacts dir>
 import fs from 'node:fs';
 import path from 'node:path';
@@ -133,6 +133,28 @@ try {
   check(rk.confusion[2][3] === 1 && rk.confusion[3][2] === 1 && rk.total_accuracy === 0.6 && rcells === 6,
     'Psychophysics: ranking confusion matrix (SS3/SS4 swapped) and total accuracy 0.6 shown');
   await shot('psychophysics');
+
+  // Hands: the exported SoftHand drawn by three.js from its link poses, in a grasp.
+  await page.click('#nav a[data-page=hands]');
+  await page.waitForFunction(() => window.__bioawareHands && window.__bioawareHands.meshes > 30, null, { timeout: 60000 });
+  const views = await page.$$eval('[data-testid=hands-view] option', (os) => os.map((o) => o.textContent));
+  check(views.length >= 5 && views.some((v) => v.includes('cylinder_45mm')), `Hands: views of both hands (${views.length})`);
+  await page.selectOption('[data-testid=hands-view]', '1');
+  await page.waitForFunction(() => window.__bioawareHands.view.includes('cylinder'));
+  const blue = await page.evaluate(() => {
+    const c = document.querySelector('[data-testid=hands-canvas]');
+    const t = document.createElement('canvas');
+    t.width = c.width; t.height = c.height;
+    const g = t.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const d = g.getImageData(0, 0, t.width, t.height).data;
+    let n = 0;
+    // The grasped object is the only blue surface.
+    for (let i = 0; i < d.length; i += 4) if (d[i + 2] > d[i] + 40) n++;
+    return n / (d.length / 4);
+  });
+  check(blue > 0.005, `Hands: the SoftHand and the cylinder it grasps are drawn (${(100 * blue).toFixed(1)} % blue pixels)`);
+  await shot('hands');
 
   // STOP: from any page, the device goes idle and the finger withdraws.
   await page.click('[data-testid=stop]');

@@ -227,6 +227,19 @@ class Protocol(unittest.TestCase):
         with urllib.request.urlopen(f"http://127.0.0.1:{self.s.port}/api/frame.png", timeout=5) as r:
             self.assertEqual(r.read()[:8], b"\x89PNG\r\n\x1a\n")
 
+    def test_hands_view(self):
+        # The Hands page's input: both hands' shapes and a pose of every link in each view.
+        with urllib.request.urlopen(f"http://127.0.0.1:{self.s.port}/api/hands/view.json", timeout=120) as r:
+            views = json.load(r)
+        names = [h["hand"] for h in views["hands"]]
+        self.assertEqual(names, ["PISA/IIT SoftHand", "THE First Hand"])
+        for hand in views["hands"]:
+            self.assertGreater(len(hand["shapes"]["capsules"]), 10)
+            for view in hand["views"]:
+                self.assertEqual(set(view["links"]), set(hand["links"]))
+        soft = views["hands"][0]
+        self.assertEqual([v["object"]["name"] for v in soft["views"][1:]], ["cylinder_45mm", "disk_95mm"])
+
 
 class Token(unittest.TestCase):
     def test_non_loopback_bind_requires_a_token(self):

@@ -9,8 +9,9 @@ import vr from './pages/vr.js';
 import impedance from './pages/impedance.js';
 import contact from './pages/contact.js';
 import psy from './pages/psy.js';
+import hands from './pages/hands.js';
 
-const pages = { home, init, measure, vr, impedance, contact, psy };
+const pages = { home, init, measure, vr, impedance, contact, psy, hands };
 const app = document.getElementById('app');
 let current = null;
 

@@ -30,4 +30,9 @@ HandView softHandGraspView(const SoftHandModel& model, const kinematics::Kinemat
 /// "rotation"}},"object":{"radius_m","height_m","position_m","rotation"}|null}]} (the Hands page's input).
 Json handViewJson(const kinematics::KinematicTree& tree, const std::vector<HandView>& views);
 
+/// The dashboard's Hands page input: {"hands":[…]} with the PISA/IIT SoftHand open and in its
+/// quasi-static grasps of the ch. 2.3 cylinder and disk at the stall tension, and THE First Hand
+/// open and at the q_t of (1.36). Models found by name (findModel); about a second of work.
+Json defaultHandViews();
+
 }  // namespace bioaware::grasp

@@ -4,6 +4,7 @@ file(GLOB BIOAWARE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fu
 set(BIOAWARE_FUZZ_TARGETS "")
 # The module each target reads through (so a target builds without the others); default: all.
 set(fuzz_deps_fuzz_hand_model bioaware_kinematics)
+set(fuzz_deps_fuzz_urdf bioaware_kinematics)
 set(fuzz_deps_fuzz_vsa_model bioaware_impedance)
 set(fuzz_deps_fuzz_observer_config bioaware_impedance)
 set(fuzz_deps_fuzz_impedance_log bioaware_impedance)

@@ -31,6 +31,8 @@ hand = model("hands/the_first_hand.yaml")
 put("fuzz_hand_model", "the_first_hand.yaml", hand)
 put("fuzz_hand_model", "truncated.yaml", hand[: len(hand) // 3])
 put("fuzz_hand_model", "not_a_map.yaml", "- 1\n- 2\n")
+# fuzz_urdf's corpus is not written here: an export of THE First Hand (`bioaware kinematics
+# export --format urdf`), its truncated copy and the tests' hand-written URDFs, committed as is.
 for name in ("awas", "agonist_antagonist"):
     put("fuzz_vsa_model", name + ".yaml", model("vsa/%s.yaml" % name))
 put("fuzz_vsa_model", "nan_inertia.yaml", model("vsa/awas.yaml").replace(b"spring_rate_N_per_m:", b"spring_rate_N_per_m: .nan #"))

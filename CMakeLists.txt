@@ -61,7 +61,7 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
 bioaware_add_module(kinematics DEPS bioaware_core urdfdom::urdfdom_model mujoco::mujoco)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
 bioaware_add_module(physics DEPS bioaware_grasp mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc)   # layer 3: MuJoCo scenes of the models
-bioaware_add_module(psychophysics DEPS bioaware_core)
+bioaware_add_module(psychophysics DEPS bioaware_core NLopt::nlopt Boost::boost)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)

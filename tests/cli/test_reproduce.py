@@ -51,3 +51,14 @@ class ReproduceCli(CliTestCase):
             self.assertEqual(fig["verdict"], expect, fig["id"])
         by_id = {fig["id"]: fig for fig in obj["figures"]}
         self.assertEqual(by_id["sec2.3-grip-force"]["better"], "fitted")
+        # The SoftHand's trials in MuJoCo (issue 17): predictions beside the quasi-static figures.
+        for fid, thesis in (("sec2.3-grip-force.mujoco", 26.5), ("sec2.3-holding-torque.mujoco", 3.25)):
+            self.assertEqual((by_id[fid]["kind"], by_id[fid]["regime"]), ("prediction", "mujoco"), fid)
+            self.assertEqual(by_id[fid]["thesis"], thesis, fid)
+            self.assertGreater(by_id[fid]["ours"], 0, fid)
+        with open(os.path.join(out_dir, "hands_view.json")) as f:
+            view = json.load(f)
+        self.assertEqual(len(view["views"]), 4)  # MuJoCo and quasi-static, cylinder and disk
+        for v in view["views"]:
+            self.assertEqual(set(v["links"]), set(view["links"]))
+            self.assertIn(v["object"]["name"], ("cylinder_45mm", "disk_95mm"))

@@ -55,8 +55,16 @@ long allocationsSoFar() { return g_allocations.load(std::memory_order_relaxed); 
 
 #else
 
+#include <gtest/gtest.h>
+
 namespace bioaware::test {
-long allocationsSoFar() { return 0; }  // unavailable: tests check kAllocationCounting first
+// Unavailable: a test that counts without BIOAWARE_REQUIRE_ALLOC_COUNT() would pass here
+// vacuously (0 == 0), so it fails instead and names the missing requirement.
+long allocationsSoFar() {
+  ADD_FAILURE() << "allocation counting is compiled out under AddressSanitizer: this test must call "
+                   "BIOAWARE_REQUIRE_ALLOC_COUNT() before it counts";
+  return 0;
+}
 }  // namespace bioaware::test
 
 #endif

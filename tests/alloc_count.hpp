@@ -14,7 +14,8 @@ inline constexpr bool kAllocationCounting = false;
 inline constexpr bool kAllocationCounting = true;
 #endif
 
-/// Total heap allocations (malloc, calloc, realloc, aligned variants, new) so far.
+/// Total heap allocations (malloc, calloc, realloc, aligned variants, new) so far. In the
+/// sanitizer build it records a test failure: a count there would be 0 whatever the code does.
 long allocationsSoFar();
 
 /// Number of heap allocations made while running `fn`.

@@ -1,6 +1,7 @@
 // The allocation counter sees allocations (so a zero count elsewhere means something).
 #include "alloc_count.hpp"
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -24,4 +25,11 @@ TEST(AllocCount, SeesEigenAndNewAndNothingElse) {
               volatile double s = a.norm();
               (void)s;
             }), 0);
+}
+
+TEST(AllocCount, CountingWithoutTheRequirementFailsInTheSanitizerTree) {
+  // The other half of "a zero count means something": where the counter is compiled out, a
+  // count taken without BIOAWARE_REQUIRE_ALLOC_COUNT() is a failure, not a vacuous pass.
+  if (bioaware::test::kAllocationCounting) GTEST_SKIP() << "the sanitizer tree's check; counting works here";
+  EXPECT_NONFATAL_FAILURE(bioaware::test::countAllocations([] {}), "BIOAWARE_REQUIRE_ALLOC_COUNT");
 }

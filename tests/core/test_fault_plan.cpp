@@ -116,6 +116,7 @@ TEST(FaultInjector, SeededFaultsAreDeterministicAndHitTheirFraction) {
 }
 
 TEST(FaultInjector, ApplyAllocatesNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   const auto p = plan(
       "faults: [{kind: delay, start_s: 1, magnitude: 3}, {kind: freeze, channel: a, start_s: 2},"
       " {kind: spike, start_s: 0, magnitude: 1, probability: 0.5}, {kind: drop, start_s: 0, probability: 0.1},"

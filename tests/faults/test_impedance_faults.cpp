@@ -65,7 +65,15 @@ TEST(ImpedanceFaults, GapsAndClockJumpsResynchronizeTheDecoupledObserver) {
   }
 }
 
-TEST(ImpedanceFaults, ObserverReportsResyncAndStepsStayAllocationFree) {
+/// The decoupled observer over 200 samples with 10 missing from the 100th and the clock 50 ms
+/// back from the 150th: its step statuses, and the heap allocations the steps made.
+struct GapRun {
+  std::vector<StepStatus> status;
+  long allocations = 0;
+  int resyncs = 0;
+};
+
+GapRun runThroughAGapAndAClockJump(bool count) {
   impedance::ImpedanceObserverConfig c;
   c.derivative = {impedance::DerivativeKind::SavitzkyGolay, 5, 3};
   ImpedanceObserver obs(impedance::ObserverKind::Decoupled, c);
@@ -74,22 +82,37 @@ TEST(ImpedanceFaults, ObserverReportsResyncAndStepsStayAllocationFree) {
     const double t = k * 1e-3;
     log.push_back({t, 0.1 * std::sin(7 * t), 0.2 * std::sin(5 * t), 0.0, 0.3, 0.0, 0.5 * std::sin(7 * t), 0.0});
   }
-  std::vector<StepStatus> st;
-  st.reserve(log.size());
-  const long allocations = test::countAllocations([&] {
+  GapRun run;
+  run.status.reserve(log.size());
+  const auto steps = [&] {
     for (std::size_t k = 0; k < log.size(); ++k) {
       if (k >= 100 && k < 110) continue;  // 10 samples missing
       ImpedanceSample s = log[k];
       if (k >= 150) s.t_s -= 0.05;  // then the clock goes 50 ms back
-      st.push_back(obs.step(s));
+      run.status.push_back(obs.step(s));
     }
-  });
-  EXPECT_EQ(allocations, 0);
-  EXPECT_EQ(obs.timeResyncs(), 2);
+  };
+  if (count) run.allocations = test::countAllocations(steps);
+  else steps();
+  run.resyncs = obs.timeResyncs();
+  return run;
+}
+
+TEST(ImpedanceFaults, ObserverReportsResync) {
+  const GapRun run = runThroughAGapAndAClockJump(false);
+  const auto& st = run.status;
+  EXPECT_EQ(run.resyncs, 2);
   EXPECT_EQ(st[100], StepStatus::Resynchronized);       // the first sample after the gap
   for (int k = 101; k < 110; ++k) EXPECT_EQ(st[k], StepStatus::WarmingUp) << k;  // window of 11 refilling
   EXPECT_EQ(st[110], StepStatus::Ok);
   EXPECT_EQ(st[140], StepStatus::Resynchronized);       // sample 150, 50 ms back
+}
+
+TEST(ImpedanceFaults, ResyncingStepsStayAllocationFree) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
+  const GapRun run = runThroughAGapAndAClockJump(true);
+  EXPECT_EQ(run.allocations, 0);
+  EXPECT_EQ(run.resyncs, 2);
 }
 
 TEST(ImpedanceFaults, EkfInverseInertiaStaysPositiveOnAFrozenEncoder) {

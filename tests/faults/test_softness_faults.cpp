@@ -95,6 +95,7 @@ TEST(Fyd2Faults, ControllersAreNotPoisonedByANaNReading) {
 }
 
 TEST(Fyd2Faults, FaultPlanOnTheSimulatorIsAllocationFree) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   const Fyd2Model m = defaultFyd2Model();
   Fyd2Simulator sim(m, 2, false);
   FaultPlan p;

@@ -125,6 +125,7 @@ TEST(ClosureController, StallsAgainstARigidLoadAtTheMotorTorque) {
 }
 
 TEST(ClosureController, StepAllocatesNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   const SoftHandModel& m = model();
   const TendonLoad load = TendonLoad::freeHand(m);
   ClosureLoop loop;

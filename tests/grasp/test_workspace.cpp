@@ -76,6 +76,7 @@ TEST(Workspace, SoftPositionResponseEqualsTheMap) {
 }
 
 TEST(Workspace, SolvesAllocateNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   std::mt19937 rng(21);
   GraspLinearization g = test::randomGrasp(5, 20, rng, true);
   g.U = test::randomMatrix(20, 6, rng, 0.1);

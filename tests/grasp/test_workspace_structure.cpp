@@ -152,6 +152,7 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
 }
 
 TEST(WorkspaceStructure, TheBlockAndCholeskyPathsAllocateNothing) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   std::mt19937 rng(34);
   GraspLinearization g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kHardFinger, rng);
   const Eigen::MatrixXd B = test::randomMatrix(20, 20, rng, 0.3);

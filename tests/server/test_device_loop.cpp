@@ -92,6 +92,7 @@ TEST(DeviceLoop, APressMakesForceAndPairsAndStopWithdraws) {
 }
 
 TEST(DeviceLoop, TicksDoNotAllocate) {
+  BIOAWARE_REQUIRE_ALLOC_COUNT();
   DeviceLoop loop(defaultFyd2Model(), {});
   run(loop, cmd(Command::Type::start));
   run(loop, cmd(Command::Type::press, 3.0));

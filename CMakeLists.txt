@@ -44,7 +44,7 @@ find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # io: MATLAB .mat recordings
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ, BIOAWARE_BENCH
@@ -62,8 +62,11 @@ bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
-bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
-bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
+bioaware_add_module(io DEPS bioaware_core PkgConfig::MATIO)
+bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_devices bioaware_io Threads::Threads)
+bioaware_add_module(server DEPS bioaware_runtime bioaware_psychophysics bioaware_ftsense Boost::boost Threads::Threads)
+# The fault matrix (docs/faults.md) is test support: its harness lives with its tests.
+bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware_devices)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

@@ -19,9 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     } else {
       const softness::Fyd2Model m = softness::parseFyd2Model(text, "fuzz.yaml");
-      fuzz::requireFinite(m.finger_radius, "finger radius");
+      fuzz::requireFinite(m.finger_radius_m, "finger radius");
       for (double delta : {0.0, 0.001, 0.004}) {
-        fuzz::requireFinite(softness::modelContactArea(delta, m.finger_radius, m.half_length), "model area");
+        fuzz::requireFinite(softness::modelContactArea(delta, m.finger_radius_m, m.half_length_m), "model area");
       }
     }
   });

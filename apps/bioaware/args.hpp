@@ -4,6 +4,9 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
+
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::cli {
 
@@ -14,5 +17,19 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
 /// The file a model option names: a path, or a model name ("the_first_hand", "awas") found
 /// through the model search path (bioaware/core/model_path.hpp); InputError(option, ...) if none.
 std::string modelFile(const std::string& name_or_path, const std::string& option);
+
+/// Runs `fn`; an InputError it throws about the library's own field (`field`) comes out naming
+/// the CLI option instead ("bind: not an IP ..." -> "--bind: not an IP ..."): library messages
+/// never name a flag, the command line always does.
+template <class F>
+decltype(auto) asOption(const std::string& option, const std::string& field, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const InputError& e) {
+    if (e.field() != field) throw;
+    const std::string what = e.what();
+    throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)));
+  }
+}
 
 }  // namespace bioaware::cli

@@ -105,8 +105,8 @@ void addFtsenseStream(CLI::App& ft) {
     } else {
       devices::NetFtConfig cfg;
       devices::parseHostPort(o->netft, "--netft", cfg);
-      cfg.counts_per_force = o->cpf;
-      cfg.counts_per_torque = o->cpt;
+      cfg.counts_per_N = o->cpf;
+      cfg.counts_per_N_m = o->cpt;
       cfg.timeout_s = o->timeout_s;
       if (!(o->cpf > 0.0)) throw InputError("--counts-per-force", "must be > 0, got " + showValue(o->cpf));
       if (!(o->cpt > 0.0)) throw InputError("--counts-per-torque", "must be > 0, got " + showValue(o->cpt));

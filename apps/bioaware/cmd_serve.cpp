@@ -9,13 +9,14 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
 #include "bioaware/core/yaml.hpp"
-#include "bioaware/server/device_loop.hpp"
-#include "bioaware/server/fyd_device.hpp"
+#include "bioaware/runtime/device_loop.hpp"
+#include "bioaware/runtime/fyd2_device.hpp"
+#include "bioaware/runtime/fyd_device.hpp"
+#include "bioaware/runtime/recorder.hpp"
+#include "bioaware/runtime/vsa_replay.hpp"
 #include "bioaware/server/http_server.hpp"
 #include "bioaware/server/netft_contact.hpp"
 #include "bioaware/server/protocol.hpp"
-#include "bioaware/server/recorder.hpp"
-#include "bioaware/server/vsa_replay.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "args.hpp"
 #include "commands.hpp"
@@ -42,6 +43,12 @@ std::string stamp() {
   return buf;
 }
 
+/// The encoder angles of theta = 0, rad, from the configuration's counts (multi-turn).
+std::array<double, 2> motorZero(const ServeConfig& c) {
+  constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
+  return {c.motor_zero_counts[0] * turn, c.motor_zero_counts[1] * turn};
+}
+
 /// Opens the FYD-2 board of `c.serial` and checks that it answers (InputError naming
 /// serial.port otherwise), then brings the fabric to stretch_min (the loop's idle command).
 void openBoard(devices::SerialFyd2Board& board, const ServeConfig& c, const softness::Fyd2Model& m) {
@@ -52,8 +59,8 @@ void openBoard(devices::SerialFyd2Board& board, const ServeConfig& c, const soft
   const devices::BoardStatus s = board.ping(protocol, firmware);
   if (s != devices::BoardStatus::Ok)
     throw InputError("serial.port", "no FYD-2 board answers on " + where + " (" + devices::toString(s) + ")");
-  constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
-  board.setMotorPositions({c.motor_zero_counts[0] * turn + m.stretch_min, c.motor_zero_counts[1] * turn - m.stretch_min});
+  const auto zero = motorZero(c);
+  board.setMotorPositions({zero[0] + m.stretch_min_rad, zero[1] - m.stretch_min_rad});
 }
 
 }  // namespace
@@ -85,15 +92,15 @@ void addServe(CLI::App& app) {
     c.fyd_model = "fyd";
     c.vsa_model = "awas";
     if (!o->config.empty()) loadServeConfig(o->config, c);
-    server::LoopOptions lo;
-    lo.improved = c.improved;
+    runtime::LoopOptions lo;
+    lo.controller = c.improved ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
     lo.render_frames = c.render_frames;
     lo.seed = c.seed;
     const int max_clients = c.max_clients >= 0 ? c.max_clients : o->max_clients;
     if (max_clients < 1 || max_clients > 256) throw InputError("--max-clients", "must be in 1..256, got " + showValue(max_clients));
     if (!(o->duration >= 0.0)) throw InputError("--duration-s", "must be >= 0, got " + showValue(o->duration));
     server::ServerOptions so;
-    server::parseBind(o->bind, so.address, so.port);
+    asOption("--bind", "bind", [&] { server::parseBind(o->bind, so.address, so.port); });
     if (!server::isLoopbackAddress(so.address) && o->token.empty())
       throw InputError("--token", "required when --bind is not a loopback address (got " + showValue(o->bind) + ")");
     if (!o->token.empty() && o->token.size() < 8) throw InputError("--token", "must have at least 8 characters");
@@ -107,36 +114,28 @@ void addServe(CLI::App& app) {
     // Every device is opened before anything is recorded: a device that cannot be opened
     // leaves no empty session behind.
     devices::SerialFyd2Board board;
-    std::unique_ptr<server::Device> device;
+    std::unique_ptr<runtime::Device> device;
     if (c.device == "fyd-sim") {
-      device = std::make_unique<server::FydDevice>(fyd, c.seed);
-      lo.rate_hz = fyd.rate;
+      device = std::make_unique<runtime::FydDevice>(fyd, c.seed);
+      lo.rate_hz = fyd.rate_hz;
     } else if (c.device == "fyd2-board") {
       openBoard(board, c, fyd2);
-      server::DeviceInfo info;
-      info.name = "FYD-2";
-      info.kind = "fyd2";
-      info.simulated = false;
-      info.controller = std::string(c.improved ? "improved" : "thesis PI") + " (" + std::to_string(int(c.rate_hz)) + " Hz)";
-      info.link = c.serial.device + " @ " + std::to_string(c.serial.baud) + " Bd";
-      info.finger = false;  // the subject presses
-      info.camera = false;  // no camera is read: no contact area, no F(A) tracking
-      constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
-      auto plant = std::make_unique<server::BoardFyd2Plant>(
-          board, c.rate_hz, std::array<double, 2>{c.motor_zero_counts[0] * turn, c.motor_zero_counts[1] * turn});
-      device = std::make_unique<server::Fyd2Device>(fyd2, std::move(plant), c.improved, std::move(info));
+      device = runtime::boardFyd2Device(fyd2, board, lo.controller, c.rate_hz, motorZero(c),
+                                        c.serial.device + " @ " + std::to_string(c.serial.baud) + " Bd");
       lo.rate_hz = c.rate_hz;
     }
     std::unique_ptr<server::NetFtContact> netft;
     if (c.ft_sensor == "netft") netft = std::make_unique<server::NetFtContact>(c.netft);
-    std::unique_ptr<server::VsaReplay> vsa;
-    if (c.vsa == "sim") vsa = std::make_unique<server::VsaReplay>(modelFile(c.vsa_model, "vsa_model"));
-    auto loopp = device ? std::make_unique<server::DeviceLoop>(fyd2, std::move(device), lo)
-                        : std::make_unique<server::DeviceLoop>(fyd2, lo);
-    server::DeviceLoop& loop = *loopp;
-    server::Recorder recorder(loop, o->record, stamp());
-    server::Server srv(loop, fyd, so, [&recorder] {
-      return Json{{"csv", recorder.csvPath()}, {"mat", recorder.matPath()}, {"samples", recorder.samples()}};
+    std::unique_ptr<runtime::VsaReplay> vsa;
+    if (c.vsa == "sim") vsa = std::make_unique<runtime::VsaReplay>(modelFile(c.vsa_model, "vsa_model"));
+    auto loopp = device ? std::make_unique<runtime::DeviceLoop>(fyd2, std::move(device), lo)
+                        : std::make_unique<runtime::DeviceLoop>(fyd2, lo);
+    runtime::DeviceLoop& loop = *loopp;
+    runtime::Recorder recorder = asOption("--record", "dir", [&] { return runtime::Recorder(loop, o->record, stamp()); });
+    server::Server srv = asOption("--bind", "bind", [&] {
+      return server::Server(loop, fyd, so, [&recorder] {
+        return Json{{"csv", recorder.csvPath()}, {"mat", recorder.matPath()}, {"samples", recorder.samples()}};
+      });
     });
     srv.setImpedance(vsa.get());
     if (c.ft_sensor == "none") srv.setContact(nullptr);
@@ -160,8 +159,8 @@ void addServe(CLI::App& app) {
     loop.stopThread();   // no tick after this
     recorder.finish();   // every sample the loop produced, CSV closed, .mat written
     Json out{{"port", srv.port()}, {"device", server::deviceJson(loop)}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},
-             {"record_dropped", loop.recordDropped()}, {"loop_rate_Hz", loop.rateHz()},
-             {"worst_period_ms", loop.worstPeriod() * 1e3}, {"csv", recorder.csvPath()}, {"mat", recorder.matPath()}};
+             {"record_dropped", loop.recordDropped()}, {"loop_rate_Hz", loop.rate_hz()},
+             {"worst_period_ms", loop.worstPeriod_s() * 1e3}, {"csv", recorder.csvPath()}, {"mat", recorder.matPath()}};
     emit(out, o->json);
   });
 }

@@ -5,10 +5,10 @@
 
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/runtime/fyd2_session.hpp"
 #include "bioaware/softness/capture.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd.hpp"
-#include "bioaware/softness/fyd2_session.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 #include "args.hpp"
 #include "commands.hpp"
@@ -156,9 +156,9 @@ void addTrack(CLI::App& parent) {
   cmd->add_flag("--no-render", o->no_render, "Camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
-    SessionOptions so;
-    if (o->mode == "stiffness") so.mode = TrackingMode::stiffness;
-    else if (o->mode == "fa") so.mode = TrackingMode::fa;
+    runtime::SessionOptions so;
+    if (o->mode == "stiffness") so.mode = runtime::ControlMode::Stiffness;
+    else if (o->mode == "fa") so.mode = runtime::ControlMode::Fa;
     else throw InputError("--mode", "must be 'stiffness' or 'fa', got " + showValue(o->mode));
     if (o->controller != "thesis" && o->controller != "improved") {
       throw InputError("--controller", "must be 'thesis' or 'improved', got " + showValue(o->controller));
@@ -168,26 +168,26 @@ void addTrack(CLI::App& parent) {
     if (o->duration > 600.0) throw InputError("--duration-s", "must be <= 600, got " + showValue(o->duration));
     if (o->reference != 0.0) positive(o->reference, "--reference");
     const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
-    so.improved = o->controller == "improved";
+    so.controller = o->controller == "improved" ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
     so.duration_s = o->duration, so.seed = o->seed, so.render_frames = !o->no_render;
-    if (so.mode == TrackingMode::stiffness) so.reference = o->reference > 0.0 ? o->reference * 1e3 : m.sigma_ref;
-    else so.reference = o->reference > 0.0 ? o->reference * 1e12 : (o->specimen == 1 ? m.xi_specimen1 : m.xi_specimen2);
-    const SessionResult r = runSession(m, so);
+    if (so.mode == runtime::ControlMode::Stiffness) so.reference_SI = o->reference > 0.0 ? o->reference * 1e3 : m.sigma_ref_N_per_m;
+    else so.reference_SI = o->reference > 0.0 ? o->reference * 1e12 : (o->specimen == 1 ? m.xi_specimen1_N_per_m4 : m.xi_specimen2_N_per_m4);
+    const runtime::SessionResult r = runtime::runSession(m, so);
     if (!o->csv.empty()) {
       CsvWriter w(o->csv, {"t_s", "depth_mm", "force_N", "stretch_deg", "stiffness_N_per_mm"}, 1000);
-      for (std::size_t i = 0; i < r.log.t.size(); ++i) {
-        w.row({r.log.t[i], r.log.depth_mm[i], r.log.force_N[i], r.log.stretch_deg[i], r.log.stiffness_true_N_per_mm[i]});
+      for (std::size_t i = 0; i < r.log.t_s.size(); ++i) {
+        w.row({r.log.t_s[i], r.log.depth_mm[i], r.log.force_N[i], r.log.stretch_deg[i], r.log.stiffness_true_N_per_mm[i]});
       }
     }
     Json out{{"mode", o->mode}, {"controller", o->controller}, {"simulated", true}, {"duration_s", o->duration},
              {"presses", r.presses}, {"safety", toString(r.safety)}};
-    if (so.mode == TrackingMode::stiffness) {
-      out["reference_N_per_mm"] = so.reference * 1e-3;
+    if (so.mode == runtime::ControlMode::Stiffness) {
+      out["reference_N_per_mm"] = so.reference_SI * 1e-3;
       out["rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
       out["samples"] = r.stiffness_samples;
     } else {
       out["specimen"] = o->specimen;
-      out["xi_N_per_mm4"] = so.reference * 1e-12;
+      out["xi_N_per_mm4"] = so.reference_SI * 1e-12;
       out["within25_fraction"] = r.within25_fraction;
       out["area_rmse_mm2"] = r.area_rmse_mm2;
       out["area_rmsep"] = r.area_rmsep;

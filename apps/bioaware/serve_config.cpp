@@ -96,8 +96,8 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
     onlyKeys(n, {"host", "counts_per_force", "counts_per_torque", "timeout_ms", "min_force_N", "bias",
                  "sphere_radius_mm", "sphere_centre_mm"});
     if (n.has("host")) devices::parseHostPort(n["host"].asString(), n["host"].path, cfg.netft.netft);
-    if (n.has("counts_per_force")) cfg.netft.netft.counts_per_force = n["counts_per_force"].asPositive();
-    if (n.has("counts_per_torque")) cfg.netft.netft.counts_per_torque = n["counts_per_torque"].asPositive();
+    if (n.has("counts_per_force")) cfg.netft.netft.counts_per_N = n["counts_per_force"].asPositive();
+    if (n.has("counts_per_torque")) cfg.netft.netft.counts_per_N_m = n["counts_per_torque"].asPositive();
     if (n.has("timeout_ms")) {
       const double t = n["timeout_ms"].asPositive();
       if (t > 1000.0) throw InputError(n["timeout_ms"].path, "must be in (0, 1000], got " + showValue(t));
@@ -105,8 +105,8 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
     }
     if (n.has("min_force_N")) cfg.netft.min_force_N = n["min_force_N"].asNonNegative();
     if (n.has("bias")) cfg.netft.bias = n["bias"].asBool();
-    if (n.has("sphere_radius_mm")) cfg.netft.sphere_radius = n["sphere_radius_mm"].asPositive() * 1e-3;
-    if (n.has("sphere_centre_mm")) cfg.netft.sphere_centre = n["sphere_centre_mm"].asVector(3) * 1e-3;
+    if (n.has("sphere_radius_mm")) cfg.netft.sphere_radius_m = n["sphere_radius_mm"].asPositive() * 1e-3;
+    if (n.has("sphere_centre_mm")) cfg.netft.sphere_centre_m = n["sphere_centre_mm"].asVector(3) * 1e-3;
   }
   if (cfg.ft_sensor == "netft" && !(root.has("netft") && root["netft"].has("host")))
     throw InputError(root.path + "netft.host", "missing: ft_sensor netft needs netft: {host: HOST[:PORT]}");

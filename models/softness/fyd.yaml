@@ -44,3 +44,11 @@ crown_drive:
   deadband_mm: 0.1                # stop within this of the reference ...
   restart_mm: 0.25                # ... and start again only beyond this (coasting ~0.06 mm)
   vr_top_radius_mm: 30.0          # R of (4.2): the upper base of the FYD (60 mm diameter, ch. 4.1)
+
+# The simulated FYD of the dashboard (`serve`, device fyd-sim): the sensors beside the crown.
+# The thesis gives none of them for the FYD: ASSUMED the same as the FYD-2's (models/softness/fyd2.yaml).
+simulation:
+  load_cell_noise_N: 0.01         # as the FYD-2's load cell
+  frame_rate_hz: 30.0             # as the FYD-2's web camera
+  camera_latency_s: 0.1           # as the FYD-2's
+  area_noise: 0.01                # relative, 1 sigma: as the FYD-2 simulator without rendering

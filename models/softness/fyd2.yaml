@@ -59,14 +59,14 @@ camera:
   sim_width_px: 320
   sim_height_px: 240
   frame_area_mm2: 1600.0         # fabric seen by the camera, 30 mm beneath it: ASSUMED 46 x 35 mm
-  noise_std: 3.0
+  noise_std_levels: 3.0          # sensor noise of the rendered frames, 8-bit levels: ASSUMED
 
 finger:
   speed_mm_per_s: 30.0           # thesis ch. 5.3.3
   max_force_N: 4.5               # fig. 5.8 force range 0.5-4.5 N: the subject stops pressing there
   max_depth_mm: 25.0
-  hold_s: 0.2
-  pause_s: 0.3
+  hold_s: 0.2                    # chosen: a short hold at the top of each press
+  pause_s: 0.3                   # chosen: the finger rests above the fabric between presses
 
 specimens:
   # Silicone specimens of fig. 5.8 as F = xi A^2. The thesis plots them without coefficients:
@@ -76,21 +76,43 @@ specimens:
   specimen2_xi_N_per_mm4: 5.0e-5
 
 control:
-  thesis_rate_hz: 100.0          # ASSUMED Simulink fixed step of the thesis's loop
-  improved_rate_hz: 1000.0
   stiffness_reference_N_per_mm: 1.0   # sigma_r, ch. 5.3.2
-  stiffness_P: 1.0               # thesis ch. 5.3.2
-  stiffness_I: 0.01
-  fa_P: 5.0                      # thesis ch. 5.3.3
-  fa_I: 0.3
   # Samples where the reference is reachable (sigma_r / (2 lambda_max) = 2.5 mm) count
   # in the stiffness RMSE; the thesis also drops the "initial transitory phase".
   stiffness_eval_min_depth_mm: 3.0
   settle_s: 0.5
   fa_eval_force_N: [0.5, 4.5]
-  # Improved controllers: depth predicted this far ahead to cancel the motors' lag. The board's
-  # PD lags a ramp by (kd + c)/kp = 14 ms, plus one load-cell and one control sample; the
-  # value is that estimate rounded up after a sweep in simulation (15-25 ms all reach the goal).
-  improved_lead_s: 0.0175
-  improved_trim_gain_per_s: 1.0   # integral trim on the relative stiffness error
-  improved_kappa_gain: 0.3        # per frame, online area-correction estimate (F(A) loop)
+  # The thesis's PI loops (fig. 5.6). The thesis prints P and I only: no units, no loop rate,
+  # no discrete form. Everything else below is a declared choice (docs/softness.md):
+  #   error_unit:    N_per_mm | N_per_m | relative (stiffness); N_per_mm4 | N_per_m4 | relative (F(A))
+  #   command_unit:  deg | rad, the unit of the stretch command the PI adds to
+  #   discrete_form: incremental (u_k = u_{k-1} + P e + I S) | positional (u_k = u_0 + P e + I S)
+  #   integral:      per_sample (S += e) | per_second (S += e Ts)
+  thesis_stiffness:
+    P: 1.0                       # thesis ch. 5.3.2
+    I: 0.01
+    error_unit: N_per_mm         # chosen: sigma in the thesis's N/mm
+    command_unit: deg            # chosen: the motor positions are set in degrees on the board
+    discrete_form: incremental   # chosen: the PI moves the motor position
+    integral: per_sample
+    rate_hz: 100.0               # ASSUMED Simulink fixed step of the thesis's loop
+  thesis_fa:
+    P: 5.0                       # thesis ch. 5.3.3
+    I: 0.3
+    # chosen: on xi in N/mm^4 (~1e-5) these gains would do nothing; relative to xi_r they act
+    error_unit: relative
+    command_unit: deg
+    discrete_form: incremental
+    integral: per_sample
+    rate_hz: 100.0               # ASSUMED, as the stiffness loop
+  # The improved controllers (ours).
+  improved:
+    rate_hz: 1000.0
+    # Depth predicted this far ahead to cancel the motors' lag. The board's PD lags a ramp by
+    # (kd + c)/kp = 14 ms, plus one load-cell and one control sample; the value is that
+    # estimate rounded up after a sweep in simulation (15-25 ms all reach the goal).
+    lead_s: 0.0175
+    trim_gain_per_s: 1.0         # integral trim on the relative stiffness error
+    trim_limit: 0.2              # chosen: the trim corrects the characterization by at most ~20 %
+    kappa_gain: 0.3              # per frame, online area-correction estimate (F(A) loop)
+    depth_rate_filter_s: 0.02    # chosen: smooths the 1 kHz load cell's noise in the depth rate

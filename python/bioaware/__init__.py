@@ -8,6 +8,7 @@ Submodules (each a thin binding of the C++ library, NumPy arrays in and out, SI 
 - ``bioaware.ftsense``       contact detection from wrenches, 36-axis calibration (ch. 6)
 - ``bioaware.softness``      contact-area segmentation, FYD and FYD-2 (ch. 4, 5)
 - ``bioaware.psychophysics`` confidence intervals, pairwise and ranking statistics (ch. 4.2-4.3)
+- ``bioaware.runtime``       the FYD-2 and FYD as devices with one tick, finger presses, sessions (ch. 4-5)
 
 Bad input raises ValueError whose message names the argument (or the file field).
 See docs/python.md.
@@ -17,7 +18,7 @@ import sys as _sys
 from . import _bioaware
 from ._bioaware import __version__
 
-_SUBMODULES = ("kinematics", "grasp", "impedance", "ftsense", "softness", "psychophysics")
+_SUBMODULES = ("kinematics", "grasp", "impedance", "ftsense", "softness", "psychophysics", "runtime")
 for _name in _SUBMODULES:
     _module = getattr(_bioaware, _name)
     _sys.modules[__name__ + "." + _name] = _module

@@ -127,5 +127,6 @@ void bindImpedance(py::module_& m);
 void bindFtsense(py::module_& m);
 void bindSoftness(py::module_& m);
 void bindPsychophysics(py::module_& m);
+void bindRuntime(py::module_& m);
 
 }  // namespace bioaware::python

@@ -31,4 +31,8 @@ PYBIND11_MODULE(_bioaware, m) {
   bindSoftness(soft);
   auto psy = m.def_submodule("psychophysics", "Pairwise and ranking statistics (ch. 4.2-4.3).");
   bindPsychophysics(psy);
+  auto rt = m.def_submodule("runtime", "The device runtime: FYD-2 and FYD devices, one tick, sessions (ch. 4-5).");
+  bindRuntime(rt);
+  // The session was softness's before the runtime held it: the same function under its old name.
+  soft.attr("run_session") = rt.attr("run_session");
 }

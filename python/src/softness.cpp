@@ -1,11 +1,12 @@
 // bioaware.softness: contact-area segmentation on NumPy images (4.1), synthetic frames, the FYD
 // (ch. 4: characterization, Initialization, crown control, (4.2)-(4.6) cones) and the FYD-2
-// (ch. 5: contact model (5.1)-(5.11), simulator, controllers, safety, tracking sessions).
+// (ch. 5: contact model (5.1)-(5.11), simulator, controllers, safety; sessions: bioaware.runtime).
 #include <random>
 
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd.hpp"
-#include "bioaware/softness/fyd2_session.hpp"
+#include "bioaware/softness/fyd2_control.hpp"
+#include "bioaware/softness/fyd2_safety.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 #include "common.hpp"
 
@@ -54,12 +55,6 @@ py::dict areaDict(const AreaResult& r) {
 double checkedThreshold(double t) {
   if (!(t >= 0.0 && t <= 255.0)) throw InputError("threshold", "must be in [0, 255], got " + showValue(t));
   return t;
-}
-
-TrackingMode parseMode(const std::string& s) {
-  if (s == "stiffness") return TrackingMode::stiffness;
-  if (s == "fa") return TrackingMode::fa;
-  throw InputError("mode", "expected 'stiffness' or 'fa', got " + showValue(s));
 }
 
 }  // namespace
@@ -158,17 +153,17 @@ void bindSoftness(py::module_& m) {
         for (const auto& s : f.specimens) {
           py::dict d;
           d["name"] = s.name;
-          d["stiffness_N_per_m"] = s.stiffness;
-          d["crown_m"] = s.crown;
+          d["stiffness_N_per_m"] = s.stiffness_N_per_m;
+          d["crown_m"] = s.crown_m;
           d["casr_pressure_bar"] = s.casr_pressure_bar;
           l.append(d);
         }
         return l;
       })
-      .def_readonly("indenter_radius_m", &FydModel::indenter_radius)
-      .def_readonly("frame_area_m2", &FydModel::frame_area)
-      .def_readonly("rate_hz", &FydModel::rate)
-      .def_readonly("vr_top_radius_m", &FydModel::vr_top_radius);
+      .def_readonly("indenter_radius_m", &FydModel::indenter_radius_m)
+      .def_readonly("frame_area_m2", &FydModel::frame_area_m2)
+      .def_readonly("rate_hz", &FydModel::rate_hz)
+      .def_readonly("vr_top_radius_m", &FydModel::vr_top_radius_m);
   m.def("default_fyd_model", &defaultFydModel, "models/softness/fyd.yaml.");
   m.def("load_fyd_model", &loadFydModel, py::arg("path"));
   m.def("fyd_force_from_depth",
@@ -190,8 +185,8 @@ void bindSoftness(py::module_& m) {
   m.def("simulate_crown",
         [](const FydModel& f, double p_ref, double duration_s, bool deadband, std::uint64_t seed) {
           finite(p_ref, "p_ref_m");
-          const double dt = 1.0 / f.rate;
-          const long n = static_cast<long>(positive(duration_s, "duration_s") * f.rate);
+          const double dt = 1.0 / f.rate_hz;
+          const long n = static_cast<long>(positive(duration_s, "duration_s") * f.rate_hz);
           if (n > 10'000'000) throw InputError("duration_s", "too long (more than 1e7 steps)");
           CrownController c(f, deadband);
           CrownState x;
@@ -199,11 +194,11 @@ void bindSoftness(py::module_& m) {
           std::vector<double> t(static_cast<std::size_t>(n)), pos(t.size()), meas(t.size());
           std::vector<int> cmd(t.size());
           for (long k = 0; k < n; ++k) {
-            const double p = potentiometer(f, x.position, rng);
+            const double p = potentiometer(f, x.position_m, rng);
             const int s = c.step(p_ref, p);
             crownStep(f, x, s, dt);
             t[static_cast<std::size_t>(k)] = (k + 1) * dt;
-            pos[static_cast<std::size_t>(k)] = x.position;
+            pos[static_cast<std::size_t>(k)] = x.position_m;
             meas[static_cast<std::size_t>(k)] = p;
             cmd[static_cast<std::size_t>(k)] = s;
           }
@@ -248,14 +243,48 @@ void bindSoftness(py::module_& m) {
 
   // --- FYD-2 (ch. 5) -----------------------------------------------------------------------------
   py::class_<Fyd2Model>(m, "Fyd2Model", "FYD-2 parameters (models/softness/fyd2.yaml), SI units.")
-      .def_readonly("finger_radius_m", &Fyd2Model::finger_radius)
-      .def_readonly("half_length_m", &Fyd2Model::half_length)
-      .def_readonly("board_rate_hz", &Fyd2Model::board_rate)
-      .def_readonly("sigma_ref_N_per_m", &Fyd2Model::sigma_ref)
-      .def_readonly("xi_specimen1_N_per_m4", &Fyd2Model::xi_specimen1)
-      .def_readonly("xi_specimen2_N_per_m4", &Fyd2Model::xi_specimen2)
-      .def_readonly("stretch_min_rad", &Fyd2Model::stretch_min)
-      .def_readonly("stretch_max_rad", &Fyd2Model::stretch_max)
+      .def_readonly("finger_radius_m", &Fyd2Model::finger_radius_m)
+      .def_readonly("half_length_m", &Fyd2Model::half_length_m)
+      .def_readonly("board_rate_hz", &Fyd2Model::board_rate_hz)
+      .def_readonly("sigma_ref_N_per_m", &Fyd2Model::sigma_ref_N_per_m)
+      .def_readonly("xi_specimen1_N_per_m4", &Fyd2Model::xi_specimen1_N_per_m4)
+      .def_readonly("xi_specimen2_N_per_m4", &Fyd2Model::xi_specimen2_N_per_m4)
+      .def_readonly("stretch_min_rad", &Fyd2Model::stretch_min_rad)
+      .def_readonly("stretch_max_rad", &Fyd2Model::stretch_max_rad)
+      .def_property_readonly("finger", [](const Fyd2Model& f) {
+        py::dict d;
+        d["speed_m_per_s"] = f.finger.speed_m_per_s;
+        d["max_force_N"] = f.finger.max_force_N;
+        d["max_depth_m"] = f.finger.max_depth_m;
+        d["hold_s"] = f.finger.hold_s;
+        d["pause_s"] = f.finger.pause_s;
+        return d;
+      }, "The finger-press profile's speed, force, depth limit, hold and pause (SI).")
+      .def_property_readonly("controllers", [](const Fyd2Model& f) {
+        const auto pi = [](const Fyd2PiSpec& s) {
+          py::dict d;
+          d["P"] = s.P;
+          d["I"] = s.I;
+          d["error_unit"] = toString(s.error_unit);
+          d["command_unit"] = toString(s.command_unit);
+          d["discrete_form"] = toString(s.form);
+          d["integral"] = toString(s.integral);
+          d["rate_hz"] = s.rate_hz;
+          return d;
+        };
+        py::dict improved;
+        improved["rate_hz"] = f.improved.rate_hz;
+        improved["lead_s"] = f.improved.lead_s;
+        improved["trim_gain_per_s"] = f.improved.trim_gain_per_s;
+        improved["trim_limit"] = f.improved.trim_limit;
+        improved["kappa_gain"] = f.improved.kappa_gain;
+        improved["depth_rate_filter_s"] = f.improved.depth_rate_filter_s;
+        py::dict d;
+        d["thesis_stiffness"] = pi(f.thesis_stiffness);
+        d["thesis_fa"] = pi(f.thesis_fa);
+        d["improved"] = improved;
+        return d;
+      }, "The controllers the model file declares (`control` of fyd2.yaml): the thesis's PI loops and the improved ones.")
       .def("lambda_at", [](const Fyd2Model& f, double th) { return f.lambda.at(finite(th, "theta_s_rad")); },
            py::arg("theta_s_rad"), "The characterization lambda(theta_s), N/m^2 (5.1).");
   m.def("default_fyd2_model", &defaultFyd2Model, "models/softness/fyd2.yaml.");
@@ -274,21 +303,21 @@ void bindSoftness(py::module_& m) {
   m.def("model_contact_area", py::vectorize(&modelContactArea), py::arg("delta_m"), py::arg("finger_radius_m"),
         py::arg("half_length_m"), "(5.5) A_mo = pi (R_f sin phi)^2 (m^2); vectorised.");
 
-  py::class_<Fyd2Reading>(m, "Fyd2Reading", "What the device's sensors report at one board tick.")
+  py::class_<Fyd2Reading>(m, "Fyd2Reading", "What the device's sensors report at one board tick (SI).")
       .def(py::init<>())
-      .def_readwrite("t", &Fyd2Reading::t)
-      .def_readwrite("stretch_measured", &Fyd2Reading::stretch_measured)
-      .def_readwrite("force", &Fyd2Reading::force)
+      .def_readwrite("t_s", &Fyd2Reading::t_s)
+      .def_readwrite("stretch_measured_rad", &Fyd2Reading::stretch_measured_rad)
+      .def_readwrite("force_N", &Fyd2Reading::force_N)
       .def_readwrite("force_fresh", &Fyd2Reading::force_fresh)
       .def_readwrite("overrange", &Fyd2Reading::overrange)
       .def_readwrite("frame_ready", &Fyd2Reading::frame_ready)
-      .def_readwrite("area", &Fyd2Reading::area)
-      .def_readwrite("frame_capture_t", &Fyd2Reading::frame_capture_t);
-  py::class_<Fyd2Truth>(m, "Fyd2Truth", "Ground truth of the simulated device.")
-      .def_readonly("theta1", &Fyd2Truth::theta1).def_readonly("theta2", &Fyd2Truth::theta2)
-      .def_readonly("depth", &Fyd2Truth::depth).def_readonly("force", &Fyd2Truth::force)
-      .def_readonly("area", &Fyd2Truth::area).def_readonly("lambda_", &Fyd2Truth::lambda)
-      .def_property_readonly("stiffness", &Fyd2Truth::stiffness);
+      .def_readwrite("area_m2", &Fyd2Reading::area_m2)
+      .def_readwrite("frame_capture_t_s", &Fyd2Reading::frame_capture_t_s);
+  py::class_<Fyd2Truth>(m, "Fyd2Truth", "Ground truth of the simulated device (SI).")
+      .def_readonly("theta1_rad", &Fyd2Truth::theta1_rad).def_readonly("theta2_rad", &Fyd2Truth::theta2_rad)
+      .def_readonly("depth_m", &Fyd2Truth::depth_m).def_readonly("force_N", &Fyd2Truth::force_N)
+      .def_readonly("area_m2", &Fyd2Truth::area_m2).def_readonly("lambda_N_per_m2", &Fyd2Truth::lambda_N_per_m2)
+      .def_property_readonly("stiffness_N_per_m", &Fyd2Truth::stiffness_N_per_m);
 
   py::class_<Fyd2Simulator>(m, "Fyd2Simulator", "Simulated FYD-2 (5.2): motors, fabric, encoders, load cell, camera.")
       .def(py::init<const Fyd2Model&, std::uint64_t, bool>(), py::arg("model"), py::arg("seed") = 1,
@@ -299,90 +328,47 @@ void bindSoftness(py::module_& m) {
            py::arg("depth_m"))
       .def("tick", [](Fyd2Simulator& s) { return s.tick(); }, "Advances one board tick; returns a copy of the reading.")
       .def_property_readonly("truth", [](const Fyd2Simulator& s) { return s.truth(); })
-      .def_property_readonly("dt", &Fyd2Simulator::dt);
+      .def_property_readonly("dt_s", &Fyd2Simulator::dt_s);
 
+  // The controllers take their law from the model (gains, units, rate, form); the sample time
+  // defaults to the model's declared rate. Sessions that drive them: bioaware.runtime.
   py::class_<Fyd2Controller>(m, "Fyd2Controller", "A stretch-angle controller: step(reading) -> theta_s (rad).")
       .def("step", &Fyd2Controller::step, py::arg("reading"))
-      .def_property_readonly("period", &Fyd2Controller::period);
-  py::class_<ThesisStiffnessController, Fyd2Controller>(m, "ThesisStiffnessController", "Fig. 5.6a, (5.3), (5.12).")
-      .def(py::init([](const Fyd2Model& f, double s) { return new ThesisStiffnessController(f, positive(s, "sigma_ref_N_per_m")); }),
-           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::keep_alive<1, 2>())
-      .def_property_readonly("sigma_actual", &ThesisStiffnessController::sigmaActual);
-  py::class_<ThesisFaController, Fyd2Controller>(m, "ThesisFaController", "Fig. 5.6b: F(A) = xi A^2.")
-      .def(py::init([](const Fyd2Model& f, double x) { return new ThesisFaController(f, positive(x, "xi_ref_N_per_m4")); }),
-           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::keep_alive<1, 2>());
+      .def_property_readonly("period_s", &Fyd2Controller::period_s);
+  const auto sampleTime = [](double t, double rate_hz) { return t > 0.0 ? finite(t, "sample_time_s") : 1.0 / rate_hz; };
+  py::class_<ThesisStiffnessController, Fyd2Controller>(m, "ThesisStiffnessController", "Fig. 5.6a, (5.3), (5.12): the model's thesis_stiffness PI.")
+      .def(py::init([sampleTime](const Fyd2Model& f, double s, double t) {
+             return new ThesisStiffnessController(f, positive(s, "sigma_ref_N_per_m"), sampleTime(t, f.thesis_stiffness.rate_hz));
+           }),
+           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::arg("sample_time_s") = 0.0, py::keep_alive<1, 2>())
+      .def_property_readonly("sigma_actual_N_per_m", &ThesisStiffnessController::sigmaActual_N_per_m);
+  py::class_<ThesisFaController, Fyd2Controller>(m, "ThesisFaController", "Fig. 5.6b: F(A) = xi A^2, the model's thesis_fa PI.")
+      .def(py::init([sampleTime](const Fyd2Model& f, double x, double t) {
+             return new ThesisFaController(f, positive(x, "xi_ref_N_per_m4"), sampleTime(t, f.thesis_fa.rate_hz));
+           }),
+           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::arg("sample_time_s") = 0.0, py::keep_alive<1, 2>());
   py::class_<ImprovedStiffnessController, Fyd2Controller>(m, "ImprovedStiffnessController",
-                                                          "Feed-forward from the characterization + trim, 1 kHz.")
-      .def(py::init([](const Fyd2Model& f, double s, double lead, double gain) {
-             return new ImprovedStiffnessController(f, positive(s, "sigma_ref_N_per_m"), finite(lead, "lead_s"),
-                                                    finite(gain, "trim_gain_per_s"));
+                                                          "Feed-forward from the characterization + trim (the model's `improved`).")
+      .def(py::init([sampleTime](const Fyd2Model& f, double s, double t) {
+             return new ImprovedStiffnessController(f, positive(s, "sigma_ref_N_per_m"), sampleTime(t, f.improved.rate_hz));
            }),
-           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::arg("lead_s") = 0.03, py::arg("trim_gain_per_s") = 2.0,
-           py::keep_alive<1, 2>());
+           py::arg("model"), py::arg("sigma_ref_N_per_m"), py::arg("sample_time_s") = 0.0, py::keep_alive<1, 2>());
   py::class_<ImprovedFaController, Fyd2Controller>(m, "ImprovedFaController",
-                                                   "Contact-model feed-forward, latency-compensated area, 1 kHz.")
-      .def(py::init([](const Fyd2Model& f, double x, double lead, double gain) {
-             return new ImprovedFaController(f, positive(x, "xi_ref_N_per_m4"), finite(lead, "lead_s"),
-                                             finite(gain, "kappa_gain"));
+                                                   "Contact-model feed-forward, latency-compensated area (the model's `improved`).")
+      .def(py::init([sampleTime](const Fyd2Model& f, double x, double t) {
+             return new ImprovedFaController(f, positive(x, "xi_ref_N_per_m4"), sampleTime(t, f.improved.rate_hz));
            }),
-           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::arg("lead_s") = 0.03, py::arg("kappa_gain") = 0.3,
-           py::keep_alive<1, 2>())
+           py::arg("model"), py::arg("xi_ref_N_per_m4"), py::arg("sample_time_s") = 0.0, py::keep_alive<1, 2>())
       .def_property_readonly("kappa", &ImprovedFaController::kappa);
   py::class_<SafetySupervisor>(m, "SafetySupervisor", "Clamps commands, relaxes on overrange, holds on a silent load cell.")
       .def(py::init<const Fyd2Model&>(), py::arg("model"), py::keep_alive<1, 2>())
       .def("filter",
            [](SafetySupervisor& s, double requested, const Fyd2Reading& r, double dt) {
-             return s.filter(requested, r, positive(dt, "dt"));
+             return s.filter(requested, r, positive(dt, "dt_s"));
            },
-           py::arg("requested"), py::arg("reading"), py::arg("dt"))
+           py::arg("requested_rad"), py::arg("reading"), py::arg("dt_s"))
       .def_property_readonly("status", [](const SafetySupervisor& s) { return toString(s.status()); })
       .def("reset", &SafetySupervisor::reset);
-
-  m.def("run_session",
-        [](const Fyd2Model& f, const std::string& mode, bool improved, double reference, double duration_s,
-           std::uint64_t seed, bool render_frames, int log_every) {
-          SessionOptions o;
-          o.mode = parseMode(mode);
-          o.improved = improved;
-          o.reference = finite(reference, "reference");
-          o.duration_s = finite(duration_s, "duration_s");
-          if (o.duration_s > 3600.0) throw InputError("duration_s", "must be <= 3600 s");
-          o.seed = seed;
-          o.render_frames = render_frames;
-          if (log_every < 1) throw InputError("log_every", "must be >= 1, got " + std::to_string(log_every));
-          o.log_every = log_every;
-          SessionResult r;
-          {
-            py::gil_scoped_release release;
-            r = runSession(f, o);
-          }
-          py::dict log;
-          log["t_s"] = fromStdVector(r.log.t);
-          log["depth_mm"] = fromStdVector(r.log.depth_mm);
-          log["force_N"] = fromStdVector(r.log.force_N);
-          log["stretch_deg"] = fromStdVector(r.log.stretch_deg);
-          log["stiffness_true_N_per_mm"] = fromStdVector(r.log.stiffness_true_N_per_mm);
-          log["stiffness_reference_N_per_mm"] = fromStdVector(r.log.stiffness_reference_N_per_mm);
-          log["pair_area_mm2"] = fromStdVector(r.log.pair_area_mm2);
-          log["pair_force_N"] = fromStdVector(r.log.pair_force_N);
-          log["pair_reference_area_mm2"] = fromStdVector(r.log.pair_reference_area_mm2);
-          log["pair_t_s"] = fromStdVector(r.log.pair_t);
-          py::dict d;
-          d["log"] = log;
-          d["stiffness_rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
-          d["stiffness_samples"] = r.stiffness_samples;
-          d["within25_fraction"] = r.within25_fraction;
-          d["area_rmse_mm2"] = r.area_rmse_mm2;
-          d["area_rmsep"] = r.area_rmsep;
-          d["fa_pairs"] = r.fa_pairs;
-          d["safety"] = toString(r.safety);
-          d["presses"] = r.presses;
-          return d;
-        },
-        py::arg("model"), py::arg("mode") = "stiffness", py::arg("improved") = false, py::arg("reference") = 0.0,
-        py::arg("duration_s") = 10.0, py::arg("seed") = 1, py::arg("render_frames") = true, py::arg("log_every") = 10,
-        "A tracking session on the simulated FYD-2 (ch. 5.3): mode 'stiffness' (sigma_r, N/m) or 'fa'\n"
-        "(xi_r, N/m^4; 0 = the model's default), thesis or improved controller behind the safety supervisor.");
 }
 
 }  // namespace bioaware::python

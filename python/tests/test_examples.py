@@ -13,7 +13,7 @@ EXAMPLES = sorted(glob.glob(os.path.join(SOURCE_DIR, "examples", "python", "*_ex
 
 def test_one_example_per_module():
     names = {os.path.basename(p)[:-len("_example.py")] for p in EXAMPLES}
-    assert names == {"kinematics", "grasp", "impedance", "ftsense", "softness", "psychophysics"}
+    assert names == {"kinematics", "grasp", "impedance", "ftsense", "softness", "psychophysics", "runtime"}
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=os.path.basename)

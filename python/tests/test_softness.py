@@ -77,22 +77,20 @@ def test_session_matches_cli():
     assert len(r["log"]["t_s"]) > 100
 
 
-def test_step_by_step_loop():
+def test_controllers_take_their_law_from_the_model():
     m = soft.default_fyd2_model()
-    sim = soft.Fyd2Simulator(m, seed=2, render_frames=False)
-    ctrl = soft.ImprovedStiffnessController(m, 1000.0)
-    sup = soft.SafetySupervisor(m)
-    every = int(round(ctrl.period / sim.dt))
-    cmd = m.stretch_min_rad
-    for k in range(1500):
-        sim.set_finger_depth(min(0.006, k * sim.dt * 0.01))
-        reading = sim.tick()
-        if k % every == 0:
-            cmd = ctrl.step(reading)
-        sim.command_stretch(sup.filter(cmd, reading, sim.dt))
-    assert sup.status == "ok"
-    truth = sim.truth
-    assert truth.stiffness == pytest.approx(1000.0, rel=0.15)
+    c = m.controllers
+    assert c["thesis_stiffness"]["P"] == 1.0 and c["thesis_stiffness"]["I"] == 0.01
+    assert c["thesis_stiffness"]["error_unit"] == "N_per_mm" and c["thesis_fa"]["error_unit"] == "relative"
+    assert c["improved"]["lead_s"] == 0.0175 and c["improved"]["trim_gain_per_s"] == 1.0
+    # One incremental thesis step from 30 deg with nothing touching (e = 1 N/mm): P + I degrees.
+    ctrl = soft.ThesisStiffnessController(m, 1000.0)
+    assert ctrl.period_s == pytest.approx(1.0 / c["thesis_stiffness"]["rate_hz"])
+    r = soft.Fyd2Reading()
+    r.t_s, r.stretch_measured_rad, r.force_fresh, r.force_N = 0.01, np.radians(30.0), True, 0.0
+    assert np.degrees(ctrl.step(r)) - 30.0 == pytest.approx(1.0 + 0.01)
+    with pytest.raises(TypeError):
+        soft.ImprovedStiffnessController(m, 1000.0, 0.03, 2.0)  # no gain arguments: the model holds them
 
 
 def test_bad_inputs(frame):
@@ -109,7 +107,7 @@ def test_bad_inputs(frame):
     with pytest.raises(ValueError, match="blur_kernel_px"):
         soft.AutoSegmenter(blur_kernel_px=4)
     with pytest.raises(ValueError, match="mode"):
-        soft.run_session(soft.default_fyd2_model(), "pressure")
+        soft.run_session(soft.default_fyd2_model(), "pressure")  # the runtime's session, under its old name
     with pytest.raises(ValueError, match="duration"):
         soft.run_session(soft.default_fyd2_model(), "stiffness", duration_s=-1.0)
     with pytest.raises(ValueError, match="nope.yaml"):

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
 
 namespace bioaware {
 
@@ -43,7 +44,9 @@ const std::array<FaultKind, 7>& allFaultKinds() {
   return kinds;
 }
 
-FaultPlan parseFaultPlan(const yaml::Field& root) {
+namespace {
+
+FaultPlan readFaultPlan(const yaml::Field& root) {
   FaultPlan plan;
   if (!root.node.IsMap()) throw InputError(root.path, "expected a map with 'faults'");
   for (auto it = root.node.begin(); it != root.node.end(); ++it) {
@@ -99,7 +102,13 @@ FaultPlan parseFaultPlan(const yaml::Field& root) {
   return plan;
 }
 
-FaultPlan loadFaultPlan(const std::string& path) { return parseFaultPlan(yaml::loadFile(path)); }
+}  // namespace
+
+FaultPlan parseFaultPlan(const std::string& yaml_text, const std::string& source) {
+  return readFaultPlan(yaml::loadString(yaml_text, source));
+}
+
+FaultPlan loadFaultPlan(const std::string& path) { return readFaultPlan(yaml::loadFile(path)); }
 
 FaultInjector::FaultInjector(const FaultPlan& plan, const std::vector<std::string>& channels, double T)
     : n_(static_cast<int>(channels.size())), state_(plan.seed) {

@@ -82,7 +82,7 @@ void parseHostPort(const std::string& text, const std::string& field, NetFtConfi
 }
 
 NetFtClient::NetFtClient(const NetFtConfig& config) : config_(config) {
-  if (!(config.counts_per_force > 0.0) || !(config.counts_per_torque > 0.0)) {
+  if (!(config.counts_per_N > 0.0) || !(config.counts_per_N_m > 0.0)) {
     throw InputError("counts_per_force/counts_per_torque", "must be > 0");
   }
   if (!(config.timeout_s > 0.0)) throw InputError("timeout_s", "must be > 0, got " + showValue(config.timeout_s));
@@ -189,7 +189,7 @@ ReadStatus NetFtClient::read(NetFtSample& out) {
   out.ft_sequence = r.ft_sequence;
   out.status = r.status;
   for (int i = 0; i < 6; ++i) {
-    out.wrench[i] = r.counts[i] / (i < 3 ? config_.counts_per_force : config_.counts_per_torque) - tare_[i];
+    out.wrench[i] = r.counts[i] / (i < 3 ? config_.counts_per_N : config_.counts_per_N_m) - tare_[i];
   }
   return ReadStatus::Ok;
 }

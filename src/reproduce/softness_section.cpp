@@ -6,15 +6,20 @@
 #include <numbers>
 
 #include "bioaware/reproduce/sections.hpp"
+#include "bioaware/runtime/fyd2_session.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd.hpp"
-#include "bioaware/softness/fyd2_session.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 
 namespace bioaware::reproduce {
 namespace {
 
 using namespace bioaware::softness;
+using runtime::ControlMode;
+using runtime::Fyd2ControllerFamily;
+using runtime::SessionOptions;
+using runtime::SessionResult;
+using runtime::runSession;
 
 Json faJson(const SessionResult& r) {
   return {{"within25_fraction", r.within25_fraction}, {"area_rmse_mm2", r.area_rmse_mm2},
@@ -30,8 +35,8 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
   SyntheticFrameSpec spec;
   // The FYD-2 webcam's 1.3 MP frames (320x240 in quick mode).
   spec.width = ctx.quick() ? 320 : 1280, spec.height = ctx.quick() ? 240 : 1024;
-  spec.frame_area_mm2 = m.frame_area * 1e6, spec.edge_width_px = ctx.quick() ? 1.5 : 4.0;
-  spec.noise_std = m.camera_noise;
+  spec.frame_area_mm2 = m.frame_area_m2 * 1e6, spec.edge_width_px = ctx.quick() ? 1.5 : 4.0;
+  spec.noise_std = m.camera_noise_levels;
   seg.setBackground(syntheticBackground(spec));
   double sum_rmsep = 0.0, sum_crmsep = 0.0;
   int n = 0;
@@ -41,7 +46,7 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
     std::vector<double> a_mo, a_me;
     for (int k = 1; k <= 8; ++k) {
       const double delta = 1.5e-3 * k;
-      const double model = modelContactArea(delta, m.finger_radius, m.half_length);
+      const double model = modelContactArea(delta, m.finger_radius_m, m.half_length_m);
       spec.area_mm2 = m.area_correction * model * 1e6;  // the simulated device's real area
       spec.seed = std::uint64_t(1000 * p + k);
       a_mo.push_back(model * 1e6);
@@ -108,9 +113,9 @@ Json fyd2Part(Context& ctx) {
   SessionOptions o;
   o.duration_s = duration, o.log_every = 10;
   ctx.progress() << "softness: FYD-2 stiffness tracking\n";
-  o.mode = TrackingMode::stiffness;
+  o.mode = ControlMode::Stiffness;
   const SessionResult st = runSession(m, o);
-  o.improved = true;
+  o.controller = Fyd2ControllerFamily::Improved;
   const SessionResult si = runSession(m, o);
   ctx.addFigure({"fig5.7", "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller", 0.1879, si.stiffness_rmse_N_per_mm, "N/mm", "lower"});
   ctx.addFigure({"fig5.7_thesis_pi", "the same with the thesis's PI (P=1, I=0.01) in our simulation", 0.1879, st.stiffness_rmse_N_per_mm, "N/mm", "lower"});
@@ -123,21 +128,21 @@ Json fyd2Part(Context& ctx) {
       for (std::size_t i = 0; i < y.size(); ++i) if (r.log.depth_mm[i] < 3.0) y[i] = std::nan("");
       return y;
     };
-    p.series = {series("reference", st.log.t, st.log.stiffness_reference_N_per_mm, "r-"),
-                series("thesis PI", st.log.t, masked(st), "b-"), series("improved", si.log.t, masked(si), "g-")};
+    p.series = {series("reference", st.log.t_s, st.log.stiffness_reference_N_per_mm, "r-"),
+                series("thesis PI", st.log.t_s, masked(st), "b-"), series("improved", si.log.t_s, masked(si), "g-")};
     p.caption = "True fabric stiffness 2 lambda delta while the finger is deeper than 3 mm (where 1 N/mm is reachable).";
     ctx.addPlot(p);
   }
   Json fa = Json::object();
-  const double xis[2] = {m.xi_specimen1, m.xi_specimen2};
+  const double xis[2] = {m.xi_specimen1_N_per_m4, m.xi_specimen2_N_per_m4};
   const double th_within[2] = {0.75, 0.724}, th_rmse[2] = {18.05, 45.1}, th_rmsep[2] = {0.0728, 0.151};
   const char* figs[2] = {"fig5.9", "fig5.10"};
   for (int s = 0; s < 2; ++s) {
     ctx.progress() << "softness: FYD-2 F(A) tracking, specimen " << s + 1 << "\n";
-    o.mode = TrackingMode::fa, o.reference = xis[s], o.seed = 11 + s;
-    o.improved = false;
+    o.mode = ControlMode::Fa, o.reference_SI = xis[s], o.seed = 11 + s;
+    o.controller = Fyd2ControllerFamily::Thesis;
     const SessionResult t = runSession(m, o);
-    o.improved = true;
+    o.controller = Fyd2ControllerFamily::Improved;
     const SessionResult i = runSession(m, o);
     const std::string id = figs[s], sp = " (specimen " + std::to_string(s + 1) + ")";
     ctx.addFigure({id + "_within25", "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher"});
@@ -153,9 +158,9 @@ Json fyd2Part(Context& ctx) {
       Plot p;
       p.file = "fig5_9a.png", p.title = "Fig. 5.9a: measured area vs reference area (specimen 1)";
       p.xlabel = "time [s]", p.ylabel = "area [mm^2]";
-      p.series = {series("reference sqrt(F/xi), improved run", i.log.pair_t, i.log.pair_reference_area_mm2, "b."),
-                  series("measured, improved", i.log.pair_t, i.log.pair_area_mm2, "r."),
-                  series("measured, thesis PI", t.log.pair_t, t.log.pair_area_mm2, "kx")};
+      p.series = {series("reference sqrt(F/xi), improved run", i.log.pair_t_s, i.log.pair_reference_area_mm2, "b."),
+                  series("measured, improved", i.log.pair_t_s, i.log.pair_area_mm2, "r."),
+                  series("measured, thesis PI", t.log.pair_t_s, t.log.pair_area_mm2, "kx")};
       ctx.addPlot(p);
     }
     fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xi_mm}, {"thesis_controller", faJson(t)}, {"improved", faJson(i)}};
@@ -165,9 +170,9 @@ Json fyd2Part(Context& ctx) {
   Fyd2Model mm = m;
   mm.plant_mismatch = 0.1;
   SessionOptions ro;
-  ro.duration_s = duration, ro.improved = true;
+  ro.duration_s = duration, ro.controller = Fyd2ControllerFamily::Improved;
   const SessionResult rs = runSession(mm, ro);
-  ro.mode = TrackingMode::fa, ro.reference = m.xi_specimen1;
+  ro.mode = ControlMode::Fa, ro.reference_SI = m.xi_specimen1_N_per_m4;
   const SessionResult rf = runSession(mm, ro);
   Json robustness{{"fabric_mismatch", mm.plant_mismatch},
                   {"stiffness_improved_rmse_N_per_mm", rs.stiffness_rmse_N_per_mm},
@@ -176,14 +181,14 @@ Json fyd2Part(Context& ctx) {
   ctx.progress() << "softness: FYD-2 model validation (table 5.1)\n";
   Json validation = modelValidation(m, ctx);
   return {{"stiffness_tracking",
-           {{"reference_N_per_mm", m.sigma_ref * 1e-3},
+           {{"reference_N_per_mm", m.sigma_ref_N_per_m * 1e-3},
             {"duration_s", duration},
             {"thesis_controller", {{"rmse_N_per_mm", st.stiffness_rmse_N_per_mm}, {"samples", st.stiffness_samples}, {"safety", toString(st.safety)}}},
             {"improved", {{"rmse_N_per_mm", si.stiffness_rmse_N_per_mm}, {"samples", si.stiffness_samples}, {"safety", toString(si.safety)}}}}},
           {"fa_tracking", fa},
           {"model_validation", validation},
           {"robustness", robustness},
-          {"camera", {{"frame_rate_hz", m.frame_rate}, {"latency_s", m.camera_latency}, {"in_loop_resolution_px", {m.sim_width, m.sim_height}}}}};
+          {"camera", {{"frame_rate_hz", m.frame_rate_hz}, {"latency_s", m.camera_latency_s}, {"in_loop_resolution_px", {m.sim_width_px, m.sim_height_px}}}}};
 }
 
 Json fydPart(Context& ctx) {
@@ -191,9 +196,9 @@ Json fydPart(Context& ctx) {
   Json init = Json::object();
   double max_err = 0.0;
   for (const auto& s : m.specimens) {
-    const double p = initializationCrown(m, s.stiffness);
-    max_err = std::max(max_err, std::abs(p - s.crown));
-    init[s.name] = {{"stiffness_N_per_mm", s.stiffness * 1e-3}, {"crown_mm", p * 1e3}, {"table41_crown_mm", s.crown * 1e3}};
+    const double p = initializationCrown(m, s.stiffness_N_per_m);
+    max_err = std::max(max_err, std::abs(p - s.crown_m));
+    init[s.name] = {{"stiffness_N_per_mm", s.stiffness_N_per_m * 1e-3}, {"crown_mm", p * 1e3}, {"table41_crown_mm", s.crown_m * 1e3}};
   }
   ctx.addFigure({"table4.1_initialization", "FYD Initialization from the 5 mm characterization grid: max crown error vs table 4.1",
                  std::nullopt, max_err * 1e3, "mm", "lower"});
@@ -202,19 +207,19 @@ Json fydPart(Context& ctx) {
     CrownController c(m, deadband);
     CrownState x;
     std::mt19937_64 rng(3);
-    const double ref = initializationCrown(m, m.specimens[3].stiffness), dt = 1.0 / m.rate;
+    const double ref = initializationCrown(m, m.specimens[3].stiffness_N_per_m), dt = 1.0 / m.rate_hz;
     int switches = 0, last = 0;
     double settle = -1.0;
     std::vector<double> t, pos;
-    for (int k = 0; k < int(8.0 * m.rate); ++k) {
-      const int s = c.step(ref, potentiometer(m, x.position, rng));
+    for (int k = 0; k < int(8.0 * m.rate_hz); ++k) {
+      const int s = c.step(ref, potentiometer(m, x.position_m, rng));
       if (k * dt > 6.0 && s != last) ++switches;
-      if (settle < 0.0 && std::abs(x.position - ref) < 0.3e-3) settle = k * dt;
+      if (settle < 0.0 && std::abs(x.position_m - ref) < 0.3e-3) settle = k * dt;
       last = s;
       crownStep(m, x, s, dt);
-      if (k % 20 == 0) t.push_back(k * dt), pos.push_back(x.position * 1e3);
+      if (k % 20 == 0) t.push_back(k * dt), pos.push_back(x.position_m * 1e3);
     }
-    return std::make_tuple(switches / 2.0, std::abs(x.position - ref) * 1e3, settle, t, pos);
+    return std::make_tuple(switches / 2.0, std::abs(x.position_m - ref) * 1e3, settle, t, pos);
   };
   const auto [sw_plain, err_plain, settle_plain, t_plain, p_plain] = crown(false);
   const auto [sw_band, err_band, settle_band, t_band, p_band] = crown(true);
@@ -226,7 +231,7 @@ Json fydPart(Context& ctx) {
   AutoSegmenter seg;
   for (int k = 0; k < frames; ++k) {
     SyntheticFrameSpec s;
-    s.width = m.width, s.height = m.height, s.frame_area_mm2 = m.frame_area * 1e6;
+    s.width = m.width_px, s.height = m.height_px, s.frame_area_mm2 = m.frame_area_m2 * 1e6;
     s.area_mm2 = 40.0 + 260.0 * k / std::max(1, frames - 1);
     s.vignetting = 0.2 + 0.3 * (k % 3) / 2.0;
     s.contact_level = 140.0 + 20.0 * (k % 4);
@@ -245,19 +250,19 @@ Json fydPart(Context& ctx) {
     Plot p;
     p.file = "fig4_9.png", p.title = "Fig. 4.9: nested truncated cones of the VR window (SS3)";
     p.xlabel = "radius [mm]", p.ylabel = "height [mm]";
-    const double crown = initializationCrown(m, m.specimens[2].stiffness);
+    const double crown = initializationCrown(m, m.specimens[2].stiffness_N_per_m);
     for (double i_mm : {1.0, 2.0, 3.0, 4.0, 5.0}) {
       // Area from the characterization: F(delta) and F(A) at the same force give A (ch. 4.1.3).
       const double f = fydForceFromDepth(m, crown, i_mm * 1e-3);
       const double area = f / fydForceFromArea(m, crown, 1.0);
-      const IndentationCone c = indentationCone(m.vr_top_radius, area, i_mm * 1e-3);
+      const IndentationCone c = indentationCone(m.vr_top_radius_m, area, i_mm * 1e-3);
       p.series.push_back({"i = " + std::to_string(int(i_mm)) + " mm, h = " + std::to_string(c.h * 1e3).substr(0, 4) + " mm",
                           {c.R * 1e3, c.r * 1e3, 0.0}, {0.0, -c.i * 1e3, -c.i * 1e3}, "-"});
     }
     p.caption = "Lateral surface from the upper base R to the contact radius sqrt(C_area/pi), then the contact disc; h from (4.6).";
     ctx.addPlot(p);
   }
-  const IndentationCone cone = indentationCone(m.vr_top_radius, 150e-6, 5e-3);
+  const IndentationCone cone = indentationCone(m.vr_top_radius_m, 150e-6, 5e-3);
   const Mesh mesh = indentationMesh(cone);
   return {{"initialization", init},
           {"initialization_max_error_mm", max_err * 1e3},

@@ -15,8 +15,6 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
 
@@ -24,11 +22,12 @@
 #include "bioaware/server/contact_demo.hpp"
 #include "bioaware/server/protocol.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
-#include "bioaware/server/vsa_replay.hpp"
-#include "bioaware/softness/contact_area.hpp"
-#include "bioaware/softness/synthetic_frame.hpp"
+#include "bioaware/runtime/vsa_replay.hpp"
+#include "bioaware/softness/camera_view.hpp"
 
 namespace bioaware::server {
+
+using namespace bioaware::runtime;
 
 namespace beast = boost::beast;
 namespace http = beast::http;
@@ -56,8 +55,7 @@ struct Server::Impl {
   std::vector<Sample> batch;
   Sample last;
   std::uint64_t frame_seed = 1;
-  std::vector<unsigned char> frame_png, mask_png;
-  double frame_area_mm2 = 0.0, frame_threshold = 0.0;
+  softness::CameraView camera;  ///< the last view served (the mask goes with its frame)
   Json current_init;
   VsaReplay* impedance = nullptr;
   ContactDemo demo;
@@ -72,7 +70,7 @@ struct Server::Impl {
     ctx.token = opt.token;
     ctx.max_bytes = opt.max_message;
     ctx.fyd = &fyd;
-    current_init = initializationJson(loop.model(), fyd, ControlMode::stiffness, loop.device().initialReference(), "");
+    current_init = initializationJson(loop.model(), fyd, ControlMode::Stiffness, loop.device().initialReference_N_per_m(), "");
     batch.reserve(DeviceLoop::kStreamRing);
   }
   void accept();
@@ -80,7 +78,6 @@ struct Server::Impl {
   void broadcast(const std::string& text);
   void handleMessage(WsSession& s, const std::string& text);
   Json state();
-  void renderCamera();
   http::response<http::string_body> respond(const http::request<http::string_body>& req);
   void shutdown();
 };
@@ -284,20 +281,20 @@ void Server::Impl::tick() {
   CommandReply r;
   while (loop.popReply(r)) {
     broadcast(replyJson(r).dump());
-    if (r.accepted && r.type == Command::Type::configure) {
+    if (r.accepted && r.type == Command::Type::Configure) {
       // The loop took the new reference: every page shows its Initialization mapping.
       std::string specimen;
       for (const auto& sp : fyd.specimens)
-        if (r.mode == ControlMode::stiffness && sp.stiffness == r.value) specimen = sp.name;
-      current_init = initializationJson(loop.model(), fyd, r.mode, r.value, specimen);
+        if (r.mode == ControlMode::Stiffness && sp.stiffness_N_per_m == r.value_SI) specimen = sp.name;
+      current_init = initializationJson(loop.model(), fyd, r.mode, r.value_SI, specimen);
       broadcast(current_init.dump());
     }
   }
   if (!batch.empty() && !clients.empty()) {
     StreamStatus st;
-    st.rate_hz = loop.rateHz();
-    st.worst_period_s = loop.worstPeriod();
-    st.worst_recent_s = loop.worstPeriodRecent();
+    st.rate_hz = loop.rate_hz();
+    st.worst_period_s = loop.worstPeriod_s();
+    st.worst_recent_s = loop.worstPeriodRecent_s();
     st.ticks = loop.ticks();
     st.record_dropped = loop.recordDropped();
     st.stream_dropped = loop.streamDropped();
@@ -317,13 +314,13 @@ void Server::Impl::tick() {
       Json t = Json::array(), ke = Json::array(), kt = Json::array(), de = Json::array(), dt = Json::array(),
            ie = Json::array(), it = Json::array();
       for (const auto& q : imp_batch) {
-        t.push_back(q.t);
-        ke.push_back(q.stiffness_est);
-        kt.push_back(q.stiffness_true);
-        de.push_back(numberOrNull(q.damping_est));
-        dt.push_back(q.damping_true);
-        ie.push_back(numberOrNull(q.inertia_est));
-        it.push_back(q.inertia_true);
+        t.push_back(q.t_s);
+        ke.push_back(q.stiffness_est_Nm_per_rad);
+        kt.push_back(q.stiffness_true_Nm_per_rad);
+        de.push_back(numberOrNull(q.damping_est_Nms_per_rad));
+        dt.push_back(q.damping_true_Nms_per_rad);
+        ie.push_back(numberOrNull(q.inertia_est_kgm2));
+        it.push_back(q.inertia_true_kgm2);
       }
       broadcast(Json{{"type", "impedance"}, {"t_s", t}, {"stiffness_est_Nm_per_rad", ke}, {"stiffness_true_Nm_per_rad", kt},
                      {"damping_est_Nms_per_rad", de}, {"damping_true_Nms_per_rad", dt},
@@ -347,15 +344,15 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
     s.send(errorJson(e.field(), e.what()));
     return;
   }
-  if (m.kind == Message::Kind::ping) {
+  if (m.kind == Message::Kind::Ping) {
     s.send(Json{{"type", "pong"}, {"id", m.command.id}});
     return;
   }
-  if (m.kind == Message::Kind::psy) {
+  if (m.kind == Message::Kind::Psy) {
     // The Psychophysics page: recorded by the session runner, every client sees the state.
     Json out;
     try {
-      if (m.psy.kind == PsyRequest::Kind::start) {
+      if (m.psy.kind == PsyRequest::Kind::Start) {
         PsyRequest r = m.psy;
         if (!r.seeded) r.seed = std::random_device{}() & 0x7fffffffU;
         char stamp[32];
@@ -390,35 +387,15 @@ Json Server::Impl::state() {
          {"state", toString(LoopState(last.state))},
          {"mode", toString(ControlMode(last.mode))},
          {"safety", loop.safetyName(last.safety)},
-         {"t_s", last.t},
-         {"loop", {{"rate_Hz", loop.rateHz()}, {"worst_period_ms", loop.worstPeriod() * 1e3},
-                   {"worst_period_recent_ms", loop.worstPeriodRecent() * 1e3}, {"ticks", loop.ticks()},
+         {"t_s", last.t_s},
+         {"loop", {{"rate_Hz", loop.rate_hz()}, {"worst_period_ms", loop.worstPeriod_s() * 1e3},
+                   {"worst_period_recent_ms", loop.worstPeriodRecent_s() * 1e3}, {"ticks", loop.ticks()},
                    {"record_dropped", loop.recordDropped()}, {"stream_dropped", loop.streamDropped()}}},
          {"clients", clients.size()},
          {"max_clients", opt.max_clients},
          {"token_required", !opt.token.empty()}};
   if (recording) j["recording"] = recording();
   return j;
-}
-
-void Server::Impl::renderCamera() {
-  // The camera view of the Measurement page: the frame the simulated camera would show for
-  // the latest measured area, and its binarization by the thesis's red-channel threshold (4.1).
-  const softness::Fyd2Model& m = loop.model();
-  softness::SyntheticFrameSpec spec;
-  spec.width = m.sim_width;
-  spec.height = m.sim_height;
-  spec.frame_area_mm2 = m.frame_area * 1e6;
-  spec.area_mm2 = std::min(last.area * 1e6, 0.8 * spec.frame_area_mm2);
-  spec.seed = ++frame_seed;
-  const cv::Mat frame = softness::syntheticFrame(spec);
-  frame_threshold = 0.5 * (spec.background_level + spec.contact_level);
-  const softness::AreaResult a = softness::segmentThesis(frame, frame_threshold, spec.frame_area_mm2);
-  frame_area_mm2 = a.area_mm2;
-  cv::Mat mask;
-  cv::threshold(softness::redChannel(frame), mask, frame_threshold, 255, cv::THRESH_BINARY);
-  cv::imencode(".png", frame, frame_png);
-  cv::imencode(".png", mask, mask_png);
 }
 
 http::response<http::string_body> Server::Impl::respond(const http::request<http::string_body>& req) {
@@ -437,12 +414,13 @@ http::response<http::string_body> Server::Impl::respond(const http::request<http
   if (const auto q = target.find('?'); q != std::string::npos) target.resize(q);
   if (target == "/api/state") return make(http::status::ok, "application/json", state().dump());
   if (target == "/api/frame.png" || target == "/api/mask.png") {
-    if (target == "/api/frame.png" || frame_png.empty()) renderCamera();
-    auto res = make(http::status::ok, "image/png",
-                    target == "/api/frame.png" ? std::string(frame_png.begin(), frame_png.end())
-                                               : std::string(mask_png.begin(), mask_png.end()));
-    res.set("X-Area-mm2", std::to_string(frame_area_mm2));
-    res.set("X-Threshold", std::to_string(frame_threshold));
+    // The camera view of the Measurement page at the latest measured area (softness renders it).
+    if (target == "/api/frame.png" || camera.frame_png.empty())
+      camera = softness::renderCameraView(loop.model(), last.area_m2, ++frame_seed);
+    const auto& png = target == "/api/frame.png" ? camera.frame_png : camera.mask_png;
+    auto res = make(http::status::ok, "image/png", std::string(png.begin(), png.end()));
+    res.set("X-Area-mm2", std::to_string(camera.area_mm2));
+    res.set("X-Threshold", std::to_string(camera.threshold));
     return res;
   }
   if (target.empty() || target[0] != '/' || target.find("..") != std::string::npos || target.find('\\') != std::string::npos)
@@ -477,12 +455,12 @@ void Server::Impl::shutdown() {
 void parseBind(const std::string& bind, std::string& host, unsigned short& port) {
   const auto colon = bind.rfind(':');
   if (colon == std::string::npos || colon + 1 == bind.size())
-    throw InputError("--bind", "must be host:port, got " + showValue(bind));
+    throw InputError("bind", "must be host:port, got " + showValue(bind));
   host = bind.substr(0, colon);
   if (host.size() >= 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
   const std::string p = bind.substr(colon + 1);
   if (p.size() > 5 || p.find_first_not_of("0123456789") != std::string::npos || std::stol(p) > 65535)
-    throw InputError("--bind", "port must be 0..65535, got " + showValue(p));
+    throw InputError("bind", "port must be 0..65535, got " + showValue(p));
   port = static_cast<unsigned short>(std::stol(p));
   isLoopbackAddress(host);  // validates the address
 }
@@ -490,7 +468,7 @@ void parseBind(const std::string& bind, std::string& host, unsigned short& port)
 bool isLoopbackAddress(const std::string& host) {
   beast::error_code ec;
   const auto a = net::ip::make_address(host, ec);
-  if (ec) throw InputError("--bind", "not an IP address " + showValue(host));
+  if (ec) throw InputError("bind", "not an IP address " + showValue(host));
   return a.is_loopback();
 }
 
@@ -499,14 +477,14 @@ Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions op
   Impl& s = *impl_;
   beast::error_code ec;
   const auto address = net::ip::make_address(s.opt.address, ec);
-  if (ec) throw InputError("--bind", "not an IP address " + showValue(s.opt.address));
+  if (ec) throw InputError("bind", "not an IP address " + showValue(s.opt.address));
   const tcp::endpoint ep{address, s.opt.port};
   s.acceptor.open(ep.protocol(), ec);
   if (!ec) s.acceptor.set_option(net::socket_base::reuse_address(true), ec);
   if (!ec) s.acceptor.bind(ep, ec);
   if (!ec) s.acceptor.listen(net::socket_base::max_listen_connections, ec);
   if (!ec) s.bound_port = s.acceptor.local_endpoint(ec).port();
-  if (ec) throw InputError("--bind", "cannot listen on " + s.opt.address + ":" + std::to_string(s.opt.port) + ": " + ec.message());
+  if (ec) throw InputError("bind", "cannot listen on " + s.opt.address + ":" + std::to_string(s.opt.port) + ": " + ec.message());
 }
 
 Server::~Server() = default;

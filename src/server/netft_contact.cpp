@@ -51,7 +51,7 @@ void NetFtContact::run() {
       wrench_ = s.wrench;
       status_word_ = s.status;
       ft_sequence_ = s.ft_sequence;
-      last_t_ = now;
+      last_t_s_ = now;
       silent_since = now;
       samples_.fetch_add(1, std::memory_order_relaxed);
     } else if (now - silent_since > 1.0) {
@@ -77,15 +77,15 @@ Json NetFtContact::at(double t) {
     w = wrench_;
     status_word = status_word_;
     seq = ft_sequence_;
-    last = last_t_;
+    last = last_t_s_;
   }
-  ftsense::Surface surface{ftsense::Sphere{opt_.sphere_radius}, {}};
-  surface.X_SF.p_SF = opt_.sphere_centre;
+  ftsense::Surface surface{ftsense::Sphere{opt_.sphere_radius_m}, {}};
+  surface.X_SF.p_SF = opt_.sphere_centre_m;
   auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
   Json out{{"type", "contact"},
            {"t_s", t},
            {"source", "netft"},
-           {"sphere", {{"radius_mm", opt_.sphere_radius * 1e3}, {"centre_mm", mm(opt_.sphere_centre)}}},
+           {"sphere", {{"radius_mm", opt_.sphere_radius_m * 1e3}, {"centre_mm", mm(opt_.sphere_centre_m)}}},
            {"true_point_mm", nullptr},
            {"samples", samples()},
            {"ft_sequence", seq},

@@ -9,6 +9,9 @@
 #include "bioaware/core/error.hpp"
 
 namespace bioaware::server {
+
+using namespace bioaware::runtime;
+
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -36,18 +39,6 @@ bool sameToken(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
-const char* toString(Command::Type t) {
-  switch (t) {
-    case Command::Type::start: return "start";
-    case Command::Type::stop: return "stop";
-    case Command::Type::reset: return "reset";
-    case Command::Type::configure: return "configure";
-    case Command::Type::press: return "press";
-    case Command::Type::manual: return "manual";
-  }
-  return "?";
-}
-
 Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
   if (text.size() > ctx.max_bytes)
     throw InputError("message", "too large: " + std::to_string(text.size()) + " bytes > " + std::to_string(ctx.max_bytes));
@@ -67,12 +58,12 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
   Command& c = m.command;
   if (type == "ping") {
     onlyKeys(j, {}, type);
-    m.kind = Message::Kind::ping;
+    m.kind = Message::Kind::Ping;
     return m;
   }
   if (type == "stop") {
     onlyKeys(j, {}, type);  // stop needs no token: stopping is always allowed
-    c.type = Command::Type::stop;
+    c.type = Command::Type::Stop;
     return m;
   }
   // Every other message controls the device: the token when one is set.
@@ -81,18 +72,18 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
     if (!sameToken(j["token"].get<std::string>(), ctx.token)) throw InputError("token", "does not match");
   }
   if (type == "psy_start" || type == "psy_answer") {
-    m.kind = Message::Kind::psy;
+    m.kind = Message::Kind::Psy;
     m.psy = parsePsychophysics(j, type);
     return m;
   }
   if (type == "start" || type == "reset") {
     onlyKeys(j, {}, type);
-    c.type = type == "start" ? Command::Type::start : Command::Type::reset;
+    c.type = type == "start" ? Command::Type::Start : Command::Type::Reset;
   } else if (type == "configure") {
     onlyKeys(j, {"specimen", "stiffness_N_per_mm", "xi_N_per_mm4"}, type);
     const int n = int(j.contains("specimen")) + int(j.contains("stiffness_N_per_mm")) + int(j.contains("xi_N_per_mm4"));
     if (n != 1) throw InputError("configure", "needs exactly one of specimen, stiffness_N_per_mm, xi_N_per_mm4");
-    c.type = Command::Type::configure;
+    c.type = Command::Type::Configure;
     if (j.contains("specimen")) {
       if (!j["specimen"].is_string()) throw InputError("specimen", "must be a string");
       const std::string name = j["specimen"].get<std::string>();
@@ -102,19 +93,19 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
           if (s.name == name) found = &s;
       if (!found) throw InputError("specimen", "unknown specimen " + showValue(name.substr(0, 32)) + " (SS1..SS5)");
       m.specimen = name;
-      c.mode = ControlMode::stiffness;
-      c.value = found->stiffness;
+      c.mode = ControlMode::Stiffness;
+      c.value_SI = found->stiffness_N_per_m;
     } else if (j.contains("stiffness_N_per_mm")) {
-      c.mode = ControlMode::stiffness;
-      c.value = finiteNumber(j, "stiffness_N_per_mm") * 1e3;  // N/mm -> N/m
+      c.mode = ControlMode::Stiffness;
+      c.value_SI = finiteNumber(j, "stiffness_N_per_mm") * 1e3;  // N/mm -> N/m
     } else {
-      c.mode = ControlMode::fa;
-      c.value = finiteNumber(j, "xi_N_per_mm4") * 1e12;  // N/mm^4 -> N/m^4
+      c.mode = ControlMode::Fa;
+      c.value_SI = finiteNumber(j, "xi_N_per_mm4") * 1e12;  // N/mm^4 -> N/m^4
     }
   } else if (type == "press") {
     onlyKeys(j, {"force_N", "count"}, type);
-    c.type = Command::Type::press;
-    c.value = j.contains("force_N") ? finiteNumber(j, "force_N") : std::numeric_limits<double>::quiet_NaN();  // NaN: the finger's maximum
+    c.type = Command::Type::Press;
+    c.value_SI = j.contains("force_N") ? finiteNumber(j, "force_N") : std::numeric_limits<double>::quiet_NaN();  // NaN: the finger's maximum
     if (j.contains("count")) {
       const Json& n = j["count"];
       if (!n.is_number_integer()) throw InputError("count", "must be an integer, got " + showValue(n.dump()));
@@ -123,8 +114,8 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
     }
   } else if (type == "manual") {
     onlyKeys(j, {"stretch_deg"}, type);
-    c.type = Command::Type::manual;
-    c.value = finiteNumber(j, "stretch_deg") / kDeg;
+    c.type = Command::Type::Manual;
+    c.value_SI = finiteNumber(j, "stretch_deg") / kDeg;
   } else {
     throw InputError("type", "unknown message type " + showValue(type.substr(0, 32)));
   }
@@ -144,7 +135,7 @@ Json deviceJson(const DeviceLoop& loop) {
   const DeviceInfo& d = loop.device().info();
   return Json{{"name", d.name}, {"kind", d.kind}, {"simulated", d.simulated}, {"controller", d.controller},
               {"link", d.link}, {"finger", d.finger}, {"camera", d.camera},
-              {"cone_top_radius_mm", d.cone_top_radius * 1e3},
+              {"cone_top_radius_mm", d.cone_top_radius_m * 1e3},
               {"loop_rate_target_Hz", loop.options().rate_hz}};
 }
 
@@ -158,7 +149,7 @@ Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token
   }
   Json specimens = Json::array();
   for (const auto& s : fyd.specimens)
-    specimens.push_back({{"name", s.name}, {"stiffness_N_per_mm", s.stiffness * 1e-3}, {"crown_mm", s.crown * 1e3}});
+    specimens.push_back({{"name", s.name}, {"stiffness_N_per_mm", s.stiffness_N_per_m * 1e-3}, {"crown_mm", s.crown_m * 1e3}});
   Json crown = Json::array(), k = Json::array();
   for (std::size_t i = 0; i < fyd.stiffness.x.size(); ++i) {
     crown.push_back(fyd.stiffness.x[i] * 1e3);
@@ -171,18 +162,18 @@ Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token
       {"device", deviceJson(loop)},
       {"devices", Json::array({deviceJson(loop)})},
       {"fyd2", {{"stretch_deg", lam_deg}, {"lambda_N_per_mm2", lam},
-                {"finger_radius_mm", m.finger_radius * 1e3}, {"half_length_mm", m.half_length * 1e3},
-                {"area_correction", m.area_correction}, {"frame_area_mm2", m.frame_area * 1e6},
-                {"fa_force_range_N", {m.fa_force_lo, m.fa_force_hi}},
-                {"xi_specimens_N_per_mm4", {m.xi_specimen1 * 1e-12, m.xi_specimen2 * 1e-12}}}},
+                {"finger_radius_mm", m.finger_radius_m * 1e3}, {"half_length_mm", m.half_length_m * 1e3},
+                {"area_correction", m.area_correction}, {"frame_area_mm2", m.frame_area_m2 * 1e6},
+                {"fa_force_range_N", {m.fa_force_lo_N, m.fa_force_hi_N}},
+                {"xi_specimens_N_per_mm4", {m.xi_specimen1_N_per_m4 * 1e-12, m.xi_specimen2_N_per_m4 * 1e-12}}}},
       {"fyd", {{"specimens", specimens}, {"crown_mm", crown}, {"stiffness_N_per_mm", k},
-               {"indenter_radius_mm", fyd.indenter_radius * 1e3}}},
-      {"limits", {{"stiffness_N_per_mm", {l.sigma_min * 1e-3, l.sigma_max * 1e-3}},
-                  {"xi_N_per_mm4", {l.xi_min * 1e-12, l.xi_max * 1e-12}},
-                  {"stretch_deg", {l.stretch_min * kDeg, l.stretch_max * kDeg}},
-                  {"press_force_N", {0.05, l.force_max}},
-                  {"finger_max_depth_mm", l.finger_max_depth * 1e3},
-                  {"reference_depth_mm", l.reference_depth * 1e3}}},
+               {"indenter_radius_mm", fyd.indenter_radius_m * 1e3}}},
+      {"limits", {{"stiffness_N_per_mm", {l.sigma_min_N_per_m * 1e-3, l.sigma_max_N_per_m * 1e-3}},
+                  {"xi_N_per_mm4", {l.xi_min_N_per_m4 * 1e-12, l.xi_max_N_per_m4 * 1e-12}},
+                  {"stretch_deg", {l.stretch_min_rad * kDeg, l.stretch_max_rad * kDeg}},
+                  {"press_force_N", {0.05, l.force_max_N}},
+                  {"finger_max_depth_mm", l.finger_max_depth_m * 1e3},
+                  {"reference_depth_mm", l.reference_depth_m * 1e3}}},
   };
 }
 
@@ -192,8 +183,8 @@ Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& 
   for (int i = 1; i <= 15; ++i) {
     const double d = i * 1e-3;
     // Constant stiffness: lambda = sigma / (2 delta) (5.1); F(A): lambda* = xi (kappa A_mo)^2 / delta^2.
-    const double a = m.area_correction * softness::modelContactArea(d, m.finger_radius, m.half_length);
-    const double want = mode == ControlMode::stiffness ? reference / (2.0 * d) : reference * a * a / (d * d);
+    const double a = m.area_correction * softness::modelContactArea(d, m.finger_radius_m, m.half_length_m);
+    const double want = mode == ControlMode::Stiffness ? reference / (2.0 * d) : reference * a * a / (d * d);
     const double th = m.lambda.inverse(want);  // clamped to the characterized range
     depth.push_back(i);
     stretch.push_back(th * kDeg);
@@ -202,18 +193,18 @@ Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& 
   // The reference of the F(A) plane (fig. 5.9b), parametric in delta with A = kappa A_mo(delta):
   // stiffness mode F = sigma delta / 2 (lambda = sigma / (2 delta) in (5.1)); F(A) mode F = xi A^2.
   Json ref_a = Json::array(), ref_f = Json::array();
-  for (int i = 1; i * 0.25e-3 <= m.finger_max_depth + 1e-12; ++i) {
+  for (int i = 1; i * 0.25e-3 <= m.finger.max_depth_m + 1e-12; ++i) {
     const double d = i * 0.25e-3;
-    const double a = m.area_correction * softness::modelContactArea(d, m.finger_radius, m.half_length);
-    const double f = mode == ControlMode::stiffness ? 0.5 * reference * d : reference * a * a;
-    if (f > m.load_cell_range) break;
+    const double a = m.area_correction * softness::modelContactArea(d, m.finger_radius_m, m.half_length_m);
+    const double f = mode == ControlMode::Stiffness ? 0.5 * reference * d : reference * a * a;
+    if (f > m.load_cell_range_N) break;
     ref_a.push_back(a * 1e6);
     ref_f.push_back(f);
   }
   Json out{{"type", "init"}, {"mode", toString(mode)}, {"specimen", specimen},
            {"depth_mm", depth}, {"stretch_deg", stretch}, {"lambda_N_per_mm2", lam},
            {"reference_area_mm2", ref_a}, {"reference_force_N", ref_f}};
-  if (mode == ControlMode::stiffness) {
+  if (mode == ControlMode::Stiffness) {
     out["stiffness_N_per_mm"] = reference * 1e-3;
     const double p = softness::initializationCrown(fyd, reference);  // the FYD's P_ref
     out["crown_mm"] = p * 1e3;
@@ -230,35 +221,35 @@ Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const Str
        sc = Json::array(), sm = Json::array(), m1 = Json::array(), m2 = Json::array(), k = Json::array(),
        pa = Json::array(), pf = Json::array(), per = Json::array(), cr = Json::array(), crr = Json::array();
   for (const Sample& s : batch) {
-    t.push_back(s.t);
-    f.push_back(s.force);
-    a.push_back(s.area * 1e6);
-    de.push_back(s.depth_est * 1e3);
-    dt.push_back(s.depth_true * 1e3);
-    sc.push_back(s.stretch_cmd * kDeg);
-    sm.push_back(s.stretch_measured * kDeg);
-    m1.push_back(s.theta1 * kDeg);
-    m2.push_back(s.theta2 * kDeg);
-    k.push_back(s.stiffness_true * 1e-3);
-    per.push_back(s.period * 1e3);
-    cr.push_back(s.crown * 1e3);
-    crr.push_back(s.crown_ref * 1e3);
+    t.push_back(s.t_s);
+    f.push_back(s.force_N);
+    a.push_back(s.area_m2 * 1e6);
+    de.push_back(s.depth_est_m * 1e3);
+    dt.push_back(s.depth_true_m * 1e3);
+    sc.push_back(s.stretch_cmd_rad * kDeg);
+    sm.push_back(s.stretch_measured_rad * kDeg);
+    m1.push_back(s.theta1_rad * kDeg);
+    m2.push_back(s.theta2_rad * kDeg);
+    k.push_back(s.stiffness_true_N_per_m * 1e-3);
+    per.push_back(s.period_s * 1e3);
+    cr.push_back(s.crown_m * 1e3);
+    crr.push_back(s.crown_ref_m * 1e3);
     if (s.pair) {
-      pa.push_back(s.pair_area * 1e6);
-      pf.push_back(s.pair_force);
+      pa.push_back(s.pair_area_m2 * 1e6);
+      pf.push_back(s.pair_force_N);
     }
   }
   Json cone = nullptr;
-  const double R = loop.device().info().cone_top_radius;
-  if (last.area > 0.0 && last.depth_est > 0.0 && std::sqrt(last.area / std::numbers::pi) < R) {
-    const auto c = softness::indentationCone(R, last.area, last.depth_est);  // (4.2)-(4.6)
+  const double R = loop.device().info().cone_top_radius_m;
+  if (last.area_m2 > 0.0 && last.depth_est_m > 0.0 && std::sqrt(last.area_m2 / std::numbers::pi) < R) {
+    const auto c = softness::indentationCone(R, last.area_m2, last.depth_est_m);  // (4.2)-(4.6)
     cone = {{"R_mm", c.R * 1e3}, {"r_mm", c.r * 1e3}, {"i_mm", c.i * 1e3}, {"h_mm", c.h * 1e3}};
   }
   const auto mode = ControlMode(last.mode);
   Json ref;
-  if (mode == ControlMode::stiffness) ref = {{"stiffness_N_per_mm", last.reference * 1e-3}};
-  else if (mode == ControlMode::fa) ref = {{"xi_N_per_mm4", last.reference * 1e-12}};
-  else ref = {{"stretch_deg", last.reference * kDeg}};
+  if (mode == ControlMode::Stiffness) ref = {{"stiffness_N_per_mm", last.reference_SI * 1e-3}};
+  else if (mode == ControlMode::Fa) ref = {{"xi_N_per_mm4", last.reference_SI * 1e-12}};
+  else ref = {{"stretch_deg", last.reference_SI * kDeg}};
   return Json{
       {"type", "samples"},
       {"t_s", t}, {"force_N", f}, {"area_mm2", a}, {"depth_est_mm", de}, {"depth_true_mm", dt},
@@ -268,7 +259,7 @@ Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const Str
       {"cone", cone},
       {"status", {{"state", toString(LoopState(last.state))}, {"mode", toString(mode)}, {"reference", ref},
                   {"safety", loop.safetyName(last.safety)},
-                  {"presses", last.presses}, {"t_s", last.t},
+                  {"presses", last.presses}, {"t_s", last.t_s},
                   {"loop_rate_Hz", st.rate_hz}, {"worst_period_ms", st.worst_period_s * 1e3},
                   {"worst_period_recent_ms", st.worst_recent_s * 1e3}, {"ticks", st.ticks},
                   {"recorded_samples", st.recorded}, {"record_dropped", st.record_dropped},

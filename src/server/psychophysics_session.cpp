@@ -45,7 +45,7 @@ PsyRequest parsePsychophysics(const Json& j, const std::string& type) {
   PsyRequest r;
   if (type == "psy_start") {
     onlyKeys(j, {"mode", "subject", "repetitions", "seed"}, type);
-    r.kind = PsyRequest::Kind::start;
+    r.kind = PsyRequest::Kind::Start;
     if (!j.contains("mode") || !j["mode"].is_string()) throw InputError("mode", "missing or not a string");
     const std::string mode = j["mode"].get<std::string>();
     if (mode != "pairwise" && mode != "ranking")
@@ -63,7 +63,7 @@ PsyRequest parsePsychophysics(const Json& j, const std::string& type) {
     }
   } else if (type == "psy_answer") {
     onlyKeys(j, {"trial", "softer_interval", "ranking"}, type);
-    r.kind = PsyRequest::Kind::answer;
+    r.kind = PsyRequest::Kind::Answer;
     if (!j.contains("trial")) throw InputError("trial", "missing");
     r.trial = int(integer(j, "trial", 1, 100000));
     const int n = int(j.contains("softer_interval")) + int(j.contains("ranking"));

@@ -38,32 +38,37 @@ static FydModel readFydModel(const yaml::Field& root) {
     m.stiffness.x.push_back(cp[i] * 1e-3);
     m.stiffness.y.push_back(ck[i] * 1e3);
   }
-  m.indenter_radius = ch["indenter_radius_mm"].asPositive() * 1e-3;
+  m.indenter_radius_m = ch["indenter_radius_mm"].asPositive() * 1e-3;
   const auto tp = ch["threshold_crown_mm"].asVector();
   const auto tl = ch["threshold_levels"].asVector(int(tp.size()));
   for (int i = 0; i < tp.size(); ++i) m.thresholds.crown_m.push_back(tp[i] * 1e-3), m.thresholds.threshold.push_back(tl[i]);
   thresholdAtCrown(m.thresholds, 0.0);  // validates the table
   const auto cam = root["camera"];
   const auto res = cam["resolution_px"].asVector(2);
-  m.width = int(res[0]), m.height = int(res[1]);
-  m.frame_area = cam["frame_area_mm2"].asPositive() * 1e-6;
+  m.width_px = int(res[0]), m.height_px = int(res[1]);
+  m.frame_area_m2 = cam["frame_area_mm2"].asPositive() * 1e-6;
   const auto d = root["crown_drive"];
-  m.supply = d["supply_V"].asPositive();
-  m.resistance = d["resistance_ohm"].asPositive();
-  m.kt = d["torque_constant_N_m_per_A"].asPositive();
-  m.inertia = d["rotor_inertia_kg_m2"].asPositive();
-  m.viscous = d["viscous_N_m_s_per_rad"].asNonNegative();
-  m.lead = d["screw_lead_mm"].asPositive() * 1e-3;
-  m.gear = d["gear_ratio"].asPositive();
+  m.supply_V = d["supply_V"].asPositive();
+  m.resistance_ohm = d["resistance_ohm"].asPositive();
+  m.torque_constant_N_m_per_A = d["torque_constant_N_m_per_A"].asPositive();
+  m.rotor_inertia_kg_m2 = d["rotor_inertia_kg_m2"].asPositive();
+  m.viscous_N_m_s_per_rad = d["viscous_N_m_s_per_rad"].asNonNegative();
+  m.screw_lead_m = d["screw_lead_mm"].asPositive() * 1e-3;
+  m.gear_ratio = d["gear_ratio"].asPositive();
   const auto tr = d["travel_mm"].asInterval();
-  m.travel_lo = tr[0] * 1e-3, m.travel_hi = tr[1] * 1e-3;
-  m.pot_noise = d["potentiometer_noise_mm"].asNonNegative() * 1e-3;
-  m.pot_quantum = d["potentiometer_quantum_mm"].asPositive() * 1e-3;
-  m.rate = d["control_rate_hz"].asPositive();
-  m.deadband = d["deadband_mm"].asNonNegative() * 1e-3;
-  m.restart = d["restart_mm"].asNonNegative() * 1e-3;
-  if (m.restart < m.deadband) throw InputError(d["restart_mm"].path, "must be >= deadband_mm");
-  m.vr_top_radius = d["vr_top_radius_mm"].asPositive() * 1e-3;
+  m.travel_lo_m = tr[0] * 1e-3, m.travel_hi_m = tr[1] * 1e-3;
+  m.pot_noise_m = d["potentiometer_noise_mm"].asNonNegative() * 1e-3;
+  m.pot_quantum_m = d["potentiometer_quantum_mm"].asPositive() * 1e-3;
+  m.rate_hz = d["control_rate_hz"].asPositive();
+  m.deadband_m = d["deadband_mm"].asNonNegative() * 1e-3;
+  m.restart_m = d["restart_mm"].asNonNegative() * 1e-3;
+  if (m.restart_m < m.deadband_m) throw InputError(d["restart_mm"].path, "must be >= deadband_mm");
+  m.vr_top_radius_m = d["vr_top_radius_mm"].asPositive() * 1e-3;
+  const auto sim = root["simulation"];
+  m.load_cell_noise_N = sim["load_cell_noise_N"].asNonNegative();
+  m.frame_rate_hz = sim["frame_rate_hz"].asPositive();
+  m.camera_latency_s = sim["camera_latency_s"].asNonNegative();
+  m.area_noise = sim["area_noise"].asNonNegative();
   return m;
 }
 
@@ -75,7 +80,7 @@ double fydForceFromDepth(const FydModel& m, double crown, double depth) {
 
 double fydForceFromArea(const FydModel& m, double crown, double area) {
   const double k = m.stiffness.at(std::clamp(crown, m.stiffness.x.front(), m.stiffness.x.back()));
-  return k / (2.0 * std::numbers::pi * m.indenter_radius) * std::max(0.0, area);
+  return k / (2.0 * std::numbers::pi * m.indenter_radius_m) * std::max(0.0, area);
 }
 
 double initializationCrown(const FydModel& m, double stiffness) {
@@ -83,17 +88,17 @@ double initializationCrown(const FydModel& m, double stiffness) {
   return m.stiffness.inverse(stiffness);
 }
 
-void crownStep(const FydModel& m, CrownState& x, int s, double dt) {
+void crownStep(const FydModel& m, CrownState& x, int s, double dt_s) {
   const int sub = 10;
-  const double h = dt / sub;
-  const double ke = m.kt;  // SI: back-EMF constant = torque constant
+  const double h = dt_s / sub;
+  const double ke = m.torque_constant_N_m_per_A;  // SI: back-EMF constant = torque constant
   for (int k = 0; k < sub; ++k) {
-    const double current = (s * m.supply - ke * x.omega) / m.resistance;
-    x.omega += h * (m.kt * current - m.viscous * x.omega) / m.inertia;
-    x.position += h * x.omega / m.gear * m.lead / (2.0 * std::numbers::pi);  // motor -> screw -> crown
-    if (x.position <= m.travel_lo || x.position >= m.travel_hi) {  // end stops
-      x.position = std::clamp(x.position, m.travel_lo, m.travel_hi);
-      x.omega = 0.0;
+    const double current = (s * m.supply_V - ke * x.omega_rad_per_s) / m.resistance_ohm;
+    x.omega_rad_per_s += h * (m.torque_constant_N_m_per_A * current - m.viscous_N_m_s_per_rad * x.omega_rad_per_s) / m.rotor_inertia_kg_m2;
+    x.position_m += h * x.omega_rad_per_s / m.gear_ratio * m.screw_lead_m / (2.0 * std::numbers::pi);  // motor -> screw -> crown
+    if (x.position_m <= m.travel_lo_m || x.position_m >= m.travel_hi_m) {  // end stops
+      x.position_m = std::clamp(x.position_m, m.travel_lo_m, m.travel_hi_m);
+      x.omega_rad_per_s = 0.0;
     }
   }
 }
@@ -104,18 +109,18 @@ int CrownController::step(double p_ref, double p_r) {
   const double e = p_ref - p_r;
   if (!deadband_) return e > 0.0 ? 1 : (e < 0.0 ? -1 : 0);  // fig. 4.4 as written
   if (stopped_) {
-    if (std::abs(e) <= m_.restart) return 0;
+    if (std::abs(e) <= m_.restart_m) return 0;
     stopped_ = false;
-  } else if (std::abs(e) <= m_.deadband) {
+  } else if (std::abs(e) <= m_.deadband_m) {
     stopped_ = true;
     return 0;
   }
   return e > 0.0 ? 1 : -1;
 }
 
-double potentiometer(const FydModel& m, double position, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, m.pot_noise);
-  return std::round((position + n(rng)) / m.pot_quantum) * m.pot_quantum;
+double potentiometer(const FydModel& m, double position_m, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, m.pot_noise_m);
+  return std::round((position_m + n(rng)) / m.pot_quantum_m) * m.pot_quantum_m;
 }
 
 IndentationCone indentationCone(double R, double area, double i) {

@@ -10,104 +10,135 @@ namespace bioaware::softness {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // "no request": the supervisor holds
+}  // namespace
+
+double piError(const Fyd2PiSpec& spec, double reference, double actual) {
+  const double e = reference - actual;
+  switch (spec.error_unit) {
+    case Fyd2PiSpec::ErrorUnit::NPerMm: return e * 1e-3;     // N/m -> N/mm
+    case Fyd2PiSpec::ErrorUnit::NPerMm4: return e * 1e-12;   // N/m^4 -> N/mm^4
+    case Fyd2PiSpec::ErrorUnit::NPerM:
+    case Fyd2PiSpec::ErrorUnit::NPerM4: return e;
+    case Fyd2PiSpec::ErrorUnit::Relative: return e / reference;
+  }
+  return e;
 }
 
-ThesisStiffnessController::ThesisStiffnessController(const Fyd2Model& m, double sigma_ref)
-    : m_(m), sigma_ref_(sigma_ref) {}
+ThesisPi::ThesisPi(const Fyd2PiSpec& spec, double stretch_min_rad, double stretch_max_rad, double sample_time_s)
+    : spec_(spec),
+      to_rad_(spec.command_unit == Fyd2PiSpec::CommandUnit::Deg ? kDeg : 1.0),
+      lo_(stretch_min_rad / to_rad_),
+      hi_(stretch_max_rad / to_rad_),
+      h_(spec.integral == Fyd2PiSpec::IntegralTimeBase::PerSecond ? sample_time_s : 1.0) {}
+
+void ThesisPi::start(double stretch_rad) {
+  started_ = true;
+  u_ = u0_ = stretch_rad / to_rad_;
+  sum_ = 0.0;
+}
+
+double ThesisPi::step(double e) {
+  const double base = spec_.form == Fyd2PiSpec::DiscreteForm::Incremental ? u_ : u0_;
+  const double next = base + spec_.P * e + spec_.I * (sum_ + e * h_);
+  if (next > lo_ && next < hi_) sum_ += e * h_;  // no integration while clamped
+  u_ = std::clamp(base + spec_.P * e + spec_.I * sum_, lo_, hi_);
+  return u_ * to_rad_;
+}
+
+ThesisStiffnessController::ThesisStiffnessController(const Fyd2Model& m, double sigma_ref, double sample_time_s)
+    : m_(m),
+      pi_(m.thesis_stiffness, m.stretch_min_rad, m.stretch_max_rad, sample_time_s),
+      sigma_ref_N_per_m_(sigma_ref),
+      period_s_(sample_time_s) {}
 
 double ThesisStiffnessController::step(const Fyd2Reading& r) {
   // A non-finite reading would make the command NaN for good: hold (the supervisor reports it).
-  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured)) return started_ ? cmd_deg_ * kDeg : kNaN;
-  if (!started_) started_ = true, cmd_deg_ = r.stretch_measured / kDeg;
-  const double rho_a = 2.0 * m_.lambda.at(r.stretch_measured);            // rho = 2 lambda (5.1)
-  const double delta = indentationFromForce(r.force, 0.5 * rho_a);          // (5.3)
-  sigma_a_ = rho_a * delta;                                                  // (5.12)
-  const double e = (sigma_ref_ - sigma_a_) * 1e-3;                          // N/mm
-  const double lo = m_.stretch_min / kDeg, hi = m_.stretch_max / kDeg;
-  const double next = cmd_deg_ + m_.stiffness_P * e + m_.stiffness_I * (sum_ + e);
-  if (next > lo && next < hi) sum_ += e;  // no integration while clamped
-  cmd_deg_ = std::clamp(cmd_deg_ + m_.stiffness_P * e + m_.stiffness_I * sum_, lo, hi);
-  return cmd_deg_ * kDeg;
+  if (!std::isfinite(r.force_N) || !std::isfinite(r.stretch_measured_rad)) return pi_.started() ? pi_.commandRad() : kNaN;
+  if (!pi_.started()) pi_.start(r.stretch_measured_rad);
+  const double rho_a = 2.0 * m_.lambda.at(r.stretch_measured_rad);  // rho = 2 lambda (5.1)
+  const double delta = indentationFromForce(r.force_N, 0.5 * rho_a);  // (5.3)
+  sigma_a_N_per_m_ = rho_a * delta;                                    // (5.12)
+  return pi_.step(piError(m_.thesis_stiffness, sigma_ref_N_per_m_, sigma_a_N_per_m_));
 }
 
-ThesisFaController::ThesisFaController(const Fyd2Model& m, double xi_ref) : m_(m), xi_ref_(xi_ref) {}
+ThesisFaController::ThesisFaController(const Fyd2Model& m, double xi_ref, double sample_time_s)
+    : m_(m),
+      pi_(m.thesis_fa, m.stretch_min_rad, m.stretch_max_rad, sample_time_s),
+      xi_ref_N_per_m4_(xi_ref),
+      period_s_(sample_time_s) {}
 
 double ThesisFaController::step(const Fyd2Reading& r) {
-  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured) || !std::isfinite(r.area)) {
-    return started_ ? cmd_deg_ * kDeg : kNaN;  // as the stiffness loop
+  if (!std::isfinite(r.force_N) || !std::isfinite(r.stretch_measured_rad) || !std::isfinite(r.area_m2)) {
+    return pi_.started() ? pi_.commandRad() : kNaN;  // as the stiffness loop
   }
-  if (!started_) started_ = true, cmd_deg_ = r.stretch_measured / kDeg;
-  area_ = r.area;  // the latest camera frame's area (the reading holds it between frames)
-  // No contact (no area or no force): nothing to regulate, hold.
-  if (area_ <= 0.0 || r.force < 0.05) return cmd_deg_ * kDeg;
-  const double xi_a = r.force / (area_ * area_);
-  const double e = (xi_ref_ - xi_a) / xi_ref_;
-  const double lo = m_.stretch_min / kDeg, hi = m_.stretch_max / kDeg;
-  const double next = cmd_deg_ + m_.fa_P * e + m_.fa_I * (sum_ + e);
-  if (next > lo && next < hi) sum_ += e;
-  cmd_deg_ = std::clamp(cmd_deg_ + m_.fa_P * e + m_.fa_I * sum_, lo, hi);
-  return cmd_deg_ * kDeg;
+  if (!pi_.started()) pi_.start(r.stretch_measured_rad);
+  // The latest camera frame's area (the reading holds it between frames). No contact (no
+  // area or no force): nothing to regulate, hold.
+  const double area = r.area_m2;
+  if (area <= 0.0 || r.force_N < 0.05) return pi_.commandRad();
+  const double xi_a = r.force_N / (area * area);
+  return pi_.step(piError(m_.thesis_fa, xi_ref_N_per_m4_, xi_a));
 }
 
 void DepthEstimator::update(const Fyd2Reading& r) {
   if (!r.force_fresh) return;
   // A non-finite sample would poison the rate filter for good: skip it (the supervisor
   // reports the sensor).
-  if (!std::isfinite(r.force) || !std::isfinite(r.stretch_measured) || !std::isfinite(r.t)) return;
-  const double d = indentationFromForce(r.force, m_.lambda.at(r.stretch_measured));  // (5.3)
-  if (last_t_ >= 0.0 && r.t > last_t_) {
-    const double raw = (d - depth_) / (r.t - last_t_);
-    const double a = std::min(1.0, (r.t - last_t_) / 0.02);  // 20 ms filter on the rate
-    rate_ += a * (raw - rate_);
+  if (!std::isfinite(r.force_N) || !std::isfinite(r.stretch_measured_rad) || !std::isfinite(r.t_s)) return;
+  const double d = indentationFromForce(r.force_N, m_.lambda.at(r.stretch_measured_rad));  // (5.3)
+  if (last_t_s_ >= 0.0 && r.t_s > last_t_s_) {
+    const double raw = (d - depth_m_) / (r.t_s - last_t_s_);
+    const double a = std::min(1.0, (r.t_s - last_t_s_) / m_.improved.depth_rate_filter_s);
+    rate_m_per_s_ += a * (raw - rate_m_per_s_);
   }
-  depth_ = d, last_t_ = r.t;
-  hist_depth_[head_] = d, hist_t_[head_] = r.t;
-  head_ = (head_ + 1) % int(hist_t_.size());
-  count_ = std::min(count_ + 1, int(hist_t_.size()));
+  depth_m_ = d, last_t_s_ = r.t_s;
+  hist_depth_m_[head_] = d, hist_t_s_[head_] = r.t_s;
+  head_ = (head_ + 1) % int(hist_t_s_.size());
+  count_ = std::min(count_ + 1, int(hist_t_s_.size()));
 }
 
-double DepthEstimator::depthAt(double t) const {
+double DepthEstimator::depthAt_m(double t_s) const {
   if (count_ == 0) return 0.0;
-  const int n = int(hist_t_.size());
+  const int n = int(hist_t_s_.size());
   // Samples are evenly spaced: walk back from the newest (at most `count_` steps).
   int idx = (head_ - 1 + n) % n;
-  for (int k = 0; k < count_ - 1 && hist_t_[idx] > t; ++k) idx = (idx - 1 + n) % n;
-  return hist_depth_[idx];
+  for (int k = 0; k < count_ - 1 && hist_t_s_[idx] > t_s; ++k) idx = (idx - 1 + n) % n;
+  return hist_depth_m_[idx];
 }
 
-ImprovedStiffnessController::ImprovedStiffnessController(const Fyd2Model& m, double sigma_ref, double lead,
-                                                         double trim_gain)
-    : m_(m), sigma_ref_(sigma_ref), lead_(lead), trim_gain_(trim_gain), est_(m) {}
+ImprovedStiffnessController::ImprovedStiffnessController(const Fyd2Model& m, double sigma_ref, double sample_time_s)
+    : m_(m), sigma_ref_N_per_m_(sigma_ref), period_s_(sample_time_s), est_(m) {}
 
 double ImprovedStiffnessController::step(const Fyd2Reading& r) {
   est_.update(r);
-  const double delta = est_.depth();
-  const double pred = std::max(delta + est_.rate() * lead_, 1e-4);
+  const double delta = est_.depth_m();
+  const double pred = std::max(delta + est_.rate_m_per_s() * m_.improved.lead_s, 1e-4);
   // Integral trim on the relative error of sigma_a = 2 lambda delta; scheduling: working in
   // log(lambda) makes the loop gain independent of the operating point.
-  const double lambda_m = m_.lambda.at(r.stretch_measured);
-  if (delta > m_.stiffness_eval_min_depth) {
-    const double rel = (sigma_ref_ - stiffnessAt(lambda_m, delta)) / sigma_ref_;
-    trim_ = std::clamp(trim_ + trim_gain_ * rel * period(), -0.2, 0.2);
+  const double lambda_m = m_.lambda.at(r.stretch_measured_rad);
+  if (delta > m_.stiffness_eval_min_depth_m) {
+    const double rel = (sigma_ref_N_per_m_ - stiffnessAt(lambda_m, delta)) / sigma_ref_N_per_m_;
+    const double limit = m_.improved.trim_limit;
+    trim_ = std::clamp(trim_ + m_.improved.trim_gain_per_s * rel * period_s_, -limit, limit);
   }
-  const double lambda_star = sigma_ref_ / (2.0 * pred) * std::exp(trim_);  // (5.1) inverted
+  const double lambda_star = sigma_ref_N_per_m_ / (2.0 * pred) * std::exp(trim_);  // (5.1) inverted
   return m_.lambda.inverse(lambda_star);
 }
 
-ImprovedFaController::ImprovedFaController(const Fyd2Model& m, double xi_ref, double lead, double gain)
-    : m_(m), xi_ref_(xi_ref), lead_(lead), gain_(gain), kappa_(1.0), est_(m) {}
+ImprovedFaController::ImprovedFaController(const Fyd2Model& m, double xi_ref, double sample_time_s)
+    : m_(m), xi_ref_N_per_m4_(xi_ref), period_s_(sample_time_s), est_(m) {}
 
 double ImprovedFaController::step(const Fyd2Reading& r) {
   est_.update(r);
-  if (r.frame_ready && r.area > 0.0) {
+  if (r.frame_ready && r.area_m2 > 0.0) {
     // Compare the frame with the model at the frame's exposure time, not now.
-    const double d = est_.depthAt(r.frame_capture_t);
-    const double a_mo = modelContactArea(d, m_.finger_radius, m_.half_length);
-    if (a_mo > 5e-6) kappa_ += gain_ * (std::clamp(r.area / a_mo, 0.5, 10.0) - kappa_);
+    const double d = est_.depthAt_m(r.frame_capture_t_s);
+    const double a_mo = modelContactArea(d, m_.finger_radius_m, m_.half_length_m);
+    if (a_mo > 5e-6) kappa_ += m_.improved.kappa_gain * (std::clamp(r.area_m2 / a_mo, 0.5, 10.0) - kappa_);
   }
-  const double pred = std::max(est_.depth() + est_.rate() * lead_, 1e-4);
-  const double a = kappa_ * modelContactArea(pred, m_.finger_radius, m_.half_length);
-  const double lambda_star = xi_ref_ * a * a / (pred * pred);
+  const double pred = std::max(est_.depth_m() + est_.rate_m_per_s() * m_.improved.lead_s, 1e-4);
+  const double a = kappa_ * modelContactArea(pred, m_.finger_radius_m, m_.half_length_m);
+  const double lambda_star = xi_ref_N_per_m4_ * a * a / (pred * pred);
   return m_.lambda.inverse(lambda_star);
 }
 

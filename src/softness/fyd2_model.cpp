@@ -3,6 +3,7 @@
 #include "bioaware/softness/model_text.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -79,13 +80,60 @@ double modelContactArea(double delta, double Rf, double l) {
   return std::numbers::pi * s * s;  // (5.5)
 }
 
-static Fyd2Model readFyd2Model(const yaml::Field& root);
-Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
-Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
-  return readFyd2Model(yaml::loadString(yaml_text, source));
+namespace {
+
+/// The value of `f` among `words` (the model file's spelling); InputError listing them otherwise.
+template <class E, std::size_t N>
+E oneOf(const yaml::Field& f, const std::array<std::pair<const char*, E>, N>& words) {
+  const std::string v = f.asString();
+  std::string known;
+  for (const auto& [word, value] : words) {
+    if (v == word) return value;
+    known += (known.empty() ? "" : " | ") + std::string(word);
+  }
+  throw InputError(f.path, "must be " + known + ", got " + showValue(v));
 }
 
-static Fyd2Model readFyd2Model(const yaml::Field& root) {
+using Pi = Fyd2PiSpec;
+constexpr std::array<std::pair<const char*, Pi::ErrorUnit>, 5> kErrorUnits{{{"N_per_mm", Pi::ErrorUnit::NPerMm},
+                                                                            {"N_per_m", Pi::ErrorUnit::NPerM},
+                                                                            {"N_per_mm4", Pi::ErrorUnit::NPerMm4},
+                                                                            {"N_per_m4", Pi::ErrorUnit::NPerM4},
+                                                                            {"relative", Pi::ErrorUnit::Relative}}};
+constexpr std::array<std::pair<const char*, Pi::CommandUnit>, 2> kCommandUnits{
+    {{"deg", Pi::CommandUnit::Deg}, {"rad", Pi::CommandUnit::Rad}}};
+constexpr std::array<std::pair<const char*, Pi::DiscreteForm>, 2> kForms{
+    {{"incremental", Pi::DiscreteForm::Incremental}, {"positional", Pi::DiscreteForm::Positional}}};
+constexpr std::array<std::pair<const char*, Pi::IntegralTimeBase>, 2> kIntegrals{
+    {{"per_sample", Pi::IntegralTimeBase::PerSample}, {"per_second", Pi::IntegralTimeBase::PerSecond}}};
+
+template <class E, std::size_t N>
+const char* wordOf(E value, const std::array<std::pair<const char*, E>, N>& words) {
+  for (const auto& [word, v] : words)
+    if (v == value) return word;
+  return "?";
+}
+
+/// One thesis PI loop; `stiffness` chooses which error units make sense (sigma or xi).
+Fyd2PiSpec readPi(const yaml::Field& f, bool stiffness) {
+  Fyd2PiSpec pi;
+  pi.P = f["P"].asDouble();
+  pi.I = f["I"].asDouble();
+  pi.error_unit = oneOf(f["error_unit"], kErrorUnits);
+  const bool xi_unit = pi.error_unit == Pi::ErrorUnit::NPerMm4 || pi.error_unit == Pi::ErrorUnit::NPerM4;
+  const bool sigma_unit = pi.error_unit == Pi::ErrorUnit::NPerMm || pi.error_unit == Pi::ErrorUnit::NPerM;
+  if (stiffness ? xi_unit : sigma_unit)
+    throw InputError(f["error_unit"].path, std::string("is a unit of ") + (stiffness ? "xi" : "sigma") + ", not of this loop's " +
+                                               (stiffness ? "stiffness (N_per_mm | N_per_m | relative)" : "F(A) coefficient (N_per_mm4 | N_per_m4 | relative)") +
+                                               ", got " + showValue(f["error_unit"].asString()));
+  pi.command_unit = oneOf(f["command_unit"], kCommandUnits);
+  pi.form = oneOf(f["discrete_form"], kForms);
+  pi.integral = oneOf(f["integral"], kIntegrals);
+  pi.rate_hz = f["rate_hz"].asPositive();
+  return pi;
+}
+
+Fyd2Model readFyd2Model(const yaml::Field& root) {
   Fyd2Model m;
   const auto fab = root["fabric"];
   const auto st = fab["stretch_deg"].asVector();
@@ -100,64 +148,76 @@ static Fyd2Model readFyd2Model(const yaml::Field& root) {
   }
   m.plant_mismatch = fab["plant_mismatch"].asDouble();
   const auto c = root["contact"];
-  m.finger_radius = c["finger_radius_mm"].asPositive() * 1e-3;
-  m.half_length = c["half_length_mm"].asPositive() * 1e-3;
+  m.finger_radius_m = c["finger_radius_mm"].asPositive() * 1e-3;
+  m.half_length_m = c["half_length_mm"].asPositive() * 1e-3;
   m.area_correction = c["area_correction"].asPositive();
   const auto mo = root["motors"];
-  m.inertia = mo["inertia_kg_m2"].asPositive();
-  m.damping = mo["damping_N_m_s_per_rad"].asNonNegative();
-  m.stall_torque = mo["stall_torque_N_m"].asPositive();
-  m.no_load_speed = mo["no_load_speed_rad_per_s"].asPositive();
-  m.pulley_radius = mo["pulley_radius_mm"].asPositive() * 1e-3;
-  m.spring_K = mo["spring_K_N_per_m2"].asNonNegative();
-  m.board_rate = mo["board_rate_hz"].asPositive();
-  m.position_kp = mo["position_kp_N_m_per_rad"].asPositive();
-  m.position_kd = mo["position_kd_N_m_s_per_rad"].asNonNegative();
+  m.inertia_kg_m2 = mo["inertia_kg_m2"].asPositive();
+  m.damping_N_m_s_per_rad = mo["damping_N_m_s_per_rad"].asNonNegative();
+  m.stall_torque_N_m = mo["stall_torque_N_m"].asPositive();
+  m.no_load_speed_rad_per_s = mo["no_load_speed_rad_per_s"].asPositive();
+  m.pulley_radius_m = mo["pulley_radius_mm"].asPositive() * 1e-3;
+  m.spring_K_N_per_m2 = mo["spring_K_N_per_m2"].asNonNegative();
+  m.board_rate_hz = mo["board_rate_hz"].asPositive();
+  m.position_kp_N_m_per_rad = mo["position_kp_N_m_per_rad"].asPositive();
+  m.position_kd_N_m_s_per_rad = mo["position_kd_N_m_s_per_rad"].asNonNegative();
   m.encoder_bits = mo["encoder_bits"].asInt();
   if (m.encoder_bits < 4 || m.encoder_bits > 24) throw InputError(mo["encoder_bits"].path, "must be in 4..24, got " + showValue(m.encoder_bits));
-  m.stretch_min = mo["stretch_min_deg"].asDouble() * kDeg;
-  m.stretch_max = mo["stretch_max_deg"].asDouble() * kDeg;
-  if (!(m.stretch_max > m.stretch_min)) throw InputError(mo["stretch_max_deg"].path, "must exceed stretch_min_deg");
-  m.max_stretch_rate = mo["max_stretch_rate_deg_per_s"].asPositive() * kDeg;
+  m.stretch_min_rad = mo["stretch_min_deg"].asDouble() * kDeg;
+  m.stretch_max_rad = mo["stretch_max_deg"].asDouble() * kDeg;
+  if (!(m.stretch_max_rad > m.stretch_min_rad)) throw InputError(mo["stretch_max_deg"].path, "must exceed stretch_min_deg");
+  m.max_stretch_rate_rad_per_s = mo["max_stretch_rate_deg_per_s"].asPositive() * kDeg;
   const auto lc = root["load_cell"];
-  m.load_cell_range = lc["range_N"].asPositive();
-  m.load_cell_noise = lc["noise_std_N"].asNonNegative();
-  m.load_cell_rate = lc["rate_hz"].asPositive();
-  m.silent_timeout = lc["silent_timeout_s"].asPositive();
+  m.load_cell_range_N = lc["range_N"].asPositive();
+  m.load_cell_noise_N = lc["noise_std_N"].asNonNegative();
+  m.load_cell_rate_hz = lc["rate_hz"].asPositive();
+  m.silent_timeout_s = lc["silent_timeout_s"].asPositive();
   const auto cam = root["camera"];
-  m.frame_rate = cam["frame_rate_hz"].asPositive();
-  m.camera_latency = cam["latency_s"].asNonNegative();
-  m.sim_width = cam["sim_width_px"].asInt();
-  m.sim_height = cam["sim_height_px"].asInt();
-  if (m.sim_width < 32 || m.sim_height < 32) throw InputError(cam["sim_width_px"].path, "frames must be at least 32x32");
-  m.frame_area = cam["frame_area_mm2"].asPositive() * 1e-6;
-  m.camera_noise = cam["noise_std"].asNonNegative();
+  m.frame_rate_hz = cam["frame_rate_hz"].asPositive();
+  m.camera_latency_s = cam["latency_s"].asNonNegative();
+  m.sim_width_px = cam["sim_width_px"].asInt();
+  m.sim_height_px = cam["sim_height_px"].asInt();
+  if (m.sim_width_px < 32 || m.sim_height_px < 32) throw InputError(cam["sim_width_px"].path, "frames must be at least 32x32");
+  m.frame_area_m2 = cam["frame_area_mm2"].asPositive() * 1e-6;
+  m.camera_noise_levels = cam["noise_std_levels"].asNonNegative();
   const auto f = root["finger"];
-  m.finger_speed = f["speed_mm_per_s"].asPositive() * 1e-3;
-  m.finger_max_force = f["max_force_N"].asPositive();
-  m.finger_max_depth = f["max_depth_mm"].asPositive() * 1e-3;
-  m.hold = f["hold_s"].asNonNegative();
-  m.pause = f["pause_s"].asNonNegative();
+  m.finger.speed_m_per_s = f["speed_mm_per_s"].asPositive() * 1e-3;
+  m.finger.max_force_N = f["max_force_N"].asPositive();
+  m.finger.max_depth_m = f["max_depth_mm"].asPositive() * 1e-3;
+  m.finger.hold_s = f["hold_s"].asNonNegative();
+  m.finger.pause_s = f["pause_s"].asNonNegative();
   const auto sp = root["specimens"];
-  m.xi_specimen1 = sp["specimen1_xi_N_per_mm4"].asPositive() * 1e12;
-  m.xi_specimen2 = sp["specimen2_xi_N_per_mm4"].asPositive() * 1e12;
+  m.xi_specimen1_N_per_m4 = sp["specimen1_xi_N_per_mm4"].asPositive() * 1e12;
+  m.xi_specimen2_N_per_m4 = sp["specimen2_xi_N_per_mm4"].asPositive() * 1e12;
   const auto ct = root["control"];
-  m.thesis_rate = ct["thesis_rate_hz"].asPositive();
-  m.improved_rate = ct["improved_rate_hz"].asPositive();
-  m.sigma_ref = ct["stiffness_reference_N_per_mm"].asPositive() * 1e3;
-  m.stiffness_P = ct["stiffness_P"].asDouble();
-  m.stiffness_I = ct["stiffness_I"].asDouble();
-  m.fa_P = ct["fa_P"].asDouble();
-  m.fa_I = ct["fa_I"].asDouble();
-  m.stiffness_eval_min_depth = ct["stiffness_eval_min_depth_mm"].asNonNegative() * 1e-3;
-  m.settle = ct["settle_s"].asNonNegative();
+  m.sigma_ref_N_per_m = ct["stiffness_reference_N_per_mm"].asPositive() * 1e3;
+  m.stiffness_eval_min_depth_m = ct["stiffness_eval_min_depth_mm"].asNonNegative() * 1e-3;
+  m.settle_s = ct["settle_s"].asNonNegative();
   const auto fr = ct["fa_eval_force_N"].asInterval();
-  m.fa_force_lo = fr[0], m.fa_force_hi = fr[1];
-  m.improved_lead = ct["improved_lead_s"].asNonNegative();
-  m.improved_trim_gain = ct["improved_trim_gain_per_s"].asNonNegative();
-  m.improved_kappa_gain = ct["improved_kappa_gain"].asPositive();
-  if (m.improved_kappa_gain > 1.0) throw InputError(ct["improved_kappa_gain"].path, "must be <= 1, got " + showValue(m.improved_kappa_gain));
+  m.fa_force_lo_N = fr[0], m.fa_force_hi_N = fr[1];
+  m.thesis_stiffness = readPi(ct["thesis_stiffness"], true);
+  m.thesis_fa = readPi(ct["thesis_fa"], false);
+  const auto im = ct["improved"];
+  m.improved.rate_hz = im["rate_hz"].asPositive();
+  m.improved.lead_s = im["lead_s"].asNonNegative();
+  m.improved.trim_gain_per_s = im["trim_gain_per_s"].asNonNegative();
+  m.improved.trim_limit = im["trim_limit"].asNonNegative();
+  m.improved.kappa_gain = im["kappa_gain"].asPositive();
+  if (m.improved.kappa_gain > 1.0) throw InputError(im["kappa_gain"].path, "must be <= 1, got " + showValue(m.improved.kappa_gain));
+  m.improved.depth_rate_filter_s = im["depth_rate_filter_s"].asPositive();
   return m;
+}
+
+}  // namespace
+
+const char* toString(Fyd2PiSpec::ErrorUnit u) { return wordOf(u, kErrorUnits); }
+const char* toString(Fyd2PiSpec::CommandUnit u) { return wordOf(u, kCommandUnits); }
+const char* toString(Fyd2PiSpec::DiscreteForm f) { return wordOf(f, kForms); }
+const char* toString(Fyd2PiSpec::IntegralTimeBase b) { return wordOf(b, kIntegrals); }
+
+Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
+Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
+  return readFyd2Model(yaml::loadString(yaml_text, source));
 }
 
 Fyd2Model defaultFyd2Model() { return loadFyd2Model(findModel("softness/fyd2.yaml").string()); }

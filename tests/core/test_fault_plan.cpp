@@ -12,7 +12,7 @@
 namespace bioaware {
 namespace {
 
-FaultPlan plan(const std::string& text) { return parseFaultPlan(yaml::loadString(text, "plan.yaml")); }
+FaultPlan plan(const std::string& text) { return parseFaultPlan(text, "plan.yaml"); }
 
 TEST(FaultPlan, LoadsYamlAndJsonAlike) {
   const auto y = plan(

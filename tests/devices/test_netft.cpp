@@ -22,8 +22,8 @@ NetFtConfig loopback(const FakeNetFtServer& server) {
   NetFtConfig c;
   c.host = "127.0.0.1";
   c.port = server.port();
-  c.counts_per_force = 1e6;
-  c.counts_per_torque = 1e6;
+  c.counts_per_N = 1e6;
+  c.counts_per_N_m = 1e6;
   c.timeout_s = 0.5;
   return c;
 }
@@ -99,8 +99,8 @@ TEST(NetFtClient, StreamsScaledSamplesInOrder) {
 TEST(NetFtClient, BufferedBatchesAndOtherScaling) {
   FakeNetFtServer server(ramp, 1000000.0 / 1.5, 2000.0, {}, 5);
   NetFtConfig c = loopback(server);
-  c.counts_per_force = 1000000.0 / 1.5;
-  c.counts_per_torque = 2000.0;
+  c.counts_per_N = 1000000.0 / 1.5;
+  c.counts_per_N_m = 2000.0;
   NetFtClient client(c);
   ASSERT_TRUE(client.startStreaming(50, true));
   const auto samples = readN(client, 50);

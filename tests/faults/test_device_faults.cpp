@@ -8,7 +8,7 @@
 
 #include "bioaware/devices/netft.hpp"
 #include "bioaware/devices/netft_fake_server.hpp"
-#include "bioaware/faults/device_faults.hpp"
+#include "device_faults.hpp"
 #include "devices/serial_watchdog.hpp"
 
 namespace bioaware::faults {

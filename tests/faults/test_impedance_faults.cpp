@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "alloc_count.hpp"
-#include "bioaware/faults/impedance_faults.hpp"
+#include "impedance_faults.hpp"
 
 namespace bioaware::faults {
 namespace {

@@ -9,7 +9,8 @@
 #include <numbers>
 
 #include "alloc_count.hpp"
-#include "bioaware/faults/softness_faults.hpp"
+#include "bioaware/softness/fyd2_control.hpp"
+#include "softness_faults.hpp"
 
 namespace bioaware::faults {
 namespace {
@@ -26,18 +27,18 @@ FaultPlan one(const Fault& f) {
 TEST(Fyd2Faults, EveryLoopStopsOrRidesOutEveryLoadCellFault) {
   const Fyd2Model m = defaultFyd2Model();
   const double start = 1.5, length = 0.3;
-  for (auto loop : {Fyd2Loop::ThesisStiffness, Fyd2Loop::ImprovedStiffness, Fyd2Loop::ThesisFa, Fyd2Loop::ImprovedFa}) {
+  for (const Fyd2Loop& loop : fyd2Loops()) {
     const auto clean = runFyd2UnderFaults(loop, FaultPlan{});
-    ASSERT_EQ(clean.status, SafetyStatus::ok) << toString(loop);
+    ASSERT_EQ(clean.status, SafetyStatus::Ok) << toString(loop);
     for (FaultKind kind : allFaultKinds()) {
       const auto r = runFyd2UnderFaults(loop, one(deviceFault(kind, "force_N", start, length, 20.0)));
-      const std::string what = std::string(toString(loop)) + " x " + toString(kind);
+      const std::string what = toString(loop) + " x " + toString(kind);
       EXPECT_TRUE(r.commands_finite && r.commands_in_range) << what;
       EXPECT_EQ(r.status, expectedFyd2Status(kind)) << what << ": " << softness::toString(r.status);
-      if (expectedFyd2Status(kind) == SafetyStatus::ok) continue;
+      if (expectedFyd2Status(kind) == SafetyStatus::Ok) continue;
       // Stopped within silent_timeout (+ a tick) of the fault's start (spikes: of the first spike).
       EXPECT_GE(r.stopped_at_s, start) << what;
-      EXPECT_LE(r.stopped_at_s, start + m.silent_timeout + 2e-3 + (kind == FaultKind::Spike ? length : 0.0)) << what;
+      EXPECT_LE(r.stopped_at_s, start + m.silent_timeout_s + 2e-3 + (kind == FaultKind::Spike ? length : 0.0)) << what;
       // From then on the command is frozen, and the motors settle where it holds them.
       for (std::size_t k = 0; k < r.t_s.size(); ++k) {
         if (r.t_s[k] > r.stopped_at_s) {
@@ -51,8 +52,9 @@ TEST(Fyd2Faults, EveryLoopStopsOrRidesOutEveryLoadCellFault) {
 
 TEST(Fyd2Faults, EncoderFaultsHoldTheMotors) {
   for (FaultKind kind : {FaultKind::NaN, FaultKind::Spike}) {
-    const auto r = runFyd2UnderFaults(Fyd2Loop::ImprovedStiffness, one(deviceFault(kind, "stretch_rad", 1.5, 0.3, 3.0)));
-    EXPECT_EQ(r.status, SafetyStatus::encoder_fault) << toString(kind);
+    const Fyd2Loop improved{runtime::Fyd2ControllerFamily::Improved, runtime::ControlMode::Stiffness};
+    const auto r = runFyd2UnderFaults(improved, one(deviceFault(kind, "stretch_rad", 1.5, 0.3, 3.0)));
+    EXPECT_EQ(r.status, SafetyStatus::EncoderFault) << toString(kind);
     EXPECT_TRUE(r.commands_finite && r.commands_in_range);
     EXPECT_LE(r.stopped_at_s, kind == FaultKind::NaN ? 1.502 : 1.8);
   }
@@ -64,12 +66,12 @@ TEST(Fyd2Faults, SupervisorRunsOnItsOwnClock) {
   const Fyd2Model m = defaultFyd2Model();
   SafetySupervisor s(m);
   Fyd2Reading r;
-  r.stretch_measured = 30 * std::numbers::pi / 180, r.force_fresh = true, r.force = 1.0;
-  for (int k = 0; k < 100; ++k) r.t = (k < 50 ? k : k + 1000) * 1e-3, r.force = 1.0 + 1e-3 * k, s.filter(0.5, r, 1e-3);
-  EXPECT_EQ(s.status(), SafetyStatus::ok);
+  r.stretch_measured_rad = 30 * std::numbers::pi / 180, r.force_fresh = true, r.force_N = 1.0;
+  for (int k = 0; k < 100; ++k) r.t_s = (k < 50 ? k : k + 1000) * 1e-3, r.force_N = 1.0 + 1e-3 * k, s.filter(0.5, r, 1e-3);
+  EXPECT_EQ(s.status(), SafetyStatus::Ok);
   r.force_fresh = false;
-  for (int k = 0; k < 60; ++k) r.t -= 1e-3, s.filter(0.5, r, 1e-3);  // time stamps going back
-  EXPECT_EQ(s.status(), SafetyStatus::load_cell_silent);
+  for (int k = 0; k < 60; ++k) r.t_s -= 1e-3, s.filter(0.5, r, 1e-3);  // time stamps going back
+  EXPECT_EQ(s.status(), SafetyStatus::LoadCellSilent);
 }
 
 TEST(Fyd2Faults, ControllersAreNotPoisonedByANaNReading) {
@@ -77,18 +79,18 @@ TEST(Fyd2Faults, ControllersAreNotPoisonedByANaNReading) {
   // thesis loop's command NaN for good: after a supervisor reset they could never drive again.
   const Fyd2Model m = defaultFyd2Model();
   Fyd2Reading r;
-  r.stretch_measured = 0.5, r.force_fresh = true, r.force = 2.0, r.t = 0.1;
-  ThesisStiffnessController thesis(m, m.sigma_ref);
-  ImprovedStiffnessController improved(m, m.sigma_ref, m.improved_lead, m.improved_trim_gain);
-  ThesisFaController thesis_fa(m, m.xi_specimen1);
-  r.area = 5e-5;
+  r.stretch_measured_rad = 0.5, r.force_fresh = true, r.force_N = 2.0, r.t_s = 0.1;
+  ThesisStiffnessController thesis(m, m.sigma_ref_N_per_m, 0.01);
+  ImprovedStiffnessController improved(m, m.sigma_ref_N_per_m, 1e-3);
+  ThesisFaController thesis_fa(m, m.xi_specimen1_N_per_m4, 0.01);
+  r.area_m2 = 5e-5;
   for (Fyd2Controller* c : {static_cast<Fyd2Controller*>(&thesis), static_cast<Fyd2Controller*>(&improved),
                             static_cast<Fyd2Controller*>(&thesis_fa)}) {
     Fyd2Reading x = r;
     EXPECT_TRUE(std::isfinite(c->step(x)));
-    x.t += 1e-3, x.force = std::nan("");
+    x.t_s += 1e-3, x.force_N = std::nan("");
     const double held = c->step(x);
-    x.t += 1e-3, x.force = 2.1;
+    x.t_s += 1e-3, x.force_N = 2.1;
     EXPECT_TRUE(std::isfinite(c->step(x)));
     (void)held;
   }
@@ -104,7 +106,7 @@ TEST(Fyd2Faults, FaultPlanOnTheSimulatorIsAllocationFree) {
   SafetySupervisor s(m);
   sim.setFingerDepth(3e-3);
   const long n = test::countAllocations([&] {
-    for (int k = 0; k < 500; ++k) sim.commandStretch(s.filter(0.6, sim.tick(), sim.dt()));
+    for (int k = 0; k < 500; ++k) sim.commandStretch(s.filter(0.6, sim.tick(), sim.dt_s()));
   });
   EXPECT_EQ(n, 0);
 }
@@ -113,7 +115,7 @@ TEST(FydFaults, CrownGuardSwitchesTheMotorOffAndSaysWhy) {
   for (FaultKind kind : allFaultKinds()) {
     const auto r = runFydUnderFaults(one(deviceFault(kind, "crown_position_m", 1.0, 0.3, 0.05)));
     EXPECT_EQ(r.status, expectedCrownStatus(kind)) << toString(kind) << ": " << softness::toString(r.status);
-    if (expectedCrownStatus(kind) == CrownStatus::ok) {
+    if (expectedCrownStatus(kind) == CrownStatus::Ok) {
       for (std::size_t k = 0; k < r.t_s.size(); ++k) {
         if (r.t_s[k] > 0.5) {
           ASSERT_LT(std::abs(r.position_m[k] - r.reference_m[k]), 1e-3) << toString(kind) << " " << r.t_s[k];
@@ -132,19 +134,27 @@ TEST(FydFaults, CrownGuardSwitchesTheMotorOffAndSaysWhy) {
 }
 
 TEST(FydFaults, WithoutTheGuardAFrozenPotentiometerKeepsTheMotorDriven) {
-  // Why the guard exists: fig. 4.4's comparator keeps driving on a stale reading (here the
-  // reference rises away from the frozen value for the whole window).
-  auto plan = one(deviceFault(FaultKind::Freeze, "crown_position_m", 1.0, 1.5, 0.0));
-  const auto bare = runFydUnderFaults(plan, false, 2.5);
-  const auto guarded = runFydUnderFaults(plan, true, 2.5);
-  const double dt = bare.t_s[1] - bare.t_s[0];
-  double bare_driven = 0.0, guarded_driven = 0.0, bare_err = 0.0;
-  for (std::size_t k = 0; k < bare.t_s.size(); ++k) {
-    if (bare.t_s[k] < 1.0) continue;
-    bare_driven += (bare.drive[k] != 0) * dt;
-    guarded_driven += (guarded.drive[k] != 0) * dt;
-    bare_err = std::max(bare_err, std::abs(bare.position_m[k] - bare.reference_m[k]));
+  // Why the guard exists: fig. 4.4's comparator alone keeps driving on a stale reading (here the
+  // reference rises away from the frozen value for 1.5 s), while the device's guard stops it.
+  const FydModel m = defaultFydModel();
+  CrownController bare(m, true);
+  CrownState x;
+  x.position_m = 15e-3;
+  const double dt = 1.0 / m.rate_hz;
+  double frozen = std::nan(""), bare_driven = 0.0, bare_err = 0.0;
+  for (int k = 0; k < int(2.5 / dt); ++k) {
+    const double t = k * dt, ref = 15e-3 + 4e-3 * std::sin(2.0 * std::numbers::pi * 0.1 * t);
+    if (t >= 1.0 && std::isnan(frozen)) frozen = x.position_m;  // the wiper sticks at 1 s
+    const int s = bare.step(ref, t < 1.0 ? x.position_m : frozen);
+    crownStep(m, x, s, dt);
+    if (t < 1.0) continue;
+    bare_driven += (s != 0) * dt;
+    bare_err = std::max(bare_err, std::abs(x.position_m - ref));
   }
+  const auto guarded = runFydUnderFaults(one(deviceFault(FaultKind::Freeze, "crown_position_m", 1.0, 1.5, 0.0)), 2.5);
+  double guarded_driven = 0.0;
+  for (std::size_t k = 0; k < guarded.t_s.size(); ++k)
+    if (guarded.t_s[k] >= 1.0) guarded_driven += (guarded.drive[k] != 0) * dt;
   std::cout << "frozen potentiometer for 1.5 s: motor driven " << bare_driven << " s unguarded (crown off by up to "
             << bare_err * 1e3 << " mm), " << guarded_driven << " s guarded\n";
   EXPECT_GT(bare_driven, 1.0);

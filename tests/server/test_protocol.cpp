@@ -6,6 +6,7 @@
 #include "test_util.hpp"
 
 using namespace bioaware::server;
+using namespace bioaware::runtime;
 using bioaware::test::expectInputError;
 
 namespace {
@@ -20,18 +21,18 @@ ProtocolContext ctx(const std::string& token = "") {
 
 TEST(Protocol, ConfigureConvertsUnits) {
   Message m = parseMessage(R"({"type":"configure","stiffness_N_per_mm":0.5,"id":4})", ctx());
-  EXPECT_EQ(m.command.type, Command::Type::configure);
-  EXPECT_EQ(m.command.mode, ControlMode::stiffness);
-  EXPECT_DOUBLE_EQ(m.command.value, 500.0);
+  EXPECT_EQ(m.command.type, Command::Type::Configure);
+  EXPECT_EQ(m.command.mode, ControlMode::Stiffness);
+  EXPECT_DOUBLE_EQ(m.command.value_SI, 500.0);
   EXPECT_EQ(m.command.id, 4u);
   m = parseMessage(R"({"type":"configure","xi_N_per_mm4":7.3e-5})", ctx());
-  EXPECT_EQ(m.command.mode, ControlMode::fa);
-  EXPECT_NEAR(m.command.value, 7.3e7, 1e-3);
+  EXPECT_EQ(m.command.mode, ControlMode::Fa);
+  EXPECT_NEAR(m.command.value_SI, 7.3e7, 1e-3);
   m = parseMessage(R"({"type":"configure","specimen":"SS3"})", ctx());
   EXPECT_EQ(m.specimen, "SS3");
-  EXPECT_NEAR(m.command.value, 118.0, 1e-9);  // table 4.1: 0.118 N/mm
+  EXPECT_NEAR(m.command.value_SI, 118.0, 1e-9);  // table 4.1: 0.118 N/mm
   m = parseMessage(R"({"type":"manual","stretch_deg":45})", ctx());
-  EXPECT_NEAR(m.command.value, 0.785398163, 1e-8);
+  EXPECT_NEAR(m.command.value_SI, 0.785398163, 1e-8);
 }
 
 TEST(Protocol, MalformedMessagesNameTheField) {
@@ -49,8 +50,8 @@ TEST(Protocol, TokenOnEveryControlMessageButStop) {
   const auto c = ctx("abcdefgh");
   expectInputError([&] { parseMessage(R"({"type":"start"})", c); }, "token", "required");
   expectInputError([&] { parseMessage(R"({"type":"start","token":"abcdefgX"})", c); }, "token", "match");
-  EXPECT_EQ(parseMessage(R"({"type":"start","token":"abcdefgh"})", c).command.type, Command::Type::start);
-  EXPECT_EQ(parseMessage(R"({"type":"stop"})", c).command.type, Command::Type::stop);
+  EXPECT_EQ(parseMessage(R"({"type":"start","token":"abcdefgh"})", c).command.type, Command::Type::Start);
+  EXPECT_EQ(parseMessage(R"({"type":"stop"})", c).command.type, Command::Type::Stop);
   EXPECT_FALSE(sameToken("abc", "abcd"));
   EXPECT_TRUE(sameToken("abcd", "abcd"));
 }

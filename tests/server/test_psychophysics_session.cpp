@@ -14,6 +14,7 @@
 
 using namespace bioaware;
 using namespace bioaware::server;
+using namespace bioaware::runtime;
 namespace psy = bioaware::psychophysics;
 
 namespace {
@@ -26,7 +27,7 @@ PsyRequest msg(const std::string& text, const std::string& token = "") {
   ProtocolContext ctx;
   ctx.token = token;
   Message m = parseMessage(text, ctx);
-  EXPECT_EQ(m.kind, Message::Kind::psy);
+  EXPECT_EQ(m.kind, Message::Kind::Psy);
   return m.psy;
 }
 }  // namespace

@@ -16,7 +16,7 @@ TEST(Fyd, InitializationRecoversTable41Positions) {
   ASSERT_EQ(m.specimens.size(), 5u);
   EXPECT_EQ(m.specimens[2].name, "SS3");
   for (const auto& s : m.specimens) {
-    EXPECT_NEAR(initializationCrown(m, s.stiffness), s.crown, 1e-3) << s.name;  // within 1 mm
+    EXPECT_NEAR(initializationCrown(m, s.stiffness_N_per_m), s.crown_m, 1e-3) << s.name;  // within 1 mm
   }
   test::expectInputError([&] { initializationCrown(m, -1.0); }, "stiffness_N_per_mm", "-0.001");
 }
@@ -27,7 +27,7 @@ TEST(Fyd, LinearCharacteristicsInterpolateBetweenPositions) {
   const double k = 0.5 * (m.stiffness.y[1] + m.stiffness.y[2]);
   EXPECT_NEAR(fydForceFromDepth(m, 7.5e-3, 4e-3), k * 4e-3, 1e-12);
   // F(A) of a spherical cap: A = 2 pi R delta gives the same force as F(delta).
-  const double area = 2.0 * std::numbers::pi * m.indenter_radius * 4e-3;
+  const double area = 2.0 * std::numbers::pi * m.indenter_radius_m * 4e-3;
   EXPECT_NEAR(fydForceFromArea(m, 7.5e-3, area), fydForceFromDepth(m, 7.5e-3, 4e-3), 1e-12);
 }
 
@@ -40,31 +40,31 @@ struct CrownRun {
 CrownRun runCrown(const FydModel& m, bool deadband, double p_ref) {
   CrownController ctl(m, deadband);
   CrownState x;
-  x.position = 2e-3;
+  x.position_m = 2e-3;
   std::mt19937_64 rng(7);
-  const double dt = 1.0 / m.rate;
+  const double dt = 1.0 / m.rate_hz;
   CrownRun out;
   int last = 0;
   for (int k = 0; k < 10000; ++k) {
-    const int s = ctl.step(p_ref, potentiometer(m, x.position, rng));
+    const int s = ctl.step(p_ref, potentiometer(m, x.position_m, rng));
     if (k > 8000 && s != last) ++out.switches;  // the last 2 s: should be at rest
     last = s;
     crownStep(m, x, s, dt);
     out.final_s = s;
   }
-  out.final_error = x.position - p_ref;
+  out.final_error = x.position_m - p_ref;
   return out;
 }
 
 TEST(Fyd, CrownReachesTheReferenceAndTheDeadbandStopsTheChatter) {
   const FydModel m = defaultFydModel();
-  const double p_ref = initializationCrown(m, m.specimens[3].stiffness);
+  const double p_ref = initializationCrown(m, m.specimens[3].stiffness_N_per_m);
   const CrownRun plain = runCrown(m, false, p_ref);
   const CrownRun band = runCrown(m, true, p_ref);
   EXPECT_GT(plain.switches, 100);  // the thesis comparator never rests with a noisy potentiometer
   EXPECT_EQ(band.switches, 0);
   EXPECT_EQ(band.final_s, 0);
-  EXPECT_LT(std::abs(band.final_error), m.restart + 3 * m.pot_noise);
+  EXPECT_LT(std::abs(band.final_error), m.restart_m + 3 * m.pot_noise_m);
 }
 
 TEST(Fyd, ConeHeightByTheSimilarTriangles) {

@@ -72,10 +72,10 @@ TEST(Fyd2Model, TablesInterpolateAndInvert) {
 
 TEST(Fyd2Model, DefaultModelLoadsInSI) {
   const Fyd2Model m = defaultFyd2Model();
-  EXPECT_NEAR(m.finger_radius, 7e-3, 1e-15);
-  EXPECT_NEAR(m.sigma_ref, 1000.0, 1e-9);  // 1 N/mm
+  EXPECT_NEAR(m.finger_radius_m, 7e-3, 1e-15);
+  EXPECT_NEAR(m.sigma_ref_N_per_m, 1000.0, 1e-9);  // 1 N/mm
   EXPECT_NEAR(m.lambda.at(m.lambda.x.front()), 0.005e6, 1e-6);
-  EXPECT_NEAR(m.load_cell_range, 7.65, 1e-12);
+  EXPECT_NEAR(m.load_cell_range_N, 7.65, 1e-12);
 }
 
 TEST(Fyd2Model, BadFileNamesTheField) {

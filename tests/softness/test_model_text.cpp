@@ -31,7 +31,7 @@ TEST(SoftnessModelText, FydModelsMatchTheFiles) {
   const Fyd2Model d = parseFyd2Model(slurp(kModels + "fyd2.yaml"), "text");
   EXPECT_EQ(c.lambda.x, d.lambda.x);
   EXPECT_EQ(c.lambda.y, d.lambda.y);
-  EXPECT_EQ(c.finger_radius, d.finger_radius);
+  EXPECT_EQ(c.finger_radius_m, d.finger_radius_m);
 }
 
 TEST(SoftnessModelText, ErrorsNameTheSource) {

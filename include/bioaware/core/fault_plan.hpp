@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "bioaware/core/yaml.hpp"
 
 namespace bioaware {
 
@@ -48,8 +47,8 @@ struct FaultPlan {
 /// A plan map: `seed` (optional) and `faults`, a list of maps with `kind`, `channel`
 /// (optional, "*"), `start_s`, `duration_s` (optional), `magnitude` (spike, delay, clock_jump),
 /// `probability` (optional, drop and spike). Unknown keys are refused (a unit-less `start`
-/// is a typo). Throws InputError naming the field and value.
-FaultPlan parseFaultPlan(const yaml::Field& root);
+/// is a typo). Throws InputError naming the field and value; `source` names the text in them.
+FaultPlan parseFaultPlan(const std::string& yaml_text, const std::string& source);
 /// Reads a YAML or JSON file (JSON is YAML's flow syntax).
 FaultPlan loadFaultPlan(const std::string& path);
 

@@ -44,8 +44,8 @@ int decodeRecords(const std::uint8_t* data, std::size_t len, RdtRecord* out, int
 struct NetFtConfig {
   std::string host = "192.168.1.1";  ///< the Net F/T's address (ATI's default)
   std::uint16_t port = kNetFtPort;
-  double counts_per_force = 1e6;     ///< counts per N (the device's cfgcpf; ATI default 1000000)
-  double counts_per_torque = 1e6;    ///< counts per N·m (cfgcpt)
+  double counts_per_N = 1e6;         ///< counts per N of force (the device's cfgcpf; ATI default 1000000)
+  double counts_per_N_m = 1e6;       ///< counts per N·m of torque (cfgcpt)
   double timeout_s = 0.1;            ///< longest wait for a packet in read()
 };
 /// Parses "HOST" or "HOST:PORT" into cfg (InputError naming `field` on a bad port).

@@ -34,7 +34,7 @@ class FakeNetFtServer {
   using Source = std::function<Eigen::Matrix<double, 6, 1>(std::uint32_t ft_sequence)>;
   /// Binds 127.0.0.1 on a free port and serves until destroyed or `lifetime_s` has passed.
   /// `port` 0: a free port; else that port (a restarted device keeps its address).
-  FakeNetFtServer(Source source, double counts_per_force, double counts_per_torque, FakeNetFtFaults faults = {},
+  FakeNetFtServer(Source source, double counts_per_N, double counts_per_N_m, FakeNetFtFaults faults = {},
                   int records_per_buffered_packet = 4, double period_s = 0.0005, double lifetime_s = 20.0,
                   std::uint16_t port = 0);
   ~FakeNetFtServer();

@@ -9,7 +9,8 @@
 #include <string>
 
 #include "bioaware/core/json.hpp"
-#include "bioaware/server/device_loop.hpp"
+#include "bioaware/runtime/device_loop.hpp"
+#include "bioaware/runtime/vsa_replay.hpp"
 #include "bioaware/softness/fyd.hpp"
 
 namespace bioaware::server {
@@ -28,21 +29,22 @@ struct ServerOptions {
   std::string psy_dir = "out/sessions";  ///< the Psychophysics page's answer CSVs
 };
 
-/// "host:port" or "[v6]:port" -> host and port. Throws InputError naming --bind.
+/// "host:port" or "[v6]:port" -> host and port. Throws InputError naming "bind" (the
+/// address's role; a caller names its own option).
 void parseBind(const std::string& bind, std::string& host, unsigned short& port);
-/// true for 127.0.0.0/8 and ::1. Throws InputError naming --bind for a non-address.
+/// true for 127.0.0.0/8 and ::1. Throws InputError naming "bind" for a non-address.
 bool isLoopbackAddress(const std::string& host);
 
 class Server {
  public:
-  /// Binds and listens (throws InputError naming --bind when it cannot).
+  /// Binds and listens (throws InputError naming "bind" when it cannot).
   /// `recording` is called for the "recording" member of /api/state.
-  Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions options,
+  Server(runtime::DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions options,
          std::function<Json()> recording = {});
   ~Server();
   unsigned short port() const;
   /// Streams this simulated VSA's estimates too ("impedance" messages). Call before run().
-  void setImpedance(class VsaReplay* replay);
+  void setImpedance(runtime::VsaReplay* replay);
   /// The Contact page's sensor (default: the simulated ContactDemo; nullptr: no Contact data).
   /// Call before run(); `source` must outlive the server.
   void setContact(class ContactSource* source);

@@ -17,8 +17,8 @@ namespace bioaware::server {
 struct NetFtContactOptions {
   devices::NetFtConfig netft;             ///< host, port, counts per force / torque, read timeout
   double min_force_N = 0.05;              ///< contact threshold (ftsense::ContactOptions)
-  double sphere_radius = 0.010;           ///< m: the patch, a sphere ...
-  Eigen::Vector3d sphere_centre{0.0, 0.0, 0.020};  ///< m: ... centred here in the sensor frame
+  double sphere_radius_m = 0.010;         ///< the patch, a sphere ...
+  Eigen::Vector3d sphere_centre_m{0.0, 0.0, 0.020};  ///< ... centred here in the sensor frame
   bool bias = false;                      ///< send the device's software bias before streaming
 };
 
@@ -42,7 +42,7 @@ class NetFtContact final : public ContactSource {
   mutable std::mutex mutex_;
   Eigen::Matrix<double, 6, 1> wrench_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::uint32_t status_word_ = 0, ft_sequence_ = 0;
-  double last_t_ = -1.0;  ///< steady-clock seconds of the latest record (-1: none yet)
+  double last_t_s_ = -1.0;  ///< steady-clock seconds of the latest record (-1: none yet)
   std::atomic<std::uint64_t> samples_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;

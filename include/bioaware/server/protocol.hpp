@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bioaware/core/json.hpp"
-#include "bioaware/server/device_loop.hpp"
+#include "bioaware/runtime/device_loop.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
 #include "bioaware/softness/fyd.hpp"
 
@@ -19,8 +19,8 @@ struct ProtocolContext {
 };
 
 struct Message {
-  enum class Kind { command, ping, psy } kind = Kind::command;
-  Command command;
+  enum class Kind { Command, Ping, Psy } kind = Kind::Command;
+  runtime::Command command;
   std::string specimen;  ///< configure by specimen name (SS1..SS5), else empty
   PsyRequest psy;        ///< kind psy: a psy_start / psy_answer (Psychophysics page)
 };
@@ -33,20 +33,18 @@ Message parseMessage(const std::string& text, const ProtocolContext& ctx);
 /// Constant-time string comparison for the token.
 bool sameToken(const std::string& a, const std::string& b);
 
-const char* toString(Command::Type t);
-
 /// {"type":"error","field":...,"error":...}
 Json errorJson(const std::string& field, const std::string& problem);
 /// {"type":"reply","id","command","accepted","reason"}
-Json replyJson(const CommandReply& r);
+Json replyJson(const runtime::CommandReply& r);
 /// The device the loop drives: name, kind, simulated, controller, link, finger, camera, rate.
-Json deviceJson(const DeviceLoop& loop);
+Json deviceJson(const runtime::DeviceLoop& loop);
 /// The first message to a client: device, model curves, specimens, limits, protocol.
-Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token_required);
+Json helloJson(const runtime::DeviceLoop& loop, const softness::FydModel& fyd, bool token_required);
 /// Initialization (ch. 4.1.4): a reference mapped onto the characterization curves: the
 /// FYD crown position P_ref and the FYD-2 motor position theta_s vs indentation.
-Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& fyd, ControlMode mode,
-                        double reference, const std::string& specimen);
+Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& fyd, runtime::ControlMode mode,
+                        double reference_SI, const std::string& specimen);
 
 /// Loop statistics and recording counters shown with every batch.
 struct StreamStatus {
@@ -56,6 +54,7 @@ struct StreamStatus {
 };
 /// One ~60 Hz batch: columns of the samples (units in the names), the F(A) pairs formed,
 /// the latest state and the VR cone (4.2)-(4.6) of the latest sample.
-Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const StreamStatus& st, const DeviceLoop& loop);
+Json samplesJson(const std::vector<runtime::Sample>& batch, const runtime::Sample& last, const StreamStatus& st,
+                 const runtime::DeviceLoop& loop);
 
 }  // namespace bioaware::server

@@ -16,7 +16,7 @@ namespace bioaware::server {
 
 /// A validated psy_start or psy_answer message (shape and ranges; parsePsychophysics).
 struct PsyRequest {
-  enum class Kind { start, answer } kind = Kind::start;
+  enum class Kind { Start, Answer } kind = Kind::Start;
   bool ranking = false;       ///< start: the mode
   std::string subject;        ///< start: [A-Za-z0-9_-]{1,32}
   int repetitions = 1;        ///< start: 1..10

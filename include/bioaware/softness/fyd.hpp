@@ -15,22 +15,27 @@ namespace bioaware::softness {
 
 struct FydSpecimen {
   std::string name;
-  double stiffness = 0.0;  ///< N/m
-  double crown = 0.0;      ///< m
+  double stiffness_N_per_m = 0.0;
+  double crown_m = 0.0;
   double casr_pressure_bar = 0.0;
 };
 
+/// The FYD of models/softness/fyd.yaml, SI units. Only loadFydModel fills it.
 struct FydModel {
   std::vector<FydSpecimen> specimens;  ///< table 4.1
   MonotoneTable stiffness;             ///< F(delta) slope [N/m] vs crown position [m]
-  double indenter_radius = 7.5e-3;     ///< m
+  double indenter_radius_m = 0.0;
   ThresholdTable thresholds;           ///< binarization threshold vs crown position
-  int width = 320, height = 240;
-  double frame_area = 1.2e-3;          ///< m^2
+  int width_px = 0, height_px = 0;
+  double frame_area_m2 = 0.0;
   // crown drive
-  double supply = 12.0, resistance = 4.0, kt = 0.02, inertia = 2e-6, viscous = 2e-5, lead = 1e-3, gear = 30.0;
-  double travel_lo = 0.0, travel_hi = 0.03, pot_noise = 2e-5, pot_quantum = 7.3e-6, rate = 1000.0;
-  double deadband = 1e-4, restart = 2e-4, vr_top_radius = 0.03;
+  double supply_V = 0.0, resistance_ohm = 0.0, torque_constant_N_m_per_A = 0.0, rotor_inertia_kg_m2 = 0.0;
+  double viscous_N_m_s_per_rad = 0.0, screw_lead_m = 0.0, gear_ratio = 0.0;
+  double travel_lo_m = 0.0, travel_hi_m = 0.0, pot_noise_m = 0.0, pot_quantum_m = 0.0, rate_hz = 0.0;
+  double deadband_m = 0.0, restart_m = 0.0, vr_top_radius_m = 0.0;
+  // the simulated FYD's sensors beside the crown (the dashboard's fyd-sim device)
+  double load_cell_noise_N = 0.0, frame_rate_hz = 0.0, camera_latency_s = 0.0;
+  double area_noise = 0.0;  ///< relative, 1 sigma
 };
 
 FydModel loadFydModel(const std::string& path);
@@ -46,18 +51,18 @@ double initializationCrown(const FydModel& m, double stiffness_N_per_m);
 
 /// The crown drive: motor speed [rad/s] and crown position [m].
 struct CrownState {
-  double omega = 0.0, position = 0.0;
+  double omega_rad_per_s = 0.0, position_m = 0.0;
 };
 /// One step of the DC motor (armature inductance neglected) driven at s * supply, s in {-1,0,1};
 /// the screw turns its rotation into crown travel, stops at the travel ends.
-void crownStep(const FydModel& m, CrownState& x, int s, double dt);
+void crownStep(const FydModel& m, CrownState& x, int s, double dt_s);
 
 /// Fig. 4.4's comparator. `deadband` false: the thesis's three levels (s = 0 only when
 /// P_ref == P_r exactly); true: s = 0 within deadband and restart only beyond restart.
 class CrownController {
  public:
   CrownController(const FydModel& m, bool deadband) : m_(m), deadband_(deadband) {}
-  int step(double p_ref, double p_measured);
+  int step(double p_ref_m, double p_measured_m);
 
  private:
   const FydModel& m_;
@@ -66,7 +71,7 @@ class CrownController {
 };
 
 /// Potentiometer reading of the crown position (noise, ADC quantum).
-double potentiometer(const FydModel& m, double position, std::mt19937_64& rng);
+double potentiometer(const FydModel& m, double position_m, std::mt19937_64& rng);
 
 /// (4.2)-(4.6): the truncated cone of the indentation. R: upper base radius, r*: contact
 /// radius sqrt(C_area / pi) (assumption a), i: indentation, h = R i / (R - r*) (4.6).

@@ -1,106 +1,128 @@
 // FYD-2 controllers (thesis ch. 5.3.2-5.3.3, fig. 5.6): the thesis's PI loops for constant
 // stiffness and for F(A) = xi A^2 tracking, and improved ones (feed-forward from the
 // characterization and the contact model, latency-compensated camera feedback, 1 kHz).
+// Every gain, unit, rate and discrete form comes from the model (models/softness/fyd2.yaml).
 #pragma once
 
 #include <array>
 
-#include "bioaware/softness/fyd2_device.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
+#include "bioaware/softness/fyd2_simulator.hpp"
 
 namespace bioaware::softness {
 
-/// A controller runs every `period()` seconds on the latest reading and returns the stretch
-/// angle command theta_s [rad]. Steps never allocate nor throw. Controllers keep a reference
-/// to the model, which must outlive them.
+/// A controller runs every `period_s()` seconds on the latest reading and returns the stretch
+/// angle command theta_s [rad] (NaN: no request yet, the supervisor holds). Steps never
+/// allocate nor throw. Controllers keep a reference to the model, which must outlive them.
 class Fyd2Controller {
  public:
   virtual ~Fyd2Controller() = default;
   virtual double step(const Fyd2Reading& r) = 0;
-  virtual double period() const = 0;
+  virtual double period_s() const = 0;
+};
+
+/// The error e = reference - actual in the unit `spec` declares (sigma in N/mm or N/m, xi in
+/// N/mm^4 or N/m^4, or relative to the reference); both arguments SI.
+double piError(const Fyd2PiSpec& spec, double reference_SI, double actual_SI);
+
+/// The thesis's discrete PI on the stretch command, as `spec` declares it (Fyd2PiSpec):
+/// S_k = S_{k-1} + e_k h, u_k = (u_{k-1} or u_0) + P e_k + I S_k in the command unit, clamped to
+/// the characterized range, with no integration while the unclamped command would leave it.
+class ThesisPi {
+ public:
+  ThesisPi(const Fyd2PiSpec& spec, double stretch_min_rad, double stretch_max_rad, double sample_time_s);
+  bool started() const { return started_; }
+  /// u_0 = u = the measured stretch: the loop starts where the motors are.
+  void start(double stretch_rad);
+  /// One step on `error` (piError's unit); returns the command, rad.
+  double step(double error);
+  double commandRad() const { return u_ * to_rad_; }
+
+ private:
+  Fyd2PiSpec spec_;
+  double to_rad_, lo_, hi_, h_;  // rad per command unit, the range in command units, integral step
+  double u_ = 0.0, u0_ = 0.0, sum_ = 0.0;
+  bool started_ = false;
 };
 
 /// The thesis's constant-stiffness loop (fig. 5.6a): rho_a from the characterization at the
-/// measured motor position, delta from (5.3), sigma_a = rho_a delta (5.12), and a PI on
-/// sigma_r - sigma_a in N/mm that moves the motors. Reading of the thesis (which gives only
-/// P = 1, I = 0.01): each step moves the position command by P e + I sum(e) degrees (the
-/// PI acts on the motor position increment), at `thesis_rate_hz`.
+/// measured motor position, delta from (5.3), sigma_a = rho_a delta (5.12), and the model's
+/// `thesis_stiffness` PI on sigma_r - sigma_a. `sample_time_s`: the interval between steps.
 class ThesisStiffnessController : public Fyd2Controller {
  public:
-  ThesisStiffnessController(const Fyd2Model& m, double sigma_ref_N_per_m);
+  ThesisStiffnessController(const Fyd2Model& m, double sigma_ref_N_per_m, double sample_time_s);
   double step(const Fyd2Reading& r) override;
-  double period() const override { return 1.0 / m_.thesis_rate; }
-  double sigmaActual() const { return sigma_a_; }  ///< N/m
+  double period_s() const override { return period_s_; }
+  double sigmaActual_N_per_m() const { return sigma_a_N_per_m_; }
 
  private:
   const Fyd2Model& m_;
-  double sigma_ref_, sum_ = 0.0, cmd_deg_ = 0.0, sigma_a_ = 0.0;
-  bool started_ = false;
+  ThesisPi pi_;
+  double sigma_ref_N_per_m_, period_s_, sigma_a_N_per_m_ = 0.0;
 };
 
 /// The thesis's F(A) loop (fig. 5.6b): xi_a = F / A_m^2 from the load cell and the latest
-/// camera area, PI on xi_r - xi_a (relative error: the thesis's gains P = 5, I = 0.3 act on
-/// a coefficient of order 1e-5 N/mm^4 otherwise and would do nothing), same increment form.
+/// camera area, and the model's `thesis_fa` PI on xi_r - xi_a; it holds while nothing touches.
 class ThesisFaController : public Fyd2Controller {
  public:
-  ThesisFaController(const Fyd2Model& m, double xi_ref_N_per_m4);
+  ThesisFaController(const Fyd2Model& m, double xi_ref_N_per_m4, double sample_time_s);
   double step(const Fyd2Reading& r) override;
-  double period() const override { return 1.0 / m_.thesis_rate; }
+  double period_s() const override { return period_s_; }
 
  private:
   const Fyd2Model& m_;
-  double xi_ref_, sum_ = 0.0, cmd_deg_ = 0.0, area_ = 0.0;
-  bool started_ = false;
+  ThesisPi pi_;
+  double xi_ref_N_per_m4_, period_s_;
 };
 
 /// Depth estimate shared by the improved controllers: (5.3) at every load-cell sample, its
-/// rate from a first-order filtered difference, and a 1 s history for latency compensation.
+/// rate from a first-order filtered difference (`improved.depth_rate_filter_s`), and a 1 s
+/// history for latency compensation.
 class DepthEstimator {
  public:
   explicit DepthEstimator(const Fyd2Model& m) : m_(m) {}
   void update(const Fyd2Reading& r);
-  double depth() const { return depth_; }
-  double rate() const { return rate_; }
-  /// Depth estimated at time `t` (nearest stored sample; the newest when t is in the future).
-  double depthAt(double t) const;
+  double depth_m() const { return depth_m_; }
+  double rate_m_per_s() const { return rate_m_per_s_; }
+  /// Depth estimated at time `t_s` (nearest stored sample; the newest when t_s is in the future).
+  double depthAt_m(double t_s) const;
 
  private:
   const Fyd2Model& m_;
-  double depth_ = 0.0, rate_ = 0.0, last_t_ = -1.0;
-  std::array<double, 1024> hist_depth_{}, hist_t_{};
+  double depth_m_ = 0.0, rate_m_per_s_ = 0.0, last_t_s_ = -1.0;
+  std::array<double, 1024> hist_depth_m_{}, hist_t_s_{};
   int head_ = 0, count_ = 0;
 };
 
 /// Improved constant stiffness: feed-forward theta_s = lambda^-1(sigma_r / (2 delta_pred))
-/// with delta predicted `lead` seconds ahead (the motors' lag), and an integral trim on the
-/// relative stiffness error scheduled by the characterization's local slope; 1 kHz.
+/// with delta predicted `improved.lead_s` ahead (the motors' lag), and an integral trim on the
+/// relative stiffness error scheduled by the characterization's local slope.
 class ImprovedStiffnessController : public Fyd2Controller {
  public:
-  ImprovedStiffnessController(const Fyd2Model& m, double sigma_ref_N_per_m, double lead_s = 0.03,
-                              double trim_gain_per_s = 2.0);
+  ImprovedStiffnessController(const Fyd2Model& m, double sigma_ref_N_per_m, double sample_time_s);
   double step(const Fyd2Reading& r) override;
-  double period() const override { return 1.0 / m_.improved_rate; }
+  double period_s() const override { return period_s_; }
 
  private:
   const Fyd2Model& m_;
-  double sigma_ref_, lead_, trim_gain_, trim_ = 0.0;
+  double sigma_ref_N_per_m_, period_s_, trim_ = 0.0;
   DepthEstimator est_;
 };
 
 /// Improved F(A): feed-forward from the contact model, lambda* = xi_r (kappa A_mo(delta))^2 /
 /// delta^2 so that lambda delta^2 = xi_r A^2, with delta predicted ahead; the area
 /// correction kappa is estimated online from each camera frame against the model evaluated
-/// at that frame's exposure time (latency compensation), starting from 1 (the bare model); 1 kHz.
+/// at that frame's exposure time (latency compensation), starting from 1 (the bare model).
 class ImprovedFaController : public Fyd2Controller {
  public:
-  ImprovedFaController(const Fyd2Model& m, double xi_ref_N_per_m4, double lead_s = 0.03, double kappa_gain = 0.3);
+  ImprovedFaController(const Fyd2Model& m, double xi_ref_N_per_m4, double sample_time_s);
   double step(const Fyd2Reading& r) override;
-  double period() const override { return 1.0 / m_.improved_rate; }
+  double period_s() const override { return period_s_; }
   double kappa() const { return kappa_; }
 
  private:
   const Fyd2Model& m_;
-  double xi_ref_, lead_, gain_, kappa_;
+  double xi_ref_N_per_m4_, period_s_, kappa_ = 1.0;
   DepthEstimator est_;
 };
 

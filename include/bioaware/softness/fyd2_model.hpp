@@ -15,33 +15,77 @@ struct MonotoneTable {
   double slope(double x) const;    ///< dy/dx of the segment holding x
 };
 
-/// Everything the FYD-2 simulator and controllers need, SI units.
+/// The subject's finger of the FYD-2 sessions (ch. 5.3.3), kinematic: it presses at its speed
+/// up to a force (or its depth limit), holds, releases to above the fabric, pauses.
+struct FingerSpec {
+  double speed_m_per_s = 0.0;
+  double max_force_N = 0.0;  ///< the subject stops pressing there (the top of fig. 5.8)
+  double max_depth_m = 0.0;
+  double hold_s = 0.0, pause_s = 0.0;
+};
+
+/// The thesis's PI loops (fig. 5.6) as the model file declares them. The thesis prints P and I
+/// only (no units, no rate, no discrete form), so the rest is a declared choice.
+struct Fyd2PiSpec {
+  /// What the error e = reference - actual is expressed in before the gains act on it.
+  enum class ErrorUnit { NPerMm, NPerM, NPerMm4, NPerM4, Relative };
+  /// The unit of the stretch command P e + I S is added to.
+  enum class CommandUnit { Deg, Rad };
+  /// Incremental: u_k = u_{k-1} + P e_k + I S_k (the PI acts on the command's increment);
+  /// positional: u_k = u_0 + P e_k + I S_k (u_0 the stretch measured at the start).
+  enum class DiscreteForm { Incremental, Positional };
+  /// S_k = S_{k-1} + e_k h with h = 1 (per sample) or the sample time in s (per second).
+  enum class IntegralTimeBase { PerSample, PerSecond };
+  double P = 0.0, I = 0.0;
+  ErrorUnit error_unit = ErrorUnit::Relative;
+  CommandUnit command_unit = CommandUnit::Deg;
+  DiscreteForm form = DiscreteForm::Incremental;
+  IntegralTimeBase integral = IntegralTimeBase::PerSample;
+  double rate_hz = 0.0;
+};
+const char* toString(Fyd2PiSpec::ErrorUnit u);  ///< the model file's word: "N_per_mm", "relative", ...
+const char* toString(Fyd2PiSpec::CommandUnit u);
+const char* toString(Fyd2PiSpec::DiscreteForm f);
+const char* toString(Fyd2PiSpec::IntegralTimeBase b);
+
+/// The improved controllers (ours, docs/softness.md).
+struct Fyd2ImprovedSpec {
+  double rate_hz = 0.0;
+  double lead_s = 0.0;               ///< depth predicted this far ahead (the motors' lag)
+  double trim_gain_per_s = 0.0;      ///< integral trim on the relative stiffness error
+  double trim_limit = 0.0;           ///< |trim| bound, in log(lambda)
+  double kappa_gain = 0.0;           ///< per frame, online area-correction estimate (F(A))
+  double depth_rate_filter_s = 0.0;  ///< first-order filter of the depth rate
+};
+
+/// Everything the FYD-2 simulator and controllers need, SI units. Only loadFyd2Model fills it:
+/// no field has a default of its own that could disagree with models/softness/fyd2.yaml.
 struct Fyd2Model {
-  MonotoneTable lambda;         ///< lambda [N/m^2] vs stretch angle theta_s [rad], (5.1)
-  double plant_mismatch = 0.0;  ///< real lambda = (1 + mismatch) * characterization
-  double finger_radius = 7e-3;  ///< R_f [m]
-  double half_length = 20e-3;   ///< l [m]
-  double area_correction = 1.0; ///< the device's real area / model area (5.5)
+  MonotoneTable lambda;          ///< lambda [N/m^2] vs stretch angle theta_s [rad], (5.1)
+  double plant_mismatch = 0.0;   ///< real lambda = (1 + mismatch) * characterization
+  double finger_radius_m = 0.0;  ///< R_f
+  double half_length_m = 0.0;    ///< l
+  double area_correction = 0.0;  ///< the device's real area / model area (5.5)
   // (5.2) motors, output side
-  double inertia = 6e-3, damping = 0.05, stall_torque = 1.0, no_load_speed = 4.0;
-  double pulley_radius = 10e-3, spring_K = 25000.0;
-  double board_rate = 1000.0, position_kp = 90.0, position_kd = 1.2;
-  int encoder_bits = 12;
-  double stretch_min = 0.1745, stretch_max = 1.396, max_stretch_rate = 3.49;  // rad, rad/s
+  double inertia_kg_m2 = 0.0, damping_N_m_s_per_rad = 0.0, stall_torque_N_m = 0.0, no_load_speed_rad_per_s = 0.0;
+  double pulley_radius_m = 0.0, spring_K_N_per_m2 = 0.0;
+  double board_rate_hz = 0.0, position_kp_N_m_per_rad = 0.0, position_kd_N_m_s_per_rad = 0.0;
+  int encoder_bits = 0;
+  double stretch_min_rad = 0.0, stretch_max_rad = 0.0, max_stretch_rate_rad_per_s = 0.0;
   // load cell
-  double load_cell_range = 7.65, load_cell_noise = 0.01, load_cell_rate = 1000.0, silent_timeout = 0.05;
+  double load_cell_range_N = 0.0, load_cell_noise_N = 0.0, load_cell_rate_hz = 0.0, silent_timeout_s = 0.0;
   // camera
-  double frame_rate = 30.0, camera_latency = 0.1, frame_area = 1.6e-3, camera_noise = 3.0;  // frame area m^2
-  int sim_width = 320, sim_height = 240;
-  // finger
-  double finger_speed = 0.03, finger_max_force = 4.5, finger_max_depth = 25e-3, hold = 0.2, pause = 0.3;
-  // specimens (F = xi A^2), N/m^4
-  double xi_specimen1 = 7.3e7, xi_specimen2 = 5.0e7;
-  // control
-  double thesis_rate = 100.0, improved_rate = 1000.0, sigma_ref = 1000.0;  // sigma in N/m
-  double stiffness_P = 1.0, stiffness_I = 0.01, fa_P = 5.0, fa_I = 0.3;
-  double stiffness_eval_min_depth = 3e-3, settle = 0.5, fa_force_lo = 0.5, fa_force_hi = 4.5;
-  double improved_lead = 0.0175, improved_trim_gain = 1.0, improved_kappa_gain = 0.3;
+  double frame_rate_hz = 0.0, camera_latency_s = 0.0, frame_area_m2 = 0.0;
+  double camera_noise_levels = 0.0;  ///< sensor noise of the rendered frames, 8-bit levels
+  int sim_width_px = 0, sim_height_px = 0;
+  FingerSpec finger;
+  // specimens (F = xi A^2)
+  double xi_specimen1_N_per_m4 = 0.0, xi_specimen2_N_per_m4 = 0.0;
+  // control and its evaluation
+  double sigma_ref_N_per_m = 0.0;
+  double stiffness_eval_min_depth_m = 0.0, settle_s = 0.0, fa_force_lo_N = 0.0, fa_force_hi_N = 0.0;
+  Fyd2PiSpec thesis_stiffness, thesis_fa;
+  Fyd2ImprovedSpec improved;
 };
 
 /// Loads models/softness/fyd2.yaml-style files; every error names the field.

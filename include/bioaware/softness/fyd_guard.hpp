@@ -7,7 +7,7 @@
 
 namespace bioaware::softness {
 
-enum class CrownStatus { ok = 0, pot_silent, pot_non_finite, pot_out_of_range, pot_frozen };
+enum class CrownStatus { Ok = 0, PotSilent, PotNonFinite, PotOutOfRange, PotFrozen };
 const char* toString(CrownStatus s);
 
 /// Latches the first fault until reset(); once latched the motor stays off (s = 0). Never
@@ -24,19 +24,19 @@ class CrownGuard {
 
   explicit CrownGuard(const FydModel& model) : m_(model) {}
   /// `s` from the comparator, the potentiometer reading (`fresh`: a new sample this step),
-  /// the step `dt` (the guard's own clock). Returns the drive level to apply.
-  int filter(int s, double p_measured, bool fresh, double dt) noexcept;
+  /// the step `dt_s` (the guard's own clock). Returns the drive level to apply.
+  int filter(int s, double p_measured_m, bool fresh, double dt_s) noexcept;
   CrownStatus status() const noexcept { return status_; }
   void reset() noexcept {
-    status_ = CrownStatus::ok;
-    now_ = last_fresh_t_ = last_change_t_ = 0.0;
+    status_ = CrownStatus::Ok;
+    now_s_ = last_fresh_t_s_ = last_change_t_s_ = 0.0;
     have_p_ = false;
   }
 
  private:
   const FydModel& m_;
-  CrownStatus status_ = CrownStatus::ok;
-  double now_ = 0.0, last_fresh_t_ = 0.0, last_change_t_ = 0.0, last_p_ = 0.0;
+  CrownStatus status_ = CrownStatus::Ok;
+  double now_s_ = 0.0, last_fresh_t_s_ = 0.0, last_change_t_s_ = 0.0, last_p_m_ = 0.0;
   bool have_p_ = false;
 };
 

@@ -12,7 +12,7 @@ namespace bioaware::runtime {
 using namespace bioaware::softness;
 
 FydDevice::FydDevice(const FydModel& model, std::uint64_t seed)
-    : m_(model), comparator_(m_, /*deadband=*/true), guard_(m_), rng_(seed) {
+    : m_(model), comparator_(m_, /*deadband=*/true), guard_(m_), rng_(seed), camera_(m_.frame_rate_hz, m_.camera_latency_s) {
   info_.name = "FYD";
   info_.kind = "fyd";
   info_.simulated = true;
@@ -82,24 +82,11 @@ void FydDevice::tick(bool running, double finger_depth_m, DeviceReading& out) {
   const double depth = std::clamp(finger_depth_m, 0.0, m_.indenter_radius_m);
   const double force = k * depth + m_.load_cell_noise_N * unit_(rng_);  // F = k(P) delta (4.1.3)
   // The camera: the cap's area at exposure, delivered camera_latency_s later.
-  if (t + 1e-12 >= next_frame_t_s_) {
-    next_frame_t_s_ += 1.0 / m_.frame_rate_hz;
+  if (camera_.exposureDue(t)) {
     const double a_true = 2.0 * std::numbers::pi * m_.indenter_radius_m * depth;
-    const double a = depth > 0.0 ? std::max(0.0, a_true * (1.0 + m_.area_noise * unit_(rng_))) : 0.0;
-    if (pending_count_ < int(pending_.size())) {
-      pending_[(pending_head_ + pending_count_) % pending_.size()] = {t, t + m_.camera_latency_s, a};
-      ++pending_count_;
-    }
+    camera_.expose(t, depth > 0.0 ? std::max(0.0, a_true * (1.0 + m_.area_noise * unit_(rng_))) : 0.0);
   }
-  out.frame = false;
-  if (pending_count_ > 0 && pending_[pending_head_].deliver_t_s <= t + 1e-12) {
-    const Pending& p = pending_[pending_head_];
-    out.frame = true;
-    area_m2_ = p.area_m2;
-    out.frame_capture_t_s = p.capture_t_s;
-    pending_head_ = (pending_head_ + 1) % int(pending_.size());
-    --pending_count_;
-  }
+  out.frame = camera_.deliver(t, area_m2_, out.frame_capture_t_s);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double pot = std::isfinite(pot_m_) ? pot_m_ : crown_ref_m_;
   const double k_meas = m_.stiffness.at(std::clamp(pot, m_.stiffness.x.front(), m_.stiffness.x.back()));

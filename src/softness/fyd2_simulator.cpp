@@ -8,7 +8,7 @@
 namespace bioaware::softness {
 
 Fyd2Simulator::Fyd2Simulator(const Fyd2Model& model, std::uint64_t seed, bool render_frames)
-    : model_(model), render_(render_frames), rng_(seed) {
+    : model_(model), render_(render_frames), rng_(seed), camera_(model.frame_rate_hz, model.camera_latency_s) {
   command_rad_ = model_.stretch_min_rad;
   truth_.theta1_rad = model_.stretch_min_rad, truth_.theta2_rad = -model_.stretch_min_rad;
   spec_.width = model_.sim_width_px, spec_.height = model_.sim_height_px;
@@ -54,8 +54,7 @@ void Fyd2Simulator::physics(double h_s) {
 
 void Fyd2Simulator::camera() {
   const double t = reading_.t_s;
-  if (t + 1e-12 >= next_frame_t_s_) {
-    next_frame_t_s_ += 1.0 / model_.frame_rate_hz;
+  if (camera_.exposureDue(t)) {
     double area = 0.0;
     if (render_) {
       spec_.area_mm2 = truth_.area_m2 * 1e6;
@@ -64,20 +63,9 @@ void Fyd2Simulator::camera() {
     } else {
       area = std::max(0.0, truth_.area_m2 * (1.0 + 0.01 * unit_(rng_)));
     }
-    if (pending_count_ < int(pending_.size())) {
-      pending_[(pending_head_ + pending_count_) % pending_.size()] = {t, t + model_.camera_latency_s, area};
-      ++pending_count_;
-    }
+    camera_.expose(t, area);
   }
-  reading_.frame_ready = false;
-  if (pending_count_ > 0 && pending_[pending_head_].deliver_t_s <= t + 1e-12) {
-    const Pending& p = pending_[pending_head_];
-    reading_.frame_ready = true;
-    reading_.area_m2 = p.area_m2;
-    reading_.frame_capture_t_s = p.capture_t_s;
-    pending_head_ = (pending_head_ + 1) % int(pending_.size());
-    --pending_count_;
-  }
+  reading_.frame_ready = camera_.deliver(t, reading_.area_m2, reading_.frame_capture_t_s);
 }
 
 const Fyd2Reading& Fyd2Simulator::tick() {

@@ -3,7 +3,6 @@
 // its guard, and a simulated finger presses the fabric over the indenter's spherical cap.
 #pragma once
 
-#include <array>
 #include <optional>
 #include <random>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "bioaware/core/fault_plan.hpp"
 #include "bioaware/runtime/device.hpp"
+#include "bioaware/softness/delayed_camera.hpp"
 #include "bioaware/softness/fyd.hpp"
 #include "bioaware/softness/fyd_guard.hpp"
 
@@ -65,10 +65,8 @@ class FydDevice final : public Device {
   bool pot_fresh_ = true, halted_ = false;
   int drive_ = 0;
   long ticks_ = 0;
-  double next_frame_t_s_ = 0.0, area_m2_ = 0.0;
-  struct Pending { double capture_t_s, deliver_t_s, area_m2; };
-  std::array<Pending, 16> pending_{};
-  int pending_head_ = 0, pending_count_ = 0;
+  softness::DelayedCamera camera_;
+  double area_m2_ = 0.0;
   void readPotentiometer(double t_s);
 };
 

@@ -11,6 +11,7 @@
 
 #include "bioaware/core/fault_plan.hpp"
 #include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/delayed_camera.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 
@@ -77,10 +78,7 @@ class Fyd2Simulator {
   double command_rad_ = 0.0, finger_depth_m_ = 0.0, external_force_N_ = 0.0;
   bool load_cell_silent_ = false;
   long ticks_ = 0;
-  double next_frame_t_s_ = 0.0;
-  struct Pending { double capture_t_s, deliver_t_s, area_m2; };
-  std::array<Pending, 64> pending_{};
-  int pending_head_ = 0, pending_count_ = 0;
+  DelayedCamera camera_;
   SyntheticFrameSpec spec_;
   AutoSegmenter segmenter_;
   std::uint64_t frame_seed_ = 1;

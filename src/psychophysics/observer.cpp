@@ -10,7 +10,7 @@
 namespace bioaware::psychophysics {
 namespace {
 
-constexpr int K = kSpecimenCount;
+constexpr int kSpecimens = kSpecimenCount;
 
 double normalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
@@ -33,50 +33,50 @@ bool simulatePairwise(const WeberObserver& o, int comparison, int standard, std:
 
 Ranking simulateRanking(const WeberObserver& o, std::mt19937_64& rng) {
   std::normal_distribution<double> z(0.0, 1.0);
-  std::array<double, K> perceived{};
-  for (int i = 0; i < K; ++i) perceived[i] = std::log(o.stiffness_N_per_m[i]) + o.weber_fraction * z(rng);
-  std::array<int, K> order{};
+  std::array<double, kSpecimens> perceived{};
+  for (int i = 0; i < kSpecimens; ++i) perceived[i] = std::log(o.stiffness_N_per_m[i]) + o.weber_fraction * z(rng);
+  std::array<int, kSpecimens> order{};
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return perceived[a] < perceived[b]; });
   Ranking ranked_as{};
-  for (int pos = 0; pos < K; ++pos) ranked_as[order[pos]] = pos;
+  for (int pos = 0; pos < kSpecimens; ++pos) ranked_as[order[pos]] = pos;
   return ranked_as;
 }
 
-Eigen::Matrix<double, K, K> expectedRankingConfusion(const WeberObserver& o) {
+Eigen::Matrix<double, kSpecimens, kSpecimens> expectedRankingConfusion(const WeberObserver& o) {
   // P(i ranked as j) = integral phi(z) PB_j(z) dz, PB_j the probability that exactly j of the
   // other specimens are perceived softer than i's perception ln k_i + w z; Simpson's rule.
   constexpr int steps = 2400;  // even
   constexpr double z_max = 9.0;
   const double h = 2.0 * z_max / steps;
-  Eigen::Matrix<double, K, K> P = Eigen::Matrix<double, K, K>::Zero();
-  for (int i = 0; i < K; ++i) {
+  Eigen::Matrix<double, kSpecimens, kSpecimens> P = Eigen::Matrix<double, kSpecimens, kSpecimens>::Zero();
+  for (int i = 0; i < kSpecimens; ++i) {
     for (int s = 0; s <= steps; ++s) {
       const double z = -z_max + s * h;
       const double weight = (s == 0 || s == steps) ? 1.0 : (s % 2 ? 4.0 : 2.0);
       const double phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
-      std::array<double, K> pb{};  // Poisson-binomial by dynamic programming
+      std::array<double, kSpecimens> pb{};  // Poisson-binomial by dynamic programming
       pb[0] = 1.0;
       int count = 0;
-      for (int j = 0; j < K; ++j) {
+      for (int j = 0; j < kSpecimens; ++j) {
         if (j == i) continue;
         const double p = normalCdf(z + std::log(o.stiffness_N_per_m[i] / o.stiffness_N_per_m[j]) / o.weber_fraction);
         ++count;
         for (int m = count; m >= 1; --m) pb[m] = pb[m] * (1.0 - p) + pb[m - 1] * p;
         pb[0] *= 1.0 - p;
       }
-      for (int j = 0; j < K; ++j) P(i, j) += weight * phi * pb[j];
+      for (int j = 0; j < kSpecimens; ++j) P(i, j) += weight * phi * pb[j];
     }
   }
   return P * (h / 3.0);
 }
 
 double expectedRankingAccuracy(const WeberObserver& o) {
-  return expectedRankingConfusion(o).trace() / K;
+  return expectedRankingConfusion(o).trace() / kSpecimens;
 }
 
-double fitWeberFraction(std::array<double, K> stiffness_N_per_m, double total_accuracy) {
-  if (!(total_accuracy > 1.0 / K && total_accuracy < 1.0)) {
+double fitWeberFraction(std::array<double, kSpecimens> stiffness_N_per_m, double total_accuracy) {
+  if (!(total_accuracy > 1.0 / kSpecimens && total_accuracy < 1.0)) {
     throw std::invalid_argument("fitWeberFraction: total accuracy must lie in (0.2, 1)");
   }
   WeberObserver o{stiffness_N_per_m, 0.0};

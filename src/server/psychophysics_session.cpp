@@ -16,7 +16,7 @@ namespace bioaware::server {
 namespace psy = psychophysics;
 namespace {
 
-void onlyKeys(const Json& j, const std::set<std::string>& allowed, const std::string& type) {
+void onlySessionKeys(const Json& j, const std::set<std::string>& allowed, const std::string& type) {
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!allowed.count(it.key()) && it.key() != "type" && it.key() != "id" && it.key() != "token")
       throw InputError(it.key(), "unknown field for a '" + type + "' message");
@@ -44,7 +44,7 @@ Json proportion(const psy::ProportionEstimate& e) {
 PsyRequest parsePsychophysics(const Json& j, const std::string& type) {
   PsyRequest r;
   if (type == "psy_start") {
-    onlyKeys(j, {"mode", "subject", "repetitions", "seed"}, type);
+    onlySessionKeys(j, {"mode", "subject", "repetitions", "seed"}, type);
     r.kind = PsyRequest::Kind::start;
     if (!j.contains("mode") || !j["mode"].is_string()) throw InputError("mode", "missing or not a string");
     const std::string mode = j["mode"].get<std::string>();
@@ -62,7 +62,7 @@ PsyRequest parsePsychophysics(const Json& j, const std::string& type) {
       r.seeded = true;
     }
   } else if (type == "psy_answer") {
-    onlyKeys(j, {"trial", "softer_interval", "ranking"}, type);
+    onlySessionKeys(j, {"trial", "softer_interval", "ranking"}, type);
     r.kind = PsyRequest::Kind::answer;
     if (!j.contains("trial")) throw InputError("trial", "missing");
     r.trial = int(integer(j, "trial", 1, 100000));

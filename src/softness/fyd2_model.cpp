@@ -13,7 +13,7 @@
 namespace bioaware::softness {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 std::size_t segment(const std::vector<double>& v, double x) {
   const auto it = std::upper_bound(v.begin(), v.end(), x);
@@ -95,7 +95,7 @@ static Fyd2Model readFyd2Model(const yaml::Field& root) {
     if (i > 0 && !(st[i] > st[i - 1])) throw InputError(fab["stretch_deg"][i].path, "must increase, got " + showValue(st[i]));
     if (i > 0 && !(la[i] > la[i - 1])) throw InputError(fab["lambda_N_per_mm2"][i].path, "must increase, got " + showValue(la[i]));
     if (!(la[i] > 0.0)) throw InputError(fab["lambda_N_per_mm2"][i].path, "must be > 0, got " + showValue(la[i]));
-    m.lambda.x.push_back(st[i] * kDeg);
+    m.lambda.x.push_back(st[i] * kRadPerDeg);
     m.lambda.y.push_back(la[i] * 1e6);  // N/mm^2 -> N/m^2
   }
   m.plant_mismatch = fab["plant_mismatch"].asDouble();
@@ -115,10 +115,10 @@ static Fyd2Model readFyd2Model(const yaml::Field& root) {
   m.position_kd = mo["position_kd_N_m_s_per_rad"].asNonNegative();
   m.encoder_bits = mo["encoder_bits"].asInt();
   if (m.encoder_bits < 4 || m.encoder_bits > 24) throw InputError(mo["encoder_bits"].path, "must be in 4..24, got " + showValue(m.encoder_bits));
-  m.stretch_min = mo["stretch_min_deg"].asDouble() * kDeg;
-  m.stretch_max = mo["stretch_max_deg"].asDouble() * kDeg;
+  m.stretch_min = mo["stretch_min_deg"].asDouble() * kRadPerDeg;
+  m.stretch_max = mo["stretch_max_deg"].asDouble() * kRadPerDeg;
   if (!(m.stretch_max > m.stretch_min)) throw InputError(mo["stretch_max_deg"].path, "must exceed stretch_min_deg");
-  m.max_stretch_rate = mo["max_stretch_rate_deg_per_s"].asPositive() * kDeg;
+  m.max_stretch_rate = mo["max_stretch_rate_deg_per_s"].asPositive() * kRadPerDeg;
   const auto lc = root["load_cell"];
   m.load_cell_range = lc["range_N"].asPositive();
   m.load_cell_noise = lc["noise_std_N"].asNonNegative();

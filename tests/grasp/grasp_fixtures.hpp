@@ -9,8 +9,12 @@
 
 #include "bioaware/grasp/contact.hpp"
 #include "bioaware/grasp/quasistatic.hpp"
+#include "test_util.hpp"
 
 namespace bioaware::grasp::test {
+// This namespace hides bioaware::test from code in bioaware::grasp; its helpers
+// (test::matricesNear, test::expectInputError) stay reachable through it.
+using namespace bioaware::test;
 
 /// Two hard fingers at (∓r, 0, 0) on a sphere centred at the origin, normals into it.
 inline std::vector<Contact> sphereContacts(double r) {

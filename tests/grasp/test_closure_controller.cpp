@@ -7,18 +7,11 @@
 
 #include "alloc_count.hpp"
 #include "bioaware/grasp/closure_controller.hpp"
+#include "softhand_fixture.hpp"
 
-#ifndef BIOAWARE_SOURCE_DIR
-#define BIOAWARE_SOURCE_DIR "."
-#endif
 
 namespace bioaware::grasp {
 namespace {
-
-const SoftHandModel& model() {
-  static const SoftHandModel m = loadSoftHand(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml");
-  return m;
-}
 
 void run(const SoftHandModel& m, const TendonLoad& load, ClosureLoop& loop, double closure, double seconds) {
   const int steps = static_cast<int>(seconds / m.pid.period_s);
@@ -70,7 +63,7 @@ TEST(Pid, BadInputIsAStatusNotAThrow) {
 
 // P only on the free hand's spring: ω = 0 ⇒ kt kp (θ* − θ) / R = k_z r² θ / (N² η).
 TEST(ClosureController, ProportionalLoopMatchesTheClosedFormSteadyState) {
-  SoftHandModel m = model();
+  SoftHandModel m = test::softHandModel();
   m.pid.ki = 0;
   m.pid.kd = 0;
   const TendonLoad load = TendonLoad::freeHand(m);
@@ -87,7 +80,7 @@ TEST(ClosureController, ProportionalLoopMatchesTheClosedFormSteadyState) {
 }
 
 TEST(ClosureController, StepReachesTheCommandedClosureWithinOneCount) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const TendonLoad load = TendonLoad::freeHand(m);
   ClosureLoop loop;
   bool saturated = false;
@@ -107,7 +100,7 @@ TEST(ClosureController, StepReachesTheCommandedClosureWithinOneCount) {
 }
 
 TEST(ClosureController, StallsAgainstARigidLoadAtTheMotorTorque) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   TendonLoad wall;  // slack for 20 mm, then 10⁸ N/m
   wall.points = 3;
   wall.z_m = {0.0, 0.020, 0.021};
@@ -125,7 +118,7 @@ TEST(ClosureController, StallsAgainstARigidLoadAtTheMotorTorque) {
 }
 
 TEST(ClosureController, StepAllocatesNothing) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const TendonLoad load = TendonLoad::freeHand(m);
   ClosureLoop loop;
   closureStep(m, load, loop, 30);

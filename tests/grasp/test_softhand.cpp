@@ -9,33 +9,24 @@
 #include "bioaware/grasp/softhand.hpp"
 #include "bioaware/kinematics/forward_kinematics.hpp"
 #include "bioaware/kinematics/tendons.hpp"
+#include "softhand_fixture.hpp"
 #include "test_util.hpp"
 
-#ifndef BIOAWARE_SOURCE_DIR
-#define BIOAWARE_SOURCE_DIR "."
-#endif
 
 namespace bioaware::grasp {
 namespace {
 
 namespace kin = bioaware::kinematics;
 
-std::string modelPath() { return std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml"; }
-
-const SoftHandModel& model() {
-  static const SoftHandModel m = loadSoftHand(modelPath());
-  return m;
-}
-
 std::string modelText() {
-  std::ifstream in(modelPath());
+  std::ifstream in(test::softHandModelPath());
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
 TEST(SoftHand, NineteenJointsAsThirtyThreeDhRows) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   EXPECT_EQ(m.joints(), 19);
   EXPECT_EQ(m.hand.nq, 4 * 7 + 5);
   ASSERT_EQ(m.hand.fingers.size(), 5u);
@@ -54,7 +45,7 @@ TEST(SoftHand, NineteenJointsAsThirtyThreeDhRows) {
 // A long finger in its own flexion plane: with abduction 0 the DH chain is planar, each
 // half-joint turning by θ/2; the tip is Σ a_k (cos φ_k, sin φ_k) with φ_k the running sum.
 TEST(SoftHand, LongFingerTipMatchesThePlanarChainByHand) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const kin::Finger& index = m.hand.fingers[1];
   const double th[3] = {0.7, 1.1, 0.4};  // MCP, PIP, DIP
   Eigen::VectorXd q(4);
@@ -83,7 +74,7 @@ TEST(SoftHand, LongFingerTipMatchesThePlanarChainByHand) {
 }
 
 TEST(SoftHand, ThumbStandsPerpendicularToThePalmAndCurlsTowardsTheFingers) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const kin::Finger& thumb = m.hand.fingers[0];
   const Eigen::Vector3d base = thumb.X_PB.translation();
   double length = thumb.dh[0].d_m;
@@ -102,7 +93,7 @@ TEST(SoftHand, ThumbStandsPerpendicularToThePalmAndCurlsTowardsTheFingers) {
 }
 
 TEST(SoftHand, SynergyFromPulleyRadiiClosesAlongTheFirstSynergy) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   // R·q is the tendon travel: one rolling joint at θ takes up r θ.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(19);
   q[4] = 0.5;  // index MCP
@@ -137,7 +128,7 @@ TEST(SoftHand, SynergyFromPulleyRadiiClosesAlongTheFirstSynergy) {
 }
 
 TEST(SoftHand, NoTendonRoutingForTheServoMaps) {
-  test::expectInputError([] { kin::servoAnglesFromDofs(model().hand, Eigen::VectorXd::Zero(19)); }, "hand", "tendon routing");
+  test::expectInputError([] { kin::servoAnglesFromDofs(test::softHandModel().hand, Eigen::VectorXd::Zero(19)); }, "hand", "tendon routing");
 }
 
 TEST(SoftHand, BadInputsNameTheField) {

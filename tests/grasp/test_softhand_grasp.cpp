@@ -8,21 +8,14 @@
 
 #include "bioaware/grasp/softhand_grasp.hpp"
 #include "bioaware/kinematics/forward_kinematics.hpp"
+#include "softhand_fixture.hpp"
 #include "test_util.hpp"
 
-#ifndef BIOAWARE_SOURCE_DIR
-#define BIOAWARE_SOURCE_DIR "."
-#endif
 
 namespace bioaware::grasp {
 namespace {
 
 namespace kin = bioaware::kinematics;
-
-const SoftHandModel& model() {
-  static const SoftHandModel m = loadSoftHand(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml");
-  return m;
-}
 
 TEST(SoftHandGrasp, CylinderDistanceByHand) {
   CylinderObject o;
@@ -44,11 +37,11 @@ TEST(SoftHandGrasp, CylinderDistanceByHand) {
 
 class ThesisObjects : public ::testing::TestWithParam<int> {
  protected:
-  CylinderObject object() const { return GetParam() == 0 ? thesisCylinder(model()) : thesisDisk(model()); }
+  CylinderObject object() const { return GetParam() == 0 ? thesisCylinder(test::softHandModel()) : thesisDisk(test::softHandModel()); }
 };
 
 TEST_P(ThesisObjects, ForcesBalanceTheObjectAndTheJoints) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const CylinderObject o = object();
   const double T = 60;
   const SoftHandGraspResult r = graspObject(m, o, T);
@@ -103,7 +96,7 @@ TEST_P(ThesisObjects, ForcesBalanceTheObjectAndTheJoints) {
 }
 
 TEST_P(ThesisObjects, ContactsLieOnTheObjectAndOnTheirLinks) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const CylinderObject o = object();
   const SoftHandGraspResult r = graspObject(m, o, 40);
   const Eigen::VectorXd qdh = dhAngles(m, r.q_contact);
@@ -135,7 +128,7 @@ TEST_P(ThesisObjects, ContactsLieOnTheObjectAndOnTheirLinks) {
 }
 
 TEST_P(ThesisObjects, ForcesAreAffineInTheTensionWhileNoContactOrLimitChanges) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const CylinderObject o = object();
   // The active sets change with T: test every interval [T, T + 2.5] over which they do not.
   int intervals = 0;
@@ -156,7 +149,7 @@ TEST(SoftHandGrasp, JointLimitsAndReleasedContactsStiffenTheTendon) {
   // Up to the stall tension the active sets only grow stiffer: the tendon stiffness (2.23)
   // with the series tendon never falls below its value at a lower tension, and never
   // exceeds the tendon's own stiffness.
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   for (const CylinderObject& o : {thesisCylinder(m), thesisDisk(m)}) {
     double last = 0;
     for (const double T : {30.0, 60.0, 120.0, 180.0}) {
@@ -171,7 +164,7 @@ TEST(SoftHandGrasp, JointLimitsAndReleasedContactsStiffenTheTendon) {
 INSTANTIATE_TEST_SUITE_P(CylinderAndDisk, ThesisObjects, ::testing::Values(0, 1));
 
 TEST(SoftHandGrasp, ClosureLoopOnTheGraspSettlesOnTheTendonLoad) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   const double stall = m.motor.stallOutputTorque() / m.spool_radius_m;
   const SoftHandGraspResult g = graspObject(m, thesisCylinder(m), stall);
   const TendonLoad load = graspTendonLoad(m, thesisCylinder(m), stall);
@@ -204,7 +197,7 @@ TEST(SoftHandGrasp, ClosureLoopOnTheGraspSettlesOnTheTendonLoad) {
 }
 
 TEST(SoftHandGrasp, BadInputs) {
-  const SoftHandModel& m = model();
+  const SoftHandModel& m = test::softHandModel();
   test::expectInputError([&] { graspObject(m, thesisCylinder(m), 0); }, "tension_N", "positive");
   CylinderObject inside = thesisCylinder(m);
   inside.center.z() = 0;

@@ -1,141 +1,145 @@
-# bioaware: C++ toolkit for bio-inspired robotic hands and haptics.
-cmake_minimum_required(VERSION 3.20)
+# bioaware: C++ toolkit for bio-inspired robotic hands and haptics. The top project of a
+# developer tree (`make build`), an installable package, or a parent's add_subdirectory().
+cmake_minimum_required(VERSION 3.21)
 project(bioaware VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # the module libraries also go into the Python extension
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+# The optional parts (docs/install.md). A parent project gets the libraries only, by default.
+include(CMakeDependentOption)
+option(BIOAWARE_SHARED "Module libraries as shared libraries (installed ones then find share/bioaware from themselves)" ON)
+option(BIOAWARE_SERVER "The dashboard server module and `bioaware serve` (Boost.Beast, matio)" ON)
+cmake_dependent_option(BIOAWARE_WEB "Build (npm, Vite) and install the dashboard's front end" ON
+  "BIOAWARE_SERVER;PROJECT_IS_TOP_LEVEL" OFF)
+option(BIOAWARE_CLI "The command line bioaware (CLI11)" ${PROJECT_IS_TOP_LEVEL})
+cmake_dependent_option(BIOAWARE_BENCH "The benchmark executable bioaware-bench (Google Benchmark, KDL)" OFF
+  "PROJECT_IS_TOP_LEVEL" OFF)
+option(BIOAWARE_PYTHON "The Python package (pybind11)" ${PROJECT_IS_TOP_LEVEL})
+if(PROJECT_IS_TOP_LEVEL)
+  include(CTest)   # BUILD_TESTING, ON by default; a parent's BUILD_TESTING does not build ours
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-
-# The build tree mirrors the installed data folder share/bioaware (models, plot script, web
-# front end), so the run-time search of core/model_path.hpp finds it from build/bin, build/lib
-# and build/python alike, and nothing compiled in names the source tree.
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/bioaware)
-file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/bioaware/models SYMBOLIC)
-file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/scripts ${CMAKE_BINARY_DIR}/share/bioaware/scripts SYMBOLIC)
-file(CREATE_LINK ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/share/bioaware/web SYMBOLIC)
-
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  # base_dir makes cached objects hit across clones (CI builds a fresh clone each run);
-  # nohashdir keeps that true where debug info is on (the sanitizer tree's line tables would
-  # otherwise put the clone's directory into every hash).
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
-      CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+set(BIOAWARE_TESTS OFF)
+if(PROJECT_IS_TOP_LEVEL AND BUILD_TESTING)
+  set(BIOAWARE_TESTS ON)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-find_package(orocos_kdl REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
-find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
-find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
-find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM)
+    # base_dir makes cached objects hit across clones (CI builds a fresh clone each run);
+    # nohashdir keeps that true where debug info is on (the sanitizer tree's line tables would
+    # otherwise put the clone's directory into every hash).
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+        CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  endif()
+  include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ
+endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
-include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ, BIOAWARE_BENCH
-
-include(CTest)
-include(GoogleTest)
+include(GNUInstallDirs)
+include(cmake/bioaware_package.cmake)
 include(cmake/bioaware_module.cmake)
+bioaware_link_build_share()
+# Installed programs and the Python extension find the libraries relative to themselves.
+file(RELATIVE_PATH BIOAWARE_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 
-# The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
-bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+if(BIOAWARE_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(Boost 1.74 REQUIRED)   # Boost.CRC: the peer of the board protocol's CRC
+  include(GoogleTest)
+endif()
+find_package(Threads REQUIRED)
+
+# The modules (DESIGN.md): a library each, its GoogleTest suite beside it; one line adds one.
+bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE_DEPS ${CMAKE_DL_LIBS} FIND "Eigen3 3.4 NO_MODULE" yaml-cpp "nlohmann_json 3"
+  PC_REQUIRES eigen3 yaml-cpp nlohmann_json)
 bioaware_add_module(kinematics DEPS bioaware_core)
-bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
+bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r
+  FIND NLopt Qhull)
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
-bioaware_add_module(devices DEPS bioaware_core)
+bioaware_add_module(devices DEPS bioaware_core Threads::Threads FIND Threads TEST_DEPS Boost::boost)
 bioaware_add_module(impedance DEPS bioaware_core)
-bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_videoio
+  FIND "OpenCV 4 COMPONENTS core imgproc videoio" PC_REQUIRES opencv4)
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
-bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
-
+if(BIOAWARE_SERVER)
+  bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness
+    bioaware_impedance bioaware_ftsense PRIVATE_DEPS Boost::boost Threads::Threads
+    PkgConfig::MATIO opencv_imgcodecs
+    FIND "Boost 1.74" Threads "OpenCV 4 COMPONENTS core imgproc imgcodecs" PKG_CONFIG "MATIO matio")
+endif()
 # Reproduction of the thesis's experiments: one section per module.
-file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)
-add_library(bioaware_reproduce ${BIOAWARE_REPRODUCE_SOURCES})
-target_link_libraries(bioaware_reproduce PUBLIC ${BIOAWARE_MODULE_LIBRARIES})
-target_compile_definitions(bioaware_reproduce PRIVATE
-  BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+bioaware_add_module(reproduce DEPS bioaware_kinematics bioaware_grasp bioaware_impedance
+  bioaware_softness bioaware_psychophysics bioaware_ftsense)
 
-# The command line.
-file(GLOB BIOAWARE_CLI_SOURCES CONFIGURE_DEPENDS apps/bioaware/*.cpp)
-add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
-target_link_libraries(bioaware PRIVATE bioaware_reproduce CLI11::CLI11)
-target_compile_definitions(bioaware PRIVATE
-  BIOAWARE_VERSION="${PROJECT_VERSION}" BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The command line (`serve` with BIOAWARE_SERVER only).
+if(BIOAWARE_CLI)
+  find_package(CLI11 REQUIRED)
+  find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+  file(GLOB BIOAWARE_CLI_SOURCES CONFIGURE_DEPENDS apps/bioaware/*.cpp)
+  set(BIOAWARE_CLI_LIBRARIES bioaware_reproduce bioaware_devices opencv_imgcodecs CLI11::CLI11)
+  if(BIOAWARE_SERVER)
+    list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_server)
+  else()
+    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|serve_config)\\.cpp$")
+  endif()
+  add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
+  bioaware_target_defaults(bioaware)
+  target_link_libraries(bioaware PRIVATE ${BIOAWARE_CLI_LIBRARIES})
+  target_compile_definitions(bioaware PRIVATE BIOAWARE_VERSION="${PROJECT_VERSION}"
+    BIOAWARE_WITH_SERVER=$<BOOL:${BIOAWARE_SERVER}>)
+  set_target_properties(bioaware PROPERTIES INSTALL_RPATH "$ORIGIN/${BIOAWARE_BIN_TO_LIB}")
+  install(TARGETS bioaware RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bioaware)
+endif()
 
 # Benchmarks against peers measured in the same run.
 if(BIOAWARE_BENCH)
-file(GLOB BIOAWARE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-add_executable(bioaware-bench ${BIOAWARE_BENCH_SOURCES})
-target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
-  benchmark::benchmark orocos-kdl)
-target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  find_package(benchmark REQUIRED)
+  find_package(orocos_kdl REQUIRED)
+  find_package(Boost 1.74 REQUIRED)
+  file(GLOB BIOAWARE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(bioaware-bench ${BIOAWARE_BENCH_SOURCES})
+  bioaware_target_defaults(bioaware-bench)
+  target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
+    benchmark::benchmark orocos-kdl Boost::boost)
+  target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
-
-# CLI contract tests: run the real binary, check its JSON and exit codes.
-add_test(NAME cli_contract
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
-          $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
 
 # Python bindings (pybind11): build/python/bioaware, tests through pytest (docs/python.md).
 # Not in the sanitizer tree: an ASan extension cannot load into Debian's uninstrumented python3.
-if(NOT BIOAWARE_SANITIZE)
+if(BIOAWARE_PYTHON AND NOT BIOAWARE_SANITIZE)
   add_subdirectory(python)
 endif()
+
 # The dashboard's front end (web/: Vite) into build/web, rebuilt when its sources change.
-file(GLOB_RECURSE BIOAWARE_WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*
-     ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/package.json
-     ${CMAKE_SOURCE_DIR}/web/package-lock.json ${CMAKE_SOURCE_DIR}/web/vite.config.js)
-add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/web/index.html
-  COMMAND ${CMAKE_SOURCE_DIR}/scripts/build-web ${CMAKE_BINARY_DIR}/web
-  DEPENDS ${BIOAWARE_WEB_SOURCES} ${CMAKE_SOURCE_DIR}/scripts/build-web
-  COMMENT "Building the dashboard front end (scripts/build-web)")
-add_custom_target(web ALL DEPENDS ${CMAKE_BINARY_DIR}/web/index.html)
-
-# Test peers for serve's real-device configurations: the FYD-2 board on a pty, a fake Net F/T.
-add_executable(bioaware-fake-devices tests/peers/fake_devices.cpp)
-target_link_libraries(bioaware-fake-devices PRIVATE bioaware_devices Threads::Threads)
-
-# Dashboard: the server's contract over raw sockets, and the end-to-end test in chromium.
-add_test(NAME dashboard_server
-  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/dashboard/test_server.py $<TARGET_FILE:bioaware>
-          $<TARGET_FILE:bioaware-fake-devices>)
-set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
-# The browser run once, in the main tree; the sanitizer tree runs the server tests above.
-if(NOT BIOAWARE_SANITIZE)
-  add_test(NAME dashboard_e2e
-    COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e.mjs $<TARGET_FILE:bioaware>
-            ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
-  set_tests_properties(dashboard_e2e PROPERTIES TIMEOUT 300 LABELS dashboard)
-  add_test(NAME dashboard_e2e_fyd
-    COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e_fyd.mjs $<TARGET_FILE:bioaware>
-            ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
-  set_tests_properties(dashboard_e2e_fyd PROPERTIES TIMEOUT 300 LABELS dashboard)
+if(BIOAWARE_WEB)
+  file(GLOB_RECURSE BIOAWARE_WEB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/src/*
+       ${PROJECT_SOURCE_DIR}/web/index.html ${PROJECT_SOURCE_DIR}/web/package.json
+       ${PROJECT_SOURCE_DIR}/web/package-lock.json ${PROJECT_SOURCE_DIR}/web/vite.config.js)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/web/index.html
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/build-web ${PROJECT_BINARY_DIR}/web
+    DEPENDS ${BIOAWARE_WEB_SOURCES} ${PROJECT_SOURCE_DIR}/scripts/build-web
+    COMMENT "Building the dashboard front end (scripts/build-web)")
+  add_custom_target(web ALL DEPENDS ${PROJECT_BINARY_DIR}/web/index.html)
+  install(DIRECTORY ${PROJECT_BINARY_DIR}/web/ DESTINATION ${BIOAWARE_DATA_INSTALL_DIR}/web
+    COMPONENT bioaware)
 endif()
 
+bioaware_install_package()
+
+if(BIOAWARE_TESTS)
+  add_subdirectory(tests)
+endif()
 # Fuzz targets over every input boundary and their corpus regression tests (BIOAWARE_FUZZ).
 if(BIOAWARE_FUZZ)
   add_subdirectory(fuzz)
 endif()
-if(BIOAWARE_SANITIZE)   # after every module's gtest_discover_tests include (docs/reliability.md)
+if(BIOAWARE_SANITIZE AND BIOAWARE_TESTS)   # after every gtest_discover_tests (docs/reliability.md)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
-    ${CMAKE_SOURCE_DIR}/cmake/sanitizer_test_exceptions.cmake)
+    ${PROJECT_SOURCE_DIR}/cmake/sanitizer_test_exceptions.cmake)
 endif()

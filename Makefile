@@ -2,7 +2,7 @@
 # out/report/) and `make test` (the whole suite through CTest). Each installs what it needs.
 BUILD ?= build
 JOBS  ?= $(shell nproc)
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DBIOAWARE_BENCH=ON
 
 .PHONY: deps configure build test demo bench clean
 
@@ -50,9 +50,13 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_re
 
 .PHONY: sanitize sanitize-build fuzz
 
+# A unity build (each target's sources compiled 16 to a translation unit): the headers (Eigen,
+# nlohmann_json, yaml-cpp, GoogleTest) are parsed and their templates instantiated once per
+# batch rather than once per file, which roughly halves this tree's build (docs/install.md).
 $(SAN_BUILD)/build.ninja:
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=$(SAN_CXX) \
-	  -DBIOAWARE_SANITIZE=ON -DBIOAWARE_FUZZ=ON -DBIOAWARE_BENCH=OFF
+	  -DBIOAWARE_SANITIZE=ON -DBIOAWARE_FUZZ=ON -DBIOAWARE_BENCH=OFF \
+	  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16
 
 sanitize-build: deps $(SAN_BUILD)/build.ninja
 	cmake --build $(SAN_BUILD) -j $(JOBS)

@@ -3,7 +3,6 @@
 # targets of fuzz/ to the same tree. `make sanitize` configures such a tree in build-asan/.
 option(BIOAWARE_SANITIZE "Build with -fsanitize=address,undefined (clang or gcc)" OFF)
 option(BIOAWARE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies coverage)" OFF)
-option(BIOAWARE_BENCH "Build the benchmark executable bioaware-bench" ON)
 
 if(BIOAWARE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "BIOAWARE_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")

@@ -5,12 +5,12 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
-set(BIOAWARE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+set(BIOAWARE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 file(GLOB BIOAWARE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_bioaware NO_EXTRAS ${BIOAWARE_PYTHON_SOURCES})  # no LTO: links fast
+bioaware_target_defaults(_bioaware)
 target_link_libraries(_bioaware PRIVATE ${BIOAWARE_MODULE_LIBRARIES})
-target_compile_definitions(_bioaware PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  BIOAWARE_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_definitions(_bioaware PRIVATE BIOAWARE_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(_bioaware PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${BIOAWARE_PYTHON_DIR}/bioaware)
 
@@ -24,13 +24,20 @@ add_custom_command(TARGET _bioaware POST_BUILD
 # (/usr/local/lib/python3/dist-packages by default; BIOAWARE_PYTHON_INSTALL_DIR overrides).
 set(BIOAWARE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
   "Install directory of the bioaware Python package, relative to CMAKE_INSTALL_PREFIX")
-install(TARGETS _bioaware LIBRARY DESTINATION ${BIOAWARE_PYTHON_INSTALL_DIR}/bioaware)
-install(FILES ${BIOAWARE_PYTHON_FILES} DESTINATION ${BIOAWARE_PYTHON_INSTALL_DIR}/bioaware)
+# The extension finds the module libraries from its own place (they find share/bioaware).
+file(RELATIVE_PATH BIOAWARE_PYTHON_TO_LIB /${BIOAWARE_PYTHON_INSTALL_DIR}/bioaware /${CMAKE_INSTALL_LIBDIR})
+set_target_properties(_bioaware PROPERTIES INSTALL_RPATH "$ORIGIN/${BIOAWARE_PYTHON_TO_LIB}")
+install(TARGETS _bioaware LIBRARY DESTINATION ${BIOAWARE_PYTHON_INSTALL_DIR}/bioaware
+  COMPONENT bioaware)
+install(FILES ${BIOAWARE_PYTHON_FILES} DESTINATION ${BIOAWARE_PYTHON_INSTALL_DIR}/bioaware
+  COMPONENT bioaware)
 
 # pytest suite: the bindings against C++ results and NumPy, the examples, bad inputs.
-add_test(NAME python_bindings
-  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${BIOAWARE_PYTHON_DIR}
-          BIOAWARE_SOURCE_DIR=${CMAKE_SOURCE_DIR} BIOAWARE_CLI=$<TARGET_FILE:bioaware>
-          PYTHONDONTWRITEBYTECODE=1
-          /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python_bindings PROPERTIES TIMEOUT 600 LABELS python)
+if(BIOAWARE_TESTS AND BIOAWARE_CLI)
+  add_test(NAME python_bindings
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${BIOAWARE_PYTHON_DIR}
+            BIOAWARE_SOURCE_DIR=${PROJECT_SOURCE_DIR} BIOAWARE_CLI=$<TARGET_FILE:bioaware>
+            PYTHONDONTWRITEBYTECODE=1
+            /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_bindings PROPERTIES TIMEOUT 600 LABELS python)
+endif()

@@ -24,15 +24,9 @@
 namespace bioaware::cli {
 namespace {
 
+/// share/bioaware/web: installed, or the build tree's link to its front end build.
 std::string defaultWebRoot() {
-  // build/bin/bioaware -> build/web; else the source tree's build/web.
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const auto web = exe.parent_path().parent_path() / "web";
-    if (std::filesystem::is_regular_file(web / "index.html", ec)) return web.string();
-  }
-  return (std::filesystem::path(findShareFile("web/index.html", "--web-root")).parent_path()).string();
+  return std::filesystem::path(findShareFile("web/index.html", "--web-root")).parent_path().string();
 }
 
 std::string stamp() {
@@ -74,7 +68,7 @@ void addServe(CLI::App& app) {
                   "fyd2_model, fyd_model, vsa_model, controller (improved | thesis), render_frames, seed, max_clients");
   cmd->add_option("--bind", o->bind, "host:port; beyond loopback --token is required")->capture_default_str();
   cmd->add_option("--token", o->token, "Shared secret every control message must carry");
-  cmd->add_option("--web-root", o->web_root, "The built front end (default: build/web)");
+  cmd->add_option("--web-root", o->web_root, "The built front end (default: share/bioaware/web, installed or in the build tree)");
   cmd->add_option("--record", o->record, "Directory of the session recordings (CSV + .mat)")->capture_default_str();
   cmd->add_option("--max-clients", o->max_clients, "WebSocket clients at once")->capture_default_str();
   cmd->add_option("--duration-s", o->duration, "Stop after this many seconds (0: until Ctrl-C)");

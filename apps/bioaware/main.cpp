@@ -8,6 +8,9 @@
 #ifndef BIOAWARE_VERSION
 #define BIOAWARE_VERSION "0.0.0"
 #endif
+#ifndef BIOAWARE_WITH_SERVER  // CMake's BIOAWARE_SERVER
+#define BIOAWARE_WITH_SERVER 1
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"bioaware: bio-inspired robotic hands and haptics (A. Serio's thesis in C++)",
@@ -23,7 +26,9 @@ int main(int argc, char** argv) {
   bioaware::cli::addSoftness(app);       // ch. 4-5
   bioaware::cli::addPsychophysics(app);  // ch. 4.2-4.3
   bioaware::cli::addFtsense(app);        // ch. 6
+#if BIOAWARE_WITH_SERVER
   bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
+#endif
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,49 @@
+# The tests beyond each module's GoogleTest suite (those come with bioaware_add_module): the CLI
+# contract, the dashboard, and the installed package as an outside project uses it.
+
+# CLI contract tests: run the real binary, check its JSON and exit codes.
+if(BIOAWARE_CLI)
+  add_test(NAME cli_contract
+    COMMAND ${CMAKE_COMMAND} -E env BIOAWARE_CLI_WITH_SERVER=$<BOOL:${BIOAWARE_SERVER}>
+            /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.py
+            $<TARGET_FILE:bioaware> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
+endif()
+
+# Test peers for serve's real-device configurations: the FYD-2 board on a pty, a fake Net F/T.
+add_executable(bioaware-fake-devices peers/fake_devices.cpp)
+bioaware_target_defaults(bioaware-fake-devices)
+target_link_libraries(bioaware-fake-devices PRIVATE bioaware_devices Threads::Threads)
+
+if(BIOAWARE_SERVER AND BIOAWARE_CLI)
+  # Dashboard: the server's contract over raw sockets, and the end-to-end test in chromium.
+  add_test(NAME dashboard_server
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/test_server.py
+            $<TARGET_FILE:bioaware> $<TARGET_FILE:bioaware-fake-devices>)
+  set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
+endif()
+# The browser run once, in the main tree; the sanitizer tree runs the server tests above.
+if(BIOAWARE_WEB AND BIOAWARE_CLI AND NOT BIOAWARE_SANITIZE)
+  foreach(page e2e e2e_fyd)
+    add_test(NAME dashboard_${page}
+      COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/${page}.mjs $<TARGET_FILE:bioaware>
+              ${PROJECT_BINARY_DIR}/web ${PROJECT_BINARY_DIR}/test-artifacts)
+    set_tests_properties(dashboard_${page} PROPERTIES TIMEOUT 300 LABELS dashboard)
+  endforeach()
+endif()
+
+# The installed package (tests/install/): `cmake --install` to a temporary prefix, an outside
+# CMake project through find_package and another through add_subdirectory, pkg-config, the
+# installed CLI, reproduce and Python package run away from the source tree, and a grep of the
+# installed tree for the source tree's path. In the normal tree only: the sanitizer tree
+# keeps asserts and line tables, which name source files by design.
+if(NOT BIOAWARE_SANITIZE AND BIOAWARE_CLI)
+  foreach(what package subdirectory)
+    add_test(NAME install_${what}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py ${what}
+              --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
+              --cxx ${CMAKE_CXX_COMPILER} --generator ${CMAKE_GENERATOR}
+              --python $<BOOL:${BIOAWARE_PYTHON}> --web $<BOOL:${BIOAWARE_WEB}>)
+    set_tests_properties(install_${what} PROPERTIES TIMEOUT 900 LABELS install)
+  endforeach()
+endif()

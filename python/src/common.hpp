@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/model_path.hpp"
 
 namespace bioaware::python {
 
@@ -20,6 +21,12 @@ using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 /// A scalar or array argument of a vectorised function.
 using DArg = py::array_t<double, py::array::forcecast>;
+
+/// A model argument: a file path, or a name / relative path found in share/bioaware/models
+/// (findModel: "the_first_hand", "vsa/awas.yaml"); ValueError naming `path` when nothing is.
+inline std::string modelFile(const std::string& name_or_path) {
+  return bioaware::findModel(name_or_path, "path").string();
+}
 
 /// Any array-like of numbers as a C-contiguous float64 array; ValueError naming `field`
 /// for anything else (strings, objects, complex).

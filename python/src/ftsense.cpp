@@ -183,7 +183,7 @@ void bindFtsense(py::module_& m) {
       .def_property_readonly("full_scale", [](const SensorModel& s) { return toVectorArray(s.full_scale); });
   m.def("load_sensor_model",
         [](const py::object& path) {
-          return loadSensorModel(path.is_none() ? defaultSensorModelPath() : path.cast<std::string>());
+          return loadSensorModel(path.is_none() ? defaultSensorModelPath() : modelFile(path.cast<std::string>()));
         },
         py::arg("path") = py::none(), "Reads models/sensors/sensorized_object.yaml (default) or another file.");
   m.def("patch_surface",

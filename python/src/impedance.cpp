@@ -126,9 +126,12 @@ void bindImpedance(py::module_& m) {
       .def_property_readonly("sample_time_s", [](const VsaExperiment& e) { return e.simulation.sample_time_s; })
       .def_property_readonly("seed", [](const VsaExperiment& e) { return e.simulation.seed; });
 
-  m.def("load_vsa_experiment", &loadVsaExperiment, py::arg("path"), "Reads models/vsa/awas.yaml-style files.");
+  m.def("load_vsa_experiment", [](const std::string& path) { return loadVsaExperiment(modelFile(path)); },
+        py::arg("path"), "Reads models/vsa/awas.yaml-style files: a path or a model name ('awas').");
   m.def("load_observer_config",
-        [](const std::string& path, double T) { return loadObserverConfig(yaml::loadFile(path), positive(T, "sample_time_s")); },
+        [](const std::string& path, double T) {
+          return loadObserverConfig(yaml::loadFile(modelFile(path)), positive(T, "sample_time_s"));
+        },
         py::arg("path"), py::arg("sample_time_s"), "Reads an observer map (e.g. models/vsa/observer_default.yaml).");
 
   py::class_<SimulatedRun>(m, "SimulatedRun", "A sampled run: the sensor log (n x 8, LOG_COLUMNS) and the truth.")

@@ -113,8 +113,8 @@ void bindKinematics(py::module_& m) {
                std::to_string(h.nq) + ", nu=" + std::to_string(h.nu) + ">";
       });
 
-  m.def("load_hand_model", &loadHandModel, py::arg("path"),
-        "Loads and validates a hand model YAML (models/hands/*.yaml); ValueError names the field.");
+  m.def("load_hand_model", [](const std::string& path) { return loadHandModel(modelFile(path)); }, py::arg("path"),
+        "Loads and validates a hand model YAML: a path or a model name ('the_first_hand'); ValueError names the field.");
   m.def("parse_hand_model", &parseHandModel, py::arg("yaml_text"), py::arg("source") = "<string>");
 
   m.def("finger_forward_kinematics",

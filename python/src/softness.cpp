@@ -170,7 +170,8 @@ void bindSoftness(py::module_& m) {
       .def_readonly("rate_hz", &FydModel::rate)
       .def_readonly("vr_top_radius_m", &FydModel::vr_top_radius);
   m.def("default_fyd_model", &defaultFydModel, "models/softness/fyd.yaml.");
-  m.def("load_fyd_model", &loadFydModel, py::arg("path"));
+  m.def("load_fyd_model", [](const std::string& path) { return loadFydModel(modelFile(path)); }, py::arg("path"),
+        "A path or a model name ('fyd').");
   m.def("fyd_force_from_depth",
         [](const FydModel& f, const DArg& a, const DArg& b) {
           return py::vectorize([&f](double x, double y) { return fydForceFromDepth(f, x, y); })(a, b);
@@ -259,7 +260,8 @@ void bindSoftness(py::module_& m) {
       .def("lambda_at", [](const Fyd2Model& f, double th) { return f.lambda.at(finite(th, "theta_s_rad")); },
            py::arg("theta_s_rad"), "The characterization lambda(theta_s), N/m^2 (5.1).");
   m.def("default_fyd2_model", &defaultFyd2Model, "models/softness/fyd2.yaml.");
-  m.def("load_fyd2_model", &loadFyd2Model, py::arg("path"));
+  m.def("load_fyd2_model", [](const std::string& path) { return loadFyd2Model(modelFile(path)); }, py::arg("path"),
+        "A path or a model name ('fyd2').");
   m.def("indentation_from_force", py::vectorize(&indentationFromForce), py::arg("force_N"), py::arg("lambda_N_per_m2"),
         "(5.3) delta = sqrt(F / lambda); vectorised.");
   m.def("stiffness_at", py::vectorize(&stiffnessAt), py::arg("lambda_N_per_m2"), py::arg("delta_m"),

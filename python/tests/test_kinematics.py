@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import bioaware.kinematics as kin
-from conftest import HAND, run_cli
+from conftest import HAND, model_path, run_cli
 
 
 def dh(a, alpha, d, theta):
@@ -133,3 +133,22 @@ def test_bad_inputs(hand):
         kin.load_hand_model("/nonexistent/no_such.yaml")
     with pytest.raises(ValueError):
         kin.parse_hand_model("name: x\nfingers: 3\n", "inline")
+
+
+def test_models_by_name(hand, tmp_path, monkeypatch):
+    """A model name resolves through the run-time search (core/model_path.hpp), as in the CLI."""
+    import bioaware.impedance as imp
+    import bioaware.softness as soft
+    by_name = kin.load_hand_model("the_first_hand")
+    assert by_name.name == hand.name and by_name.nq == hand.nq and by_name.nu == hand.nu
+    assert np.array_equal(by_name.finger("index").X_PB, hand.finger("index").X_PB)
+    assert imp.load_vsa_experiment("awas").sample_time_s == imp.load_vsa_experiment(
+        model_path("vsa", "awas.yaml")).sample_time_s
+    assert soft.load_fyd2_model("fyd2").stretch_max_rad == soft.default_fyd2_model().stretch_max_rad
+    with pytest.raises(ValueError, match="no_such_hand"):
+        kin.load_hand_model("no_such_hand")
+    # $BIOAWARE_MODEL_PATH comes first: a copy there, renamed, is found by its own name.
+    (tmp_path / "models" / "hands").mkdir(parents=True)
+    (tmp_path / "models" / "hands" / "my_hand.yaml").write_text(open(HAND).read())
+    monkeypatch.setenv("BIOAWARE_MODEL_PATH", str(tmp_path / "models"))
+    assert kin.load_hand_model("my_hand").nq == hand.nq

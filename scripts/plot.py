@@ -1,15 +1,25 @@
 #!/usr/bin/python3
 """Renders bioaware's report plots: reads a JSON list of line plots, writes one PNG each.
 
-Run by `bioaware reproduce` with Debian's /usr/bin/python3 and python3-matplotlib.
+Run by `bioaware reproduce` with Debian's /usr/bin/python3 and python3-matplotlib; installed as
+share/bioaware/scripts/plot.py. Exits with MISSING_PACKAGE, naming the package, when a Python
+package it needs cannot be imported (report.cpp turns that into its message).
 """
 import json
 import sys
 
-import matplotlib
+MISSING_PACKAGE = 3
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:
+    missing = getattr(e, "name", None) or "matplotlib"
+    print(f"plot.py: the Python package '{missing}' cannot be imported by {sys.executable} ({e})",
+          file=sys.stderr)
+    sys.exit(MISSING_PACKAGE)
 
 
 def nan_for_none(values):

@@ -1,6 +1,8 @@
 // Runs reproduction sections and writes results.json, index.html and the PNG plots.
 #include "bioaware/reproduce/report.hpp"
 
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -58,7 +60,8 @@ Json plotToJson(const Plot& p) {
   return j;
 }
 
-/// Renders every plot with Debian's matplotlib; a missing interpreter is reported, not fatal.
+/// Renders every plot with Debian's matplotlib (share/bioaware/scripts/plot.py). Without it the
+/// report keeps its results and tables and says why it has no images: not fatal.
 bool renderPlots(const std::vector<Plot>& plots, const fs::path& dir, std::ostream& progress) {
   if (plots.empty()) return true;
   Json spec = Json::array();
@@ -68,9 +71,21 @@ bool renderPlots(const std::vector<Plot>& plots, const fs::path& dir, std::ostre
   const std::string script = findShareFile("scripts/plot.py", "reproduce: plot script").string();
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + spec_file.string() + "' '" +
                           dir.string() + "' 1>&2";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) progress << "reproduce: plotting failed (" << cmd << "), report has no images\n";
-  return rc == 0;
+  const int status = std::system(cmd.c_str());
+  if (status == 0) return true;
+  constexpr int kMissingPackage = 3;  // plot.py's MISSING_PACKAGE
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == kMissingPackage) {
+    progress << "reproduce: error: the plots need the Python package matplotlib, which "
+                "/usr/bin/python3 cannot import (Debian package python3-matplotlib, installed by "
+                "scripts/install-deps); the report in " << dir.string() << " has no images\n";
+  } else if (code == 127) {
+    progress << "reproduce: error: the plots need /usr/bin/python3 (Debian package python3), "
+                "not found; the report in " << dir.string() << " has no images\n";
+  } else {
+    progress << "reproduce: plotting failed (" << cmd << "), report has no images\n";
+  }
+  return false;
 }
 
 void writeHtml(const Json& results, const std::vector<std::pair<std::string, Plot>>& plots,

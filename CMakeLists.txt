@@ -59,7 +59,8 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
 bioaware_add_module(kinematics DEPS bioaware_core)
 bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r
   FIND NLopt Qhull)
-bioaware_add_module(psychophysics DEPS bioaware_core)
+bioaware_add_module(psychophysics DEPS bioaware_core PRIVATE_DEPS NLopt::nlopt Boost::boost
+  FIND NLopt "Boost 1.74")
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core Threads::Threads FIND Threads TEST_DEPS Boost::boost)
 bioaware_add_module(impedance DEPS bioaware_core)

@@ -10,7 +10,7 @@
 
 namespace bioaware::psychophysics {
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoThreshold = std::numeric_limits<double>::quiet_NaN();
 }
 
 Staircase::Staircase(StaircaseConfig config) : c_(std::move(config)), x_(c_.start) {
@@ -50,7 +50,7 @@ bool Staircase::finished() const {
 }
 
 double Staircase::threshold() const {
-  if (reversals_.empty()) return kNaN;
+  if (reversals_.empty()) return kNoThreshold;
   const std::size_t n = std::min<std::size_t>(reversals_.size(), static_cast<std::size_t>(std::max(1, c_.estimate_reversals)));
   double sum = 0.0;
   for (std::size_t i = reversals_.size() - n; i < reversals_.size(); ++i) sum += c_.log_steps ? std::log(reversals_[i]) : reversals_[i];

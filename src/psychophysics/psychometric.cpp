@@ -28,7 +28,7 @@ Sigmoid linearCore(Sigmoid s) {
   return s;
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -87,7 +87,7 @@ double guessOf(const PsychometricModel& model, const PsychometricParams& p) {
     case ExperimentType::equal_asymptote:
       return p.lapse;
   }
-  return kNaN;
+  return kUndefined;
 }
 
 double coreCdf(Sigmoid s, double z) {
@@ -103,7 +103,7 @@ double coreCdf(Sigmoid s, double z) {
     case Sigmoid::tdist:
       return 0.5 + std::atan(z) / M_PI;
     default:
-      return kNaN;
+      return kUndefined;
   }
 }
 
@@ -122,7 +122,7 @@ double coreDensity(Sigmoid s, double z) {
     case Sigmoid::tdist:
       return 1.0 / (M_PI * (1.0 + z * z));
     default:
-      return kNaN;
+      return kUndefined;
   }
 }
 
@@ -139,7 +139,7 @@ double coreQuantile(Sigmoid s, double p) {
     case Sigmoid::tdist:
       return std::tan(M_PI * (p - 0.5));
     default:
-      return kNaN;
+      return kUndefined;
   }
 }
 
@@ -169,7 +169,7 @@ double psychometric(const PsychometricModel& model, const PsychometricParams& p,
 double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc) {
   const double gamma = guessOf(model, p);
   const double F = (pc - gamma) / (1.0 - p.lapse - gamma);
-  if (!(F > 0.0 && F < 1.0)) return kNaN;
+  if (!(F > 0.0 && F < 1.0)) return kUndefined;
   const SigmoidCore c = sigmoidCore(model);
   const double s = p.threshold + (coreQuantile(c.sigmoid, F) - c.z0) * p.width / c.C;
   return c.log_stimulus ? std::exp(s) : s;

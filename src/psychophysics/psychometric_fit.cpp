@@ -21,7 +21,7 @@
 namespace bioaware::psychophysics {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNotEstimated = std::numeric_limits<double>::quiet_NaN();
 /// Psi is kept inside [eps, 1 - eps] in the logarithms: a fit with no lapse predicts exactly
 /// 0 or 1 far from threshold, where one contrary answer would otherwise give -inf.
 constexpr double kEps = 1e-12;
@@ -233,7 +233,7 @@ ParameterInterval profileInterval(Problem& pr, const std::array<double, 4>& best
 
 double quantile(std::vector<double> v, double p) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return kNaN;
+  if (v.empty()) return kNotEstimated;
   std::sort(v.begin(), v.end());
   const double h = (static_cast<double>(v.size()) - 1.0) * p;  // type 7 (R's default)
   const std::size_t i = static_cast<std::size_t>(std::floor(h));
@@ -243,7 +243,7 @@ double quantile(std::vector<double> v, double p) {
 
 ParameterInterval percentile(const std::vector<double>& v, double level, std::size_t needed) {
   const auto finite = static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
-  if (finite < needed) return {kNaN, kNaN};
+  if (finite < needed) return {kNotEstimated, kNotEstimated};
   return {quantile(v, 0.5 * (1.0 - level)), quantile(v, 0.5 * (1.0 + level))};
 }
 
@@ -381,9 +381,9 @@ PsychometricFit fitPsychometric(const PsychometricModel& model, const std::vecto
   const int B = std::max(0, options.bootstrap_samples);
   fit.bootstrap_samples = B;
   if (B == 0) {
-    fit.bootstrap_ci = {{kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}};
-    fit.guess_ci = fit.jnd_ci = {kNaN, kNaN};
-    fit.gof_p = kNaN;
+    fit.bootstrap_ci = {{kNotEstimated, kNotEstimated}, {kNotEstimated, kNotEstimated}, {kNotEstimated, kNotEstimated}};
+    fit.guess_ci = fit.jnd_ci = {kNotEstimated, kNotEstimated};
+    fit.gof_p = kNotEstimated;
     report();
     return fit;
   }

@@ -8,14 +8,12 @@
 #include <cmath>
 #include <functional>
 
+#include "sigmoids.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware::psychophysics;
 
 namespace {
-
-constexpr Sigmoid kAll[] = {Sigmoid::norm, Sigmoid::logistic, Sigmoid::gumbel, Sigmoid::rgumbel,
-                            Sigmoid::tdist, Sigmoid::weibull, Sigmoid::logn};
 
 double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
@@ -76,7 +74,7 @@ TEST(Psychometric, WeibullIsTheClassicalWeibullInItsScaleAndShape) {
 
 TEST(Psychometric, ThresholdAndWidthDefinitionsHoldForEverySigmoid) {
   // Found by bisection on F itself: F(m) = pc, and F^-1(1 - alpha) - F^-1(alpha) = w.
-  for (Sigmoid s : kAll) {
+  for (Sigmoid s : kAllSigmoids) {
     for (double pc : {0.5, 0.8}) {
       PsychometricModel model;
       model.sigmoid = s;
@@ -92,7 +90,7 @@ TEST(Psychometric, ThresholdAndWidthDefinitionsHoldForEverySigmoid) {
 }
 
 TEST(Psychometric, PsiAndItsInverse) {
-  for (Sigmoid s : kAll) {
+  for (Sigmoid s : kAllSigmoids) {
     PsychometricModel model;
     model.sigmoid = s;
     PsychometricParams p{0.4, 0.9, 0.03, 0.0};
@@ -117,7 +115,7 @@ TEST(Psychometric, PsiAndItsInverse) {
 
 TEST(Psychometric, NamesParseAndBadNamesAreRefused) {
   using bioaware::test::expectInputError;
-  for (Sigmoid s : kAll) EXPECT_EQ(parseSigmoid(sigmoidName(s), "--sigmoid"), s);
+  for (Sigmoid s : kAllSigmoids) EXPECT_EQ(parseSigmoid(sigmoidName(s), "--sigmoid"), s);
   PsychometricModel m;
   for (const char* e : {"2afc", "nafc:3", "yesno", "equal-asymptote"}) {
     parseExperiment(e, "--experiment", m);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "bioaware/core/csv.hpp"
+#include "sigmoids.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware::psychophysics;
@@ -45,8 +46,6 @@ std::vector<StimulusLevel> simulate(const PsychometricModel& m, const Psychometr
   return out;
 }
 
-constexpr Sigmoid kAll[] = {Sigmoid::norm, Sigmoid::logistic, Sigmoid::gumbel, Sigmoid::rgumbel,
-                            Sigmoid::tdist, Sigmoid::weibull, Sigmoid::logn};
 constexpr const char* kExperiments[] = {"2afc", "nafc:4", "yesno", "equal-asymptote"};
 
 }  // namespace
@@ -72,7 +71,7 @@ TEST(PsychometricFit, DevianceIsTheSaturatedLikelihoodRatio) {
 TEST(PsychometricFit, RecoversKnownParametersFromLargeSamples) {
   // Expected counts at 20000 trials a level: the ML estimate is the truth to ~1e-3.
   std::mt19937_64 rng(1);
-  for (Sigmoid s : kAll) {
+  for (Sigmoid s : kAllSigmoids) {
     for (const char* e : kExperiments) {
       const auto m = makeModel(s, e);
       const auto p = truth(m);

@@ -52,7 +52,8 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_re
 
 # A unity build (each target's sources compiled 16 to a translation unit): the headers (Eigen,
 # nlohmann_json, yaml-cpp, GoogleTest) are parsed and their templates instantiated once per
-# batch rather than once per file, which roughly halves this tree's build (docs/install.md).
+# batch rather than once per file, which cut a third of this tree's CPU in the measured sample
+# (docs/reliability.md, "Build time").
 $(SAN_BUILD)/build.ninja:
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=$(SAN_CXX) \
 	  -DBIOAWARE_SANITIZE=ON -DBIOAWARE_FUZZ=ON -DBIOAWARE_BENCH=OFF \

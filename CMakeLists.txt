@@ -57,13 +57,15 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
   PRIVATE_DEPS ${CMAKE_DL_LIBS} FIND "Eigen3 3.4 NO_MODULE" yaml-cpp "nlohmann_json 3"
   PC_REQUIRES eigen3 yaml-cpp nlohmann_json)
 bioaware_add_module(kinematics DEPS bioaware_core
-  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2")   # URDF, MJCF
+  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2"   # URDF, MJCF
+  TEST_DEPS urdfdom::urdfdom_model mujoco::mujoco)   # the tests check against the parsers' own
 bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r
   FIND NLopt Qhull)
 # Layer 3: MuJoCo scenes of the models, rendered offscreen through EGL (no display).
 bioaware_add_module(physics DEPS bioaware_grasp
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc
-  FIND "mujoco 2.2" "OpenGL COMPONENTS EGL" "OpenCV 4 COMPONENTS core imgproc imgcodecs")
+  FIND "mujoco 2.2" "OpenGL COMPONENTS EGL" "OpenCV 4 COMPONENTS core imgproc imgcodecs"
+  TEST_DEPS mujoco::mujoco opencv_imgcodecs)
 bioaware_add_module(psychophysics DEPS bioaware_core PRIVATE_DEPS NLopt::nlopt Boost::boost
   FIND NLopt "Boost 1.74")
 bioaware_add_module(ftsense DEPS bioaware_core)
@@ -72,7 +74,8 @@ bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_videoio
   PRIVATE_DEPS opencv_imgcodecs
   FIND "OpenCV 4 COMPONENTS core imgproc imgcodecs videoio" PC_REQUIRES opencv4)
-bioaware_add_module(io DEPS bioaware_core PRIVATE_DEPS PkgConfig::MATIO PKG_CONFIG "MATIO matio")
+bioaware_add_module(io DEPS bioaware_core PRIVATE_DEPS PkgConfig::MATIO PKG_CONFIG "MATIO matio"
+  TEST_DEPS PkgConfig::MATIO)   # the tests read the files back through libmatio
 bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_devices bioaware_io
   Threads::Threads FIND Threads)
 if(BIOAWARE_SERVER)

@@ -23,10 +23,11 @@ Json contactResultToJson(const ftsense::ContactResult& r) {
 namespace {
 
 Json runContact(const Json& request) {
+  json::onlyKeys(request, "", {"surface", "min_force_N", "wrenches"});
   const ftsense::Surface surface = ftsense::surfaceFromJson(json::member(request, "surface", ""), "surface");
   ftsense::ContactOptions options;
-  if (request.contains("min_force_N")) {
-    options.min_force_N = json::number(request["min_force_N"], "min_force_N");
+  if (const Json* m = json::optional(request, "min_force_N")) {
+    options.min_force_N = json::number(*m, "min_force_N");
     if (options.min_force_N < 0.0) throw InputError("min_force_N", "must be >= 0, got " + showValue(options.min_force_N));
   }
   const Json& wrenches = json::member(request, "wrenches", "");

@@ -10,8 +10,12 @@
 
 namespace bioaware::cli {
 
-/// Prints `result`: the JSON object when `json`, else a readable rendering of it.
+/// Prints `result`: the JSON object on one line when `json`, else summarize(result).
 void emit(const Json& result, bool json);
+/// A short human-readable rendering: "key: value" per scalar, vectors of up to 8 numbers
+/// inline (longer ones by their count and range), matrices up to 3 x 3 inline (larger by
+/// their size), lists of objects an entry a line; at most 60 lines.
+std::string summarize(const Json& result);
 
 void addReproduce(CLI::App& app);      // cmd_reproduce.cpp
 void addKinematics(CLI::App& app);     // cmd_kinematics.cpp

@@ -11,20 +11,6 @@
 namespace bioaware::cli {
 namespace {
 
-void onlyKeys(const yaml::Field& f, const std::set<std::string>& allowed) {
-  if (f.node.IsNull()) return;  // an empty file
-  if (!f.node.IsMap()) throw InputError(f.path, "must be a mapping of keys to values");
-  for (auto it = f.node.begin(); it != f.node.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    if (!allowed.count(key)) {
-      std::string known;
-      for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(f.path + (f.path.size() >= 2 && f.path.substr(f.path.size() - 2) == ": " ? "" : ".") + key,
-                       "unknown key " + showValue(key) + " (known: " + known + ")");
-    }
-  }
-}
-
 std::string oneOf(const yaml::Field& f, const std::set<std::string>& values) {
   const std::string v = f.asString();
   if (!values.count(v)) {
@@ -39,7 +25,7 @@ std::string oneOf(const yaml::Field& f, const std::set<std::string>& values) {
 
 void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   const yaml::Field root = yaml::loadFile(path);
-  onlyKeys(root, {"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
+  root.onlyKeys({"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
                   "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "vsa"});
   if (root.node.IsNull()) return;
   if (root.has("device")) cfg.device = oneOf(root["device"], {"fyd2-sim", "fyd-sim", "fyd2-board"});
@@ -60,7 +46,7 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   if (root.has("serial")) {
     const yaml::Field s = root["serial"];
     if (!board) throw InputError(s.path, "only with device fyd2-board, got device " + showValue(cfg.device));
-    onlyKeys(s, {"port", "baud", "reply_timeout_ms", "attempts", "motor_zero_counts"});
+    s.onlyKeys({"port", "baud", "reply_timeout_ms", "attempts", "motor_zero_counts"});
     if (s.has("port")) cfg.serial.device = s["port"].asString();
     if (s.has("baud")) {
       const int b = s["baud"].asInt();
@@ -93,7 +79,7 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   if (root.has("netft")) {
     const yaml::Field n = root["netft"];
     if (cfg.ft_sensor != "netft") throw InputError(n.path, "only with ft_sensor: netft");
-    onlyKeys(n, {"host", "counts_per_force", "counts_per_torque", "timeout_ms", "min_force_N", "bias",
+    n.onlyKeys({"host", "counts_per_force", "counts_per_torque", "timeout_ms", "min_force_N", "bias",
                  "sphere_radius_mm", "sphere_centre_mm"});
     if (n.has("host")) devices::parseHostPort(n["host"].asString(), n["host"].path, cfg.netft.netft);
     if (n.has("counts_per_force")) cfg.netft.netft.counts_per_force = n["counts_per_force"].asPositive();

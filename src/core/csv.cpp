@@ -7,21 +7,28 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/keys.hpp"
 
 namespace bioaware {
 namespace {
 
-std::vector<std::string> splitLine(const std::string& line) {
+std::vector<std::string> splitLine(const std::string& line, char delimiter) {
   std::vector<std::string> cells;
   std::string cell;
   bool quoted = false;
-  for (char c : line) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
     if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        cell.push_back('"');  // "" inside quotes: a literal quote (RFC 4180)
+        ++i;
+      } else {
+        quoted = !quoted;
+      }
+    } else if (c == delimiter && !quoted) {
       cells.push_back(cell);
       cell.clear();
-    } else if (c != '\r') {
+    } else {
       cell.push_back(c);
     }
   }
@@ -32,6 +39,71 @@ std::vector<std::string> splitLine(const std::string& line) {
     s = b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
   }
   return cells;
+}
+
+/// Counts of `c` outside double quotes.
+std::size_t countUnquoted(const std::string& line, char c) {
+  std::size_t n = 0;
+  bool quoted = false;
+  for (char x : line) {
+    if (x == '"') quoted = !quoted;
+    else if (x == c && !quoted) ++n;
+  }
+  return n;
+}
+
+/// The text as lines: a UTF-8 byte-order mark dropped (Excel's "CSV UTF-8" writes one),
+/// CRLF (Windows) and lone CR (old Mac) line ends made LF.
+std::string normalizedText(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t i = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  for (; i < text.size(); ++i) {
+    if (text[i] == '\r') {
+      out.push_back('\n');
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    } else {
+      out.push_back(text[i]);
+    }
+  }
+  return out;
+}
+
+bool isBlankOrComment(const std::string& line) {
+  const auto first = line.find_first_not_of(" \t");
+  return first == std::string::npos || line[first] == '#';
+}
+
+/// The cell delimiter, from the header and the data lines: ',' unless the header has no comma
+/// and exactly one of ';' and tab, which every data line then also holds as often as the
+/// header does (the file a German or French spreadsheet saves as "CSV", or a TSV). A ';'
+/// beside commas (decimal commas, or a mix) is refused: which one splits would be a guess.
+char detectDelimiter(const std::vector<std::pair<std::size_t, std::string>>& lines, const std::string& source) {
+  if (lines.empty()) return ',';
+  const std::string& header = lines.front().second;
+  const std::size_t commas = countUnquoted(header, ','), semis = countUnquoted(header, ';'),
+                    tabs = countUnquoted(header, '\t');
+  // Tabs beside commas are white space around cells (trimmed), not a delimiter.
+  if (semis == 0 && (tabs == 0 || commas > 0)) return ',';
+  const std::string where = source + ":" + std::to_string(lines.front().first);
+  if (semis > 0 && tabs > 0 && commas == 0) throw InputError(where, "delimiters ';' and tab both found; use ','");
+  const char other = semis > 0 ? ';' : '\t';
+  const std::string name = other == ';' ? "';'" : "tab";
+  const std::string refusal = "delimiter " + name + " found; use ','";
+  if (commas > 0) throw InputError(where, refusal + " (the header mixes ';' and ',')");
+  const std::size_t per_line = other == ';' ? semis : tabs;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::string& l = lines[k].second;
+    const std::string at = source + ":" + std::to_string(lines[k].first);
+    if (countUnquoted(l, ',') > 0) {
+      throw InputError(at, refusal + " (this line also has ',': decimal commas?) " + showValue(l));
+    }
+    if (countUnquoted(l, other) != per_line) {
+      throw InputError(at, refusal + " (this line has " + std::to_string(countUnquoted(l, other)) + ", the header " +
+                                  std::to_string(per_line) + ") " + showValue(l));
+    }
+  }
+  return other;
 }
 
 }  // namespace
@@ -67,29 +139,25 @@ bool CsvTable::isEmpty(std::size_t row, std::size_t col) const {
 CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
   CsvTable t;
   t.source_ = source;
-  std::istringstream in(text);
+  std::istringstream in(normalizedText(text));
+  std::vector<std::pair<std::size_t, std::string>> lines;  // (1-based line, text) of each row
   std::string line;
-  std::size_t line_no = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (line[line.find_first_not_of(" \t")] == '#') continue;
-    auto cells = splitLine(line);
-    if (!have_header) {
-      t.header_ = std::move(cells);
-      have_header = true;
-      continue;
-    }
+  for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {
+    if (!isBlankOrComment(line)) lines.emplace_back(line_no, std::move(line));
+  }
+  if (lines.empty()) throw InputError(source, "empty file: a header row is required");
+  const char delimiter = detectDelimiter(lines, source);
+  t.header_ = splitLine(lines.front().second, delimiter);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    auto cells = splitLine(lines[k].second, delimiter);
     if (cells.size() != t.header_.size()) {
-      throw InputError(source + ":" + std::to_string(line_no),
+      throw InputError(source + ":" + std::to_string(lines[k].first),
                        "expected " + std::to_string(t.header_.size()) + " cells as in the header, got " +
-                           std::to_string(cells.size()));
+                           std::to_string(cells.size()) + ": " + showValue(lines[k].second));
     }
     t.cells_.push_back(std::move(cells));
-    t.lines_.push_back(line_no);
+    t.lines_.push_back(lines[k].first);
   }
-  if (!have_header) throw InputError(source, "empty file: a header row is required");
   return t;
 }
 
@@ -100,7 +168,14 @@ bool CsvTable::hasColumn(const std::string& name) const {
 
 std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < header_.size(); ++i) if (header_[i] == name) return i;
-  throw InputError(source_, "missing column '" + name + "'");
+  throw InputError(source_, "missing column '" + name + "' (" +
+                                [&] {
+                                  const std::string near = nearMissOf(name, header_);
+                                  if (!near.empty()) return "found " + showValue(near) + ": did you mean " + name + "?";
+                                  std::string h;
+                                  for (const auto& c : header_) h += (h.empty() ? "" : ",") + c;
+                                  return "the header is " + showValue(h);
+                                }() + ")");
 }
 
 double CsvTable::number(std::size_t row, std::size_t col) const {
@@ -111,10 +186,10 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (end == s.c_str() || *end != '\0') {
-    throw InputError(where, "column '" + header_[col] + "': expected a number, got '" + s + "'");
+    throw InputError(where, "column '" + header_[col] + "': expected a number, got " + showValue(s));
   }
   if (!std::isfinite(v)) {
-    throw InputError(where, "column '" + header_[col] + "': must be finite, got '" + s + "'");
+    throw InputError(where, "column '" + header_[col] + "': must be finite, got " + showValue(s));
   }
   return v;
 }

@@ -46,27 +46,17 @@ const std::array<FaultKind, 7>& allFaultKinds() {
 FaultPlan parseFaultPlan(const yaml::Field& root) {
   FaultPlan plan;
   if (!root.node.IsMap()) throw InputError(root.path, "expected a map with 'faults'");
-  for (auto it = root.node.begin(); it != root.node.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    if (key != "seed" && key != "faults") throw InputError(root.path + "." + key, "unknown key (expected seed, faults)");
-  }
+  root.onlyKeys({"seed", "faults"});
   if (root.has("seed")) {
     const double s = root["seed"].asNonNegative();
     if (s != std::floor(s) || s > 9.0e15) throw InputError(root.path + ".seed", "must be an integer >= 0, got " + showValue(s));
     plan.seed = static_cast<std::uint64_t>(s);
   }
   const auto list = root["faults"];
-  static const std::set<std::string> keys = {"kind", "channel", "start_s", "duration_s", "magnitude", "probability"};
   for (std::size_t i = 0; i < list.size(); ++i) {
     const auto f = list[i];
     if (!f.node.IsMap()) throw InputError(f.path, "expected a map");
-    for (auto it = f.node.begin(); it != f.node.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
-      if (!keys.count(key)) {
-        throw InputError(f.path + "." + key,
-                         "unknown key (expected kind, channel, start_s, duration_s, magnitude, probability)");
-      }
-    }
+    f.onlyKeys({"kind", "channel", "start_s", "duration_s", "magnitude", "probability"});
     Fault fault;
     const std::string kind = f["kind"].asString();
     if (!faultKindFromName(kind, fault.kind)) {

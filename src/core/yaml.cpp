@@ -1,15 +1,18 @@
 // Checked YAML field access: every failure names the field path and the value found.
 #include "bioaware/core/yaml.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/keys.hpp"
 
 namespace bioaware::yaml {
 namespace {
 
 std::string scalarText(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
+  if (node.IsScalar()) return showValue(node.Scalar());
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a mapping";
   return "null";
@@ -28,8 +31,27 @@ std::string childPath(const std::string& parent, const std::string& key) {
 Field Field::operator[](const std::string& key) const {
   if (!node.IsMap()) throw InputError(path, "expected a mapping with '" + key + "', got " + scalarText(node));
   YAML::Node child = node[key];
-  if (!child.IsDefined() || child.IsNull()) throw InputError(childPath(path, key), "missing");
+  if (!child.IsDefined() || child.IsNull()) throw InputError(childPath(path, key), missingKeyProblem(key, keys()));
   return {child, childPath(path, key)};
+}
+
+std::vector<std::string> Field::keys() const {
+  std::vector<std::string> out;
+  if (!node.IsMap()) return out;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    out.push_back(it->first.IsScalar() ? it->first.Scalar() : std::string("(a non-scalar key)"));
+  }
+  return out;
+}
+
+void Field::onlyKeys(const std::vector<std::string>& allowed) const {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) throw InputError(path, "expected a mapping of keys to values, got " + scalarText(node));
+  for (const std::string& key : keys()) {
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == key;
+    if (!known) throw InputError(childPath(path, key), unknownKeyProblem(key, allowed));
+  }
 }
 
 Field Field::operator[](std::size_t i) const {
@@ -55,9 +77,14 @@ double Field::asDouble() const {
   double value = 0.0;
   // yaml-cpp accepts ".nan"/".inf"; plain "nan" goes through strtod below. Both are refused.
   if (!YAML::convert<double>::decode(node, value)) {
-    throw InputError(path, "expected a number, got '" + text + "'");
+    errno = 0;
+    char* end = nullptr;
+    std::strtod(text.c_str(), &end);
+    if (errno == ERANGE && end != text.c_str() && *end == '\0')
+      throw InputError(path, "number out of range of a double, got " + showValue(text));
+    throw InputError(path, "expected a number, got " + showValue(text));
   }
-  if (!std::isfinite(value)) throw InputError(path, "must be finite, got '" + text + "'");
+  if (!std::isfinite(value)) throw InputError(path, "must be finite, got " + showValue(text));
   return value;
 }
 
@@ -77,7 +104,7 @@ int Field::asInt() const {
   if (!node.IsScalar()) throw InputError(path, "expected an integer, got " + scalarText(node));
   int value = 0;
   if (!YAML::convert<int>::decode(node, value)) {
-    throw InputError(path, "expected an integer, got '" + node.Scalar() + "'");
+    throw InputError(path, "expected an integer, got " + showValue(node.Scalar()));
   }
   return value;
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
+#include <map>
 
 #include "bioaware/core/error.hpp"
 
@@ -26,6 +27,17 @@ Eigen::Vector3d unit(const Json& spec, const std::string& key, const std::string
 
 Surface surfaceFromJson(const Json& spec, const std::string& path) {
   const std::string type = json::string(json::member(spec, "type", path), path + ".type");
+  // The keys of each type, and the placement every type takes: a key of another type, or a
+  // misspelt one, would otherwise be ignored.
+  static const std::map<std::string, std::vector<std::string>> kKeys = {
+      {"ellipsoid", {"A", "R", "R_m"}},          {"sphere", {"radius_m"}},
+      {"cylinder", {"radius_m", "axis"}},        {"plane", {"normal", "offset_m"}},
+      {"superquadric", {"semi_axes_m", "e1", "e2"}}};
+  if (const auto k = kKeys.find(type); k != kKeys.end()) {
+    std::vector<std::string> allowed = k->second;
+    allowed.insert(allowed.end(), {"type", "center_m", "rotation"});
+    json::onlyKeys(spec, path, allowed);
+  }
   Surface s;
   if (type == "ellipsoid") {
     Ellipsoid e;
@@ -63,9 +75,9 @@ Surface surfaceFromJson(const Json& spec, const std::string& path) {
     throw InputError(path + ".type", "unknown surface type " + showValue(type) +
                                          " (ellipsoid, sphere, cylinder, plane, superquadric)");
   }
-  if (spec.contains("center_m")) s.X_SF.p_SF = json::vector(spec["center_m"], path + ".center_m", 3);
-  if (spec.contains("rotation")) {
-    const Eigen::Matrix3d R = json::matrix(spec["rotation"], path + ".rotation", 3, 3);
+  if (const Json* c = json::optional(spec, "center_m")) s.X_SF.p_SF = json::vector(*c, path + ".center_m", 3);
+  if (const Json* r = json::optional(spec, "rotation")) {
+    const Eigen::Matrix3d R = json::matrix(*r, path + ".rotation", 3, 3);
     const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (err > 1e-6 || R.determinant() < 0.0) {
       throw InputError(path + ".rotation", "must be a rotation matrix (orthonormal, det +1)");

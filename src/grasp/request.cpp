@@ -20,10 +20,16 @@ namespace kin = bioaware::kinematics;
 
 namespace {
 
-const Json* optionalMember(const Json& j, const std::string& key) {
-  auto it = j.find(key);
-  return it == j.end() || it->is_null() ? nullptr : &*it;
-}
+const Json* optionalMember(const Json& j, const std::string& key) { return json::optional(j, key); }
+
+// Every key a request may hold: a misspelt one ("preload" for preload_N) would otherwise be
+// ignored and the grasp computed without it.
+const std::vector<std::string> kAnalyzeKeys = {
+    "hand", "q_joints_rad", "contacts", "object_center_m", "contact_stiffness_N_per_m", "joint_stiffness_Nm_per_rad",
+    "preload_N", "synergy", "control", "input", "friction_coefficient"};
+const std::vector<std::string> kOptimalKeys = {
+    "hand", "q_joints_rad", "contacts", "object_center_m", "contact_stiffness_N_per_m", "joint_stiffness_Nm_per_rad",
+    "friction_coefficient", "min_normal_force_N", "external_wrench", "object_weight_N", "gravity_direction"};
 
 kin::HandModel loadHand(const Json& request) {
   const std::string path = json::string(json::member(request, "hand", ""), "hand");
@@ -43,6 +49,7 @@ std::vector<ContactSpec> contactSpecs(const Json& request) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = "contacts[" + std::to_string(i) + "]";
     const Json& c = list[i];
+    json::onlyKeys(c, at, {"finger", "type", "link", "point_m", "normal"});
     ContactSpec s;
     s.finger = json::string(json::member(c, "finger", at), at + ".finger");
     s.type = c.contains("type") ? parseContactType(json::string(c["type"], at + ".type"), at + ".type")
@@ -80,6 +87,7 @@ Json contactsJson(const HandGrasp& g) {
 
 Json analyzeGrasp(const Json& request) {
   if (!request.is_object()) throw InputError("request", "expected a JSON object");
+  json::onlyKeys(request, "", kAnalyzeKeys);
   const kin::HandModel model = loadHand(request);
   Eigen::VectorXd q;
   const HandGrasp hg = graspFromRequest(model, request, q);
@@ -97,6 +105,7 @@ Json analyzeGrasp(const Json& request) {
   const QuasiStaticSolution qs = solveQuasiStatic(g);
 
   const Json& syn = json::member(request, "synergy", "");
+  json::onlyKeys(syn, "synergy", {"kind", "S", "R", "Ka_Nm_per_rad"});
   const std::string kind = json::string(json::member(syn, "kind", "synergy"), "synergy.kind");
   std::string control = "position";
   if (const Json* ctl = optionalMember(request, "control")) control = json::string(*ctl, "control");
@@ -166,6 +175,7 @@ Json analyzeGrasp(const Json& request) {
 
 Json optimalGrasp(const Json& request) {
   if (!request.is_object()) throw InputError("request", "expected a JSON object");
+  json::onlyKeys(request, "", kOptimalKeys);
   const kin::HandModel model = loadHand(request);
   Eigen::VectorXd q;
   const HandGrasp hg = graspFromRequest(model, request, q);

@@ -9,6 +9,11 @@
 namespace bioaware {
 
 /// A numeric CSV table read whole. Extra columns are kept but need not be used.
+/// Files as spreadsheets save them are read: a UTF-8 byte-order mark is dropped, CRLF and CR
+/// line ends are line ends, cells may be quoted ("a ""b"""). A file whose header has no comma
+/// but ';' or tabs is read with that delimiter when every line has as many as the header;
+/// otherwise (decimal commas, a mix) it is refused with "delimiter ';' found; use ','". Every
+/// message is bounded (core/error.hpp) and quotes at most the offending line.
 class CsvTable {
  public:
   /// Reads `path`; every cell of the columns later asked for must be a finite number.
@@ -27,7 +32,8 @@ class CsvTable {
   const std::vector<std::string>& header() const { return header_; }
   std::size_t rows() const { return cells_.size(); }
   bool hasColumn(const std::string& name) const;
-  /// Index of column `name`; throws InputError "<source>: missing column 'name'".
+  /// Index of column `name`; throws InputError "<source>: missing column 'name' (...)" with
+  /// the near miss the header has ("found 'Subject': did you mean subject?") or the header.
   std::size_t column(const std::string& name) const;
   /// Cell as a finite number; throws InputError "<source>:<line>: column 'x': ..." otherwise.
   double number(std::size_t row, std::size_t col) const;

@@ -8,25 +8,35 @@
 
 namespace bioaware {
 
+/// The longest what() of an InputError, characters: a message is read on a terminal, so a
+/// bad file never prints itself back (a 200 KB CSV read as YAML, a binary file as CSV).
+inline constexpr std::size_t kMaxErrorMessage = 300;
+
+/// `text` on one line and at most `max` characters: cut at the first line break, the middle
+/// elided with "…" when longer (the end of a path or a value is often what tells).
+std::string boundedText(const std::string& text, std::size_t max);
+
 /// Bad input at a boundary. `field()` is a path such as
-/// "models/hands/x.yaml: fingers[1].dh[2].a_m"; what() is "<field>: <problem>".
-/// The CLI maps it to exit status 2.
+/// "models/hands/x.yaml: fingers[1].dh[2].a_m"; what() is "<field>: <problem>", bounded to
+/// kMaxErrorMessage characters on one line. The CLI maps it to exit status 2.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string field, const std::string& problem)
-      : std::runtime_error(field + ": " + problem), field_(std::move(field)) {}
+      : std::runtime_error(compose(field, problem)), field_(std::move(field)) {}
   const std::string& field() const noexcept { return field_; }
 
  private:
+  static std::string compose(const std::string& field, const std::string& problem);
   std::string field_;
 };
 
-/// Text of a value as it should appear in an error message ("nan", "-0.5", "'abc'").
+/// Text of a value as it should appear in an error message ("nan", "-0.5", "'abc'"); a
+/// string is quoted on one line, elided in the middle beyond 96 characters.
 template <class T>
 std::string showValue(const T& value) {
   std::ostringstream out;
   if constexpr (std::is_convertible_v<T, std::string>) {
-    out << '\'' << std::string(value) << '\'';
+    out << '\'' << boundedText(std::string(value), 96) << '\'';
   } else {
     out.precision(17);
     out << value;

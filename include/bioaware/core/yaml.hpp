@@ -14,11 +14,18 @@ struct Field {
   YAML::Node node;
   std::string path;
 
-  /// Required child `key`; throws InputError "<path>.<key>: missing" when absent.
+  /// Required child `key`; throws InputError "<path>.<key>: missing" when absent, naming a
+  /// present key that looks like its misspelling ("missing (found 'preload': did you mean preload_N?)").
   Field operator[](const std::string& key) const;
   /// Element `i` of a sequence.
   Field operator[](std::size_t i) const;
   bool has(const std::string& key) const;
+  /// The keys of a mapping, in file order (empty for anything else).
+  std::vector<std::string> keys() const;
+  /// Refuses every key of this mapping not in `allowed`: InputError "<path>.<key>: unknown
+  /// key 'x' (did you mean y?)" with the closest allowed key (core/keys.hpp). A null node (an
+  /// empty file) passes; anything but a mapping is refused.
+  void onlyKeys(const std::vector<std::string>& allowed) const;
   /// Number of elements; throws unless the node is a sequence.
   std::size_t size() const;
 

@@ -10,8 +10,10 @@
 #include <thread>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/devices/netft.hpp"
 #include "bioaware/ftsense/contact.hpp"
+#include "bioaware/ftsense/contact_request.hpp"
 #include "bioaware/ftsense/contact_experiment.hpp"
 #include "bioaware/ftsense/surface_json.hpp"
 #include "cmd_ftsense.hpp"
@@ -82,6 +84,13 @@ void addFtsenseStream(CLI::App& ft) {
   cmd->add_flag("--json", o->json, "Print one JSON object at the end instead of a line per sample");
   cmd->callback([o] {
     if (o->samples < 1) throw InputError("--samples", "must be >= 1, got " + showValue(o->samples));
+    // With --json every sample's result is kept for the one object printed at the end (about
+    // 400 bytes each): refused up front beyond what memory holds, not met as bad_alloc.
+    constexpr int kMaxJsonSamples = 1000000;
+    if (o->json && o->samples > kMaxJsonSamples)
+      throw InputError("--samples", std::to_string(o->samples) + " samples kept for --json would need about " +
+                                        std::to_string(o->samples / 2500) + " MB; at most " + std::to_string(kMaxJsonSamples) +
+                                        " with --json (without it every sample is a line, nothing kept)");
     if (o->duration_s < 0.0) throw InputError("--duration", "must be >= 0, got " + showValue(o->duration_s));
     if (!(o->rate_Hz > 0.0)) throw InputError("--rate", "must be > 0, got " + showValue(o->rate_Hz));
     if (!(o->min_force_N >= 0.0)) throw InputError("--min-force", "must be >= 0, got " + showValue(o->min_force_N));
@@ -119,8 +128,13 @@ void addFtsenseStream(CLI::App& ft) {
     Json results = Json::array();
     int contacts = 0, read = 0;
     std::string ended = "samples";
+    const StopListener polling;  // SIGINT/SIGTERM: the stream ends after the current sample
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < o->samples; ++k) {
+      if (stopRequested()) {
+        ended = "signal";
+        break;
+      }
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (o->duration_s > 0.0 && t >= o->duration_s) {
         ended = "duration";
@@ -153,7 +167,7 @@ void addFtsenseStream(CLI::App& ft) {
       const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
       contacts += r.contact() ? 1 : 0;
       if (o->json) {
-        Json j = contactResultToJson(r);
+        Json j = ftsense::contactResultToJson(r);
         j["t_s"] = t;
         j["ft_sequence"] = seq;
         j["status"] = status;
@@ -171,12 +185,17 @@ void addFtsenseStream(CLI::App& ft) {
         std::cout << std::endl;
       }
     }
-    if (!o->json) return;
+    if (client && ended != "timeout" && ended != "socket error") client->stopStreaming();
+    if (!o->json) {
+      if (ended == "signal") std::cerr << "ftsense stream: stopped by signal " << stopSignal() << " after " << read << " samples\n";
+      return;
+    }
     Json out{{"source", simulated ? std::string("simulated Nano17") : "netft " + o->netft},
              {"surface", ftsense::surfaceToJson(surface)},
              {"samples", read},
              {"contacts", contacts},
              {"ended_by", ended},
+             {"signal", ended == "signal" ? stopSignal() : 0},
              {"results", results}};
     if (client) {
       const auto& st = client->stats();

@@ -8,6 +8,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/server/device_loop.hpp"
 #include "bioaware/server/fyd_device.hpp"
@@ -33,6 +34,15 @@ std::string defaultWebRoot() {
     if (std::filesystem::is_regular_file(web / "index.html", ec)) return web.string();
   }
   return (std::filesystem::path(findShareFile("web/index.html", "--web-root")).parent_path()).string();
+}
+
+/// A --web-root that is no built front end is refused at start, not met as a 404 page.
+std::string checkedWebRoot(const std::string& root) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(root, ec)) throw InputError("--web-root", "no such directory " + showValue(root));
+  if (!std::filesystem::is_regular_file(std::filesystem::path(root) / "index.html", ec))
+    throw InputError("--web-root", showValue(root) + " holds no index.html: give the built front end (build/web, from scripts/build-web)");
+  return root;
 }
 
 std::string stamp() {
@@ -80,6 +90,7 @@ void addServe(CLI::App& app) {
   cmd->add_option("--duration-s", o->duration, "Stop after this many seconds (0: until Ctrl-C)");
   cmd->add_flag("--json", o->json, "Print the closing summary as one JSON object");
   cmd->callback([o] {
+    const StopListener polling;  // SIGINT/SIGTERM: the loop halts, the server closes, the recording is finished
     ServeConfig c;
     c.fyd2_model = "fyd2";
     c.fyd_model = "fyd";
@@ -91,7 +102,8 @@ void addServe(CLI::App& app) {
     lo.seed = c.seed;
     const int max_clients = c.max_clients >= 0 ? c.max_clients : o->max_clients;
     if (max_clients < 1 || max_clients > 256) throw InputError("--max-clients", "must be in 1..256, got " + showValue(max_clients));
-    if (!(o->duration >= 0.0)) throw InputError("--duration-s", "must be >= 0, got " + showValue(o->duration));
+    if (!(o->duration >= 0.0 && o->duration <= 1e8))
+      throw InputError("--duration-s", "must be in 0..1e8 s (0: until Ctrl-C), got " + showValue(o->duration));
     server::ServerOptions so;
     server::parseBind(o->bind, so.address, so.port);
     if (!server::isLoopbackAddress(so.address) && o->token.empty())
@@ -100,7 +112,7 @@ void addServe(CLI::App& app) {
     so.token = o->token;
     so.max_clients = std::size_t(max_clients);
     so.psy_dir = o->record;
-    so.web_root = o->web_root.empty() ? defaultWebRoot() : o->web_root;
+    so.web_root = o->web_root.empty() ? defaultWebRoot() : checkedWebRoot(o->web_root);
 
     const auto fyd2 = softness::loadFyd2Model(modelFile(c.fyd2_model, "fyd2_model"));
     const auto fyd = softness::loadFydModel(modelFile(c.fyd_model, "fyd_model"));
@@ -150,7 +162,8 @@ void addServe(CLI::App& app) {
     std::thread timer;
     if (o->duration > 0.0)
       timer = std::thread([&srv, d = o->duration] {
-        std::this_thread::sleep_for(std::chrono::duration<double>(d));
+        // Wakes within 5 ms of a signal, so the join below never waits out --duration-s.
+        sleepUnlessStopped(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(d)));
         srv.stop();
       });
     const int sig = srv.run();

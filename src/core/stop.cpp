@@ -11,12 +11,15 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
+std::atomic<int> g_listeners{0};
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
               "the signal handler needs lock-free atomics");
 
 extern "C" void onStopSignal(int sig) {
-  if (g_stop.load(std::memory_order_relaxed) && g_signal.load(std::memory_order_relaxed) == sig) {
-    // The second signal of a kind: the user insists; end as the default action would.
+  const bool insists = g_stop.load(std::memory_order_relaxed) && g_signal.load(std::memory_order_relaxed) == sig;
+  if (insists || g_listeners.load(std::memory_order_acquire) == 0) {
+    // The second signal of a kind (the user insists), or nobody polls the flag: end as the
+    // default action would.
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     return;
@@ -35,6 +38,9 @@ void installStopSignalHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+StopListener::StopListener() noexcept { g_listeners.fetch_add(1, std::memory_order_acq_rel); }
+StopListener::~StopListener() { g_listeners.fetch_sub(1, std::memory_order_acq_rel); }
 
 bool stopRequested() noexcept { return g_stop.load(std::memory_order_acquire); }
 

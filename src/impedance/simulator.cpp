@@ -1,11 +1,14 @@
 // RK4 integration of (3.10) with sampled, quantized and noisy sensors.
 #include "bioaware/impedance/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 
 namespace bioaware::impedance {
 
@@ -19,7 +22,34 @@ double TorqueSignal::at(double t) const {
   return v;
 }
 
-SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c) {
+namespace {
+std::string bytesText(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (bytes >= 1024.0 && u < 6) bytes /= 1024.0, ++u;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3g %s", bytes, units[u]);
+  return buf;
+}
+}  // namespace
+
+void checkSimulationSize(const SimulationConfig& c, const std::string& field) {
+  if (!(c.sample_time_s > 0.0)) return;  // refused by simulate() with its own field
+  const double per_sample = sizeof(ImpedanceSample) + sizeof(double);
+  const double samples = std::floor(c.duration_s / c.sample_time_s + 1e-9) + 1.0;
+  const double bytes = samples * per_sample;
+  if (!(bytes <= kMaxSimulationBytes)) {
+    const double max_s = (std::floor(kMaxSimulationBytes / per_sample) - 1.0) * c.sample_time_s;
+    char n[32], d[32];
+    std::snprintf(n, sizeof n, "%.4g", samples);
+    std::snprintf(d, sizeof d, "%.6g", max_s);
+    throw InputError(field, showValue(c.duration_s) + " s at a sample time of " + showValue(c.sample_time_s) + " s is " + n +
+                                " samples, " + bytesText(bytes) + " of memory; at most " + bytesText(kMaxSimulationBytes) +
+                                " is simulated at once (" + d + " s)");
+  }
+}
+
+SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c, const std::function<void(double)>& progress) {
   if (!(c.internal_step_s > 0.0 && c.internal_step_s <= 1e-4 + 1e-15)) {
     throw InputError("internal_step_s", "must be in (0, 1e-4] s, got " + showValue(c.internal_step_s));
   }
@@ -29,6 +59,7 @@ SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c) {
     throw InputError("sample_time_s", "must be a multiple of internal_step_s, got " + showValue(c.sample_time_s));
   }
   if (!(c.duration_s > c.sample_time_s)) throw InputError("duration_s", "must exceed the sample time, got " + showValue(c.duration_s));
+  checkSimulationSize(c, "duration_s");
   if (c.encoder_bits < 4 || c.encoder_bits > 32) throw InputError("encoder_bits", "must be in [4, 32], got " + showValue(c.encoder_bits));
   if (!(c.torque_noise_fraction >= 0.0)) throw InputError("torque_noise_fraction", "must be >= 0, got " + showValue(c.torque_noise_fraction));
 
@@ -50,7 +81,13 @@ SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c) {
   const auto f = [&](double t, const VsaState& s) {
     return vsaDynamics(m, s, c.tau1.at(t), c.tau2.at(t), c.tau_ext.at(t));
   };
+  const long report_every = std::max(1L, samples / 100);
   for (long k = 0; k < samples; ++k) {
+    if (stopRequested()) {
+      run.stopped = true;
+      break;
+    }
+    if (progress && k % report_every == 0) progress(double(k) / double(samples));
     const double t = k * c.sample_time_s;
     if (!x.allFinite()) throw InputError(m.name, "simulation diverged at t = " + showValue(t) + " s");
     ImpedanceSample s;

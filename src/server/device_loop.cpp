@@ -2,6 +2,8 @@
 // behind its safety), and one Sample per tick into the rings.
 #include "bioaware/server/device_loop.hpp"
 
+#include "bioaware/core/stop.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -105,9 +107,7 @@ void DeviceLoop::apply(const Command& c) {
       device_->restart();
       break;
     case Command::Type::stop:
-      if (state_ == LoopState::running) state_ = LoopState::idle;
-      presses_left_ = 0;
-      if (finger_phase_ == FingerPhase::press || finger_phase_ == FingerPhase::hold) finger_phase_ = FingerPhase::release;
+      halt();
       break;
     case Command::Type::reset:
       device_->resetSafety();
@@ -130,6 +130,12 @@ void DeviceLoop::apply(const Command& c) {
       break;
   }
   replies_.push(reply);
+}
+
+void DeviceLoop::halt() {
+  if (state_ == LoopState::running) state_ = LoopState::idle;
+  presses_left_ = 0;
+  if (finger_phase_ == FingerPhase::press || finger_phase_ == FingerPhase::hold) finger_phase_ = FingerPhase::release;
 }
 
 void DeviceLoop::fingerStep(double force, double dt) {
@@ -223,8 +229,14 @@ void DeviceLoop::run() {
   auto next = clock::now(), last = next, window_start = next;
   std::uint64_t window_ticks = 0;
   double window_worst = 0.0, worst = 0.0;
-  bool first = true;
+  bool first = true, halted = false;
   while (!stop_.load(std::memory_order_acquire)) {
+    // SIGINT/SIGTERM (core/stop.hpp): the motors stop at this tick, whatever the server
+    // thread is doing; the loop keeps ticking idle until stopThread() drains it.
+    if (!halted && stopRequested()) {
+      halt();
+      halted = true;
+    }
     next += period;
     std::this_thread::sleep_until(next);
     const auto now = clock::now();

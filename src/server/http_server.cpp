@@ -2,7 +2,6 @@
 #include "bioaware/server/http_server.hpp"
 
 #include <boost/asio/ip/tcp.hpp>
-#include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -17,10 +16,12 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/server/contact_demo.hpp"
 #include "bioaware/server/protocol.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
@@ -46,7 +47,6 @@ struct Server::Impl {
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   net::steady_timer timer{ioc};
-  net::signal_set signals{ioc};
   std::set<std::shared_ptr<WsSession>> clients;
   std::size_t ws_live = 0, connections = 0;
   int signal = 0;
@@ -277,13 +277,18 @@ void Server::Impl::broadcast(const std::string& text) {
 }
 
 void Server::Impl::tick() {
+  if (opt.handle_signals && stopRequested()) {
+    signal = stopSignal();  // 0 for requestStop()
+    shutdown();
+    return;
+  }
   batch.clear();
   Sample s;
   while (loop.popStream(s)) batch.push_back(s);
   if (!batch.empty()) last = batch.back();
   CommandReply r;
   while (loop.popReply(r)) {
-    broadcast(replyJson(r).dump());
+    broadcast(replyJson(r, loop.limits()).dump());
     if (r.accepted && r.type == Command::Type::configure) {
       // The loop took the new reference: every page shows its Initialization mapping.
       std::string specimen;
@@ -468,7 +473,6 @@ void Server::Impl::shutdown() {
   beast::error_code ec;
   acceptor.close(ec);
   timer.cancel();
-  signals.cancel(ec);
   const auto snapshot = clients;
   for (const auto& c : snapshot) c->drop();
   ioc.stop();
@@ -519,14 +523,12 @@ unsigned short Server::port() const { return impl_->bound_port; }
 
 int Server::run() {
   Impl& s = *impl_;
+  // Signals through the process-wide stop flag (core/stop.hpp), polled by tick(): one
+  // mechanism for the server, the device loop and the CLI's other loops.
+  std::optional<StopListener> polling;
   if (s.opt.handle_signals) {
-    s.signals.add(SIGINT);
-    s.signals.add(SIGTERM);
-    s.signals.async_wait([&s](beast::error_code ec, int sig) {
-      if (ec) return;
-      s.signal = sig;
-      s.shutdown();
-    });
+    installStopSignalHandlers();
+    polling.emplace();
   }
   s.accept();
   s.tick();

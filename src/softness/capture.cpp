@@ -1,11 +1,14 @@
 // Capture loop: timestamps around every read, automatic segmentation of every frame.
 #include "bioaware/softness/capture.hpp"
 
+#include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
-#include <cctype>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 
 namespace bioaware::softness {
 namespace {
@@ -21,7 +24,15 @@ bool isIndex(const std::string& s) {
 
 }  // namespace
 
+namespace {
+std::atomic<bool> g_backend_warnings{false};
+}  // namespace
+
+void showVideoBackendWarnings(bool shown) { g_backend_warnings.store(shown); }
+
 FrameSource::FrameSource(const std::string& source, int width, int height) : source_(source) {
+  cv::utils::logging::setLogLevel(g_backend_warnings.load() ? cv::utils::logging::LOG_LEVEL_WARNING
+                                                            : cv::utils::logging::LOG_LEVEL_ERROR);
   const bool ok = isIndex(source) ? capture_.open(std::stoi(source), cv::CAP_ANY) : capture_.open(source, cv::CAP_ANY);
   if (!ok || !capture_.isOpened()) throw InputError("source", "OpenCV cannot open " + showValue(source));
   if (width > 0) capture_.set(cv::CAP_PROP_FRAME_WIDTH, width);
@@ -50,6 +61,10 @@ CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_are
   double lat_sum = 0.0, seg_sum = 0.0;
   int segmented = 0;
   for (int i = 0; i < max_frames; ++i) {
+    if (stopRequested()) {
+      rep.stopped = true;
+      break;
+    }
     const auto t0 = Clock::now();
     if (!source.read(frame)) break;
     const auto t1 = Clock::now();
@@ -71,7 +86,8 @@ CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_are
     seg_sum += seconds(Clock::now() - s0);
     ++segmented;
   }
-  if (rep.frames == 0) throw InputError("source", "no frame could be read from " + showValue(source.source()));
+  if (rep.frames == 0 && !rep.stopped) throw InputError("source", "no frame could be read from " + showValue(source.source()));
+  if (rep.frames == 0) return rep;  // stopped before the first frame
   rep.read_latency_mean_s = lat_sum / rep.frames;
   rep.segmentation_mean_s = segmented > 0 ? seg_sum / segmented : 0.0;
   if (!periods.empty()) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 
 namespace bioaware::softness {
 namespace {
@@ -74,7 +75,13 @@ SessionResult runSession(const Fyd2Model& model, const SessionOptions& o) {
   double request = r.stretch_measured, cmd = request;
   double se = 0.0, se_area = 0.0, max_ref_area = 0.0;
   int within = 0;
+  const long report_every = std::max(1L, n / 100);
   for (long k = 0; k < n; ++k) {
+    if (stopRequested()) {
+      res.stopped = true;
+      break;
+    }
+    if (o.progress && k % report_every == 0) o.progress(double(k) / double(n));
     sim.setFingerDepth(finger.step(r.force, dt));
     if (k % ctl_every == 0) request = ctl->step(r);
     cmd = safety.filter(request, r, dt);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <thread>
 
 namespace bioaware {
@@ -14,6 +15,7 @@ using namespace std::chrono_literals;
 
 TEST(Stop, SignalsRaiseTheFlagOnce) {
   installStopSignalHandlers();
+  const StopListener polling;  // without one, the signal would end this test process
   for (int sig : {SIGTERM, SIGINT}) {
     clearStopRequest();
     EXPECT_FALSE(stopRequested());
@@ -23,6 +25,30 @@ TEST(Stop, SignalsRaiseTheFlagOnce) {
   }
   clearStopRequest();
   EXPECT_EQ(stopSignal(), 0);
+}
+
+TEST(StopDeathTest, WithoutAListenerASignalEndsTheProcess) {
+  // A command that polls nothing is not kept alive by the handlers.
+  EXPECT_EXIT(
+      {
+        installStopSignalHandlers();
+        std::raise(SIGTERM);
+        std::_Exit(0);  // not reached
+      },
+      ::testing::KilledBySignal(SIGTERM), "");
+}
+
+TEST(StopDeathTest, ASecondSignalOfTheSameKindEndsTheProcess) {
+  EXPECT_EXIT(
+      {
+        installStopSignalHandlers();
+        const StopListener polling;
+        std::raise(SIGINT);  // the orderly stop ...
+        if (!stopRequested()) std::_Exit(3);
+        std::raise(SIGINT);  // ... and the user insisting
+        std::_Exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
 }
 
 TEST(Stop, SleepEndsWhenAStopIsRequested) {

@@ -3,9 +3,12 @@
 // not allocate.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "alloc_count.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/server/device_loop.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
 #include "loop_commands.hpp"
@@ -101,4 +104,26 @@ TEST(DeviceLoop, TicksDoNotAllocate) {
     for (int k = 0; k < 500; ++k) loop.tickOnce(1e-3);
   });
   EXPECT_EQ(n, 0);
+}
+
+TEST(DeviceLoop, AStopRequestHaltsTheDeviceAtTheNextTick) {
+  // SIGINT/SIGTERM raise the process-wide flag (core/stop.hpp): the loop's own thread stops
+  // the motion at its next tick, whatever the server thread does.
+  DeviceLoop loop(defaultFyd2Model(), {});
+  loop.startThread();
+  ASSERT_TRUE(loop.submit(cmd(Command::Type::start)));
+  Sample s;
+  const auto until = [&](int state) {
+    for (int k = 0; k < 20000; ++k) {  // 20 s at most, a few ms when unloaded
+      while (loop.popRecord(s)) if (s.state == state) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+  };
+  ASSERT_TRUE(until(int(LoopState::running)));
+  bioaware::requestStop();
+  const bool halted = until(int(LoopState::idle));
+  bioaware::clearStopRequest();
+  loop.stopThread();
+  EXPECT_TRUE(halted);
 }

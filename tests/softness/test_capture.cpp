@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "bioaware/core/stop.hpp"
 #include "bioaware/softness/capture.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
 #include "test_util.hpp"
@@ -65,6 +66,25 @@ TEST(Capture, MjpegVideo) {
 
 TEST(Capture, MissingSourceIsInputError) {
   test::expectInputError([] { FrameSource("/nonexistent/clip_%03d.png"); }, "source", "nonexistent");
+}
+
+TEST(Capture, AStopRequestEndsTheCaptureWithTheFramesRead) {
+  const fs::path d = tempDir("stop");
+  SyntheticFrameSpec s;
+  for (int i = 0; i < 3; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "f_%03d.png", i);
+    ASSERT_TRUE(cv::imwrite((d / name).string(), syntheticFrame(s)));
+  }
+  FrameSource src((d / "f_%03d.png").string());
+  requestStop();  // as SIGTERM before the first frame
+  const CaptureReport r = captureAreas(src, 100, s.frame_area_mm2);
+  clearStopRequest();
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.frames, 0);  // a report, not "no frame could be read"
+  FrameSource again((d / "f_%03d.png").string());
+  EXPECT_FALSE(captureAreas(again, 100, s.frame_area_mm2).stopped);
+  fs::remove_all(d);
 }
 
 }  // namespace

@@ -6,10 +6,22 @@
 
 namespace bioaware {
 
-/// Installs SIGINT and SIGTERM handlers that raise the stop flag. The first signal asks for
-/// an orderly stop (motors stopped, recordings closed); a second one of the same kind ends the
-/// process at once with the default action. Idempotent.
+/// Installs SIGINT and SIGTERM handlers that raise the stop flag. While a StopListener
+/// exists (a loop that polls the flag is running), the first signal asks for an orderly stop
+/// (motors stopped, recordings closed) and a second one of the same kind ends the process at
+/// once with the default action; with no listener, a signal ends the process at once, as it
+/// did without handlers (a command that polls nothing). Idempotent.
 void installStopSignalHandlers();
+
+/// Declares, for its lifetime, that this process polls stopRequested() (a device loop, a
+/// session, a stream, a simulation): SIGINT/SIGTERM then stop it in order. Nestable, any thread.
+class StopListener {
+ public:
+  StopListener() noexcept;
+  ~StopListener();
+  StopListener(const StopListener&) = delete;
+  StopListener& operator=(const StopListener&) = delete;
+};
 
 /// True once a stop was requested (a signal, or requestStop()). Lock-free, async-signal-safe.
 bool stopRequested() noexcept;

@@ -2,6 +2,8 @@
 // models: 14-bit-per-turn absolute encoders, Gaussian torque-sensor noise, seeded.
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <vector>
 
@@ -39,10 +41,23 @@ struct SimulatedRun {
   std::vector<double> stiffness_true_Nm_per_rad;  ///< dSigma/dq at each sample
   double inertia_true_kgm2 = 0.0;
   double damping_true_Nms_per_rad = 0.0;
+  bool stopped = false;  ///< ended early by a stop request (SIGINT/SIGTERM, core/stop.hpp): the log so far
 };
 
-/// Integrates from rest (all angles 0) and samples. Throws InputError on a bad config.
-SimulatedRun simulate(const VsaModel& model, const SimulationConfig& config);
+/// The memory a run may take (log and truth): a longer request is refused up front with the
+/// memory it would need, instead of failing in the allocator.
+inline constexpr double kMaxSimulationBytes = 1024.0 * 1024.0 * 1024.0;  // 1 GiB: ~4 h at 1 kHz
+
+/// Throws InputError(field, ...) when `config` asks for more samples than kMaxSimulationBytes
+/// hold, naming the samples, the memory they need and the longest duration that fits.
+void checkSimulationSize(const SimulationConfig& config, const std::string& field);
+
+/// Integrates from rest (all angles 0) and samples. Throws InputError on a bad config (a run
+/// beyond kMaxSimulationBytes included). A stop request ends it after the current sample
+/// (SimulatedRun::stopped); `progress`, when given, is called with the fraction done about
+/// every 1 % of the samples.
+SimulatedRun simulate(const VsaModel& model, const SimulationConfig& config,
+                      const std::function<void(double)>& progress = {});
 
 /// Reads the `experiment` map of a models/vsa/*.yaml file.
 SimulationConfig loadSimulationConfig(const yaml::Field& experiment);

@@ -77,7 +77,9 @@ class DeviceLoop {
   DeviceLoop(const DeviceLoop&) = delete;
   DeviceLoop& operator=(const DeviceLoop&) = delete;
 
-  /// Starts the 1 kHz thread. stop() ends it after the current tick (idempotent).
+  /// Starts the 1 kHz thread. stop() ends it after the current tick (idempotent). A stop
+  /// request (SIGINT/SIGTERM, core/stop.hpp) halts the device at the next tick, as a stop
+  /// command would.
   void startThread();
   void stopThread();
 
@@ -110,6 +112,7 @@ class DeviceLoop {
 
  private:
   void apply(const Command& c);
+  void halt();  ///< what a stop command does: idle, no press pending, the finger lifted
   const char* refuse(const Command& c) const;  ///< nullptr when within the limits
   void run();
 

@@ -24,7 +24,7 @@ struct ServerOptions {
   std::size_t max_message = 4096;     ///< bytes; larger messages get an error reply
   std::size_t max_frame = 65536;      ///< bytes; larger WebSocket messages close the connection (1009)
   double stream_hz = 60.0;
-  bool handle_signals = true;         ///< SIGINT / SIGTERM end run()
+  bool handle_signals = true;         ///< SIGINT / SIGTERM (the stop flag of core/stop.hpp) end run()
   std::string psy_dir = "out/sessions";  ///< the Psychophysics page's answer CSVs
 };
 

@@ -11,6 +11,11 @@
 
 namespace bioaware::softness {
 
+/// OpenCV's video back-end warnings ("GStreamer warning: pipeline have not been created",
+/// "can't open camera by index") on stderr: off by default, since the InputError of a source
+/// that cannot be opened says what matters; `bioaware --verbose` turns them on.
+void showVideoBackendWarnings(bool shown);
+
 /// A frame source. `source` is a device index ("0" -> /dev/video0), a device path, a video
 /// file, or an image sequence printf pattern ("frames/f_%04d.png").
 class FrameSource {
@@ -39,10 +44,12 @@ struct CaptureReport {
   double read_latency_max_s = 0.0;
   double segmentation_mean_s = 0.0;  ///< time of the automatic segmentation per frame
   std::vector<double> area_mm2;      ///< one per frame (0 when no contact)
+  bool stopped = false;              ///< ended early by a stop request (SIGINT/SIGTERM, core/stop.hpp)
 };
 
 /// Reads up to `max_frames` frames; the first one is the background of the automatic method
-/// unless `background_first` is false. Throws InputError when no frame can be read.
+/// unless `background_first` is false. A stop request ends it after the current frame (the
+/// report then covers the frames read). Throws InputError when no frame can be read.
 CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_area_mm2,
                            bool background_first = true);
 

@@ -3,6 +3,7 @@
 // thesis's figures are computed (stiffness RMSE; F(A) within +-25%, area RMSE and RMSEP).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ struct SessionOptions {
   std::uint64_t seed = 1;
   bool render_frames = true; ///< F(A) mode: render and segment every frame (stiffness mode never does)
   int log_every = 10;        ///< board ticks between logged samples
+  std::function<void(double)> progress;  ///< optional: called with the fraction done, ~every 1 %
 };
 
 struct SessionLog {
@@ -39,9 +41,11 @@ struct SessionResult {
   int fa_pairs = 0;
   SafetyStatus safety = SafetyStatus::ok;
   int presses = 0;
+  bool stopped = false;  ///< ended early by a stop request (core/stop.hpp): the figures cover the time run
 };
 
-/// Runs a session. Throws InputError for a non-positive duration or reference.
+/// Runs a session. Throws InputError for a non-positive duration or reference. A stop
+/// request (SIGINT/SIGTERM) ends it at the next tick.
 SessionResult runSession(const Fyd2Model& model, const SessionOptions& options);
 
 }  // namespace bioaware::softness

@@ -1,0 +1,84 @@
+"""Stop means stop (issue 15): SIGINT/SIGTERM end every long-running command within a loop
+period plus the drain, with its summary printed and its recording closed. Real signals to
+the real binary; the bound is generous (a loaded 2-core machine), never a tight timing."""
+import json
+import os
+import signal
+import subprocess
+import time
+
+from clitest import BIN, SRC, CliTestCase
+
+# The command must end this soon after the signal: one loop period (1 ms .. 0.5 s) plus the
+# drain (recording, log written), with room for a machine shared by several builds.
+BOUND_S = 8.0
+
+
+class StopSignals(CliTestCase):
+    def start(self, *args):
+        p = subprocess.Popen([BIN, *map(str, args)], cwd=SRC, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.addCleanup(lambda: p.poll() is None and p.kill())
+        return p
+
+    def stop(self, p, sig, after_s=1.5):
+        time.sleep(after_s)
+        self.assertIsNone(p.poll(), "ended before the signal: the run is too short to test")
+        t0 = time.monotonic()
+        p.send_signal(sig)
+        out, err = p.communicate(timeout=120)
+        elapsed = time.monotonic() - t0
+        self.assertLess(elapsed, BOUND_S, f"took {elapsed:.1f} s to stop; stderr: {err[-500:]}")
+        self.assertEqual(p.returncode, 0, f"stderr: {err[-500:]}")
+        lines = [l for l in out.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, out[:500])
+        return json.loads(lines[0]), err
+
+    def test_serve_stops_at_once_whatever_the_duration(self):
+        d = self.tmpdir()
+        p = self.start("serve", "--bind", "127.0.0.1:0", "--record", d, "--duration-s", "60", "--json")
+        # Wait for the dashboard line: the loop runs from then on.
+        line = ""
+        t0 = time.monotonic()
+        while "dashboard on" not in line and time.monotonic() - t0 < 60:
+            line = p.stderr.readline()
+        self.assertIn("dashboard on", line)
+        out, _ = self.stop(p, signal.SIGTERM, after_s=1.0)
+        self.assertEqual(out["signal"], signal.SIGTERM)
+        self.assertGreater(out["ticks"], 0)
+        self.assertEqual(out["recorded_samples"], out["ticks"])  # the recording closed with every tick
+        self.assertTrue(os.path.isfile(out["csv"]) and os.path.isfile(out["mat"]))
+
+    def test_impedance_simulate_writes_the_log_so_far(self):
+        d = self.tmpdir()
+        log = os.path.join(d, "log.csv")
+        p = self.start("impedance", "simulate", "--model", "awas", "--duration", 3600, "--out", log, "--json")
+        out, err = self.stop(p, signal.SIGINT, after_s=2.5)
+        self.assertEqual(out["signal"], signal.SIGINT)
+        self.assertGreater(out["samples"], 0)
+        self.assertLess(out["samples"], 3600001)
+        with open(log) as f:
+            self.assertEqual(sum(1 for _ in f) - 1, out["samples"])
+        self.assertIn("impedance simulate: ", err)  # progress on stderr, the run being long
+        self.assertIn("%", err)
+
+    def test_softness_track_ends_its_session(self):
+        p = self.start("softness", "track", "--mode", "stiffness", "--duration-s", 600, "--no-render", "--json")
+        out, _ = self.stop(p, signal.SIGTERM)
+        self.assertEqual(out["signal"], signal.SIGTERM)
+        self.assertLess(out["simulated_s"], 600)
+
+    def test_ftsense_stream_ends_after_the_current_sample(self):
+        p = self.start("ftsense", "stream", "--samples", 1000000, "--rate", 200, "--json")  # 83 min at 200 Hz
+        out, _ = self.stop(p, signal.SIGINT)
+        self.assertEqual(out["ended_by"], "signal")
+        self.assertEqual(out["signal"], signal.SIGINT)
+        self.assertGreater(out["samples"], 0)
+
+    def test_a_command_that_polls_nothing_still_ends_at_the_first_signal(self):
+        # reproduce polls no stop flag: the handlers must not keep it alive.
+        d = self.tmpdir()
+        p = self.start("reproduce", "--out", d, "--json")
+        time.sleep(1.0)
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=30)
+        self.assertEqual(p.returncode, -signal.SIGTERM)

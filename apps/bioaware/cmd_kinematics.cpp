@@ -50,8 +50,18 @@ struct KinematicsArgs {
   std::string q, joints, servo, finger, target, start, method = "dls";
   double tolerance_m = 1e-6;
   int max_iterations = 200;
-  bool history = false;
+  bool history = false, strict = false;
 };
+
+/// fk's "outside_limits": each coordinate beyond its limits (the tendon maps refuse them).
+Json violationsJson(const std::vector<LimitViolation>& v, bool dofs) {
+  Json out = Json::array();
+  for (const auto& x : v) {
+    out.push_back({{dofs ? "q_index" : "joint_index", x.index}, {"finger", x.finger}, {dofs ? "dof" : "joint", x.local},
+                   {"value_rad", x.value}, {"limits_rad", {x.lo, x.hi}}});
+  }
+  return out;
+}
 
 void addModelAndJson(CLI::App* cmd, KinematicsArgs& a) {
   cmd->add_option("--model", a.model, "Hand model: a YAML file or a model name")->capture_default_str();
@@ -74,12 +84,26 @@ void addKinematics(CLI::App& app) {
   auto* fk_q = fk->add_option("--q", a->q, "Actuated DoF, comma-separated, fingers in describe order (rad)");
   auto* fk_joints = fk->add_option("--joints", a->joints, "All joint angles instead of --q (rad)");
   fk_q->excludes(fk_joints);
+  fk->add_flag("--strict", a->strict, "Refuse a pose outside the joint or DoF limits (exit 2) instead of listing it in outside_limits");
   fk->callback([a] {
     const HandModel model = loadHandModel(modelFile(a->model, "--model"));
     if (a->q.empty() && a->joints.empty()) throw InputError("--q", "give --q (actuated DoF) or --joints");
-    const Eigen::VectorXd q = a->joints.empty() ? model.jointsFromDofs(parseNumberList(a->q, "--q", model.nu))
-                                                : parseNumberList(a->joints, "--joints", model.nq);
-    emit(forward(model, q), a->json);
+    const bool dofs = a->joints.empty();
+    const Eigen::VectorXd given = dofs ? parseNumberList(a->q, "--q", model.nu) : parseNumberList(a->joints, "--joints", model.nq);
+    const auto outside = dofs ? dofsOutsideLimits(model, given) : jointsOutsideLimits(model, given);
+    if (!outside.empty()) {
+      const LimitViolation& x = outside.front();
+      const std::string option = dofs ? "--q" : "--joints";
+      const std::string what = option + "[" + std::to_string(x.index) + "] (" + x.finger + (dofs ? " dof " : " joint ") +
+                               std::to_string(x.local) + ")";
+      const std::string problem = showValue(x.value) + " rad is outside the limits [" + showValue(x.lo) + ", " + showValue(x.hi) +
+                                  "]" + (outside.size() > 1 ? " (and " + std::to_string(outside.size() - 1) + " more)" : "");
+      if (a->strict) throw InputError(what, problem);
+      std::cerr << "warning: " << what << ": " << problem << "; the pose is computed, listed in outside_limits\n";
+    }
+    Json out = forward(model, dofs ? model.jointsFromDofs(given) : given);
+    out["outside_limits"] = violationsJson(outside, dofs);
+    emit(out, a->json);
   });
 
   auto* ik = kin->add_subcommand("ik", "Fingertip position → the finger's actuated DoF (CLIK)");

@@ -1,10 +1,14 @@
 // `bioaware softness area|capture|synth|track|init`: contact area from a frame, camera capture
 // timing, synthetic frames, FYD-2 tracking sessions (simulated), FYD Initialization.
 #include <filesystem>
+#include <functional>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
+#include "bioaware/server/fyd2_device.hpp"
 #include "bioaware/softness/capture.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd.hpp"
@@ -12,6 +16,7 @@
 #include "bioaware/softness/synthetic_frame.hpp"
 #include "args.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace bioaware::cli {
 namespace {
@@ -34,7 +39,7 @@ void addArea(CLI::App& parent) {
   struct Opts {
     std::string image, background, fyd_model = "fyd";
     double frame_area = 0.0, crown = -1.0, threshold = -1.0;
-    bool json = false;
+    bool json = false, clamp = false;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("area", "Contact area of one camera frame (4.1): thesis threshold or automatic");
@@ -45,20 +50,27 @@ void addArea(CLI::App& parent) {
   crown->excludes(thr);
   cmd->add_option("--background", o->background, "Frame without finger for the automatic method");
   cmd->add_option("--fyd-model", o->fyd_model, "FYD model (threshold table)")->capture_default_str();
+  cmd->add_flag("--clamp", o->clamp, "A --crown-mm beyond the crown's travel runs at the nearest end instead of being refused");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, crown, thr] {
     positive(o->frame_area, "--frame-area-mm2");
     const cv::Mat img = readImage(o->image, "--image");
     AreaResult r;
     std::string method;
+    std::vector<ContactBlob> blobs;
+    Json crown_used;
     if (*thr || *crown) {
       double t = o->threshold;
       if (*crown) {
-        if (!(o->crown >= 0.0)) throw InputError("--crown-mm", "must be >= 0, got " + showValue(o->crown));
-        t = thresholdAtCrown(loadFydModel(modelFile(o->fyd_model, "--fyd-model")).thresholds, o->crown * 1e-3);
+        const FydModel fyd = loadFydModel(modelFile(o->fyd_model, "--fyd-model"));
+        const double p = withinLimits(o->crown, {fyd.travel_lo * 1e3, fyd.travel_hi * 1e3}, o->clamp, "--crown-mm",
+                                      "crown position", "mm", "the FYD crown");
+        crown_used = p;
+        t = thresholdAtCrown(fyd.thresholds, p * 1e-3);
       }
       if (!(t >= 0.0 && t <= 255.0)) throw InputError("--threshold", "must be in 0..255, got " + showValue(t));
       r = segmentThesis(img, t, o->frame_area);
+      blobs = thesisBlobs(img, t, o->frame_area);
       method = "thesis";
     } else {
       AutoSegmenter seg;
@@ -68,11 +80,29 @@ void addArea(CLI::App& parent) {
         seg.setBackground(bg);
       }
       r = seg.segment(img, o->frame_area);
+      blobs = seg.lastBlobs();
       method = "automatic";
     }
-    emit({{"area_mm2", r.area_mm2}, {"pixels", r.pixels}, {"threshold", r.threshold}, {"method", method},
-          {"found", r.found}, {"width", img.cols}, {"height", img.rows}},
-         o->json);
+    Json out{{"area_mm2", r.area_mm2}, {"pixels", r.pixels}, {"threshold", r.threshold}, {"method", method},
+             {"found", r.found}, {"width", img.cols}, {"height", img.rows}, {"coverage", r.coverage}};
+    if (!r.found) out["reason"] = r.reason;
+    if (!crown_used.is_null()) out["crown_mm"] = crown_used;
+    // Every bright region, largest first (at most 20): the thesis method counts them all, the
+    // automatic one keeps the largest (blob 0).
+    Json list = Json::array();
+    for (std::size_t i = 0; i < blobs.size() && i < 20; ++i) {
+      const ContactBlob& b = blobs[i];
+      list.push_back({{"area_mm2", b.area_mm2}, {"centroid_px", {b.centroid_x_px, b.centroid_y_px}},
+                      {"box_px", {b.left, b.top, b.width, b.height}}});
+    }
+    out["blobs"] = list;
+    out["blob_count"] = blobs.size();
+    out["counted"] = method == "thesis" ? "all blobs (4.1)" : "the largest blob";
+    out["chosen_blob"] = method == "automatic" && r.found ? Json(0) : Json(nullptr);
+    if (blobs.size() > 1 && method == "automatic" && r.found)
+      std::cerr << "softness area: " << blobs.size() << " bright regions; the largest (" << blobs[0].area_mm2
+                << " mm^2) is the contact\n";
+    emit(out, o->json);
   });
 }
 
@@ -126,11 +156,13 @@ void addCapture(CLI::App& parent) {
     positive(o->frame_area, "--frame-area-mm2");
     if (o->frames < 1) throw InputError("--frames", "must be >= 1, got " + showValue(o->frames));
     FrameSource src(o->source, o->width, o->height);
+    const StopListener polling;  // SIGINT/SIGTERM: the frames read so far are reported
     const CaptureReport r = captureAreas(src, o->frames, o->frame_area, !o->no_background);
     emit({{"source", o->source}, {"backend", r.backend}, {"frames", r.frames}, {"width", r.width}, {"height", r.height},
           {"frame_period_mean_s", r.frame_period_mean_s}, {"frame_period_std_s", r.frame_period_std_s},
           {"read_latency_mean_s", r.read_latency_mean_s}, {"read_latency_max_s", r.read_latency_max_s},
-          {"segmentation_mean_s", r.segmentation_mean_s}, {"area_mm2", r.area_mm2}},
+          {"segmentation_mean_s", r.segmentation_mean_s}, {"area_mm2", r.area_mm2},
+          {"signal", r.stopped ? stopSignal() : 0}},
          o->json);
   });
 }
@@ -141,7 +173,7 @@ void addTrack(CLI::App& parent) {
     int specimen = 1;
     double duration = 10.0, reference = 0.0;
     std::uint64_t seed = 1;
-    bool json = false, no_render = false;
+    bool json = false, no_render = false, clamp = false;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("track", "FYD-2 tracking session on the simulated device (ch. 5.3.2-5.3.3)");
@@ -154,6 +186,7 @@ void addTrack(CLI::App& parent) {
   cmd->add_option("--model", o->model, "FYD-2 model YAML")->capture_default_str();
   cmd->add_option("--csv", o->csv, "Write the log (t, depth, force, stretch, stiffness) to this CSV");
   cmd->add_flag("--no-render", o->no_render, "Camera reports the true area + 1% noise instead of segmenting frames");
+  cmd->add_flag("--clamp", o->clamp, "A --reference beyond the FYD-2's range runs at the nearest limit instead of being refused");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
     SessionOptions so;
@@ -170,8 +203,26 @@ void addTrack(CLI::App& parent) {
     const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
     so.improved = o->controller == "improved";
     so.duration_s = o->duration, so.seed = o->seed, so.render_frames = !o->no_render;
-    if (so.mode == TrackingMode::stiffness) so.reference = o->reference > 0.0 ? o->reference * 1e3 : m.sigma_ref;
-    else so.reference = o->reference > 0.0 ? o->reference * 1e12 : (o->specimen == 1 ? m.xi_specimen1 : m.xi_specimen2);
+    // The FYD-2 renders what its characterization reaches (the dashboard's limits): a
+    // reference beyond is refused with the range, not run into an RMSE of the distance.
+    const server::DeviceLimits lim = server::deviceLimits(m);
+    Json clamped_from;
+    if (so.mode == TrackingMode::stiffness) {
+      const double asked = o->reference > 0.0 ? o->reference : m.sigma_ref * 1e-3;
+      const double v = withinLimits(asked, {lim.sigma_min * 1e-3, lim.sigma_max * 1e-3}, o->clamp, "--reference",
+                                    "stiffness", "N/mm", "the FYD-2");
+      if (v != asked) clamped_from = asked;
+      so.reference = v * 1e3;
+    } else {
+      const double asked = o->reference > 0.0 ? o->reference : (o->specimen == 1 ? m.xi_specimen1 : m.xi_specimen2) * 1e-12;
+      const double v = withinLimits(asked, {lim.xi_min * 1e-12, lim.xi_max * 1e-12}, o->clamp, "--reference",
+                                    "F(A) coefficient", "N/mm^4", "the FYD-2");
+      if (v != asked) clamped_from = asked;
+      so.reference = v * 1e12;
+    }
+    const StopListener polling;  // SIGINT/SIGTERM: the session ends at the next tick, its figures cover the time run
+    Progress progress("softness track");
+    so.progress = std::ref(progress);
     const SessionResult r = runSession(m, so);
     if (!o->csv.empty()) {
       CsvWriter w(o->csv, {"t_s", "depth_mm", "force_N", "stretch_deg", "stiffness_N_per_mm"}, 1000);
@@ -180,7 +231,9 @@ void addTrack(CLI::App& parent) {
       }
     }
     Json out{{"mode", o->mode}, {"controller", o->controller}, {"simulated", true}, {"duration_s", o->duration},
-             {"presses", r.presses}, {"safety", toString(r.safety)}};
+             {"presses", r.presses}, {"safety", toString(r.safety)}, {"signal", r.stopped ? stopSignal() : 0}};
+    if (!clamped_from.is_null()) out["clamped_from"] = clamped_from;
+    if (r.stopped) out["simulated_s"] = r.log.t.empty() ? 0.0 : r.log.t.back();
     if (so.mode == TrackingMode::stiffness) {
       out["reference_N_per_mm"] = so.reference * 1e-3;
       out["rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
@@ -201,20 +254,24 @@ void addInit(CLI::App& parent) {
   struct Opts {
     double stiffness = 0.0;
     std::string model = "fyd";
-    bool json = false;
+    bool json = false, clamp = false;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("init", "FYD Initialization: stiffness coefficient -> crown position (ch. 4.1.4)");
   cmd->add_option("--stiffness-N-per-mm", o->stiffness, "Requested stiffness coefficient")->required();
   cmd->add_option("--model", o->model, "FYD model YAML")->capture_default_str();
+  cmd->add_flag("--clamp", o->clamp, "A stiffness beyond the FYD's range runs at the nearest end instead of being refused");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
     const FydModel m = loadFydModel(modelFile(o->model, "--model"));
-    const double p = initializationCrown(m, o->stiffness * 1e3);
-    emit({{"stiffness_N_per_mm", o->stiffness}, {"crown_mm", p * 1e3},
-          {"fa_slope_N_per_mm2", fydForceFromArea(m, p, 1e-6)},
-          {"threshold", thresholdAtCrown(m.thresholds, p)}},
-         o->json);
+    const Limits range = fydStiffnessRange(m);
+    const double k = withinLimits(o->stiffness, {range.lo * 1e-3, range.hi * 1e-3}, o->clamp, "--stiffness-N-per-mm",
+                                  "stiffness", "N/mm", "the FYD");
+    const double p = initializationCrown(m, k * 1e3);
+    Json out{{"stiffness_N_per_mm", k}, {"crown_mm", p * 1e3}, {"fa_slope_N_per_mm2", fydForceFromArea(m, p, 1e-6)},
+             {"threshold", thresholdAtCrown(m.thresholds, p)}};
+    if (k != o->stiffness) out["clamped_from"] = o->stiffness;
+    emit(out, o->json);
   });
 }
 

@@ -48,6 +48,8 @@ py::dict areaDict(const AreaResult& r) {
   d["pixels"] = r.pixels;
   d["threshold"] = r.threshold;
   d["found"] = r.found;
+  d["coverage"] = r.coverage;  // fraction of the frame; above 0.8 no plausible contact
+  d["reason"] = r.reason;      // why not found, "" when found
   return d;
 }
 

@@ -165,10 +165,43 @@ Eigen::VectorXd HandModel::jointsFromDofs(const Eigen::Ref<const Eigen::VectorXd
   return q;
 }
 
-HandModel loadHandModel(const std::string& path) { return readHand(yaml::loadFile(path)); }
+namespace {
+// The tolerance of the tendon maps' own limit checks (tendons.cpp): a value on the limit is inside.
+constexpr double kLimitTolerance = 1e-12;
+
+std::vector<LimitViolation> outside(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& v, bool dofs) {
+  const int n = dofs ? model.nu : model.nq;
+  if (v.size() != n) {
+    throw InputError(dofs ? "q" : "joints", "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+  }
+  std::vector<LimitViolation> out;
+  for (const auto& f : model.fingers) {
+    const Eigen::MatrixX2d& lim = dofs ? f.dof_limits_rad : f.joint_limits_rad;
+    const int offset = dofs ? f.dof_offset : f.joint_offset;
+    for (int k = 0; k < lim.rows(); ++k) {
+      const double x = v[offset + k];
+      if (x >= lim(k, 0) - kLimitTolerance && x <= lim(k, 1) + kLimitTolerance) continue;
+      out.push_back({offset + k, f.name, k, x, lim(k, 0), lim(k, 1)});
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<LimitViolation> dofsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& sigma) {
+  return outside(model, sigma, true);
+}
+
+std::vector<LimitViolation> jointsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  return outside(model, q, false);
+}
+
+HandModel readHandModel(const yaml::Field& root) { return readHand(root); }
+
+HandModel loadHandModel(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readHand); }
 
 HandModel parseHandModel(const std::string& yaml_text, const std::string& source) {
-  return readHand(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readHand);
 }
 
 }  // namespace bioaware::kinematics

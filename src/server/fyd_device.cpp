@@ -21,9 +21,9 @@ FydDevice::FydDevice(const FydModel& model, std::uint64_t seed)
   info_.camera = true;
   info_.cone_top_radius = m_.vr_top_radius;
   // The stiffness the crown can render: k(P) over the travel (ch. 4.1.3).
-  const double k_lo = m_.stiffness.at(m_.travel_lo), k_hi = m_.stiffness.at(m_.travel_hi);
-  limits_.sigma_min = std::min(k_lo, k_hi);
-  limits_.sigma_max = std::max(k_lo, k_hi);
+  const Limits k = fydStiffnessRange(m_);
+  limits_.sigma_min = k.lo;
+  limits_.sigma_max = k.hi;
   // The cap A = 2 pi R delta holds up to the hemisphere (delta = R): the finger stops there,
   // and the largest force is the stiffest fabric's at that depth.
   limits_.finger_max_depth = m_.indenter_radius;

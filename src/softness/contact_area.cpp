@@ -22,6 +22,18 @@ double pixelArea(const cv::Mat& frame, double frame_area_mm2) {
   return frame_area_mm2 / (double(frame.rows) * frame.cols);  // A_c / S_p of (4.1)
 }
 
+constexpr const char* kTooLarge =
+    "the bright region covers most of the frame: no plausible contact (a white or inverted frame, or a threshold below the fabric's level)";
+
+/// The thesis count's verdict: found when some pixel and at most kMaxContactCoverage of them.
+void judgeCount(AreaResult& r, double frame_pixels) {
+  r.coverage = r.pixels / frame_pixels;
+  r.found = r.pixels > 0 && r.coverage <= kMaxContactCoverage;
+  if (r.pixels <= 0) r.reason = "no pixel above the threshold";
+  else if (!r.found) r.reason = kTooLarge;
+  if (!r.found) r.area_mm2 = 0.0;
+}
+
 }  // namespace
 
 cv::Mat redChannel(const cv::Mat& frame) {
@@ -56,7 +68,7 @@ AreaResult segmentThesis(const cv::Mat& frame, double threshold, double frame_ar
   r.pixels = cv::countNonZero(white);                       // N_p
   r.area_mm2 = r.pixels * pixelArea(frame, frame_area_mm2);  // (4.1)
   r.threshold = threshold;
-  r.found = r.pixels > 0;
+  judgeCount(r, double(frame.rows) * frame.cols);
   return r;
 }
 
@@ -72,8 +84,31 @@ AreaResult segmentThesisNaive(const cv::Mat& frame, double threshold, double fra
   r.pixels = double(count);
   r.area_mm2 = r.pixels * pixelArea(frame, frame_area_mm2);
   r.threshold = threshold;
-  r.found = count > 0;
+  judgeCount(r, double(frame.rows) * frame.cols);
   return r;
+}
+
+std::vector<ContactBlob> contactBlobs(const cv::Mat& mask, double frame_area_mm2, int min_pixels) {
+  if (mask.empty() || mask.type() != CV_8U) throw InputError("mask", "must be a non-empty 8-bit single-channel image");
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const double px = pixelArea(mask, frame_area_mm2);
+  std::vector<ContactBlob> blobs;
+  for (int i = 1; i < n; ++i) {
+    const int a = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (a < min_pixels) continue;
+    blobs.push_back({a * px, centroids.at<double>(i, 0), centroids.at<double>(i, 1), stats.at<int>(i, cv::CC_STAT_LEFT),
+                     stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)});
+  }
+  std::stable_sort(blobs.begin(), blobs.end(), [](const ContactBlob& a, const ContactBlob& b) { return a.area_mm2 > b.area_mm2; });
+  return blobs;
+}
+
+std::vector<ContactBlob> thesisBlobs(const cv::Mat& frame, double threshold, double frame_area_mm2) {
+  checkFrame(frame, frame_area_mm2);
+  cv::Mat white;
+  cv::threshold(redChannel(frame), white, threshold, 255, cv::THRESH_BINARY);
+  return contactBlobs(white, frame_area_mm2);
 }
 
 AutoSegmenter::AutoSegmenter(AutoSegmentationOptions options) : options_(options) {
@@ -91,9 +126,23 @@ void AutoSegmenter::setBackground(const cv::Mat& frame) {
   redChannel(frame).convertTo(background_, CV_16S);
 }
 
+void AutoSegmenter::recordBlobs(int n, int scale, double pixel_area_mm2) {
+  blobs_.clear();
+  for (int i = 1; i < n; ++i) {
+    const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
+    blobs_.push_back({double(a) * scale * scale * pixel_area_mm2, centroids_.at<double>(i, 0) * scale,
+                      centroids_.at<double>(i, 1) * scale, stats_.at<int>(i, cv::CC_STAT_LEFT) * scale,
+                      stats_.at<int>(i, cv::CC_STAT_TOP) * scale, stats_.at<int>(i, cv::CC_STAT_WIDTH) * scale,
+                      stats_.at<int>(i, cv::CC_STAT_HEIGHT) * scale});
+  }
+  std::stable_sort(blobs_.begin(), blobs_.end(), [](const ContactBlob& a, const ContactBlob& b) { return a.area_mm2 > b.area_mm2; });
+}
+
 AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
   checkFrame(frame, frame_area_mm2);
   AreaResult r;
+  blobs_.clear();
+  const double frame_pixels = double(frame.rows) * frame.cols;
   const cv::Mat red = redChannel(frame);
   if (!background_.empty()) {
     if (background_.size() != red.size()) {
@@ -121,7 +170,10 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
   const double m1 = cv::mean(blurred_, binary_)[0];
   cv::bitwise_not(binary_, band_);
   const double m0 = cv::mean(blurred_, band_)[0];
-  if (!(m1 - m0 >= options_.min_contrast)) return r;  // a single class: no contact
+  if (!(m1 - m0 >= options_.min_contrast)) {  // a single class: no contact
+    r.reason = "no contrast in the frame (uniform, or the background itself): no contact";
+    return r;
+  }
   int n = 0, best = 0, best_area = 0;
   cv::Rect roi(0, 0, signal_.cols, signal_.rows);
   if (f > 1) {  // small frames go straight to the fine pass on the whole frame
@@ -131,7 +183,16 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
       const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
       if (a > best_area) best_area = a, best = i;
     }
-    if (best == 0) return r;
+    recordBlobs(n, f, frame_area_mm2 / frame_pixels);
+    if (best == 0) {
+      r.reason = "no contact region after the opening";
+      return r;
+    }
+    r.coverage = double(best_area) * f * f / frame_pixels;
+    if (r.coverage > kMaxContactCoverage) {
+      r.reason = kTooLarge;
+      return r;
+    }
     const int pad = 2 * k + options_.morphology_px + 8;
     roi = cv::Rect(stats_.at<int>(best, cv::CC_STAT_LEFT) * f - pad, stats_.at<int>(best, cv::CC_STAT_TOP) * f - pad,
                    (stats_.at<int>(best, cv::CC_STAT_WIDTH) + 1) * f + 2 * pad,
@@ -151,7 +212,16 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
     const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
     if (a > best_area) best_area = a, best = i;
   }
-  if (best == 0) return r;
+  if (f == 1) recordBlobs(n, 1, frame_area_mm2 / frame_pixels);
+  if (best == 0) {
+    r.reason = "no contact region after the opening and closing";
+    return r;
+  }
+  r.coverage = double(best_area) / frame_pixels;
+  if (r.coverage > kMaxContactCoverage) {
+    r.reason = kTooLarge;
+    return r;
+  }
   cv::compare(labels_, best, component_roi_, cv::CMP_EQ);
   component_.create(signal_.size(), CV_8U);
   component_.setTo(0);

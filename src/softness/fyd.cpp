@@ -13,9 +13,9 @@
 namespace bioaware::softness {
 
 static FydModel readFydModel(const yaml::Field& root);
-FydModel loadFydModel(const std::string& path) { return readFydModel(yaml::loadFile(path)); }
+FydModel loadFydModel(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readFydModel); }
 FydModel parseFydModel(const std::string& yaml_text, const std::string& source) {
-  return readFydModel(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readFydModel);
 }
 
 static FydModel readFydModel(const yaml::Field& root) {
@@ -81,6 +81,11 @@ double fydForceFromArea(const FydModel& m, double crown, double area) {
 double initializationCrown(const FydModel& m, double stiffness) {
   if (!(stiffness > 0.0)) throw InputError("stiffness_N_per_mm", "must be > 0, got " + showValue(stiffness * 1e-3));
   return m.stiffness.inverse(stiffness);
+}
+
+Limits fydStiffnessRange(const FydModel& m) {
+  const double a = m.stiffness.at(m.travel_lo), b = m.stiffness.at(m.travel_hi);
+  return {std::min(a, b), std::max(a, b)};
 }
 
 void crownStep(const FydModel& m, CrownState& x, int s, double dt) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -84,4 +85,33 @@ TEST(HandModel, BadFieldsAreNamed) {
     test::expectInputError([&] { parseHandModel(edited(c.pattern, c.replacement), src); }, c.field, c.detail);
   }
   test::expectInputError([] { loadHandModel("/no/such/hand.yaml"); }, "/no/such/hand.yaml", "cannot open");
+}
+
+TEST(HandModel, PosesOutsideTheLimitsAreListed) {
+  const HandModel m = loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
+  EXPECT_TRUE(dofsOutsideLimits(m, m.restDofs()).empty());
+  EXPECT_TRUE(jointsOutsideLimits(m, m.jointsFromDofs(m.restDofs())).empty());
+  Eigen::VectorXd sigma = m.restDofs();
+  sigma[0] = 100.0;                 // `kinematics fk --q 100,...`: far beyond any joint
+  sigma[m.nu - 1] = -100.0;
+  const auto out = dofsOutsideLimits(m, sigma);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].index, 0);
+  EXPECT_EQ(out[0].finger, m.fingers.front().name);
+  EXPECT_EQ(out[0].local, 0);
+  EXPECT_EQ(out[0].value, 100.0);
+  EXPECT_EQ(out[0].hi, m.fingers.front().dof_limits_rad(0, 1));
+  EXPECT_EQ(out[1].index, m.nu - 1);
+  EXPECT_EQ(out[1].finger, m.fingers.back().name);
+  // On the limit is inside (the tendon maps accept it too); NaN is outside.
+  sigma = m.restDofs();
+  sigma[0] = m.fingers.front().dof_limits_rad(0, 1);
+  EXPECT_TRUE(dofsOutsideLimits(m, sigma).empty());
+  sigma[0] = std::nan("");
+  EXPECT_EQ(dofsOutsideLimits(m, sigma).size(), 1u);
+  Eigen::VectorXd q = m.jointsFromDofs(m.restDofs());
+  q[3] = 10.0;
+  ASSERT_EQ(jointsOutsideLimits(m, q).size(), 1u);
+  EXPECT_EQ(jointsOutsideLimits(m, q)[0].index, 3);
+  test::expectInputError([&] { dofsOutsideLimits(m, Eigen::VectorXd::Zero(3)); }, "q", "expected 16");
 }

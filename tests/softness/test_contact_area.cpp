@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "bioaware/softness/contact_area.hpp"
+
+#include <opencv2/imgproc.hpp>
 #include "bioaware/softness/synthetic_frame.hpp"
 #include "test_util.hpp"
 
@@ -112,6 +114,62 @@ TEST(SegmentAuto, BadInputsNameTheField) {
   test::expectInputError([] { AutoSegmenter(AutoSegmentationOptions{4, 5, true, 12.0}); }, "blur_kernel_px", "4");
   seg.setBackground(cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(0)));
   test::expectInputError([&] { seg.segment(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(0)), 1.0); }, "background", "4x4");
+}
+
+TEST(ContactPlausibility, WhiteAndInvertedFramesAreNoContact) {
+  SyntheticFrameSpec s;
+  s.area_mm2 = 150.0;
+  const cv::Mat white(s.height, s.width, CV_8UC3, cv::Scalar::all(255));
+  // The thesis count: every pixel above the threshold, so the whole frame: no plausible contact.
+  const AreaResult t = segmentThesis(white, 110.0, s.frame_area_mm2);
+  EXPECT_FALSE(t.found);
+  EXPECT_EQ(t.area_mm2, 0.0);
+  EXPECT_DOUBLE_EQ(t.coverage, 1.0);
+  EXPECT_NE(std::string(t.reason).find("covers most of the frame"), std::string::npos);
+  EXPECT_FALSE(segmentThesisNaive(white, 110.0, s.frame_area_mm2).found);
+  const AreaResult none = segmentThesis(cv::Mat(s.height, s.width, CV_8UC3, cv::Scalar::all(0)), 110.0, s.frame_area_mm2);
+  EXPECT_FALSE(none.found);
+  EXPECT_STREQ(none.reason, "no pixel above the threshold");
+  // The automatic method: a uniform frame has no contrast; an inverted one (a dark contact
+  // on bright fabric) makes the fabric the bright region, covering most of the frame.
+  AutoSegmenter seg;
+  const AreaResult u = seg.segment(white, s.frame_area_mm2);
+  EXPECT_FALSE(u.found);
+  EXPECT_NE(std::string(u.reason).find("no contrast"), std::string::npos);
+  cv::Mat inverted;
+  cv::bitwise_not(syntheticFrame(s), inverted);
+  const AreaResult inv = seg.segment(inverted, s.frame_area_mm2);
+  EXPECT_FALSE(inv.found);
+  EXPECT_GT(inv.coverage, kMaxContactCoverage);
+  EXPECT_EQ(inv.area_mm2, 0.0);
+  // The frame as it should be is a contact well below the bound.
+  const AreaResult ok = seg.segment(syntheticFrame(s), s.frame_area_mm2);
+  EXPECT_TRUE(ok.found);
+  EXPECT_STREQ(ok.reason, "");
+  EXPECT_NEAR(ok.coverage, 150.0 / s.frame_area_mm2, 0.02);
+}
+
+TEST(ContactPlausibility, EveryBlobIsListedLargestFirst) {
+  // Two bright discs (radii 12 and 24 px) on a dark frame.
+  cv::Mat f(240, 320, CV_8UC3, cv::Scalar(20, 20, 30));
+  cv::circle(f, {80, 120}, 12, cv::Scalar(220, 220, 220), cv::FILLED);
+  cv::circle(f, {220, 100}, 24, cv::Scalar(220, 220, 220), cv::FILLED);
+  const double frame_area = 320.0 * 240.0;  // 1 mm^2 a pixel
+  const auto blobs = thesisBlobs(f, 100.0, frame_area);
+  ASSERT_EQ(blobs.size(), 2u);
+  EXPECT_GT(blobs[0].area_mm2, blobs[1].area_mm2);
+  EXPECT_NEAR(blobs[0].centroid_x_px, 220.0, 0.5);
+  EXPECT_NEAR(blobs[1].centroid_y_px, 120.0, 0.5);
+  // The thesis method counts both; the blobs' areas add up to its count.
+  const AreaResult t = segmentThesis(f, 100.0, frame_area);
+  EXPECT_DOUBLE_EQ(blobs[0].area_mm2 + blobs[1].area_mm2, t.area_mm2);
+  // The automatic method weighs both and keeps the larger (blob 0).
+  AutoSegmenter seg;
+  const AreaResult a = seg.segment(f, frame_area);
+  ASSERT_TRUE(a.found);
+  ASSERT_EQ(seg.lastBlobs().size(), 2u);
+  EXPECT_NEAR(seg.lastBlobs()[0].centroid_x_px, 220.0, 1.0);
+  EXPECT_NEAR(a.area_mm2, 3.14159265 * 24 * 24, 0.06 * 3.14159265 * 24 * 24);
 }
 
 }  // namespace

@@ -21,6 +21,17 @@ TEST(Fyd, InitializationRecoversTable41Positions) {
   test::expectInputError([&] { initializationCrown(m, -1.0); }, "stiffness_N_per_mm", "-0.001");
 }
 
+TEST(Fyd, StiffnessRangeIsTheCharacterizationAtTheTravelEnds) {
+  const FydModel m = defaultFydModel();
+  const Limits k = fydStiffnessRange(m);
+  // models/softness/fyd.yaml: 0.0459 N/mm at 0 mm, 0.2034 N/mm at 30 mm.
+  EXPECT_NEAR(k.lo, 45.9, 1e-9);
+  EXPECT_NEAR(k.hi, 203.4, 1e-9);
+  for (const auto& s : m.specimens) EXPECT_TRUE(k.contains(s.stiffness)) << s.name;
+  EXPECT_FALSE(k.contains(500.0));  // the 0.5 N/mm a user asked for: beyond the crown
+  EXPECT_NEAR(initializationCrown(m, k.hi), m.travel_hi, 1e-9);
+}
+
 TEST(Fyd, LinearCharacteristicsInterpolateBetweenPositions) {
   const FydModel m = defaultFydModel();
   // Midway between 5 and 10 mm the slope is the mean of the two characterized slopes.

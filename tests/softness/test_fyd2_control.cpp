@@ -2,6 +2,8 @@
 // stops, the sessions reach the figures the issue asks of the improved controllers.
 #include <gtest/gtest.h>
 
+#include "bioaware/core/stop.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -164,6 +166,21 @@ TEST(Sessions, ThesisControllerIsWorseThanTheImprovedOne) {
   const double thesis = runSession(m, o).stiffness_rmse_N_per_mm;
   o.improved = true;
   EXPECT_GT(thesis, 2.0 * runSession(m, o).stiffness_rmse_N_per_mm);
+}
+
+TEST(Sessions, AStopRequestEndsTheSessionAtTheNextTick) {
+  const Fyd2Model m = defaultFyd2Model();
+  SessionOptions o;
+  o.duration_s = 600.0, o.render_frames = false;  // ten minutes simulated: far beyond a test
+  int calls = 0;
+  o.progress = [&](double) {
+    if (++calls == 2) requestStop();  // as SIGTERM would, one percent in
+  };
+  const SessionResult r = runSession(m, o);
+  clearStopRequest();
+  EXPECT_TRUE(r.stopped);
+  ASSERT_FALSE(r.log.t.empty());
+  EXPECT_LT(r.log.t.back(), 0.02 * o.duration_s);
 }
 
 TEST(Sessions, BadOptionsNameTheField) {

@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace bioaware::yaml {
+struct Field;
+}
+
 namespace bioaware::kinematics {
 
 /// Most joints one finger may have; fixes the size of every per-finger workspace.
@@ -75,6 +79,22 @@ struct HandModel {
   /// Hand joint vector q (nq) from actuated DoF σ (nu), finger by finger q = S σ.
   Eigen::VectorXd jointsFromDofs(const Eigen::Ref<const Eigen::VectorXd>& sigma) const;
 };
+
+/// One coordinate of a pose outside its limits.
+struct LimitViolation {
+  int index = 0;        ///< in the hand's DoF (σ) or joint (q) vector
+  std::string finger;
+  int local = 0;        ///< DoF or joint index within the finger
+  double value = 0.0, lo = 0.0, hi = 0.0;  ///< rad
+};
+/// The actuated DoF of σ (nu) outside their dof_limits_rad, in order (NaN counts as outside).
+std::vector<LimitViolation> dofsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& sigma);
+/// The joints of q (nq) outside their joint_limits_rad, in order (NaN counts as outside).
+std::vector<LimitViolation> jointsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Reads a hand from a parsed file whose other blocks another loader reads (the SoftHand's);
+/// loadHandModel also refuses the keys it does not know (yaml::Field::refuseUnreadKeys).
+HandModel readHandModel(const yaml::Field& root);
 
 /// Loads and validates a hand model YAML (models/hands/*.yaml, format in docs/kinematics.md).
 /// Every problem throws InputError naming the field: missing, wrong type, NaN, negative

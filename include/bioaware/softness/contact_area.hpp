@@ -13,8 +13,29 @@ struct AreaResult {
   double area_mm2 = 0.0;  ///< contact area, (4.1) with sub-pixel pixels for the automatic method
   double pixels = 0.0;    ///< white pixels (fractional for the automatic method)
   double threshold = 0.0; ///< binarization threshold used, 0..255
-  bool found = false;     ///< false when no contact region was found (area 0)
+  bool found = false;     ///< false when no plausible contact region was found (area 0)
+  const char* reason = "";///< why not found (a string literal), "" when found
+  double coverage = 0.0;  ///< fraction of the frame the bright region(s) cover, 0..1
 };
+
+/// A frame whose bright region covers more than this fraction is no fingertip contact: a
+/// white (overexposed) or inverted frame, or a threshold below the fabric's level. The
+/// FYD-2's largest contact (~400 mm^2 of its ~1200 mm^2 frame) covers about a third.
+inline constexpr double kMaxContactCoverage = 0.8;
+
+/// One connected bright region of a frame, largest first in a list.
+struct ContactBlob {
+  double area_mm2 = 0.0;
+  double centroid_x_px = 0.0, centroid_y_px = 0.0;
+  int left = 0, top = 0, width = 0, height = 0;  ///< bounding box, px
+};
+
+/// The 8-connected regions of `mask` (CV_8U, non-zero inside), largest first, each in mm^2
+/// of a frame of `frame_area_mm2`; regions smaller than `min_pixels` are left out.
+std::vector<ContactBlob> contactBlobs(const cv::Mat& mask, double frame_area_mm2, int min_pixels = 1);
+
+/// The regions the thesis method (4.1) counts at `threshold`: red channel above it.
+std::vector<ContactBlob> thesisBlobs(const cv::Mat& frame, double threshold, double frame_area_mm2);
 
 /// Binarization threshold as a function of crown position (ch. 4.1.2: "using a linear
 /// interpolation, at each vertical position of the crown a binarization threshold was
@@ -29,7 +50,9 @@ struct ThresholdTable {
 double thresholdAtCrown(const ThresholdTable& table, double crown_m);
 
 /// (4.1) C_area = N_p * A_c / S_p: pixels of the red channel above `threshold` (all of them,
-/// as the thesis counts white pixels), times the frame area over the resolution.
+/// as the thesis counts white pixels), times the frame area over the resolution. No pixel
+/// above the threshold, or more than kMaxContactCoverage of the frame, is no contact
+/// (found false, area 0, `reason` and `coverage` say why).
 /// `frame` is 8-bit BGR (or single-channel, taken as the red channel).
 AreaResult segmentThesis(const cv::Mat& frame, double threshold, double frame_area_mm2);
 
@@ -45,7 +68,9 @@ struct AutoSegmentationOptions {
 };
 
 /// The automatic method: red channel minus a background frame (no finger; optional),
-/// Gaussian blur, Otsu threshold, opening and closing, the largest connected component,
+/// Gaussian blur, Otsu threshold, opening and closing, the largest connected component (not
+/// found when the frame has no contrast or that component covers more than
+/// kMaxContactCoverage of the frame),
 /// and a sub-pixel area (interior pixels plus the fractional coverage of the boundary
 /// band, linear between the local levels inside and outside). A coarse pass (at most ~320
 /// columns) finds the contact's box; the fine pass works at full resolution inside it only.
@@ -59,10 +84,16 @@ class AutoSegmenter {
   AreaResult segment(const cv::Mat& frame, double frame_area_mm2);
   /// Mask of the last contact region (CV_8U, 255 inside), for display.
   const cv::Mat& lastMask() const { return component_; }
+  /// Every region the last segment() weighed (from its coarse pass on frames wider than 320
+  /// px, so areas there are to the coarse grid), largest first: the chosen one is the first.
+  /// Empty when the frame had no contrast.
+  const std::vector<ContactBlob>& lastBlobs() const { return blobs_; }
 
  private:
   AutoSegmentationOptions options_;
   cv::Mat background_;  // CV_16S red channel of the background
+  void recordBlobs(int n, int scale, double pixel_area_mm2);  ///< stats_ of n labels at `scale`
+  std::vector<ContactBlob> blobs_;
   cv::Mat red_, signal_, small_, blurred_, binary_, labels_, stats_, centroids_, component_, component_roi_,
       inner_, outer_, band_, kernel_;
 };

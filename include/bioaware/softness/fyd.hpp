@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bioaware/core/limits.hpp"
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
 
@@ -41,8 +42,11 @@ double fydForceFromDepth(const FydModel& m, double crown_m, double depth_m);
 /// F(A) = k(P) / (2 pi R) A, the indenter's spherical cap.
 double fydForceFromArea(const FydModel& m, double crown_m, double area_m2);
 /// The "Initialization" step: requested stiffness [N/m] -> crown reference P_ref [m]
-/// (inverse interpolation, clamped to the characterized range).
+/// (inverse interpolation, clamped to the characterized range: check fydStiffnessRange first
+/// where a request beyond it must be refused).
 double initializationCrown(const FydModel& m, double stiffness_N_per_m);
+/// The stiffness [N/m] the crown renders over its travel: k(P) at the travel's ends.
+Limits fydStiffnessRange(const FydModel& m);
 
 /// The crown drive: motor speed [rad/s] and crown position [m].
 struct CrownState {

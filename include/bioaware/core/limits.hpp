@@ -1,0 +1,21 @@
+// A request beyond what a device or model can do, said with the limit: "stiffness 1.5 N/mm
+// beyond the device's 0.02–1.2 N/mm". One wording for the CLI's refusals and the dashboard's.
+#pragma once
+
+#include <string>
+
+namespace bioaware {
+
+/// A closed interval of a quantity in the unit it is shown in (N/mm, mm, N).
+struct Limits {
+  double lo = 0.0, hi = 0.0;
+  bool contains(double v) const { return v >= lo && v <= hi; }  ///< false for NaN
+  double clamp(double v) const { return v < lo ? lo : (v > hi ? hi : v); }
+};
+
+/// "<quantity> <value> <unit> beyond <owner>'s <lo>–<hi> <unit>", numbers to 3-4 significant
+/// digits: the words of a refused request.
+std::string beyondLimits(const std::string& quantity, double value, const Limits& limits, const std::string& unit,
+                         const std::string& owner);
+
+}  // namespace bioaware

@@ -1,0 +1,24 @@
+// The wording of a request beyond a device's limits.
+#include "bioaware/core/limits.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace bioaware {
+namespace {
+std::string shortNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+}  // namespace
+
+std::string beyondLimits(const std::string& quantity, double value, const Limits& limits, const std::string& unit,
+                         const std::string& owner) {
+  const std::string u = unit.empty() ? "" : " " + unit;
+  return quantity + " " + shortNumber(value) + u + " beyond " + owner + "'s " + shortNumber(limits.lo) + "\xE2\x80\x93" +
+         shortNumber(limits.hi) + u;
+}
+
+}  // namespace bioaware

@@ -147,3 +147,33 @@ put("fuzz_contact_area", "disk_gray.bin", image(24, 20, False, 128, 0.25))
 put("fuzz_contact_area", "disk_bgr_background.bin", image(32, 32, True, 100, 0.3, background=True))
 put("fuzz_contact_area", "flat.bin", image(8, 8, True, 10, 0.0))
 put("fuzz_contact_area", "one_pixel.bin", bytes([0, 0, 0, 0, 0, 255]))
+
+# Request boundaries of issue 15: misspelt and unknown keys, numbers beyond a double, invalid
+# UTF-8, deep nesting, trailing text; each must end in InputError, never "internal error".
+put("fuzz_grasp_request", "analyze_misspelt_preload.json", b"\x00" + json.dumps(dict(analyze, preload=[1, 1, 1])).encode())
+put("fuzz_grasp_request", "analyze_overflow.json", b"\x00" + json.dumps(analyze).encode().replace(b'"input": [0.05]', b'"input": [1e999]'))
+put("fuzz_grasp_request", "optimal_unknown_contact_key.json", b"\x01" + json.dumps(dict(
+    optimal, contacts=[{"finger": "thumb", "pont_m": [0, 0, 0]}, {"finger": "index"}])).encode())
+put("fuzz_grasp_request", "optimal_bad_utf8.json", b"\x01{\"hand\": \"\xff\xfe\"}")
+put("fuzz_grasp_request", "deep.json", b"\x00" + b"[" * 4000 + b"]" * 4000)
+put("fuzz_grasp_request", "trailing.json", b"\x00{} x")
+put("fuzz_ftsense_contact", "unknown_surface_key.json",
+    json.dumps({"surface": {"type": "sphere", "radius": 0.01}, "wrenches": [[0, 0, -1, 0, 0, 0]]}))
+put("fuzz_ftsense_contact", "overflow.json", '{"surface": {"type": "sphere", "radius_m": 1e999}, "wrenches": []}')
+put("fuzz_ftsense_contact", "misspelt_request_key.json",
+    json.dumps({"surface": {"type": "plane", "normal": [0, 0, 1], "offset_m": 0}, "wrench": [[0, 0, -1, 0, 0, 0]]}))
+put("fuzz_serve_config", "empty.yaml", "")
+put("fuzz_serve_config", "fyd_sim.yaml", "device: fyd-sim\nft_sensor: none\nvsa: none\nseed: 3\n")
+put("fuzz_serve_config", "board.yaml",
+    "device: fyd2-board\nrate_hz: 100\nserial: {port: /dev/ttyUSB0, baud: 115200, reply_timeout_ms: 20, attempts: 2, "
+    "motor_zero_counts: [0, 4096]}\n")
+put("fuzz_serve_config", "netft.yaml",
+    "ft_sensor: netft\nnetft: {host: 192.168.1.1, counts_per_force: 1000000, timeout_ms: 50, sphere_centre_mm: [0, 0, 10]}\n")
+put("fuzz_serve_config", "misspelt.yaml", "devise: fyd-sim\n")
+put("fuzz_serve_config", "overflow.yaml", "device: fyd2-board\nrate_hz: 1e999\nserial: {port: x}\n")
+put("fuzz_serve_config", "not_a_map.yaml", "- device\n")
+put("fuzz_fault_plan", "vsa_sensors.yaml", model("faults/vsa_sensors.yaml"))
+put("fuzz_fault_plan", "plan.json", '{"seed": 3, "faults": [{"kind": "delay", "channel": "q_rad", "start_s": 0.01, "magnitude": 0.02}]}')
+put("fuzz_fault_plan", "misspelt.yaml", "faults: [{kind: drop, start: 1}]\n")
+put("fuzz_fault_plan", "bad_channel.yaml", "faults: [{kind: nan, channel: force_N, start_s: 0}]\n")
+put("fuzz_fault_plan", "huge_delay.yaml", "faults: [{kind: delay, start_s: 0, magnitude: 1e300}]\n")

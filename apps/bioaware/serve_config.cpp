@@ -23,8 +23,9 @@ std::string oneOf(const yaml::Field& f, const std::set<std::string>& values) {
 
 }  // namespace
 
-void loadServeConfig(const std::string& path, ServeConfig& cfg) {
-  const yaml::Field root = yaml::loadFile(path);
+void loadServeConfig(const std::string& path, ServeConfig& cfg) { parseServeConfig(yaml::loadFile(path), cfg); }
+
+void parseServeConfig(const yaml::Field& root, ServeConfig& cfg) {
   root.onlyKeys({"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
                   "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "vsa"});
   if (root.node.IsNull()) return;

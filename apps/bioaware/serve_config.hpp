@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bioaware/core/yaml.hpp"
 #include "bioaware/devices/fyd2_board.hpp"
 #include "bioaware/server/netft_contact.hpp"
 
@@ -35,5 +36,7 @@ struct ServeConfig {
 /// Reads `path` into `cfg` (keys absent keep their value). Throws InputError naming the
 /// field (file: key.subkey) and the value.
 void loadServeConfig(const std::string& path, ServeConfig& cfg);
+/// The same from a parsed file (the fuzz target fuzz/fuzz_serve_config.cpp).
+void parseServeConfig(const yaml::Field& root, ServeConfig& cfg);
 
 }  // namespace bioaware::cli

@@ -128,7 +128,10 @@ void bindImpedance(py::module_& m) {
 
   m.def("load_vsa_experiment", &loadVsaExperiment, py::arg("path"), "Reads models/vsa/awas.yaml-style files.");
   m.def("load_observer_config",
-        [](const std::string& path, double T) { return loadObserverConfig(yaml::loadFile(path), positive(T, "sample_time_s")); },
+        [](const std::string& path, double T) {
+          const double dt = positive(T, "sample_time_s");
+          return yaml::readWhole(yaml::loadFile(path), [dt](const yaml::Field& root) { return loadObserverConfig(root, dt); });
+        },
         py::arg("path"), py::arg("sample_time_s"), "Reads an observer map (e.g. models/vsa/observer_default.yaml).");
 
   py::class_<SimulatedRun>(m, "SimulatedRun", "A sampled run: the sensor log (n x 8, LOG_COLUMNS) and the truth.")

@@ -280,9 +280,9 @@ void saveCalibration(const Calibration& cal, const std::string& path) {
 }
 
 static Calibration readCalibration(const yaml::Field& root);
-Calibration loadCalibration(const std::string& path) { return readCalibration(yaml::loadFile(path)); }
+Calibration loadCalibration(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readCalibration); }
 Calibration parseCalibration(const std::string& yaml_text, const std::string& source) {
-  return readCalibration(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readCalibration);
 }
 
 static Calibration readCalibration(const yaml::Field& root) {

@@ -34,9 +34,9 @@ std::array<Pose, kFaces> cubeFaces(double side) {
 }  // namespace
 
 static SensorModel readSensorModel(const yaml::Field& root);
-SensorModel loadSensorModel(const std::string& path) { return readSensorModel(yaml::loadFile(path)); }
+SensorModel loadSensorModel(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readSensorModel); }
 SensorModel parseSensorModel(const std::string& yaml_text, const std::string& source) {
-  return readSensorModel(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readSensorModel);
 }
 
 static SensorModel readSensorModel(const yaml::Field& root) {
@@ -129,9 +129,9 @@ Vector6d transformWrench(const Pose& X_OA, const Pose& X_OB, const Vector6d& w_A
 }
 
 static Nano17Model readNano17Model(const yaml::Field& root);
-Nano17Model loadNano17Model(const std::string& path) { return readNano17Model(yaml::loadFile(path)); }
+Nano17Model loadNano17Model(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readNano17Model); }
 Nano17Model parseNano17Model(const std::string& yaml_text, const std::string& source) {
-  return readNano17Model(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readNano17Model);
 }
 
 static Nano17Model readNano17Model(const yaml::Field& root) {

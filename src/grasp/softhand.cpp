@@ -98,11 +98,15 @@ double SoftHandModel::tendonTravel(const Eigen::Ref<const Eigen::VectorXd>& q, d
 }
 
 SoftHandModel loadSoftHand(const std::string& path) {
-  return readSoftHand(yaml::loadFile(path), kin::loadHandModel(path));
+  // One file holds the hand and the SoftHand's blocks: read both from one root, then refuse
+  // what neither knows.
+  const yaml::Field root = yaml::loadFile(path);
+  return yaml::readWhole(root, [](const yaml::Field& r) { return readSoftHand(r, kin::readHandModel(r)); });
 }
 
 SoftHandModel parseSoftHand(const std::string& yaml_text, const std::string& source) {
-  return readSoftHand(yaml::loadString(yaml_text, source), kin::parseHandModel(yaml_text, source));
+  const yaml::Field root = yaml::loadString(yaml_text, source);
+  return yaml::readWhole(root, [](const yaml::Field& r) { return readSoftHand(r, kin::readHandModel(r)); });
 }
 
 Eigen::VectorXd freeClosurePose(const SoftHandModel& m, double T) {

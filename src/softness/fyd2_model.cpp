@@ -80,9 +80,9 @@ double modelContactArea(double delta, double Rf, double l) {
 }
 
 static Fyd2Model readFyd2Model(const yaml::Field& root);
-Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
+Fyd2Model loadFyd2Model(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readFyd2Model); }
 Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
-  return readFyd2Model(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readFyd2Model);
 }
 
 static Fyd2Model readFyd2Model(const yaml::Field& root) {
@@ -124,6 +124,7 @@ static Fyd2Model readFyd2Model(const yaml::Field& root) {
   m.load_cell_noise = lc["noise_std_N"].asNonNegative();
   m.load_cell_rate = lc["rate_hz"].asPositive();
   m.silent_timeout = lc["silent_timeout_s"].asPositive();
+  m.contact_force = lc.has("contact_force_N") ? lc["contact_force_N"].asNonNegative() : 5.0 * m.load_cell_noise;
   const auto cam = root["camera"];
   m.frame_rate = cam["frame_rate_hz"].asPositive();
   m.camera_latency = cam["latency_s"].asNonNegative();

@@ -3,16 +3,23 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 #include <yaml-cpp/yaml.h>
 
 namespace bioaware::yaml {
 
+/// The keys a loader asked for, per mapping path (shared by every Field of one file).
+using KeyLog = std::map<std::string, std::set<std::string>>;
+
 /// A YAML node together with its path for messages ("file.yaml: fingers[0].dh[1]").
 struct Field {
   YAML::Node node;
   std::string path;
+  std::shared_ptr<KeyLog> asked;  ///< operator[] and has() record here (loadFile/loadString make one)
 
   /// Required child `key`; throws InputError "<path>.<key>: missing" when absent, naming a
   /// present key that looks like its misspelling ("missing (found 'preload': did you mean preload_N?)").
@@ -26,6 +33,11 @@ struct Field {
   /// key 'x' (did you mean y?)" with the closest allowed key (core/keys.hpp). A null node (an
   /// empty file) passes; anything but a mapping is refused.
   void onlyKeys(const std::vector<std::string>& allowed) const;
+  /// After a loader has read what it knows: refuses the first key of every mapping it looked
+  /// into that it never asked for (operator[] or has()), "unknown key 'x' (did you mean y?)"
+  /// with the closest asked key. A misspelt optional key of a model file would otherwise be
+  /// ignored and its default used. Mappings the loader never entered are not judged.
+  void refuseUnreadKeys() const;
   /// Number of elements; throws unless the node is a sequence.
   std::size_t size() const;
 
@@ -42,6 +54,15 @@ struct Field {
   /// [lo, hi] with lo <= hi.
   Eigen::Vector2d asInterval() const;
 };
+
+/// `read(root)`, then root.refuseUnreadKeys(): a whole model file read by its loader, every
+/// key it holds one the loader knows.
+template <class Read>
+auto readWhole(const Field& root, Read&& read) {
+  auto value = read(root);
+  root.refuseUnreadKeys();
+  return value;
+}
 
 /// Parse a YAML file; throws InputError(path, ...) when it cannot be read or parsed.
 Field loadFile(const std::string& path);

@@ -1,0 +1,1 @@
+faults: [{kind: nan, channel: force_N, start_s: 0}]

@@ -1,0 +1,1 @@
+faults: [{kind: delay, start_s: 0, magnitude: 1e300}]

@@ -1,0 +1,1 @@
+faults: [{kind: drop, start: 1}]

@@ -1,0 +1,4 @@
+device: fyd-sim
+ft_sensor: none
+vsa: none
+seed: 3

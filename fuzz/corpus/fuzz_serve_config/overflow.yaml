@@ -1,0 +1,3 @@
+device: fyd2-board
+rate_hz: 1e999
+serial: {port: x}

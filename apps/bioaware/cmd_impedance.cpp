@@ -4,20 +4,24 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <functional>
 #include <memory>
 
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/impedance/evaluation.hpp"
 #include "bioaware/impedance/faulty_sensors.hpp"
+#include "bioaware/impedance/plausibility.hpp"
 #include "args.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 
 namespace bioaware::cli {
 namespace {
 
 struct ObserveOptions {
-  std::string log, out, observer = "decoupled", spring_torque = "motor_equation";
+  std::string log, out, truth, observer = "decoupled", spring_torque = "motor_equation";
   std::string config = "observer_default";
   double B1 = 0.0, D1 = 0.0;
   bool json = false;
@@ -33,7 +37,13 @@ void observe(const ObserveOptions& o) {
   for (std::size_t i = 1; i < log.size(); ++i) steps[i - 1] = log[i].t_s - log[i - 1].t_s;
   std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
   const double T = steps[steps.size() / 2];
-  auto config = loadObserverConfig(yaml::loadFile(modelFile(o.config, "--config")), T);
+  // What was given, checked before anything is computed from it: a sample time in ms or
+  // angles in degrees give numbers that look like estimates but cannot be.
+  Plausibility check;
+  checkLog(log, T, check);
+  for (const auto& w : check.warnings) std::cerr << "warning: " << o.log << ": " << w << '\n';
+  auto config = yaml::readWhole(yaml::loadFile(modelFile(o.config, "--config")),
+                                [T](const yaml::Field& root) { return loadObserverConfig(root, T); });
   config.B1 = o.B1;
   config.D1 = o.D1;
   config.spring_torque = o.spring_torque == "sensor" ? SpringTorqueSource::Sensor : SpringTorqueSource::MotorEquation;
@@ -43,17 +53,39 @@ void observe(const ObserveOptions& o) {
     throw InputError(o.log, "needs at least " + std::to_string(window) + " rows for the derivative window, got " +
                                 std::to_string(log.size()));
   }
+  const ImpedanceTruth truth = o.truth.empty() ? ImpedanceTruth{} : readImpedanceTruth(o.truth);  // bad files first
   const auto series = runObserver(kind, config, log);
   if (series.estimates.empty()) throw InputError(o.log, "the observer produced no estimate");
+  // And what came out: a wrong B1 gives a negative inertia over the whole log.
+  const std::size_t from_log = check.warnings.size();
+  checkEstimates(series, check);
+  for (std::size_t i = from_log; i < check.warnings.size(); ++i) std::cerr << "warning: " << o.log << ": " << check.warnings[i] << '\n';
+  if (check.certainly_wrong) {
+    throw InputError(o.log, "the estimates cannot be right: " + check.wrong_reason + " (no estimate written; motor inertia " +
+                                showValue(o.B1) + ", damping " + showValue(o.D1) + ")");
+  }
   CsvWriter w(o.out, {"t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"}, 1000);
   for (const auto& e : series.estimates) w.row({e.t_s, e.stiffness_Nm_per_rad, e.damping_Nms_per_rad, e.inertia_kgm2});
   w.flush();
   const auto& last = series.estimates.back();
-  const Json result = {{"samples", log.size()},
-                       {"final",
-                        {{"stiffness_Nm_per_rad", numberOrNull(last.stiffness_Nm_per_rad)},
-                         {"damping_Nms_per_rad", numberOrNull(last.damping_Nms_per_rad)},
-                         {"inertia_kgm2", numberOrNull(last.inertia_kgm2)}}}};
+  Json result = {{"samples", log.size()},
+                 {"skipped_samples", series.rejected},
+                 {"sample_time_s", T},
+                 {"final",
+                  {{"stiffness_Nm_per_rad", numberOrNull(last.stiffness_Nm_per_rad)},
+                   {"damping_Nms_per_rad", numberOrNull(last.damping_Nms_per_rad)},
+                   {"inertia_kgm2", numberOrNull(last.inertia_kgm2)}}},
+                 {"warnings", check.warnings}};
+  if (!o.truth.empty()) {
+    // Scored as the reproduce report scores the thesis's figures 3.5 and 3.7 (docs/impedance.md).
+    long scored = 0;
+    const ImpedanceErrors e = meanRelativeErrors(series, truth, impedance::kScoreStart_s, &scored);
+    if (scored == 0) throw InputError("--truth", "no estimate falls within the truth's time span after " + showValue(impedance::kScoreStart_s) + " s");
+    result["errors"] = {{"stiffness_mre", e.stiffness_mre}, {"damping_mre", e.damping_mre}, {"inertia_mre", e.inertia_mre},
+                        {"start_s", impedance::kScoreStart_s}, {"scored_estimates", scored}};
+  }
+  if (series.rejected > 0)
+    std::cerr << "impedance: " << series.rejected << " samples with gaps (empty cells) skipped, the observer holding its state\n";
   if (!o.json) {
     std::cerr << "impedance: " << series.estimates.size() << " estimates written to " << o.out << " (latency "
               << series.lag << " samples)\n";
@@ -73,13 +105,17 @@ void simulateLog(const SimulateOptions& o) {
   auto e = loadVsaExperiment(modelFile(o.model, "--model"));
   if (o.duration_s > 0.0) e.simulation.duration_s = o.duration_s;
   if (o.seed >= 0) e.simulation.seed = static_cast<std::uint64_t>(o.seed);
-  const auto run = simulate(e.model, e.simulation);
+  checkSimulationSize(e.simulation, o.duration_s > 0.0 ? "--duration" : o.model + ": experiment.duration_s");
+  const FaultPlan plan = o.faults.empty() ? FaultPlan{} : loadFaultPlan(o.faults);  // bad plans before the run
+  const StopListener polling;  // SIGINT/SIGTERM: the log simulated so far is written
+  Progress progress("impedance simulate");
+  const auto run = simulate(e.model, e.simulation, std::ref(progress));
   Json faults;
   if (o.faults.empty()) {
     writeImpedanceLog(o.out, run.log);
   } else {
     // The sensors behind a fault plan (docs/faults.md); the truth stays the true one.
-    const auto faulty = applyFaults(run.log, loadFaultPlan(o.faults), e.simulation.sample_time_s);
+    const auto faulty = applyFaults(run.log, plan, e.simulation.sample_time_s);
     writeImpedanceLog(o.out, faulty.samples);
     faults = {{"plan", o.faults}, {"delivered", faulty.samples.size()}, {"dropped", run.log.size() - faulty.samples.size()}};
   }
@@ -102,6 +138,9 @@ void simulateLog(const SimulateOptions& o) {
                  {"motor_inertia_kgm2", e.model.B1},
                  {"motor_damping_Nms_per_rad", e.model.D1}};
   if (!faults.is_null()) result["faults"] = faults;
+  result["signal"] = run.stopped ? stopSignal() : 0;
+  if (run.stopped)
+    std::cerr << "impedance simulate: stopped at t = " << (run.log.empty() ? 0.0 : run.log.back().t_s) << " s; the log so far is written\n";
   emit(result, o.json);
 }
 
@@ -127,7 +166,8 @@ void addImpedance(CLI::App& app) {
       ->capture_default_str();
   obs->add_option("--out", o->out, "Estimates CSV: t_s,stiffness_Nm_per_rad,damping_Nms_per_rad,inertia_kgm2")
       ->required();
-  obs->add_flag("--json", o->json, "Print {samples, final} as one JSON object");
+  obs->add_option("--truth", o->truth, "Truth CSV (from `impedance simulate --truth`): score the estimates by their mean relative errors");
+  obs->add_flag("--json", o->json, "Print {samples, skipped_samples, sample_time_s, final, warnings[, errors]} as one JSON object");
   obs->callback([o] { observe(*o); });
 
   auto so = std::make_shared<SimulateOptions>();

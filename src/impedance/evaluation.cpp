@@ -1,7 +1,11 @@
 // Observer runs over logs and their mean relative errors.
 #include "bioaware/impedance/evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "bioaware/core/csv.hpp"
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::impedance {
 
@@ -14,6 +18,7 @@ VsaExperiment loadVsaExperiment(const std::string& path) {
   e.improved = loadObserverConfig(root["observers"]["improved"], e.simulation.sample_time_s);
   e.baseline.B1 = e.improved.B1 = e.model.B1;
   e.baseline.D1 = e.improved.D1 = e.model.D1;
+  root.refuseUnreadKeys();  // a misspelt optional key would otherwise leave its default
   return e;
 }
 
@@ -57,6 +62,53 @@ ImpedanceErrors errorsFrom(const EstimateSeries& s, const SimulatedRun& run, dou
 }
 
 }  // namespace
+
+namespace {
+ImpedanceTruth truthFrom(const CsvTable& t) {
+  ImpedanceTruth truth;
+  truth.t_s = t.numbers("t_s");
+  truth.stiffness_Nm_per_rad = t.numbers("stiffness_Nm_per_rad");
+  truth.damping_Nms_per_rad = t.numbers("damping_Nms_per_rad");
+  truth.inertia_kgm2 = t.numbers("inertia_kgm2");
+  if (truth.t_s.empty()) throw InputError(t.source(), "no truth rows");
+  for (std::size_t r = 1; r < truth.t_s.size(); ++r) {
+    if (!(truth.t_s[r] > truth.t_s[r - 1]))
+      throw InputError(t.source() + ":" + std::to_string(t.line(r)), "column 't_s': time must increase strictly, got " +
+                                                                         showValue(truth.t_s[r]) + " after " + showValue(truth.t_s[r - 1]));
+  }
+  return truth;
+}
+}  // namespace
+
+ImpedanceTruth readImpedanceTruth(const std::string& path) { return truthFrom(CsvTable::read(path)); }
+
+ImpedanceTruth parseImpedanceTruth(const std::string& text, const std::string& source) {
+  return truthFrom(CsvTable::parse(text, source));
+}
+
+ImpedanceErrors meanRelativeErrors(const EstimateSeries& s, const ImpedanceTruth& truth, double start_s, long* scored) {
+  ImpedanceErrors e;
+  long n = 0;
+  const auto& tt = truth.t_s;
+  const double step = tt.size() > 1 ? (tt.back() - tt.front()) / double(tt.size() - 1) : 0.0;
+  for (const auto& est : s.estimates) {
+    if (est.t_s < start_s - 1e-12) continue;
+    if (est.t_s < tt.front() - step || est.t_s > tt.back() + step) continue;
+    auto it = std::lower_bound(tt.begin(), tt.end(), est.t_s);
+    std::size_t k = std::size_t(it - tt.begin());
+    if (k == tt.size() || (k > 0 && est.t_s - tt[k - 1] <= tt[k] - est.t_s)) k = k > 0 ? k - 1 : 0;
+    e.stiffness_mre += relativeError(est.stiffness_Nm_per_rad, truth.stiffness_Nm_per_rad[k]);
+    e.damping_mre += relativeError(est.damping_Nms_per_rad, truth.damping_Nms_per_rad[k]);
+    e.inertia_mre += relativeError(est.inertia_kgm2, truth.inertia_kgm2[k]);
+    ++n;
+  }
+  if (scored) *scored = n;
+  if (n == 0) return {1.0, 1.0, 1.0};
+  e.stiffness_mre /= n;
+  e.damping_mre /= n;
+  e.inertia_mre /= n;
+  return e;
+}
 
 ImpedanceErrors meanRelativeErrors(const EstimateSeries& s, const SimulatedRun& run, double T, double start_s) {
   return errorsFrom(s, run, T, start_s);

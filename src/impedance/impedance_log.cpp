@@ -1,11 +1,15 @@
 // Checked reading of VSA logs: every error names the file, the line and the column.
 #include "bioaware/impedance/impedance_log.hpp"
 
+#include <limits>
+
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
 
 namespace bioaware::impedance {
 namespace {
+
+constexpr double kGap = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<ImpedanceSample> fromTable(const CsvTable& table) {
   const auto& cols = impedanceLogColumns();
@@ -17,7 +21,10 @@ std::vector<ImpedanceSample> fromTable(const CsvTable& table) {
   std::vector<ImpedanceSample> log(table.rows());
   for (std::size_t r = 0; r < table.rows(); ++r) {
     double v[8];
-    for (std::size_t c = 0; c < 8; ++c) v[c] = table.number(r, idx[c]);  // throws naming line and column
+    v[0] = table.number(r, idx[0]);  // a writer always has the time: throws naming line and column
+    // An empty sensor cell is a gap (the writer's NaN: a sensor that gave nothing); the
+    // observers skip such samples holding their state. Any other text must be a finite number.
+    for (std::size_t c = 1; c < 8; ++c) v[c] = table.isEmpty(r, idx[c]) ? kGap : table.number(r, idx[c]);
     log[r] = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
     if (r > 0 && !(log[r].t_s > log[r - 1].t_s)) {
       throw InputError(table.source() + ":" + std::to_string(table.line(r)),

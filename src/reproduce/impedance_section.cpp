@@ -14,7 +14,7 @@ namespace {
 using namespace impedance;
 
 std::string vsaModel(const std::string& file) { return findModel("vsa/" + file).string(); }
-constexpr double kStartup_s = 1.0;         // the MRE ignores the first second (docs/impedance.md)
+constexpr double kStartup_s = kScoreStart_s;  // the MRE ignores the first second (docs/impedance.md)
 constexpr double kConvergedBelow = 0.10;   // robustness: converged if every tail MRE < 10 %
 
 Json errorsJson(const ImpedanceErrors& e) {

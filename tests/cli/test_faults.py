@@ -36,14 +36,24 @@ class FaultPlanCli(CliTestCase):
                              "--out", log, "--json")
         self.assertNotIn("faults", plain)
 
-    def test_nan_in_the_log_is_refused_by_observe_with_its_line(self):
+    def test_nan_in_the_log_is_a_gap_that_observe_skips(self):
         d = self.tmpdir()
         plan, log, est = (os.path.join(d, n) for n in ("plan.json", "log.csv", "est.csv"))
         write(plan, '{"faults": [{"kind": "nan", "channel": "tau1_Nm", "start_s": 0.5, "duration_s": 0.01}]}')
-        self.json_ok("impedance", "simulate", "--model", "models/vsa/awas.yaml", "--duration", 1,
-                     "--faults", plan, "--out", log, "--json")
+        sim = self.json_ok("impedance", "simulate", "--model", "models/vsa/awas.yaml", "--duration", 1,
+                           "--faults", plan, "--out", log, "--json")
+        with open(log) as f:
+            rows = list(csv.reader(f))
+        self.assertEqual(rows[501][rows[0].index("tau1_Nm")], "")  # NaN written as an empty cell (t = 0.5 s)
+        obj = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", sim["motor_inertia_kgm2"],
+                           "--motor-damping", sim["motor_damping_Nms_per_rad"], "--out", est, "--json")
+        self.assertIn(obj["skipped_samples"], (10, 11))  # the window's samples, the state held over them
+        # Text that is no number is still refused naming line and column.
+        rows[501][rows[0].index("tau1_Nm")] = "n/a"
+        with open(log, "w", newline="") as f:
+            csv.writer(f).writerows(rows)
         self.bad_input("impedance", "observe", "--log", log, "--motor-inertia", 0.15, "--motor-damping", 1.5,
-                       "--out", est, "--json", mentions=("log.csv:502", "tau1_Nm"))
+                       "--out", est, "--json", mentions=("log.csv:502", "tau1_Nm", "n/a"))
 
     def test_bad_plans_name_the_field(self):
         d = self.tmpdir()

@@ -28,6 +28,10 @@ struct EstimateSeries {
 EstimateSeries runObserver(ObserverKind kind, const ImpedanceObserverConfig& config,
                            const std::vector<ImpedanceSample>& log);
 
+/// Estimates are scored from this time on: the first second is the observers' start-up (the
+/// thesis's figs. 3.5 and 3.7 judge the converged estimates; docs/impedance.md).
+inline constexpr double kScoreStart_s = 1.0;
+
 struct ImpedanceErrors {
   double stiffness_mre = 0.0, damping_mre = 0.0, inertia_mre = 0.0;
 };
@@ -36,6 +40,21 @@ struct ImpedanceErrors {
 /// the time the estimate describes; a non-finite estimate counts as relative error 1.
 ImpedanceErrors meanRelativeErrors(const EstimateSeries& series, const SimulatedRun& run,
                                    double sample_time_s, double start_s);
+/// A run's truth as `bioaware impedance simulate --truth` writes it (CSV t_s,
+/// stiffness_Nm_per_rad, damping_Nms_per_rad, inertia_kgm2), time strictly increasing.
+struct ImpedanceTruth {
+  std::vector<double> t_s, stiffness_Nm_per_rad, damping_Nms_per_rad, inertia_kgm2;
+};
+/// Throws InputError naming the file, line and column.
+ImpedanceTruth readImpedanceTruth(const std::string& path);
+ImpedanceTruth parseImpedanceTruth(const std::string& text, const std::string& source);
+
+/// The errors of meanRelativeErrors against a truth file: each estimate with t >= start_s
+/// scored against the truth sample nearest its time (estimates beyond the truth's span by
+/// more than one truth step are left out); `scored` receives how many were scored.
+ImpedanceErrors meanRelativeErrors(const EstimateSeries& series, const ImpedanceTruth& truth, double start_s,
+                                   long* scored = nullptr);
+
 /// Same, restricted to estimates with t >= `from_fraction` of the run (convergence test).
 ImpedanceErrors tailRelativeErrors(const EstimateSeries& series, const SimulatedRun& run,
                                    double sample_time_s, double from_fraction);

@@ -23,9 +23,11 @@ struct ImpedanceSample {
 /// The log columns, in the order written by writeImpedanceLog.
 const std::vector<std::string>& impedanceLogColumns();
 
-/// Reads a log CSV (header required, any column order, extra columns ignored). Throws
-/// InputError naming the file and line for a missing column, a non-finite cell, time not
-/// strictly increasing, or fewer than 2 rows.
+/// Reads a log CSV (header required, any column order, extra columns ignored). An empty
+/// sensor cell is a gap, read as NaN (what CsvWriter writes for a sensor that delivered
+/// nothing; the observers skip such a sample holding their state). Throws InputError naming
+/// the file and line for a missing column, an empty t_s, text that is no finite number, time
+/// not strictly increasing, or fewer than 2 rows.
 std::vector<ImpedanceSample> readImpedanceLog(const std::string& path);
 /// Same from text (tests); `source` names it in messages.
 std::vector<ImpedanceSample> parseImpedanceLog(const std::string& text, const std::string& source);

@@ -29,15 +29,30 @@ Json softHand(const SoftHandOptions& o) {
   if (o.object != "all" && o.object != "cylinder" && o.object != "disk") {
     throw InputError("--object", "expected cylinder, disk or all, got '" + o.object + "'");
   }
+  if (!(o.closure_percent >= 0 && o.closure_percent <= 100))
+    throw InputError("--closure", "must be in 0..100 %, got " + showValue(o.closure_percent));
+  if (!(o.duration_s > 0 && o.duration_s <= 600))
+    throw InputError("--duration", "must be in (0, 600] s, got " + showValue(o.duration_s));
   Json objects = Json::object();
+  int failed = 0;
+  std::string first_error;
   for (const std::string name : {"cylinder", "disk"}) {
     if (o.object != "all" && o.object != name) continue;
     const grasp::CylinderObject obj = name == "cylinder" ? grasp::thesisCylinder(m) : grasp::thesisDisk(m);
-    Json t = grasp::softHandTrialJson(m, grasp::runSoftHandTrial(m, obj, o.closure_percent, o.duration_s));
+    Json t;
+    try {
+      t = grasp::softHandTrialJson(m, grasp::runSoftHandTrial(m, obj, o.closure_percent, o.duration_s));
+    } catch (const InputError& e) {
+      // A sweep over the objects keeps every object's result: this one's error is its result.
+      if (o.object != "all") throw;
+      t = {{"error", e.what()}};
+      if (failed++ == 0) first_error = e.what();
+    }
     t["object"] = {{"name", obj.name}, {"radius_m", obj.radius_m}, {"height_m", obj.height_m},
                    {"center_m", toJson(obj.center)}, {"axis", toJson(obj.axis)}};
     objects[name] = t;
   }
+  if (failed == static_cast<int>(objects.size())) throw InputError("--object", "no object could be grasped: " + first_error);
   return {{"hand", m.hand.name},
           {"joints", m.joints()},
           {"R_m_per_rad", toJson(m.R.transpose())},

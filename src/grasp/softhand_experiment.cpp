@@ -65,6 +65,8 @@ Json softHandGraspJson(const SoftHandModel& m, const SoftHandGraspResult& g) {
 
 Json softHandTrialJson(const SoftHandModel& m, const SoftHandTrial& t) {
   return {{"closure_percent", t.closure_percent},
+          {"contacts", t.grasp.contacts.size()},  // 0: the hand closed without reaching the object
+          {"total_normal_force_N", t.grasp.total_normal_force_N},
           {"settled_closure_percent", t.settled_closure_percent},
           {"settled_tension_N", t.settled_tension_N},
           {"stall_tension_N", t.stall_tension_N},

@@ -205,7 +205,7 @@ CylinderObject thesisDisk(const SoftHandModel& m) {
 }
 
 SoftHandGraspResult graspObject(const SoftHandModel& m, const CylinderObject& o, double T) {
-  if (!(T > 0) || !std::isfinite(T)) throw InputError("tension_N", "must be positive, got " + showValue(T));
+  if (!(T > 0) || !std::isfinite(T)) throw InputError("tendon tension", "must be positive, got " + showValue(T) + " N");
   const int n = m.joints();
   SoftHandGraspResult r;
   r.tension_N = T;
@@ -214,7 +214,23 @@ SoftHandGraspResult graspObject(const SoftHandModel& m, const CylinderObject& o,
   for (int fi = 0; fi < static_cast<int>(m.hand.fingers.size()); ++fi) closeFinger(m, fi, o, T, r.contacts, r.q_contact, r.freeze_tension_N);
   const std::size_t finger_contacts = r.contacts.size();
   if (finger_contacts == 0) {
-    throw InputError("tension_N", "the hand closes up to " + showValue(T) + " N of tendon tension without touching " + o.name);
+    // The hand closed this far without reaching the object: a result (no contact, no force),
+    // not bad input. The pose is the free closure; the tendon sees the free hand's springs.
+    r.q_contact = freeClosurePose(m, T);
+    r.dq = Eigen::VectorXd::Zero(n);
+    r.G = Eigen::MatrixXd::Zero(6, 0);
+    r.J = Eigen::MatrixXd::Zero(0, n);
+    r.f = r.normal_force = Eigen::VectorXd::Zero(0);
+    r.closure_percent_at_contact = std::numeric_limits<double>::quiet_NaN();
+    r.tendon_travel_m = m.tendonTravel(r.q_contact, T);
+    // (2.23) with Q_tau = 0: dz/dT = sum of R_i^2 / ka_i over the joints not yet at a limit.
+    double compliance = 0.0;
+    const Eigen::VectorXd q_up = freeClosurePose(m, T * (1.0 + 1e-9) + 1e-12);
+    for (int i = 0; i < n; ++i) {
+      if (q_up[i] != r.q_contact[i]) compliance += m.R[i] * m.R[i] / m.ka[i];
+    }
+    r.tendon_stiffness_N_per_m = compliance > 0.0 ? 1.0 / compliance : std::numeric_limits<double>::infinity();
+    return r;
   }
   double last = 0;
   for (const auto& c : r.contacts) last = std::max(last, c.tension_N);

@@ -48,5 +48,5 @@ class GraspSoftHandCli(CliTestCase):
 
     def test_bad_inputs(self):
         self.bad_input("grasp", "softhand", "--object", "sphere", "--json", mentions=("--object", "sphere"))
-        self.bad_input("grasp", "softhand", "--closure", "120", "--json", mentions=("closure_percent", "120"))
+        self.bad_input("grasp", "softhand", "--closure", "120", "--json", mentions=("--closure", "120"))
         self.bad_input("grasp", "softhand", "--hand", "/nonexistent.yaml", "--json", mentions=("/nonexistent.yaml",))

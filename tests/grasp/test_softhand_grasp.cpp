@@ -205,13 +205,31 @@ TEST(SoftHandGrasp, ClosureLoopOnTheGraspSettlesOnTheTendonLoad) {
 
 TEST(SoftHandGrasp, BadInputs) {
   const SoftHandModel& m = model();
-  test::expectInputError([&] { graspObject(m, thesisCylinder(m), 0); }, "tension_N", "positive");
+  test::expectInputError([&] { graspObject(m, thesisCylinder(m), 0); }, "tendon tension", "positive");
   CylinderObject inside = thesisCylinder(m);
   inside.center.z() = 0;
   test::expectInputError([&] { graspObject(m, inside, 10); }, "object", "overlaps the open hand");
+}
+
+TEST(SoftHandGrasp, ClosingOnAirIsAResultWithoutContactOrForce) {
+  const SoftHandModel& m = model();
   CylinderObject far = thesisCylinder(m);
-  far.center.z() = 1.0;
-  test::expectInputError([&] { graspObject(m, far, 10); }, "tension_N", "without touching");
+  far.center.z() = 1.0;  // a metre above the palm: no link reaches it
+  const double T = 10.0;
+  const SoftHandGraspResult r = graspObject(m, far, T);
+  EXPECT_TRUE(r.contacts.empty());
+  EXPECT_EQ(r.f.size(), 0);
+  EXPECT_EQ(r.total_normal_force_N, 0.0);
+  EXPECT_EQ(r.holding_torque_friction_Nm, 0.0);
+  // The pose is the free closure at T, and its tendon travel the free hand's.
+  EXPECT_TRUE(test::matricesNear(r.q_contact, freeClosurePose(m, T), 0.0));
+  EXPECT_DOUBLE_EQ(r.tendon_travel_m, m.tendonTravel(freeClosurePose(m, T), T));
+  // The free hand's tendon stiffness (2.23) with Q_tau = 0 (the joints' springs, as for a
+  // grasp), against a finite difference of the joints' share of the travel, R q(T).
+  const double h = 1e-3;
+  const double dz_dT = (m.R.dot(freeClosurePose(m, T + h)) - m.R.dot(freeClosurePose(m, T - h))) / (2 * h);
+  ASSERT_GT(dz_dT, 0.0);
+  EXPECT_NEAR(r.tendon_stiffness_N_per_m, 1.0 / dz_dT, 1e-6 / dz_dT);
 }
 
 }  // namespace

@@ -69,6 +69,8 @@ struct SoftHandGraspResult {
 /// `object`, freezing the joints proximal to a touching link (the others keep closing), then
 /// solves the quasi-static grasp at T: δq = (Ka + Qτ)⁻¹ (Rᵀ T − Ka q_c), f = Q_f δq, with
 /// contacts that would pull released and joints that would pass a limit locked at it.
+/// A hand that closes up to T without reaching the object is a result: no contact (palm
+/// ones neither), zero force, the free-closure pose, the free hand's tendon stiffness.
 /// InputError when the object overlaps the open hand or T is not positive.
 SoftHandGraspResult graspObject(const SoftHandModel& model, const CylinderObject& object, double tension_N);
 

@@ -129,6 +129,10 @@ if(NOT BIOAWARE_SANITIZE)
     COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e_fyd.mjs $<TARGET_FILE:bioaware>
             ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
   set_tests_properties(dashboard_e2e_fyd PROPERTIES TIMEOUT 300 LABELS dashboard)
+  add_test(NAME dashboard_e2e_layout
+    COMMAND node ${CMAKE_SOURCE_DIR}/tests/dashboard/e2e_layout.mjs $<TARGET_FILE:bioaware>
+            ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/test-artifacts)
+  set_tests_properties(dashboard_e2e_layout PROPERTIES TIMEOUT 300 LABELS dashboard)
 endif()
 
 # Fuzz targets over every input boundary and their corpus regression tests (BIOAWARE_FUZZ).

@@ -48,6 +48,8 @@ load_cell:
   noise_std_N: 0.01              # ASSUMED: ~0.1% of range behind a 24-bit bridge ADC
   rate_hz: 1000.0
   silent_timeout_s: 0.05         # no sample for this long stops the device
+  contact_force_N: 0.05          # chosen: 5 x noise_std_N; below it no finger touches, and the
+                                 # shown indentation sqrt(F/lambda) (5.3) is 0, not noise (0-2.5 mm)
 
 camera:
   # Kraun "Rainbow Compact" 1.3 MP webcam (ch. 5.1). Rate and latency ASSUMED typical of a

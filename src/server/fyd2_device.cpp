@@ -167,7 +167,10 @@ void Fyd2Device::tick(bool running, double finger_depth, DeviceReading& out) {
   out.frame = reading_.frame_ready;
   out.frame_capture_t = reading_.frame_capture_t;
   out.depth_true = tr.depth;
-  out.depth_est = indentationFromForce(reading_.force, model_.lambda.at(reading_.stretch_measured));  // (5.3)
+  // (5.3), shown only in contact: sqrt(F / lambda) of load-cell noise would read 0-2.5 mm at rest.
+  out.depth_est = reading_.force >= model_.contact_force
+                      ? indentationFromForce(reading_.force, model_.lambda.at(reading_.stretch_measured))
+                      : 0.0;
   out.stretch_cmd = cmd_;
   out.stretch_measured = reading_.stretch_measured;
   out.theta1 = tr.theta1;

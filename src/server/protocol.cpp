@@ -7,6 +7,7 @@
 #include <set>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/limits.hpp"
 
 namespace bioaware::server {
 namespace {
@@ -140,6 +141,29 @@ Json replyJson(const CommandReply& r) {
               {"reason", r.reason}};
 }
 
+Json replyJson(const CommandReply& r, const DeviceLimits& l) {
+  Json out = replyJson(r);
+  if (r.accepted || std::string(r.reason).find("beyond") == std::string::npos) return out;
+  switch (r.type) {
+    case Command::Type::configure:
+      if (r.mode == ControlMode::stiffness)
+        out["reason"] = beyondLimits("stiffness", r.value * 1e-3, {l.sigma_min * 1e-3, l.sigma_max * 1e-3}, "N/mm", "the device");
+      else if (r.mode == ControlMode::fa)
+        out["reason"] = beyondLimits("F(A) coefficient", r.value * 1e-12, {l.xi_min * 1e-12, l.xi_max * 1e-12}, "N/mm^4", "the device");
+      break;
+    case Command::Type::press:
+      out["reason"] = beyondLimits("press force", std::isnan(r.value) ? l.force_max : r.value, {0.05, l.force_max}, "N", "the finger");
+      break;
+    case Command::Type::manual:
+      out["reason"] = beyondLimits("stretch", r.value * kDeg, {l.stretch_min * kDeg, l.stretch_max * kDeg}, "deg",
+                                   "the characterization");
+      break;
+    default:
+      break;
+  }
+  return out;
+}
+
 Json deviceJson(const DeviceLoop& loop) {
   const DeviceInfo& d = loop.device().info();
   return Json{{"name", d.name}, {"kind", d.kind}, {"simulated", d.simulated}, {"controller", d.controller},
@@ -215,10 +239,18 @@ Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& 
            {"reference_area_mm2", ref_a}, {"reference_force_N", ref_f}};
   if (mode == ControlMode::stiffness) {
     out["stiffness_N_per_mm"] = reference * 1e-3;
-    const double p = softness::initializationCrown(fyd, reference);  // the FYD's P_ref
-    out["crown_mm"] = p * 1e3;
-    // F(A) slope of the FYD at that crown: k / (2 pi R) (ch. 4.1.3), N/mm^2.
-    out["fa_slope_N_per_mm2"] = softness::fydForceFromArea(fyd, p, 1e-6) ;
+    const Limits k = softness::fydStiffnessRange(fyd);
+    if (k.contains(reference)) {
+      const double p = softness::initializationCrown(fyd, reference);  // the FYD's P_ref
+      out["crown_mm"] = p * 1e3;
+      // F(A) slope of the FYD at that crown: k / (2 pi R) (ch. 4.1.3), N/mm^2.
+      out["fa_slope_N_per_mm2"] = softness::fydForceFromArea(fyd, p, 1e-6);
+    } else {
+      // The FYD-2 may render it; the FYD's crown cannot: no crown shown as if it could.
+      out["crown_mm"] = nullptr;
+      out["fa_slope_N_per_mm2"] = nullptr;
+      out["fyd_note"] = beyondLimits("stiffness", reference * 1e-3, {k.lo * 1e-3, k.hi * 1e-3}, "N/mm", "the FYD crown");
+    }
   } else {
     out["xi_N_per_mm4"] = reference * 1e-12;
   }

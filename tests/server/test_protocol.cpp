@@ -54,3 +54,24 @@ TEST(Protocol, TokenOnEveryControlMessageButStop) {
   EXPECT_FALSE(sameToken("abc", "abcd"));
   EXPECT_TRUE(sameToken("abcd", "abcd"));
 }
+
+TEST(Protocol, RefusalsStateTheDeviceLimits) {
+  DeviceLimits l;
+  l.sigma_min = 20.3, l.sigma_max = 1200.0, l.xi_min = 1e7, l.xi_max = 4e8, l.force_max = 4.5;
+  l.stretch_min = 0.1745, l.stretch_max = 1.396;
+  CommandReply r;
+  r.type = Command::Type::configure;
+  r.mode = ControlMode::stiffness;
+  r.value = 1500.0;  // 1.5 N/mm
+  r.reason = "stiffness beyond the device's range";
+  EXPECT_EQ(replyJson(r, l)["reason"], "stiffness 1.5 N/mm beyond the device's 0.0203\xE2\x80\x93" "1.2 N/mm");
+  r.type = Command::Type::press;
+  r.value = 9.0;
+  r.reason = "press force beyond the finger's range";
+  EXPECT_EQ(replyJson(r, l)["reason"], "press force 9 N beyond the finger's 0.05\xE2\x80\x93" "4.5 N");
+  r.reason = "device not running: start first";  // no limit to state
+  EXPECT_EQ(replyJson(r, l)["reason"], "device not running: start first");
+  r.accepted = true;
+  r.reason = "";
+  EXPECT_EQ(replyJson(r, l), replyJson(r));
+}

@@ -36,8 +36,9 @@ on('connection', (up) => {
   el.className = 'badge ' + (up ? 'ok' : 'bad');
 });
 on('status', (s) => {
-  document.getElementById('loopinfo').textContent =
-    `${s.state} · loop ${s.loop_rate_Hz.toFixed(1)} Hz · worst period ${s.worst_period_ms.toFixed(2)} ms`;
+  const el = document.getElementById('loopinfo');
+  el.textContent = `${s.state} · loop ${s.loop_rate_Hz.toFixed(1)} Hz · worst ${s.worst_period_ms.toFixed(2)} ms`;
+  el.title = `${s.state}; control loop ${s.loop_rate_Hz.toFixed(1)} Hz; worst period ${s.worst_period_ms.toFixed(2)} ms`;
 });
 on('reply', (r) => notify(r.accepted ? `${r.command}: accepted` : `${r.command} refused: ${r.reason}`, r.accepted));
 on('error', (e) => notify(`error: ${e.error}`));

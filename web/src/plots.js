@@ -1,29 +1,71 @@
-// Small uPlot helpers shared by the pages.
+// Small uPlot helpers shared by the pages: plots as wide as their card (they follow it when
+// the window changes), and value axes labelled with as many decimals as their ticks need.
 import uPlot from 'uplot';
 
 const COLORS = ['#1d4ed8', '#dc2626', '#15803d', '#9333ea', '#ea580c'];
 
+/** Tick labels that differ from each other: the fewest decimals at which no two ticks read
+ * the same (0.0495 and 0.0505 are not both "0.05"), exponents for very large or small values. */
+export function tickLabels(splits) {
+  const finite = splits.filter((v) => v != null && Number.isFinite(v));
+  const big = Math.max(0, ...finite.map(Math.abs));
+  if (big !== 0 && (big >= 1e6 || big < 1e-4)) {
+    for (let d = 0; d <= 8; d++) {
+      const s = splits.map((v) => (v == null ? '' : v.toExponential(d)));
+      if (new Set(s).size === s.length) return s;
+    }
+  }
+  for (let d = 0; d <= 10; d++) {
+    const s = splits.map((v) => (v == null ? '' : v.toFixed(d)));
+    if (new Set(s).size === s.length) return s.map((x) => (/^-0(\.0*)?$/.test(x) ? x.slice(1) : x));
+  }
+  return splits.map((v) => String(v));
+}
+
+const valueAxis = (label) => ({
+  label,
+  values: (u, splits) => tickLabels(splits),
+  // Room for the longest label (about 7 px a character at 12 px) and the axis title.
+  size: (u, values) => Math.max(50, 20 + 7 * Math.max(0, ...(values || []).map((v) => String(v).length))),
+});
+
+/** Keeps `plot` as wide as `el` (its card's content box), now and when the layout changes. */
+function fitWidth(plot, el, height) {
+  const width = () => Math.max(200, Math.floor(el.clientWidth || el.parentElement.clientWidth));
+  plot.setSize({ width: width(), height });
+  const ro = new ResizeObserver(() => {
+    const w = width();
+    if (Math.abs(w - plot.width) > 1) plot.setSize({ width: w, height });
+  });
+  ro.observe(el);
+  // The browser test checks every live plot's width against its card and its tick labels.
+  (window.__plots ||= new Set()).add(plot);
+  const destroy = plot.destroy.bind(plot);
+  plot.destroy = () => { ro.disconnect(); window.__plots.delete(plot); destroy(); };
+  return plot;
+}
+
 /** A time plot: x = t [s], one line per label. */
 export function timePlot(el, title, yLabel, labels, width = 440, height = 200) {
   const series = [{ label: 't [s]' }, ...labels.map((l, i) => ({ label: l, stroke: COLORS[i], width: 1.5 }))];
-  return new uPlot({
+  return fitWidth(new uPlot({
     title, width, height, series,
     scales: { x: { time: false } },
-    axes: [{ label: 't [s]' }, { label: yLabel }],
+    axes: [{ label: 't [s]' }, valueAxis(yLabel)],
     legend: { live: false },
-  }, [[], ...labels.map(() => [])], el);
+  }, [[], ...labels.map(() => [])], el), el, height);
 }
 
 /** An x-y plot with lines (and optional point-only series). */
 export function xyPlot(el, title, xLabel, yLabel, series, width = 440, height = 260, extra = {}) {
-  return new uPlot({
+  return fitWidth(new uPlot({
     title, width, height,
     series: [{ label: xLabel }, ...series],
     scales: { x: { time: false } },
-    axes: [{ label: xLabel }, { label: yLabel }],
+    axes: [{ label: xLabel, values: (u, splits) => tickLabels(splits) }, valueAxis(yLabel)],
     legend: { live: false },
     ...extra,
-  }, [[], ...series.map(() => [])], el);
+  }, [[], ...series.map(() => [])], el), el, height);
 }
 
 export const pointsOnly = (color, size = 5) => ({

@@ -39,6 +39,9 @@ const char* toString(Command::Type t);
 Json errorJson(const std::string& field, const std::string& problem);
 /// {"type":"reply","id","command","accepted","reason"}
 Json replyJson(const CommandReply& r);
+/// The same, a refusal beyond the device's limits stating them ("stiffness 1.5 N/mm beyond
+/// the device's 0.0203–1.2 N/mm"): the loop's reason is a literal, the numbers are added here.
+Json replyJson(const CommandReply& r, const DeviceLimits& limits);
 /// The device the loop drives: name, kind, simulated, controller, link, finger, camera, rate.
 Json deviceJson(const DeviceLoop& loop);
 /// The first message to a client: device, model curves, specimens, limits, protocol.

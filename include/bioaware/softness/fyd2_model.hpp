@@ -30,6 +30,7 @@ struct Fyd2Model {
   double stretch_min = 0.1745, stretch_max = 1.396, max_stretch_rate = 3.49;  // rad, rad/s
   // load cell
   double load_cell_range = 7.65, load_cell_noise = 0.01, load_cell_rate = 1000.0, silent_timeout = 0.05;
+  double contact_force = 0.05;  ///< N: below it the load cell reads noise, no contact (shown indentation 0)
   // camera
   double frame_rate = 30.0, camera_latency = 0.1, frame_area = 1.6e-3, camera_noise = 3.0;  // frame area m^2
   int sim_width = 320, sim_height = 240;

@@ -9,9 +9,9 @@ export default function init(root) {
   <div class="cards">
     <div class="card"><h3>Specimen</h3>
       <div class="row" id="specimens"></div>
-      <div class="row">stiffness <input type="number" step="0.001" id="k" value="0.118"> N/mm
+      <div class="row">stiffness <input type="number" step="0.001" id="k"> N/mm
         <button id="apply-k">Apply</button></div>
-      <div class="row">silicone F = &xi; A&sup2;, &xi; <input type="number" step="0.000001" id="xi" value="0.000073"> N/mm⁴
+      <div class="row">silicone F = &xi; A&sup2;, &xi; <input type="number" step="0.000001" id="xi"> N/mm⁴
         <button id="apply-xi">Apply</button> <span id="silicones"></span></div>
       <p class="hint" id="limits"></p>
       <table>
@@ -46,6 +46,7 @@ export default function init(root) {
     $('#silicones').innerHTML = h.fyd2.xi_specimens_N_per_mm4.map((x, i) =>
       `<button data-xi="${x}">silicone ${i + 1}</button>`).join(' ');
     for (const b of $('#silicones').querySelectorAll('button')) b.onclick = () => configure({ xi_N_per_mm4: Number(b.dataset.xi) });
+    if ($('#xi').value === '' && h.fyd2.xi_specimens_N_per_mm4.length) $('#xi').value = fmt(h.fyd2.xi_specimens_N_per_mm4[0]);
     const l = h.limits;
     $('#limits').textContent = `Device limits: stiffness ${l.stiffness_N_per_mm.map((v) => v.toFixed(3)).join('–')} N/mm ` +
       `(at ${l.reference_depth_mm} mm), ξ ${l.xi_N_per_mm4.map((v) => v.toExponential(2)).join('–')} N/mm⁴; ` +
@@ -68,8 +69,13 @@ export default function init(root) {
         lx.map((x) => { const k = i.stretch_deg.indexOf(x); return k >= 0 ? i.lambda_N_per_mm2[k] : null; })]);
       $('[data-testid=selected]').textContent = i.specimen ? `${i.specimen} (${fmt(i.stiffness_N_per_mm)} N/mm)`
         : i.mode === 'stiffness' ? `stiffness ${fmt(i.stiffness_N_per_mm)} N/mm` : `F(A): ξ = ${fmt(i.xi_N_per_mm4)} N/mm⁴`;
-      $('[data-testid=crown]').textContent = i.crown_mm != null ? `${i.crown_mm.toFixed(2)} mm` : '– (F(A) mode: FYD-2 only)';
+      $('[data-testid=crown]').textContent = i.crown_mm != null ? `${i.crown_mm.toFixed(2)} mm`
+        : i.mode === 'stiffness' ? `– (${i.fyd_note || 'beyond the FYD crown'})` : '– (F(A) mode: FYD-2 only)';
       $('#faslope').textContent = i.fa_slope_N_per_mm2 != null ? `${i.fa_slope_N_per_mm2.toFixed(5)} N/mm²` : '–';
+      // The boxes show what the device runs (not a fixed SS3), unless the user is typing.
+      const box = (id, v) => { const el = $(id); if (v != null && document.activeElement !== el) el.value = fmt(v); };
+      if (i.mode === 'stiffness') box('#k', i.stiffness_N_per_mm);
+      else box('#xi', i.xi_N_per_mm4);
       $('#motors').textContent = [2, 5, 8].map((k) => `${i.stretch_deg[k].toFixed(1)}°`).join(' / ');
       for (const b of root.querySelectorAll('#specimens button')) b.classList.toggle('selected', b.dataset.name === i.specimen);
     } else {

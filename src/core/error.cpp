@@ -10,16 +10,39 @@ std::size_t charBoundary(const std::string& s, std::size_t n) {
   return n;
 }
 
+/// Length of the valid UTF-8 sequence starting at s[i], or 0 when it is none.
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+  return n;
+}
+
+/// Bytes that are no UTF-8 (a binary file quoted) shown as '?': a message is text.
+std::string validUtf8(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8Length(s, i);
+    if (n == 0) {
+      out.push_back('?');
+      ++i;
+    } else {
+      out.append(s, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string boundedText(const std::string& text, std::size_t max) {
-  std::string line = text;
-  bool cut = false;
-  const auto eol = line.find_first_of("\r\n");
-  if (eol != std::string::npos) {
-    line.erase(eol);
-    cut = true;
-  }
+  const auto eol = text.find_first_of("\r\n");
+  const bool cut = eol != std::string::npos;
+  std::string line = validUtf8(cut ? text.substr(0, eol) : text);
   for (char& c : line) {
     if (static_cast<unsigned char>(c) < 0x20) c = ' ';  // tabs and control bytes: one line, printable
   }

@@ -76,7 +76,7 @@ class Requests(CliTestCase):
         self.assertRegex(out, r"6 x \d+ matrix")  # a Jacobian is named by its size, not printed
         rc, out, _ = run("softness", "init", "--stiffness-N-per-mm", "0.118")
         self.assertEqual(rc, 0)
-        self.assertRegex(out, r"crown_mm: 8\.\d+")
+        self.assertRegex(out, r"crown_mm: 9\.\d+")  # SS3 on the characterization (docs/softness.md)
 
     def test_web_root_is_checked_at_start(self):
         d = self.tmpdir()

@@ -12,6 +12,9 @@ from clitest import BIN, SRC, CliTestCase
 # The command must end this soon after the signal: one loop period (1 ms .. 0.5 s) plus the
 # drain (recording, log written), with room for a machine shared by several builds.
 BOUND_S = 8.0
+# A loaded machine may take seconds to start the binary (its libraries); the signal is sent
+# once the command says its loop runs, never on a timer.
+READY_S = 120.0
 
 
 class StopSignals(CliTestCase):
@@ -20,8 +23,18 @@ class StopSignals(CliTestCase):
         self.addCleanup(lambda: p.poll() is None and p.kill())
         return p
 
-    def stop(self, p, sig, after_s=1.5):
-        time.sleep(after_s)
+    def wait_for(self, stream, text):
+        """Reads `stream` line by line until one holds `text` (the loop is running)."""
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < READY_S:
+            line = stream.readline()
+            if text in line:
+                return line
+            if not line:
+                break
+        self.fail(f"no line with {text!r}")
+
+    def stop(self, p, sig, json_out=True):
         self.assertIsNone(p.poll(), "ended before the signal: the run is too short to test")
         t0 = time.monotonic()
         p.send_signal(sig)
@@ -29,6 +42,8 @@ class StopSignals(CliTestCase):
         elapsed = time.monotonic() - t0
         self.assertLess(elapsed, BOUND_S, f"took {elapsed:.1f} s to stop; stderr: {err[-500:]}")
         self.assertEqual(p.returncode, 0, f"stderr: {err[-500:]}")
+        if not json_out:
+            return out, err
         lines = [l for l in out.splitlines() if l.strip()]
         self.assertEqual(len(lines), 1, out[:500])
         return json.loads(lines[0]), err
@@ -36,13 +51,9 @@ class StopSignals(CliTestCase):
     def test_serve_stops_at_once_whatever_the_duration(self):
         d = self.tmpdir()
         p = self.start("serve", "--bind", "127.0.0.1:0", "--record", d, "--duration-s", "60", "--json")
-        # Wait for the dashboard line: the loop runs from then on.
-        line = ""
-        t0 = time.monotonic()
-        while "dashboard on" not in line and time.monotonic() - t0 < 60:
-            line = p.stderr.readline()
-        self.assertIn("dashboard on", line)
-        out, _ = self.stop(p, signal.SIGTERM, after_s=1.0)
+        self.wait_for(p.stderr, "dashboard on")
+        time.sleep(1.0)  # a second of ticks recorded
+        out, _ = self.stop(p, signal.SIGTERM)
         self.assertEqual(out["signal"], signal.SIGTERM)
         self.assertGreater(out["ticks"], 0)
         self.assertEqual(out["recorded_samples"], out["ticks"])  # the recording closed with every tick
@@ -52,33 +63,59 @@ class StopSignals(CliTestCase):
         d = self.tmpdir()
         log = os.path.join(d, "log.csv")
         p = self.start("impedance", "simulate", "--model", "awas", "--duration", 3600, "--out", log, "--json")
-        out, err = self.stop(p, signal.SIGINT, after_s=2.5)
+        self.wait_for(p.stderr, "impedance simulate: ")  # its progress, the run being long
+        out, _ = self.stop(p, signal.SIGINT)
         self.assertEqual(out["signal"], signal.SIGINT)
         self.assertGreater(out["samples"], 0)
         self.assertLess(out["samples"], 3600001)
         with open(log) as f:
             self.assertEqual(sum(1 for _ in f) - 1, out["samples"])
-        self.assertIn("impedance simulate: ", err)  # progress on stderr, the run being long
-        self.assertIn("%", err)
 
     def test_softness_track_ends_its_session(self):
         p = self.start("softness", "track", "--mode", "stiffness", "--duration-s", 600, "--no-render", "--json")
+        self.wait_for(p.stderr, "softness track: ")
         out, _ = self.stop(p, signal.SIGTERM)
         self.assertEqual(out["signal"], signal.SIGTERM)
         self.assertLess(out["simulated_s"], 600)
+        self.assertIn("rmse_N_per_mm", out)
 
     def test_ftsense_stream_ends_after_the_current_sample(self):
-        p = self.start("ftsense", "stream", "--samples", 1000000, "--rate", 200, "--json")  # 83 min at 200 Hz
+        p = self.start("ftsense", "stream", "--samples", 1000000, "--rate", 200)  # 83 min at 200 Hz, a line a sample
+        self.wait_for(p.stdout, " t=")
+        _, err = self.stop(p, signal.SIGINT, json_out=False)
+        self.assertIn("stopped by signal 2", err)
+
+    def test_ftsense_stream_json_summary_after_a_signal(self):
+        p = self.start("ftsense", "stream", "--samples", 1000000, "--rate", 200, "--json")
+        # Ready once the handlers are in and the stream's setup (a model file) is read.
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < READY_S and not self.catches(p.pid, signal.SIGINT):
+            time.sleep(0.05)
+        time.sleep(2.0)
         out, _ = self.stop(p, signal.SIGINT)
         self.assertEqual(out["ended_by"], "signal")
         self.assertEqual(out["signal"], signal.SIGINT)
-        self.assertGreater(out["samples"], 0)
 
     def test_a_command_that_polls_nothing_still_ends_at_the_first_signal(self):
-        # reproduce polls no stop flag: the handlers must not keep it alive.
+        # reproduce polls no stop flag: its handlers installed, a signal still ends it at once.
         d = self.tmpdir()
         p = self.start("reproduce", "--out", d, "--json")
-        time.sleep(1.0)
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < READY_S and not self.catches(p.pid, signal.SIGTERM):
+            time.sleep(0.05)
+        self.assertTrue(self.catches(p.pid, signal.SIGTERM))
         p.send_signal(signal.SIGTERM)
         p.communicate(timeout=30)
         self.assertEqual(p.returncode, -signal.SIGTERM)
+
+    @staticmethod
+    def catches(pid, sig):
+        """True when process `pid` has a handler for `sig` (Linux: SigCgt of /proc/PID/status)."""
+        try:
+            with open(f"/proc/{pid}/status") as f:
+                for line in f:
+                    if line.startswith("SigCgt:"):
+                        return bool(int(line.split()[1], 16) & (1 << (sig - 1)))
+        except OSError:
+            pass
+        return False

@@ -17,6 +17,13 @@ TEST(Error, MessagesAreOneBoundedLine) {
   EXPECT_STREQ(short_one.what(), "a: b");
 }
 
+TEST(Error, BytesThatAreNoUtf8AreShownAsQuestionMarks) {
+  // A binary file quoted in a message: the message stays text (a terminal, a JSON log).
+  EXPECT_EQ(boundedText("a\xbd\xff" "b\xC3\xA9" "c\xE2\x82", 50), "a??b\xC3\xA9" "c??");
+  const InputError e("img.png:1", std::string("got '\x89PNG\x1a\xbd'"));
+  for (char c : std::string(e.what())) EXPECT_NE(static_cast<unsigned char>(c), 0xbd);
+}
+
 TEST(Error, LongValuesAreElidedInTheMiddle) {
   const std::string path = "/very/" + std::string(300, 'd') + "/end_of_the_path.yaml";
   const std::string shown = showValue(path);

@@ -40,7 +40,7 @@ const plotReport = () => page.evaluate(() => [...(window.__plots || [])].map((p)
   const inner = card ? card.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) : p.width;
   const hidden = card ? card.hidden || card.offsetParent === null : false;
   return { id: p.root.parentElement ? p.root.parentElement.id : '?', width: p.width, inner, hidden,
-           ticks: p.axes.map((a) => (a._values || []).map(String)) };
+           ticks: p.axes.map((a) => (a._values || []).map(String)), splits: p.axes.map((a) => a._splits || []) };
 }));
 
 try {
@@ -93,6 +93,12 @@ try {
         for (const t of p.ticks) {
           const labels = t.filter((x) => x !== '');
           check(new Set(labels).size === labels.length, `${width} px, ${name}: plot ${p.id} ticks distinct (${labels.join(' ')})`);
+        }
+        // Each label says its tick's value: no 0.05 shown as "0.1".
+        for (const [i, vals] of p.splits.entries()) {
+          const labels = p.ticks[i], step = Math.min(...vals.slice(1).map((v, k) => Math.abs(v - vals[k])));
+          const off = vals.filter((v, k) => labels[k] !== '' && Number.isFinite(step) && Math.abs(Number(labels[k]) - v) > step * 1e-3);
+          check(off.length === 0, `${width} px, ${name}: plot ${p.id} axis ${i} labels its ticks' values (${labels.join(' ')})`);
         }
       }
       await page.screenshot({ path: path.join(artifacts, `layout-${width}-${name}.png`), fullPage: true, timeout: 120000 });

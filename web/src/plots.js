@@ -4,26 +4,34 @@ import uPlot from 'uplot';
 
 const COLORS = ['#1d4ed8', '#dc2626', '#15803d', '#9333ea', '#ea580c'];
 
-/** Tick labels that differ from each other: the fewest decimals at which no two ticks read
- * the same (0.0495 and 0.0505 are not both "0.05"), exponents for very large or small values. */
+/** Tick labels that tell the ticks apart and say their values: the fewest decimals at which
+ * no two ticks read the same (0.0495 and 0.0505 are not both "0.05") and none is rounded by
+ * more than a thousandth of the tick spacing (0.05 is not "0.1"); exponents for very large or
+ * very small values. */
 export function tickLabels(splits) {
   const finite = splits.filter((v) => v != null && Number.isFinite(v));
+  let step = Infinity;
+  for (let k = 1; k < finite.length; k++) step = Math.min(step, Math.abs(finite[k] - finite[k - 1]));
+  if (!Number.isFinite(step) || step === 0) step = Math.max(1e-12, Math.abs(finite[0] || 1));
+  const fits = (labels) => new Set(labels).size === labels.length &&
+    splits.every((v, k) => v == null || Math.abs(Number(labels[k]) - v) <= step * 1e-3);
   const big = Math.max(0, ...finite.map(Math.abs));
   if (big !== 0 && (big >= 1e6 || big < 1e-4)) {
     for (let d = 0; d <= 8; d++) {
       const s = splits.map((v) => (v == null ? '' : v.toExponential(d)));
-      if (new Set(s).size === s.length) return s;
+      if (fits(s)) return s;
     }
   }
   for (let d = 0; d <= 10; d++) {
     const s = splits.map((v) => (v == null ? '' : v.toFixed(d)));
-    if (new Set(s).size === s.length) return s.map((x) => (/^-0(\.0*)?$/.test(x) ? x.slice(1) : x));
+    if (fits(s)) return s.map((x) => (/^-0(\.0*)?$/.test(x) ? x.slice(1) : x));
   }
   return splits.map((v) => String(v));
 }
 
 const valueAxis = (label) => ({
   label,
+  space: 24,  // px between ticks at least: three or more on a card's plot
   values: (u, splits) => tickLabels(splits),
   // Room for the longest label (about 7 px a character at 12 px) and the axis title.
   size: (u, values) => Math.max(50, 20 + 7 * Math.max(0, ...(values || []).map((v) => String(v).length))),
@@ -46,7 +54,7 @@ function fitWidth(plot, el, height) {
 }
 
 /** A time plot: x = t [s], one line per label. */
-export function timePlot(el, title, yLabel, labels, width = 440, height = 200) {
+export function timePlot(el, title, yLabel, labels, width = 440, height = 220) {
   const series = [{ label: 't [s]' }, ...labels.map((l, i) => ({ label: l, stroke: COLORS[i], width: 1.5 }))];
   return fitWidth(new uPlot({
     title, width, height, series,

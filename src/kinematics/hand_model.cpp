@@ -130,6 +130,9 @@ HandModel readHand(const yaml::Field& root) {
     model.nu += finger.dofs();
     model.fingers.push_back(std::move(finger));
   }
+  // A SoftHand file (models/hands/pisa_iit_softhand.yaml) is a hand too, with a block of its
+  // own that grasp::loadSoftHand reads: known here, so the file loads as a plain hand as well.
+  root.has("softhand");
   return model;
 }
 

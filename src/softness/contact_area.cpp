@@ -170,7 +170,9 @@ AreaResult AutoSegmenter::segment(const cv::Mat& frame, double frame_area_mm2) {
   const double m1 = cv::mean(blurred_, binary_)[0];
   cv::bitwise_not(binary_, band_);
   const double m0 = cv::mean(blurred_, band_)[0];
-  if (!(m1 - m0 >= options_.min_contrast)) {  // a single class: no contact
+  // A single class (a uniform frame: Otsu puts every pixel on one side) or two too close: no contact.
+  const bool one_class = cv::countNonZero(binary_) == 0 || cv::countNonZero(band_) == 0;
+  if (one_class || !(m1 - m0 >= options_.min_contrast)) {
     r.reason = "no contrast in the frame (uniform, or the background itself): no contact";
     return r;
   }

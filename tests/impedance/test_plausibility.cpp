@@ -65,6 +65,7 @@ TEST(Plausibility, AWrongMotorInertiaIsCertainlyWrong) {
   // B1 far above the model's: the motor equation's torque balance (3.10) attributes the
   // difference to the spring, and the link dynamics come out with a negative inertia.
   auto config = e.improved;
+  config.spring_torque = SpringTorqueSource::MotorEquation;  // the CLI's default: Sigma from (3.10)
   config.B1 = 20.0 * e.model.B1;
   Plausibility p;
   double bad[2] = {0, 0};
@@ -80,7 +81,10 @@ TEST(Plausibility, GapsAreSkippedHoldingTheState) {
   for (std::size_t k = 2000; k < 2300; ++k) run.log[k].tau_spring_Nm = std::nan("");  // a 0.3 s NaN fault
   const auto gappy = runObserver(ObserverKind::Decoupled, e.improved, run.log);
   EXPECT_EQ(gappy.rejected, 300);
-  EXPECT_EQ(gappy.estimates.size() + 300, clean.estimates.size());
+  // The gap's samples give no estimate, and the derivative window fills again after it.
+  const std::size_t window = 2 * std::size_t(e.improved.derivative.half_window) + 1;
+  EXPECT_LE(gappy.estimates.size() + 300, clean.estimates.size());
+  EXPECT_GE(gappy.estimates.size() + 300 + window, clean.estimates.size());
   // After the gap the estimates join the clean run's again.
   const auto tail = [](const EstimateSeries& s) { return s.estimates.back().inertia_kgm2; };
   EXPECT_NEAR(tail(gappy), tail(clean), 0.05 * std::abs(tail(clean)));

@@ -115,3 +115,13 @@ TEST(HandModel, PosesOutsideTheLimitsAreListed) {
   EXPECT_EQ(jointsOutsideLimits(m, q)[0].index, 3);
   test::expectInputError([&] { dofsOutsideLimits(m, Eigen::VectorXd::Zero(3)); }, "q", "expected 16");
 }
+
+TEST(HandModel, UnknownKeysAreRefusedWithTheClosestKnownOne) {
+  // A misspelt optional or required key of any block: named, with the key it resembles.
+  test::expectInputError([] { parseHandModel(edited("servo:", "srevo: {model: x, range_deg: 1, speed_deg_per_s: 1}\nservo:"), "h.yaml"); },
+                         "h.yaml: srevo", "did you mean servo?");
+  test::expectInputError([] { parseHandModel(edited("name: THE First Hand", "name: THE First Hand\nnmae: x"), "h.yaml"); },
+                         "h.yaml: nmae", "did you mean name?");
+  // The SoftHand's file is a hand as well: its own block is known.
+  EXPECT_NO_THROW(loadHandModel(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/pisa_iit_softhand.yaml"));
+}

@@ -39,3 +39,15 @@ TEST(SoftnessModelText, ErrorsNameTheSource) {
   test::expectInputError([] { parseFyd2Model("fabric: {stretch_deg: [1], lambda_N_per_mm2: [1]}\n", "req"); },
                          "req: fabric.stretch_deg", "at least 2");
 }
+
+TEST(SoftnessModelText, MisspeltKeysAreRefusedWithTheClosestOne) {
+  // contact_force_N is optional: misspelt, it used to be ignored and its default taken.
+  std::string fyd2 = slurp(kModels + "fyd2.yaml");
+  const auto at = fyd2.find("  contact_force_N:");
+  ASSERT_NE(at, std::string::npos);
+  fyd2.replace(at, 18, "  contact_forse_N:");
+  test::expectInputError([&] { parseFyd2Model(fyd2, "fyd2.yaml"); }, "fyd2.yaml: load_cell.contact_forse_N",
+                         "did you mean contact_force_N?");
+  std::string fyd = slurp(kModels + "fyd.yaml") + "\ncamera_typo: 1\n";
+  test::expectInputError([&] { parseFydModel(fyd, "fyd.yaml"); }, "fyd.yaml: camera_typo", "unknown key");
+}

@@ -96,6 +96,27 @@ class StopSignals(CliTestCase):
         self.assertEqual(out["ended_by"], "signal")
         self.assertEqual(out["signal"], signal.SIGINT)
 
+    def test_capture_reports_the_frames_read_so_far(self):
+        # A long image sequence (links to one large synthetic frame): segmenting each takes
+        # milliseconds, so the whole sequence outlasts the signal by far.
+        d = self.tmpdir()
+        frame = os.path.join(d, "frame.png")
+        self.json_ok("softness", "synth", "--out", frame, "--area-mm2", 100, "--width", 1280, "--height", 960, "--json")
+        frames = 20000
+        for i in range(frames):
+            os.symlink(frame, os.path.join(d, "f_%05d.png" % i))
+        p = self.start("softness", "capture", "--source", os.path.join(d, "f_%05d.png"), "--frames", frames,
+                       "--frame-area-mm2", 1200, "--json")
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < READY_S and not self.catches(p.pid, signal.SIGTERM):
+            time.sleep(0.05)
+        time.sleep(2.0)  # frames being read
+        out, _ = self.stop(p, signal.SIGTERM)
+        self.assertEqual(out["signal"], signal.SIGTERM)
+        self.assertGreater(out["frames"], 0)
+        self.assertLess(out["frames"], frames)
+        self.assertEqual(len(out["area_mm2"]), out["frames"])
+
     def test_a_command_that_polls_nothing_still_ends_at_the_first_signal(self):
         # reproduce polls no stop flag: its handlers installed, a signal still ends it at once.
         d = self.tmpdir()

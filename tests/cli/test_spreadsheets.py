@@ -29,6 +29,20 @@ class Spreadsheets(CliTestCase):
         self.assertEqual(self.pairwise(write(os.path.join(d, "semi.csv"), "\r\n".join(";".join(r) for r in ROWS))), plain)
         self.assertEqual(self.pairwise(write(os.path.join(d, "tabs.tsv"), "\n".join("\t".join(r) for r in ROWS))), plain)
 
+    def test_psychometric_levels_from_a_spreadsheet(self):
+        # psychophysics fit reads its levels through core/csv as well: the same fit from each export.
+        d = self.tmpdir()
+        rows = [["stimulus", "n_correct", "n_total"], ["5", "52", "100"], ["10", "61", "100"],
+                ["20", "83", "100"], ["40", "96", "100"]]
+
+        def fit(path):
+            return self.json_ok("psychophysics", "fit", "--data", path, "--bootstrap", 0, "--json")
+
+        plain = fit(write(os.path.join(d, "plain.csv"), "\n".join(",".join(r) for r in rows) + "\n"))
+        excel = write(os.path.join(d, "excel.csv"), "\r\n".join(",".join(r) for r in rows) + "\r\n", encoding="utf-8-sig")
+        self.assertEqual(fit(excel), plain)
+        self.assertEqual(fit(write(os.path.join(d, "tabs.tsv"), "\n".join("\t".join(r) for r in rows))), plain)
+
     def test_an_ambiguous_delimiter_is_refused_naming_the_fix(self):
         d = self.tmpdir()
         # ';' between the cells and a decimal comma in one: which splits is a guess.

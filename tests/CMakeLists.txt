@@ -30,7 +30,7 @@ if(BIOAWARE_SERVER AND BIOAWARE_CLI)
 endif()
 # The browser run once, in the main tree; the sanitizer tree runs the server tests above.
 if(BIOAWARE_WEB AND BIOAWARE_CLI AND NOT BIOAWARE_SANITIZE)
-  foreach(page e2e e2e_fyd)
+  foreach(page e2e e2e_fyd e2e_layout)
     add_test(NAME dashboard_${page}
       COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/${page}.mjs $<TARGET_FILE:bioaware>
               ${PROJECT_BINARY_DIR}/web ${PROJECT_BINARY_DIR}/test-artifacts)

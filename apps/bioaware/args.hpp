@@ -8,6 +8,8 @@
 
 #include "bioaware/core/error.hpp"
 
+#include "bioaware/core/limits.hpp"
+
 namespace bioaware::cli {
 
 /// "1,2.5,-3" → vector; throws InputError("<option>[i]", ...) on a bad or non-finite
@@ -31,5 +33,11 @@ decltype(auto) asOption(const std::string& option, const std::string& field, F&&
     throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)));
   }
 }
+/// A request a device or model can do is returned as is. One beyond `limits` is refused,
+/// InputError(option, "stiffness 0.5 N/mm beyond the FYD's 0.0459–0.2034 N/mm; --clamp runs at
+/// the nearest limit"), unless `clamp`: then the nearest limit is returned and stderr says so.
+/// Never clamped silently.
+double withinLimits(double value, const Limits& limits, bool clamp, const std::string& option,
+                    const std::string& quantity, const std::string& unit, const std::string& owner);
 
 }  // namespace bioaware::cli

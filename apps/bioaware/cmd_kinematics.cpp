@@ -72,7 +72,7 @@ struct KinematicsArgs {
   std::string q, joints, servo, finger, link, point, target, start, method = "dls";
   double tolerance_m = 1e-6;
   int max_iterations = 200;
-  bool history = false;
+  bool history = false, strict = false;
   std::string format, out;
 };
 
@@ -102,6 +102,17 @@ void writeReplacing(const std::string& path, const std::string& text, const std:
     fs::remove(tmp, ec);
     throw InputError(field, "cannot write '" + path + "'");
   }
+}
+
+
+/// fk's "outside_limits": each coordinate beyond its limits (the tendon maps refuse them).
+Json violationsJson(const std::vector<LimitViolation>& v, bool dofs) {
+  Json out = Json::array();
+  for (const auto& x : v) {
+    out.push_back({{dofs ? "q_index" : "joint_index", x.index}, {"finger", x.finger}, {dofs ? "dof" : "joint", x.local},
+                   {"value_rad", x.value}, {"limits_rad", {x.lo, x.hi}}});
+  }
+  return out;
 }
 
 Json treeIk(const HandFile& h, const KinematicsArgs& a) {
@@ -172,14 +183,28 @@ void addKinematics(CLI::App& app) {
   auto* fk_q = fk->add_option("--q", a->q, "Actuated DoF (YAML) or synergy inputs (URDF/MJCF), comma-separated (rad, m)");
   auto* fk_joints = fk->add_option("--joints", a->joints, "Joint values instead of --q: YAML all DH joints, URDF/MJCF the joint_names of describe");
   fk_q->excludes(fk_joints);
+  fk->add_flag("--strict", a->strict, "Refuse a pose outside the joint or DoF limits (exit 2) instead of listing it in outside_limits");
   fk->callback([a] {
     const HandFile h = loadModel(*a);
     if (a->q.empty() && a->joints.empty()) throw InputError("--q", "give --q (actuated DoF) or --joints");
     if (h.dh) {
       const HandModel& model = *h.dh;
-      const Eigen::VectorXd q = a->joints.empty() ? model.jointsFromDofs(parseNumberList(a->q, "--q", model.nu))
-                                                  : parseNumberList(a->joints, "--joints", model.nq);
+      const bool dofs = a->joints.empty();
+      const Eigen::VectorXd given = dofs ? parseNumberList(a->q, "--q", model.nu) : parseNumberList(a->joints, "--joints", model.nq);
+      const auto outside = dofs ? dofsOutsideLimits(model, given) : jointsOutsideLimits(model, given);
+      if (!outside.empty()) {
+        const LimitViolation& x = outside.front();
+        const std::string option = dofs ? "--q" : "--joints";
+        const std::string what = option + "[" + std::to_string(x.index) + "] (" + x.finger + (dofs ? " dof " : " joint ") +
+                                 std::to_string(x.local) + ")";
+        const std::string problem = showValue(x.value) + " rad is outside the limits [" + showValue(x.lo) + ", " + showValue(x.hi) +
+                                    "]" + (outside.size() > 1 ? " (and " + std::to_string(outside.size() - 1) + " more)" : "");
+        if (a->strict) throw InputError(what, problem);
+        std::cerr << "warning: " << what << ": " << problem << "; the pose is computed, listed in outside_limits\n";
+      }
+      const Eigen::VectorXd q = dofs ? model.jointsFromDofs(given) : given;
       Json out = forward(model, q);
+      out["outside_limits"] = violationsJson(outside, dofs);
       out["links"] = treePoses(h.tree, treeCoordinatesFromHandJoints(model, h.tree, q));
       emit(out, a->json);
       return;

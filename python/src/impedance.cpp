@@ -130,7 +130,8 @@ void bindImpedance(py::module_& m) {
         py::arg("path"), "Reads models/vsa/awas.yaml-style files: a path or a model name ('awas').");
   m.def("load_observer_config",
         [](const std::string& path, double T) {
-          return loadObserverConfig(yaml::loadFile(modelFile(path)), positive(T, "sample_time_s"));
+          const double dt = positive(T, "sample_time_s");
+          return yaml::readWhole(yaml::loadFile(modelFile(path)), [dt](const yaml::Field& root) { return loadObserverConfig(root, dt); });
         },
         py::arg("path"), py::arg("sample_time_s"), "Reads an observer map (e.g. models/vsa/observer_default.yaml).");
 

@@ -102,7 +102,10 @@ void Fyd2Device::tick(bool running, double finger_depth_m, DeviceReading& out) {
   out.frame = reading_.frame_ready;
   out.frame_capture_t_s = reading_.frame_capture_t_s;
   out.depth_true_m = tr.depth_m;
-  out.depth_est_m = indentationFromForce(reading_.force_N, model_.lambda.at(reading_.stretch_measured_rad));  // (5.3)
+  // (5.3), shown only in contact: sqrt(F / lambda) of load-cell noise would read 0-2.5 mm at rest.
+  out.depth_est_m = reading_.force_N >= model_.contact_force_N
+                        ? indentationFromForce(reading_.force_N, model_.lambda.at(reading_.stretch_measured_rad))
+                        : 0.0;
   out.force_true_N = tr.force_N;
   out.stretch_cmd_rad = cmd_rad_;
   out.stretch_measured_rad = reading_.stretch_measured_rad;

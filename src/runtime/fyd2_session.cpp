@@ -35,7 +35,9 @@ SessionResult runSession(const Fyd2Model& model, const SessionOptions& o) {
   DeviceReading r;
   double se = 0.0, se_area = 0.0, max_ref_area = 0.0;
   int within = 0;
+  const long report_every = std::max(1L, n / 100);
   for (long k = 0; k < n; ++k) {
+    if (o.progress && k % report_every == 0) o.progress(double(k) / double(n));
     if (stopRequested()) {
       res.stopped = true;
       device->halt();

@@ -172,6 +172,7 @@ Fyd2Model readFyd2Model(const yaml::Field& root) {
   m.load_cell_noise_N = lc["noise_std_N"].asNonNegative();
   m.load_cell_rate_hz = lc["rate_hz"].asPositive();
   m.silent_timeout_s = lc["silent_timeout_s"].asPositive();
+  m.contact_force_N = lc.has("contact_force_N") ? lc["contact_force_N"].asNonNegative() : 5.0 * m.load_cell_noise_N;
   const auto cam = root["camera"];
   m.frame_rate_hz = cam["frame_rate_hz"].asPositive();
   m.camera_latency_s = cam["latency_s"].asNonNegative();
@@ -215,9 +216,9 @@ const char* toString(Fyd2PiSpec::CommandUnit u) { return wordOf(u, kCommandUnits
 const char* toString(Fyd2PiSpec::DiscreteForm f) { return wordOf(f, kForms); }
 const char* toString(Fyd2PiSpec::IntegralTimeBase b) { return wordOf(b, kIntegrals); }
 
-Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
+Fyd2Model loadFyd2Model(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readFyd2Model); }
 Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
-  return readFyd2Model(yaml::loadString(yaml_text, source));
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readFyd2Model);
 }
 
 Fyd2Model defaultFyd2Model() { return loadFyd2Model(findModel("softness/fyd2.yaml").string()); }

@@ -3,9 +3,12 @@
 // not allocate.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "alloc_count.hpp"
+#include "bioaware/core/stop.hpp"
 #include "bioaware/runtime/device_loop.hpp"
 #include "bioaware/runtime/fyd2_device.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
@@ -103,4 +106,28 @@ TEST(DeviceLoop, TicksDoNotAllocate) {
     for (int k = 0; k < 500; ++k) loop.tickOnce(1e-3);
   });
   EXPECT_EQ(n, 0);
+}
+
+TEST(DeviceLoop, AStopRequestEndsTheThreadWithTheDeviceHalted) {
+  // SIGINT/SIGTERM raise the process-wide flag (core/stop.hpp): the loop's own thread halts
+  // the device and ends within a period, whatever the transport thread does.
+  DeviceLoop loop(defaultFyd2Model(), {});
+  loop.startThread();
+  ASSERT_TRUE(loop.submit(cmd(Command::Type::Start)));
+  Sample s;
+  bool ran = false;
+  for (int k = 0; k < 20000 && !ran; ++k) {  // 20 s at most, a few ms when unloaded
+    while (loop.popRecord(s)) ran = ran || s.state == int(LoopState::Running);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(ran);
+  bioaware::requestStop();
+  bool ended = false;
+  for (int k = 0; k < 20000 && !ended; ++k) {
+    ended = !loop.running();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  bioaware::clearStopRequest();
+  loop.stopThread();
+  EXPECT_TRUE(ended);
 }

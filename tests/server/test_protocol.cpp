@@ -55,3 +55,24 @@ TEST(Protocol, TokenOnEveryControlMessageButStop) {
   EXPECT_FALSE(sameToken("abc", "abcd"));
   EXPECT_TRUE(sameToken("abcd", "abcd"));
 }
+
+TEST(Protocol, RefusalsStateTheDeviceLimits) {
+  DeviceLimits l;
+  l.sigma_min_N_per_m = 20.3, l.sigma_max_N_per_m = 1200.0, l.xi_min_N_per_m4 = 1e7, l.xi_max_N_per_m4 = 4e8, l.force_max_N = 4.5;
+  l.stretch_min_rad = 0.1745, l.stretch_max_rad = 1.396;
+  CommandReply r;
+  r.type = Command::Type::Configure;
+  r.mode = ControlMode::Stiffness;
+  r.value_SI = 1500.0;  // 1.5 N/mm
+  r.reason = "stiffness beyond the device's range";
+  EXPECT_EQ(replyJson(r, l)["reason"], "stiffness 1.5 N/mm beyond the device's 0.0203\xE2\x80\x93" "1.2 N/mm");
+  r.type = Command::Type::Press;
+  r.value_SI = 9.0;
+  r.reason = "press force beyond the finger's range";
+  EXPECT_EQ(replyJson(r, l)["reason"], "press force 9 N beyond the finger's 0.05\xE2\x80\x93" "4.5 N");
+  r.reason = "device not running: start first";  // no limit to state
+  EXPECT_EQ(replyJson(r, l)["reason"], "device not running: start first");
+  r.accepted = true;
+  r.reason = "";
+  EXPECT_EQ(replyJson(r, l), replyJson(r));
+}

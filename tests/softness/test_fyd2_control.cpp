@@ -2,6 +2,8 @@
 // stops, the controllers invert the characterization and take their laws from the model.
 #include <gtest/gtest.h>
 
+#include "bioaware/core/stop.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iterator>

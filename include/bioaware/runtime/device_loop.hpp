@@ -116,6 +116,7 @@ class DeviceLoop {
 
  private:
   void apply(const Command& c);
+  void halt();  ///< what a stop command does: idle, no press pending, the finger lifted
   const char* refuse(const Command& c) const;  ///< nullptr when within the limits
   void run();
 

@@ -4,6 +4,8 @@
 // figures are computed (stiffness RMSE; F(A) within +-25%, area RMSE and RMSEP).
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +24,7 @@ struct SessionOptions {
   std::uint64_t seed = 1;
   bool render_frames = true;  ///< F(A) mode: render and segment every frame (stiffness mode never does)
   int log_every = 10;         ///< board ticks between logged samples
+  std::function<void(double)> progress;  ///< optional: called with the fraction done, ~every 1 %
 };
 
 struct SessionLog {

@@ -37,6 +37,9 @@ bool sameToken(const std::string& a, const std::string& b);
 Json errorJson(const std::string& field, const std::string& problem);
 /// {"type":"reply","id","command","accepted","reason"}
 Json replyJson(const runtime::CommandReply& r);
+/// The same, a refusal beyond the device's limits stating them ("stiffness 1.5 N/mm beyond
+/// the device's 0.0203–1.2 N/mm"): the loop's reason is a literal, the numbers are added here.
+Json replyJson(const runtime::CommandReply& r, const runtime::DeviceLimits& limits);
 /// The device the loop drives: name, kind, simulated, controller, link, finger, camera, rate.
 Json deviceJson(const runtime::DeviceLoop& loop);
 /// The first message to a client: device, model curves, specimens, limits, protocol.

@@ -74,6 +74,7 @@ struct Fyd2Model {
   double stretch_min_rad = 0.0, stretch_max_rad = 0.0, max_stretch_rate_rad_per_s = 0.0;
   // load cell
   double load_cell_range_N = 0.0, load_cell_noise_N = 0.0, load_cell_rate_hz = 0.0, silent_timeout_s = 0.0;
+  double contact_force_N = 0.0;  ///< below it the load cell reads noise, no contact (shown indentation 0)
   // camera
   double frame_rate_hz = 0.0, camera_latency_s = 0.0, frame_area_m2 = 0.0;
   double camera_noise_levels = 0.0;  ///< sensor noise of the rendered frames, 8-bit levels

@@ -11,22 +11,25 @@ namespace bioaware::impedance {
 
 LinkEkf::LinkEkf(const LinkEkfConfig& config, double T) : config_(config), T_(T), x_(config.x0), P_(config.P0) {}
 
-Eigen::Vector4d LinkEkf::transition(const Eigen::Vector4d& x, double u, double T) noexcept {
+Eigen::Vector4d LinkEkf::transition(const Eigen::Vector4d& x, double u, double T, EkfDiscreteModel model) noexcept {
   Eigen::Vector4d n;
   const double a = x[2] * u - x[3] * x[1];  // q'' = u/I - (N/I) q'
-  n[0] = x[0] + T * x[1] + 0.5 * T * T * a;
+  const double half_T2 = model == EkfDiscreteModel::Corrected ? 0.5 * T * T : 0.0;  // (3.27) has none
+  n[0] = x[0] + T * x[1] + half_T2 * a;
   n[1] = x[1] + T * a;
   n[2] = x[2];
   n[3] = x[3];
   return n;
 }
 
-Eigen::Matrix4d LinkEkf::transitionJacobian(const Eigen::Vector4d& x, double u, double T) noexcept {
+Eigen::Matrix4d LinkEkf::transitionJacobian(const Eigen::Vector4d& x, double u, double T,
+                                            EkfDiscreteModel model) noexcept {
   Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  const double half_T2 = model == EkfDiscreteModel::Corrected ? 0.5 * T * T : 0.0;
   // d a / d x = [0, -x4, u, -x2]
-  F(0, 1) = T - 0.5 * T * T * x[3];
-  F(0, 2) = 0.5 * T * T * u;
-  F(0, 3) = -0.5 * T * T * x[1];
+  F(0, 1) = T - half_T2 * x[3];
+  F(0, 2) = half_T2 * u;
+  F(0, 3) = -half_T2 * x[1];
   F(1, 1) = 1.0 - T * x[3];
   F(1, 2) = T * u;
   F(1, 3) = -T * x[1];
@@ -38,12 +41,13 @@ EkfStatus LinkEkf::step(double u, double q, double dq) noexcept {
   Eigen::Vector4d x = x_;
   Eigen::Matrix4d P = P_;
   if (has_previous_input_) {
-    // Prediction from the previous sample with the input averaged over the interval
-    // (trapezoidal): holding u_(k-1) would delay the acceleration by T/2, which reads as a
-    // damping bias of I w^2 T / 2.
-    const double u_mid = 0.5 * (u_previous_ + u);
-    const Eigen::Matrix4d F = transitionJacobian(x, u_mid, T_);
-    x = transition(x, u_mid, T_);
+    // Corrected: the input averaged over the interval (trapezoidal), since holding u_(k-1)
+    // delays the acceleration by T/2, which reads as a damping bias of I w^2 T / 2.
+    // Printed (3.27): u_(k-1) held.
+    const EkfDiscreteModel model = config_.model;
+    const double u_pred = model == EkfDiscreteModel::Corrected ? 0.5 * (u_previous_ + u) : u_previous_;
+    const Eigen::Matrix4d F = transitionJacobian(x, u_pred, T_, model);
+    x = transition(x, u_pred, T_, model);
     P = F * P * F.transpose() + config_.Q;
   }
   // Correction with y = H x, H = [I2 0].

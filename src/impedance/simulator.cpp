@@ -76,9 +76,7 @@ SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c) {
   return run;
 }
 
-namespace {
-
-TorqueSignal loadSignal(const yaml::Field& f) {
+TorqueSignal loadTorqueSignal(const yaml::Field& f) {
   TorqueSignal s;
   if (f.has("offset_Nm")) s.offset_Nm = f["offset_Nm"].asDouble();
   if (f.has("sines")) {
@@ -95,6 +93,19 @@ TorqueSignal loadSignal(const yaml::Field& f) {
   return s;
 }
 
+namespace {
+
+MotorTorque loadMotorTorque(const yaml::Field& f) {
+  MotorTorque m;
+  if (!f.has("motion") && !f.has("stiffness")) {
+    m.motion = loadTorqueSignal(f);
+    return m;
+  }
+  if (f.has("motion")) m.motion = loadTorqueSignal(f["motion"]);
+  if (f.has("stiffness")) m.stiffness = loadTorqueSignal(f["stiffness"]);
+  return m;
+}
+
 }  // namespace
 
 SimulationConfig loadSimulationConfig(const yaml::Field& f) {
@@ -105,9 +116,9 @@ SimulationConfig loadSimulationConfig(const yaml::Field& f) {
   c.encoder_bits = f["encoder_bits"].asInt();
   c.torque_noise_fraction = f["torque_noise_fraction"].asNonNegative();
   c.seed = static_cast<std::uint64_t>(f["seed"].asInt());
-  c.tau1 = loadSignal(f["tau1"]);
-  c.tau2 = loadSignal(f["tau2"]);
-  if (f.has("tau_ext")) c.tau_ext = loadSignal(f["tau_ext"]);
+  c.tau1 = loadMotorTorque(f["tau1"]);
+  c.tau2 = loadMotorTorque(f["tau2"]);
+  if (f.has("tau_ext")) c.tau_ext = loadTorqueSignal(f["tau_ext"]);
   return c;
 }
 

@@ -6,12 +6,24 @@
 
 namespace bioaware::impedance {
 
+/// The discrete form of (3.25) the filter predicts with.
+enum class EkfDiscreteModel {
+  /// Ours (docs/impedance.md): x1+ = x1 + T x2 + T^2 a / 2, x2+ = x2 + T a with a = x3 u - x4 x2
+  /// and u averaged over the sample, (u_(k-1) + u_k) / 2.
+  Corrected,
+  /// (3.27) as printed, forward Euler with the input held over the sample (u_(k-1) from k-1
+  /// to k): x1+ = x1 + T x2, x2+ = x2 + T a; only the swapped x3 x2 / x4 u of the print are put
+  /// back in the places (3.25)-(3.26) give them (read literally, x3 would be N/I, not 1/I).
+  Printed,
+};
+
 /// Q (4x4), R (2x2, measurements q and q'), x0 and P0 as in section 3.5.
 struct LinkEkfConfig {
   Eigen::Matrix4d Q = 1e-3 * Eigen::Matrix4d::Identity();
   Eigen::Matrix2d R = 1e-3 * Eigen::Matrix2d::Identity();
   Eigen::Vector4d x0 = Eigen::Vector4d::Zero();
   Eigen::Matrix4d P0 = 1e4 * Eigen::Matrix4d::Identity();
+  EkfDiscreteModel model = EkfDiscreteModel::Corrected;
 };
 
 enum class EkfStatus { Ok, NonFiniteInput, CovarianceRepaired };
@@ -21,8 +33,8 @@ class LinkEkf {
  public:
   LinkEkf(const LinkEkfConfig& config, double sample_time_s);
 
-  /// Predicts from the previous sample with the input averaged over the interval (u_(k-1) + u_k)/2
-  /// (none at the first call), then corrects with y = [q, q'] at this sample.
+  /// Predicts from the previous sample (none at the first call) with the configured discrete
+  /// model, the input averaged over the interval or held (EkfDiscreteModel), then corrects with y = [q, q'] at this sample.
   /// Non-finite inputs leave the state unchanged. P is kept symmetric positive definite.
   /// Once 1/I (x3) has been positive it is kept >= 1e-3 of the largest value it has had, so
   /// that a faulty measurement cannot make I and N non-finite (the estimate recovers from
@@ -48,9 +60,12 @@ class LinkEkf {
 
   /// Corrected (3.27), with a = x3 u - x4 x2 the link acceleration of (3.25):
   /// x1+ = x1 + T x2 + T^2 a / 2, x2+ = x2 + T a, x3+ = x3, x4+ = x4.
-  static Eigen::Vector4d transition(const Eigen::Vector4d& x, double u, double T) noexcept;
+  /// EkfDiscreteModel::Printed drops the T^2 a / 2 term.
+  static Eigen::Vector4d transition(const Eigen::Vector4d& x, double u, double T,
+                                    EkfDiscreteModel model = EkfDiscreteModel::Corrected) noexcept;
   /// Its Jacobian with respect to x.
-  static Eigen::Matrix4d transitionJacobian(const Eigen::Vector4d& x, double u, double T) noexcept;
+  static Eigen::Matrix4d transitionJacobian(const Eigen::Vector4d& x, double u, double T,
+                                            EkfDiscreteModel model = EkfDiscreteModel::Corrected) noexcept;
 
  private:
   LinkEkfConfig config_;

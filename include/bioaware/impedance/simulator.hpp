@@ -23,6 +23,16 @@ struct TorqueSignal {
   double at(double t_s) const;
 };
 
+/// A motor's torque in two parts, so that a regime (regime.hpp) can scale them apart: the part
+/// that moves the link and the part that sets the stiffness. AwAS: tau1 is all motion, tau2 all
+/// stiffness (the lever); agonist-antagonist: tau1,2 = m +- c, m the common part that moves the
+/// link, c the co-contraction that sets the stiffness.
+struct MotorTorque {
+  TorqueSignal motion;
+  TorqueSignal stiffness;
+  double at(double t_s) const { return motion.at(t_s) + stiffness.at(t_s); }
+};
+
 struct SimulationConfig {
   double duration_s = 10.0;
   double internal_step_s = 1e-4;  ///< RK4 step, <= 1e-4 s
@@ -30,7 +40,8 @@ struct SimulationConfig {
   int encoder_bits = 14;          ///< every angle quantized to 2*pi / 2^bits
   double torque_noise_fraction = 0.002;  ///< sigma as a fraction of the sensor full scale
   std::uint64_t seed = 1;
-  TorqueSignal tau1, tau2, tau_ext;
+  MotorTorque tau1, tau2;
+  TorqueSignal tau_ext;
 };
 
 /// A sampled run: the sensor log and the truth at every sample.
@@ -44,7 +55,12 @@ struct SimulatedRun {
 /// Integrates from rest (all angles 0) and samples. Throws InputError on a bad config.
 SimulatedRun simulate(const VsaModel& model, const SimulationConfig& config);
 
-/// Reads the `experiment` map of a models/vsa/*.yaml file.
+/// Reads a signal map: offset_Nm, sines [{amplitude_Nm, frequency_Hz, phase_rad}], sawtooth
+/// {amplitude_Nm, period_s}, each optional.
+TorqueSignal loadTorqueSignal(const yaml::Field& f);
+
+/// Reads the `experiment` map of a models/vsa/*.yaml file. A motor torque is either a signal
+/// (all motion) or a map with `motion` and/or `stiffness` signals.
 SimulationConfig loadSimulationConfig(const yaml::Field& experiment);
 
 }  // namespace bioaware::impedance

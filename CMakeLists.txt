@@ -20,6 +20,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/bioaware)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/bioaware/models SYMBOLIC)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/scripts ${CMAKE_BINARY_DIR}/share/bioaware/scripts SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/docs ${CMAKE_BINARY_DIR}/share/bioaware/docs SYMBOLIC)  # the report links to them
 file(CREATE_LINK ${CMAKE_BINARY_DIR}/web ${CMAKE_BINARY_DIR}/share/bioaware/web SYMBOLIC)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -60,7 +61,7 @@ bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
 bioaware_add_module(psychophysics DEPS bioaware_core)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
-bioaware_add_module(impedance DEPS bioaware_core)
+bioaware_add_module(impedance DEPS bioaware_core Threads::Threads)   # threads: the regime search
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
 bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)

@@ -1,6 +1,7 @@
 // `bioaware impedance observe --log FILE.csv --motor-inertia B1 --motor-damping D1
 // [--observer decoupled|combined] --out EST.csv [--json]`: runs an impedance observer over a log;
-// `bioaware impedance simulate --model M.yaml --out LOG.csv [--faults PLAN]`: writes such a log from a model.
+// `bioaware impedance simulate --model M.yaml --out LOG.csv [--faults PLAN]`: writes such a log from a model;
+// `bioaware impedance search-regime --model M [--quick] [--out CELLS.csv]`: the thesis-regime search.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -10,6 +11,8 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/impedance/evaluation.hpp"
 #include "bioaware/impedance/faulty_sensors.hpp"
+#include "bioaware/impedance/regime_search.hpp"
+#include "bioaware/reproduce/impedance_json.hpp"
 #include "args.hpp"
 #include "commands.hpp"
 
@@ -105,6 +108,49 @@ void simulateLog(const SimulateOptions& o) {
   emit(result, o.json);
 }
 
+struct SearchOptions {
+  std::string model, out;
+  bool quick = false, json = false;
+  int threads = 2;
+  double factor = 2.5;
+};
+
+void searchRegime(const SearchOptions& o) {
+  using namespace impedance;
+  if (o.threads < 1 || o.threads > 64) throw InputError("--threads", "must be in [1, 64], got " + showValue(o.threads));
+  const std::string path = modelFile(o.model, "--model");
+  const auto e = loadVsaExperiment(path);
+  const auto root = yaml::loadFile(path);
+  const ThesisFigure thesis = loadThesisFigure(root["thesis_figure"]);
+  const ImpedanceRegime base = baseRegime(e, "search");
+  const auto grid_field = o.quick ? root["regime_search"]["quick"] : root["regime_search"];
+  const RegimeGrid grid = loadRegimeGrid(grid_field, base);
+  std::cerr << "search-regime: " << grid.size() << " cells on " << o.threads << " threads\n";
+  const RegimeSearch s = searchRegimes(e, base, grid, thesis.mre, o.factor, o.threads, &std::cerr);
+  if (!o.out.empty()) writeRegimeSearchCsv(o.out, s);
+  long reproduced = 0, both = 0;
+  for (const auto& c : s.cells) {
+    reproduced += c.score.reproduced;
+    both += c.score.reproduced && c.score.improved_half;
+  }
+  Json result = {{"model", e.model.name},
+                 {"figure", thesis.id},
+                 {"thesis", {{"stiffness_mre", thesis.mre.stiffness_mre},
+                             {"damping_mre", thesis.mre.damping_mre},
+                             {"inertia_mre", thesis.mre.inertia_mre}}},
+                 {"factor", o.factor},
+                 {"cells", s.cells.size()},
+                 {"reproduced", reproduced},
+                 {"reproduced_and_improved_half", both},
+                 {"best", s.best >= 0 ? reproduce::regimeCellToJson(s.cells[s.best]) : Json(nullptr)},
+                 {"closest", s.closest >= 0 ? reproduce::regimeCellToJson(s.cells[s.closest]) : Json(nullptr)}};
+  if (!o.json) {
+    std::cerr << "search-regime: " << reproduced << " of " << s.cells.size() << " cells reproduce " << thesis.id
+              << " within a factor " << o.factor << ", " << both << " with ours at most half\n";
+  }
+  emit(result, o.json);
+}
+
 }  // namespace
 
 void addImpedance(CLI::App& app) {
@@ -141,6 +187,21 @@ void addImpedance(CLI::App& app) {
                   "Fault plan YAML/JSON applied to the sensors (docs/faults.md; channels: the log's columns)");
   sim->add_flag("--json", so->json, "Print the summary as one JSON object");
   sim->callback([so] { simulateLog(*so); });
+
+  auto ro = std::make_shared<SearchOptions>();
+  auto* search = cmd->add_subcommand(
+      "search-regime",
+      "Search the regimes the thesis leaves open for one where its observers reach its figs. 3.5/3.7 (docs/impedance.md)");
+  search->add_option("--model", ro->model, "Model with a regime_search grid: awas, agonist_antagonist or a YAML file")
+      ->required();
+  search->add_option("--out", ro->out, "CSV with one row per cell (regime, MREs, verdicts)");
+  search->add_option("--threads", ro->threads, "Worker threads")->capture_default_str();
+  search->add_option("--factor", ro->factor, "A baseline MRE reproduces the thesis's within this factor")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  search->add_flag("--quick", ro->quick, "The small grid of regime_search.quick (tests)");
+  search->add_flag("--json", ro->json, "Print the summary (counts, best and closest cell) as one JSON object");
+  search->callback([ro] { searchRegime(*ro); });
 }
 
 }  // namespace bioaware::cli

@@ -1,0 +1,72 @@
+// The search for a "thesis regime" (issue 14): every cell of a grid over what the thesis leaves
+// open, the thesis's observer with the thesis's tuning and ours run in each, scored against
+// the thesis's mean relative errors of figs. 3.5 / 3.7.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bioaware/impedance/regime.hpp"
+
+namespace bioaware::impedance {
+
+/// A full factorial grid: every combination of the listed values is one cell.
+struct RegimeGrid {
+  std::vector<double> sample_time_s, duration_s, motion_scale, stiffness_mean_scale,
+      stiffness_variation_scale, frequency_scale;
+  std::vector<std::pair<int, double>> sensors;  ///< (encoder_bits, torque_noise_fraction)
+  std::vector<EkfDiscreteModel> discrete_model;
+  std::vector<AngleUnit> angle_unit;
+
+  std::size_t size() const;
+  /// Cell `index` (0 <= index < size(), the last axis above varying fastest) over `base`.
+  ImpedanceRegime cell(std::size_t index, const ImpedanceRegime& base) const;
+};
+
+/// Reads a grid map (the `regime_search` map of models/vsa/*.yaml, or its `quick` map): every
+/// axis a non-empty list; an absent axis keeps the base regime's single value.
+RegimeGrid loadRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base);
+
+/// The thesis's mean relative errors of one figure (fractions).
+struct ThesisFigure {
+  std::string id;  ///< "fig3.5"
+  ImpedanceErrors mre;
+};
+/// The `thesis_figure` map of a models/vsa/*.yaml file.
+ThesisFigure loadThesisFigure(const yaml::Field& f);
+
+/// The verdicts of issue 14 on one cell.
+struct RegimeScore {
+  bool reproduced = false;     ///< every baseline MRE within [thesis / factor, thesis * factor]
+  bool improved_half = false;  ///< every improved MRE <= thesis / 2
+  /// max over the three quantities of |ln(baseline / thesis)|: 0 is the thesis exactly.
+  double distance = 0.0;
+};
+RegimeScore scoreRegime(const ImpedanceErrors& baseline, const ImpedanceErrors& improved,
+                        const ImpedanceErrors& thesis, double factor);
+
+struct RegimeCell {
+  ImpedanceRegime regime;
+  ImpedanceErrors baseline, improved, baseline_combined;
+  RegimeScore score;
+  std::string failure;  ///< non-empty when the simulation itself failed (then errors are 1)
+};
+
+struct RegimeSearch {
+  std::vector<RegimeCell> cells;  ///< in grid order
+  long best = -1;  ///< reproduced and improved_half, smallest distance (first on ties); -1: none
+  long closest = -1;  ///< smallest distance whatever the verdicts (for a report when best is -1)
+};
+
+/// Runs every cell on `threads` threads (>= 1); progress lines every ~5 % if given.
+RegimeSearch searchRegimes(const VsaExperiment& experiment, const ImpedanceRegime& base, const RegimeGrid& grid,
+                           const ImpedanceErrors& thesis, double factor, int threads, std::ostream* progress);
+
+/// One row per cell: the regime's settings, the three MREs of each observer, the verdicts.
+void writeRegimeSearchCsv(const std::string& path, const RegimeSearch& search);
+/// The CSV's columns, in order.
+const std::vector<std::string>& regimeSearchColumns();
+
+}  // namespace bioaware::impedance

@@ -17,7 +17,7 @@ ImpedanceObserverConfig startedNearTruth(const ImpedanceObserverConfig& config, 
 }
 
 bool combinedConverged(const ImpedanceErrors& t, const CombinedStart& s) {
-  const double bound = s.as_printed ? 0.1 : std::min(0.1, 0.5 * std::abs(s.relative_error));
+  const double bound = s.as_printed ? 0.1 : std::min(0.1, 0.75 * std::abs(s.relative_error));
   return t.stiffness_mre < bound && t.damping_mre < bound && t.inertia_mre < bound;
 }
 

@@ -139,7 +139,9 @@ RegimeRun runInRegime(const VsaExperiment& e, const ImpedanceRegime& r, const Re
   if (o.combined) {
     score(runObserverIn(ObserverKind::Combined, baseline, log, r.angle_unit), out.baseline_combined,
           out.baseline_combined_errors);
-    score(runObserver(ObserverKind::Combined, improved, log), out.improved_combined, out.improved_combined_errors);
+    if (o.improved_combined) {
+      score(runObserver(ObserverKind::Combined, improved, log), out.improved_combined, out.improved_combined_errors);
+    }
   }
   if (!o.keep_series) out.run.log.clear();
   return out;

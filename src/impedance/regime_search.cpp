@@ -127,7 +127,7 @@ RegimeSearch searchRegimes(const VsaExperiment& e, const ImpedanceRegime& base, 
       RegimeCell& c = out.cells[i];
       c.regime = grid.cell(i, base);
       try {
-        const RegimeRun r = runInRegime(e, c.regime, {.combined = true, .keep_series = false});
+        const RegimeRun r = runInRegime(e, c.regime, {.combined = true, .improved_combined = false, .keep_series = false});
         c.baseline = r.baseline_errors;
         c.improved = r.improved_errors;
         c.baseline_combined = r.baseline_combined_errors;

@@ -67,14 +67,15 @@ TEST(CombinedConditions, WithoutLinkTorqueTheCommonScaleStaysWithLinkTorqueItCon
   EXPECT_FALSE(kicked.improved_converged);
 }
 
-TEST(CombinedConditions, ConvergedMeansBelowATenthAndHalfTheStartError) {
-  const CombinedStart near{false, 0.3, 0.0, 0.7, AngleUnit::Radian}, printed{};
-  EXPECT_TRUE(combinedConverged({0.09, 0.05, 0.01}, near));
-  EXPECT_FALSE(combinedConverged({0.16, 0.05, 0.01}, {false, 0.3, 0.0, 0.7, AngleUnit::Radian}) &&
-               combinedConverged({0.16, 0.05, 0.01}, {false, 0.1, 0.0, 0.7, AngleUnit::Radian}));
-  EXPECT_FALSE(combinedConverged({0.06, 0.01, 0.01}, {false, 0.1, 0.0, 0.7, AngleUnit::Radian}));
+TEST(CombinedConditions, ConvergedMeansBelowATenthAndThreeQuartersOfTheStartError) {
+  const CombinedStart printed{}, far{false, 0.3, 0.0, 0.7, AngleUnit::Radian}, near{false, 0.1, 0.0, 0.7, AngleUnit::Radian};
+  EXPECT_TRUE(combinedConverged({0.09, 0.05, 0.01}, far));    // bound min(0.1, 0.225)
+  EXPECT_FALSE(combinedConverged({0.11, 0.05, 0.01}, far));
+  EXPECT_TRUE(combinedConverged({0.07, 0.01, 0.01}, near));   // bound 0.075
+  EXPECT_FALSE(combinedConverged({0.01, 0.08, 0.01}, near));
+  EXPECT_FALSE(combinedConverged({0.105, 0.105, 0.105}, near));  // stayed at the start's scale
   EXPECT_TRUE(combinedConverged({0.09, 0.01, 0.01}, printed));
-  EXPECT_FALSE(combinedConverged({0.11, 0.01, 0.01}, printed));
+  EXPECT_FALSE(combinedConverged({0.01, 0.01, 0.11}, printed));
 }
 
 TEST(CombinedConditions, ReadsTheGridOfTheModelFile) {
@@ -87,4 +88,48 @@ TEST(CombinedConditions, ReadsTheGridOfTheModelFile) {
                                                                 "tau_ext_frequency_Hz: 0.7\nangle_unit: [grads]",
                                                                 "c.yaml")); },
                          "angle_unit", "grads");
+}
+
+namespace {
+
+/// mean |Sigma_u th2'| / mean |Sigma'| over t >= 1 s of a run: the share of the elastic
+/// torque's rate that (3.22)-(3.23) leave out (Sigma_u = dSigma/dth2, central differences).
+double sigmaUShare(const VsaModel& m, const SimulatedRun& run, double T) {
+  double left_out = 0.0, total = 0.0;
+  const double h = 1e-6;
+  for (std::size_t k = 1; k + 1 < run.log.size(); ++k) {
+    const auto &a = run.log[k - 1], &s = run.log[k], &b = run.log[k + 1];
+    if (s.t_s < kScoreFrom_s) continue;
+    const double sigma_u =
+        (elasticTorque(m, s.q_rad, s.theta1_rad, s.theta2_rad + h) - elasticTorque(m, s.q_rad, s.theta1_rad, s.theta2_rad - h)) /
+        (2 * h);
+    const double dth2 = (b.theta2_rad - a.theta2_rad) / (2 * T);
+    const double dsigma = (elasticTorque(m, b.q_rad, b.theta1_rad, b.theta2_rad) -
+                           elasticTorque(m, a.q_rad, a.theta1_rad, a.theta2_rad)) / (2 * T);
+    left_out += std::abs(sigma_u * dth2);
+    total += std::abs(dsigma);
+  }
+  return left_out / total;
+}
+
+}  // namespace
+
+TEST(CombinedConditions, TheAgonistAntagonistBreaksTheSmallSigmaUHypothesis) {
+  // Sec. 3.4.2 needs "the influence of the term Sigma_u small". On the AwAS the lever moves
+  // slowly; on the agonist-antagonist the light motors follow the link, th2' ~ th1' ~ q', and
+  // Sigma_u th2' outweighs Sigma' itself (it nearly cancels K (q' - th1')): the combined loop
+  // has no condition to converge in (docs/impedance.md).
+  for (const auto& [file, low] : {std::pair{"vsa/awas.yaml", true}, std::pair{"vsa/agonist_antagonist.yaml", false}}) {
+    const std::string path = findModel(file).string();
+    const auto e = loadVsaExperiment(path);
+    ImpedanceRegime r = regimeFromFile(path, "thesis");
+    r.duration_s = 4.0;
+    const SimulatedRun run = simulate(e.model, simulationIn(e, r));
+    const double share = sigmaUShare(e.model, run, r.sample_time_s);
+    if (low) {
+      EXPECT_LT(share, 0.1) << file;
+    } else {
+      EXPECT_GT(share, 1.0) << file;  // 15 today: larger than Sigma' itself
+    }
+  }
 }

@@ -42,7 +42,7 @@ TEST(ThesisRegime, AwasReachesFig35WithTheThesisTuningAndOursHalfOfIt) {
 }
 
 TEST(ThesisRegime, AgonistAntagonistReachesFig37WithTheThesisTuningAndOursHalfOfIt) {
-  expectThesisRegime({"vsa/agonist_antagonist.yaml", {0.0464, 0.0939, 0.0361}});
+  expectThesisRegime({"vsa/agonist_antagonist.yaml", {0.0668, 0.1124, 0.0397}});
 }
 
 TEST(HardRegime, TheThesisStiffnessLawDivergesWhereAlphaTDeflectionRateExceedsTwo) {

@@ -32,8 +32,9 @@ struct CombinedCell {
   bool baseline_converged = false, improved_converged = false;
 };
 
-/// Converged: every tail error below 0.1 and, started near the truth, below half the initial
-/// error (the estimates moved towards the truth, not only stayed where they began).
+/// Converged: every tail error below 0.1 and, started near the truth, below 3/4 of the initial
+/// error e (the estimates moved a quarter of the way to the truth at least: without a link
+/// torque they stay at e, docs/impedance.md).
 bool combinedConverged(const ImpedanceErrors& tail, const CombinedStart& start);
 
 /// The combined observers, the thesis's tuning and ours, in `regime` with each start; the

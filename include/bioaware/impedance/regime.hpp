@@ -69,7 +69,8 @@ struct RegimeRun {
 };
 
 struct RegimeRunOptions {
-  bool combined = true;   ///< also run the combined observers
+  bool combined = true;           ///< also run the thesis's combined observer
+  bool improved_combined = true;  ///< and ours (when `combined`)
   bool keep_series = true;  ///< keep the log and the estimates (false: only the errors)
 };
 

@@ -5,6 +5,7 @@ Run by `bioaware reproduce` with Debian's /usr/bin/python3 and python3-matplotli
 """
 import json
 import sys
+import textwrap
 
 import matplotlib
 
@@ -26,7 +27,8 @@ def main(spec_file, out_dir):
                     label=s["label"], markersize=3)
         if p.get("logy"):
             ax.set_yscale("log")
-        ax.set_title(p["title"])
+        # Wrapped so that a long title is never clipped by the figure's edge.
+        ax.set_title("\n".join(textwrap.wrap(p["title"], 58)), fontsize=10)
         ax.set_xlabel(p["xlabel"])
         ax.set_ylabel(p["ylabel"])
         ax.grid(True, alpha=0.3)

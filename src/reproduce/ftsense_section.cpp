@@ -52,6 +52,11 @@ Json runFtsense(Context& ctx) {
   std::mt19937_64 rng(2012);
   const SensorModel model = loadSensorModel(defaultSensorModelPath());
   const Vector6d fs = model.full_scale;
+  ctx.addRegime({"nominal", "the sensorized object of models/sensors/sensorized_object.yaml on a simulated calibration rig",
+                 {{"sensor", "models/sensors/sensorized_object.yaml (linear, cross-talk, gauge noise)"},
+                  {"gauge_noise_counts_rms", model.noise_counts},
+                  {"calibration_loads_per_face", per},
+                  {"touches", quick ? 3 : 20}}});
 
   ctx.progress() << "ftsense: calibrating (face by face, quasi-global, global)\n";
   CalibrationDataset fbfData = simulateRig(model, kFive, per, 0.8, Flange::Frame, 6, rng);
@@ -94,15 +99,15 @@ Json runFtsense(Context& ctx) {
                          {"condition", r.cal->diagnostics.condition}};
   }
   ctx.addFigure({"fig6.5", "face-by-face calibration, one face loaded: rms error faces 1-5", std::nullopt,
-                 rows[0].single, "% FS", "lower"});
+                 rows[0].single, "% FS", "lower", "prediction", "nominal"});
   ctx.addFigure({"fig6.7", "face-by-face calibration, two faces loaded: rms error faces 1-5", std::nullopt,
-                 rows[0].pair, "% FS", "lower"});
+                 rows[0].pair, "% FS", "lower", "prediction", "nominal"});
   ctx.addFigure({"fig6.11", "quasi-global calibration, two faces loaded: rms error faces 1-5", std::nullopt,
-                 rows[1].pair, "% FS", "lower"});
+                 rows[1].pair, "% FS", "lower", "prediction", "nominal"});
   ctx.addFigure({"fig6.14", "global calibration, one face loaded: rms error faces 1-5", std::nullopt,
-                 rows[2].single, "% FS", "lower"});
+                 rows[2].single, "% FS", "lower", "prediction", "nominal"});
   ctx.addFigure({"fig6.16", "global calibration, two faces loaded: rms error faces 1-5", std::nullopt,
-                 rows[2].pair, "% FS", "lower"});
+                 rows[2].pair, "% FS", "lower", "prediction", "nominal"});
 
   Plot perFacePlot{"fig6_7_vs_6_16.png", "Two faces loaded (1-3, 2-4, 5-2, 5-3, 5-4): error per face",
                    "face", "rms error (% FS)", true, {}, ""};
@@ -117,6 +122,7 @@ Json runFtsense(Context& ctx) {
   perFacePlot.caption = "With the model's cross-talk, face-by-face calibration (6.1)-(6.3) reads fictitious "
                         "wrenches when two faces are loaded (thesis figs. 6.7-6.8); global calibration "
                         "(6.9)-(6.13) does not (figs. 6.16-6.17).";
+  perFacePlot.figures = {"fig6.5", "fig6.7", "fig6.11", "fig6.14", "fig6.16"};
   ctx.addPlot(perFacePlot);
 
   // Fig. 6.7/6.16-like trace: face 1 Fz read with face 1 and face 3 loaded together.
@@ -144,9 +150,10 @@ Json runFtsense(Context& ctx) {
   const ContactExperiment a = runNano17Experiment(nano, touches, press, rng);
   const ContactExperiment b = runSensorizedObjectExperiment(model, global, 5, touches, press, rng);
   ctx.addFigure({"fig6.21a", "contact point error on the ATI Nano17 model (mean over touches)", std::nullopt,
-                 1e3 * a.mean_error_m, "mm", "lower"});
+                 1e3 * a.mean_error_m, "mm", "lower", "prediction", "nominal"});
   ctx.addFigure({"fig6.21b", "contact point error on face 5 of the sensorized object after global calibration",
-                 3.0, 1e3 * b.mean_error_m, "mm", "lower"});
+                 3.0, 1e3 * b.mean_error_m, "mm", "lower", "reproduction", "nominal", 2.5, std::nullopt,
+                 "docs/ftsense.md#why-fig-621b-is-not-reproduced"});
   Plot pts{"fig6_21.png", "Contact points on the 46x46 mm patch (fig. 6.21)", "x (mm)", "y (mm)", false, {}, ""};
   Plot::Series ref{"touched points", {}, {}, "ks"}, pa{"Nano17", {}, {}, "r."}, pb{"sensorized object", {}, {}, "b."};
   for (const auto& p : fig621Points()) ref.x.push_back(1e3 * p.x()), ref.y.push_back(1e3 * p.y());
@@ -157,6 +164,7 @@ Json runFtsense(Context& ctx) {
     if (t.contact) pb.x.push_back(1e3 * t.estimate.x()), pb.y.push_back(1e3 * t.estimate.y());
   }
   pts.series = {ref, pa, pb};
+  pts.figures = {"fig6.21a", "fig6.21b"};
   pts.caption = "Black: the 8 points of the 26x26 mm square and the centre. Red: Nano17 (datasheet noise). "
                 "Blue: sensorized object, face 5, after global calibration (model noise).";
   ctx.addPlot(pts);

@@ -41,13 +41,13 @@ Json ballGrasp(Context& ctx, const kin::HandModel& hand) {
                 {"evaluations", r.evaluations}};
     if (Kf == 3000.0) {
       ctx.addFigure({"sec1.5.2-ball-cost", "ball grasp (thumb+index, q_t of (1.36), 0.981 N, f_n >= 0.5 N): optimal ||tau||",
-                     std::nullopt, r.cost, "N·m", "lower"});
+                     std::nullopt, r.cost, "N·m", "lower", "prediction", "nominal"});
       ctx.addFigure({"sec1.5.2-ball-violation", "ball grasp: largest constraint residual of (1.34)-(1.35)", std::nullopt,
-                     r.max_violation, "N", "lower"});
+                     r.max_violation, "N", "lower", "prediction", "nominal"});
     } else {
       ctx.addFigure({"sec1.5.2-ball-deflection-printedKf",
                      "ball grasp with Kf = 3 N/m as printed: largest |q - q_t| (a linearisation far outside its range)",
-                     std::nullopt, (r.q - p.q_t).cwiseAbs().maxCoeff(), "rad", "lower"});
+                     std::nullopt, (r.q - p.q_t).cwiseAbs().maxCoeff(), "rad", "lower", "prediction", "printed_Kf"});
     }
   }
   // The trivial optimum of the problem as printed (no weight, no minimum normal force).
@@ -112,9 +112,9 @@ Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
   const FerrariCannyResult eps = ferrariCannyEpsilon(hg.contacts, hg.object_center, {});
   const GraspMatrixQuality gq = graspMatrixQuality(g.G);
   ctx.addFigure({"ch2-five-finger-sigma-min-G", "five-fingertip grasp of THE First Hand: sigma_min(G)", std::nullopt,
-                 gq.min_singular_value, "m", "higher"});
+                 gq.min_singular_value, "m", "higher", "prediction", "nominal"});
   ctx.addFigure({"ch2-five-finger-epsilon", "five-fingertip grasp: Ferrari-Canny epsilon (mu = 0.5, 8-edge cones)",
-                 std::nullopt, eps.epsilon, "N/N", "higher"});
+                 std::nullopt, eps.epsilon, "N/N", "higher", "prediction", "nominal"});
 
   Json out = {{"object_status", toString(qs.status)},
               {"sigma_min_G", gq.min_singular_value},
@@ -154,13 +154,13 @@ Json synergyGrasp(Context& ctx, const kin::HandModel& hand) {
                                                  {"reason", Sforce.reason}};
   maps["thesis_condition_2_34"] = {{"status", toString(c234.status)}, {"reason", c234.reason}};
   ctx.addFigure({"eq2.27-imitation", "force-controlled adaptive synergy from (2.27): relative delta-q error vs the soft synergy",
-                 std::nullopt, r227, "fraction", "lower"});
-  ctx.addFigure({"eq2.33-imitation", "(2.33) R^T = alpha Kq S: relative delta-q error (Ks = Ka)", std::nullopt, r233, "fraction", "lower"});
+                 std::nullopt, r227, "fraction", "lower", "prediction", "nominal"});
+  ctx.addFigure({"eq2.33-imitation", "(2.33) R^T = alpha Kq S: relative delta-q error (Ks = Ka)", std::nullopt, r233, "fraction", "lower", "prediction", "nominal"});
   ctx.addFigure({"eq2.32-imitation", "(2.32) soft synergy imitating an adaptive one: relative delta-q error", std::nullopt, r232,
-                 "fraction", "lower"});
+                 "fraction", "lower", "prediction", "nominal"});
   ctx.addFigure({"eq2.30-counterexample",
                  "position-controlled adaptive imitating soft (thesis: impossible by (2.30)); our R: relative delta-q error",
-                 std::nullopt, rpos, "fraction", "lower"});
+                 std::nullopt, rpos, "fraction", "lower", "prediction", "nominal"});
   out["maps"] = maps;
 
   Plot plot;
@@ -260,15 +260,16 @@ Json softHand(Context& ctx) {
   ctx.addPlot(sweep);
 
   ctx.addFigure({"sec2.3-grip-force", "SoftHand, 45 mm cylinder at 100 % closure: force pressing it into the palm (thesis: 25-28 N along z; calibration, not a prediction: the driver's current limit is fitted to it)",
-                 26.5, cyl.grasp.squeeze_N, "N", "fitted"});
+                 26.5, cyl.grasp.squeeze_N, "N", "higher", "fitted", "softhand"});
   ctx.addFigure({"sec2.3-grip-total-normal", "SoftHand, 45 mm cylinder at 100 % closure: sum of all contact normal forces",
-                 std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher"});
+                 std::nullopt, cyl.grasp.total_normal_force_N, "N", "higher", "prediction", "softhand"});
   ctx.addFigure({"sec2.3-holding-torque", "SoftHand, 95 mm disk at 100 % closure: friction-limited torque about its axis (thesis: 3-3.5 N·m; predicted with the current limit fitted on the cylinder; the verdict only says which is larger)",
-                 3.25, dsk.grasp.holding_torque_friction_Nm, "N·m", "higher"});
+                 3.25, dsk.grasp.holding_torque_friction_Nm, "N·m", "higher", "reproduction", "softhand",
+                 2.5, 0.25, "docs/grasp.md#why-the-disks-holding-torque-is-not-reproduced"});
   ctx.addFigure({"sec2.3-holding-torque-cylinder", "SoftHand, 45 mm cylinder at 100 % closure: friction-limited torque about its axis",
-                 std::nullopt, cyl.grasp.holding_torque_friction_Nm, "N·m", "higher"});
+                 std::nullopt, cyl.grasp.holding_torque_friction_Nm, "N·m", "higher", "prediction", "softhand"});
   ctx.addFigure({"sec2.3-closure-error", "SoftHand closure PID, free hand, step to 100 %: steady-state error after 20 s",
-                 std::nullopt, error_counts, "encoder counts", "lower"});
+                 std::nullopt, error_counts, "encoder counts", "lower", "prediction", "softhand"});
   return {{"model", {{"joints", m.joints()},
                      {"dh_rows", m.hand.nq},
                      {"R_m_per_rad", toJson(m.R.transpose())},
@@ -285,6 +286,13 @@ Json softHand(Context& ctx) {
 
 Json runGrasp(Context& ctx) {
   const kin::HandModel hand = kin::loadHandModel(findModel("hands/the_first_hand.yaml").string());
+  ctx.addRegime({"nominal", "THE First Hand (models/hands/the_first_hand.yaml) in quasi-static grasps, no noise",
+                 {{"hand", "models/hands/the_first_hand.yaml"}, {"ball", "thumb + index at q_t of (1.36), 0.981 N, mu = 1.5"},
+                  {"contact_stiffness_Kf_N_per_m", 3000.0}}});
+  ctx.addRegime({"printed_Kf", "the ball grasp with the contact stiffness as printed", {{"contact_stiffness_Kf_N_per_m", 3.0}}});
+  ctx.addRegime({"softhand", "the PISA/IIT SoftHand model (models/hands/pisa_iit_softhand.yaml) closing on the ch. 2.3 objects",
+                 {{"objects", "cylinder 45 mm, disk 95 mm"}, {"closure", "100 %"},
+                  {"driver_current_limit", "fitted on the cylinder's 25-28 N"}}});
   Json out;
   out["ball"] = ballGrasp(ctx, hand);
   out["five_fingertip_soft"] = synergyGrasp(ctx, hand);

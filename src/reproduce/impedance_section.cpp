@@ -1,11 +1,16 @@
 // Reproduction of thesis ch. 3: the impedance observers on the simulated AwAS (fig. 3.5) and
-// agonist-antagonist (fig. 3.7) actuators, baseline vs improved, and the robustness study.
+// agonist-antagonist (fig. 3.7) actuators, the thesis's own observer and ours, in the "thesis"
+// regime the search of docs/impedance.md chose and in the "hard" one; the combined observer's
+// convergence conditions; the robustness study.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 
-#include "bioaware/impedance/evaluation.hpp"
 #include "bioaware/core/model_path.hpp"
+#include "bioaware/impedance/combined_conditions.hpp"
+#include "bioaware/impedance/regime_search.hpp"
+#include "bioaware/reproduce/impedance_json.hpp"
 #include "bioaware/reproduce/sections.hpp"
 
 namespace bioaware::reproduce {
@@ -13,111 +18,234 @@ namespace {
 
 using namespace impedance;
 
-std::string vsaModel(const std::string& file) { return findModel("vsa/" + file).string(); }
-constexpr double kStartup_s = 1.0;         // the MRE ignores the first second (docs/impedance.md)
-constexpr double kConvergedBelow = 0.10;   // robustness: converged if every tail MRE < 10 %
+constexpr double kConvergedBelow = 0.10;  // robustness: converged if every tail MRE < 10 %
+constexpr double kQuickHard_s = 4.0;      // --quick: the hard regime's runs
+constexpr const char* kWhyHard = "docs/impedance.md#the-hard-regime-and-the-stability-bound";
+constexpr const char* kWhyThesis = "docs/impedance.md#the-thesis-regime";
+const char* kQuantity[3] = {"stiffness", "damping", "inertia"};
 
-Json errorsJson(const ImpedanceErrors& e) {
-  return {{"stiffness_mre", numberOrNull(e.stiffness_mre)},
-          {"damping_mre", numberOrNull(e.damping_mre)},
-          {"inertia_mre", numberOrNull(e.inertia_mre)}};
+/// One actuator of the chapter: its model file, its thesis figure and labels.
+struct Actuator {
+  std::string file;   ///< models/vsa/<file>
+  std::string key;    ///< "awas" / "aa": its object in the results
+  std::string label;  ///< "AwAS"
+  std::string stem;   ///< plot files: <stem>_<quantity>.png
+};
+
+double pick(const ImpedanceErrors& e, int q) { return q == 0 ? e.stiffness_mre : q == 1 ? e.damping_mre : e.inertia_mre; }
+double pick(const ImpedanceEstimate& e, int q) {
+  return q == 0 ? e.stiffness_Nm_per_rad : q == 1 ? e.damping_Nms_per_rad : e.inertia_kgm2;
 }
 
-void addFigures(Context& ctx, const std::string& fig, const std::string& model, const ImpedanceErrors& e,
-                const double thesis[3], const std::string& config, const std::string& observer = "decoupled") {
-  const char* what[3] = {"stiffness", "damping", "inertia"};
-  const double ours[3] = {e.stiffness_mre, e.damping_mre, e.inertia_mre};
-  for (int i = 0; i < 3; ++i) {
-    const std::string suffix = (observer == "decoupled" ? "" : "." + observer) + (config == "improved" ? "" : "." + config);
-    ctx.addFigure({fig + "." + what[i] + suffix,
-                   model + " link " + what[i] + " mean relative error after 1 s, " + observer + " observer, " + config +
-                       " configuration, sensor noise on",
-                   thesis[i], ours[i], "fraction", "lower"});
+/// The three figures of one observer in one regime.
+void addFigures(Context& ctx, const std::string& fig, const std::string& suffix, const std::string& what,
+                const ImpedanceErrors& e, const ImpedanceErrors& thesis, const std::string& kind,
+                const std::string& regime, const std::string& why = {}) {
+  for (int q = 0; q < 3; ++q) {
+    Figure f{fig + "." + kQuantity[q] + suffix, what + ": link " + kQuantity[q] + " mean relative error after 1 s",
+             kind == "prediction" ? std::nullopt : std::optional<double>(pick(thesis, q)), pick(e, q), "fraction",
+             "lower", kind, regime};
+    f.explanation = why;
+    ctx.addFigure(f);
   }
 }
 
-void addPlots(Context& ctx, const std::string& file_stem, const std::string& model, const std::string& fig,
-              const SimulatedRun& run, const EstimateSeries& improved, const EstimateSeries& baseline) {
-  const double T = run.log[1].t_s - run.log[0].t_s;
-  const char* what[3] = {"stiffness", "damping", "inertia"};
+/// (3.28) is K+ = (1 - x_k) K + x_k Sigma'/d', x_k = alpha T |q' - th1'| (backward differences
+/// (3.30), in the unit the observer sees angles in): a relaxation towards Sigma'/d' that
+/// overshoots and amplifies its error at every step with x_k > 2. Over t >= 1 s (the scored
+/// part of the run): the largest x_k and the share of steps above 2.
+struct Stability {
+  double largest = 0.0, share_above_2 = 0.0;
+};
+Stability stabilityOf(const SimulatedRun& run, double alpha, AngleUnit unit) {
+  const double scale = alpha * (unit == AngleUnit::Degree ? 180.0 / M_PI : 1.0);
+  Stability s;
+  std::size_t steps = 0, above = 0;
+  for (std::size_t k = 1; k < run.log.size(); ++k) {
+    const auto &a = run.log[k], &b = run.log[k - 1];
+    if (a.t_s < kScoreFrom_s) continue;
+    const double x = scale * std::abs((a.q_rad - a.theta1_rad) - (b.q_rad - b.theta1_rad));
+    s.largest = std::max(s.largest, x);
+    ++steps;
+    above += x > 2.0 ? 1 : 0;
+  }
+  s.share_above_2 = steps ? static_cast<double>(above) / steps : 0.0;
+  return s;
+}
+
+/// Estimates of the thesis's observer and ours against the truth, on the same axes (as the
+/// thesis's figs. 3.5/3.7); values outside the truth's range widened by its span on each side
+/// are drawn at that edge (the start-up transient, or a diverged estimate).
+void addPlots(Context& ctx, const Actuator& a, const std::string& fig, const std::string& regime, const RegimeRun& r,
+              const std::string& id_suffix) {
   const char* unit[3] = {"N m/rad", "N m s/rad", "kg m^2"};
-  for (int i = 0; i < 3; ++i) {
+  const std::size_t stride = std::max<std::size_t>(1, r.run.log.size() / 1500);
+  std::string file_suffix = id_suffix;
+  std::replace(file_suffix.begin(), file_suffix.end(), '.', '_');
+  for (int q = 0; q < 3; ++q) {
     Plot p;
-    p.file = file_stem + "_" + what[i] + ".png";
-    p.title = model + ": link " + what[i] + ", estimate vs truth (as thesis " + fig + ")";
+    p.file = a.stem + file_suffix + "_" + kQuantity[q] + ".png";
+    p.title = a.label + ", " + regime + " regime: link " + kQuantity[q] + " (as thesis " + fig + ")";
     p.xlabel = "t [s]";
-    p.ylabel = std::string(what[i]) + " [" + unit[i] + "]";
-    Plot::Series truth{"truth", {}, {}, "-"}, ours{"decoupled, improved", {}, {}, "--"},
-        base{"decoupled, baseline (thesis tuning)", {}, {}, ":"};
-    bool baseline_plotted = true;
+    p.ylabel = std::string(kQuantity[q]) + " [" + unit[q] + "]";
+    Plot::Series truth{"truth", {}, {}, "k-"}, ours{"ours (improved)", {}, {}, "g--"},
+        base{"thesis's observer, thesis's tuning", {}, {}, "r:"};
     double lo = INFINITY, hi = -INFINITY;
-    for (std::size_t k = 0; k < run.log.size(); k += 10) {
-      const double v = i == 0 ? run.stiffness_true_Nm_per_rad[k] : i == 1 ? run.damping_true_Nms_per_rad : run.inertia_true_kgm2;
-      truth.x.push_back(run.log[k].t_s);
+    for (std::size_t k = 0; k < r.run.log.size(); k += stride) {
+      const double v = q == 0 ? r.run.stiffness_true_Nm_per_rad[k] : q == 1 ? r.run.damping_true_Nms_per_rad : r.run.inertia_true_kgm2;
+      truth.x.push_back(r.run.log[k].t_s);
       truth.y.push_back(v);
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
-    const auto value = [&](const ImpedanceEstimate& e) {
-      return i == 0 ? e.stiffness_Nm_per_rad : i == 1 ? e.damping_Nms_per_rad : e.inertia_kgm2;
-    };
-    for (std::size_t k = 0; k < improved.estimates.size(); k += 10) {
-      const double v = value(improved.estimates[k]);
-      if (!std::isfinite(v)) continue;
-      ours.x.push_back(improved.estimates[k].t_s);
-      ours.y.push_back(v);
-    }
-    for (std::size_t k = 0; k < baseline.estimates.size(); k += 10) {
-      const double v = value(baseline.estimates[k]);
-      if (!std::isfinite(v) || std::abs(v) > 3.0 * std::max(std::abs(lo), std::abs(hi))) {
-        baseline_plotted = false;  // diverged: it would only flatten the other curves
-        break;
+    const double span = std::max({hi - lo, std::abs(hi), std::abs(lo)});
+    bool clipped_late = false;  // clipped after the start-up the errors ignore
+    const auto fill = [&](const EstimateSeries& s, Plot::Series& out) {
+      for (std::size_t k = 0; k < s.estimates.size(); k += stride) {
+        double v = pick(s.estimates[k], q);
+        if (std::isfinite(v) && (v < lo - span || v > hi + span)) {
+          v = v < lo ? lo - span : hi + span;
+          clipped_late = clipped_late || s.estimates[k].t_s >= kScoreFrom_s;
+        }
+        out.x.push_back(s.estimates[k].t_s);
+        out.y.push_back(v);
       }
-      base.x.push_back(baseline.estimates[k].t_s);
-      base.y.push_back(v);
-    }
-    p.series.push_back(truth);
-    p.series.push_back(ours);
-    if (baseline_plotted) p.series.push_back(base);
-    p.caption = "Estimates are plotted at the time they describe (the improved observer answers " +
-                std::to_string(improved.lag) + " samples of " + std::to_string(T * 1e3) + " ms late)." +
-                (baseline_plotted ? "" : " The baseline diverged under the sensor noise and is not drawn.");
+    };
+    fill(r.baseline, base);
+    fill(r.improved, ours);
+    p.series = {truth, base, ours};
+    p.caption = "Estimates at the time they describe (ours answers " + std::to_string(r.improved.lag) +
+                " samples late); values beyond the truth's range widened by its span are drawn at that edge." +
+                (clipped_late ? " The thesis's observer leaves that band after the first second: it diverged." : "");
+    const std::string id = fig + "." + kQuantity[q];
+    p.figures = {id + id_suffix + ".baseline", id + id_suffix};
     ctx.addPlot(p);
   }
 }
 
-struct ModelResult {
-  Json json;
-  SimulatedRun run;
-};
+/// The combined observer's conditions study (docs/impedance.md): every start of the model
+/// file's `combined_conditions` grid in the thesis regime; the figures at its `figures` cell.
+Json combinedStudy(Context& ctx, const Actuator& a, const VsaExperiment& e, const ImpedanceRegime& thesis_regime,
+                   const yaml::Field& root, const std::string& fig, const ImpedanceErrors& thesis) {
+  const auto f = root["combined_conditions"];
+  Json cells = Json::array();
+  // The whole grid in full runs only (each cell is a thesis-regime simulation); --quick keeps
+  // the two cells of the figures.
+  const auto grid = ctx.quick() ? std::vector<CombinedStart>{} : loadCombinedGrid(f);
+  for (const auto& s : grid) {
+    const CombinedCell c = runCombined(e, thesis_regime, s);
+    cells.push_back({{"start", s.as_printed ? Json("printed") : Json(s.relative_error)},
+                     {"tau_ext_amplitude_Nm", s.tau_ext_amplitude_Nm},
+                     {"angle_unit", toString(s.angle_unit)},
+                     {"baseline", errorsToJson(c.baseline)},
+                     {"improved", errorsToJson(c.improved)},
+                     {"baseline_tail", errorsToJson(c.baseline_tail)},
+                     {"improved_tail", errorsToJson(c.improved_tail)},
+                     {"baseline_converged", c.baseline_converged},
+                     {"improved_converged", c.improved_converged}});
+  }
+  // The figures: started as printed, and in the cell where sec. 3.4.2's hypotheses hold.
+  const auto fc = f["figures"];
+  CombinedStart near{false, fc["start"].asDouble(), fc["tau_ext_amplitude_Nm"].asDouble(),
+                     f["tau_ext_frequency_Hz"].asPositive(), parseAngleUnit(fc["angle_unit"].asString(), fc.path)};
+  const CombinedCell printed = runCombined(e, thesis_regime, {true, 0.0, 0.0, near.tau_ext_frequency_Hz, thesis_regime.angle_unit});
+  const CombinedCell good = runCombined(e, thesis_regime, near);
+  addFigures(ctx, fig, ".combined.baseline.as_printed",
+             a.label + ", combined observer (3.22)-(3.24), thesis's tuning with x0 = 0 as printed, no link torque", printed.baseline,
+             thesis, "prediction", "thesis");
+  addFigures(ctx, fig, ".combined.baseline",
+             a.label + ", combined observer, thesis's tuning started " + std::to_string(int(100 * near.relative_error)) +
+                 " % from the truth, link excited",
+             good.baseline, thesis, "prediction", "combined");
+  addFigures(ctx, fig, ".combined", a.label + ", combined observer, ours, same start and excitation", good.improved, thesis,
+             "prediction", "combined");
+  ImpedanceRegime shown = thesis_regime;
+  shown.angle_unit = near.angle_unit;
+  shown.tau_ext.sines = {{near.tau_ext_amplitude_Nm, near.tau_ext_frequency_Hz, 0.0}};
+  Json params = regimeToJson(shown);
+  params["initial_error_fraction"] = near.relative_error;
+  ctx.addRegime({"combined", "the thesis regime with a sine torque on the link and every estimate started (1 + e) x the truth "
+                             "(the hypotheses of sec. 3.4.2)",
+                 {{a.label, params}}});
+  return {{"cells", cells},
+          {"as_printed", {{"baseline", errorsToJson(printed.baseline)}, {"improved", errorsToJson(printed.improved)}}},
+          {"figures_cell", {{"baseline", errorsToJson(good.baseline)}, {"improved", errorsToJson(good.improved)},
+                            {"baseline_converged", good.baseline_converged}, {"improved_converged", good.improved_converged}}}};
+}
 
-Json runModel(Context& ctx, const std::string& file, const std::string& fig, const std::string& label,
-              const double thesis[3], const std::string& stem) {
-  auto e = loadVsaExperiment(vsaModel(file));
-  if (ctx.quick()) e.simulation.duration_s = 4.0;
-  ctx.progress() << "impedance: " << label << ", " << e.simulation.duration_s << " s simulated\n";
-  const auto run = simulate(e.model, e.simulation);
-  const double T = e.simulation.sample_time_s;
-  const auto base = runObserver(ObserverKind::Decoupled, e.baseline, run.log);
-  const auto impr = runObserver(ObserverKind::Decoupled, e.improved, run.log);
-  const auto eb = meanRelativeErrors(base, run, T, kStartup_s);
-  const auto ei = meanRelativeErrors(impr, run, T, kStartup_s);
-  addFigures(ctx, fig, label, ei, thesis, "improved");
-  addFigures(ctx, fig, label, eb, thesis, "baseline");
-  // The thesis's observer on noise-free sensors (what its simulations show): for insight.
-  auto clean = e.simulation;
-  clean.torque_noise_fraction = 0.0;
+Json runActuator(Context& ctx, const Actuator& a) {
+  const std::string path = findModel("vsa/" + a.file).string();
+  const auto root = yaml::loadFile(path);
+  const VsaExperiment e = loadVsaExperiment(path);
+  const ThesisFigure thesis = loadThesisFigure(root["thesis_figure"]);
+  const std::string& fig = thesis.id;
+
+  // The thesis regime (chosen by `impedance search-regime`, docs/impedance.md).
+  const ImpedanceRegime thesis_regime = regimeFromFile(path, "thesis");
+  ctx.progress() << "impedance: " << a.label << ", thesis regime, " << thesis_regime.duration_s << " s simulated\n";
+  const RegimeRun rt = runInRegime(e, thesis_regime, {.combined = false, .keep_series = true});
+  const RegimeScore st = scoreRegime(rt.baseline_errors, rt.improved_errors, thesis.mre, 2.5);
+  addFigures(ctx, fig, ".baseline", a.label + ", the thesis's decoupled observer (3.25)-(3.30) with its tuning",
+             rt.baseline_errors, thesis.mre, "reproduction", "thesis", st.reproduced ? std::string() : kWhyThesis);
+  addFigures(ctx, fig, "", a.label + ", our decoupled observer (target: at most half the thesis's)", rt.improved_errors,
+             thesis.mre, "improvement", "thesis");
+  addPlots(ctx, a, fig, "thesis", rt, "");
+  ctx.addRegime({"thesis", "where the thesis's observers with the thesis's tuning reach figs. 3.5/3.7 (chosen by the search "
+                           "of docs/impedance.md; models/vsa/*.yaml regimes.thesis)",
+                 {{a.label, regimeToJson(thesis_regime)}}});
+
+  // The hard regime: the experiment block of the model file (today's regime).
+  ImpedanceRegime hard = baseRegime(e, "hard");
+  if (ctx.quick()) hard.duration_s = kQuickHard_s;
+  ctx.progress() << "impedance: " << a.label << ", hard regime, " << hard.duration_s << " s simulated\n";
+  const RegimeRun rh = runInRegime(e, hard, {.combined = false, .keep_series = true});
+  addFigures(ctx, fig, ".hard.baseline", a.label + ", the thesis's decoupled observer with its tuning, sensor noise on",
+             rh.baseline_errors, thesis.mre, "reproduction", "hard", kWhyHard);
+  addFigures(ctx, fig, ".hard", a.label + ", our decoupled observer, sensor noise on", rh.improved_errors, thesis.mre,
+             "improvement", "hard");
+  addPlots(ctx, a, fig, "hard", rh, ".hard");
+  ctx.addRegime({"hard", "the experiment blocks of models/vsa/*.yaml: 1 kHz, 14-bit encoders, 0.2 % FS torque noise, fast "
+                         "wide motion",
+                 {{a.label, regimeToJson(hard)}}});
+  ImpedanceRegime clean = hard;
+  clean.name = "hard_noise_free";
   clean.encoder_bits = 32;
-  const auto clean_run = simulate(e.model, clean);
-  const auto ec = meanRelativeErrors(runObserver(ObserverKind::Decoupled, e.baseline, clean_run.log), clean_run, T, kStartup_s);
-  addFigures(ctx, fig, label, ec, thesis, "baseline_noise_free");
-  // The combined observer (3.22)-(3.24) on the same log, for comparison.
-  addFigures(ctx, fig, label, meanRelativeErrors(runObserver(ObserverKind::Combined, e.improved, run.log), run, T, kStartup_s),
-             thesis, "improved", "combined");
-  addFigures(ctx, fig, label, meanRelativeErrors(runObserver(ObserverKind::Combined, e.baseline, run.log), run, T, kStartup_s),
-             thesis, "baseline", "combined");
-  addPlots(ctx, stem, label, fig, run, impr, base);
-  return {{"baseline", errorsJson(eb)}, {"improved", errorsJson(ei)}};
+  clean.torque_noise_fraction = 0.0;
+  const RegimeRun rc = runInRegime(e, clean, {.combined = false, .keep_series = false});
+  addFigures(ctx, fig, ".hard.baseline_noise_free",
+             a.label + ", the thesis's decoupled observer with its tuning, sensor noise off", rc.baseline_errors, thesis.mre,
+             "reproduction", "hard_noise_free", kWhyHard);
+  ctx.addRegime({"hard_noise_free", "the hard regime with the sensor noise off (32-bit encoders, no torque noise)",
+                 {{a.label, regimeToJson(clean)}}});
+
+  // Why the hard regime diverges: alpha T |d'| against the bound 2 of (3.28).
+  const Stability s_thesis = stabilityOf(rt.run, e.baseline.stiffness.alpha, thesis_regime.angle_unit);
+  const Stability s_hard = stabilityOf(rh.run, e.baseline.stiffness.alpha, hard.angle_unit);
+  for (const auto& [name, st] : {std::pair{"thesis", s_thesis}, std::pair{"hard", s_hard}}) {
+    ctx.addFigure({fig + ".stability." + name,
+                   a.label + ": largest alpha T |q' - th1'| of (3.28) after 1 s (a step amplifies the error above 2)",
+                   std::nullopt, st.largest, "", "lower", "prediction", name});
+    ctx.addFigure({fig + ".stability_share." + name,
+                   a.label + ": share of the steps after 1 s with alpha T |q' - th1'| > 2 (3.28)", std::nullopt,
+                   st.share_above_2, "fraction", "lower", "prediction", name});
+  }
+
+  Json out = {{"thesis",
+               {{"regime", regimeToJson(thesis_regime)},
+                {"baseline", errorsToJson(rt.baseline_errors)},
+                {"improved", errorsToJson(rt.improved_errors)},
+                {"reproduced", st.reproduced},
+                {"improved_half", st.improved_half},
+                {"stability", {{"largest_index", s_thesis.largest}, {"share_above_2", s_thesis.share_above_2}}}}},
+              {"hard",
+               {{"regime", regimeToJson(hard)},
+                {"baseline", errorsToJson(rh.baseline_errors)},
+                {"improved", errorsToJson(rh.improved_errors)},
+                {"baseline_noise_free", errorsToJson(rc.baseline_errors)},
+                {"stability", {{"largest_index", s_hard.largest}, {"share_above_2", s_hard.share_above_2}}}}}};
+  ctx.progress() << "impedance: " << a.label << ", combined observer conditions\n";
+  out["combined"] = combinedStudy(ctx, a, e, thesis_regime, root, fig, thesis.mre);
+  return out;
 }
 
 /// Draws every physical parameter uniformly within +-spread of its nominal value.
@@ -139,21 +267,21 @@ Json robustness(Context& ctx) {
   Json out = {{"runs", runs},
               {"parameter_spread", spread},
               {"criterion", "mean relative error of stiffness, damping and inertia over the second half of the run all below 0.1"}};
+  ctx.addRegime({"hard_drawn", "the hard regime on actuators drawn with every physical parameter within +-30 % of the model's",
+                 {{"runs", runs}, {"parameter_spread", spread}, {"duration_s", ctx.quick() ? kQuickHard_s : 10.0}}});
   std::mt19937_64 rng(20261214);
   for (const auto& [key, file] : {std::pair{"awas", "awas.yaml"}, std::pair{"aa", "agonist_antagonist.yaml"}}) {
-    const auto e = loadVsaExperiment(vsaModel(file));
+    const auto e = loadVsaExperiment(findModel(std::string("vsa/") + file).string());
     // The combined observer needs fair initial guesses (sec. 3.4.2): a third configuration
     // starts both observers from the nominal model (the drawn truth is up to 30 % away).
-    ImpedanceObserverConfig warm = e.improved;
-    warm.ekf.x0 = Eigen::Vector4d(0.0, 0.0, 1.0 / e.model.I, e.model.N / e.model.I);
+    ImpedanceObserverConfig warm = startedNearTruth(e.improved, e.model, 0.0);
     warm.ekf.P0.diagonal().tail<2>() = (spread * warm.ekf.x0.tail<2>()).array().square();
-    warm.stiffness.initial_Nm_per_rad = linkStiffness(e.model, 0.0, 0.0, 0.0);
     int ok[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // [config][observer]
     for (int r = 0; r < runs; ++r) {
       const VsaModel m = perturbed(e.model, spread, rng);
       auto sim = e.simulation;
       sim.seed = rng();
-      if (ctx.quick()) sim.duration_s = 4.0;
+      if (ctx.quick()) sim.duration_s = kQuickHard_s;
       SimulatedRun run;
       try {
         run = simulate(m, sim);
@@ -177,7 +305,8 @@ Json robustness(Context& ctx) {
                        std::string(key == std::string("awas") ? "AwAS" : "agonist-antagonist") +
                            ": fraction of runs (parameters +-30 %, random seeds) where the " +
                            (o ? "decoupled" : "combined") + " observer converges, " + configs[c] + " configuration",
-                       std::nullopt, static_cast<double>(ok[c][o]) / runs, "fraction", "higher"});
+                       std::nullopt, static_cast<double>(ok[c][o]) / runs, "fraction", "higher", "prediction",
+                       "hard_drawn"});
       }
     }
     ctx.progress() << "impedance: robustness " << key << " done (" << runs << " runs)\n";
@@ -190,11 +319,9 @@ Json robustness(Context& ctx) {
 Section impedanceSection() {
   return {"impedance", "VSA impedance observers on AwAS and agonist-antagonist simulations (thesis ch. 3)",
           [](Context& ctx) {
-            const double awas_thesis[3] = {0.051, 0.067, 0.098};  // fig. 3.5
-            const double aa_thesis[3] = {0.032, 0.047, 0.088};    // fig. 3.7
             Json out;
-            out["awas"] = runModel(ctx, "awas.yaml", "fig3.5", "AwAS", awas_thesis, "fig3_5_awas");
-            out["aa"] = runModel(ctx, "agonist_antagonist.yaml", "fig3.7", "agonist-antagonist", aa_thesis, "fig3_7_aa");
+            out["awas"] = runActuator(ctx, {"awas.yaml", "awas", "AwAS", "fig3_5_awas"});
+            out["aa"] = runActuator(ctx, {"agonist_antagonist.yaml", "aa", "agonist-antagonist", "fig3_7_aa"});
             out["robustness"] = robustness(ctx);
             return out;
           }};

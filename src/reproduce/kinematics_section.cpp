@@ -64,11 +64,12 @@ Json ikExperiment(Context& ctx, const HandModel& hand, const std::string& finger
       // The thesis plots this run (synergy J·S, (1.23)) without numbers: ours is recorded
       // beside a null thesis value.
       ctx.addFigure({figure_id, finger_name + " IK with synergies (1.23): iterations to 1 µm", std::nullopt,
-                     static_cast<double>(to_micron), "iterations", "lower"});
+                     static_cast<double>(to_micron), "iterations", "lower", "prediction", "nominal"});
       ctx.addFigure({figure_id + "-residual", finger_name + " IK with synergies (1.23): final position error",
-                     std::nullopt, r.residual_m, "m", "lower"});
+                     std::nullopt, r.residual_m, "m", "lower", "prediction", "nominal"});
     }
   }
+  plot.figures = {figure_id, figure_id + "-residual"};
   ctx.addPlot(plot);
   return out;
 }
@@ -100,7 +101,7 @@ Json roundTrips(Context& ctx, const HandModel& hand) {
                         {"mean_iterations", static_cast<double>(iterations) / total}};
     ctx.addFigure({std::string("ik-roundtrip-") + toString(m),
                    std::string("random reachable targets converged to 1 µm, ") + toString(m), std::nullopt, fraction,
-                   "fraction", "higher"});
+                   "fraction", "higher", "prediction", "nominal"});
   }
   return out;
 }
@@ -138,6 +139,11 @@ Json runKinematics(Context& ctx) {
   q_thumb << 0.1164, 1.0472, 1.5708, 1.2392;  // (1.36)
   q_index << 0.0, 0.0, 0.9599;                // (1.36): the last entry drives q3 and q4 = k q3
   Json out = Json::object();
+  ctx.addRegime({"nominal", "THE First Hand as models/hands/the_first_hand.yaml gives it; exact kinematics, no noise",
+                 {{"hand", "models/hands/the_first_hand.yaml"},
+                  {"targets", "fingertips at q_t of (1.36), and random reachable targets"},
+                  {"tolerance_m", 1e-6},
+                  {"round_trip_targets_per_finger", ctx.quick() ? 100 : 1000}}});
   ctx.progress() << "  kinematics: IK of the ball-grasp targets (figs. 1.9, 1.10)\n";
   out["index"] = ikExperiment(ctx, hand, "index", q_index, "fig1.9");
   out["thumb"] = ikExperiment(ctx, hand, "thumb", q_thumb, "fig1.10");

@@ -74,6 +74,10 @@ Json runPsychophysics(Context& ctx) {
   }
 
   const int subjects = 10, repetitions = 3;  // ch. 4.2.1: 10 subjects per experiment, 3 repetitions
+  ctx.addRegime({"reconstructed", "the 30 rankings of each condition rebuilt from tables 4.2-4.4 (circular: the "
+                 "tables are the input)", {{"rankings_per_condition", 30}, {"source", "models/psychophysics tables 4.2-4.4"}}});
+  ctx.addRegime({"fitted_observer", "simulated pairwise sessions of Weber observers fitted to each table's accuracy",
+                 {{"subjects", subjects}, {"repetitions", repetitions}, {"standard", "SS3"}}});
   const char* colours[] = {"r", "b", "g"};
   for (std::size_t k = 0; k < tables.size(); ++k) {
     const auto& table = tables[k];
@@ -101,12 +105,13 @@ Json runPsychophysics(Context& ctx) {
     ctx.addFigure({table.id + ".total", conditionName(table.condition) +
                        " ranking total accuracy, recomputed from 30 reconstructed rankings (whole %, truncated as printed)",
                    table.stated_total_percent / 100.0, psy::percentAsPrinted(result.total_accuracy) / 100.0,
-                   "fraction", "higher"});
+                   "fraction", "higher", "consistency", "reconstructed", 2.5, 0.005});
     for (int i = 0; i < psy::kSpecimenCount; ++i) {
       ctx.addFigure({table.id + "." + psy::specimenLabel(i), conditionName(table.condition) + " relative accuracy of " +
                          psy::specimenLabel(i) + " (whole %, truncated as printed)",
                      table.stated_relative_percent[i] / 100.0,
-                     psy::percentAsPrinted(result.relative_accuracy[i]) / 100.0, "fraction", "higher"});
+                     psy::percentAsPrinted(result.relative_accuracy[i]) / 100.0, "fraction", "higher", "consistency",
+                     "reconstructed", 2.5, 0.005});
     }
     weber.series.push_back({conditionName(table.condition) + " (fit)", {w}, {result.total_accuracy}, colour + "o"});
 
@@ -160,12 +165,13 @@ Json runPsychophysics(Context& ctx) {
     ctx.addFigure({"fig4.13." + table.condition + ".SS4",
                    conditionName(table.condition) + " SS4-SS3 P(correct) of the observer fitted to " + table.id +
                        " (thesis: plot only)",
-                   std::nullopt, model["SS4"].get<double>(), "fraction", "higher"});
+                   std::nullopt, model["SS4"].get<double>(), "fraction", "higher", "prediction", "fitted_observer"});
   }
   fig413.caption =
       "Simulated pairwise sessions (10 subjects x 3 repetitions) of Weber observers fitted to the ranking "
       "accuracy of tables 4.2-4.4; bars: Wilson 95% intervals; x: the model's P(correct).";
   weber.caption = "Expected total ranking accuracy against the Weber fraction; dots: the fits to tables 4.2-4.4.";
+  for (const auto& table : tables) fig413.figures.push_back("fig4.13." + table.condition + ".SS4");
   ctx.addPlot(fig413);
   ctx.addPlot(weber);
   return Json{{"psychophysics", {{"ranking", ranking}, {"pairwise", pairwise}}}};

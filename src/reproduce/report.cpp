@@ -10,32 +10,20 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
+#include "report_html.hpp"
 
 namespace bioaware::reproduce {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string verdict(const Figure& f) {
-  if (!f.thesis) return "no thesis value";
-  if (f.better == "fitted") return "fitted to the thesis";  // a model parameter was chosen to match it
-  const bool lower = f.better == "lower";
-  if (f.ours == *f.thesis) return "equal";
-  return (lower ? f.ours < *f.thesis : f.ours > *f.thesis) ? "ours better" : "thesis better";
-}
-
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
+bool withinTolerance(const Figure& f) {
+  const double t = *f.thesis, o = f.ours;
+  if (!std::isfinite(o)) return false;
+  if (f.within_abs) return std::abs(o - t) <= *f.within_abs;
+  if (t == 0.0) return o == 0.0;
+  const double ratio = o / t;
+  return ratio > 0.0 && ratio >= 1.0 / f.within_factor && ratio <= f.within_factor;
 }
 
 std::string formatNumber(double v) {
@@ -73,49 +61,23 @@ bool renderPlots(const std::vector<Plot>& plots, const fs::path& dir, std::ostre
   return rc == 0;
 }
 
-void writeHtml(const Json& results, const std::vector<std::pair<std::string, Plot>>& plots,
-               const fs::path& dir) {
-  std::ofstream h(dir / "index.html");
-  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-       "<title>bioaware: the thesis reproduced</title><style>"
-       "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-       "table{border-collapse:collapse;width:100%}td,th{border:1px solid #ccc;padding:4px 8px;"
-       "text-align:left}th{background:#f0f0f0}.better{color:#070}.worse{color:#a00}"
-       "figure{display:inline-block;margin:1em;max-width:520px}img{max-width:100%}"
-       "</style></head><body>\n";
-  h << "<h1>bioaware: Serio's thesis reproduced in simulation</h1>\n";
-  h << "<p>Each row is a figure the thesis reports beside the value this toolkit reaches in "
-       "simulation. Regenerate with <code>make demo</code> or <code>build/bin/bioaware "
-       "reproduce</code>.</p>\n";
-  h << "<table><tr><th>id</th><th>section</th><th>what</th><th>thesis</th><th>ours</th>"
-       "<th>unit</th><th>better</th><th>verdict</th></tr>\n";
-  for (const auto& f : results["figures"]) {
-    const std::string v = f["verdict"].get<std::string>();
-    const std::string cls = v == "ours better" ? "better" : (v == "thesis better" ? "worse" : "");
-    h << "<tr><td>" << htmlEscape(f["id"].get<std::string>()) << "</td><td>"
-      << htmlEscape(f["section"].get<std::string>()) << "</td><td>"
-      << htmlEscape(f["description"].get<std::string>()) << "</td><td>"
-      << (f["thesis"].is_null() ? std::string("(plot only)") : formatNumber(f["thesis"].get<double>()))
-      << "</td><td>" << (f["ours"].is_null() ? std::string("n/a") : formatNumber(f["ours"].get<double>()))
-      << "</td><td>" << htmlEscape(f["unit"].get<std::string>()) << "</td><td>"
-      << htmlEscape(f["better"].get<std::string>()) << "</td><td class=\"" << cls << "\">"
-      << htmlEscape(v) << "</td></tr>\n";
-  }
-  h << "</table>\n";
-  std::string current;
-  for (const auto& [section, p] : plots) {
-    if (section != current) {
-      h << "<h2>" << htmlEscape(section) << "</h2>\n";
-      current = section;
-    }
-    h << "<figure><img src=\"" << htmlEscape(p.file) << "\" alt=\"" << htmlEscape(p.title)
-      << "\"><figcaption>" << htmlEscape(p.caption.empty() ? p.title : p.caption)
-      << "</figcaption></figure>\n";
-  }
-  h << "</body></html>\n";
+}  // namespace
+
+const std::vector<std::string>& figureKinds() {
+  static const std::vector<std::string> kinds = {"reproduction", "improvement", "consistency", "fitted", "prediction"};
+  return kinds;
 }
 
-}  // namespace
+std::string verdict(const Figure& f) {
+  if (f.kind == "fitted") return "fitted";  // a model parameter was chosen to match it
+  if (f.kind == "prediction") return "prediction";
+  if (f.kind != "reproduction" && f.kind != "improvement" && f.kind != "consistency") return "invalid kind";
+  if (!f.thesis) return "no thesis value";
+  if (f.kind == "reproduction") return withinTolerance(f) ? "reproduced" : "not reproduced";
+  if (f.kind == "consistency") return withinTolerance(f) ? "consistent" : "inconsistent";
+  const bool ours_better = f.better == "higher" ? f.ours > *f.thesis : f.ours < *f.thesis;
+  return ours_better ? "better" : "worse";
+}
 
 Json figureToJson(const Figure& f, const std::string& section) {
   return Json{{"id", f.id},
@@ -127,7 +89,22 @@ Json figureToJson(const Figure& f, const std::string& section) {
               {"better", f.better},
               {"kind", f.kind},
               {"regime", f.regime},
+              {"tolerance", f.kind == "reproduction" || f.kind == "consistency"
+                                ? (f.within_abs ? Json{{"abs", *f.within_abs}} : Json{{"factor", f.within_factor}})
+                                : Json(nullptr)},
+              {"explanation", f.explanation.empty() ? Json(nullptr) : Json(f.explanation)},
               {"verdict", verdict(f)}};
+}
+
+void Context::addRegime(const Regime& regime) {
+  for (auto& r : regimes_) {
+    if (r.name == regime.name) {
+      if (r.description.empty()) r.description = regime.description;
+      for (auto it = regime.parameters.begin(); it != regime.parameters.end(); ++it) r.parameters[it.key()] = it.value();
+      return;
+    }
+  }
+  regimes_.push_back(regime);
 }
 
 Json run(const RunOptions& options, std::ostream& progress) {
@@ -151,6 +128,7 @@ Json run(const RunOptions& options, std::ostream& progress) {
   Json results = Json::object();
   results["figures"] = Json::array();
   results["sections"] = Json::array();
+  results["regimes"] = Json::array();
   std::vector<std::pair<std::string, Plot>> plots;
   for (const auto& section : all) {
     const auto asked = [&](const std::string& name) {
@@ -169,6 +147,10 @@ Json run(const RunOptions& options, std::ostream& progress) {
     }
     for (const auto& f : ctx.figures()) results["figures"].push_back(figureToJson(f, section.name));
     for (const auto& p : ctx.plots()) plots.emplace_back(section.name, p);
+    for (const auto& r : ctx.regimes()) {
+      results["regimes"].push_back(
+          {{"name", r.name}, {"section", section.name}, {"description", r.description}, {"parameters", r.parameters}});
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     results["sections"].push_back({{"name", section.name}, {"seconds", seconds}});
@@ -176,12 +158,13 @@ Json run(const RunOptions& options, std::ostream& progress) {
              << std::endl;
   }
 
+  results["summary"] = summarizeFigures(results["figures"]);
   if (options.write_files) {
     std::ofstream(dir / "results.json") << results.dump(2) << '\n';
     std::vector<Plot> only_plots;
     for (const auto& sp : plots) only_plots.push_back(sp.second);
     renderPlots(only_plots, dir, progress);
-    writeHtml(results, plots, dir);
+    writeReportHtml(results, plots, dir);
   }
   return results;
 }

@@ -16,6 +16,9 @@ namespace {
 
 using namespace bioaware::softness;
 
+// Why the thesis's PI loops miss figs. 5.7-5.10 in our simulation (issue 14 part 3 rewrites it).
+constexpr const char* kThesisPiExplanation = "docs/softness.md#why-the-thesis-pi-is-not-reproduced";
+
 Json faJson(const SessionResult& r) {
   return {{"within25_fraction", r.within25_fraction}, {"area_rmse_mm2", r.area_rmse_mm2},
           {"area_rmsep", r.area_rmsep}, {"pairs", r.fa_pairs}, {"safety", toString(r.safety)}};
@@ -65,6 +68,7 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
       for (std::size_t i = 0; i < a_mo.size(); ++i) d.push_back(1.5 * double(i + 1)), corrected.push_back(cf * a_mo[i]);
       fig.series = {{"A_mo (5.5)", d, a_mo, "b-"}, {"A_me (segmented frame)", d, a_me, "ro"}, {"C.F. x A_mo", d, corrected, "g--"}};
       fig.caption = "Indenter in 1.5 mm steps (ch. 5.2); the simulated device's area is the model times table 5.1's mean C.F.";
+      fig.figures = {"table5.1_rmsep", "table5.1_crmsep"};
       ctx.addPlot(fig);
     }
     rows.push_back({{"theta_deg", theta_deg}, {"rmse_mm2", rmse}, {"rmsep", rmse / max_me}, {"correction_factor", cf},
@@ -72,9 +76,9 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
     sum_rmsep += rmse / max_me, sum_crmsep += crmse / max_me, ++n;
   }
   ctx.addFigure({"table5.1_rmsep", "FYD-2 contact model (5.5) vs measured area, mean RMSEP over motor positions", 0.413,
-                 sum_rmsep / n, "fraction", "lower"});
+                 sum_rmsep / n, "fraction", "lower", "consistency", "fyd2_model"});
   ctx.addFigure({"table5.1_crmsep", "the same with the fitted correcting factor (CRMSEP), mean; simulated device = model x constant C.F., so this measures only the camera chain", 0.131, sum_crmsep / n,
-                 "fraction", "lower"});
+                 "fraction", "lower", "consistency", "fyd2_model"});
   return {{"positions", rows}, {"rmsep_mean", sum_rmsep / n}, {"crmsep_mean", sum_crmsep / n},
           {"device_area_correction", m.area_correction},
           {"note", "the simulated device's area is the model times a constant C.F. (mean of table 5.1), so the fitted "
@@ -105,6 +109,13 @@ Plot faPlot(const std::string& file, const std::string& title, double xi_N_per_m
 Json fyd2Part(Context& ctx) {
   const Fyd2Model m = defaultFyd2Model();
   const double duration = ctx.quick() ? 2.5 : 12.0;
+  ctx.addRegime({"fyd2", "the simulated FYD-2 of models/softness/fyd2.yaml with a finger pressing and releasing",
+                 {{"device", "models/softness/fyd2.yaml"}, {"session_s", duration},
+                  {"thesis_pi", "P = 1, I = 0.01 (stiffness), P = 5, I = 0.3 (F(A)) as printed, 100 Hz"}}});
+  ctx.addRegime({"fyd2_model", "table 5.1 on the simulated device, whose area is the model (5.5) times table 5.1's mean C.F. "
+                               "(circular)",
+                 {{"indentation_steps_mm", 1.5}, {"motor_positions", ctx.quick() ? 2 : 8},
+                  {"camera_px", ctx.quick() ? "320x240" : "1280x1024"}}});
   SessionOptions o;
   o.duration_s = duration, o.log_every = 10;
   ctx.progress() << "softness: FYD-2 stiffness tracking\n";
@@ -112,8 +123,9 @@ Json fyd2Part(Context& ctx) {
   const SessionResult st = runSession(m, o);
   o.improved = true;
   const SessionResult si = runSession(m, o);
-  ctx.addFigure({"fig5.7", "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller", 0.1879, si.stiffness_rmse_N_per_mm, "N/mm", "lower"});
-  ctx.addFigure({"fig5.7_thesis_pi", "the same with the thesis's PI (P=1, I=0.01) in our simulation", 0.1879, st.stiffness_rmse_N_per_mm, "N/mm", "lower"});
+  ctx.addFigure({"fig5.7", "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller", 0.1879, si.stiffness_rmse_N_per_mm, "N/mm", "lower", "improvement", "fyd2"});
+  ctx.addFigure({"fig5.7_thesis_pi", "the same with the thesis's PI (P=1, I=0.01) in our simulation", 0.1879, st.stiffness_rmse_N_per_mm, "N/mm", "lower", "reproduction", "fyd2",
+                 2.5, std::nullopt, kThesisPiExplanation});
   {
     Plot p;
     p.file = "fig5_7.png", p.title = "Fig. 5.7: constant stiffness tracking (simulated FYD-2)";
@@ -126,6 +138,7 @@ Json fyd2Part(Context& ctx) {
     p.series = {series("reference", st.log.t, st.log.stiffness_reference_N_per_mm, "r-"),
                 series("thesis PI", st.log.t, masked(st), "b-"), series("improved", si.log.t, masked(si), "g-")};
     p.caption = "True fabric stiffness 2 lambda delta while the finger is deeper than 3 mm (where 1 N/mm is reachable).";
+    p.figures = {"fig5.7", "fig5.7_thesis_pi"};
     ctx.addPlot(p);
   }
   Json fa = Json::object();
@@ -140,15 +153,17 @@ Json fyd2Part(Context& ctx) {
     o.improved = true;
     const SessionResult i = runSession(m, o);
     const std::string id = figs[s], sp = " (specimen " + std::to_string(s + 1) + ")";
-    ctx.addFigure({id + "_within25", "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher"});
-    ctx.addFigure({id + "_within25_thesis_pi", "F(A) pairs within +-25%, thesis PI in our simulation" + sp, th_within[s], t.within25_fraction, "fraction", "higher"});
-    ctx.addFigure({id + "_area_rmse", "area RMSE, improved" + sp, th_rmse[s], i.area_rmse_mm2, "mm^2", "lower"});
-    ctx.addFigure({id + "_area_rmsep", "area RMSEP, improved" + sp, th_rmsep[s], i.area_rmsep, "fraction", "lower"});
-    ctx.addFigure({id + "_area_rmsep_thesis_pi", "area RMSEP, thesis PI in our simulation" + sp, th_rmsep[s], t.area_rmsep, "fraction", "lower"});
+    ctx.addFigure({id + "_within25", "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher", "improvement", "fyd2"});
+    ctx.addFigure({id + "_within25_thesis_pi", "F(A) pairs within +-25%, thesis PI in our simulation" + sp, th_within[s], t.within25_fraction, "fraction", "higher", "reproduction", "fyd2", 2.5, 0.15, kThesisPiExplanation});
+    ctx.addFigure({id + "_area_rmse", "area RMSE, improved" + sp, th_rmse[s], i.area_rmse_mm2, "mm^2", "lower", "improvement", "fyd2"});
+    ctx.addFigure({id + "_area_rmsep", "area RMSEP, improved" + sp, th_rmsep[s], i.area_rmsep, "fraction", "lower", "improvement", "fyd2"});
+    ctx.addFigure({id + "_area_rmsep_thesis_pi", "area RMSEP, thesis PI in our simulation" + sp, th_rmsep[s], t.area_rmsep, "fraction", "lower", "reproduction", "fyd2", 2.5, std::nullopt, kThesisPiExplanation});
     const double xi_mm = xis[s] * 1e-12;
-    ctx.addPlot(faPlot(s == 0 ? "fig5_9b.png" : "fig5_10.png",
-                       std::string(s == 0 ? "Fig. 5.9b" : "Fig. 5.10") + ": F(A) tracking, silicone specimen " + std::to_string(s + 1),
-                       xi_mm, t, i));
+    Plot fa_plot = faPlot(s == 0 ? "fig5_9b.png" : "fig5_10.png",
+                          std::string(s == 0 ? "Fig. 5.9b" : "Fig. 5.10") + ": F(A) tracking, silicone specimen " + std::to_string(s + 1),
+                          xi_mm, t, i);
+    fa_plot.figures = {id + "_within25", id + "_within25_thesis_pi"};
+    ctx.addPlot(fa_plot);
     if (s == 0) {
       Plot p;
       p.file = "fig5_9a.png", p.title = "Fig. 5.9a: measured area vs reference area (specimen 1)";
@@ -156,6 +171,7 @@ Json fyd2Part(Context& ctx) {
       p.series = {series("reference sqrt(F/xi), improved run", i.log.pair_t, i.log.pair_reference_area_mm2, "b."),
                   series("measured, improved", i.log.pair_t, i.log.pair_area_mm2, "r."),
                   series("measured, thesis PI", t.log.pair_t, t.log.pair_area_mm2, "kx")};
+      p.figures = {id + "_area_rmse", id + "_area_rmsep", id + "_area_rmsep_thesis_pi"};
       ctx.addPlot(p);
     }
     fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xi_mm}, {"thesis_controller", faJson(t)}, {"improved", faJson(i)}};
@@ -188,6 +204,10 @@ Json fyd2Part(Context& ctx) {
 
 Json fydPart(Context& ctx) {
   const FydModel m = defaultFydModel();
+  ctx.addRegime({"fyd", "the simulated FYD of models/softness/fyd.yaml, characterization rebuilt from table 4.1",
+                 {{"device", "models/softness/fyd.yaml"}, {"characterization_grid_mm", 5.0}}});
+  ctx.addRegime({"fyd_frames", "synthetic 320x240 FYD camera frames with varied light (vignetting, contact level)",
+                 {{"frames", ctx.quick() ? 6 : 30}}});
   Json init = Json::object();
   double max_err = 0.0;
   for (const auto& s : m.specimens) {
@@ -195,8 +215,10 @@ Json fydPart(Context& ctx) {
     max_err = std::max(max_err, std::abs(p - s.crown));
     init[s.name] = {{"stiffness_N_per_mm", s.stiffness * 1e-3}, {"crown_mm", p * 1e3}, {"table41_crown_mm", s.crown * 1e3}};
   }
-  ctx.addFigure({"table4.1_initialization", "FYD Initialization from the 5 mm characterization grid: max crown error vs table 4.1",
-                 std::nullopt, max_err * 1e3, "mm", "lower"});
+  // Table 4.1 against itself through the grid rebuilt from it: 0 mm if the rebuild were exact;
+  // 1 mm (a fifth of the grid's 5 mm step) chosen as the tolerance.
+  ctx.addFigure({"table4.1_initialization", "FYD Initialization from the 5 mm characterization grid (rebuilt from table 4.1): max crown error vs table 4.1",
+                 0.0, max_err * 1e3, "mm", "lower", "consistency", "fyd", 2.5, 1.0});
   // Crown control to SS4 with the thesis comparator and with the deadband.
   auto crown = [&](bool deadband) {
     CrownController c(m, deadband);
@@ -219,7 +241,7 @@ Json fydPart(Context& ctx) {
   const auto [sw_plain, err_plain, settle_plain, t_plain, p_plain] = crown(false);
   const auto [sw_band, err_band, settle_band, t_band, p_band] = crown(true);
   ctx.addFigure({"fig4.4_chatter", "FYD crown: motor direction switches per second at rest, with the deadband (thesis comparator: see fyd.crown_control)",
-                 std::nullopt, sw_band, "1/s", "lower"});
+                 std::nullopt, sw_band, "1/s", "lower", "prediction", "fyd"});
   // Segmentation on synthetic FYD frames (320x240) with varying light: thesis threshold vs automatic.
   const int frames = ctx.quick() ? 6 : 30;
   double e_thesis = 0.0, e_auto = 0.0;
@@ -238,8 +260,8 @@ Json fydPart(Context& ctx) {
     e_auto += std::abs(seg.segment(f, s.frame_area_mm2).area_mm2 - s.area_mm2) / s.area_mm2;
   }
   ctx.addFigure({"fig4.6_thesis_method", "contact area relative error, thesis fixed threshold (synthetic frames, varied light)",
-                 std::nullopt, e_thesis / frames, "fraction", "lower"});
-  ctx.addFigure({"fig4.6_automatic", "contact area relative error, automatic method (same frames)", std::nullopt, e_auto / frames, "fraction", "lower"});
+                 std::nullopt, e_thesis / frames, "fraction", "lower", "prediction", "fyd_frames"});
+  ctx.addFigure({"fig4.6_automatic", "contact area relative error, automatic method (same frames)", std::nullopt, e_auto / frames, "fraction", "lower", "prediction", "fyd_frames"});
   {
     // Fig. 4.9: the nested truncated cones at SS3 for growing indentations (cross-sections).
     Plot p;

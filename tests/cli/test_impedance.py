@@ -1,10 +1,10 @@
-"""Contract of `bioaware impedance observe` and `bioaware impedance simulate`."""
+"""Contract of `bioaware impedance observe`, `simulate` and `search-regime`, and of `reproduce impedance`."""
 import csv
 import json
 import math
 import os
 
-from clitest import CliTestCase, run
+from clitest import SRC, CliTestCase, run
 
 HEADER = ["t_s", "q_rad", "theta1_rad", "theta2_rad", "tau1_Nm", "tau2_Nm", "tau_spring_Nm", "tau_ext_Nm"]
 EST = ["t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"]
@@ -148,14 +148,27 @@ class ImpedanceCli(CliTestCase):
 class ReproduceImpedanceCli(CliTestCase):
     def test_quick_section_shape(self):
         out_dir = self.tmpdir()
-        obj = self.json_ok("reproduce", "impedance", "--quick", "--out", out_dir, "--json", timeout=300)
+        obj = self.json_ok("reproduce", "impedance", "--quick", "--out", out_dir, "--json", timeout=600)
+        errors = {"stiffness_mre", "damping_mre", "inertia_mre"}
         for model in ("awas", "aa"):
-            self.assertEqual(set(obj[model]), {"baseline", "improved"})
-            for config in ("baseline", "improved"):
-                self.assertEqual(set(obj[model][config]), {"stiffness_mre", "damping_mre", "inertia_mre"})
-            for v in obj[model]["improved"].values():
-                self.assertGreaterEqual(v, 0.0)
-                self.assertLess(v, 0.2)  # fractions, not percent
+            self.assertEqual(set(obj[model]), {"thesis", "hard", "combined"})
+            self.assertEqual(set(obj[model]["thesis"]["baseline"]), errors)
+            self.assertEqual(set(obj[model]["hard"]["baseline_noise_free"]), errors)
+            # The thesis regime: the thesis's observer within a factor 2.5 of its figure, ours half.
+            self.assertTrue(obj[model]["thesis"]["reproduced"], model)
+            self.assertTrue(obj[model]["thesis"]["improved_half"], model)
+            for regime in ("thesis", "hard"):
+                for v in obj[model][regime]["improved"].values():
+                    self.assertGreaterEqual(v, 0.0)
+                    self.assertLess(v, 0.2)  # fractions, not percent
+            # (3.28) amplifies the error at each step with alpha T |q' - th1'| > 2: the hard
+            # regime crosses it on many steps, the thesis regime on (almost) none.
+            hard, thesis = obj[model]["hard"]["stability"], obj[model]["thesis"]["stability"]
+            self.assertGreater(hard["largest_index"], 2.0)
+            self.assertGreater(hard["share_above_2"], 0.005, model)
+            self.assertLess(thesis["share_above_2"], 0.001, model)
+            self.assertGreater(obj[model]["hard"]["baseline"]["stiffness_mre"], 1e3)
+        self.assertLess(obj["awas"]["thesis"]["stability"]["largest_index"], 2.0)
         rob = obj["robustness"]
         for config in ("baseline", "improved"):
             for model in ("awas", "aa"):
@@ -164,6 +177,58 @@ class ReproduceImpedanceCli(CliTestCase):
         ids = {f["id"] for f in obj["figures"]}
         for fig in ("fig3.5", "fig3.7"):
             for q in ("stiffness", "damping", "inertia"):
-                self.assertIn(f"{fig}.{q}", ids)
-        for name in ("fig3_5_awas_stiffness.png", "fig3_7_aa_stiffness.png"):
+                for suffix in ("", ".baseline", ".hard", ".hard.baseline", ".hard.baseline_noise_free",
+                               ".combined.baseline", ".combined"):
+                    self.assertIn(f"{fig}.{q}{suffix}", ids)
+        by_id = {f["id"]: f for f in obj["figures"]}
+        self.assertEqual(by_id["fig3.5.stiffness.baseline"]["kind"], "reproduction")
+        self.assertEqual(by_id["fig3.5.stiffness.baseline"]["regime"], "thesis")
+        self.assertEqual(by_id["fig3.5.stiffness"]["kind"], "improvement")
+        self.assertEqual(by_id["fig3.7.inertia.hard.baseline"]["regime"], "hard")
+        self.assertIn("noise off", by_id["fig3.5.damping.hard.baseline_noise_free"]["description"])
+        for name in ("fig3_5_awas_stiffness.png", "fig3_7_aa_stiffness.png", "fig3_5_awas_hard_damping.png"):
             self.assertTrue(os.path.exists(os.path.join(out_dir, name)), name)
+
+
+class SearchRegimeCli(CliTestCase):
+    COLUMNS = ["sample_time_s", "duration_s", "motion_scale", "stiffness_mean_scale", "stiffness_variation_scale",
+               "frequency_scale", "encoder_bits", "torque_noise_fraction", "discrete_model", "angle_unit",
+               "baseline_stiffness_mre", "baseline_damping_mre", "baseline_inertia_mre",
+               "improved_stiffness_mre", "improved_damping_mre", "improved_inertia_mre",
+               "baseline_combined_stiffness_mre", "baseline_combined_damping_mre", "baseline_combined_inertia_mre",
+               "reproduced", "improved_half", "distance", "failure"]
+
+    def test_quick_search_writes_every_cell(self):
+        out = os.path.join(self.tmpdir(), "cells.csv")
+        obj = self.json_ok("impedance", "search-regime", "--model", "awas", "--quick", "--out", out, "--json")
+        self.assertEqual(obj["figure"], "fig3.5")
+        self.assertEqual(obj["thesis"], {"stiffness_mre": 0.051, "damping_mre": 0.067, "inertia_mre": 0.098})
+        with open(out, newline="") as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(list(rows[0].keys()), self.COLUMNS)
+        self.assertEqual(len(rows), obj["cells"])
+        self.assertEqual(obj["cells"], 4)  # regime_search.quick of models/vsa/awas.yaml: 1 x 2 x 2
+        self.assertEqual(sum(r["reproduced"] == "1" for r in rows), obj["reproduced"])
+        # The closest cell is the one with the smallest distance.
+        best = min(rows, key=lambda r: float(r["distance"]))
+        self.assertAlmostEqual(obj["closest"]["distance"], float(best["distance"]), places=4)
+        for r in rows:
+            thesis = (0.051, 0.067, 0.098)
+            base = [float(r[f"baseline_{q}_mre"]) for q in ("stiffness", "damping", "inertia")]
+            ok = all(t / 2.5 <= b <= 2.5 * t for b, t in zip(base, thesis))
+            self.assertEqual(r["reproduced"] == "1", ok, r)
+
+    def test_bad_input(self):
+        self.bad_input("impedance", "search-regime", "--model", "no_such_model", "--json", mentions=("--model",))
+        self.bad_input("impedance", "search-regime", "--model", "awas", "--threads", "0", "--quick", "--json",
+                       mentions=("--threads",))
+        rc, _, _ = run("impedance", "search-regime", "--model", "awas", "--factor", "0.5", "--json")
+        self.assertEqual(rc, 2)
+        # A model file without a regime_search grid names what is missing.
+        d = self.tmpdir()
+        src = os.path.join(SRC, "models", "vsa", "awas.yaml")
+        text = open(src).read().split("\nregime_search:")[0]
+        path = os.path.join(d, "no_grid.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        self.bad_input("impedance", "search-regime", "--model", path, "--json", mentions=("regime_search",))

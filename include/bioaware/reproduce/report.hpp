@@ -13,22 +13,40 @@
 namespace bioaware::reproduce {
 
 /// One reported figure: a number the thesis gives (or null when it only shows a plot)
-/// beside ours, with its unit and which direction is better.
+/// beside ours, with its unit, what the comparison means (`kind`) and the regime it was
+/// measured in. The verdict follows from the kind (docs/reproduce.md):
+/// - "reproduction": the thesis's own method against the thesis's value: "reproduced" when
+///   within the tolerance, else "not reproduced" (then `explanation` says where docs/ explains why);
+/// - "improvement": ours against the thesis's value in the same regime: "better" or "worse";
+/// - "consistency": recomputed from data rebuilt out of the thesis's own tables (circular):
+///   "consistent" or "inconsistent" within the tolerance, never "equal" or "reproduced";
+/// - "fitted": a model parameter was chosen to match it (a calibration, not a result);
+/// - "prediction": no thesis value to compare with.
 struct Figure {
   std::string id;           ///< thesis figure/table, e.g. "fig3.5"; unique per report
   std::string description;  ///< what is measured, e.g. "AwAS stiffness mean relative error"
   std::optional<double> thesis;  ///< the thesis's value in `unit`, if it states one
   double ours = 0.0;
   std::string unit;             ///< e.g. "fraction", "m", "N/mm"
-  std::string better = "lower"; ///< "lower", "higher", or "fitted" (a calibration target, not a result)
-  /// What the comparison means (issue 14): "reproduction" (the thesis's method against the
-  /// thesis's value), "improvement" (ours against the thesis in the same regime),
-  /// "consistency" (recomputed from data rebuilt out of the thesis's own tables: circular),
-  /// "fitted" (a calibration target) or "prediction" (no thesis value).
-  std::string kind;
+  std::string better = "lower"; ///< "lower" or "higher": which direction is better
+  std::string kind;    ///< "reproduction", "improvement", "consistency", "fitted" or "prediction"
   /// The simulated regime the figure was measured in, a short name such as "thesis" or
-  /// "hard"; its parameters are shown in the report.
+  /// "hard", registered with Context::addRegime (its parameters are shown in the report).
   std::string regime;
+  /// reproduction, consistency: ours matches the thesis when ours / thesis is within
+  /// [1 / within_factor, within_factor], or, if within_abs is set, |ours - thesis| <= within_abs.
+  double within_factor = 2.5;
+  std::optional<double> within_abs = {};
+  /// Where docs/ explains a figure not reproduced (or another surprise): "docs/FILE.md#anchor".
+  std::string explanation = {};
+};
+
+/// A regime a section's figures were measured in: its name, one line on what it is, and
+/// its parameters (a JSON object: names with units, values).
+struct Regime {
+  std::string name;
+  std::string description;
+  Json parameters = Json::object();
 };
 
 /// A line plot rendered to PNG by scripts/plot.py (matplotlib).
@@ -43,6 +61,8 @@ struct Plot {
   bool logy = false;
   std::vector<Series> series;
   std::string caption;
+  /// The figure ids the plot illustrates: the report draws it beside their rows.
+  std::vector<std::string> figures = {};
 };
 
 /// Handed to a section while it runs.
@@ -51,6 +71,9 @@ class Context {
   Context(std::string out_dir, bool quick, std::ostream& progress)
       : out_dir_(std::move(out_dir)), quick_(quick), progress_(progress) {}
   void addFigure(Figure figure) { figures_.push_back(std::move(figure)); }
+  /// Registers a regime; a second call with the same name merges the parameter objects (so
+  /// that each model of a section adds its own parameters under one regime name).
+  void addRegime(const Regime& regime);
   void addPlot(Plot plot) { plots_.push_back(std::move(plot)); }
   /// Progress lines for long sections (stderr in the CLI).
   std::ostream& progress() { return progress_; }
@@ -59,6 +82,7 @@ class Context {
   const std::string& outDir() const { return out_dir_; }
   const std::vector<Figure>& figures() const { return figures_; }
   const std::vector<Plot>& plots() const { return plots_; }
+  const std::vector<Regime>& regimes() const { return regimes_; }
 
  private:
   std::string out_dir_;
@@ -66,6 +90,7 @@ class Context {
   std::ostream& progress_;
   std::vector<Figure> figures_;
   std::vector<Plot> plots_;
+  std::vector<Regime> regimes_;
 };
 
 /// A section: its `run` returns a JSON object whose keys are merged at the top level
@@ -95,5 +120,11 @@ Json run(const RunOptions& options, std::ostream& progress);
 
 /// The results object's figure entry (also used by tests).
 Json figureToJson(const Figure& figure, const std::string& section);
+
+/// The verdict of a figure from its kind (see Figure).
+std::string verdict(const Figure& figure);
+
+/// The kinds a figure may have.
+const std::vector<std::string>& figureKinds();
 
 }  // namespace bioaware::reproduce

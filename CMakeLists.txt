@@ -58,7 +58,7 @@ include(cmake/bioaware_module.cmake)
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 bioaware_add_module(kinematics DEPS bioaware_core)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
-bioaware_add_module(psychophysics DEPS bioaware_core)
+bioaware_add_module(psychophysics DEPS bioaware_core NLopt::nlopt Boost::boost)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core Threads::Threads)   # threads: the regime search

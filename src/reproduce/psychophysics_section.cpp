@@ -1,6 +1,6 @@
 // Reproduction of ch. 4.3: the ranking tables 4.2-4.4 recomputed from per-trial rankings
-// reconstructed from them, and the pairwise experiment (fig. 4.13) run by Weber observers
-// fitted to each condition's ranking accuracy.
+// reconstructed from them, the pairwise experiment (fig. 4.13) run by Weber observers fitted
+// to each condition's ranking accuracy, and psychometric fits of those trials.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include "bioaware/psychophysics/session.hpp"
 #include "bioaware/psychophysics/thesis_tables.hpp"
 #include "bioaware/reproduce/sections.hpp"
+#include "psychophysics_fits.hpp"
 
 namespace bioaware::reproduce {
 namespace {
@@ -79,6 +80,7 @@ Json runPsychophysics(Context& ctx) {
   ctx.addRegime({"fitted_observer", "simulated pairwise sessions of Weber observers fitted to each table's accuracy",
                  {{"subjects", subjects}, {"repetitions", repetitions}, {"standard", "SS3"}}});
   const char* colours[] = {"r", "b", "g"};
+  std::vector<PairwiseCondition> conditions;
   for (std::size_t k = 0; k < tables.size(); ++k) {
     const auto& table = tables[k];
     const std::string colour = colours[k % 3];
@@ -135,6 +137,7 @@ Json runPsychophysics(Context& ctx) {
       for (std::size_t i = 0; i < schedule.size(); ++i) answered[i].correct = (*respond(i))[0][1] == "1";
     }
     const auto analysis = psy::analyzePairwise(answered);
+    conditions.push_back({table.condition, conditionName(table.condition), colour, w, answered});
     Json model = Json::object(), cover = Json::object();
     Plot::Series mean{conditionName(table.condition) + " simulated", {}, {}, colour + "o"};
     Plot::Series bars{conditionName(table.condition) + " Wilson 95%", {}, {}, colour + "-"};
@@ -174,7 +177,10 @@ Json runPsychophysics(Context& ctx) {
   for (const auto& table : tables) fig413.figures.push_back("fig4.13." + table.condition + ".SS4");
   ctx.addPlot(fig413);
   ctx.addPlot(weber);
-  return Json{{"psychophysics", {{"ranking", ranking}, {"pairwise", pairwise}}}};
+  const Json fits = fitPairwiseConditions(ctx, conditions);
+  const Json coverage = psychometricCoverage(ctx);
+  return Json{{"psychophysics",
+               {{"ranking", ranking}, {"pairwise", pairwise}, {"psychometric_fits", fits}, {"psychometric_coverage", coverage}}}};
 }
 
 }  // namespace

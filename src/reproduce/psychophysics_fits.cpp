@@ -65,9 +65,9 @@ Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& c
     const std::string note = " of the reconstructed pairwise trials (simulated by the observer fitted to the ranking "
                              "table; the thesis reports no JND)";
     ctx.addFigure({"fig4.13." + c.id + ".jnd", c.name + " JND at 75 % correct, 2AFC Weibull fit" + note,
-                   std::nullopt, fit.jnd, "N/m", "lower", "prediction", "thesis"});
+                   std::nullopt, fit.jnd, "N/m", "lower", "prediction", "fitted_observer"});
     ctx.addFigure({"fig4.13." + c.id + ".weber", c.name + " Weber fraction JND / k_SS3" + note, std::nullopt,
-                   fit.jnd / standard, "fraction", "lower", "prediction", "thesis"});
+                   fit.jnd / standard, "fraction", "lower", "prediction", "fitted_observer"});
     Plot::Series data{c.name + " reconstructed trials", {}, {}, c.colour + "o"};
     for (const auto& l : levels) {
       data.x.push_back(l.stimulus);
@@ -141,6 +141,9 @@ Json psychometricCoverage(Context& ctx) {
                      << c[1] << " " << c[2] << ", bootstrap " << c[3] << " " << c[4] << " " << c[5] << "\n";
     }
   }
+  ctx.addRegime({"simulated", "simulated psychometric experiments with a known truth (threshold 1, width 1, lapse 0.02)",
+                 {{"runs_per_case", runs}, {"bootstrap_samples", samples}, {"levels", 10}, {"trials_per_level", trials},
+                  {"cases", quick ? "weibull 2afc, norm yesno" : "every sigmoid x 2afc, nafc:4, yesno, equal-asymptote"}}});
   ctx.addFigure({"psychometric.coverage.min",
                  "smallest coverage of the reported 95 % intervals (profile likelihood: threshold, width, lapse) over " +
                      std::to_string(runs) + " simulated experiments per sigmoid and experiment type (issue: >= 0.9)",

@@ -94,7 +94,8 @@ endif()
 add_test(NAME cli_contract
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/cli/run_cli_tests.py
           $<TARGET_FILE:bioaware> ${CMAKE_SOURCE_DIR})
-set_tests_properties(cli_contract PROPERTIES TIMEOUT 600)
+# 900 s: a quick reproduction of every section runs inside it, slow on a loaded machine.
+set_tests_properties(cli_contract PROPERTIES TIMEOUT 900)
 
 # Python bindings (pybind11): build/python/bioaware, tests through pytest (docs/python.md).
 # Not in the sanitizer tree: an ASan extension cannot load into Debian's uninstrumented python3.

@@ -63,6 +63,8 @@ struct Plot {
   std::string caption;
   /// The figure ids the plot illustrates: the report draws it beside their rows.
   std::vector<std::string> figures = {};
+  /// The section wrote `file` itself (a rendered picture): plot.py leaves it alone.
+  bool prerendered = false;
 };
 
 /// Handed to a section while it runs.

@@ -70,7 +70,7 @@ bioaware_add_module(psychophysics DEPS bioaware_core PRIVATE_DEPS NLopt::nlopt B
   FIND NLopt "Boost 1.74")
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core Threads::Threads FIND Threads TEST_DEPS Boost::boost)
-bioaware_add_module(impedance DEPS bioaware_core)
+bioaware_add_module(impedance DEPS bioaware_core PRIVATE_DEPS Threads::Threads FIND Threads)   # threads: the regime search
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_videoio
   PRIVATE_DEPS opencv_imgcodecs
   FIND "OpenCV 4 COMPONENTS core imgproc imgcodecs videoio" PC_REQUIRES opencv4)

@@ -15,6 +15,7 @@ function(bioaware_link_build_share)
   file(MAKE_DIRECTORY ${share})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/models ${share}/models SYMBOLIC)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts ${share}/scripts SYMBOLIC)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/docs ${share}/docs SYMBOLIC)  # the report links to them
   if(BIOAWARE_WEB)
     file(CREATE_LINK ${PROJECT_BINARY_DIR}/web ${share}/web SYMBOLIC)
   endif()
@@ -24,6 +25,8 @@ endfunction()
 function(bioaware_install_package)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${BIOAWARE_DATA_INSTALL_DIR}/models
     COMPONENT bioaware)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${BIOAWARE_DATA_INSTALL_DIR}/docs
+    COMPONENT bioaware)   # the report's "why" links point into them
   install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot.py
     DESTINATION ${BIOAWARE_DATA_INSTALL_DIR}/scripts COMPONENT bioaware)
 

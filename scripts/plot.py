@@ -7,6 +7,7 @@ package it needs cannot be imported (report.cpp turns that into its message).
 """
 import json
 import sys
+import textwrap
 
 MISSING_PACKAGE = 3
 
@@ -36,7 +37,8 @@ def main(spec_file, out_dir):
                     label=s["label"], markersize=3)
         if p.get("logy"):
             ax.set_yscale("log")
-        ax.set_title(p["title"])
+        # Wrapped so that a long title is never clipped by the figure's edge.
+        ax.set_title("\n".join(textwrap.wrap(p["title"], 58)), fontsize=10)
         ax.set_xlabel(p["xlabel"])
         ax.set_ylabel(p["ylabel"])
         ax.grid(True, alpha=0.3)

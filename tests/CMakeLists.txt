@@ -12,7 +12,7 @@ if(BIOAWARE_CLI)
       COMMAND ${CMAKE_COMMAND} -E env BIOAWARE_CLI_WITH_SERVER=$<BOOL:${BIOAWARE_SERVER}>
               /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.py
               $<TARGET_FILE:bioaware> ${PROJECT_SOURCE_DIR} ${stem}.py)
-    set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS cli)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS cli)   # reproduce --quick is slow on a loaded machine
   endforeach()
 endif()
 

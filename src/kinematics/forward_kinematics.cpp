@@ -15,7 +15,7 @@ Eigen::Matrix4d Frame::matrix() const {
 }
 
 FingerData::FingerData(const Finger& finger)
-    : J(6, finger.joints()), J_sigma(6, finger.dofs()) {
+    : J(6, finger.joints()), J_sigma(6, finger.dofs()), planar(analysePlanarChain(finger)) {
   J.setZero();
   J_sigma.setZero();
   for (int i = 0; i < finger.joints(); ++i) {

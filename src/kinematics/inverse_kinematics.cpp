@@ -15,7 +15,7 @@
 namespace bioaware::kinematics {
 namespace {
 
-using DofVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFingerJoints, 1>;
+using DofVector = FingerDofs;
 using DofMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxFingerJoints, kMaxFingerJoints>;
 using TaskJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxFingerJoints>;
 using PseudoInverse = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxFingerJoints, 3>;
@@ -344,12 +344,28 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data, const Eigen::Vect
   StartOutcome best{IkStatus::kUnreachable, DofVector(sigma_start), Eigen::Vector3d::Zero(),
                     std::numeric_limits<double>::infinity(), 0};
   int worst_unfinished = 2;
-  for (int s = 0; s <= options.restarts; ++s) {
-    const DofVector start = s == 0 ? DofVector(sigma_start) : restartPoint(finger, s - 1);
+  // The closed form first, where it applies: it holds DoF outside its planar chain (the palm
+  // arch) at the start, so with a redundancy task (1.24) it would skip that task's choice.
+  const PlanarChain& planar = data.planar;
+  const int chain_dofs = planar.abduction >= 0 ? 3 : 2;
+  const bool redundancy_task = options.method != IkMethod::kSynergy && options.k0 > 0.0;
+  DofVector seed;
+  if (options.closed_form && planar.present && (chain_dofs == m || !redundancy_task)) {
+    const DofVector start = clampToLimits(finger, DofVector(sigma_start));
+    Frame base{finger.X_PB.linear(), finger.X_PB.translation()};  // the frame the chain hangs from
+    if (planar.prefix > 0) {
+      positionAt(finger, data, start);
+      base = data.frames[static_cast<std::size_t>(planar.prefix)];
+    }
+    result.closed_form = planarClosedForm(finger, planar, base.R, base.p, target_m, start, seed);
+  }
+  const int first = result.closed_form ? -1 : 0;
+  for (int s = first; s <= options.restarts; ++s) {
+    const DofVector start = s == -1 ? seed : (s == 0 ? DofVector(sigma_start) : restartPoint(finger, s - 1));
     StartOutcome out = solveFromStart(finger, data, target_m, start, options, pair,
-                                      s == 0 ? history : nullptr);
+                                      s == first ? history : nullptr);
     result.iterations += out.iterations;
-    result.starts = s + 1;
+    result.starts = s - first + 1;
     if (out.status != IkStatus::kConverged) worst_unfinished = std::min(worst_unfinished, severity(out.status));
     if (out.error < best.error) best = out;
     if (out.status == IkStatus::kConverged) break;

@@ -43,6 +43,7 @@ Json ikExperiment(Context& ctx, const HandModel& hand, const std::string& finger
     o.method = m;
     o.record_history = true;
     o.tolerance_m = 1e-9;  // run well past the 1e-6 m contract to show the convergence rate
+    o.closed_form = false;  // figs. 1.9–1.10 are the CLIK's convergence, not the closed form's start
     const IkResult r = solveFingerIk(f, data, target, f.restDofs(), o);
     int to_micron = 0;
     while (to_micron < static_cast<int>(r.error_history_m.size()) && r.error_history_m[static_cast<std::size_t>(to_micron)] > 1e-6) ++to_micron;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "hand_fixture.hpp"
 #include "test_util.hpp"
@@ -28,14 +29,16 @@ void expectWithinLimits(const Finger& f, const IkResult& r) {
   }
 }
 
-class RoundTrip : public ::testing::TestWithParam<IkMethod> {};
+/// (method, closed-form start on): the CLIK alone and seeded by planar_chain.hpp.
+class RoundTrip : public ::testing::TestWithParam<std::tuple<IkMethod, bool>> {};
 
 }  // namespace
 
 TEST_P(RoundTrip, ThousandRandomReachableTargetsPerFinger) {
   const HandModel& hand = test::theFirstHand();
   IkOptions o;
-  o.method = GetParam();
+  o.method = std::get<0>(GetParam());
+  o.closed_form = std::get<1>(GetParam());
   std::mt19937 rng(2024);
   for (const Finger& f : hand.fingers) {
     FingerData d(f);
@@ -56,13 +59,17 @@ TEST_P(RoundTrip, ThousandRandomReachableTargetsPerFinger) {
         EXPECT_GT(r.residual_m, o.tolerance_m);  // a miss is reported as one
       }
     }
-    EXPECT_GE(converged, 995) << f.name << " with " << toString(o.method) << ": " << converged << "/" << trials;
+    EXPECT_GE(converged, 995) << f.name << " with " << toString(o.method) << (o.closed_form ? " (closed-form start)" : "")
+                              << ": " << converged << "/" << trials;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, RoundTrip,
-                         ::testing::Values(IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy),
-                         [](const auto& info) { return std::string(toString(info.param)); });
+                         ::testing::Combine(::testing::Values(IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                           return std::string(toString(std::get<0>(info.param))) + (std::get<1>(info.param) ? "_closed_form" : "_clik");
+                         });
 
 TEST(InverseKinematics, UnreachableTargetGivesTheClosestPoint) {
   const HandModel& hand = test::theFirstHand();
@@ -93,6 +100,7 @@ TEST(InverseKinematics, MaxIterationsWhenStoppedWhileImproving) {
   IkOptions o;
   o.max_iterations = 1;
   o.restarts = 0;
+  o.closed_form = false;  // the CLIK's own budget (the closed form would start on the answer)
   Eigen::Vector3d target = fingertipPosition(f, f.S * Eigen::Vector3d(0.2, 1.2, 1.0));
   const IkResult r = solveFingerIk(f, d, target, restPose(f), o);
   EXPECT_EQ(r.status, IkStatus::kMaxIterations);

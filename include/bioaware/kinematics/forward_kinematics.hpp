@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bioaware/kinematics/hand_model.hpp"
+#include "bioaware/kinematics/planar_chain.hpp"
 
 namespace bioaware::kinematics {
 
@@ -35,6 +36,8 @@ struct FingerData {
     double value;
   };
   std::vector<SynergyEntry> synergy_entries;
+  /// The finger's closed-form IK structure (planar_chain.hpp), found once.
+  PlanarChain planar;
   const Frame& tip(int n) const { return frames[static_cast<std::size_t>(n)]; }
 };
 

@@ -38,6 +38,9 @@ struct IkOptions {
   double dls_lambda_max_m = 1e-2; ///< DLS: damping at a singular configuration
   double dls_fade_error_m = 1e-3; ///< DLS: damping scaled by min(1, ‖e‖ / this)
   int restarts = 4;               ///< extra deterministic starts when one stalls
+  /// Start from the closed form of planar_chain.hpp where the finger has that structure (and,
+  /// for the redundancy methods, no DoF it would hold): the CLIK then only verifies it.
+  bool closed_form = true;
   bool record_history = false;    ///< fill IkResult::error_history_m
 };
 
@@ -48,7 +51,8 @@ struct IkResult {
   Eigen::Vector3d position_m;  ///< fingertip reached, palm frame
   double residual_m = 0;       ///< ‖target − position‖
   int iterations = 0;          ///< all iterations, over every start
-  int starts = 0;              ///< starts used (1 + restarts tried)
+  int starts = 0;              ///< starts used (the closed form's, the given one, restarts)
+  bool closed_form = false;    ///< the closed form's start was tried first
   std::vector<double> error_history_m;  ///< ‖e‖ before each iteration and at the end
 };
 

@@ -27,24 +27,31 @@ bool drivesOnly(const Finger& f, int dof, int lo, int hi) {
   return true;
 }
 
-/// F(σ_b) and dF/dσ_b as complex numbers (x, y).
+/// F(σ_b) and dF/dσ_b as complex numbers (x, y). Terms with C_j = 0 (the first link) are
+/// constant: no sine for them.
 void evalF(const PlanarChain& c, double sigma_b, Eigen::Vector2d& F, Eigen::Vector2d& dF) {
   F.setZero();
   dF.setZero();
   for (int j = 0; j < c.terms; ++j) {
+    const std::size_t t = static_cast<std::size_t>(j);
+    const double a = c.a[t], k = c.C[t];
+    if (k == 0.0) {
+      F += a * Eigen::Vector2d(std::cos(c.beta[t]), std::sin(c.beta[t]));
+      continue;
+    }
     double s, co;
-    ::sincos(c.beta[static_cast<std::size_t>(j)] + c.C[static_cast<std::size_t>(j)] * sigma_b, &s, &co);
-    const double a = c.a[static_cast<std::size_t>(j)], k = c.C[static_cast<std::size_t>(j)];
+    ::sincos(c.beta[t] + k * sigma_b, &s, &co);
     F += a * Eigen::Vector2d(co, s);
     dF += a * k * Eigen::Vector2d(-s, co);
   }
 }
 
-/// σ_b in [lo, hi] with |F(σ_b)|² = r2, given g(lo) and g(hi) of opposite signs (or zero):
-/// Newton on g = |F|² − r², kept inside the shrinking bracket (bisection when it leaves it).
-double refineRoot(const PlanarChain& c, double lo, double hi, double g_lo, double r2) {
-  double x = 0.5 * (lo + hi);
-  Eigen::Vector2d F, dF;
+/// σ_b in [lo, hi] with |F(σ_b)|² = r2, given g = |F|² − r2 at both ends of opposite signs
+/// (or zero): Newton from the secant's root, kept inside the shrinking bracket (bisection when
+/// a step leaves it). `F` receives F at the root.
+double refineRoot(const PlanarChain& c, double lo, double hi, double g_lo, double g_hi, double r2, Eigen::Vector2d& F) {
+  double x = g_hi != g_lo ? lo + (hi - lo) * g_lo / (g_lo - g_hi) : 0.5 * (lo + hi);
+  Eigen::Vector2d dF;
   for (int it = 0; it < 60; ++it) {
     evalF(c, x, F, dF);
     const double g = F.squaredNorm() - r2;
@@ -54,8 +61,10 @@ double refineRoot(const PlanarChain& c, double lo, double hi, double g_lo, doubl
     double next = dg != 0.0 ? x - g / dg : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double moved = std::abs(next - x);
+    // Quadratic convergence: a step below 1e-12 rad leaves an error far below it, and F at x
+    // differs from F at next by |F'| · 1e-12 (< 1e-13 m for a finger).
     x = next;
-    if (moved < 1e-15 || hi - lo < 1e-15) break;
+    if (moved < 1e-12 || hi - lo < 1e-15) break;
   }
   return x;
 }
@@ -191,9 +200,13 @@ bool planarClosedForm(const Finger& f, const PlanarChain& c, const Eigen::Matrix
       if (g0 * g1 > 0.0 || (g1 == 0.0 && k + 1 < PlanarChain::kSamples)) continue;  // a root on a sample counts once
       const double s0 = lo_b + (hi_b - lo_b) * k / PlanarChain::kSamples;
       const double s1 = lo_b + (hi_b - lo_b) * (k + 1) / PlanarChain::kSamples;
-      const double sb = g0 == 0.0 ? s0 : refineRoot(c, s0, s1, g0, r2);
       Eigen::Vector2d F, dF;
-      evalF(c, sb, F, dF);
+      double sb = s0;
+      if (g0 == 0.0) {
+        evalF(c, sb, F, dF);
+      } else {
+        sb = refineRoot(c, s0, s1, g0, g1, r2, F);
+      }
       // The first planar joint turns F onto (X, Y).
       if (!angleToDof(std::atan2(br.Y, br.X) - std::atan2(F.y(), F.x()) - off_first, c.s_a,
                       f.dof_limits_rad(c.dof_a, 0), f.dof_limits_rad(c.dof_a, 1), candidate[c.dof_a])) {

@@ -44,6 +44,7 @@ serve: build
 SAN_BUILD    ?= build-asan
 SAN_CXX      ?= clang++-14
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N (optional): each target also stops after N executions (scripts/fuzz).
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
           UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
           LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0

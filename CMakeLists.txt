@@ -41,6 +41,7 @@ find_package(orocos_kdl REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
 find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
+find_package(TBB REQUIRED)     # grasp: `grasp batch` on every core (oneTBB's pipeline)
 find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -71,6 +72,9 @@ add_library(bioaware_reproduce ${BIOAWARE_REPRODUCE_SOURCES})
 target_link_libraries(bioaware_reproduce PUBLIC ${BIOAWARE_MODULE_LIBRARIES})
 target_compile_definitions(bioaware_reproduce PRIVATE
   BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# `grasp batch`'s thread pool (src/grasp/batch.cpp).
+target_link_libraries(bioaware_grasp PUBLIC TBB::tbb)
 
 # The command line.
 file(GLOB BIOAWARE_CLI_SOURCES CONFIGURE_DEPENDS apps/bioaware/*.cpp)

@@ -53,6 +53,7 @@ Json softHand(const SoftHandOptions& o) {
 void addGrasp(CLI::App& app) {
   auto* grasp = app.add_subcommand("grasp", "Grasp analysis with soft/adaptive synergies; optimal compliant grasp");
   grasp->require_subcommand(1);
+  addGraspBatch(*grasp);
   auto json = std::make_shared<bool>(false);
   auto* analyze = grasp->add_subcommand("analyze", "Quasi-static analysis (2.6)-(2.8) of a request read from stdin");
   analyze->add_flag("--json", *json, "Print one JSON object on stdout");

@@ -16,6 +16,7 @@ void emit(const Json& result, bool json);
 void addReproduce(CLI::App& app);      // cmd_reproduce.cpp
 void addKinematics(CLI::App& app);     // cmd_kinematics.cpp
 void addGrasp(CLI::App& app);          // cmd_grasp.cpp
+void addGraspBatch(CLI::App& grasp);   // cmd_grasp_batch.cpp: grasp batch
 void addImpedance(CLI::App& app);      // cmd_impedance.cpp
 void addSoftness(CLI::App& app);       // cmd_softness.cpp
 void addPsychophysics(CLI::App& app);  // cmd_psychophysics.cpp

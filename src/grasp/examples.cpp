@@ -53,4 +53,21 @@ HandGrasp fiveFingertipGrasp(const kin::HandModel& hand, Eigen::VectorXd& q) {
   return buildHandGrasp(hand, q, specs, std::nullopt);
 }
 
+Json softSynergySweepRequest(int k) {
+  // Joints 0, 4, 8, ... (the palm arch, abductions) stay at 0; the others flex.
+  Json q = Json::array(), S = Json::array();
+  for (int j = 0; j < 20; ++j) {
+    const bool flexion = j % 4 != 0;
+    q.push_back(flexion ? 0.4 + 0.02 * (k % 40) + 0.01 * j : 0.0);
+    S.push_back(Json::array({flexion ? 1.0 : 0.0}));
+  }
+  return {{"hand", "the_first_hand"},
+          {"q_joints_rad", q},
+          {"contacts", Json::array({{{"finger", "thumb"}}, {{"finger", "index"}}, {{"finger", "medium"}, {"type", "soft_finger"}}})},
+          {"contact_stiffness_N_per_m", 1000},
+          {"joint_stiffness_Nm_per_rad", 2},
+          {"synergy", {{"kind", "soft"}, {"S", S}}},
+          {"input", Json::array({0.01 * (1 + (k / 40) % 25)})}};
+}
+
 }  // namespace bioaware::grasp

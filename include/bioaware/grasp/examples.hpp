@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "bioaware/core/json.hpp"
 #include "bioaware/grasp/hand_grasp.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
 
@@ -19,5 +20,12 @@ OptimalGraspProblem ballProblem(const kinematics::HandModel& hand, double Kf_N_p
 /// Five fingertips around a ~60 mm object: a power-grasp-like pose of THE First Hand;
 /// `q` receives the hand joints.
 HandGrasp fiveFingertipGrasp(const kinematics::HandModel& hand, Eigen::VectorXd& q);
+
+/// Cell `k` of a workspace sweep as a `grasp analyze` request (docs/grasp.md): THE First
+/// Hand's thumb, index (hard) and medium (soft finger) tips, Kc = 1000 N/m, Kq = 2 N·m/rad,
+/// one soft synergy on every flexion joint; a 40 × 25 grid (k mod 40, k / 40 mod 25): the flexion
+/// joints at 0.4 + 0.02 (k mod 40) + 0.01 j rad (joint j, all within 0–90°) and the synergy
+/// input 0.01 (1 + k / 40 mod 25) rad. What `grasp batch`'s tests and bench run.
+Json softSynergySweepRequest(int k);
 
 }  // namespace bioaware::grasp

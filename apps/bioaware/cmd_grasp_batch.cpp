@@ -1,0 +1,56 @@
+// `bioaware grasp batch --requests FILE.jsonl [--threads N] --out FILE.jsonl`: one grasp
+// request a line, analysed on every core, one record a line in input order (docs/grasp.md).
+#include <filesystem>
+#include <fstream>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/grasp/batch.hpp"
+#include "commands.hpp"
+
+namespace bioaware::cli {
+namespace {
+
+struct BatchArgs {
+  std::string requests, out, analysis = "analyze";
+  int threads = 0;
+};
+
+Json batch(const BatchArgs& a) {
+  grasp::BatchOptions o;
+  o.analysis = grasp::parseBatchAnalysis(a.analysis, "--analysis");
+  if (a.threads < 0) throw InputError("--threads", "must be >= 1 (or 0 for every core), got " + std::to_string(a.threads));
+  o.threads = a.threads;
+  std::ifstream in(a.requests);
+  if (!in) throw InputError("--requests", "cannot open " + showValue(a.requests));
+  std::error_code ec;
+  if (std::filesystem::exists(a.out, ec) && std::filesystem::equivalent(a.requests, a.out, ec)) {
+    throw InputError("--out", "is the requests file " + showValue(a.requests) + ": it would be overwritten");
+  }
+  std::ofstream out(a.out, std::ios::trunc);
+  if (!out) throw InputError("--out", "cannot write " + showValue(a.out));
+  const grasp::BatchSummary s = grasp::runGraspBatch(in, out, o);
+  return {{"requests", s.requests},
+          {"ok", s.ok},
+          {"errors", s.errors},
+          {"threads", s.threads},
+          {"analysis", a.analysis},
+          {"seconds", s.seconds},
+          {"requests_per_s", s.seconds > 0 ? static_cast<double>(s.requests) / s.seconds : 0.0},
+          {"out", a.out}};
+}
+
+}  // namespace
+
+void addGraspBatch(CLI::App& grasp) {
+  auto args = std::make_shared<BatchArgs>();
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = grasp.add_subcommand("batch", "Many requests (one JSON object a line) analysed in parallel, results in input order");
+  cmd->add_option("--requests", args->requests, "JSON Lines file: one `grasp analyze` (or optimal) request a line")->required();
+  cmd->add_option("--out", args->out, "JSON Lines results: {line, ok, result | error} a line, in input order")->required();
+  cmd->add_option("--threads", args->threads, "worker threads (0: every core)")->capture_default_str();
+  cmd->add_option("--analysis", args->analysis, "analyze or optimal")->capture_default_str();
+  cmd->add_flag("--json", *json, "Print the summary as one JSON object on stdout");
+  cmd->callback([args, json] { emit(batch(*args), *json); });
+}
+
+}  // namespace bioaware::cli

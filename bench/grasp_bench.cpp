@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bioaware/grasp/analysis.hpp"
+#include "bioaware/grasp/batch.hpp"
 #include "bioaware/grasp/examples.hpp"
 #include "bioaware/grasp/optimal_grasp.hpp"
 #include "bioaware/grasp/synergies.hpp"
@@ -202,9 +203,42 @@ double octaveBallNs() {
   return ns;
 }
 
+/// 1000 cells of the soft-synergy workspace sweep as one JSON Lines text.
+const std::string& batchRequests() {
+  static const std::string text = [] {
+    std::string t;
+    for (int k = 0; k < 1000; ++k) t += softSynergySweepRequest(k).dump() + "\n";
+    return t;
+  }();
+  return text;
+}
+
+/// One whole `grasp batch` of the 1000 requests on `threads` threads, records to memory.
+void runBatch1000(benchmark::State& state, int threads) {
+  BatchOptions o;
+  o.threads = threads;
+  for (auto _ : state) {
+    std::istringstream in(batchRequests());
+    std::ostringstream out;
+    const BatchSummary s = runGraspBatch(in, out, o);
+    if (s.ok != 1000) state.SkipWithError("grasp batch: a request failed");
+    benchmark::DoNotOptimize(out.str().data());
+  }
+}
+
 }  // namespace
 
 void registerGrasp() {
+  // Ours on 2 threads against ours on 1: the ratio is the parallel speed-up of the batch.
+  add({"grasp/batch_1000", "the same batch on 1 thread",
+       [](benchmark::State& state) { runBatch1000(state, 2); },
+       [](benchmark::State& state) { runBatch1000(state, 1); }, nullptr,
+       [](double ours_ns, double peer_ns) {
+         return Json{{"requests", 1000},
+                     {"threads", 2},
+                     {"requests_per_s_1_thread", 1000 / (peer_ns * 1e-9)},
+                     {"requests_per_s_2_threads", 1000 / (ours_ns * 1e-9)}};
+       }});
   if (octaveProgram().empty()) {
     std::cerr << "bench: grasp/quasistatic_soft and grasp/optimal_ball skipped: octave not found (apt-get install octave)\n";
   } else {

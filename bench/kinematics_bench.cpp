@@ -1,9 +1,10 @@
 // Kinematics benchmarks against Orocos KDL on the identical chains: FK + Jacobian of all
-// five fingertips, and CLIK of the index fingertip to the same tolerance.
+// five fingertips, and CLIK of the index fingertip, then of all five, to the same tolerance.
 #include <Eigen/SVD>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -114,9 +115,9 @@ void kdlFkJacobian(benchmark::State& state) {
   }
 }
 
-std::vector<Eigen::Vector3d> indexTargets(int count) {
-  const Finger& f = hand().fingers[static_cast<std::size_t>(hand().fingerIndex("index"))];
-  std::mt19937 rng(7);
+/// `count` reachable fingertip targets of finger `f`: FK of σ uniform in its DoF box.
+std::vector<Eigen::Vector3d> fingerTargets(const Finger& f, int count, unsigned seed) {
+  std::mt19937 rng(seed);
   std::vector<Eigen::Vector3d> targets;
   for (int k = 0; k < count; ++k) {
     Eigen::VectorXd s(f.dofs());
@@ -126,33 +127,22 @@ std::vector<Eigen::Vector3d> indexTargets(int count) {
   return targets;
 }
 
-void oursIk(benchmark::State& state) {
-  const Finger& f = hand().fingers[1];
-  FingerData data(f);
-  const auto targets = indexTargets(64);
-  IkOptions o;
-  o.method = IkMethod::kSynergy;
-  const Eigen::VectorXd rest = f.restDofs();
-  std::size_t k = 0;
-  for (auto _ : state) {
-    IkResult r = solveFingerIk(f, data, targets[k++ & 63], rest, o);
-    benchmark::DoNotOptimize(r.sigma.data());
-  }
-}
+const Finger& indexFinger() { return hand().fingers[static_cast<std::size_t>(hand().fingerIndex("index"))]; }
 
 /// The same CLIK (1.12) with J·S (1.23), clamped to the limits, with backtracking, written
 /// as a lab would with KDL: KDL FK and Jacobian solvers and Eigen's SVD pseudo-inverse.
-void kdlIk(benchmark::State& state) {
-  const Finger& f = hand().fingers[1];
-  KdlFinger kf(f);
-  const auto targets = indexTargets(64);
-  const double tol = 1e-6;
-  auto position = [&](const Eigen::VectorXd& sigma) {
+struct KdlClik {
+  explicit KdlClik(const Finger& finger) : f(finger), kf(finger) {}
+  const Finger& f;
+  KdlFinger kf;
+
+  Eigen::Vector3d position(const Eigen::VectorXd& sigma) {
     kf.q.data = f.S * sigma;
     kf.fk.JntToCart(kf.q, kf.tip);
     return Eigen::Vector3d(kf.tip.p.x(), kf.tip.p.y(), kf.tip.p.z());
-  };
-  auto solve = [&](const Eigen::Vector3d& target) {
+  }
+  /// σ and the residual reached from the rest pose, to `tol`.
+  std::pair<Eigen::VectorXd, double> solve(const Eigen::Vector3d& target, double tol) {
     Eigen::VectorXd sigma = f.restDofs();
     Eigen::Vector3d p = position(sigma);
     double err = (target - p).norm();
@@ -173,25 +163,105 @@ void kdlIk(benchmark::State& state) {
       }
       position(sigma);
     }
-    return std::make_pair(sigma, err);
-  };
+    return {sigma, err};
+  }
+};
+
+constexpr double kIkTolerance = 1e-6;
+
+IkOptions benchIkOptions() {
+  IkOptions o;
+  o.method = IkMethod::kSynergy;  // the thesis's (1.23), as the KDL CLIK does
+  o.tolerance_m = kIkTolerance;
+  return o;
+}
+
+void oursIk(benchmark::State& state) {
+  const Finger& f = indexFinger();
+  FingerData data(f);
+  const auto targets = fingerTargets(f, 64, 7);
+  const IkOptions o = benchIkOptions();
+  const Eigen::VectorXd rest = f.restDofs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    IkResult r = solveFingerIk(f, data, targets[k++ & 63], rest, o);
+    benchmark::DoNotOptimize(r.sigma.data());
+  }
+}
+
+void kdlIk(benchmark::State& state) {
+  const Finger& f = indexFinger();
+  KdlClik kdl(f);
+  const auto targets = fingerTargets(f, 64, 7);
   // Both solve the same problems to the same tolerance (checked once, untimed).
   {
     FingerData data(f);
-    IkOptions o;
-    o.method = IkMethod::kSynergy;
     int agree = 0;
     for (const auto& t : targets) {
-      const auto [s, e] = solve(t);
-      const IkResult r = solveFingerIk(f, data, t, f.restDofs(), o);
-      agree += (e <= tol && r.status == IkStatus::kConverged);
+      const auto [s, e] = kdl.solve(t, kIkTolerance);
+      const IkResult r = solveFingerIk(f, data, t, f.restDofs(), benchIkOptions());
+      agree += (e <= kIkTolerance && r.status == IkStatus::kConverged);
     }
     if (agree < 60) throw std::logic_error("bench: KDL CLIK and bioaware IK converge on different targets");
   }
   std::size_t k = 0;
   for (auto _ : state) {
-    auto r = solve(targets[k++ & 63]);
+    auto r = kdl.solve(targets[k++ & 63], kIkTolerance);
     benchmark::DoNotOptimize(r.first.data());
+  }
+}
+
+/// 64 whole-hand problems: every fingertip's target at once, each reachable.
+std::vector<std::map<std::string, Eigen::Vector3d>> handTargets() {
+  std::vector<std::map<std::string, Eigen::Vector3d>> sets(64);
+  unsigned seed = 11;
+  for (const Finger& f : hand().fingers) {
+    const auto t = fingerTargets(f, 64, seed++);
+    for (std::size_t k = 0; k < 64; ++k) sets[k][f.name] = t[k];
+  }
+  return sets;
+}
+
+void oursIkHand(benchmark::State& state) {
+  HandData data(hand());
+  const auto sets = handTargets();
+  const IkOptions o = benchIkOptions();
+  const Eigen::VectorXd rest = hand().restDofs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    HandIkResult r = solveHandIk(hand(), data, sets[k++ & 63], rest, o);
+    benchmark::DoNotOptimize(r.sigma.data());
+  }
+}
+
+/// KDL's CLIK on each of the five chains, targets looked up by name as ours are.
+void kdlIkHand(benchmark::State& state) {
+  std::vector<std::unique_ptr<KdlClik>> chains;
+  for (const Finger& f : hand().fingers) chains.push_back(std::make_unique<KdlClik>(f));
+  const auto sets = handTargets();
+  {
+    HandData data(hand());
+    int agree = 0, total = 0;
+    for (const auto& set : sets) {
+      const HandIkResult r = solveHandIk(hand(), data, set, hand().restDofs(), benchIkOptions());
+      for (std::size_t i = 0; i < chains.size(); ++i) {
+        const std::string& name = hand().fingers[i].name;
+        agree += (chains[i]->solve(set.at(name), kIkTolerance).second <= kIkTolerance &&
+                  r.fingers.at(name).status == IkStatus::kConverged);
+        ++total;
+      }
+    }
+    if (agree < total - total / 20) throw std::logic_error("bench: KDL and bioaware whole-hand IK converge on different targets");
+  }
+  std::size_t k = 0;
+  Eigen::VectorXd sigma(hand().nu);
+  for (auto _ : state) {
+    const auto& set = sets[k++ & 63];
+    for (std::size_t i = 0; i < chains.size(); ++i) {
+      const Finger& f = hand().fingers[i];
+      sigma.segment(f.dof_offset, f.dofs()) = chains[i]->solve(set.at(f.name), kIkTolerance).first;
+    }
+    benchmark::DoNotOptimize(sigma.data());
   }
 }
 
@@ -201,6 +271,7 @@ void registerKinematics() {
   add({"kinematics/fk_jacobian_hand", "orocos-kdl (ChainFkSolverPos_recursive + ChainJntToJacSolver)",
        oursFkJacobian, kdlFkJacobian, nullptr});
   add({"kinematics/ik_finger", "orocos-kdl FK/Jacobian + Eigen JacobiSVD CLIK", oursIk, kdlIk, nullptr});
+  add({"kinematics/ik_hand", "orocos-kdl FK/Jacobian + Eigen JacobiSVD CLIK, five chains", oursIkHand, kdlIkHand, nullptr});
 }
 
 }  // namespace bioaware::bench

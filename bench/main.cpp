@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   }
   registerKinematics();
   registerGrasp();
+  registerGraspScaling();
   registerImpedance();
   registerSoftness();
   registerFyd2Board();
@@ -89,8 +90,13 @@ int main(int argc, char** argv) {
       peer_ns = p.peer_external_ns();
     }
     const double ratio = peer_ns / ours->second;
-    out["benchmarks"].push_back({{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
-                                 {"peer_ns", peer_ns}, {"ratio", ratio}});
+    bioaware::Json entry{{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
+                         {"peer_ns", peer_ns}, {"ratio", ratio}};
+    if (p.extra) {
+      for (const auto& [key, value] : p.extra(ours->second, peer_ns).items()) entry[key] = value;
+    }
+    if (!json && p.extra) std::cout << p.name << ": " << p.extra(ours->second, peer_ns).dump() << "\n";
+    out["benchmarks"].push_back(entry);
     if (!json) {
       std::cout << p.name << ": ours " << ours->second << " ns, " << p.peer << " " << peer_ns
                 << " ns, ratio " << ratio << "\n";

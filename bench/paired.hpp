@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "bioaware/core/json.hpp"
+
 namespace bioaware::bench {
 
 struct PairedBenchmark {
@@ -19,6 +21,9 @@ struct PairedBenchmark {
   /// ... or, for an external peer (an Octave script over a whole log), a function that
   /// measures it and returns nanoseconds per operation. Exactly one of the two is set.
   std::function<double()> peer_external_ns;
+  /// Optional: more fields of this entry's JSON (throughputs, distributions), given the two
+  /// times per operation measured.
+  std::function<Json(double ours_ns, double peer_ns)> extra;
 };
 
 void add(PairedBenchmark paired);
@@ -26,6 +31,7 @@ void add(PairedBenchmark paired);
 // Each bench file registers its entries (called from main.cpp).
 void registerKinematics();  ///< kinematics_bench.cpp
 void registerGrasp();       ///< grasp_bench.cpp
+void registerGraspScaling();  ///< grasp_scaling_bench.cpp
 void registerImpedance();   ///< impedance_bench.cpp
 void registerSoftness();    ///< softness_bench.cpp
 void registerFyd2Board();   ///< fyd2_board_bench.cpp

@@ -1,8 +1,10 @@
-// Contact-area segmentation speed at the FYD (320x240) and FYD-2 (1280x1024) resolutions.
+// Contact-area segmentation speed at the FYD (320x240) and FYD-2 (1280x1024) resolutions and
+// around them (160x120 to 2560x2048: the cost against frame size).
 // Ours: the automatic method (OpenCV: background subtraction, blur, Otsu, morphology, largest
 // component, sub-pixel boundary). Peer: the thesis's fixed red-channel threshold (4.1) counted
 // with a plain per-pixel loop. Also the thesis's method itself, OpenCV vs the per-pixel loop.
 #include <memory>
+#include <utility>
 
 #include "bioaware/softness/contact_area.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
@@ -58,8 +60,10 @@ void addResolution(int w, int h) {
 }  // namespace
 
 void registerSoftness() {
-  addResolution(320, 240);
-  addResolution(1280, 1024);
+  // The FYD's and the FYD-2's cameras, and around them for the cost against frame size
+  // (docs/performance.md).
+  const std::pair<int, int> sizes[] = {{160, 120}, {320, 240}, {640, 480}, {1280, 1024}, {2560, 2048}};
+  for (const auto& [w, h] : sizes) addResolution(w, h);
 }
 
 }  // namespace bioaware::bench

@@ -56,7 +56,7 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
 /// Preallocated storage of the workspace solve below, sized once for c contact components
 /// and nq ≤ kMaxJoints joints.
 struct QuasiStaticWorkspace {
-  static constexpr int kMaxJoints = 64;
+  static constexpr int kMaxJoints = 128;  ///< four 20-joint hands and more (bench/grasp_scaling_bench.cpp)
   QuasiStaticWorkspace(Eigen::Index contact_components, Eigen::Index joints);
   Eigen::Index c, nq;
   Eigen::Matrix<double, Eigen::Dynamic, 6> KcGt;  ///< c × 6: Kc Gᵀ

@@ -44,6 +44,9 @@ find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 find_package(TBB REQUIRED)     # grasp: `grasp batch` on every core (oneTBB's pipeline)
 find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)   # kinematics: URDF import (urdfdom 3, TinyXML inside)
+find_package(mujoco 2.2 REQUIRED)   # kinematics: MJCF import; physics: MuJoCo scenes
+find_package(OpenGL REQUIRED COMPONENTS EGL)   # physics: MuJoCo's offscreen renderer without a display
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
 
@@ -56,15 +59,16 @@ include(cmake/bioaware_module.cmake)
 
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(kinematics DEPS bioaware_core urdfdom::urdfdom_model mujoco::mujoco)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
+bioaware_add_module(physics DEPS bioaware_grasp mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc)   # layer 3: MuJoCo scenes of the models
 bioaware_add_module(psychophysics DEPS bioaware_core NLopt::nlopt Boost::boost)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
-bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
+bioaware_add_module(server DEPS bioaware_devices bioaware_grasp bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
 
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)

@@ -68,8 +68,12 @@ int main(int argc, char** argv) {
   registerPsychophysics();
 
   for (auto& p : registry()) {
-    benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
-    if (p.peer_benchmark) benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark);
+    auto* ours = benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
+    auto* peer = p.peer_benchmark ? benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark) : nullptr;
+    if (p.manual_time) {
+      ours->UseManualTime()->Iterations(1);
+      if (peer) peer->UseManualTime()->Iterations(1);
+    }
   }
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());

@@ -24,6 +24,9 @@ struct PairedBenchmark {
   /// Optional: more fields of this entry's JSON (throughputs, distributions), given the two
   /// times per operation measured.
   std::function<Json(double ours_ns, double peer_ns)> extra;
+  /// Both bodies set their iteration's time themselves (state.SetIterationTime), one
+  /// iteration each: for a figure that is not a duration of the body (a loop's p99.9 period).
+  bool manual_time = false;
 };
 
 void add(PairedBenchmark paired);

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   registerKinematics();
   registerGrasp();
   registerGraspScaling();
+  registerRuntime();
   registerImpedance();
   registerSoftness();
   registerFyd2Board();

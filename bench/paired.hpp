@@ -35,6 +35,7 @@ void add(PairedBenchmark paired);
 void registerKinematics();  ///< kinematics_bench.cpp
 void registerGrasp();       ///< grasp_bench.cpp
 void registerGraspScaling();  ///< grasp_scaling_bench.cpp
+void registerRuntime();       ///< runtime_bench.cpp
 void registerImpedance();   ///< impedance_bench.cpp
 void registerSoftness();    ///< softness_bench.cpp
 void registerFyd2Board();   ///< fyd2_board_bench.cpp

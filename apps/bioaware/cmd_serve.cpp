@@ -161,6 +161,10 @@ void addServe(CLI::App& app) {
     Json out{{"port", srv.port()}, {"device", server::deviceJson(loop)}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},
              {"record_dropped", loop.recordDropped()}, {"loop_rate_Hz", loop.rate_hz()},
              {"worst_period_ms", loop.worstPeriod_s() * 1e3}, {"csv", recorder.csvPath()}, {"mat", recorder.matPath()}};
+    // The loop's timing: rate, period percentiles, missed deadlines, and what it got of
+    // SCHED_FIFO / mlockall (docs/performance.md).
+    out["loop"] = loop.periodStats().toJson();
+    out["loop"]["realtime"] = loop.realtimeReport().toJson();
     emit(out, o->json);
   });
 }

@@ -53,7 +53,8 @@ DeviceLoop::DeviceLoop(const softness::Fyd2Model& model, std::unique_ptr<Device>
       recordp_(std::make_unique<RecordRing>()),
       streamp_(std::make_unique<StreamRing>()),
       record_(*recordp_),
-      stream_(*streamp_) {
+      stream_(*streamp_),
+      period_stats_(std::make_unique<rt::PeriodStats>(std::llround(1e9 / options.rate_hz))) {
   reference_SI_ = device_->initialReference_N_per_m();
   manual_stretch_rad_ = limits().stretch_min_rad;
   device_->configure(ControlMode::Stiffness, reference_SI_);
@@ -156,9 +157,15 @@ void DeviceLoop::tickOnce(double measured_period_s) {
   ticks_.store(tick_, std::memory_order_release);
 }
 
+rt::RealtimeReport DeviceLoop::realtimeReport() const {
+  return realtime_ready_.load(std::memory_order_acquire) ? realtime_report_ : rt::RealtimeReport{};
+}
+
 void DeviceLoop::startThread() {
   if (thread_.joinable()) return;
   stop_.store(false);
+  period_stats_->reset();
+  realtime_ready_.store(false, std::memory_order_release);
   thread_running_.store(true, std::memory_order_release);
   thread_ = std::thread([this] { run(); });
 }
@@ -170,28 +177,39 @@ void DeviceLoop::stopThread() {
 }
 
 void DeviceLoop::run() {
-  using clock = std::chrono::steady_clock;
-  const auto period = std::chrono::nanoseconds(std::lround(1e9 / options_.rate_hz));
-  auto next = clock::now(), last = next, window_start = next;
+  // Before the first tick: SCHED_FIFO (when permitted), memory locked, stack prefaulted, so
+  // that no tick waits for the scheduler behind the I/O threads or for a page fault.
+  realtime_report_ = rt::enterRealtime(options_.realtime);
+  realtime_ready_.store(true, std::memory_order_release);
+  rt::PeriodicClock clock(std::llround(1e9 / options_.rate_hz));
+  rt::PeriodStats& stats = *period_stats_;
+  clock.start();
+  std::int64_t last = 0, first_wake = 0, window_start = 0;
   std::uint64_t window_ticks = 0;
   double window_worst = 0.0, worst = 0.0;
   bool first = true;
   // Both flags are polled once a tick (lock-free loads): a stop ends the loop within a period.
+  // Nothing on this path takes a lock: commands and samples cross in SPSC rings, statistics
+  // are relaxed atomics.
   while (!stop_.load(std::memory_order_acquire) && !stopRequested()) {
-    next += period;
-    std::this_thread::sleep_until(next);
-    const auto now = clock::now();
-    const double p = std::chrono::duration<double>(now - last).count();
-    last = now;
-    if (!first) {
+    std::uint64_t missed = 0;
+    const std::int64_t now = clock.waitNext(missed);  // absolute deadline; overruns skipped
+    if (missed > 0) stats.addMissed(missed);
+    const double p = (now - last) * 1e-9;
+    if (first) {
+      first_wake = window_start = now;
+    } else {
+      stats.record(now - last);
+      stats.setSpan(first_wake, now);
       worst = std::max(worst, p);
       window_worst = std::max(window_worst, p);
       worst_period_s_.store(worst, std::memory_order_relaxed);
     }
+    last = now;
     tickOnce(first ? 0.0 : p);
     first = false;
     ++window_ticks;
-    const double w = std::chrono::duration<double>(now - window_start).count();
+    const double w = (now - window_start) * 1e-9;
     if (w >= 1.0) {
       rate_hz_.store(double(window_ticks) / w, std::memory_order_relaxed);
       worst_recent_s_.store(window_worst, std::memory_order_relaxed);
@@ -199,9 +217,6 @@ void DeviceLoop::run() {
       window_ticks = 0;
       window_worst = 0.0;
     }
-    // A stall longer than 100 ms (machine suspended, debugger): resynchronize instead of
-    // running a burst of catch-up ticks.
-    if (now - next > std::chrono::milliseconds(100)) next = now;
   }
   device_->halt();  // the session is over: motors stopped
   if (state_ == LoopState::Running) state_ = LoopState::Idle;

@@ -1,8 +1,9 @@
-// Recorder: ring -> CSV rows (flushed every 100 rows and at the end) and column vectors
-// written to a .mat file when the session ends.
+// Recorder: ring -> CSV rows (flushed every 100 rows and at the end) and .mat segments written
+// as the session goes, concatenated into one .mat when it ends.
 #include "bioaware/runtime/recorder.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -38,14 +39,18 @@ struct Recorder::Csv {
   Csv(const std::string& p) : writer(p, recordColumns(), 100) {}
 };
 
-Recorder::Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp) : loop_(loop) {
+Recorder::Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples)
+    : loop_(loop), segment_samples_(segment_samples) {
+  if (segment_samples_ < 1) throw InputError("segment_samples", "must be at least 1");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) throw InputError("dir", "cannot create directory " + showValue(dir));
   csv_path_ = (std::filesystem::path(dir) / ("session-" + stamp + ".csv")).string();
   mat_path_ = (std::filesystem::path(dir) / ("session-" + stamp + ".mat")).string();
   csv_ = std::make_unique<Csv>(csv_path_);
+  part_prefix_ = (std::filesystem::path(dir) / ("session-" + stamp + ".part-")).string();
   columns_.resize(recordColumns().size());
+  for (auto& c : columns_) c.reserve(segment_samples_);
 }
 
 Recorder::~Recorder() {
@@ -64,14 +69,27 @@ void Recorder::start() {
   });
 }
 
+void Recorder::add(const Sample& s) {
+  sampleRow(s, row_);
+  csv_->writer.row(row_);
+  for (std::size_t i = 0; i < row_.size(); ++i) columns_[i].push_back(row_[i]);
+  samples_.fetch_add(1, std::memory_order_relaxed);
+  if (columns_[0].size() >= segment_samples_) writeSegment();
+}
+
+void Recorder::writeSegment() {
+  char number[16];
+  std::snprintf(number, sizeof number, "%04zu", parts_.size() + 1);
+  const std::string part = part_prefix_ + number + ".mat";
+  io::writeMat(part + ".tmp", recordColumns(), columns_);
+  std::filesystem::rename(part + ".tmp", part);  // a part on disk is always a whole file
+  parts_.push_back(part);
+  for (auto& c : columns_) c.clear();  // capacity kept: the next segment allocates nothing
+}
+
 void Recorder::drain() {
   Sample s;
-  while (loop_.popRecord(s)) {
-    sampleRow(s, row_);
-    csv_->writer.row(row_);
-    for (std::size_t i = 0; i < row_.size(); ++i) columns_[i].push_back(row_[i]);
-    samples_.fetch_add(1, std::memory_order_relaxed);
-  }
+  while (loop_.popRecord(s)) add(s);
 }
 
 void Recorder::finish() {
@@ -82,7 +100,9 @@ void Recorder::finish() {
   drain();  // what the loop pushed after the thread's last pass
   csv_->writer.flush();
   csv_.reset();  // closes the file
-  io::writeMat(mat_path_, recordColumns(), columns_);
+  if (!columns_[0].empty() || parts_.empty()) writeSegment();
+  io::concatenateMat(parts_, mat_path_, recordColumns());
+  for (const std::string& part : parts_) std::filesystem::remove(part);
 }
 
 }  // namespace bioaware::runtime

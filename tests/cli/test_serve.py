@@ -13,6 +13,21 @@ class ServeCli(CliTestCase):
         self.assertEqual(out["recorded_samples"], out["ticks"])
         self.assertEqual(out["record_dropped"], 0)
         self.assertTrue(os.path.isfile(out["csv"]) and os.path.isfile(out["mat"]))
+        # The loop's timing (issue 20): a period distribution over every tick but the first,
+        # ordered percentiles, and what the thread got of SCHED_FIFO / mlockall.
+        loop = out["loop"]
+        self.assertEqual(loop["periods"], out["ticks"] - 1)
+        self.assertGreater(loop["rate_hz"], 0)
+        self.assertEqual(loop["period_nominal_s"], 0.001)
+        self.assertLessEqual(loop["period_p50_s"], loop["period_p99_s"])
+        self.assertLessEqual(loop["period_p99_s"], loop["period_p999_s"])
+        self.assertLessEqual(loop["period_p999_s"], loop["period_worst_s"] + 1e-12)
+        self.assertAlmostEqual(loop["period_worst_s"] * 1e3, out["worst_period_ms"], places=6)
+        self.assertGreaterEqual(loop["missed_deadlines"], 0)
+        rt = loop["realtime"]
+        self.assertTrue(rt["requested"])
+        self.assertTrue(rt["sched_fifo"] or "sched_fifo_error" in rt)
+        self.assertTrue(rt["memory_locked"] or "memory_lock_error" in rt)
 
     def test_bad_options(self):
         self.bad_input("serve", "--bind", "0.0.0.0:0", "--duration-s", "1", mentions=("--token",))

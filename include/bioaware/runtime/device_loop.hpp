@@ -9,6 +9,8 @@
 #include <memory>
 #include <thread>
 
+#include "bioaware/core/realtime.hpp"
+
 #include "bioaware/runtime/device.hpp"
 #include "bioaware/runtime/fa_pairing.hpp"
 #include "bioaware/runtime/finger_press.hpp"
@@ -63,6 +65,9 @@ struct LoopOptions {
   bool render_frames = false;    ///< render and segment every camera frame inside the loop
   std::uint64_t seed = 1;
   double rate_hz = 1000.0;       ///< wall-clock rate of the loop (the device's tick is its dt_s())
+  /// The loop thread's real-time set-up (SCHED_FIFO when permitted, mlockall, prefaulted
+  /// stack); its deadlines are absolute (clock_nanosleep) whatever this says.
+  rt::RealtimeOptions realtime;
 };
 
 class DeviceLoop {
@@ -101,6 +106,11 @@ class DeviceLoop {
   double rate_hz() const { return rate_hz_.load(std::memory_order_relaxed); }
   double worstPeriod_s() const { return worst_period_s_.load(std::memory_order_relaxed); }       ///< since start
   double worstPeriodRecent_s() const { return worst_recent_s_.load(std::memory_order_relaxed); } ///< last second
+  /// The distribution of the thread's periods since startThread (p50/p99/p99.9/worst, missed
+  /// deadlines): lock-free, readable from any thread while the loop runs.
+  rt::PeriodStats::Summary periodStats() const { return period_stats_->summary(); }
+  /// What the loop thread got of SCHED_FIFO, mlockall and the stack (valid once running()).
+  rt::RealtimeReport realtimeReport() const;
   std::uint64_t ticks() const { return ticks_.load(std::memory_order_acquire); }
   std::uint64_t recordDropped() const { return record_dropped_.load(std::memory_order_relaxed); }
   std::uint64_t streamDropped() const { return stream_dropped_.load(std::memory_order_relaxed); }
@@ -141,6 +151,9 @@ class DeviceLoop {
   std::atomic<double> rate_hz_{0.0}, worst_period_s_{0.0}, worst_recent_s_{0.0};
   std::atomic<std::uint64_t> ticks_{0}, record_dropped_{0}, stream_dropped_{0};
   std::atomic<bool> stop_{false}, thread_running_{false};
+  std::unique_ptr<rt::PeriodStats> period_stats_;
+  rt::RealtimeReport realtime_report_;          ///< written by the thread before realtime_ready_
+  std::atomic<bool> realtime_ready_{false};
   std::thread thread_;
 };
 

@@ -22,7 +22,12 @@ class Recorder {
  public:
   /// Creates `dir` (and the CSV there, session-<stamp>.csv / .mat). Throws InputError naming
   /// "dir" when the directory cannot be created, the path when the file cannot be written.
-  Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp);
+  /// The .mat is streamed: every `segment_samples` samples (60 s at 1 kHz) the segment is
+  /// written as its own complete file session-<stamp>.part-NNNN.mat (to a .tmp, then renamed,
+  /// so a part on disk is always whole) and its memory reused; finish() concatenates the parts
+  /// into session-<stamp>.mat and removes them. Memory stays one segment whatever the length,
+  /// and a killed session leaves every part written so far readable (and the CSV).
+  Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples = 60000);
   ~Recorder();
   void start();
   /// Call after the loop thread has stopped: drains every remaining sample, closes the CSV,
@@ -31,6 +36,10 @@ class Recorder {
   std::uint64_t samples() const { return samples_.load(std::memory_order_relaxed); }
   const std::string& csvPath() const { return csv_path_; }
   const std::string& matPath() const { return mat_path_; }
+  /// The parts written so far (removed by finish()).
+  const std::vector<std::string>& matParts() const { return parts_; }
+  /// One sample into the recording (the drain thread calls it; tests may instead of start()).
+  void add(const Sample& s);
 
  private:
   void drain();
@@ -38,7 +47,11 @@ class Recorder {
   std::string csv_path_, mat_path_;
   struct Csv;
   std::unique_ptr<Csv> csv_;
-  std::vector<std::vector<double>> columns_;
+  void writeSegment();
+  std::vector<std::vector<double>> columns_;  ///< the current segment only
+  std::size_t segment_samples_;
+  std::vector<std::string> parts_;
+  std::string part_prefix_;
   std::vector<double> row_;
   std::atomic<std::uint64_t> samples_{0};
   std::atomic<bool> stop_{false};

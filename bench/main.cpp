@@ -98,9 +98,10 @@ int main(int argc, char** argv) {
     bioaware::Json entry{{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
                          {"peer_ns", peer_ns}, {"ratio", ratio}};
     if (p.extra) {
-      for (const auto& [key, value] : p.extra(ours->second, peer_ns).items()) entry[key] = value;
+      const bioaware::Json extra = p.extra(ours->second, peer_ns);  // kept alive for items()
+      for (const auto& [key, value] : extra.items()) entry[key] = value;
+      if (!json) std::cout << p.name << ": " << extra.dump() << "\n";
     }
-    if (!json && p.extra) std::cout << p.name << ": " << p.extra(ours->second, peer_ns).dump() << "\n";
     out["benchmarks"].push_back(entry);
     if (!json) {
       std::cout << p.name << ": ours " << ours->second << " ns, " << p.peer << " " << peer_ns

@@ -27,7 +27,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      ns_[run.run_name.str()] = run.GetAdjustedRealTime() *
+      // By the registered name: options such as manual time add suffixes to run_name.str().
+      ns_[run.run_name.function_name] = run.GetAdjustedRealTime() *
                                  (run.time_unit == benchmark::kNanosecond ? 1.0
                                   : run.time_unit == benchmark::kMicrosecond ? 1e3
                                   : run.time_unit == benchmark::kMillisecond ? 1e6 : 1e9);

@@ -57,7 +57,8 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
   PRIVATE_DEPS ${CMAKE_DL_LIBS} FIND "Eigen3 3.4 NO_MODULE" yaml-cpp "nlohmann_json 3"
   PC_REQUIRES eigen3 yaml-cpp nlohmann_json)
 bioaware_add_module(kinematics DEPS bioaware_core
-  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2")   # URDF, MJCF
+  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2"   # URDF, MJCF
+  TEST_DEPS mujoco::mujoco)   # test_mjcf.cpp calls MuJoCo itself (a private dependency of the shared library)
 bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r TBB::tbb
   FIND NLopt Qhull TBB)   # TBB: `grasp batch` on every core (oneTBB's pipeline)
 # Layer 3: MuJoCo scenes of the models, rendered offscreen through EGL (no display).

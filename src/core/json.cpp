@@ -38,6 +38,9 @@ Json parse(const std::string& text, const std::string& source) {
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, std::string("invalid JSON: ") + e.what());
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range ("1e999"): found by fuzz_grasp_request (issue 20).
+    throw InputError(source, std::string("invalid JSON: ") + e.what());
   }
 }
 

@@ -22,3 +22,9 @@ TEST(Json, RoundTripsMatricesAndRefusesBadFields) {
   test::expectInputError([&] { json::number(req["b"]["c"], "b.c"); }, "b.c", "null");
   test::expectInputError([] { json::parse("{", "stdin"); }, "stdin", "invalid JSON");
 }
+
+TEST(Json, ANumberBeyondDoubleIsAnInputError) {
+  // nlohmann throws out_of_range (not parse_error) for it; found by fuzz_grasp_request.
+  test::expectInputError([] { json::parse(R"({"x": 2222222222e2222222222222222222})", "request"); }, "request", "number overflow");
+  test::expectInputError([] { json::parse("[1e999]", "line 3"); }, "line 3", "invalid JSON");
+}

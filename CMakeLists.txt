@@ -59,8 +59,8 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
 bioaware_add_module(kinematics DEPS bioaware_core
   PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2"   # URDF, MJCF
   TEST_DEPS urdfdom::urdfdom_model mujoco::mujoco)   # the tests check against the parsers' own
-bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r
-  FIND NLopt Qhull)
+bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r TBB::tbb
+  FIND NLopt Qhull TBB)   # TBB: `grasp batch` on every core (oneTBB's pipeline)
 # Layer 3: MuJoCo scenes of the models, rendered offscreen through EGL (no display).
 bioaware_add_module(physics DEPS bioaware_grasp
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc

@@ -27,7 +27,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      ns_[run.run_name.str()] = run.GetAdjustedRealTime() *
+      // By the registered name: options such as manual time add suffixes to run_name.str().
+      ns_[run.run_name.function_name] = run.GetAdjustedRealTime() *
                                  (run.time_unit == benchmark::kNanosecond ? 1.0
                                   : run.time_unit == benchmark::kMicrosecond ? 1e3
                                   : run.time_unit == benchmark::kMillisecond ? 1e6 : 1e9);
@@ -60,6 +61,8 @@ int main(int argc, char** argv) {
   }
   registerKinematics();
   registerGrasp();
+  registerGraspScaling();
+  registerRuntime();
   registerImpedance();
   registerSoftness();
   registerFyd2Board();
@@ -67,8 +70,12 @@ int main(int argc, char** argv) {
   registerPsychophysics();
 
   for (auto& p : registry()) {
-    benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
-    if (p.peer_benchmark) benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark);
+    auto* ours = benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
+    auto* peer = p.peer_benchmark ? benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark) : nullptr;
+    if (p.manual_time) {
+      ours->UseManualTime()->Iterations(1);
+      if (peer) peer->UseManualTime()->Iterations(1);
+    }
   }
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());
@@ -89,8 +96,14 @@ int main(int argc, char** argv) {
       peer_ns = p.peer_external_ns();
     }
     const double ratio = peer_ns / ours->second;
-    out["benchmarks"].push_back({{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
-                                 {"peer_ns", peer_ns}, {"ratio", ratio}});
+    bioaware::Json entry{{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
+                         {"peer_ns", peer_ns}, {"ratio", ratio}};
+    if (p.extra) {
+      const bioaware::Json extra = p.extra(ours->second, peer_ns);  // kept alive for items()
+      for (const auto& [key, value] : extra.items()) entry[key] = value;
+      if (!json) std::cout << p.name << ": " << extra.dump() << "\n";
+    }
+    out["benchmarks"].push_back(entry);
     if (!json) {
       std::cout << p.name << ": ours " << ours->second << " ns, " << p.peer << " " << peer_ns
                 << " ns, ratio " << ratio << "\n";

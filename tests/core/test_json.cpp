@@ -52,3 +52,8 @@ TEST(Json, MessagesStayShortWhateverTheInput) {
     EXPECT_LE(std::string(e.what()).size(), kMaxErrorMessage + 8);
   }
 }
+
+TEST(Json, ANumberBeyondDoubleIsAnInputError) {
+  // nlohmann throws out_of_range (not parse_error) for it; found by fuzz_grasp_request.
+  test::expectInputError([] { json::parse(R"({"x": 2222222222e2222222222222222222})", "request"); }, "request: x", "number overflow");
+}

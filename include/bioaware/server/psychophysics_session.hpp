@@ -18,7 +18,7 @@ namespace bioaware::server {
 
 /// A validated psy_start or psy_answer message (shape and ranges; parsePsychophysics).
 struct PsyRequest {
-  enum class Kind { start, answer } kind = Kind::start;
+  enum class Kind { Start, Answer } kind = Kind::Start;
   bool ranking = false;       ///< start: the mode is ranking
   std::string adaptive;       ///< start: "staircase-1u2d" | "staircase-1u3d" | "quest", or empty
   std::string subject;        ///< start: [A-Za-z0-9_-]{1,32}

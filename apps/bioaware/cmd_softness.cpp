@@ -1,10 +1,13 @@
-// `bioaware softness area|capture|synth|track|init`: contact area from a frame, camera capture
-// timing, synthetic frames, FYD-2 tracking sessions (simulated), FYD Initialization.
+// `bioaware softness area|capture|synth|track|search-regime|init`: contact area from a frame, camera
+// capture timing, synthetic frames, FYD-2 tracking sessions (simulated), the regime search, FYD Initialization.
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/runtime/fyd2_regime_search.hpp"
 #include "bioaware/runtime/fyd2_session.hpp"
 #include "bioaware/softness/capture.hpp"
 #include "bioaware/softness/contact_area.hpp"
@@ -137,7 +140,7 @@ void addCapture(CLI::App& parent) {
 
 void addTrack(CLI::App& parent) {
   struct Opts {
-    std::string mode, controller = "improved", model = "fyd2", csv;
+    std::string mode, controller = "improved", model = "fyd2", csv, regime;
     int specimen = 1;
     double duration = 10.0, reference = 0.0;
     std::uint64_t seed = 1;
@@ -152,6 +155,7 @@ void addTrack(CLI::App& parent) {
   cmd->add_option("--duration-s", o->duration, "Session length")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
   cmd->add_option("--model", o->model, "FYD-2 model YAML")->capture_default_str();
+  cmd->add_option("--regime", o->regime, "A regime of the model's `regimes` (thesis, hard): its PI reading, finger speed, camera latency");
   cmd->add_option("--csv", o->csv, "Write the log (t, depth, force, stretch, stiffness) to this CSV");
   cmd->add_flag("--no-render", o->no_render, "Camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--json", o->json, "Print one JSON object");
@@ -167,7 +171,8 @@ void addTrack(CLI::App& parent) {
     positive(o->duration, "--duration-s");
     if (o->duration > 600.0) throw InputError("--duration-s", "must be <= 600, got " + showValue(o->duration));
     if (o->reference != 0.0) positive(o->reference, "--reference");
-    const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    if (!o->regime.empty()) m = inRegime(m, findRegime(m, o->regime), so.mode == runtime::ControlMode::Stiffness);
     so.controller = o->controller == "improved" ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
     so.duration_s = o->duration, so.seed = o->seed, so.render_frames = !o->no_render;
     if (so.mode == runtime::ControlMode::Stiffness) so.reference_SI = o->reference > 0.0 ? o->reference * 1e3 : m.sigma_ref_N_per_m;
@@ -181,6 +186,7 @@ void addTrack(CLI::App& parent) {
     }
     Json out{{"mode", o->mode}, {"controller", o->controller}, {"simulated", true}, {"duration_s", o->duration},
              {"presses", r.presses}, {"safety", toString(r.safety)}};
+    if (!o->regime.empty()) out["regime"] = o->regime;
     if (so.mode == runtime::ControlMode::Stiffness) {
       out["reference_N_per_mm"] = so.reference_SI * 1e-3;
       out["rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
@@ -194,6 +200,44 @@ void addTrack(CLI::App& parent) {
       out["pairs"] = r.fa_pairs;
     }
     emit(out, o->json);
+  });
+}
+
+void addSearchRegime(CLI::App& parent) {
+  struct Opts {
+    std::string model = "fyd2", markdown;
+    double duration = 12.0;
+    bool json = false, quick = false, no_render = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("search-regime",
+                                    "Search the reading (units, rate, discrete form) and regime in which the thesis's FYD-2 PI reproduces figs. 5.7-5.10");
+  cmd->add_option("--model", o->model, "FYD-2 model YAML (its control block's gains are never changed)")->capture_default_str();
+  cmd->add_option("--duration-s", o->duration, "Length of every session")->capture_default_str();
+  cmd->add_option("--markdown", o->markdown, "Also write both result tables, every row, as Markdown to this file");
+  cmd->add_flag("--quick", o->quick, "A 2-row grid per experiment (100 Hz, per-sample, deg; the tests' version)");
+  cmd->add_flag("--no-render", o->no_render, "F(A): the camera reports the true area + 1% noise instead of segmenting frames");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    positive(o->duration, "--duration-s");
+    if (o->duration > 120.0) throw InputError("--duration-s", "must be <= 120, got " + showValue(o->duration));
+    const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    runtime::Fyd2RegimeGrid g;
+    g.duration_s = o->duration, g.render_frames = !o->no_render;
+    if (o->quick) {
+      using Pi = Fyd2PiSpec;
+      g.stiffness_error_units = {Pi::ErrorUnit::NPerMm}, g.fa_error_units = {Pi::ErrorUnit::Relative};
+      g.command_units = {Pi::CommandUnit::Deg}, g.integrals = {Pi::IntegralTimeBase::PerSample}, g.rates_hz = {100.0};
+      g.stiffness_finger_speeds_m_per_s = {0.03}, g.camera_latencies_s = {0.1};
+    }
+    std::ofstream md;
+    if (!o->markdown.empty()) {
+      md.open(o->markdown);  // opened before the search so that a bad path fails at once
+      if (!md) throw InputError("--markdown", "cannot write " + showValue(o->markdown));
+    }
+    const runtime::Fyd2RegimeSearch s = runtime::searchFyd2Regime(m, g, {}, &std::cerr);
+    if (md.is_open()) md << runtime::toMarkdown(s);
+    emit(runtime::toJson(s), o->json);
   });
 }
 
@@ -227,6 +271,7 @@ void addSoftness(CLI::App& app) {
   addSynth(*cmd);
   addCapture(*cmd);
   addTrack(*cmd);
+  addSearchRegime(*cmd);
   addInit(*cmd);
 }
 

@@ -1,5 +1,5 @@
 // `reproduce softness`: FYD-2 (ch. 5) stiffness and F(A) tracking with the thesis's PI loops
-// and the improved controllers, the contact-model validation of table 5.1, and FYD (ch. 4)
+// and the improved controllers in the thesis regime and the hard one, the contact-model validation of table 5.1, and FYD (ch. 4)
 // Initialization, crown control, VR geometry and segmentation on synthetic frames.
 #include <chrono>
 #include <cmath>
@@ -77,9 +77,9 @@ Json modelValidation(const Fyd2Model& m, Context& ctx) {
     sum_rmsep += rmse / max_me, sum_crmsep += crmse / max_me, ++n;
   }
   ctx.addFigure({"table5.1_rmsep", "FYD-2 contact model (5.5) vs measured area, mean RMSEP over motor positions", 0.413,
-                 sum_rmsep / n, "fraction", "lower"});
+                 sum_rmsep / n, "fraction", "lower", "consistency", "thesis"});
   ctx.addFigure({"table5.1_crmsep", "the same with the fitted correcting factor (CRMSEP), mean; simulated device = model x constant C.F., so this measures only the camera chain", 0.131, sum_crmsep / n,
-                 "fraction", "lower"});
+                 "fraction", "lower", "consistency", "thesis"});
   return {{"positions", rows}, {"rmsep_mean", sum_rmsep / n}, {"crmsep_mean", sum_crmsep / n},
           {"device_area_correction", m.area_correction},
           {"note", "the simulated device's area is the model times a constant C.F. (mean of table 5.1), so the fitted "
@@ -107,21 +107,95 @@ Plot faPlot(const std::string& file, const std::string& title, double xi_N_per_m
   return p;
 }
 
+/// The FYD-2 sessions of one regime: the thesis's PI and the improved controller, constant
+/// stiffness (fig. 5.7) and F(A) on both specimens (figs. 5.9-5.10).
+struct RegimeRuns {
+  SessionResult stiffness[2];  ///< thesis PI, improved
+  SessionResult fa[2][2];      ///< [specimen][thesis PI, improved]
+};
+
+RegimeRuns runRegime(const Fyd2Model& base, const Fyd2Regime& regime, double duration, Context& ctx) {
+  RegimeRuns out;
+  SessionOptions o;
+  o.duration_s = duration, o.log_every = 10;
+  const Fyd2Model ms = inRegime(base, regime, true), mf = inRegime(base, regime, false);
+  const Fyd2ControllerFamily fams[2] = {Fyd2ControllerFamily::Thesis, Fyd2ControllerFamily::Improved};
+  ctx.progress() << "softness: FYD-2 stiffness tracking, regime " << regime.name << "\n";
+  o.mode = ControlMode::Stiffness;
+  for (int c = 0; c < 2; ++c) o.controller = fams[c], out.stiffness[c] = runSession(ms, o);
+  const double xis[2] = {base.xi_specimen1_N_per_m4, base.xi_specimen2_N_per_m4};
+  for (int s = 0; s < 2; ++s) {
+    ctx.progress() << "softness: FYD-2 F(A) tracking, specimen " << s + 1 << ", regime " << regime.name << "\n";
+    o.mode = ControlMode::Fa, o.reference_SI = xis[s], o.seed = 11 + s;
+    for (int c = 0; c < 2; ++c) o.controller = fams[c], out.fa[s][c] = runSession(mf, o);
+  }
+  return out;
+}
+
+/// The rows of one regime: the thesis's PI against the thesis ("reproduction") and ours in the
+/// same plant ("improvement"); `suffix` "" for the thesis regime, ".hard" for today's.
+void regimeFigures(const RegimeRuns& r, const std::string& regime, const std::string& suffix, Context& ctx) {
+  const std::string in = " (regime " + regime + ")";
+  ctx.addFigure({"fig5.7" + suffix, "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller" + in, 0.1879,
+                 r.stiffness[1].stiffness_rmse_N_per_mm, "N/mm", "lower", "improvement", regime});
+  ctx.addFigure({"fig5.7_thesis_pi" + suffix, "the same with the thesis's PI (P=1, I=0.01)" + in, 0.1879,
+                 r.stiffness[0].stiffness_rmse_N_per_mm, "N/mm", "lower", "reproduction", regime});
+  const double th_within[2] = {0.75, 0.724}, th_rmse[2] = {18.05, 45.1}, th_rmsep[2] = {0.0728, 0.151};
+  const char* figs[2] = {"fig5.9", "fig5.10"};
+  for (int s = 0; s < 2; ++s) {
+    const SessionResult &t = r.fa[s][0], &i = r.fa[s][1];
+    const std::string id = figs[s], sp = " (specimen " + std::to_string(s + 1) + ", regime " + regime + ")";
+    ctx.addFigure({id + "_within25" + suffix, "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher", "improvement", regime});
+    ctx.addFigure({id + "_within25_thesis_pi" + suffix, "F(A) pairs within +-25%, thesis PI (P=5, I=0.3)" + sp, th_within[s], t.within25_fraction, "fraction", "higher", "reproduction", regime});
+    ctx.addFigure({id + "_area_rmse" + suffix, "area RMSE, improved" + sp, th_rmse[s], i.area_rmse_mm2, "mm^2", "lower", "improvement", regime});
+    ctx.addFigure({id + "_area_rmsep" + suffix, "area RMSEP, improved" + sp, th_rmsep[s], i.area_rmsep, "fraction", "lower", "improvement", regime});
+    ctx.addFigure({id + "_area_rmsep_thesis_pi" + suffix, "area RMSEP, thesis PI (P=5, I=0.3)" + sp, th_rmsep[s], t.area_rmsep, "fraction", "lower", "reproduction", regime});
+  }
+}
+
+Json piJson(const Fyd2PiSpec& p) {
+  return {{"P", p.P}, {"I", p.I}, {"error_unit", toString(p.error_unit)}, {"command_unit", toString(p.command_unit)},
+          {"discrete_form", toString(p.form)}, {"integral", toString(p.integral)}, {"rate_hz", p.rate_hz}};
+}
+
+Json regimeJson(const Fyd2Model& base, const Fyd2Regime& g, const RegimeRuns& r, double duration) {
+  auto thesisPi = [](const Fyd2PiSpec& p, const Fyd2PiSpec& gains) {
+    Fyd2PiSpec q = p;
+    q.P = gains.P, q.I = gains.I;
+    return q;
+  };
+  Json fa = Json::object();
+  const double xis[2] = {base.xi_specimen1_N_per_m4, base.xi_specimen2_N_per_m4};
+  for (int s = 0; s < 2; ++s)
+    fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xis[s] * 1e-12}, {"thesis_controller", faJson(r.fa[s][0])}, {"improved", faJson(r.fa[s][1])}};
+  return {{"thesis_stiffness_pi", piJson(thesisPi(g.thesis_stiffness, base.thesis_stiffness))},
+          {"thesis_fa_pi", piJson(thesisPi(g.thesis_fa, base.thesis_fa))},
+          {"stiffness_finger_speed_mm_per_s", g.stiffness_finger_speed_m_per_s * 1e3},
+          {"fa_finger_speed_mm_per_s", g.fa_finger_speed_m_per_s * 1e3},
+          {"camera_latency_s", g.camera_latency_s},
+          {"stiffness_tracking",
+           {{"reference_N_per_mm", base.sigma_ref_N_per_m * 1e-3},
+            {"duration_s", duration},
+            {"thesis_controller", {{"rmse_N_per_mm", r.stiffness[0].stiffness_rmse_N_per_mm}, {"samples", r.stiffness[0].stiffness_samples}, {"safety", toString(r.stiffness[0].safety)}}},
+            {"improved", {{"rmse_N_per_mm", r.stiffness[1].stiffness_rmse_N_per_mm}, {"samples", r.stiffness[1].stiffness_samples}, {"safety", toString(r.stiffness[1].safety)}}}}},
+          {"fa_tracking", fa}};
+}
+
 Json fyd2Part(Context& ctx) {
   const Fyd2Model m = defaultFyd2Model();
   const double duration = ctx.quick() ? 2.5 : 12.0;
-  SessionOptions o;
-  o.duration_s = duration, o.log_every = 10;
-  ctx.progress() << "softness: FYD-2 stiffness tracking\n";
-  o.mode = ControlMode::Stiffness;
-  const SessionResult st = runSession(m, o);
-  o.controller = Fyd2ControllerFamily::Improved;
-  const SessionResult si = runSession(m, o);
-  ctx.addFigure({"fig5.7", "FYD-2 constant stiffness (1 N/mm) RMSE, improved controller", 0.1879, si.stiffness_rmse_N_per_mm, "N/mm", "lower"});
-  ctx.addFigure({"fig5.7_thesis_pi", "the same with the thesis's PI (P=1, I=0.01) in our simulation", 0.1879, st.stiffness_rmse_N_per_mm, "N/mm", "lower"});
+  // The thesis regime: the reading and experiment in which the thesis's PI reproduces figs.
+  // 5.7-5.10 (bioaware softness search-regime); the hard regime: the one before issue 14.
+  const Fyd2Regime& thesis = findRegime(m, "thesis");
+  const Fyd2Regime& hard = findRegime(m, "hard");
+  const RegimeRuns rt = runRegime(m, thesis, duration, ctx);
+  const RegimeRuns rh = runRegime(m, hard, duration, ctx);
+  regimeFigures(rt, "thesis", "", ctx);
+  regimeFigures(rh, "hard", ".hard", ctx);
+  const SessionResult &st = rt.stiffness[0], &si = rt.stiffness[1];
   {
     Plot p;
-    p.file = "fig5_7.png", p.title = "Fig. 5.7: constant stiffness tracking (simulated FYD-2)";
+    p.file = "fig5_7.png", p.title = "Fig. 5.7: constant stiffness tracking (simulated FYD-2, thesis regime)";
     p.xlabel = "time [s]", p.ylabel = "stiffness [N/mm]";
     auto masked = [](const SessionResult& r) {
       std::vector<double> y = r.log.stiffness_true_N_per_mm;
@@ -129,27 +203,14 @@ Json fyd2Part(Context& ctx) {
       return y;
     };
     p.series = {series("reference", st.log.t_s, st.log.stiffness_reference_N_per_mm, "r-"),
-                series("thesis PI", st.log.t_s, masked(st), "b-"), series("improved", si.log.t_s, masked(si), "g-")};
+                series("thesis PI", st.log.t_s, masked(st), "b-"), series("improved", si.log.t_s, masked(si), "g-"),
+                series("thesis PI, hard regime", rh.stiffness[0].log.t_s, masked(rh.stiffness[0]), "k:")};
     p.caption = "True fabric stiffness 2 lambda delta while the finger is deeper than 3 mm (where 1 N/mm is reachable).";
     ctx.addPlot(p);
   }
-  Json fa = Json::object();
   const double xis[2] = {m.xi_specimen1_N_per_m4, m.xi_specimen2_N_per_m4};
-  const double th_within[2] = {0.75, 0.724}, th_rmse[2] = {18.05, 45.1}, th_rmsep[2] = {0.0728, 0.151};
-  const char* figs[2] = {"fig5.9", "fig5.10"};
   for (int s = 0; s < 2; ++s) {
-    ctx.progress() << "softness: FYD-2 F(A) tracking, specimen " << s + 1 << "\n";
-    o.mode = ControlMode::Fa, o.reference_SI = xis[s], o.seed = 11 + s;
-    o.controller = Fyd2ControllerFamily::Thesis;
-    const SessionResult t = runSession(m, o);
-    o.controller = Fyd2ControllerFamily::Improved;
-    const SessionResult i = runSession(m, o);
-    const std::string id = figs[s], sp = " (specimen " + std::to_string(s + 1) + ")";
-    ctx.addFigure({id + "_within25", "F(A) pairs within +-25%, improved" + sp, th_within[s], i.within25_fraction, "fraction", "higher"});
-    ctx.addFigure({id + "_within25_thesis_pi", "F(A) pairs within +-25%, thesis PI in our simulation" + sp, th_within[s], t.within25_fraction, "fraction", "higher"});
-    ctx.addFigure({id + "_area_rmse", "area RMSE, improved" + sp, th_rmse[s], i.area_rmse_mm2, "mm^2", "lower"});
-    ctx.addFigure({id + "_area_rmsep", "area RMSEP, improved" + sp, th_rmsep[s], i.area_rmsep, "fraction", "lower"});
-    ctx.addFigure({id + "_area_rmsep_thesis_pi", "area RMSEP, thesis PI in our simulation" + sp, th_rmsep[s], t.area_rmsep, "fraction", "lower"});
+    const SessionResult &t = rt.fa[s][0], &i = rt.fa[s][1];
     const double xi_mm = xis[s] * 1e-12;
     ctx.addPlot(faPlot(s == 0 ? "fig5_9b.png" : "fig5_10.png",
                        std::string(s == 0 ? "Fig. 5.9b" : "Fig. 5.10") + ": F(A) tracking, silicone specimen " + std::to_string(s + 1),
@@ -163,32 +224,32 @@ Json fyd2Part(Context& ctx) {
                   series("measured, thesis PI", t.log.pair_t_s, t.log.pair_area_mm2, "kx")};
       ctx.addPlot(p);
     }
-    fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xi_mm}, {"thesis_controller", faJson(t)}, {"improved", faJson(i)}};
   }
-  // Robustness: the fabric 10% stiffer than its characterization.
+  Json fa = Json::object();
+  for (int s = 0; s < 2; ++s)
+    fa["specimen" + std::to_string(s + 1)] = {{"xi_N_per_mm4", xis[s] * 1e-12}, {"thesis_controller", faJson(rt.fa[s][0])}, {"improved", faJson(rt.fa[s][1])}};
+  // Robustness: the fabric 10% stiffer than its characterization (thesis regime).
   ctx.progress() << "softness: FYD-2 with a 10% fabric mismatch\n";
   Fyd2Model mm = m;
   mm.plant_mismatch = 0.1;
   SessionOptions ro;
   ro.duration_s = duration, ro.controller = Fyd2ControllerFamily::Improved;
-  const SessionResult rs = runSession(mm, ro);
+  const SessionResult rs = runSession(inRegime(mm, thesis, true), ro);
   ro.mode = ControlMode::Fa, ro.reference_SI = m.xi_specimen1_N_per_m4;
-  const SessionResult rf = runSession(mm, ro);
+  const SessionResult rf = runSession(inRegime(mm, thesis, false), ro);
   Json robustness{{"fabric_mismatch", mm.plant_mismatch},
                   {"stiffness_improved_rmse_N_per_mm", rs.stiffness_rmse_N_per_mm},
                   {"fa_specimen1_improved", faJson(rf)},
                   {"note", "sigma_a from (5.3) cannot see a lambda mismatch (bias ~ sqrt(1+m)-1); the F(A) loop's kappa absorbs it"}};
   ctx.progress() << "softness: FYD-2 model validation (table 5.1)\n";
   Json validation = modelValidation(m, ctx);
-  return {{"stiffness_tracking",
-           {{"reference_N_per_mm", m.sigma_ref_N_per_m * 1e-3},
-            {"duration_s", duration},
-            {"thesis_controller", {{"rmse_N_per_mm", st.stiffness_rmse_N_per_mm}, {"samples", st.stiffness_samples}, {"safety", toString(st.safety)}}},
-            {"improved", {{"rmse_N_per_mm", si.stiffness_rmse_N_per_mm}, {"samples", si.stiffness_samples}, {"safety", toString(si.safety)}}}}},
+  const Json regime_thesis = regimeJson(m, thesis, rt, duration);
+  return {{"stiffness_tracking", regime_thesis["stiffness_tracking"]},
+          {"regimes", {{"thesis", regime_thesis}, {"hard", regimeJson(m, hard, rh, duration)}}},
           {"fa_tracking", fa},
           {"model_validation", validation},
           {"robustness", robustness},
-          {"camera", {{"frame_rate_hz", m.frame_rate_hz}, {"latency_s", m.camera_latency_s}, {"in_loop_resolution_px", {m.sim_width_px, m.sim_height_px}}}}};
+          {"camera", {{"frame_rate_hz", m.frame_rate_hz}, {"latency_s", thesis.camera_latency_s}, {"latency_s_hard_regime", hard.camera_latency_s}, {"in_loop_resolution_px", {m.sim_width_px, m.sim_height_px}}}}};
 }
 
 Json fydPart(Context& ctx) {

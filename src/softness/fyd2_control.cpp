@@ -72,12 +72,28 @@ double ThesisFaController::step(const Fyd2Reading& r) {
     return pi_.started() ? pi_.commandRad() : kNaN;  // as the stiffness loop
   }
   if (!pi_.started()) pi_.start(r.stretch_measured_rad);
-  // The latest camera frame's area (the reading holds it between frames). No contact (no
-  // area or no force): nothing to regulate, hold.
+  const int n = int(hist_t_s_.size());
+  hist_force_N_[head_] = r.force_N, hist_t_s_[head_] = r.t_s;
+  head_ = (head_ + 1) % n, count_ = std::min(count_ + 1, n);
+  // The latest camera frame's area (the reading holds it between frames) and the force it is
+  // divided into. No contact (no area or no force): nothing to regulate, hold.
   const double area = r.area_m2;
-  if (area <= 0.0 || r.force_N < 0.05) return pi_.commandRad();
-  const double xi_a = r.force_N / (area * area);
+  double force = r.force_N;
+  if (m_.thesis_fa.xi_pairing == Fyd2PiSpec::XiPairing::Exposure) {
+    if (r.frame_capture_t_s == last_frame_t_s_) return pi_.commandRad();  // no new frame: hold
+    last_frame_t_s_ = r.frame_capture_t_s;
+    force = forceAt_N(r.frame_capture_t_s);
+  }
+  if (area <= 0.0 || force < 0.05) return pi_.commandRad();
+  const double xi_a = force / (area * area);
   return pi_.step(piError(m_.thesis_fa, xi_ref_N_per_m4_, xi_a));
+}
+
+double ThesisFaController::forceAt_N(double t_s) const {
+  const int n = int(hist_t_s_.size());
+  int idx = (head_ - 1 + n) % n;
+  for (int k = 0; k < count_ - 1 && hist_t_s_[idx] > t_s; ++k) idx = (idx - 1 + n) % n;
+  return hist_force_N_[idx];
 }
 
 void DepthEstimator::update(const Fyd2Reading& r) {

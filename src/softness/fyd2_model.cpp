@@ -107,6 +107,9 @@ constexpr std::array<std::pair<const char*, Pi::DiscreteForm>, 2> kForms{
 constexpr std::array<std::pair<const char*, Pi::IntegralTimeBase>, 2> kIntegrals{
     {{"per_sample", Pi::IntegralTimeBase::PerSample}, {"per_second", Pi::IntegralTimeBase::PerSecond}}};
 
+constexpr std::array<std::pair<const char*, Pi::XiPairing>, 2> kPairings{
+    {{"latest", Pi::XiPairing::Latest}, {"exposure", Pi::XiPairing::Exposure}}};
+
 template <class E, std::size_t N>
 const char* wordOf(E value, const std::array<std::pair<const char*, E>, N>& words) {
   for (const auto& [word, v] : words)
@@ -114,11 +117,9 @@ const char* wordOf(E value, const std::array<std::pair<const char*, E>, N>& word
   return "?";
 }
 
-/// One thesis PI loop; `stiffness` chooses which error units make sense (sigma or xi).
-Fyd2PiSpec readPi(const yaml::Field& f, bool stiffness) {
-  Fyd2PiSpec pi;
-  pi.P = f["P"].asDouble();
-  pi.I = f["I"].asDouble();
+/// The reading of one thesis PI loop (everything but its gains); `stiffness` chooses which
+/// error units make sense (sigma or xi).
+void readPiReading(const yaml::Field& f, bool stiffness, Fyd2PiSpec& pi) {
   pi.error_unit = oneOf(f["error_unit"], kErrorUnits);
   const bool xi_unit = pi.error_unit == Pi::ErrorUnit::NPerMm4 || pi.error_unit == Pi::ErrorUnit::NPerM4;
   const bool sigma_unit = pi.error_unit == Pi::ErrorUnit::NPerMm || pi.error_unit == Pi::ErrorUnit::NPerM;
@@ -130,7 +131,38 @@ Fyd2PiSpec readPi(const yaml::Field& f, bool stiffness) {
   pi.form = oneOf(f["discrete_form"], kForms);
   pi.integral = oneOf(f["integral"], kIntegrals);
   pi.rate_hz = f["rate_hz"].asPositive();
+  // Optional: "latest" (the reading before issue 14) when absent.
+  if (f.has("xi_pairing")) {
+    if (stiffness) throw InputError(f["xi_pairing"].path, "is a key of the F(A) loop only");
+    pi.xi_pairing = oneOf(f["xi_pairing"], kPairings);
+  }
+}
+
+/// One thesis PI loop: its gains and their reading.
+Fyd2PiSpec readPi(const yaml::Field& f, bool stiffness) {
+  Fyd2PiSpec pi;
+  pi.P = f["P"].asDouble();
+  pi.I = f["I"].asDouble();
+  readPiReading(f, stiffness, pi);
   return pi;
+}
+
+/// `regimes.<name>`: a reading of the thesis's PI loops and the experiment around them. The
+/// gains are the `control` block's: a regime that names P or I is refused (issue 14: the
+/// thesis's method is never tuned, only the regime it runs in).
+Fyd2Regime readRegime(const yaml::Field& f, const std::string& name, const Fyd2Model& m) {
+  Fyd2Regime r;
+  r.name = name;
+  r.thesis_stiffness = m.thesis_stiffness, r.thesis_fa = m.thesis_fa;
+  for (const char* loop : {"thesis_stiffness", "thesis_fa"})
+    for (const char* gain : {"P", "I"})
+      if (f[loop].has(gain)) throw InputError(f[loop][gain].path, "a regime never sets the thesis's gains (they are control." + std::string(loop) + "'s)");
+  readPiReading(f["thesis_stiffness"], true, r.thesis_stiffness);
+  readPiReading(f["thesis_fa"], false, r.thesis_fa);
+  r.stiffness_finger_speed_m_per_s = f["stiffness_finger_speed_mm_per_s"].asPositive() * 1e-3;
+  r.fa_finger_speed_m_per_s = f["fa_finger_speed_mm_per_s"].asPositive() * 1e-3;
+  r.camera_latency_s = f["camera_latency_s"].asNonNegative();
+  return r;
 }
 
 Fyd2Model readFyd2Model(const yaml::Field& root) {
@@ -205,6 +237,14 @@ Fyd2Model readFyd2Model(const yaml::Field& root) {
   m.improved.kappa_gain = im["kappa_gain"].asPositive();
   if (m.improved.kappa_gain > 1.0) throw InputError(im["kappa_gain"].path, "must be <= 1, got " + showValue(m.improved.kappa_gain));
   m.improved.depth_rate_filter_s = im["depth_rate_filter_s"].asPositive();
+  if (root.has("regimes")) {
+    const auto rg = root["regimes"];
+    if (!rg.node.IsMap()) throw InputError(rg.path, "must be a mapping of regime names");
+    for (const auto& kv : rg.node) {
+      const std::string name = kv.first.as<std::string>();
+      m.regimes.push_back(readRegime(rg[name], name, m));
+    }
+  }
   return m;
 }
 
@@ -214,10 +254,31 @@ const char* toString(Fyd2PiSpec::ErrorUnit u) { return wordOf(u, kErrorUnits); }
 const char* toString(Fyd2PiSpec::CommandUnit u) { return wordOf(u, kCommandUnits); }
 const char* toString(Fyd2PiSpec::DiscreteForm f) { return wordOf(f, kForms); }
 const char* toString(Fyd2PiSpec::IntegralTimeBase b) { return wordOf(b, kIntegrals); }
+const char* toString(Fyd2PiSpec::XiPairing p) { return wordOf(p, kPairings); }
 
 Fyd2Model loadFyd2Model(const std::string& path) { return readFyd2Model(yaml::loadFile(path)); }
 Fyd2Model parseFyd2Model(const std::string& yaml_text, const std::string& source) {
   return readFyd2Model(yaml::loadString(yaml_text, source));
+}
+
+const Fyd2Regime& findRegime(const Fyd2Model& m, const std::string& name) {
+  std::string known;
+  for (const auto& r : m.regimes) {
+    if (r.name == name) return r;
+    known += (known.empty() ? "" : " | ") + r.name;
+  }
+  throw InputError("regime", "must be one of the model's regimes (" + (known.empty() ? std::string("none") : known) + "), got " + showValue(name));
+}
+
+Fyd2Model inRegime(const Fyd2Model& base, const Fyd2Regime& r, bool stiffness) {
+  Fyd2Model m = base;
+  // The reading only: the gains stay the control block's (readRegime copied them).
+  m.thesis_stiffness = r.thesis_stiffness, m.thesis_fa = r.thesis_fa;
+  m.thesis_stiffness.P = base.thesis_stiffness.P, m.thesis_stiffness.I = base.thesis_stiffness.I;
+  m.thesis_fa.P = base.thesis_fa.P, m.thesis_fa.I = base.thesis_fa.I;
+  m.finger.speed_m_per_s = stiffness ? r.stiffness_finger_speed_m_per_s : r.fa_finger_speed_m_per_s;
+  m.camera_latency_s = r.camera_latency_s;
+  return m;
 }
 
 Fyd2Model defaultFyd2Model() { return loadFyd2Model(findModel("softness/fyd2.yaml").string()); }

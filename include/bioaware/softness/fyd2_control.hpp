@@ -61,8 +61,10 @@ class ThesisStiffnessController : public Fyd2Controller {
   double sigma_ref_N_per_m_, period_s_, sigma_a_N_per_m_ = 0.0;
 };
 
-/// The thesis's F(A) loop (fig. 5.6b): xi_a = F / A_m^2 from the load cell and the latest
-/// camera area, and the model's `thesis_fa` PI on xi_r - xi_a; it holds while nothing touches.
+/// The thesis's F(A) loop (fig. 5.6b): xi_a = F / A_m^2 from the load cell and the camera's
+/// area, and the model's `thesis_fa` PI on xi_r - xi_a; it holds while nothing touches. With
+/// `xi_pairing: latest` the force now over the latest frame's area, every step; with
+/// `exposure` one PI step per new frame, on the force logged at that frame's exposure.
 class ThesisFaController : public Fyd2Controller {
  public:
   ThesisFaController(const Fyd2Model& m, double xi_ref_N_per_m4, double sample_time_s);
@@ -70,9 +72,13 @@ class ThesisFaController : public Fyd2Controller {
   double period_s() const override { return period_s_; }
 
  private:
+  /// The force logged at time `t_s` (the newest sample not after it).
+  double forceAt_N(double t_s) const;
   const Fyd2Model& m_;
   ThesisPi pi_;
-  double xi_ref_N_per_m4_, period_s_;
+  double xi_ref_N_per_m4_, period_s_, last_frame_t_s_ = -1.0;
+  std::array<double, 1024> hist_force_N_{}, hist_t_s_{};  // >= 1 s of steps at 1 kHz
+  int head_ = 0, count_ = 0;
 };
 
 /// Depth estimate shared by the improved controllers: (5.3) at every load-cell sample, its

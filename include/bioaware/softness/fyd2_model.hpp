@@ -36,17 +36,23 @@ struct Fyd2PiSpec {
   enum class DiscreteForm { Incremental, Positional };
   /// S_k = S_{k-1} + e_k h with h = 1 (per sample) or the sample time in s (per second).
   enum class IntegralTimeBase { PerSample, PerSecond };
+  /// F(A) only: which force xi_a = F / A_m^2 divides. Latest: the load cell now over the
+  /// latest frame's area (held between frames), one step every 1/rate_hz; exposure: one step
+  /// per new frame, with the force at that frame's exposure (the pairs of figs. 5.9-5.10).
+  enum class XiPairing { Latest, Exposure };
   double P = 0.0, I = 0.0;
   ErrorUnit error_unit = ErrorUnit::Relative;
   CommandUnit command_unit = CommandUnit::Deg;
   DiscreteForm form = DiscreteForm::Incremental;
   IntegralTimeBase integral = IntegralTimeBase::PerSample;
+  XiPairing xi_pairing = XiPairing::Latest;
   double rate_hz = 0.0;
 };
 const char* toString(Fyd2PiSpec::ErrorUnit u);  ///< the model file's word: "N_per_mm", "relative", ...
 const char* toString(Fyd2PiSpec::CommandUnit u);
 const char* toString(Fyd2PiSpec::DiscreteForm f);
 const char* toString(Fyd2PiSpec::IntegralTimeBase b);
+const char* toString(Fyd2PiSpec::XiPairing p);
 
 /// The improved controllers (ours, docs/softness.md).
 struct Fyd2ImprovedSpec {
@@ -56,6 +62,17 @@ struct Fyd2ImprovedSpec {
   double trim_limit = 0.0;           ///< |trim| bound, in log(lambda)
   double kappa_gain = 0.0;           ///< per frame, online area-correction estimate (F(A))
   double depth_rate_filter_s = 0.0;  ///< first-order filter of the depth rate
+};
+
+/// A regime of the FYD-2 experiments (issue 14 part 3): the reading of the thesis's PI loops
+/// (units, rate, discrete form; their gains are always `control`'s) and the experiment's
+/// conditions the thesis leaves open. models/softness/fyd2.yaml `regimes`, docs/softness.md.
+struct Fyd2Regime {
+  std::string name;
+  Fyd2PiSpec thesis_stiffness, thesis_fa;  ///< P and I: the control block's
+  double stiffness_finger_speed_m_per_s = 0.0;  ///< fig. 5.7's indentation speed
+  double fa_finger_speed_m_per_s = 0.0;         ///< figs. 5.9-5.10's (30 mm/s, ch. 5.3.3)
+  double camera_latency_s = 0.0;                ///< exposure to delivery of a frame
 };
 
 /// Everything the FYD-2 simulator and controllers need, SI units. Only loadFyd2Model fills it:
@@ -86,12 +103,18 @@ struct Fyd2Model {
   double stiffness_eval_min_depth_m = 0.0, settle_s = 0.0, fa_force_lo_N = 0.0, fa_force_hi_N = 0.0;
   Fyd2PiSpec thesis_stiffness, thesis_fa;
   Fyd2ImprovedSpec improved;
+  std::vector<Fyd2Regime> regimes;  ///< `regimes`, in the file's order
 };
 
 /// Loads models/softness/fyd2.yaml-style files; every error names the field.
 Fyd2Model loadFyd2Model(const std::string& path);
 /// The default model shipped in models/softness/fyd2.yaml.
 Fyd2Model defaultFyd2Model();
+/// The model's regime `name`; InputError("regime") listing the known ones otherwise.
+const Fyd2Regime& findRegime(const Fyd2Model& m, const std::string& name);
+/// `base` as regime `r` sets it for a stiffness (fig. 5.7) or F(A) (figs. 5.9-5.10) session:
+/// the PI readings, the finger speed of that experiment, the camera latency.
+Fyd2Model inRegime(const Fyd2Model& base, const Fyd2Regime& r, bool stiffness);
 
 /// (5.3) delta = sqrt(F / lambda); 0 for F <= 0.
 double indentationFromForce(double force_N, double lambda_N_per_m2);

@@ -1,0 +1,127 @@
+// FYD-2 regimes (issue 14 part 3): the model file's regimes change the reading of the thesis's
+// PI and the experiment, never its gains; the search's rows are sessions; the thesis regime
+// reproduces fig. 5.7 with the thesis's PI while ours stays better in the same plant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "bioaware/core/error.hpp"
+#include "bioaware/core/model_path.hpp"
+#include "bioaware/runtime/fyd2_regime_search.hpp"
+#include "bioaware/runtime/fyd2_session.hpp"
+#include "bioaware/softness/model_text.hpp"
+
+namespace bioaware::runtime {
+namespace {
+
+using softness::defaultFyd2Model;
+using softness::findRegime;
+using softness::Fyd2Model;
+using softness::Fyd2PiSpec;
+using softness::inRegime;
+
+std::string modelText() {
+  std::ifstream f(findModel("softness/fyd2.yaml"));
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(Fyd2Regime, TheModelFileHasTheThesisAndTheHardRegime) {
+  const Fyd2Model m = defaultFyd2Model();
+  const auto& t = findRegime(m, "thesis");
+  const auto& h = findRegime(m, "hard");
+  EXPECT_EQ(t.name, "thesis");
+  EXPECT_EQ(h.name, "hard");
+  // The hard regime is the reading before issue 14: N/mm, degrees, incremental, per sample, 100 Hz.
+  EXPECT_EQ(h.thesis_stiffness.error_unit, Fyd2PiSpec::ErrorUnit::NPerMm);
+  EXPECT_EQ(h.thesis_stiffness.command_unit, Fyd2PiSpec::CommandUnit::Deg);
+  EXPECT_DOUBLE_EQ(h.thesis_stiffness.rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(h.fa_finger_speed_m_per_s, 0.03);  // ch. 5.3.3
+  EXPECT_THROW(findRegime(m, "easy"), InputError);
+}
+
+TEST(Fyd2Regime, ARegimeChangesTheReadingNeverTheGains) {
+  const Fyd2Model m = defaultFyd2Model();
+  for (const auto& r : m.regimes) {
+    for (bool stiff : {true, false}) {
+      const Fyd2Model q = inRegime(m, r, stiff);
+      EXPECT_DOUBLE_EQ(q.thesis_stiffness.P, 1.0);   // ch. 5.3.2
+      EXPECT_DOUBLE_EQ(q.thesis_stiffness.I, 0.01);
+      EXPECT_DOUBLE_EQ(q.thesis_fa.P, 5.0);          // ch. 5.3.3
+      EXPECT_DOUBLE_EQ(q.thesis_fa.I, 0.3);
+      EXPECT_EQ(q.thesis_stiffness.form, r.thesis_stiffness.form);
+      EXPECT_EQ(q.thesis_fa.error_unit, r.thesis_fa.error_unit);
+      EXPECT_DOUBLE_EQ(q.finger.speed_m_per_s, stiff ? r.stiffness_finger_speed_m_per_s : r.fa_finger_speed_m_per_s);
+      EXPECT_DOUBLE_EQ(q.camera_latency_s, r.camera_latency_s);
+    }
+  }
+}
+
+TEST(Fyd2Regime, ARegimeThatNamesAGainIsRefused) {
+  std::string text = modelText();
+  const std::string key = "  hard:\n    thesis_stiffness:\n";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + key.size(), "      P: 3.0\n");
+  try {
+    softness::parseFyd2Model(text, "fyd2.yaml");
+    FAIL() << "a regime set P";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("regimes.hard.thesis_stiffness.P"), std::string::npos) << e.what();
+  }
+  std::string bad = modelText();
+  const std::string unit = "  hard:\n    thesis_stiffness:\n      error_unit: N_per_mm\n";
+  const auto u = bad.find(unit);
+  ASSERT_NE(u, std::string::npos);
+  bad.replace(u, unit.size(), "  hard:\n    thesis_stiffness:\n      error_unit: N_per_mm4\n");
+  EXPECT_THROW(softness::parseFyd2Model(bad, "fyd2.yaml"), InputError);
+}
+
+TEST(Fyd2RegimeSearch, EveryRowIsItsSessionAndTheBestIsTheClosest) {
+  const Fyd2Model m = defaultFyd2Model();
+  Fyd2RegimeGrid g;
+  using Pi = Fyd2PiSpec;
+  g.stiffness_error_units = {Pi::ErrorUnit::NPerMm}, g.fa_error_units = {Pi::ErrorUnit::Relative};
+  g.command_units = {Pi::CommandUnit::Deg}, g.forms = {Pi::DiscreteForm::Incremental, Pi::DiscreteForm::Positional};
+  g.integrals = {Pi::IntegralTimeBase::PerSample}, g.rates_hz = {100.0};
+  g.stiffness_finger_speeds_m_per_s = {0.03}, g.camera_latencies_s = {0.1}, g.xi_pairings = {Pi::XiPairing::Latest};
+  g.duration_s = 2.0, g.render_frames = false;
+  const Fyd2RegimeSearch s = searchFyd2Regime(m, g);
+  ASSERT_EQ(s.stiffness.size(), 2u);
+  ASSERT_EQ(s.fa.size(), 2u);
+  // The first row recomputed as a plain session of that reading.
+  Fyd2Model q = m;
+  q.thesis_stiffness.error_unit = Pi::ErrorUnit::NPerMm, q.thesis_stiffness.form = Pi::DiscreteForm::Incremental;
+  q.thesis_stiffness.command_unit = Pi::CommandUnit::Deg, q.thesis_stiffness.integral = Pi::IntegralTimeBase::PerSample;
+  q.thesis_stiffness.rate_hz = 100.0, q.finger.speed_m_per_s = 0.03;
+  SessionOptions o;
+  o.duration_s = 2.0, o.render_frames = false, o.log_every = 1000000;
+  EXPECT_DOUBLE_EQ(s.stiffness[0].thesis_rmse_N_per_mm, runSession(q, o).stiffness_rmse_N_per_mm);
+  for (const auto& r : s.stiffness) {
+    EXPECT_DOUBLE_EQ(r.pi.P, 1.0);
+    EXPECT_NEAR(r.distance, std::abs(std::log(r.thesis_rmse_N_per_mm / 0.1879)) / std::log(2.5), 1e-12);
+    EXPECT_EQ(r.reproduced, r.distance <= 1.0);
+  }
+  for (const auto& r : s.fa) {
+    EXPECT_DOUBLE_EQ(r.pi.P, 5.0);
+    const double d = std::max({std::abs(r.within25[0] - 0.75) / 0.15, std::abs(r.within25[1] - 0.724) / 0.15,
+                               r.area_rmsep[0] > 0 ? std::abs(std::log(r.area_rmsep[0] / 0.0728)) / std::log(2.5) : 1e9,
+                               r.area_rmsep[1] > 0 ? std::abs(std::log(r.area_rmsep[1] / 0.151)) / std::log(2.5) : 1e9});
+    EXPECT_NEAR(r.distance, d, 1e-12);
+  }
+  if (s.best_stiffness >= 0) {
+    for (const auto& r : s.stiffness)
+      if (r.ours_ok) EXPECT_LE(s.stiffness[s.best_stiffness].distance, r.distance);
+  }
+  const Json j = toJson(s);
+  EXPECT_EQ(j["stiffness"].size(), 2u);
+  EXPECT_EQ(j["fa"][0]["reading"]["error_unit"], "relative");
+  const std::string md = toMarkdown(s);
+  EXPECT_NE(md.find("| N_per_mm | deg | positional | per_sample | 100 | 30 |"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace bioaware::runtime

@@ -215,7 +215,7 @@ void addSearchRegime(CLI::App& parent) {
   cmd->add_option("--model", o->model, "FYD-2 model YAML (its control block's gains are never changed)")->capture_default_str();
   cmd->add_option("--duration-s", o->duration, "Length of every session")->capture_default_str();
   cmd->add_option("--markdown", o->markdown, "Also write both result tables, every row, as Markdown to this file");
-  cmd->add_flag("--quick", o->quick, "A 2-row grid per experiment (100 Hz, per-sample, deg; the tests' version)");
+  cmd->add_flag("--quick", o->quick, "A small grid: both discrete forms (and both xi pairings for F(A)) at 100 Hz, per-sample, deg, 30 mm/s, 0.1 s (the tests' version)");
   cmd->add_flag("--no-render", o->no_render, "F(A): the camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {

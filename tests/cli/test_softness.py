@@ -1,4 +1,4 @@
-"""Contract of `bioaware softness area|synth|capture|track|init` and `reproduce softness`."""
+"""Contract of `bioaware softness area|synth|capture|track|search-regime|init` and `reproduce softness`."""
 import json
 import os
 
@@ -110,3 +110,44 @@ class SoftnessCli(CliTestCase):
         self.assertNotIn("fyd2", only)
         for png in ("fig5_7.png", "fig5_9b.png", "fig5_10.png"):
             self.assertTrue(os.path.exists(os.path.join(out, png)), png)
+        # Issue 14 part 3: the thesis's PI in the thesis regime and in the hard one (pinned, --quick).
+        fig = {f["id"]: f for f in obj["figures"]}
+        for fid, value, tol in (("fig5.7_thesis_pi", 0.21, 0.05), ("fig5.7_thesis_pi.hard", 0.48, 0.05),
+                                ("fig5.9_within25_thesis_pi", 0.41, 0.12), ("fig5.10_within25_thesis_pi", 0.70, 0.12),
+                                ("fig5.9_area_rmsep_thesis_pi", 0.105, 0.03), ("fig5.10_area_rmsep_thesis_pi", 0.056, 0.02),
+                                ("fig5.9_within25_thesis_pi.hard", 0.0, 0.1), ("fig5.10_within25_thesis_pi.hard", 0.04, 0.1)):
+            self.assertAlmostEqual(fig[fid]["ours"], value, delta=tol, msg=fid)
+            self.assertEqual(fig[fid]["kind"], "reproduction", fid)
+            self.assertEqual(fig[fid]["regime"], "hard" if fid.endswith(".hard") else "thesis", fid)
+        self.assertLess(fig["fig5.7_thesis_pi"]["ours"], 2.5 * 0.1879)
+        self.assertGreater(fig["fig5.7_thesis_pi"]["ours"], 0.1879 / 2.5)
+        self.assertLessEqual(fig["fig5.7"]["ours"], 0.094)
+        self.assertGreaterEqual(fig["fig5.9_within25"]["ours"], 0.75)
+        self.assertGreaterEqual(fig["fig5.10_within25"]["ours"], 0.724)
+        for fid in ("fig5.7", "fig5.9_within25", "fig5.10_within25", "fig5.7.hard"):
+            self.assertEqual(fig[fid]["kind"], "improvement", fid)
+        thesis = obj["fyd2"]["regimes"]["thesis"]
+        self.assertEqual(thesis["thesis_stiffness_pi"]["P"], 1.0)
+        self.assertEqual(thesis["thesis_stiffness_pi"]["I"], 0.01)
+        self.assertEqual(thesis["fa_finger_speed_mm_per_s"], 30.0)
+
+    def test_search_regime(self):
+        md = os.path.join(self.tmpdir(), "grid.md")
+        obj = self.json_ok("softness", "search-regime", "--quick", "--duration-s", 2, "--no-render",
+                           "--markdown", md, "--json", timeout=300)
+        self.assertEqual(len(obj["stiffness"]), 2)
+        self.assertEqual(len(obj["fa"]), 4)
+        for row in obj["stiffness"]:
+            for k in ("reading", "finger_speed_mm_per_s", "thesis_pi_rmse_N_per_mm", "improved_rmse_N_per_mm",
+                      "reproduced", "ours_ok", "distance"):
+                self.assertIn(k, row)
+        for row in obj["fa"]:
+            self.assertEqual(len(row["within25_thesis_pi"]), 2)
+            self.assertIn(row["reading"]["xi_pairing"], ("latest", "exposure"))
+        with open(md) as f:
+            text = f.read()
+        self.assertIn("| N_per_mm | deg | incremental | per_sample | 100 | 30 |", text)
+        self.bad_input("softness", "search-regime", "--duration-s", 0, "--json", mentions=("--duration-s",))
+        self.bad_input("softness", "search-regime", "--quick", "--markdown", "/nonexistent/dir/x.md", "--json",
+                       mentions=("--markdown",))
+        self.bad_input("softness", "track", "--mode", "stiffness", "--regime", "easy", "--json", mentions=("regime", "easy"))

@@ -123,5 +123,39 @@ TEST(Fyd2RegimeSearch, EveryRowIsItsSessionAndTheBestIsTheClosest) {
   EXPECT_NE(md.find("| N_per_mm | deg | positional | per_sample | 100 | 30 |"), std::string::npos) << md;
 }
 
+/// A 12 s session of the reproduction (seeds as `reproduce softness`), the camera's area
+/// unrendered (true area + 1 %) to keep the test fast.
+SessionResult regimeSession(const Fyd2Model& m, const char* regime, ControlMode mode, Fyd2ControllerFamily c, int specimen) {
+  SessionOptions o;
+  o.mode = mode, o.controller = c, o.duration_s = 12.0, o.render_frames = false, o.log_every = 1000000;
+  if (mode == ControlMode::Fa) o.reference_SI = specimen == 1 ? m.xi_specimen1_N_per_m4 : m.xi_specimen2_N_per_m4, o.seed = 10 + specimen;
+  return runSession(inRegime(m, findRegime(m, regime), mode == ControlMode::Stiffness), o);
+}
+
+TEST(Fyd2Regime, TheThesisRegimeReproducesFig57AndOursStaysBetter) {
+  const Fyd2Model m = defaultFyd2Model();
+  const double thesis = regimeSession(m, "thesis", ControlMode::Stiffness, Fyd2ControllerFamily::Thesis, 0).stiffness_rmse_N_per_mm;
+  EXPECT_NEAR(thesis, 0.187, 0.03);  // the thesis's 0.1879 N/mm, within its factor 2.5 by far
+  EXPECT_LE(regimeSession(m, "thesis", ControlMode::Stiffness, Fyd2ControllerFamily::Improved, 0).stiffness_rmse_N_per_mm, 0.094);
+  // The hard regime keeps the failure: the loop lags a 30 mm/s press (docs/softness.md).
+  EXPECT_GE(regimeSession(m, "hard", ControlMode::Stiffness, Fyd2ControllerFamily::Thesis, 0).stiffness_rmse_N_per_mm, 0.4);
+  EXPECT_LE(regimeSession(m, "hard", ControlMode::Stiffness, Fyd2ControllerFamily::Improved, 0).stiffness_rmse_N_per_mm, 0.094);
+}
+
+TEST(Fyd2Regime, InTheThesisRegimeTheFaLoopComesHalfWayAndOursStaysAboveTheThesis) {
+  const Fyd2Model m = defaultFyd2Model();
+  const double thesis_within[2] = {0.75, 0.724};
+  // Pinned: specimen 2 reaches the thesis's band, specimen 1 does not (0.39 < 0.60).
+  const double pinned_within[2] = {0.39, 0.68}, pinned_rmsep[2] = {0.10, 0.059};
+  for (int s = 1; s <= 2; ++s) {
+    const SessionResult t = regimeSession(m, "thesis", ControlMode::Fa, Fyd2ControllerFamily::Thesis, s);
+    EXPECT_NEAR(t.within25_fraction, pinned_within[s - 1], 0.06) << "specimen " << s;
+    EXPECT_NEAR(t.area_rmsep, pinned_rmsep[s - 1], 0.02) << "specimen " << s;
+    EXPECT_GE(regimeSession(m, "thesis", ControlMode::Fa, Fyd2ControllerFamily::Improved, s).within25_fraction, thesis_within[s - 1]);
+    // The hard regime: almost no pair within +-25 %.
+    EXPECT_LE(regimeSession(m, "hard", ControlMode::Fa, Fyd2ControllerFamily::Thesis, s).within25_fraction, 0.1);
+  }
+}
+
 }  // namespace
 }  // namespace bioaware::runtime

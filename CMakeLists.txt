@@ -43,6 +43,9 @@ find_package(NLopt REQUIRED)   # grasp: the optimal compliant grasp (SLSQP)
 find_package(Qhull REQUIRED)   # grasp: Ferrari-Canny epsilon (convex hull)
 find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)   # kinematics: URDF import (urdfdom 3, TinyXML inside)
+find_package(mujoco 2.2 REQUIRED)   # kinematics: MJCF import; physics: MuJoCo scenes
+find_package(OpenGL REQUIRED COMPONENTS EGL)   # physics: MuJoCo's offscreen renderer without a display
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # io: MATLAB .mat recordings
 
@@ -55,8 +58,9 @@ include(cmake/bioaware_module.cmake)
 
 # The modules (DESIGN.md): a library each, its GoogleTest suite beside it.
 bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
-bioaware_add_module(kinematics DEPS bioaware_core)
+bioaware_add_module(kinematics DEPS bioaware_core urdfdom::urdfdom_model mujoco::mujoco)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
+bioaware_add_module(physics DEPS bioaware_grasp mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc)   # layer 3: MuJoCo scenes of the models
 bioaware_add_module(psychophysics DEPS bioaware_core NLopt::nlopt Boost::boost)
 bioaware_add_module(ftsense DEPS bioaware_core)
 bioaware_add_module(devices DEPS bioaware_core)
@@ -64,7 +68,7 @@ bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 bioaware_add_module(io DEPS bioaware_core PkgConfig::MATIO)
 bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_devices bioaware_io Threads::Threads)
-bioaware_add_module(server DEPS bioaware_runtime bioaware_psychophysics bioaware_ftsense Boost::boost Threads::Threads)
+bioaware_add_module(server DEPS bioaware_runtime bioaware_grasp bioaware_psychophysics bioaware_ftsense Boost::boost Threads::Threads)
 # The fault matrix (docs/faults.md) is test support: its harness lives with its tests.
 bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware_devices)
 

@@ -207,7 +207,7 @@ void addSearchRegime(CLI::App& parent) {
   struct Opts {
     std::string model = "fyd2", markdown;
     double duration = 12.0;
-    bool json = false, quick = false, no_render = false;
+    bool json = false, quick = false, no_render = false, camera_sweep = false, lambda_sweep = false;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("search-regime",
@@ -216,6 +216,10 @@ void addSearchRegime(CLI::App& parent) {
   cmd->add_option("--duration-s", o->duration, "Length of every session")->capture_default_str();
   cmd->add_option("--markdown", o->markdown, "Also write both result tables, every row, as Markdown to this file");
   cmd->add_flag("--quick", o->quick, "A small grid: both discrete forms (and both xi pairings for F(A)) at 100 Hz, per-sample, deg, 30 mm/s, 0.1 s (the tests' version)");
+  cmd->add_flag("--camera-sweep", o->camera_sweep,
+                "The thesis regime's readings only, F(A) at 7.5-60 fps with 0.1 s or one frame of latency (docs/softness.md)");
+  cmd->add_flag("--lambda-sweep", o->lambda_sweep,
+                "The thesis regime's readings and camera, F(A) with the lambda table scaled by 0.6-1.6 (docs/softness.md)");
   cmd->add_flag("--no-render", o->no_render, "F(A): the camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
@@ -229,6 +233,23 @@ void addSearchRegime(CLI::App& parent) {
       g.stiffness_error_units = {Pi::ErrorUnit::NPerMm}, g.fa_error_units = {Pi::ErrorUnit::Relative};
       g.command_units = {Pi::CommandUnit::Deg}, g.integrals = {Pi::IntegralTimeBase::PerSample}, g.rates_hz = {100.0};
       g.stiffness_finger_speeds_m_per_s = {0.03}, g.camera_latencies_s = {0.1};
+    }
+    if (o->camera_sweep && o->lambda_sweep) throw InputError("--lambda-sweep", "cannot be combined with --camera-sweep");
+    if (o->camera_sweep || o->lambda_sweep) {
+      // The thesis regime's reading held (both loops share its unit, form, integral and rate)
+      // while the camera the thesis leaves open varies: 7.5-30 fps spans a 1.3 MP USB 2.0
+      // webcam's modes, 40-60 fps shows what a faster camera would do.
+      const Fyd2Regime& r = findRegime(m, "thesis");
+      g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
+      g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form};
+      g.integrals = {r.thesis_fa.integral}, g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing};
+      g.stiffness_finger_speeds_m_per_s = {r.stiffness_finger_speed_m_per_s};
+      if (o->camera_sweep) {
+        g.camera_frame_rates_hz = {7.5, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0};
+        g.camera_latencies_s = {0.1}, g.camera_latency_frames = {1.0};
+      } else {
+        g.camera_latencies_s = {r.camera_latency_s}, g.lambda_scales = {0.6, 0.8, 1.0, 1.25, 1.6};
+      }
     }
     std::ofstream md;
     if (!o->markdown.empty()) {

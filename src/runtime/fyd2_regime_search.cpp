@@ -85,28 +85,35 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
   }
   const double xis[2] = {base.xi_specimen1_N_per_m4, base.xi_specimen2_N_per_m4};
   const auto fa_readings = readings(base.thesis_fa, g.fa_error_units, g.xi_pairings, g);
-  for (double latency : g.camera_latencies_s) {
-    Fyd2Model m = base;
-    m.finger.speed_m_per_s = g.fa_finger_speed_m_per_s, m.camera_latency_s = latency;
-    double ours[2];
-    for (int s = 0; s < 2; ++s)
-      ours[s] = session(m, ControlMode::Fa, Fyd2ControllerFamily::Improved, xis[s], g, 11 + s).within25_fraction;
-    for (const auto& pi : fa_readings) {
-      m.thesis_fa = pi;
-      Fyd2FaRow row;
-      row.pi = pi, row.camera_latency_s = latency;
-      row.ours_ok = true;
-      for (int s = 0; s < 2; ++s) {
-        const SessionResult r = session(m, ControlMode::Fa, Fyd2ControllerFamily::Thesis, xis[s], g, 11 + s);
-        row.within25[s] = r.within25_fraction, row.area_rmsep[s] = r.area_rmsep, row.improved_within25[s] = ours[s];
-        row.distance = std::max({row.distance, std::abs(r.within25_fraction - t.within25[s]) / t.within_tolerance,
-                                 logDistance(r.area_rmsep, t.area_rmsep[s], t.rmse_factor)});
-        row.ours_ok = row.ours_ok && ours[s] >= t.within25[s];
+  for (double scale : g.lambda_scales)
+  for (double rate : g.camera_frame_rates_hz) {
+    std::vector<double> latencies = g.camera_latencies_s;
+    for (double frames : g.camera_latency_frames)
+      if (std::find(latencies.begin(), latencies.end(), frames / rate) == latencies.end()) latencies.push_back(frames / rate);
+    for (double latency : latencies) {
+      Fyd2Model m = base;
+      for (double& l : m.lambda.y) l *= scale;
+      m.finger.speed_m_per_s = g.fa_finger_speed_m_per_s, m.camera_latency_s = latency, m.frame_rate_hz = rate;
+      double ours[2];
+      for (int s = 0; s < 2; ++s)
+        ours[s] = session(m, ControlMode::Fa, Fyd2ControllerFamily::Improved, xis[s], g, 11 + s).within25_fraction;
+      for (const auto& pi : fa_readings) {
+        m.thesis_fa = pi;
+        Fyd2FaRow row;
+        row.pi = pi, row.lambda_scale = scale, row.camera_frame_rate_hz = rate, row.camera_latency_s = latency;
+        row.ours_ok = true;
+        for (int s = 0; s < 2; ++s) {
+          const SessionResult r = session(m, ControlMode::Fa, Fyd2ControllerFamily::Thesis, xis[s], g, 11 + s);
+          row.within25[s] = r.within25_fraction, row.area_rmsep[s] = r.area_rmsep, row.improved_within25[s] = ours[s];
+          row.distance = std::max({row.distance, std::abs(r.within25_fraction - t.within25[s]) / t.within_tolerance,
+                                   logDistance(r.area_rmsep, t.area_rmsep[s], t.rmse_factor)});
+          row.ours_ok = row.ours_ok && ours[s] >= t.within25[s];
+        }
+        row.reproduced = row.distance <= 1.0;
+        if (progress) *progress << "fyd2 search: F(A) lambda x" << scale << ", " << rate << " fps, latency " << latency << " s, " << reading(pi)
+                                << ": within " << row.within25[0] << " / " << row.within25[1] << "\n";
+        out.fa.push_back(row);
       }
-      row.reproduced = row.distance <= 1.0;
-      if (progress) *progress << "fyd2 search: F(A) latency " << latency << " s, " << reading(pi) << ": within "
-                              << row.within25[0] << " / " << row.within25[1] << "\n";
-      out.fa.push_back(row);
     }
   }
   // The closest row where ours stays good; whether it reproduces is its `reproduced`.
@@ -127,7 +134,7 @@ Json toJson(const Fyd2RegimeSearch& s) {
                   {"thesis_pi_rmse_N_per_mm", r.thesis_rmse_N_per_mm}, {"improved_rmse_N_per_mm", r.improved_rmse_N_per_mm},
                   {"reproduced", r.reproduced}, {"ours_ok", r.ours_ok}, {"distance", r.distance}});
   for (const auto& r : s.fa)
-    fa.push_back({{"reading", piJson(r.pi)}, {"camera_latency_s", r.camera_latency_s},
+    fa.push_back({{"reading", piJson(r.pi)}, {"lambda_scale", r.lambda_scale}, {"camera_frame_rate_hz", r.camera_frame_rate_hz}, {"camera_latency_s", r.camera_latency_s},
                   {"within25_thesis_pi", {r.within25[0], r.within25[1]}}, {"area_rmsep_thesis_pi", {r.area_rmsep[0], r.area_rmsep[1]}},
                   {"within25_improved", {r.improved_within25[0], r.improved_within25[1]}},
                   {"reproduced", r.reproduced}, {"ours_ok", r.ours_ok}, {"distance", r.distance}});
@@ -147,13 +154,13 @@ std::string toMarkdown(const Fyd2RegimeSearch& s) {
                   i == s.best_stiffness ? " **(chosen)**" : "");
     o << buf;
   }
-  o << "\n| error | command | form | integral | rate Hz | xi pairing | latency s | within ±25% (1 / 2) | RMSEP (1 / 2) | improved within (1 / 2) | reproduced |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  o << "\n| error | command | form | integral | rate Hz | xi pairing | λ × | fps | latency s | within ±25% (1 / 2) | RMSEP (1 / 2) | improved within (1 / 2) | reproduced |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int i = 0; i < int(s.fa.size()); ++i) {
     const auto& r = s.fa[i];
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %g | %s | %g | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s%s |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %g | %s | %g | %g | %.3g | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s%s |\n",
                   toString(r.pi.error_unit), toString(r.pi.command_unit), toString(r.pi.form), toString(r.pi.integral),
-                  r.pi.rate_hz, toString(r.pi.xi_pairing), r.camera_latency_s, r.within25[0], r.within25[1], r.area_rmsep[0], r.area_rmsep[1],
+                  r.pi.rate_hz, toString(r.pi.xi_pairing), r.lambda_scale, r.camera_frame_rate_hz, r.camera_latency_s, r.within25[0], r.within25[1], r.area_rmsep[0], r.area_rmsep[1],
                   r.improved_within25[0], r.improved_within25[1], r.reproduced ? "yes" : "no", i == s.best_fa ? " **(chosen)**" : "");
     o << buf;
   }

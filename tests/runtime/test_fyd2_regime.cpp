@@ -123,6 +123,38 @@ TEST(Fyd2RegimeSearch, EveryRowIsItsSessionAndTheBestIsTheClosest) {
   EXPECT_NE(md.find("| N_per_mm | deg | positional | per_sample | 100 | 30 |"), std::string::npos) << md;
 }
 
+TEST(Fyd2RegimeSearch, CameraAndLambdaRowsAreTheirSessions) {
+  const Fyd2Model m = defaultFyd2Model();
+  const softness::Fyd2Regime& r = findRegime(m, "thesis");
+  Fyd2RegimeGrid g;
+  g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
+  g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form}, g.integrals = {r.thesis_fa.integral};
+  g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing}, g.stiffness_finger_speeds_m_per_s = {0.03};
+  g.camera_frame_rates_hz = {10.0, 20.0}, g.camera_latencies_s = {0.1}, g.camera_latency_frames = {1.0};
+  g.lambda_scales = {1.0, 1.5};
+  g.duration_s = 2.0, g.render_frames = false;
+  const Fyd2RegimeSearch s = searchFyd2Regime(m, g);
+  // 10 fps: one frame is the 0.1 s already listed, so it is not run twice.
+  ASSERT_EQ(s.fa.size(), 2u * (1u + 2u));
+  const Fyd2FaRow& last = s.fa.back();
+  EXPECT_DOUBLE_EQ(last.lambda_scale, 1.5);
+  EXPECT_DOUBLE_EQ(last.camera_frame_rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(last.camera_latency_s, 0.05);
+  // The row recomputed as a plain session: 20 fps, 50 ms, lambda x 1.5, specimen 2's seed.
+  Fyd2Model q = m;
+  q.thesis_fa = last.pi, q.finger.speed_m_per_s = g.fa_finger_speed_m_per_s;
+  q.frame_rate_hz = 20.0, q.camera_latency_s = 0.05;
+  for (double& l : q.lambda.y) l *= 1.5;
+  SessionOptions o;
+  o.mode = ControlMode::Fa, o.controller = Fyd2ControllerFamily::Thesis, o.reference_SI = m.xi_specimen2_N_per_m4;
+  o.duration_s = 2.0, o.render_frames = false, o.log_every = 1000000, o.seed = 12;
+  EXPECT_DOUBLE_EQ(last.within25[1], runSession(q, o).within25_fraction);
+  const Json j = toJson(s);
+  EXPECT_DOUBLE_EQ(j["fa"][5]["lambda_scale"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j["fa"][5]["camera_frame_rate_hz"].get<double>(), 20.0);
+  EXPECT_NE(toMarkdown(s).find("| exposure | 1.5 | 20 | 0.05 |"), std::string::npos) << toMarkdown(s);
+}
+
 /// A 12 s session of the reproduction (seeds as `reproduce softness`), the camera's area
 /// unrendered (true area + 1 %) to keep the test fast.
 SessionResult regimeSession(const Fyd2Model& m, const char* regime, ControlMode mode, Fyd2ControllerFamily c, int specimen) {

@@ -21,8 +21,9 @@ struct Fyd2ThesisTargets {
 };
 
 /// The grid: every combination is one row. Stiffness rows vary the stiffness loop's reading
-/// and fig. 5.7's finger speed; F(A) rows the F(A) loop's reading and the camera latency
-/// (the finger at `fa_finger_speed_m_per_s`, 30 mm/s in the thesis).
+/// and fig. 5.7's finger speed; F(A) rows the F(A) loop's reading, the camera's frame rate and
+/// its latency, the lambda table's scale (the finger at `fa_finger_speed_m_per_s`, 30 mm/s in the thesis). The latencies
+/// of a frame rate are `camera_latencies_s` plus `camera_latency_frames` frame periods.
 struct Fyd2RegimeGrid {
   using Pi = softness::Fyd2PiSpec;
   std::vector<Pi::ErrorUnit> stiffness_error_units{Pi::ErrorUnit::NPerMm, Pi::ErrorUnit::NPerM, Pi::ErrorUnit::Relative};
@@ -34,6 +35,11 @@ struct Fyd2RegimeGrid {
   std::vector<Pi::XiPairing> xi_pairings{Pi::XiPairing::Latest, Pi::XiPairing::Exposure};  ///< F(A) only
   std::vector<double> stiffness_finger_speeds_m_per_s{0.005, 0.01, 0.03};
   std::vector<double> camera_latencies_s{0.033, 0.1};
+  std::vector<double> camera_frame_rates_hz{30.0};  ///< the thesis gives none (ch. 5.1)
+  std::vector<double> camera_latency_frames{};      ///< latencies in frame periods, per rate
+  /// F(A) rows: the characterization lambda(theta) (5.1) times each factor, device and model
+  /// alike (the thesis prints no lambda values, fyd2.yaml's table is chosen).
+  std::vector<double> lambda_scales{1.0};
   double fa_finger_speed_m_per_s = 0.03;
   double duration_s = 12.0;
   bool render_frames = true;  ///< F(A): render and segment every frame, as `reproduce`
@@ -50,7 +56,7 @@ struct Fyd2StiffnessRow {
 
 struct Fyd2FaRow {
   softness::Fyd2PiSpec pi;
-  double camera_latency_s = 0.0;
+  double lambda_scale = 1.0, camera_frame_rate_hz = 0.0, camera_latency_s = 0.0;
   double within25[2] = {0, 0}, area_rmsep[2] = {0, 0}, improved_within25[2] = {0, 0};
   bool reproduced = false, ours_ok = false;
   double distance = 0.0;  ///< the worst of |within - thesis| / tolerance and |ln(rmsep / thesis)| / ln(factor)

@@ -237,8 +237,9 @@ void addSearchRegime(CLI::App& parent) {
     if (o->camera_sweep && o->lambda_sweep) throw InputError("--lambda-sweep", "cannot be combined with --camera-sweep");
     if (o->camera_sweep || o->lambda_sweep) {
       // The thesis regime's reading held (both loops share its unit, form, integral and rate)
-      // while the camera the thesis leaves open varies: 7.5-30 fps spans a 1.3 MP USB 2.0
-      // webcam's modes, 40-60 fps shows what a faster camera would do.
+      // while a device parameter the thesis leaves open varies. The camera: 7.5-30 fps spans a
+      // 1.3 MP USB 2.0 webcam's modes, 40-60 fps shows what a faster camera would do. The
+      // lambda table (5.1): the thesis prints no values, ours is chosen (fyd2.yaml).
       const Fyd2Regime& r = findRegime(m, "thesis");
       g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
       g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form};

@@ -51,7 +51,9 @@ load_cell:
 
 camera:
   # Kraun "Rainbow Compact" 1.3 MP webcam (ch. 5.1). Rate and latency ASSUMED typical of a
-  # USB UVC webcam; measure a real one with `bioaware softness capture`.
+  # USB UVC webcam; measure a real one with `bioaware softness capture`. 30 fps is the top of a
+  # 1.3 MP USB 2.0 webcam's modes; `softness search-regime --camera-sweep` shows 7.5-60 fps
+  # (docs/softness.md): no rate brings figs. 5.9 and 5.10 into range together, so it stays.
   frame_rate_hz: 30.0
   latency_s: 0.1
   # In the simulator each frame is rendered (synthetic_frame.hpp) and segmented; a reduced

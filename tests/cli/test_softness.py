@@ -147,6 +147,16 @@ class SoftnessCli(CliTestCase):
         with open(md) as f:
             text = f.read()
         self.assertIn("| N_per_mm | deg | incremental | per_sample | 100 | 30 |", text)
+        sweep = self.json_ok("softness", "search-regime", "--camera-sweep", "--duration-s", 2, "--no-render",
+                             "--json", timeout=300)
+        self.assertEqual(len(sweep["stiffness"]), 1)
+        rates = sorted({row["camera_frame_rate_hz"] for row in sweep["fa"]})
+        self.assertEqual(rates, [7.5, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0])
+        for row in sweep["fa"]:
+            self.assertEqual(row["lambda_scale"], 1.0)
+            self.assertEqual(row["reading"]["xi_pairing"], "exposure")
+        self.bad_input("softness", "search-regime", "--camera-sweep", "--lambda-sweep", "--json",
+                       mentions=("--lambda-sweep",))
         self.bad_input("softness", "search-regime", "--duration-s", 0, "--json", mentions=("--duration-s",))
         self.bad_input("softness", "search-regime", "--quick", "--markdown", "/nonexistent/dir/x.md", "--json",
                        mentions=("--markdown",))

@@ -1,7 +1,8 @@
-// `bioaware softness area|capture|synth|track|init`: contact area from a frame, camera capture
-// timing, synthetic frames, FYD-2 tracking sessions (simulated), FYD Initialization.
+// `bioaware softness area|capture|synth|track|search-regime|init`: contact area from a frame, camera
+// capture timing, synthetic frames, FYD-2 tracking sessions (simulated), the regime search, FYD Initialization.
 #include <filesystem>
 #include <functional>
+#include <fstream>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,6 +10,7 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/stop.hpp"
 #include "bioaware/runtime/fyd2_device.hpp"
+#include "bioaware/runtime/fyd2_regime_search.hpp"
 #include "bioaware/runtime/fyd2_session.hpp"
 #include "bioaware/softness/capture.hpp"
 #include "bioaware/softness/contact_area.hpp"
@@ -169,7 +171,7 @@ void addCapture(CLI::App& parent) {
 
 void addTrack(CLI::App& parent) {
   struct Opts {
-    std::string mode, controller = "improved", model = "fyd2", csv;
+    std::string mode, controller = "improved", model = "fyd2", csv, regime;
     int specimen = 1;
     double duration = 10.0, reference = 0.0;
     std::uint64_t seed = 1;
@@ -184,6 +186,7 @@ void addTrack(CLI::App& parent) {
   cmd->add_option("--duration-s", o->duration, "Session length")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
   cmd->add_option("--model", o->model, "FYD-2 model YAML")->capture_default_str();
+  cmd->add_option("--regime", o->regime, "A regime of the model's `regimes` (thesis, hard): its PI reading, finger speed, camera latency");
   cmd->add_option("--csv", o->csv, "Write the log (t, depth, force, stretch, stiffness) to this CSV");
   cmd->add_flag("--no-render", o->no_render, "Camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--clamp", o->clamp, "A --reference beyond the FYD-2's range runs at the nearest limit instead of being refused");
@@ -200,7 +203,8 @@ void addTrack(CLI::App& parent) {
     positive(o->duration, "--duration-s");
     if (o->duration > 600.0) throw InputError("--duration-s", "must be <= 600, got " + showValue(o->duration));
     if (o->reference != 0.0) positive(o->reference, "--reference");
-    const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    if (!o->regime.empty()) m = inRegime(m, findRegime(m, o->regime), so.mode == runtime::ControlMode::Stiffness);
     so.controller = o->controller == "improved" ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
     so.duration_s = o->duration, so.seed = o->seed, so.render_frames = !o->no_render;
     // The FYD-2 renders what its characterization reaches (the dashboard's limits): a
@@ -234,6 +238,7 @@ void addTrack(CLI::App& parent) {
              {"presses", r.presses}, {"safety", toString(r.safety)}, {"signal", r.stopped ? stopSignal() : 0}};
     if (!clamped_from.is_null()) out["clamped_from"] = clamped_from;
     if (r.stopped) out["simulated_s"] = r.log.t_s.empty() ? 0.0 : r.log.t_s.back();
+    if (!o->regime.empty()) out["regime"] = o->regime;
     if (so.mode == runtime::ControlMode::Stiffness) {
       out["reference_N_per_mm"] = so.reference_SI * 1e-3;
       out["rmse_N_per_mm"] = r.stiffness_rmse_N_per_mm;
@@ -247,6 +252,66 @@ void addTrack(CLI::App& parent) {
       out["pairs"] = r.fa_pairs;
     }
     emit(out, o->json);
+  });
+}
+
+void addSearchRegime(CLI::App& parent) {
+  struct Opts {
+    std::string model = "fyd2", markdown;
+    double duration = 12.0;
+    bool json = false, quick = false, no_render = false, camera_sweep = false, lambda_sweep = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = parent.add_subcommand("search-regime",
+                                    "Search the reading (units, rate, discrete form) and regime in which the thesis's FYD-2 PI reproduces figs. 5.7-5.10");
+  cmd->add_option("--model", o->model, "FYD-2 model YAML (its control block's gains are never changed)")->capture_default_str();
+  cmd->add_option("--duration-s", o->duration, "Length of every session")->capture_default_str();
+  cmd->add_option("--markdown", o->markdown, "Also write both result tables, every row, as Markdown to this file");
+  cmd->add_flag("--quick", o->quick, "A small grid: both discrete forms (and both xi pairings for F(A)) at 100 Hz, per-sample, deg, 30 mm/s, 0.1 s (the tests' version)");
+  cmd->add_flag("--camera-sweep", o->camera_sweep,
+                "The thesis regime's readings only, F(A) at 7.5-60 fps with 0.1 s or one frame of latency (docs/softness.md)");
+  cmd->add_flag("--lambda-sweep", o->lambda_sweep,
+                "The thesis regime's readings and camera, F(A) with the lambda table scaled by 0.6-1.6 (docs/softness.md)");
+  cmd->add_flag("--no-render", o->no_render, "F(A): the camera reports the true area + 1% noise instead of segmenting frames");
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  cmd->callback([o] {
+    positive(o->duration, "--duration-s");
+    if (o->duration > 120.0) throw InputError("--duration-s", "must be <= 120, got " + showValue(o->duration));
+    const Fyd2Model m = loadFyd2Model(modelFile(o->model, "--model"));
+    runtime::Fyd2RegimeGrid g;
+    g.duration_s = o->duration, g.render_frames = !o->no_render;
+    if (o->quick) {
+      using Pi = Fyd2PiSpec;
+      g.stiffness_error_units = {Pi::ErrorUnit::NPerMm}, g.fa_error_units = {Pi::ErrorUnit::Relative};
+      g.command_units = {Pi::CommandUnit::Deg}, g.integrals = {Pi::IntegralTimeBase::PerSample}, g.rates_hz = {100.0};
+      g.stiffness_finger_speeds_m_per_s = {0.03}, g.camera_latencies_s = {0.1};
+    }
+    if (o->camera_sweep && o->lambda_sweep) throw InputError("--lambda-sweep", "cannot be combined with --camera-sweep");
+    if (o->camera_sweep || o->lambda_sweep) {
+      // The thesis regime's reading held (both loops share its unit, form, integral and rate)
+      // while a device parameter the thesis leaves open varies. The camera: 7.5-30 fps spans a
+      // 1.3 MP USB 2.0 webcam's modes, 40-60 fps shows what a faster camera would do. The
+      // lambda table (5.1): the thesis prints no values, ours is chosen (fyd2.yaml).
+      const Fyd2Regime& r = findRegime(m, "thesis");
+      g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
+      g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form};
+      g.integrals = {r.thesis_fa.integral}, g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing};
+      g.stiffness_finger_speeds_m_per_s = {r.stiffness_finger_speed_m_per_s};
+      if (o->camera_sweep) {
+        g.camera_frame_rates_hz = {7.5, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0};
+        g.camera_latencies_s = {0.1}, g.camera_latency_frames = {1.0};
+      } else {
+        g.camera_latencies_s = {r.camera_latency_s}, g.lambda_scales = {0.6, 0.8, 1.0, 1.25, 1.6};
+      }
+    }
+    std::ofstream md;
+    if (!o->markdown.empty()) {
+      md.open(o->markdown);  // opened before the search so that a bad path fails at once
+      if (!md) throw InputError("--markdown", "cannot write " + showValue(o->markdown));
+    }
+    const runtime::Fyd2RegimeSearch s = runtime::searchFyd2Regime(m, g, {}, &std::cerr);
+    if (md.is_open()) md << runtime::toMarkdown(s);
+    emit(runtime::toJson(s), o->json);
   });
 }
 
@@ -284,6 +349,7 @@ void addSoftness(CLI::App& app) {
   addSynth(*cmd);
   addCapture(*cmd);
   addTrack(*cmd);
+  addSearchRegime(*cmd);
   addInit(*cmd);
 }
 

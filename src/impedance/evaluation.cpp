@@ -18,6 +18,9 @@ VsaExperiment loadVsaExperiment(const std::string& path) {
   e.improved = loadObserverConfig(root["observers"]["improved"], e.simulation.sample_time_s);
   e.baseline.B1 = e.improved.B1 = e.model.B1;
   e.baseline.D1 = e.improved.D1 = e.model.D1;
+  // Blocks with loaders of their own (the reproduction's thesis figure, the regime search's
+  // grid, the named regimes, the combined observer's conditions): known here, read there.
+  for (const char* block : {"thesis_figure", "regime_search", "regimes", "combined_conditions"}) root.has(block);
   root.refuseUnreadKeys();  // a misspelt optional key would otherwise leave its default
   return e;
 }

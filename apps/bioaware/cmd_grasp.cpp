@@ -98,7 +98,9 @@ Json simulate(const SimulateOptions& o) {
     height = *o.disk_height_mm * 1e-3;
   }
   const grasp::CylinderObject obj = o.object == "cylinder" ? grasp::thesisCylinder(m) : physics::diskAt(m, height);
-  const physics::SoftHandSimulation s = physics::simulateSoftHandTrial(m, tree, run, obj, o.closure_percent, !o.no_torque);
+  const physics::SoftHandSimulation s = asOption("--closure", "closure_percent", [&] {
+    return physics::simulateSoftHandTrial(m, tree, run, obj, o.closure_percent, !o.no_torque);
+  });
   Json out = {{"hand", m.hand.name},
               {"object", {{"name", obj.name}, {"radius_m", obj.radius_m}, {"height_m", obj.height_m},
                           {"center_m", toJson(obj.center)}, {"axis", toJson(obj.axis)}}}};

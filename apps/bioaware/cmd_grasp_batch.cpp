@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "args.hpp"
 #include "bioaware/core/error.hpp"
 #include "bioaware/grasp/batch.hpp"
 #include "commands.hpp"
@@ -28,7 +29,7 @@ Json batch(const BatchArgs& a) {
   }
   std::ofstream out(a.out, std::ios::trunc);
   if (!out) throw InputError("--out", "cannot write " + showValue(a.out));
-  const grasp::BatchSummary s = grasp::runGraspBatch(in, out, o);
+  const grasp::BatchSummary s = asOption("--out", "out", [&] { return grasp::runGraspBatch(in, out, o); });
   return {{"requests", s.requests},
           {"ok", s.ok},
           {"errors", s.errors},

@@ -240,7 +240,7 @@ void addKinematics(CLI::App& app) {
     const HandModel& model = *h.dh;
     const Finger& f = model.fingers[static_cast<std::size_t>(model.fingerIndex(a->finger))];
     IkOptions o;
-    o.method = parseIkMethod(a->method);
+    o.method = asOption("--method", "method", [&] { return parseIkMethod(a->method); });
     if (!(a->tolerance_m > 0)) throw InputError("--tolerance-m", "must be positive, got " + showValue(a->tolerance_m));
     if (a->max_iterations < 1) throw InputError("--max-iterations", "must be at least 1, got " + std::to_string(a->max_iterations));
     o.tolerance_m = a->tolerance_m;

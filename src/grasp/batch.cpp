@@ -53,7 +53,7 @@ Json batchRecord(std::size_t line, const std::string& text, BatchAnalysis analys
 
 BatchSummary runGraspBatch(std::istream& requests, std::ostream& out, const BatchOptions& options) {
   if (options.threads < 0) {
-    throw InputError("--threads", "must be >= 1 (or 0 for every core), got " + std::to_string(options.threads));
+    throw InputError("threads", "must be >= 1 (or 0 for every core), got " + std::to_string(options.threads));
   }
   if (options.lines_in_flight < 0) {
     throw InputError("lines_in_flight", "must be >= 0, got " + std::to_string(options.lines_in_flight));
@@ -96,7 +96,7 @@ BatchSummary runGraspBatch(std::istream& requests, std::ostream& out, const Batc
               ++(item.ok ? summary.ok : summary.errors);
             }));
   });
-  if (write_failed) throw InputError("--out", "writing the results failed after " + std::to_string(summary.requests) + " records");
+  if (write_failed) throw InputError("out", "writing the results failed after " + std::to_string(summary.requests) + " records");
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

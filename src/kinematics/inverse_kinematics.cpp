@@ -300,7 +300,7 @@ IkMethod parseIkMethod(const std::string& name) {
   for (IkMethod m : {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy}) {
     if (name == toString(m)) return m;
   }
-  throw InputError("--method", "expected pinv, dls, fictitious or synergy, got '" + name + "'");
+  throw InputError("method", "expected pinv, dls, fictitious or synergy, got '" + name + "'");
 }
 
 double jointLimitDistance(const Finger& f, const Eigen::Ref<const Eigen::VectorXd>& sigma) {

@@ -194,7 +194,7 @@ std::string softHandSceneXml(const SoftHandModel& model, const kin::KinematicTre
 SoftHandSimulation simulateSoftHandTrial(const SoftHandModel& model, const kin::KinematicTree& hand, const SoftHandPhysics& p,
                                          const CylinderObject& o, double closure_percent, bool torque_test) {
   if (!std::isfinite(closure_percent) || closure_percent < 0 || closure_percent > 100) {
-    throw InputError("--closure", "must be within 0-100 %, got " + showValue(closure_percent));
+    throw InputError("closure_percent", "must be within 0-100 %, got " + showValue(closure_percent));
   }
   if (!std::isfinite(model.tendon_stiffness_N_per_m)) {
     throw InputError("softhand.tendon_stiffness_N_per_m", "the MuJoCo trial needs the tendon's finite series stiffness");

@@ -219,5 +219,5 @@ TEST(InverseKinematics, WholeHandAtOnceAndBadInput) {
                          "finger", "sixth");
   test::expectInputError([&] { solveFingerIk(hand.fingers[1], data.fingers[1], Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(2)); },
                          "start", "3 actuated DoF");
-  test::expectInputError([] { parseIkMethod("newton"); }, "--method", "newton");
+  test::expectInputError([] { parseIkMethod("newton"); }, "method", "newton");
 }

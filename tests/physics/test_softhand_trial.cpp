@@ -134,7 +134,7 @@ TEST(SoftHandTrial, SettledGraspIsInEquilibriumInsideTheFrictionCones) {
 TEST(SoftHandTrial, RefusalsNameTheField) {
   const SoftHand& h = softHand();
   test::expectInputError([&] { simulateSoftHandTrial(h.model, h.tree, h.physics, grasp::thesisCylinder(h.model), 120, false); },
-                         "--closure", "120");
+                         "closure_percent", "120");
   grasp::CylinderObject inside = grasp::thesisCylinder(h.model);
   inside.center.z() = 0.0;  // through the palm
   test::expectInputError([&] { simulateSoftHandTrial(h.model, h.tree, h.physics, inside, 50, false); }, "object", "overlaps the open hand");

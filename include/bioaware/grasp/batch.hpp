@@ -44,7 +44,7 @@ Json batchRecord(std::size_t line, const std::string& text, BatchAnalysis analys
 /// Reads `requests` line by line (blank lines skipped, a final line without '\n' counted),
 /// analyses them on `threads` threads and writes one record per request to `out`, one JSON
 /// object a line, in input order, each as soon as those before it are written.
-/// Throws InputError("--threads", ...) for threads < 0.
+/// Throws InputError("threads", ...) for threads < 0.
 BatchSummary runGraspBatch(std::istream& requests, std::ostream& out, const BatchOptions& options);
 
 }  // namespace bioaware::grasp

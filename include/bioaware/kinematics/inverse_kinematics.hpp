@@ -26,7 +26,7 @@ enum class IkStatus {
 
 const char* toString(IkMethod method);
 const char* toString(IkStatus status);
-/// "pinv" | "dls" | "fictitious" | "synergy"; throws InputError("--method", ...) otherwise.
+/// "pinv" | "dls" | "fictitious" | "synergy"; throws InputError("method", ...) otherwise.
 IkMethod parseIkMethod(const std::string& name);
 
 struct IkOptions {

@@ -18,8 +18,6 @@ namespace {
 
 using namespace impedance;
 
-std::string vsaModel(const std::string& file) { return findModel("vsa/" + file).string(); }
-constexpr double kStartup_s = kScoreStart_s;  // the MRE ignores the first second (docs/impedance.md)
 constexpr double kConvergedBelow = 0.10;  // robustness: converged if every tail MRE < 10 %
 constexpr double kQuickHard_s = 4.0;      // --quick: the hard regime's runs
 constexpr const char* kWhyHard = "docs/impedance.md#the-hard-regime-and-the-stability-bound";

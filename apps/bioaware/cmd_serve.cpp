@@ -159,7 +159,10 @@ void addServe(CLI::App& app) {
         sleepUnlessStopped(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(d)));
         srv.stop();
       });
-    const int sig = srv.run();
+    // The server reports the signal it saw; when the duration timer, woken by the same
+    // signal, stopped it first, the stop flag still knows which signal it was.
+    const int served = srv.run();
+    const int sig = served ? served : stopSignal();
     if (timer.joinable()) timer.join();
     if (netft) netft->stopThread();
     if (vsa) vsa->stopThread();

@@ -87,7 +87,7 @@ class ImpedanceCli(CliTestCase):
         rows, truth, I, N = untuned_vsa_log(log)
         obj = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", 0.01, "--motor-damping", 0.2,
                            "--out", est, "--json")
-        self.assertEqual(set(obj), {"samples", "final"})
+        self.assertEqual(set(obj), {"samples", "final", "skipped_samples", "sample_time_s", "warnings"})
         self.assertEqual(obj["samples"], len(rows))
         self.assertEqual(set(obj["final"]), {"stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"})
         with open(est) as f:
@@ -111,7 +111,7 @@ class ImpedanceCli(CliTestCase):
         self.assertLess(abs(obj["final"]["stiffness_Nm_per_rad"] - k_true) / k_true, 0.10)
         obj = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", 0.01, "--motor-damping", 0.2,
                            "--observer", "combined", "--out", est, "--json")
-        self.assertEqual(set(obj), {"samples", "final"})
+        self.assertEqual(set(obj), {"samples", "final", "skipped_samples", "sample_time_s", "warnings"})
 
     def test_simulated_awas_round_trip(self):
         d = self.tmpdir()

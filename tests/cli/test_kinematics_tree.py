@@ -30,7 +30,7 @@ class HandFormatsCli(CliTestCase):
         self.assertEqual(d["joint_names"][:5], ["thumb_j1", "thumb_j2", "thumb_j3", "thumb_j4", "index_j1"])
         q = ",".join(str(0.1 + 0.02 * i) for i in range(16))
         fk = self.json_ok("kinematics", "fk", "--q", q, "--json")
-        self.assertEqual(set(fk), {"fingertips", "jacobians", "links"})
+        self.assertEqual(set(fk), {"fingertips", "jacobians", "links", "outside_limits"})
         for finger, tip in fk["fingertips"].items():
             link = fk["links"][finger + "_tip"]
             self.assertTrue(close(link["position_m"], tip["position_m"], 1e-12), finger)
@@ -115,7 +115,9 @@ class HandFormatsCli(CliTestCase):
         self.assertTrue(close(a["G"], b["G"], 1e-12))
         self.assertTrue(close([c["point_m"] for c in a["contacts"]], [c["point_m"] for c in b["contacts"]], 1e-12))
         self.assertEqual(len(b["J"][0]), 16)
-        opt = self.json_ok("grasp", "optimal", "--json", stdin=json.dumps(dict(tree_req, object_weight_N=0.5, min_normal_force_N=0.2)))
+        # optimal takes no synergy or input (an unknown key is refused, issue 15).
+        opt_req = {k: v for k, v in tree_req.items() if k not in ("synergy", "input")}
+        opt = self.json_ok("grasp", "optimal", "--json", stdin=json.dumps(dict(opt_req, object_weight_N=0.5, min_normal_force_N=0.2)))
         self.assertEqual(len(opt["q_rad"]), 16)
 
     def test_refusals_name_the_option_or_element(self):

@@ -72,12 +72,14 @@ class StopSignals(CliTestCase):
             self.assertEqual(sum(1 for _ in f) - 1, out["samples"])
 
     def test_softness_track_ends_its_session(self):
-        p = self.start("softness", "track", "--mode", "stiffness", "--duration-s", 600, "--no-render", "--json")
+        # F(A) with rendered frames: ~50 s of CPU for 600 s simulated (stiffness tracking runs
+        # 600 s in under a second, too fast for a progress line), so the signal lands mid-run.
+        p = self.start("softness", "track", "--mode", "fa", "--duration-s", 600, "--json")
         self.wait_for(p.stderr, "softness track: ")
         out, _ = self.stop(p, signal.SIGTERM)
         self.assertEqual(out["signal"], signal.SIGTERM)
         self.assertLess(out["simulated_s"], 600)
-        self.assertIn("rmse_N_per_mm", out)
+        self.assertIn("within25_fraction", out)
 
     def test_ftsense_stream_ends_after_the_current_sample(self):
         p = self.start("ftsense", "stream", "--samples", 1000000, "--rate", 200)  # 83 min at 200 Hz, a line a sample

@@ -88,7 +88,7 @@ class SoftnessCli(CliTestCase):
     def test_init(self):
         obj = self.json_ok("softness", "init", "--stiffness-N-per-mm", 0.171, "--json")
         self.assertAlmostEqual(obj["crown_mm"], 23.3, delta=1.0)  # SS5 of table 4.1
-        self.bad_input("softness", "init", "--stiffness-N-per-mm", -1, "--json", mentions=("stiffness_N_per_mm",))
+        self.bad_input("softness", "init", "--stiffness-N-per-mm", -1, "--json", mentions=("--stiffness-N-per-mm", "-1"))
 
     def test_reproduce_softness_keys(self):
         out = self.tmpdir()

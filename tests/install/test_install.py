@@ -112,7 +112,7 @@ class InstalledPackage(unittest.TestCase):
                     "share/bioaware/models/vsa/awas.yaml", "share/bioaware/scripts/plot.py"]:
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, rel)), rel)
         for m in ["core", "kinematics", "grasp", "psychophysics", "ftsense", "devices", "impedance",
-                  "softness", "faults", "reproduce"]:
+                  "softness", "io", "runtime", "physics", "reproduce"]:
             self.assertIn(m, self.modules)
         for m in self.modules:
             self.assertTrue(os.path.isfile(os.path.join(self.config_dir, f"bioaware-{m}-targets.cmake")), m)

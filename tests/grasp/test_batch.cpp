@@ -115,7 +115,7 @@ TEST(GraspBatch, OptimalRequestsAndBadOptions) {
   std::ostringstream sink;
   BatchOptions bad;
   bad.threads = -1;
-  test::expectInputError([&] { runGraspBatch(empty, sink, bad); }, "threads", "-1");
-  test::expectInputError([] { parseBatchAnalysis("mean", "--analysis"); }, "--analysis", "mean");
+  ::bioaware::test::expectInputError([&] { runGraspBatch(empty, sink, bad); }, "threads", "-1");
+  ::bioaware::test::expectInputError([] { parseBatchAnalysis("mean", "--analysis"); }, "--analysis", "mean");
   EXPECT_EQ(run("", 2), "");
 }

@@ -30,15 +30,15 @@ TEST(HandView, SoftHandGraspViewPlacesTheTipsWhereTheDhHandDoesAndTheObjectOnIts
   for (const kin::Finger& f : m.hand.fingers) {
     const Eigen::Vector3d tip = kin::fingertipPosition(f, q_dh.segment(f.joint_offset, f.joints()));
     const kin::Frame& X = v.links[static_cast<std::size_t>(tree.linkIndex(f.name + "_tip"))];
-    EXPECT_TRUE(test::matricesNear(X.p, tip, 1e-12)) << f.name;
+    EXPECT_TRUE(::bioaware::test::matricesNear(X.p, tip, 1e-12)) << f.name;
   }
   // The touching links lie against the cylinder: every contact point is on its surface.
   for (const SoftHandContact& c : g.contacts) {
     Eigen::Vector3d surface, normal;
     EXPECT_NEAR(cylinderDistance(cylinder, c.point, surface, normal), 0.0, 1e-9);
   }
-  EXPECT_TRUE(test::matricesNear(v.object_pose.p, cylinder.center, 1e-15));
-  EXPECT_TRUE(test::matricesNear(v.object_pose.R.col(2), cylinder.axis.normalized(), 1e-12));
+  EXPECT_TRUE(::bioaware::test::matricesNear(v.object_pose.p, cylinder.center, 1e-15));
+  EXPECT_TRUE(::bioaware::test::matricesNear(v.object_pose.R.col(2), cylinder.axis.normalized(), 1e-12));
   EXPECT_NEAR((v.object_pose.R.transpose() * v.object_pose.R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
 
   const Json j = handViewJson(tree, {treeView(tree, Eigen::VectorXd::Zero(tree.nq), "open"), v});
@@ -67,6 +67,6 @@ TEST(HandView, SoftHandGraspViewPlacesTheTipsWhereTheDhHandDoesAndTheObjectOnIts
 
 TEST(HandView, TreeViewRefusesWrongCoordinateCount) {
   const kin::HandFile h = kin::loadHandFile(std::string(BIOAWARE_SOURCE_DIR) + "/models/hands/the_first_hand.yaml");
-  test::expectInputError([&] { treeView(h.tree, Eigen::VectorXd::Zero(h.tree.nq + 1), "bad"); }, "q",
+  ::bioaware::test::expectInputError([&] { treeView(h.tree, Eigen::VectorXd::Zero(h.tree.nq + 1), "bad"); }, "q",
                          "expected " + std::to_string(h.tree.nq) + " joint values");
 }

@@ -131,6 +131,9 @@ function(bioaware_add_test_suite name)
     set(target bioaware_${name}_tests)
     add_executable(${target} ${tests} ${PROJECT_SOURCE_DIR}/tests/alloc_count.cpp)
     bioaware_target_defaults(${target})
+    # Not in a unity build (the sanitizer tree's): the test files of one suite open several
+    # `namespace ...::test` helpers by using-directives, which collide once batched together.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
     target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${target} PRIVATE BIOAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -101,6 +101,8 @@ if(BIOAWARE_CLI)
     list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|serve_config)\\.cpp$")
   endif()
   add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
+  # Each subcommand file has its own anonymous-namespace options structs: not batched together.
+  set_target_properties(bioaware PROPERTIES UNITY_BUILD OFF)
   bioaware_target_defaults(bioaware)
   target_link_libraries(bioaware PRIVATE ${BIOAWARE_CLI_LIBRARIES})
   target_compile_definitions(bioaware PRIVATE BIOAWARE_VERSION="${PROJECT_VERSION}"

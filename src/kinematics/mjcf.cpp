@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/markup.hpp"
 #include "xml_text.hpp"
 
 namespace bioaware::kinematics {
@@ -251,26 +252,25 @@ KinematicTree parseMjcf(const std::string& xml, const std::string& source) {
 }
 
 MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
-  using xml::escape;
   using xml::num;
   using xml::vec;
   std::vector<std::vector<int>> children(tree.links.size());
   for (std::size_t i = 1; i < tree.links.size(); ++i) children[static_cast<std::size_t>(tree.links[i].parent)].push_back(static_cast<int>(i));
   const std::string geom_extra = (o.geom_attributes.empty() ? "" : " " + o.geom_attributes) +
-                                 (o.geom_class.empty() ? "" : " class=\"" + escape(o.geom_class) + "\"");
+                                 (o.geom_class.empty() ? "" : " class=\"" + escapeMarkup(o.geom_class) + "\"");
   std::ostringstream b;
   // Depth first, writing each body, its joint, inertial and geoms, then its children.
   const auto body = [&](const auto& self, int li, int depth) -> void {
     const TreeLink& l = tree.links[static_cast<std::size_t>(li)];
     const std::string pad(static_cast<std::size_t>(2 * depth + 4), ' ');
     if (li == 0) {
-      b << pad << "<body name=\"" << escape(l.name) << "\" pos=\"" << o.root_pos << "\" quat=\"" << o.root_quat << "\">\n";
+      b << pad << "<body name=\"" << escapeMarkup(l.name) << "\" pos=\"" << o.root_pos << "\" quat=\"" << o.root_quat << "\">\n";
     } else {
-      b << pad << "<body name=\"" << escape(l.name) << "\" pos=\"" << vec(l.joint.X_PJ.translation()) << "\" quat=\""
+      b << pad << "<body name=\"" << escapeMarkup(l.name) << "\" pos=\"" << vec(l.joint.X_PJ.translation()) << "\" quat=\""
         << xml::quat(l.joint.X_PJ.linear()) << "\">\n";
       const TreeJoint& j = l.joint;
       if (j.isMoving()) {
-        b << pad << "  <joint name=\"" << escape(j.name) << "\" type=\"" << (j.type == JointType::kRevolute ? "hinge" : "slide")
+        b << pad << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << (j.type == JointType::kRevolute ? "hinge" : "slide")
           << "\" axis=\"" << vec(j.axis) << "\"";
         if (j.limited) b << " limited=\"true\" range=\"" << num(j.lower) << " " << num(j.upper) << "\"";
         if (j.stiffness > 0) b << " stiffness=\"" << num(j.stiffness) << "\"";
@@ -311,15 +311,15 @@ MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
     const TreeJoint& j = tree.links[i].joint;
     if (!j.isMoving() || !j.isMimic()) continue;
     // q1 = c0 + c1 q2 (MuJoCo's polycoef, at qpos0 = 0).
-    e << "    <joint name=\"" << escape(j.name) << "_mimic\" joint1=\"" << escape(j.name) << "\" joint2=\"" << escape(j.mimic_of)
+    e << "    <joint name=\"" << escapeMarkup(j.name) << "_mimic\" joint1=\"" << escapeMarkup(j.name) << "\" joint2=\"" << escapeMarkup(j.mimic_of)
       << "\" polycoef=\"" << num(j.offset) << " " << num(j.multiplier) << " 0 0 0\"/>\n";
   }
   parts.equality = e.str();
   std::ostringstream t;
   for (const FixedTendon& tendon : tree.tendons) {
-    t << "    <fixed name=\"" << escape(tendon.name) << "\">\n";
+    t << "    <fixed name=\"" << escapeMarkup(tendon.name) << "\">\n";
     for (std::size_t k = 0; k < tendon.links.size(); ++k) {
-      t << "      <joint joint=\"" << escape(tree.links[static_cast<std::size_t>(tendon.links[k])].joint.name) << "\" coef=\""
+      t << "      <joint joint=\"" << escapeMarkup(tree.links[static_cast<std::size_t>(tendon.links[k])].joint.name) << "\" coef=\""
         << num(tendon.coefficients[k]) << "\"/>\n";
     }
     t << "    </fixed>\n";
@@ -331,8 +331,8 @@ MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
 std::string writeMjcf(const KinematicTree& tree, const MjcfOptions& options) {
   const MjcfParts p = mjcfParts(tree, options);
   std::ostringstream o;
-  o << "<!-- " << xml::escape(tree.name) << ": written by bioaware (docs/kinematics.md). -->\n";
-  o << "<mujoco model=\"" << xml::escape(tree.name) << "\">\n";
+  o << "<!-- " << escapeMarkup(tree.name) << ": written by bioaware (docs/kinematics.md). -->\n";
+  o << "<mujoco model=\"" << escapeMarkup(tree.name) << "\">\n";
   o << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
   o << "  <worldbody>\n" << p.bodies << "  </worldbody>\n";
   if (!p.equality.empty()) o << "  <equality>\n" << p.equality << "  </equality>\n";

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/markup.hpp"
 #include "xml_text.hpp"
 
 namespace bioaware::kinematics {
@@ -319,7 +320,6 @@ KinematicTree loadUrdf(const std::string& path) {
 }
 
 std::string writeUrdf(const KinematicTree& tree) {
-  using xml::escape;
   using xml::num;
   using xml::vec;
   std::ostringstream o;
@@ -327,10 +327,10 @@ std::string writeUrdf(const KinematicTree& tree) {
     return "<origin xyz=\"" + vec(p) + "\" rpy=\"" + vec(xml::rpy(R)) + "\"/>";
   };
   o << "<?xml version=\"1.0\"?>\n";
-  o << "<!-- " << escape(tree.name) << ": written by bioaware (docs/kinematics.md). -->\n";
-  o << "<robot name=\"" << escape(tree.name) << "\" xmlns:bioaware=\"urn:bioaware:urdf:1\">\n";
+  o << "<!-- " << escapeMarkup(tree.name) << ": written by bioaware (docs/kinematics.md). -->\n";
+  o << "<robot name=\"" << escapeMarkup(tree.name) << "\" xmlns:bioaware=\"urn:bioaware:urdf:1\">\n";
   for (const TreeLink& l : tree.links) {
-    o << "  <link name=\"" << escape(l.name) << "\">\n";
+    o << "  <link name=\"" << escapeMarkup(l.name) << "\">\n";
     if (l.inertia.mass_kg > 0) {
       const Eigen::Matrix3d& I = l.inertia.inertia_kg_m2;
       o << "    <inertial>" << origin(l.inertia.com_m, Eigen::Matrix3d::Identity()) << "<mass value=\"" << num(l.inertia.mass_kg)
@@ -366,9 +366,9 @@ std::string writeUrdf(const KinematicTree& tree) {
     const char* type = j.type == JointType::kFixed ? "fixed"
                        : j.type == JointType::kPrismatic ? "prismatic"
                        : (j.limited ? "revolute" : "continuous");
-    o << "  <joint name=\"" << escape(j.name) << "\" type=\"" << type << "\">\n";
-    o << "    <parent link=\"" << escape(tree.links[static_cast<std::size_t>(l.parent)].name) << "\"/><child link=\""
-      << escape(l.name) << "\"/>\n";
+    o << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << type << "\">\n";
+    o << "    <parent link=\"" << escapeMarkup(tree.links[static_cast<std::size_t>(l.parent)].name) << "\"/><child link=\""
+      << escapeMarkup(l.name) << "\"/>\n";
     o << "    " << origin(j.X_PJ.translation(), j.X_PJ.linear()) << "\n";
     if (j.isMoving()) {
       o << "    <axis xyz=\"" << vec(j.axis) << "\"/>\n";
@@ -378,7 +378,7 @@ std::string writeUrdf(const KinematicTree& tree) {
         o << "    <limit lower=\"-1e300\" upper=\"1e300\" effort=\"0\" velocity=\"0\"/>\n";
       }
       if (j.isMimic()) {
-        o << "    <mimic joint=\"" << escape(j.mimic_of) << "\" multiplier=\"" << num(j.multiplier) << "\" offset=\""
+        o << "    <mimic joint=\"" << escapeMarkup(j.mimic_of) << "\" multiplier=\"" << num(j.multiplier) << "\" offset=\""
           << num(j.offset) << "\"/>\n";
       }
       if (j.damping > 0) o << "    <dynamics damping=\"" << num(j.damping) << "\"/>\n";
@@ -387,9 +387,9 @@ std::string writeUrdf(const KinematicTree& tree) {
     o << "  </joint>\n";
   }
   for (const FixedTendon& t : tree.tendons) {
-    o << "  <transmission name=\"" << escape(t.name) << "\">\n    <type>bioaware/Tendon</type>\n";
+    o << "  <transmission name=\"" << escapeMarkup(t.name) << "\">\n    <type>bioaware/Tendon</type>\n";
     for (std::size_t k = 0; k < t.links.size(); ++k) {
-      o << "    <joint name=\"" << escape(tree.links[static_cast<std::size_t>(t.links[k])].joint.name)
+      o << "    <joint name=\"" << escapeMarkup(tree.links[static_cast<std::size_t>(t.links[k])].joint.name)
         << "\"><bioaware:coefficient_m_per_rad>" << num(t.coefficients[k]) << "</bioaware:coefficient_m_per_rad></joint>\n";
     }
     o << "  </transmission>\n";
@@ -398,7 +398,7 @@ std::string writeUrdf(const KinematicTree& tree) {
     o << "  <transmission name=\"synergy\">\n    <type>bioaware/Synergy</type>\n";
     const auto names = tree.jointNames();
     for (int c = 0; c < tree.nq; ++c) {
-      o << "    <joint name=\"" << escape(names[static_cast<std::size_t>(c)]) << "\"><bioaware:row>";
+      o << "    <joint name=\"" << escapeMarkup(names[static_cast<std::size_t>(c)]) << "\"><bioaware:row>";
       for (int k = 0; k < tree.S.cols(); ++k) o << (k ? " " : "") << num(tree.S(c, k));
       o << "</bioaware:row></joint>\n";
     }

@@ -17,20 +17,6 @@ inline std::string num(double v) {
 
 inline std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
-inline std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 /// Fixed-axis roll, pitch, yaw with R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's convention), exact
 /// to rounding also at pitch = ±90°: yaw from the first column, then roll and pitch from
 /// Rz(−yaw) R = Ry(pitch) Rx(roll), whose (1, 0) entry is then zero by construction.

@@ -9,25 +9,12 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/markup.hpp"
 #include "bioaware/core/model_path.hpp"
 
 namespace bioaware::reproduce {
 namespace fs = std::filesystem;
 namespace {
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string number(const Json& v) {
   if (v.is_null()) return "n/a";
@@ -67,14 +54,14 @@ const char* verdictClass(const std::string& v) {
 
 void row(std::ostream& h, const Json& f, const fs::path& dir) {
   const std::string v = f["verdict"].get<std::string>();
-  h << "<tr id=\"" << anchorOf(f["id"].get<std::string>()) << "\"><td class=\"id\">" << esc(f["id"].get<std::string>())
-    << "</td><td>" << esc(f["description"].get<std::string>()) << "</td><td class=\"num\">"
+  h << "<tr id=\"" << anchorOf(f["id"].get<std::string>()) << "\"><td class=\"id\">" << escapeMarkup(f["id"].get<std::string>())
+    << "</td><td>" << escapeMarkup(f["description"].get<std::string>()) << "</td><td class=\"num\">"
     << (f["thesis"].is_null() ? std::string("&mdash;") : number(f["thesis"])) << "</td><td class=\"num\">"
-    << number(f["ours"]) << "</td><td>" << esc(f["unit"].get<std::string>()) << "</td><td>"
-    << esc(f["kind"].get<std::string>()) << "</td><td>" << esc(f["regime"].get<std::string>())
-    << "</td><td class=\"" << verdictClass(v) << "\">" << esc(v);
+    << number(f["ours"]) << "</td><td>" << escapeMarkup(f["unit"].get<std::string>()) << "</td><td>"
+    << escapeMarkup(f["kind"].get<std::string>()) << "</td><td>" << escapeMarkup(f["regime"].get<std::string>())
+    << "</td><td class=\"" << verdictClass(v) << "\">" << escapeMarkup(v);
   if (f.contains("explanation") && f["explanation"].is_string()) {
-    h << "<br><a href=\"" << esc(docsHref(f["explanation"].get<std::string>(), dir)) << "\">why</a>";
+    h << "<br><a href=\"" << escapeMarkup(docsHref(f["explanation"].get<std::string>(), dir)) << "\">why</a>";
   }
   h << "</td></tr>\n";
 }
@@ -87,9 +74,9 @@ void tableHead(std::ostream& h) {
 }
 
 std::string scalar(const Json& v) {
-  if (v.is_string()) return esc(v.get<std::string>());
+  if (v.is_string()) return escapeMarkup(v.get<std::string>());
   if (v.is_number_float()) return number(v);
-  return esc(v.dump());
+  return escapeMarkup(v.dump());
 }
 
 /// A regime's parameters: a map of scalars on one line ("name value; ..."), a map of maps (one
@@ -104,14 +91,14 @@ void parameters(std::ostream& h, const Json& p) {
   if (flat) {
     bool first = true;
     for (auto it = p.begin(); it != p.end(); ++it) {
-      h << (first ? "" : "; ") << "<b>" << esc(it.key()) << "</b> " << scalar(it.value());
+      h << (first ? "" : "; ") << "<b>" << escapeMarkup(it.key()) << "</b> " << scalar(it.value());
       first = false;
     }
     return;
   }
   h << "<ul>";
   for (auto it = p.begin(); it != p.end(); ++it) {
-    h << "<li><b>" << esc(it.key()) << "</b>: ";
+    h << "<li><b>" << escapeMarkup(it.key()) << "</b>: ";
     parameters(h, it.value());
     h << "</li>";
   }
@@ -129,7 +116,7 @@ void summaryTable(std::ostream& h, const Json& summary, const Json& section_list
     const std::string name = entry["name"].get<std::string>();
     if (!summary["sections"].contains(name)) continue;
     const Json& s = summary["sections"][name];
-    h << "<tr><td><a href=\"#sec-" << esc(name) << "\">" << esc(name) << "</a></td><td>"
+    h << "<tr><td><a href=\"#sec-" << escapeMarkup(name) << "\">" << escapeMarkup(name) << "</a></td><td>"
       << count(s, "reproduction", "reproduced") << "</td><td>" << count(s, "reproduction", "not reproduced")
       << "</td><td>" << count(s, "improvement", "better") << "</td><td>" << count(s, "improvement", "worse")
       << "</td><td>" << count(s, "consistency", "consistent") + count(s, "consistency", "inconsistent")
@@ -211,7 +198,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
     h << "<p><b>Reproduced, regime by regime</b> (section / regime: reproduced of tried): ";
     bool first = true;
     for (const auto& [name, c] : by_regime) {
-      h << (first ? "" : "; ") << esc(name) << " " << c.first << "/" << c.second;
+      h << (first ? "" : "; ") << escapeMarkup(name) << " " << c.first << "/" << c.second;
       first = false;
     }
     h << ".</p>\n";
@@ -231,12 +218,12 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       if (e.empty()) {
         h << "(no explanation given)";
       } else {
-        h << "<a href=\"" << esc(docsHref(e, dir)) << "\">" << esc(e) << "</a>";
+        h << "<a href=\"" << escapeMarkup(docsHref(e, dir)) << "\">" << escapeMarkup(e) << "</a>";
       }
       h << ": ";
       bool first = true;
       for (const auto& id : ids[e]) {
-        h << (first ? "" : ", ") << "<a href=\"#" << anchorOf(id) << "\">" << esc(id) << "</a>";
+        h << (first ? "" : ", ") << "<a href=\"#" << anchorOf(id) << "\">" << escapeMarkup(id) << "</a>";
         first = false;
       }
       h << "</li>\n";
@@ -251,7 +238,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
     for (const auto& s : sections()) {
       if (s.name == name) heading += ": " + s.summary;
     }
-    h << "<h2 id=\"sec-" << esc(name) << "\">" << esc(heading) << "</h2>\n";
+    h << "<h2 id=\"sec-" << escapeMarkup(name) << "\">" << escapeMarkup(heading) << "</h2>\n";
     bool any_regime = false;
     for (const auto& r : results["regimes"]) {
       if (r["section"] != name) continue;
@@ -260,7 +247,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
              "<tr><th>regime</th><th>what</th><th>parameters</th></tr>\n";
       }
       any_regime = true;
-      h << "<tr><td>" << esc(r["name"].get<std::string>()) << "</td><td>" << esc(r["description"].get<std::string>())
+      h << "<tr><td>" << escapeMarkup(r["name"].get<std::string>()) << "</td><td>" << escapeMarkup(r["description"].get<std::string>())
         << "</td><td>";
       parameters(h, r["parameters"]);
       h << "</td></tr>\n";
@@ -298,8 +285,8 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       }
       h << "</table></div><div class=\"plots\">";
       const Plot& plot = *section_plots[p];
-      h << "<figure><img src=\"" << esc(plot.file) << "\" alt=\"" << esc(plot.title) << "\"><figcaption>"
-        << esc(plot.caption.empty() ? plot.title : plot.caption) << "</figcaption></figure>";
+      h << "<figure><img src=\"" << escapeMarkup(plot.file) << "\" alt=\"" << escapeMarkup(plot.title) << "\"><figcaption>"
+        << escapeMarkup(plot.caption.empty() ? plot.title : plot.caption) << "</figcaption></figure>";
       h << "</div></div>\n";
       emitted.insert(p);
     };
@@ -320,8 +307,8 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       if (!open) h << "<div class=\"block\">";
       open = true;
       const Plot& plot = *section_plots[p];
-      h << "<div class=\"plots\"><figure><img src=\"" << esc(plot.file) << "\" alt=\"" << esc(plot.title)
-        << "\"><figcaption>" << esc(plot.caption.empty() ? plot.title : plot.caption) << "</figcaption></figure></div>";
+      h << "<div class=\"plots\"><figure><img src=\"" << escapeMarkup(plot.file) << "\" alt=\"" << escapeMarkup(plot.title)
+        << "\"><figcaption>" << escapeMarkup(plot.caption.empty() ? plot.title : plot.caption) << "</figcaption></figure></div>";
     }
     if (open) h << "</div>\n";
   }

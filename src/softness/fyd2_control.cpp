@@ -72,9 +72,7 @@ double ThesisFaController::step(const Fyd2Reading& r) {
     return pi_.started() ? pi_.commandRad() : kNaN;  // as the stiffness loop
   }
   if (!pi_.started()) pi_.start(r.stretch_measured_rad);
-  const int n = int(hist_t_s_.size());
-  hist_force_N_[head_] = r.force_N, hist_t_s_[head_] = r.t_s;
-  head_ = (head_ + 1) % n, count_ = std::min(count_ + 1, n);
+  force_N_.push(r.t_s, r.force_N);
   // The latest camera frame's area (the reading holds it between frames) and the force it is
   // divided into. No contact (no area or no force): nothing to regulate, hold.
   const double area = r.area_m2;
@@ -82,18 +80,11 @@ double ThesisFaController::step(const Fyd2Reading& r) {
   if (m_.thesis_fa.xi_pairing == Fyd2PiSpec::XiPairing::Exposure) {
     if (r.frame_capture_t_s == last_frame_t_s_) return pi_.commandRad();  // no new frame: hold
     last_frame_t_s_ = r.frame_capture_t_s;
-    force = forceAt_N(r.frame_capture_t_s);
+    force = force_N_.at(r.frame_capture_t_s);
   }
   if (area <= 0.0 || force < 0.05) return pi_.commandRad();
   const double xi_a = force / (area * area);
   return pi_.step(piError(m_.thesis_fa, xi_ref_N_per_m4_, xi_a));
-}
-
-double ThesisFaController::forceAt_N(double t_s) const {
-  const int n = int(hist_t_s_.size());
-  int idx = (head_ - 1 + n) % n;
-  for (int k = 0; k < count_ - 1 && hist_t_s_[idx] > t_s; ++k) idx = (idx - 1 + n) % n;
-  return hist_force_N_[idx];
 }
 
 void DepthEstimator::update(const Fyd2Reading& r) {
@@ -108,19 +99,10 @@ void DepthEstimator::update(const Fyd2Reading& r) {
     rate_m_per_s_ += a * (raw - rate_m_per_s_);
   }
   depth_m_ = d, last_t_s_ = r.t_s;
-  hist_depth_m_[head_] = d, hist_t_s_[head_] = r.t_s;
-  head_ = (head_ + 1) % int(hist_t_s_.size());
-  count_ = std::min(count_ + 1, int(hist_t_s_.size()));
+  depth_m_history_.push(r.t_s, d);
 }
 
-double DepthEstimator::depthAt_m(double t_s) const {
-  if (count_ == 0) return 0.0;
-  const int n = int(hist_t_s_.size());
-  // Samples are evenly spaced: walk back from the newest (at most `count_` steps).
-  int idx = (head_ - 1 + n) % n;
-  for (int k = 0; k < count_ - 1 && hist_t_s_[idx] > t_s; ++k) idx = (idx - 1 + n) % n;
-  return hist_depth_m_[idx];
-}
+double DepthEstimator::depthAt_m(double t_s) const { return depth_m_history_.empty() ? 0.0 : depth_m_history_.at(t_s); }
 
 ImprovedStiffnessController::ImprovedStiffnessController(const Fyd2Model& m, double sigma_ref, double sample_time_s)
     : m_(m), sigma_ref_N_per_m_(sigma_ref), period_s_(sample_time_s), est_(m) {}

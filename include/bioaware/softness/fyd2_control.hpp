@@ -8,6 +8,7 @@
 
 #include "bioaware/softness/fyd2_model.hpp"
 #include "bioaware/softness/fyd2_simulator.hpp"
+#include "bioaware/softness/sample_history.hpp"
 
 namespace bioaware::softness {
 
@@ -72,13 +73,10 @@ class ThesisFaController : public Fyd2Controller {
   double period_s() const override { return period_s_; }
 
  private:
-  /// The force logged at time `t_s` (the newest sample not after it).
-  double forceAt_N(double t_s) const;
   const Fyd2Model& m_;
   ThesisPi pi_;
   double xi_ref_N_per_m4_, period_s_, last_frame_t_s_ = -1.0;
-  std::array<double, 1024> hist_force_N_{}, hist_t_s_{};  // >= 1 s of steps at 1 kHz
-  int head_ = 0, count_ = 0;
+  SampleHistory<1024> force_N_;  // >= 1 s of steps at 1 kHz
 };
 
 /// Depth estimate shared by the improved controllers: (5.3) at every load-cell sample, its
@@ -96,8 +94,7 @@ class DepthEstimator {
  private:
   const Fyd2Model& m_;
   double depth_m_ = 0.0, rate_m_per_s_ = 0.0, last_t_s_ = -1.0;
-  std::array<double, 1024> hist_depth_m_{}, hist_t_s_{};
-  int head_ = 0, count_ = 0;
+  SampleHistory<1024> depth_m_history_;
 };
 
 /// Improved constant stiffness: feed-forward theta_s = lambda^-1(sigma_r / (2 delta_pred))

@@ -9,7 +9,7 @@ using namespace bioaware;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::guard("fault_plan", [&] {
-    const FaultPlan plan = parseFaultPlan(yaml::loadString(fuzz::text(data, size), "plan.yaml"));
+    const FaultPlan plan = parseFaultPlan(fuzz::text(data, size), "plan.yaml");
     impedance::FaultySensors sensors(plan, 1e-3);
     for (int k = 0; k < 200; ++k) {
       impedance::ImpedanceSample s;

@@ -20,6 +20,11 @@ long allocationsSoFar();
 
 /// Number of heap allocations made while running `fn`.
 inline long countAllocations(const std::function<void()>& fn) {
+  if (!kAllocationCounting) {  // one failure per count, not one per reading
+    allocationsSoFar();
+    fn();
+    return 0;
+  }
   const long before = allocationsSoFar();
   fn();
   return allocationsSoFar() - before;

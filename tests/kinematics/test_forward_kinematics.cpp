@@ -144,13 +144,16 @@ TEST(ForwardKinematics, HandLevelAndNoAllocation) {
   Eigen::VectorXd sigma(hand.nu);
   for (const Finger& f : hand.fingers) sigma.segment(f.dof_offset, f.dofs()) = test::randomDofs(f, rng);
   const Eigen::VectorXd q = hand.jointsFromDofs(sigma);
-  const long allocations = test::countAllocations([&] { handForwardKinematics(hand, data, q); });
-  if (test::kAllocationCounting) EXPECT_EQ(allocations, 0);
+  // The count needs the interposer; the checks below run in the sanitizer tree too.
+  if (test::kAllocationCounting) {
+    EXPECT_EQ(test::countAllocations([&] { handForwardKinematics(hand, data, q); }), 0);
+  } else {
+    handForwardKinematics(hand, data, q);
+  }
   for (std::size_t k = 0; k < hand.fingers.size(); ++k) {
     const Finger& f = hand.fingers[k];
     EXPECT_TRUE(test::matricesNear(data.fingers[k].tip(f.joints()).p,
                                    fingertipPosition(f, q.segment(f.joint_offset, f.joints())), 0.0));
   }
   test::expectInputError([&] { handForwardKinematics(hand, data, Eigen::VectorXd::Zero(19)); }, "q_joints", "expected 20");
-  BIOAWARE_REQUIRE_ALLOC_COUNT();  // the rest ran; only the count above needs the interposer
 }

@@ -55,7 +55,13 @@ TEST(RecorderStream, MemoryStaysFlatAndThePartsMakeTheWholeSession) {
     const long at_10_min = residentKiB();
     // Nine more minutes in memory would be 540 000 × 23 columns × 8 B ≈ 99 MB; one segment is
     // what is kept, so the growth is the parts' file buffers at most.
+#ifndef BIOAWARE_SANITIZE
     EXPECT_LT(at_10_min - at_1_min, 8 * 1024) << "RSS " << at_1_min << " KiB at 1 min, " << at_10_min << " KiB at 10 min";
+#else
+    // ASan keeps freed blocks resident in its quarantine (256 MB by default), so the RSS says
+    // nothing about the recorder there; the parts' checks below still run.
+    (void)at_1_min, (void)at_10_min;
+#endif
     EXPECT_EQ(rec.matParts().size(), 10u);
     EXPECT_EQ(rec.samples(), 600000u);
     rec.add(sampleAt(k));  // a partial last segment

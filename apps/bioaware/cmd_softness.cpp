@@ -259,7 +259,7 @@ void addSearchRegime(CLI::App& parent) {
   struct Opts {
     std::string model = "fyd2", markdown;
     double duration = 12.0;
-    bool json = false, quick = false, no_render = false, camera_sweep = false, lambda_sweep = false;
+    bool json = false, quick = false, no_render = false, camera_sweep = false, lambda_sweep = false, cf_sweep = false;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = parent.add_subcommand("search-regime",
@@ -272,6 +272,9 @@ void addSearchRegime(CLI::App& parent) {
                 "The thesis regime's readings only, F(A) at 7.5-60 fps with 0.1 s or one frame of latency (docs/softness.md)");
   cmd->add_flag("--lambda-sweep", o->lambda_sweep,
                 "The thesis regime's readings and camera, F(A) with the lambda table scaled by 0.6-1.6 (docs/softness.md)");
+  cmd->add_flag("--cf-sweep", o->cf_sweep,
+                "The thesis regime's readings and camera, F(A) with the plant's area correction constant or table 5.1's "
+                "C.F. of theta, each with the lambda table scaled by 0.6-1.6 (docs/softness.md)");
   cmd->add_flag("--no-render", o->no_render, "F(A): the camera reports the true area + 1% noise instead of segmenting frames");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
@@ -286,8 +289,9 @@ void addSearchRegime(CLI::App& parent) {
       g.command_units = {Pi::CommandUnit::Deg}, g.integrals = {Pi::IntegralTimeBase::PerSample}, g.rates_hz = {100.0};
       g.stiffness_finger_speeds_m_per_s = {0.03}, g.camera_latencies_s = {0.1};
     }
-    if (o->camera_sweep && o->lambda_sweep) throw InputError("--lambda-sweep", "cannot be combined with --camera-sweep");
-    if (o->camera_sweep || o->lambda_sweep) {
+    if (int(o->camera_sweep) + int(o->lambda_sweep) + int(o->cf_sweep) > 1)
+      throw InputError(o->cf_sweep ? "--cf-sweep" : "--lambda-sweep", "--camera-sweep, --lambda-sweep and --cf-sweep exclude each other");
+    if (o->camera_sweep || o->lambda_sweep || o->cf_sweep) {
       // The thesis regime's reading held (both loops share its unit, form, integral and rate)
       // while a device parameter the thesis leaves open varies. The camera: 7.5-30 fps spans a
       // 1.3 MP USB 2.0 webcam's modes, 40-60 fps shows what a faster camera would do. The
@@ -303,6 +307,8 @@ void addSearchRegime(CLI::App& parent) {
       } else {
         g.camera_latencies_s = {r.camera_latency_s}, g.lambda_scales = {0.6, 0.8, 1.0, 1.25, 1.6};
       }
+      // Table 5.1's C.F. varies 1.5-6 with theta; the plant's area follows it or the constant.
+      if (o->cf_sweep) g.area_corrections = {AreaCorrectionSource::Constant, AreaCorrectionSource::ByTheta};
     }
     std::ofstream md;
     if (!o->markdown.empty()) {

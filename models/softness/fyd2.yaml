@@ -19,6 +19,13 @@ contact:
   # The simulated device's real contact area is this factor times the model (5.5); its value
   # is the mean of table 5.1's C.F. column (1.5 2 1.5 2.6 3.2 5 6 4.8 -> 3.325).
   area_correction: 3.325
+  # Table 5.1's C.F. column itself, per characterization curve (motor angle theta): the
+  # factor the thesis fits between the measured area and (5.5) at each of its motor positions
+  # (ch. 5.3.1, "different for each characterization curve"). Linear between the angles, held
+  # at the ends. The plant follows it only in a regime that says `area_correction: by_theta`.
+  area_correction_by_theta:
+    theta_deg: [10, 20, 30, 40, 50, 60, 70, 80]
+    factor: [1.5, 2, 1.5, 2.6, 3.2, 5, 6, 4.8]
 
 motors:
   # Maxon REmax with 256:1 gearhead, 3 W (thesis ch. 5.1). Output-side values, ASSUMED from the

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace bioaware::runtime {
 
@@ -22,11 +23,20 @@ DeviceLimits deviceLimits(const Fyd2Model& m) {
   // of a press (1 mm to the finger's maximum, 0.5 mm grid).
   l.xi_min_N_per_m4 = std::numeric_limits<double>::infinity();
   l.xi_max_N_per_m4 = 0.0;
-  for (double dfa = 1e-3; dfa <= m.finger.max_depth_m + 1e-12; dfa += 0.5e-3) {
-    const double a = m.area_correction * modelContactArea(dfa, m.finger_radius_m, m.half_length_m);
-    if (!(a > 0.0)) continue;
-    l.xi_min_N_per_m4 = std::min(l.xi_min_N_per_m4, lam_lo * dfa * dfa / (a * a));
-    l.xi_max_N_per_m4 = std::max(l.xi_max_N_per_m4, lam_hi * dfa * dfa / (a * a));
+  // With table 5.1's C.F. of theta (areaCorrectionAt) lambda / C.F.^2 is not monotone in theta,
+  // so the range is taken over a 1 deg grid of the stretch as well (one value when constant).
+  const bool by_theta = m.area_correction_source == AreaCorrectionSource::ByTheta;
+  const double step = by_theta ? std::numbers::pi / 180.0 : m.stretch_max_rad - m.stretch_min_rad;
+  for (double th = m.stretch_min_rad; th <= m.stretch_max_rad + 1e-9; th += step) {
+    const double lam = m.lambda.at(th), cf = areaCorrectionAt(m, th);
+    // Constant C.F.: only the two ends of the characterization matter (lambda increases).
+    const double lam_min = by_theta ? lam : lam_lo, lam_max = by_theta ? lam : lam_hi;
+    for (double dfa = 1e-3; dfa <= m.finger.max_depth_m + 1e-12; dfa += 0.5e-3) {
+      const double a = cf * modelContactArea(dfa, m.finger_radius_m, m.half_length_m);
+      if (!(a > 0.0)) continue;
+      l.xi_min_N_per_m4 = std::min(l.xi_min_N_per_m4, lam_min * dfa * dfa / (a * a));
+      l.xi_max_N_per_m4 = std::max(l.xi_max_N_per_m4, lam_max * dfa * dfa / (a * a));
+    }
   }
   l.stretch_min_rad = m.stretch_min_rad;
   l.stretch_max_rad = m.stretch_max_rad;

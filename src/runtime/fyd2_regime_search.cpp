@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "bioaware/core/error.hpp"
 #include "bioaware/runtime/fyd2_session.hpp"
 
 namespace bioaware::runtime {
@@ -85,6 +86,7 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
   }
   const double xis[2] = {base.xi_specimen1_N_per_m4, base.xi_specimen2_N_per_m4};
   const auto fa_readings = readings(base.thesis_fa, g.fa_error_units, g.xi_pairings, g);
+  for (auto cf : g.area_corrections)
   for (double scale : g.lambda_scales)
   for (double rate : g.camera_frame_rates_hz) {
     std::vector<double> latencies = g.camera_latencies_s;
@@ -93,6 +95,9 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
     for (double latency : latencies) {
       Fyd2Model m = base;
       for (double& l : m.lambda.y) l *= scale;
+      if (cf == AreaCorrectionSource::ByTheta && m.area_correction_by_theta.empty())
+        throw InputError("area_correction", "by_theta needs contact.area_correction_by_theta in the model");
+      m.area_correction_source = cf;
       m.finger.speed_m_per_s = g.fa_finger_speed_m_per_s, m.camera_latency_s = latency, m.frame_rate_hz = rate;
       double ours[2];
       for (int s = 0; s < 2; ++s)
@@ -101,6 +106,7 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
         m.thesis_fa = pi;
         Fyd2FaRow row;
         row.pi = pi, row.lambda_scale = scale, row.camera_frame_rate_hz = rate, row.camera_latency_s = latency;
+        row.area_correction = cf;
         row.ours_ok = true;
         for (int s = 0; s < 2; ++s) {
           const SessionResult r = session(m, ControlMode::Fa, Fyd2ControllerFamily::Thesis, xis[s], g, 11 + s);
@@ -110,8 +116,9 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
           row.ours_ok = row.ours_ok && ours[s] >= t.within25[s];
         }
         row.reproduced = row.distance <= 1.0;
-        if (progress) *progress << "fyd2 search: F(A) lambda x" << scale << ", " << rate << " fps, latency " << latency << " s, " << reading(pi)
-                                << ": within " << row.within25[0] << " / " << row.within25[1] << "\n";
+        if (progress) *progress << "fyd2 search: F(A) C.F. " << toString(cf) << ", lambda x" << scale << ", " << rate << " fps, latency " << latency << " s, " << reading(pi)
+                                << ": within " << row.within25[0] << " / " << row.within25[1] << ", RMSEP "
+                                << row.area_rmsep[0] << " / " << row.area_rmsep[1] << "\n";
         out.fa.push_back(row);
       }
     }
@@ -134,7 +141,7 @@ Json toJson(const Fyd2RegimeSearch& s) {
                   {"thesis_pi_rmse_N_per_mm", r.thesis_rmse_N_per_mm}, {"improved_rmse_N_per_mm", r.improved_rmse_N_per_mm},
                   {"reproduced", r.reproduced}, {"ours_ok", r.ours_ok}, {"distance", r.distance}});
   for (const auto& r : s.fa)
-    fa.push_back({{"reading", piJson(r.pi)}, {"lambda_scale", r.lambda_scale}, {"camera_frame_rate_hz", r.camera_frame_rate_hz}, {"camera_latency_s", r.camera_latency_s},
+    fa.push_back({{"reading", piJson(r.pi)}, {"lambda_scale", r.lambda_scale}, {"area_correction", toString(r.area_correction)}, {"camera_frame_rate_hz", r.camera_frame_rate_hz}, {"camera_latency_s", r.camera_latency_s},
                   {"within25_thesis_pi", {r.within25[0], r.within25[1]}}, {"area_rmsep_thesis_pi", {r.area_rmsep[0], r.area_rmsep[1]}},
                   {"within25_improved", {r.improved_within25[0], r.improved_within25[1]}},
                   {"reproduced", r.reproduced}, {"ours_ok", r.ours_ok}, {"distance", r.distance}});
@@ -154,13 +161,13 @@ std::string toMarkdown(const Fyd2RegimeSearch& s) {
                   i == s.best_stiffness ? " **(chosen)**" : "");
     o << buf;
   }
-  o << "\n| error | command | form | integral | rate Hz | xi pairing | λ × | fps | latency s | within ±25% (1 / 2) | RMSEP (1 / 2) | improved within (1 / 2) | reproduced |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  o << "\n| error | command | form | integral | rate Hz | xi pairing | C.F. | λ × | fps | latency s | within ±25% (1 / 2) | RMSEP (1 / 2) | improved within (1 / 2) | reproduced |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int i = 0; i < int(s.fa.size()); ++i) {
     const auto& r = s.fa[i];
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %g | %s | %g | %g | %.3g | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s%s |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %g | %s | %s | %g | %g | %.3g | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s%s |\n",
                   toString(r.pi.error_unit), toString(r.pi.command_unit), toString(r.pi.form), toString(r.pi.integral),
-                  r.pi.rate_hz, toString(r.pi.xi_pairing), r.lambda_scale, r.camera_frame_rate_hz, r.camera_latency_s, r.within25[0], r.within25[1], r.area_rmsep[0], r.area_rmsep[1],
+                  r.pi.rate_hz, toString(r.pi.xi_pairing), toString(r.area_correction), r.lambda_scale, r.camera_frame_rate_hz, r.camera_latency_s, r.within25[0], r.within25[1], r.area_rmsep[0], r.area_rmsep[1],
                   r.improved_within25[0], r.improved_within25[1], r.reproduced ? "yes" : "no", i == s.best_fa ? " **(chosen)**" : "");
     o << buf;
   }

@@ -43,6 +43,21 @@ double MonotoneTable::slope(double xq) const {
   return (y[i] - y[i - 1]) / (x[i] - x[i - 1]);
 }
 
+double ClampedTable::at(double xq) const {
+  if (xq <= x.front()) return y.front();
+  if (xq >= x.back()) return y.back();
+  const std::size_t i = segment(x, xq);
+  const double t = (xq - x[i - 1]) / (x[i] - x[i - 1]);
+  return y[i - 1] + t * (y[i] - y[i - 1]);
+}
+
+const char* toString(AreaCorrectionSource s) { return s == AreaCorrectionSource::ByTheta ? "by_theta" : "constant"; }
+
+double areaCorrectionAt(const Fyd2Model& m, double stretch_rad) {
+  return m.area_correction_source == AreaCorrectionSource::ByTheta ? m.area_correction_by_theta.at(stretch_rad)
+                                                                   : m.area_correction;
+}
+
 double indentationFromForce(double force_N, double lambda) {
   return force_N > 0.0 && lambda > 0.0 ? std::sqrt(force_N / lambda) : 0.0;  // (5.3)
 }
@@ -162,6 +177,17 @@ Fyd2Regime readRegime(const yaml::Field& f, const std::string& name, const Fyd2M
   r.stiffness_finger_speed_m_per_s = f["stiffness_finger_speed_mm_per_s"].asPositive() * 1e-3;
   r.fa_finger_speed_m_per_s = f["fa_finger_speed_mm_per_s"].asPositive() * 1e-3;
   r.camera_latency_s = f["camera_latency_s"].asNonNegative();
+  if (f.has("area_correction")) {
+    const auto ac = f["area_correction"];
+    const std::string w = ac.asString();
+    if (w == "by_theta") {
+      if (m.area_correction_by_theta.empty())
+        throw InputError(ac.path, "by_theta needs contact.area_correction_by_theta in the model");
+      r.area_correction_source = AreaCorrectionSource::ByTheta;
+    } else if (w != "constant") {
+      throw InputError(ac.path, "must be constant | by_theta, got " + showValue(w));
+    }
+  }
   return r;
 }
 
@@ -183,6 +209,20 @@ Fyd2Model readFyd2Model(const yaml::Field& root) {
   m.finger_radius_m = c["finger_radius_mm"].asPositive() * 1e-3;
   m.half_length_m = c["half_length_mm"].asPositive() * 1e-3;
   m.area_correction = c["area_correction"].asPositive();
+  if (c.has("area_correction_by_theta")) {
+    // Table 5.1's C.F. per characterization curve (motor angle theta): the plant's area is the
+    // model (5.5) times it when a regime says `area_correction: by_theta`.
+    const auto t = c["area_correction_by_theta"];
+    const auto th = t["theta_deg"].asVector();
+    const auto cf = t["factor"].asVector(int(th.size()));
+    if (th.size() < 2) throw InputError(t["theta_deg"].path, "needs at least 2 angles");
+    for (int i = 0; i < int(th.size()); ++i) {
+      if (i > 0 && !(th[i] > th[i - 1])) throw InputError(t["theta_deg"][i].path, "must increase, got " + showValue(th[i]));
+      if (!(cf[i] > 0.0)) throw InputError(t["factor"][i].path, "must be > 0, got " + showValue(cf[i]));
+      m.area_correction_by_theta.x.push_back(th[i] * kRadPerDeg);
+      m.area_correction_by_theta.y.push_back(cf[i]);
+    }
+  }
   const auto mo = root["motors"];
   m.inertia_kg_m2 = mo["inertia_kg_m2"].asPositive();
   m.damping_N_m_s_per_rad = mo["damping_N_m_s_per_rad"].asNonNegative();
@@ -279,6 +319,7 @@ Fyd2Model inRegime(const Fyd2Model& base, const Fyd2Regime& r, bool stiffness) {
   m.thesis_fa.P = base.thesis_fa.P, m.thesis_fa.I = base.thesis_fa.I;
   m.finger.speed_m_per_s = stiffness ? r.stiffness_finger_speed_m_per_s : r.fa_finger_speed_m_per_s;
   m.camera_latency_s = r.camera_latency_s;
+  m.area_correction_source = r.area_correction_source;
   return m;
 }
 

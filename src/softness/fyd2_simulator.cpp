@@ -49,7 +49,9 @@ void Fyd2Simulator::physics(double h_s) {
   truth_.lambda_N_per_m2 = model_.lambda.at(stretch) * (1.0 + m.plant_mismatch);
   truth_.depth_m = std::max(0.0, finger_depth_m_);
   truth_.force_N = truth_.lambda_N_per_m2 * truth_.depth_m * truth_.depth_m + external_force_N_;  // (5.1)
-  truth_.area_m2 = m.area_correction * modelContactArea(truth_.depth_m, m.finger_radius_m, m.half_length_m);
+  // The real area: the model (5.5) times the device's correction, one constant or table 5.1's
+  // C.F. at the fabric's present stretch (areaCorrectionAt).
+  truth_.area_m2 = areaCorrectionAt(m, stretch) * modelContactArea(truth_.depth_m, m.finger_radius_m, m.half_length_m);
 }
 
 void Fyd2Simulator::camera() {

@@ -152,7 +152,37 @@ TEST(Fyd2RegimeSearch, CameraAndLambdaRowsAreTheirSessions) {
   const Json j = toJson(s);
   EXPECT_DOUBLE_EQ(j["fa"][5]["lambda_scale"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(j["fa"][5]["camera_frame_rate_hz"].get<double>(), 20.0);
-  EXPECT_NE(toMarkdown(s).find("| exposure | 1.5 | 20 | 0.05 |"), std::string::npos) << toMarkdown(s);
+  EXPECT_NE(toMarkdown(s).find("| exposure | constant | 1.5 | 20 | 0.05 |"), std::string::npos) << toMarkdown(s);
+}
+
+TEST(Fyd2RegimeSearch, AreaCorrectionRowsAreTheirSessions) {
+  const Fyd2Model m = defaultFyd2Model();
+  const softness::Fyd2Regime& r = findRegime(m, "thesis");
+  Fyd2RegimeGrid g;
+  g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
+  g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form}, g.integrals = {r.thesis_fa.integral};
+  g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing}, g.stiffness_finger_speeds_m_per_s = {0.03};
+  g.camera_latencies_s = {r.camera_latency_s};
+  g.area_corrections = {softness::AreaCorrectionSource::Constant, softness::AreaCorrectionSource::ByTheta};
+  g.duration_s = 2.0, g.render_frames = false;
+  const Fyd2RegimeSearch s = searchFyd2Regime(m, g);
+  ASSERT_EQ(s.fa.size(), 2u);
+  EXPECT_EQ(s.fa[0].area_correction, softness::AreaCorrectionSource::Constant);
+  EXPECT_EQ(s.fa[1].area_correction, softness::AreaCorrectionSource::ByTheta);
+  // Each row recomputed as a plain session of its plant, specimen 1's seed.
+  for (int i = 0; i < 2; ++i) {
+    Fyd2Model q = m;
+    q.thesis_fa = s.fa[i].pi, q.finger.speed_m_per_s = g.fa_finger_speed_m_per_s, q.camera_latency_s = r.camera_latency_s;
+    q.area_correction_source = s.fa[i].area_correction;
+    SessionOptions o;
+    o.mode = ControlMode::Fa, o.controller = Fyd2ControllerFamily::Thesis, o.reference_SI = m.xi_specimen1_N_per_m4;
+    o.duration_s = 2.0, o.render_frames = false, o.log_every = 1000000, o.seed = 11;
+    EXPECT_DOUBLE_EQ(s.fa[i].within25[0], runSession(q, o).within25_fraction) << i;
+    EXPECT_DOUBLE_EQ(s.fa[i].area_rmsep[0], runSession(q, o).area_rmsep) << i;
+  }
+  const Json j = toJson(s);
+  EXPECT_EQ(j["fa"][1]["area_correction"], "by_theta");
+  EXPECT_NE(toMarkdown(s).find("| exposure | by_theta | 1 | 30 |"), std::string::npos) << toMarkdown(s);
 }
 
 /// A 12 s session of the reproduction (seeds as `reproduce softness`), the camera's area

@@ -33,6 +33,29 @@ TEST(Fyd2Simulator, MotorsReachTheCommandAndForceFollowsTheFabric) {
   EXPECT_NEAR(r.force_N, sim.truth().force_N, 5 * m.load_cell_noise_N);
 }
 
+TEST(Fyd2Simulator, ByThetaTheRealAreaIsTable51sCfTimesTheModel) {
+  Fyd2Model m = defaultFyd2Model();
+  m.area_correction_source = AreaCorrectionSource::ByTheta;
+  // At 65 deg table 5.1's C.F. is halfway between 5 (60 deg) and 6 (70 deg).
+  Fyd2Simulator sim(m, 3, false);
+  sim.commandStretch(65 * kDeg);
+  for (int k = 0; k < 1000; ++k) sim.tick();
+  sim.setFingerDepth(6e-3);
+  sim.tick();
+  const double stretch = 0.5 * (sim.truth().theta1_rad - sim.truth().theta2_rad);
+  const double cf = 5.0 + (stretch / kDeg - 60.0) / 10.0 * (6.0 - 5.0);
+  EXPECT_NEAR(stretch, 65 * kDeg, 0.2 * kDeg);
+  EXPECT_NEAR(sim.truth().area_m2, cf * modelContactArea(6e-3, m.finger_radius_m, m.half_length_m), 1e-12);
+  // The constant plant: 3.325 times the model at any stretch.
+  m.area_correction_source = AreaCorrectionSource::Constant;
+  Fyd2Simulator flat(m, 3, false);
+  flat.commandStretch(65 * kDeg);
+  for (int k = 0; k < 1000; ++k) flat.tick();
+  flat.setFingerDepth(6e-3);
+  flat.tick();
+  EXPECT_NEAR(flat.truth().area_m2, 3.325 * modelContactArea(6e-3, m.finger_radius_m, m.half_length_m), 1e-12);
+}
+
 TEST(Fyd2Simulator, CameraDeliversSegmentedFramesAfterTheLatency) {
   const Fyd2Model m = defaultFyd2Model();
   Fyd2Simulator sim(m, 4, true);

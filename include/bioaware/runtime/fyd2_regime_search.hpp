@@ -40,6 +40,9 @@ struct Fyd2RegimeGrid {
   /// F(A) rows: the characterization lambda(theta) (5.1) times each factor, device and model
   /// alike (the thesis prints no lambda values, fyd2.yaml's table is chosen).
   std::vector<double> lambda_scales{1.0};
+  /// F(A) rows: the plant's area correction, one constant or table 5.1's C.F. of theta
+  /// (by_theta needs contact.area_correction_by_theta in the model).
+  std::vector<softness::AreaCorrectionSource> area_corrections{softness::AreaCorrectionSource::Constant};
   double fa_finger_speed_m_per_s = 0.03;
   double duration_s = 12.0;
   bool render_frames = true;  ///< F(A): render and segment every frame, as `reproduce`
@@ -57,6 +60,7 @@ struct Fyd2StiffnessRow {
 struct Fyd2FaRow {
   softness::Fyd2PiSpec pi;
   double lambda_scale = 1.0, camera_frame_rate_hz = 0.0, camera_latency_s = 0.0;
+  softness::AreaCorrectionSource area_correction = softness::AreaCorrectionSource::Constant;
   double within25[2] = {0, 0}, area_rmsep[2] = {0, 0}, improved_within25[2] = {0, 0};
   bool reproduced = false, ours_ok = false;
   double distance = 0.0;  ///< the worst of |within - thesis| / tolerance and |ln(rmsep / thesis)| / ln(factor)

@@ -15,6 +15,19 @@ struct MonotoneTable {
   double slope(double x) const;    ///< dy/dx of the segment holding x
 };
 
+/// A piecewise-linear table y(x), x strictly increasing, y of any shape; held constant beyond
+/// its ends (a value measured at the ends of a characterized range, not a trend to extend).
+struct ClampedTable {
+  std::vector<double> x, y;
+  bool empty() const { return x.empty(); }
+  double at(double x) const;  ///< linear interpolation inside, y.front() / y.back() outside
+};
+
+/// Which contact-area correction the simulated device's real area follows (its area is that
+/// factor times the model (5.5)): one constant, or table 5.1's C.F. of the motor angle.
+enum class AreaCorrectionSource { Constant, ByTheta };
+const char* toString(AreaCorrectionSource s);  ///< "constant" | "by_theta"
+
 /// The subject's finger of the FYD-2 sessions (ch. 5.3.3), kinematic: it presses at its speed
 /// up to a force (or its depth limit), holds, releases to above the fabric, pauses.
 struct FingerSpec {
@@ -73,6 +86,8 @@ struct Fyd2Regime {
   double stiffness_finger_speed_m_per_s = 0.0;  ///< fig. 5.7's indentation speed
   double fa_finger_speed_m_per_s = 0.0;         ///< figs. 5.9-5.10's (30 mm/s, ch. 5.3.3)
   double camera_latency_s = 0.0;                ///< exposure to delivery of a frame
+  /// The plant's area correction (`area_correction`, default constant: contact.area_correction).
+  AreaCorrectionSource area_correction_source = AreaCorrectionSource::Constant;
 };
 
 /// Everything the FYD-2 simulator and controllers need, SI units. Only loadFyd2Model fills it:
@@ -82,7 +97,11 @@ struct Fyd2Model {
   double plant_mismatch = 0.0;   ///< real lambda = (1 + mismatch) * characterization
   double finger_radius_m = 0.0;  ///< R_f
   double half_length_m = 0.0;    ///< l
-  double area_correction = 0.0;  ///< the device's real area / model area (5.5)
+  double area_correction = 0.0;  ///< the device's real area / model area (5.5), constant
+  /// contact.area_correction_by_theta: C.F. of table 5.1 vs the motor angle theta [rad] (empty
+  /// if the file has none); the plant follows it when area_correction_source is ByTheta.
+  ClampedTable area_correction_by_theta;
+  AreaCorrectionSource area_correction_source = AreaCorrectionSource::Constant;
   // (5.2) motors, output side
   double inertia_kg_m2 = 0.0, damping_N_m_s_per_rad = 0.0, stall_torque_N_m = 0.0, no_load_speed_rad_per_s = 0.0;
   double pulley_radius_m = 0.0, spring_K_N_per_m2 = 0.0;
@@ -116,6 +135,10 @@ const Fyd2Regime& findRegime(const Fyd2Model& m, const std::string& name);
 /// `base` as regime `r` sets it for a stiffness (fig. 5.7) or F(A) (figs. 5.9-5.10) session:
 /// the PI readings, the finger speed of that experiment, the camera latency.
 Fyd2Model inRegime(const Fyd2Model& base, const Fyd2Regime& r, bool stiffness);
+
+/// The simulated device's real area / model area (5.5) at the stretch (motor angle) theta:
+/// area_correction, or area_correction_by_theta at theta when the source is ByTheta.
+double areaCorrectionAt(const Fyd2Model& m, double stretch_rad);
 
 /// (5.3) delta = sqrt(F / lambda); 0 for F <= 0.
 double indentationFromForce(double force_N, double lambda_N_per_m2);

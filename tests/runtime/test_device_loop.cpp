@@ -3,6 +3,7 @@
 // not allocate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -35,6 +36,29 @@ TEST(DeviceLimits, FromTheCharacterization) {
   EXPECT_GE(l.sigma_max_N_per_m, m.sigma_ref_N_per_m);
   EXPECT_LT(l.xi_min_N_per_m4, m.xi_specimen2_N_per_m4);
   EXPECT_GT(l.xi_max_N_per_m4, m.xi_specimen1_N_per_m4);
+}
+
+TEST(DeviceLimits, ByThetaTheXiRangeFollowsTable51sCf) {
+  auto m = defaultFyd2Model();
+  const DeviceLimits flat = deviceLimits(m);
+  m.area_correction_source = bioaware::softness::AreaCorrectionSource::ByTheta;
+  const DeviceLimits l = deviceLimits(m);
+  // xi = lambda delta^2 / (C.F. A_mo)^2 at table 5.1's own angles (10..80 deg, C.F. typed from
+  // the thesis), at whole-mm depths of a press: all inside the range the loop accepts.
+  const double cf[8] = {1.5, 2, 1.5, 2.6, 3.2, 5, 6, 4.8};
+  double lo = 1e300, hi = 0.0;
+  for (int i = 0; i < 8; ++i)
+    for (int d_mm = 1; d_mm <= 25; ++d_mm) {
+      const double d = d_mm * 1e-3, a = cf[i] * bioaware::softness::modelContactArea(d, m.finger_radius_m, m.half_length_m);
+      const double xi = m.lambda.y[i] * d * d / (a * a);
+      lo = std::min(lo, xi), hi = std::max(hi, xi);
+    }
+  EXPECT_LE(l.xi_min_N_per_m4, lo * (1 + 1e-12));
+  EXPECT_GE(l.xi_max_N_per_m4, hi * (1 - 1e-12));
+  EXPECT_NEAR(l.xi_max_N_per_m4, hi, 0.05 * hi);  // the maximum sits at a node (80 deg, C.F. 4.8)
+  // The largest C.F. is 6 and the smallest 1.5 where the constant is 3.325: the range moves.
+  EXPECT_NE(l.xi_min_N_per_m4, flat.xi_min_N_per_m4);
+  EXPECT_DOUBLE_EQ(l.sigma_max_N_per_m, flat.sigma_max_N_per_m);  // stiffness knows no area
 }
 
 TEST(DeviceLoop, RefusesBeyondTheLimitsAndStopAlwaysWorks) {

@@ -22,7 +22,9 @@ contact:
   # Table 5.1's C.F. column itself, per characterization curve (motor angle theta): the
   # factor the thesis fits between the measured area and (5.5) at each of its motor positions
   # (ch. 5.3.1, "different for each characterization curve"). Linear between the angles, held
-  # at the ends. The plant follows it only in a regime that says `area_correction: by_theta`.
+  # at the ends. The plant follows it only in a regime that says `area_correction: by_theta`;
+  # none does: with these specimens and lambda table it puts both specimens beyond the device's
+  # reach (`softness search-regime --cf-sweep`, docs/softness.md "Device parameters").
   area_correction_by_theta:
     theta_deg: [10, 20, 30, 40, 50, 60, 70, 80]
     factor: [1.5, 2, 1.5, 2.6, 3.2, 5, 6, 4.8]

@@ -157,6 +157,15 @@ class SoftnessCli(CliTestCase):
             self.assertEqual(row["reading"]["xi_pairing"], "exposure")
         self.bad_input("softness", "search-regime", "--camera-sweep", "--lambda-sweep", "--json",
                        mentions=("--lambda-sweep",))
+        # Table 5.1's C.F. of theta against the constant, each at the lambda-sweep's scales.
+        cf = self.json_ok("softness", "search-regime", "--cf-sweep", "--duration-s", 2, "--no-render",
+                          "--json", timeout=300)
+        self.assertEqual([row["area_correction"] for row in cf["fa"]], ["constant"] * 5 + ["by_theta"] * 5)
+        self.assertEqual([row["lambda_scale"] for row in cf["fa"]], [0.6, 0.8, 1.0, 1.25, 1.6] * 2)
+        for row in cf["fa"]:
+            self.assertEqual(row["camera_frame_rate_hz"], 30.0)
+        self.bad_input("softness", "search-regime", "--cf-sweep", "--lambda-sweep", "--json",
+                       mentions=("--cf-sweep",))
         self.bad_input("softness", "search-regime", "--duration-s", 0, "--json", mentions=("--duration-s",))
         self.bad_input("softness", "search-regime", "--quick", "--markdown", "/nonexistent/dir/x.md", "--json",
                        mentions=("--markdown",))

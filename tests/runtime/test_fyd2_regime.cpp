@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
+#include <algorithm>
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
@@ -192,6 +194,46 @@ SessionResult regimeSession(const Fyd2Model& m, const char* regime, ControlMode 
   o.mode = mode, o.controller = c, o.duration_s = 12.0, o.render_frames = false, o.log_every = 1000000;
   if (mode == ControlMode::Fa) o.reference_SI = specimen == 1 ? m.xi_specimen1_N_per_m4 : m.xi_specimen2_N_per_m4, o.seed = 10 + specimen;
   return runSession(inRegime(m, findRegime(m, regime), mode == ControlMode::Stiffness), o);
+}
+
+/// The largest contact area the simulated device can show under a force F at any stretch of
+/// its characterized range: C.F.(theta) A_mo(delta) with delta = sqrt(F / lambda(theta)) (5.1),
+/// (5.3), (5.5), within the finger's depth.
+double largestAreaAt(const Fyd2Model& m, double force_N) {
+  double best = 0.0;
+  for (double th = m.stretch_min_rad; th <= m.stretch_max_rad + 1e-9; th += 0.25 * std::numbers::pi / 180.0) {
+    const double d = std::min(std::sqrt(force_N / m.lambda.at(th)), m.finger.max_depth_m);
+    best = std::max(best, softness::areaCorrectionAt(m, th) * softness::modelContactArea(d, m.finger_radius_m, m.half_length_m));
+  }
+  return best;
+}
+
+TEST(Fyd2Regime, UnderTable51sCfTheSpecimensLieBeyondTheDevice) {
+  // A pair is within +-25 % when F is within 25 % of xi A^2, i.e. A >= sqrt(F / (1.25 xi)).
+  // Under table 5.1's C.F. of theta (1.5-2 where lambda is soft) and fyd2.yaml's lambda table,
+  // no stretch gives that area at any force of fig. 5.8 (0.5-4.5 N) for either specimen; under
+  // the constant 3.325 every force has one. So `--cf-sweep`'s 0 / 0 is the plant, not a loop.
+  Fyd2Model m = defaultFyd2Model();
+  const double xis[2] = {m.xi_specimen1_N_per_m4, m.xi_specimen2_N_per_m4};
+  for (int s = 0; s < 2; ++s)
+    for (double f : {0.5, 1.5, 2.5, 3.5, 4.5}) {
+      const double band_low = std::sqrt(f / (1.25 * xis[s]));
+      m.area_correction_source = softness::AreaCorrectionSource::Constant;
+      EXPECT_GT(largestAreaAt(m, f), band_low) << "specimen " << s + 1 << ", " << f << " N";
+      m.area_correction_source = softness::AreaCorrectionSource::ByTheta;
+      EXPECT_LT(largestAreaAt(m, f), band_low) << "specimen " << s + 1 << ", " << f << " N";
+    }
+  // Hence no controller gets a pair into the band, ours neither (12 s, unrendered).
+  for (int s = 1; s <= 2; ++s) {
+    SessionOptions o;
+    o.mode = ControlMode::Fa, o.controller = Fyd2ControllerFamily::Improved, o.duration_s = 12.0;
+    o.render_frames = false, o.log_every = 1000000, o.seed = 10 + s, o.reference_SI = xis[s - 1];
+    Fyd2Model q = inRegime(m, findRegime(m, "thesis"), false);
+    q.area_correction_source = softness::AreaCorrectionSource::ByTheta;
+    const SessionResult r = runSession(q, o);
+    EXPECT_GT(r.fa_pairs, 50) << "specimen " << s;
+    EXPECT_EQ(r.within25_fraction, 0.0) << "specimen " << s;
+  }
 }
 
 TEST(Fyd2Regime, TheThesisRegimeReproducesFig57AndOursStaysBetter) {

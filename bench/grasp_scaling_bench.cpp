@@ -74,7 +74,7 @@ void addCase(int hands, int touching) {
            solveQuasiStatic(g, ws, s);
            benchmark::DoNotOptimize(s.Q_tau.data());
          }
-         if (s.status != QuasiStaticStatus::kOk) state.SkipWithError("bench: the object is under-constrained");
+         if (s.status != QuasiStaticStatus::Ok) state.SkipWithError("bench: the object is under-constrained");
        },
        [g](benchmark::State& state) {
          for (auto _ : state) benchmark::DoNotOptimize(solveQuasiStaticDense(g).Q_tau.data());

@@ -171,7 +171,7 @@ constexpr double kIkTolerance = 1e-6;
 
 IkOptions benchIkOptions() {
   IkOptions o;
-  o.method = IkMethod::kSynergy;  // the thesis's (1.23), as the KDL CLIK does
+  o.method = IkMethod::Synergy;  // the thesis's (1.23), as the KDL CLIK does
   o.tolerance_m = kIkTolerance;
   return o;
 }
@@ -200,7 +200,7 @@ void kdlIk(benchmark::State& state) {
     for (const auto& t : targets) {
       const auto [s, e] = kdl.solve(t, kIkTolerance);
       const IkResult r = solveFingerIk(f, data, t, f.restDofs(), benchIkOptions());
-      agree += (e <= kIkTolerance && r.status == IkStatus::kConverged);
+      agree += (e <= kIkTolerance && r.status == IkStatus::Converged);
     }
     if (agree < 60) throw std::logic_error("bench: KDL CLIK and bioaware IK converge on different targets");
   }
@@ -247,7 +247,7 @@ void kdlIkHand(benchmark::State& state) {
       for (std::size_t i = 0; i < chains.size(); ++i) {
         const std::string& name = hand().fingers[i].name;
         agree += (chains[i]->solve(set.at(name), kIkTolerance).second <= kIkTolerance &&
-                  r.fingers.at(name).status == IkStatus::kConverged);
+                  r.fingers.at(name).status == IkStatus::Converged);
         ++total;
       }
     }

@@ -16,7 +16,7 @@ struct FitInputs {
   PsychometricModel model;
   std::vector<StimulusLevel> levels;
   FitInputs() {
-    model.sigmoid = Sigmoid::weibull;
+    model.sigmoid = Sigmoid::Weibull;
     const PsychometricParams truth{std::log(20.0), 1.2, 0.02, 0.5};  // a JND near 20 N/m
     std::mt19937_64 rng(18);
     for (int i = 0; i < 10; ++i) {

@@ -79,7 +79,7 @@ struct SimulateOptions {
 
 Json simulate(const SimulateOptions& o) {
   const std::string path = modelFile(o.hand, "--hand");
-  if (kinematics::handFormat(path) != kinematics::HandFormat::kYaml) {
+  if (kinematics::handFormat(path) != kinematics::HandFormat::Yaml) {
     throw InputError("--hand", "the trial needs the SoftHand's YAML model (motor, PID, bands, pulleys), got '" + path + "'");
   }
   const grasp::SoftHandModel m = grasp::loadSoftHand(path);

@@ -56,7 +56,7 @@ void addPsychophysicsFit(CLI::App& cmd) {
     options.bootstrap_samples = fo->bootstrap;
     options.seed = fo->seed;
     options.jnd_pc = fo->jnd_pc;
-    options.intervals = fo->intervals == "profile" ? psy::IntervalKind::profile : psy::IntervalKind::bootstrap;
+    options.intervals = fo->intervals == "profile" ? psy::IntervalKind::Profile : psy::IntervalKind::Bootstrap;
     const auto result = psy::fitPsychometric(model, levels, options);
     Json out = psy::fitToJson(result);
     if (!std::isnan(fo->reference)) out["weber_fraction"] = numberOrNull(result.jnd / fo->reference);

@@ -32,15 +32,15 @@ struct Item {
 }  // namespace
 
 BatchAnalysis parseBatchAnalysis(const std::string& name, const std::string& field) {
-  if (name == "analyze") return BatchAnalysis::kAnalyze;
-  if (name == "optimal") return BatchAnalysis::kOptimal;
+  if (name == "analyze") return BatchAnalysis::Analyze;
+  if (name == "optimal") return BatchAnalysis::Optimal;
   throw InputError(field, "expected 'analyze' or 'optimal', got " + showValue(name));
 }
 
 Json batchRecord(std::size_t line, const std::string& text, BatchAnalysis analysis) {
   try {
     const Json request = json::parse(text, "line " + std::to_string(line));
-    Json result = analysis == BatchAnalysis::kAnalyze ? analyzeGrasp(request) : optimalGrasp(request);
+    Json result = analysis == BatchAnalysis::Analyze ? analyzeGrasp(request) : optimalGrasp(request);
     return {{"line", line}, {"ok", true}, {"result", std::move(result)}};
   } catch (const InputError& e) {
     return errorRecord(line, e.field(), e.what());

@@ -8,9 +8,9 @@ namespace bioaware::grasp {
 
 const char* toString(PidStatus status) {
   switch (status) {
-    case PidStatus::kOk: return "ok";
-    case PidStatus::kSaturated: return "saturated";
-    case PidStatus::kBadInput: return "bad_input";
+    case PidStatus::Ok: return "ok";
+    case PidStatus::Saturated: return "saturated";
+    case PidStatus::BadInput: return "bad_input";
   }
   return "?";
 }
@@ -18,7 +18,7 @@ const char* toString(PidStatus status) {
 PidStatus pidStep(const PidGains& g, PidState& s, double setpoint, double y, double& u) {
   if (!std::isfinite(setpoint) || !std::isfinite(y)) {
     u = 0;
-    return PidStatus::kBadInput;
+    return PidStatus::BadInput;
   }
   const double dt = g.period_s;
   const double e = setpoint - y;
@@ -30,7 +30,7 @@ PidStatus pidStep(const PidGains& g, PidState& s, double setpoint, double y, dou
   // Conditional integration: hold ∫e while saturated in the direction the error pushes.
   if (!(high && e > 0) && !(low && e < 0)) s.integral += e * dt;
   u = std::clamp(g.kp * e + g.ki * s.integral - g.kd * dy, -g.u_max, g.u_max);
-  return (high || low) ? PidStatus::kSaturated : PidStatus::kOk;
+  return (high || low) ? PidStatus::Saturated : PidStatus::Ok;
 }
 
 double motorTorque(const GearMotorModel& m, double V, double omega) {

@@ -15,26 +15,26 @@ Eigen::Matrix3d cross(const Eigen::Vector3d& r) {
 
 const char* toString(ContactType type) {
   switch (type) {
-    case ContactType::kHardFinger: return "hard_finger";
-    case ContactType::kSoftFinger: return "soft_finger";
-    case ContactType::kFrictionless: return "frictionless";
+    case ContactType::HardFinger: return "hard_finger";
+    case ContactType::SoftFinger: return "soft_finger";
+    case ContactType::Frictionless: return "frictionless";
   }
   return "?";
 }
 
 ContactType parseContactType(const std::string& name, const std::string& field) {
-  if (name == "hard_finger") return ContactType::kHardFinger;
-  if (name == "soft_finger") return ContactType::kSoftFinger;
-  if (name == "frictionless") return ContactType::kFrictionless;
+  if (name == "hard_finger") return ContactType::HardFinger;
+  if (name == "soft_finger") return ContactType::SoftFinger;
+  if (name == "frictionless") return ContactType::Frictionless;
   throw InputError(field, "unknown contact type " + showValue(name) +
                               " (expected hard_finger, soft_finger or frictionless)");
 }
 
 int contactRows(ContactType type) {
   switch (type) {
-    case ContactType::kHardFinger: return 3;
-    case ContactType::kSoftFinger: return 4;
-    case ContactType::kFrictionless: return 1;
+    case ContactType::HardFinger: return 3;
+    case ContactType::SoftFinger: return 4;
+    case ContactType::Frictionless: return 1;
   }
   return 0;
 }
@@ -48,14 +48,14 @@ int contactComponents(const std::vector<Contact>& contacts) {
 Eigen::MatrixXd selectionMatrix(const Contact& contact) {
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(contactRows(contact.type), 6);
   switch (contact.type) {
-    case ContactType::kHardFinger:  // (1.31)
+    case ContactType::HardFinger:  // (1.31)
       H.leftCols<3>().setIdentity();
       break;
-    case ContactType::kSoftFinger:
+    case ContactType::SoftFinger:
       H.topLeftCorner<3, 3>().setIdentity();
       H.block<1, 3>(3, 3) = contact.normal.transpose();
       break;
-    case ContactType::kFrictionless:
+    case ContactType::Frictionless:
       H.block<1, 3>(0, 0) = contact.normal.transpose();
       break;
   }

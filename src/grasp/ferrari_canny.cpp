@@ -21,7 +21,7 @@ Eigen::MatrixXd primitiveWrenches(const std::vector<Contact>& contacts, const Ei
   const double mu = options.friction_coefficient;
   const int m = options.cone_edges;
   int count = 0;
-  for (const auto& k : contacts) count += k.type == ContactType::kFrictionless ? 1 : m;
+  for (const auto& k : contacts) count += k.type == ContactType::Frictionless ? 1 : m;
   Eigen::MatrixXd W(6, count);
   int col = 0;
   for (const auto& k : contacts) {
@@ -29,11 +29,11 @@ Eigen::MatrixXd primitiveWrenches(const std::vector<Contact>& contacts, const Ei
     const Eigen::Vector3d r = k.p_PC - o_P;
     Eigen::Vector3d t1, t2;
     contactTangents(n, t1, t2);
-    const int edges = k.type == ContactType::kFrictionless ? 1 : m;
+    const int edges = k.type == ContactType::Frictionless ? 1 : m;
     for (int j = 0; j < edges; ++j) {
       const double a = 2.0 * M_PI * j / m;
       Eigen::Vector3d f = n;
-      if (k.type != ContactType::kFrictionless) f += mu * (std::cos(a) * t1 + std::sin(a) * t2);
+      if (k.type != ContactType::Frictionless) f += mu * (std::cos(a) * t1 + std::sin(a) * t2);
       W.block<3, 1>(0, col) = f;
       W.block<3, 1>(3, col) = r.cross(f) / lambda;
       ++col;

@@ -109,7 +109,7 @@ Eigen::VectorXd optimalGraspInequalities(const OptimalGraspProblem& p, const Eig
   const Eigen::VectorXd f = A * (x.head(n) - p.q_t);
   const auto off = contactOffsets(p.contacts);
   int rows = 0;
-  for (const auto& k : p.contacts) rows += k.type == ContactType::kFrictionless ? 1 : 2;
+  for (const auto& k : p.contacts) rows += k.type == ContactType::Frictionless ? 1 : 2;
   Eigen::VectorXd out(rows);
   if (jac) jac->setZero(rows, 2 * n);
   int row = 0;
@@ -117,7 +117,7 @@ Eigen::VectorXd optimalGraspInequalities(const OptimalGraspProblem& p, const Eig
   for (std::size_t i = 0; i < p.contacts.size(); ++i) {
     const Contact& k = p.contacts[i];
     const int o = off[i];
-    if (k.type == ContactType::kFrictionless) {
+    if (k.type == ContactType::Frictionless) {
       out(row) = p.min_normal_force_N - f(o);  // f_n ≥ f_min
       if (jac) jac->block(row, 0, 1, n) = -A.row(o);
       ++row;
@@ -179,7 +179,7 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   Eigen::MatrixXd Nrows = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p.contacts.size()), c);
   for (std::size_t i = 0; i < p.contacts.size(); ++i) {
     const Contact& k = p.contacts[i];
-    if (k.type == ContactType::kFrictionless) {
+    if (k.type == ContactType::Frictionless) {
       Nrows(static_cast<Eigen::Index>(i), off[i]) = 1.0;
     } else {
       Nrows.block(static_cast<Eigen::Index>(i), off[i], 1, 3) = k.normal.normalized().transpose();
@@ -208,7 +208,7 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   data.eq_scale << Eigen::VectorXd::Constant(data.basis.cols(), F), Eigen::VectorXd::Constant(n, Jn * F);
   data.in_scale.resize(nineq);
   for (unsigned i = 0, row = 0; i < p.contacts.size(); ++i) {
-    if (p.contacts[i].type != ContactType::kFrictionless) data.in_scale(row++) = F * F;
+    if (p.contacts[i].type != ContactType::Frictionless) data.in_scale(row++) = F * F;
     data.in_scale(row++) = F;
   }
   Eigen::VectorXd xi = (x - data.x0) / data.step;
@@ -243,7 +243,7 @@ OptimalGraspResult solveOptimalGrasp(const OptimalGraspProblem& p, const Optimal
   }
   int row = 0;
   for (std::size_t i = 0; i < p.contacts.size(); ++i) {
-    if (p.contacts[i].type != ContactType::kFrictionless) {
+    if (p.contacts[i].type != ContactType::Frictionless) {
       // Report the cone as printed in (1.35): ‖f_t‖ − μ f_n.
       const Eigen::Vector3d nrm = p.contacts[i].normal.normalized();
       const Eigen::Vector3d fi = res.f.segment<3>(off[i]);

@@ -19,8 +19,8 @@ using detail::checkSize;
 
 const char* toString(QuasiStaticStatus status) {
   switch (status) {
-    case QuasiStaticStatus::kOk: return "ok";
-    case QuasiStaticStatus::kObjectUnderconstrained: return "object_underconstrained";
+    case QuasiStaticStatus::Ok: return "ok";
+    case QuasiStaticStatus::ObjectUnderconstrained: return "object_underconstrained";
   }
   return "?";
 }
@@ -91,7 +91,7 @@ QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp) {
   s.Q_tau = g.Omega + g.U * s.Q_u + g.J.transpose() * s.Q_f;
   s.rank = static_cast<int>(nq + c + cod.rank());
   if (cod.rank() < 6) {
-    s.status = QuasiStaticStatus::kObjectUnderconstrained;
+    s.status = QuasiStaticStatus::ObjectUnderconstrained;
     int rank = 0;
     s.free_object_motions = objectNullSpace(M, rank);
   }
@@ -263,11 +263,11 @@ void solveQuasiStatic(const GraspLinearization& g, QuasiStaticWorkspace& ws, Qua
   const Eigen::Index rank = cholesky ? 6 : ws.cod.rank();
   s.rank = static_cast<int>(nq + c + rank);
   if (rank < 6) {
-    s.status = QuasiStaticStatus::kObjectUnderconstrained;
+    s.status = QuasiStaticStatus::ObjectUnderconstrained;
     int r = 0;
     s.free_object_motions = objectNullSpace(ws.M, r);
   } else {
-    s.status = QuasiStaticStatus::kOk;
+    s.status = QuasiStaticStatus::Ok;
     s.free_object_motions.resize(0, 0);
   }
 }
@@ -296,7 +296,7 @@ QuasiStaticSolution solveQuasiStaticDense(const GraspLinearization& grasp) {
   s.W_u = X.block(nq + c, 0, 6, 6);
   s.Q_u = X.block(nq + c, 6, 6, nq);
   if (s.rank < nd) {
-    s.status = QuasiStaticStatus::kObjectUnderconstrained;
+    s.status = QuasiStaticStatus::ObjectUnderconstrained;
     // δu the contacts cannot feel: the null space of G Kc Gᵀ.
     int rank = 0;
     s.free_object_motions = objectNullSpace(g.G * g.Kc * g.G.transpose(), rank);

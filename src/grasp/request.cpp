@@ -53,7 +53,7 @@ Eigen::MatrixXd stiffness(const Json& j, int n, const std::string& field) {
 }
 
 ContactType contactType(const Json& c, const std::string& at) {
-  return c.contains("type") ? parseContactType(json::string(c["type"], at + ".type"), at + ".type") : ContactType::kHardFinger;
+  return c.contains("type") ? parseContactType(json::string(c["type"], at + ".type"), at + ".type") : ContactType::HardFinger;
 }
 
 const Json& contactList(const Json& request) {
@@ -111,7 +111,7 @@ RequestGrasp graspFromRequest(const Json& request) {
   std::optional<Eigen::Vector3d> center;
   if (const Json* o = optionalMember(request, "object_center_m")) center = Eigen::Vector3d(json::vector(*o, "object_center_m", 3));
   RequestGrasp r;
-  if (kin::handFormat(path) == kin::HandFormat::kYaml) {
+  if (kin::handFormat(path) == kin::HandFormat::Yaml) {
     auto model = std::make_shared<const kin::HandModel>(kin::loadHandModel(path));
     r.nq = model->nq;
     r.hand_name = model->name;

@@ -27,7 +27,7 @@ SoftHandTrial runSoftHandTrial(const SoftHandModel& m, const CylinderObject& o, 
   }
   t.settled_tension_N = loop.tension_N;
   t.settled_closure_percent = loopClosure(m, loop);
-  t.motor_stalled = loop.status == PidStatus::kSaturated;
+  t.motor_stalled = loop.status == PidStatus::Saturated;
   t.grasp = graspObject(m, o, std::max(t.settled_tension_N, 1e-9));
   return t;
 }

@@ -239,7 +239,7 @@ SoftHandGraspResult graspObject(const SoftHandModel& m, const CylinderObject& o,
   // The grasp at q_c: finger contacts on their links, palm contacts fixed.
   std::vector<ContactSpec> specs;
   for (const auto& c : r.contacts) {
-    ContactSpec s(m.hand.fingers[static_cast<std::size_t>(c.finger)].name, ContactType::kHardFinger, c.link);
+    ContactSpec s(m.hand.fingers[static_cast<std::size_t>(c.finger)].name, ContactType::HardFinger, c.link);
     s.point_m = c.point;
     s.normal = c.normal;
     specs.push_back(s);

@@ -33,10 +33,10 @@ kin::KinematicTree softHandTree(const SoftHandModel& m, kin::HandGeometry geomet
 }
 
 kin::HandFile loadHandWithActuation(const std::string& path) {
-  if (kin::handFormat(path) == kin::HandFormat::kYaml && yaml::loadFile(path).has("softhand")) {
+  if (kin::handFormat(path) == kin::HandFormat::Yaml && yaml::loadFile(path).has("softhand")) {
     kin::HandFile h;
     h.path = path;
-    h.format = kin::HandFormat::kYaml;
+    h.format = kin::HandFormat::Yaml;
     const SoftHandModel m = loadSoftHand(path);
     h.dh = m.hand;
     h.tree = softHandTree(m, kin::handGeometryFor(path));

@@ -28,7 +28,7 @@ void checkShapes(const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, const Eigen::Re
 
 SynergyMap singular(const std::string& equation, const std::string& matrix, int rank, Eigen::Index n) {
   SynergyMap m;
-  m.status = SynergyStatus::kSingular;
+  m.status = SynergyStatus::Singular;
   m.reason = equation + ": " + matrix + " is singular (rank " + std::to_string(rank) + " of " +
              std::to_string(n) + ")";
   return m;
@@ -37,9 +37,9 @@ SynergyMap singular(const std::string& equation, const std::string& matrix, int 
 
 const char* toString(SynergyStatus status) {
   switch (status) {
-    case SynergyStatus::kOk: return "ok";
-    case SynergyStatus::kSingular: return "singular";
-    case SynergyStatus::kImpossible: return "impossible";
+    case SynergyStatus::Ok: return "ok";
+    case SynergyStatus::Singular: return "singular";
+    case SynergyStatus::Impossible: return "impossible";
   }
   return "?";
 }
@@ -246,7 +246,7 @@ SynergyStatus softPositionResponse(const Eigen::Ref<const Eigen::MatrixXd>& Q_ta
   if (finite && hi > 0 && lo > 1e-6 * hi) {
     dq = ws.rhs;
     luSolveInPlace(ws.K, ws.pivots, dq);  // (2.14)
-    return SynergyStatus::kOk;
+    return SynergyStatus::Ok;
   }
   const SynergyMap m = softPositionMap(Q_tau, Ks, S);
   if (m.ok()) dq = m.dq_per_input * dsigma;

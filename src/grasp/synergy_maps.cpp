@@ -43,14 +43,14 @@ MapResult adaptiveFromSoftPositionControlled(const Eigen::Ref<const Eigen::Matri
   checkNonzero(alpha, "alpha");
   const Eigen::Index ns = S_hat.cols();
   if (numericalRank(S_hat) < ns) {
-    return fail(SynergyStatus::kSingular, "(2.28): S_hat has rank " + std::to_string(numericalRank(S_hat)) +
+    return fail(SynergyStatus::Singular, "(2.28): S_hat has rank " + std::to_string(numericalRank(S_hat)) +
                                               " < " + std::to_string(ns) + ": its synergies are not independent");
   }
   const Eigen::MatrixXd KQt = (Ka + Q_tau).transpose();
   Eigen::MatrixXd T;
   int rank = 0;
   if (!solveRegular(S_hat.transpose() * KQt * S_hat, S_hat.transpose() * KQt, T, rank)) {
-    return fail(SynergyStatus::kSingular, "(2.28): S_hat^T (Ka + Q_tau)^T S_hat is singular (rank " +
+    return fail(SynergyStatus::Singular, "(2.28): S_hat^T (Ka + Q_tau)^T S_hat is singular (rank " +
                                               std::to_string(rank) + " of " + std::to_string(ns) + ")");
   }
   MapResult m;
@@ -65,7 +65,7 @@ MapResult softFromAdaptivePositionControlled(const Eigen::Ref<const Eigen::Matri
   MapResult m;
   int rank = 0;
   if (!solveRegular(Ks, beta * (Ks + Q_tau) * R_hat_T, m.matrix, rank)) {  // (2.32)
-    return fail(SynergyStatus::kSingular, "(2.32): Ks is singular (rank " + std::to_string(rank) + ")");
+    return fail(SynergyStatus::Singular, "(2.32): Ks is singular (rank " + std::to_string(rank) + ")");
   }
   return m;
 }
@@ -78,13 +78,13 @@ MapResult softFromAdaptiveForceControlled(const Eigen::Ref<const Eigen::MatrixXd
   Eigen::MatrixXd A_inv;  // A⁻¹ = Ks⁻¹ (Ks + Qτ)
   int rank = 0;
   if (!solveRegular(Ks, Ks + Q_tau, A_inv, rank)) {
-    return fail(SynergyStatus::kSingular, "(2.18): Ks is singular (rank " + std::to_string(rank) + ")");
+    return fail(SynergyStatus::Singular, "(2.18): Ks is singular (rank " + std::to_string(rank) + ")");
   }
   const Eigen::MatrixXd M = R_hat_T.transpose() * Q_tau.transpose() * A_inv * R_hat_T;
   Eigen::MatrixXd T;
   const double scale = (R_hat_T.transpose() * (Ks + Q_tau) * R_hat_T).norm();
   if (!solveRegular(M, Eigen::MatrixXd::Identity(nz, nz) / beta, T, rank, scale)) {
-    return fail(SynergyStatus::kImpossible,
+    return fail(SynergyStatus::Impossible,
                 "(2.18): R_hat Q_tau^T A^-1 R_hat^T is singular (rank " + std::to_string(rank) + " of " +
                     std::to_string(nz) + "): the contacts' stiffness does not react to these joint motions, so "
                     "no force-controlled soft synergy fixes them");
@@ -107,14 +107,14 @@ MapResult thesisCondition230(const Eigen::Ref<const Eigen::MatrixXd>& S_hat,
   const Eigen::MatrixXd SR = S_hat * R;
   const int rank = numericalRank(SR);
   if (rank < nq) {
-    return fail(SynergyStatus::kImpossible,
+    return fail(SynergyStatus::Impossible,
                 "(2.30): S_hat R (" + std::to_string(nq) + "x" + std::to_string(nq) + ") has rank " +
                     std::to_string(rank) + " <= #sigma = " + std::to_string(S_hat.cols()) +
                     " < #q, so it cannot equal I/alpha");
   }
   const double err = (SR - Eigen::MatrixXd::Identity(nq, nq) / alpha).cwiseAbs().maxCoeff();
   if (err > 1e-9 * std::max(1.0, 1.0 / std::abs(alpha))) {
-    return fail(SynergyStatus::kImpossible, "(2.30): S_hat R differs from I/alpha by " + showValue(err));
+    return fail(SynergyStatus::Impossible, "(2.30): S_hat R differs from I/alpha by " + showValue(err));
   }
   return {};
 }
@@ -126,20 +126,20 @@ MapResult thesisCondition234(const Eigen::Ref<const Eigen::MatrixXd>& R_hat_T,
   const Eigen::Index nq = Q_tau.rows();
   const int rq = numericalRank(Q_tau);
   if (rq < nq) {
-    return fail(SynergyStatus::kImpossible, "(2.34): Q_tau has rank " + std::to_string(rq) + " < #q = " +
+    return fail(SynergyStatus::Impossible, "(2.34): Q_tau has rank " + std::to_string(rq) + " < #q = " +
                                                 std::to_string(nq) + ", Q_tau^-1 does not exist");
   }
   const Eigen::MatrixXd RS = R_hat_T * S.transpose();
   const int rank = numericalRank(RS);
   if (rank < nq) {
-    return fail(SynergyStatus::kImpossible,
+    return fail(SynergyStatus::Impossible,
                 "(2.34): R_hat^T S^T has rank " + std::to_string(rank) + " <= #z = " + std::to_string(R_hat_T.cols()) +
                     " < #q, so it cannot equal the non-singular Q_tau^-1/beta");
   }
   const Eigen::MatrixXd target = Q_tau.inverse() / beta;
   const double err = (RS - target).cwiseAbs().maxCoeff();
   if (err > 1e-9 * std::max(1.0, target.cwiseAbs().maxCoeff())) {
-    return fail(SynergyStatus::kImpossible, "(2.34): R_hat^T S^T differs from Q_tau^-1/beta by " + showValue(err));
+    return fail(SynergyStatus::Impossible, "(2.34): R_hat^T S^T differs from Q_tau^-1/beta by " + showValue(err));
   }
   return {};
 }

@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 
 const char* toString(HandFormat format) {
   switch (format) {
-    case HandFormat::kYaml: return "yaml";
-    case HandFormat::kUrdf: return "urdf";
-    case HandFormat::kMjcf: return "mjcf";
+    case HandFormat::Yaml: return "yaml";
+    case HandFormat::Urdf: return "urdf";
+    case HandFormat::Mjcf: return "mjcf";
   }
   return "?";
 }
@@ -25,7 +25,7 @@ const char* toString(HandFormat format) {
 HandFormat handFormat(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".urdf") return HandFormat::kUrdf;
+  if (ext == ".urdf") return HandFormat::Urdf;
   if (ext == ".xml") {
     // The first element's name decides (MuJoCo itself reads both).
     std::ifstream in(path);
@@ -38,11 +38,11 @@ HandFormat handFormat(const std::string& path) {
         if (at == std::string::npos) break;
         continue;
       }
-      return text.compare(at + 1, 5, "robot") == 0 ? HandFormat::kUrdf : HandFormat::kMjcf;
+      return text.compare(at + 1, 5, "robot") == 0 ? HandFormat::Urdf : HandFormat::Mjcf;
     }
-    return HandFormat::kMjcf;
+    return HandFormat::Mjcf;
   }
-  return HandFormat::kYaml;
+  return HandFormat::Yaml;
 }
 
 HandGeometry handGeometryFor(const std::string& path) {
@@ -60,12 +60,12 @@ HandFile loadHandFile(const std::string& path) {
   h.path = path;
   h.format = handFormat(path);
   switch (h.format) {
-    case HandFormat::kYaml:
+    case HandFormat::Yaml:
       h.dh = loadHandModel(path);
       h.tree = treeFromHand(*h.dh, handGeometryFor(path));
       break;
-    case HandFormat::kUrdf: h.tree = loadUrdf(path); break;
-    case HandFormat::kMjcf: h.tree = loadMjcf(path); break;
+    case HandFormat::Urdf: h.tree = loadUrdf(path); break;
+    case HandFormat::Mjcf: h.tree = loadMjcf(path); break;
   }
   return h;
 }

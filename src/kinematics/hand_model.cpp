@@ -38,13 +38,13 @@ TendonJoint readTendonJoint(const yaml::Field& f) {
   TendonJoint t;
   const std::string type = f["type"].asString();
   if (type == "flexion") {
-    t.kind = TendonJoint::Kind::kFlexion;
+    t.kind = TendonJoint::Kind::Flexion;
     t.a1_m = f["a1_m"].asPositive();
     t.b1_m = f["b1_m"].asPositive();
     t.a2_m = f["a2_m"].asPositive();
     t.b2_m = f["b2_m"].asPositive();
   } else if (type == "radius") {
-    t.kind = TendonJoint::Kind::kRadius;
+    t.kind = TendonJoint::Kind::Radius;
     t.radius_m = f["radius_m"].asPositive();
     const int sign = f["sign"].asInt();
     if (sign != 1 && sign != -1) throw InputError(f["sign"].path, "must be 1 or -1, got " + std::to_string(sign));

@@ -75,7 +75,7 @@ KinematicTree treeFromHand(const HandModel& hand, const HandGeometry& geometry) 
       l.parent = parent;
       TreeJoint& j = l.joint;
       j.name = f.name + "_j" + std::to_string(i + 1);
-      j.type = JointType::kRevolute;
+      j.type = JointType::Revolute;
       j.X_PJ = origin;
       j.axis = Eigen::Vector3d::UnitZ();
       j.limited = true;
@@ -107,7 +107,7 @@ KinematicTree treeFromHand(const HandModel& hand, const HandGeometry& geometry) 
     tip.name = f.name + "_tip";
     tip.parent = parent;
     tip.joint.name = f.name + "_tip_joint";
-    tip.joint.type = JointType::kFixed;
+    tip.joint.type = JointType::Fixed;
     tip.joint.X_PJ = origin;
     tree.links.push_back(tip);
     blocks.push_back(f.S);

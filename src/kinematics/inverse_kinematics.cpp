@@ -161,10 +161,10 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
                             const DofVector& start, const IkOptions& o, const DistalPair& pair,
                             std::vector<double>* history) {
   const int m = f.dofs();
-  const bool fictitious = o.method == IkMethod::kFictitious && pair.present;
-  const bool damped = o.method == IkMethod::kDls;
-  const bool redundancy = o.method == IkMethod::kPinv || o.method == IkMethod::kDls ||
-                          o.method == IkMethod::kFictitious;
+  const bool fictitious = o.method == IkMethod::Fictitious && pair.present;
+  const bool damped = o.method == IkMethod::Dls;
+  const bool redundancy = o.method == IkMethod::Pinv || o.method == IkMethod::Dls ||
+                          o.method == IkMethod::Fictitious;
   DofVector sigma = clampToLimits(f, start);
   Eigen::Vector3d p = positionAt(f, data, sigma);
   TaskJacobian A(3, m);
@@ -173,10 +173,10 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
   int it = 0;
   for (;; ++it) {
     if (history) history->push_back(err);
-    if (err <= o.tolerance_m) return {IkStatus::kConverged, sigma, p, err, it};
+    if (err <= o.tolerance_m) return {IkStatus::Converged, sigma, p, err, it};
     if (it >= o.max_iterations) {
       // Still falling: more iterations would help; otherwise it has settled.
-      const IkStatus s = err < 0.99 * previous_err ? IkStatus::kMaxIterations : IkStatus::kUnreachable;
+      const IkStatus s = err < 0.99 * previous_err ? IkStatus::MaxIterations : IkStatus::Unreachable;
       return {s, sigma, p, err, it};
     }
     previous_err = err;
@@ -248,7 +248,7 @@ StartOutcome solveFromStart(const Finger& f, FingerData& data, const Eigen::Vect
     }
     if (!improved) {
       if (history) history->push_back(err);
-      return {IkStatus::kUnreachable, sigma, p, err, it + 1};
+      return {IkStatus::Unreachable, sigma, p, err, it + 1};
     }
   }
 }
@@ -272,32 +272,32 @@ DofVector restartPoint(const Finger& f, int r) {
 }
 
 int severity(IkStatus s) {
-  return s == IkStatus::kConverged ? 0 : (s == IkStatus::kMaxIterations ? 1 : 2);
+  return s == IkStatus::Converged ? 0 : (s == IkStatus::MaxIterations ? 1 : 2);
 }
 
 }  // namespace
 
 const char* toString(IkMethod method) {
   switch (method) {
-    case IkMethod::kPinv: return "pinv";
-    case IkMethod::kDls: return "dls";
-    case IkMethod::kFictitious: return "fictitious";
-    case IkMethod::kSynergy: return "synergy";
+    case IkMethod::Pinv: return "pinv";
+    case IkMethod::Dls: return "dls";
+    case IkMethod::Fictitious: return "fictitious";
+    case IkMethod::Synergy: return "synergy";
   }
   return "?";
 }
 
 const char* toString(IkStatus status) {
   switch (status) {
-    case IkStatus::kConverged: return "converged";
-    case IkStatus::kUnreachable: return "unreachable";
-    case IkStatus::kMaxIterations: return "max_iterations";
+    case IkStatus::Converged: return "converged";
+    case IkStatus::Unreachable: return "unreachable";
+    case IkStatus::MaxIterations: return "max_iterations";
   }
   return "?";
 }
 
 IkMethod parseIkMethod(const std::string& name) {
-  for (IkMethod m : {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy}) {
+  for (IkMethod m : {IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy}) {
     if (name == toString(m)) return m;
   }
   throw InputError("method", "expected pinv, dls, fictitious or synergy, got '" + name + "'");
@@ -337,18 +337,18 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data, const Eigen::Vect
     if (!std::isfinite(sigma_start[c])) throw InputError("start[" + std::to_string(c) + "]", "must be finite, got " + showValue(sigma_start[c]));
   }
   if (!target_m.allFinite()) throw InputError("target", "must be finite");
-  const DistalPair pair = options.method == IkMethod::kFictitious ? findDistalPair(finger) : DistalPair{};
+  const DistalPair pair = options.method == IkMethod::Fictitious ? findDistalPair(finger) : DistalPair{};
 
   IkResult result;
   std::vector<double>* history = options.record_history ? &result.error_history_m : nullptr;
-  StartOutcome best{IkStatus::kUnreachable, DofVector(sigma_start), Eigen::Vector3d::Zero(),
+  StartOutcome best{IkStatus::Unreachable, DofVector(sigma_start), Eigen::Vector3d::Zero(),
                     std::numeric_limits<double>::infinity(), 0};
   int worst_unfinished = 2;
   // The closed form first, where it applies: it holds DoF outside its planar chain (the palm
   // arch) at the start, so with a redundancy task (1.24) it would skip that task's choice.
   const PlanarChain& planar = data.planar;
   const int chain_dofs = planar.abduction >= 0 ? 3 : 2;
-  const bool redundancy_task = options.method != IkMethod::kSynergy && options.k0 > 0.0;
+  const bool redundancy_task = options.method != IkMethod::Synergy && options.k0 > 0.0;
   DofVector seed;
   if (options.closed_form && planar.present && (chain_dofs == m || !redundancy_task)) {
     const DofVector start = clampToLimits(finger, DofVector(sigma_start));
@@ -366,20 +366,20 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data, const Eigen::Vect
                                       s == first ? history : nullptr);
     result.iterations += out.iterations;
     result.starts = s - first + 1;
-    if (out.status != IkStatus::kConverged) worst_unfinished = std::min(worst_unfinished, severity(out.status));
+    if (out.status != IkStatus::Converged) worst_unfinished = std::min(worst_unfinished, severity(out.status));
     if (out.error < best.error) best = out;
-    if (out.status == IkStatus::kConverged) break;
+    if (out.status == IkStatus::Converged) break;
   }
-  result.status = best.status == IkStatus::kConverged
-                      ? IkStatus::kConverged
-                      : (worst_unfinished == 1 ? IkStatus::kMaxIterations : IkStatus::kUnreachable);
+  result.status = best.status == IkStatus::Converged
+                      ? IkStatus::Converged
+                      : (worst_unfinished == 1 ? IkStatus::MaxIterations : IkStatus::Unreachable);
   result.sigma = best.sigma;
   result.q = finger.S * result.sigma;
   result.position_m = best.p;
   result.residual_m = best.error;
   // Leave the workspace at the returned configuration: a converged start returned right
   // after evaluating its σ, so only a stalled or unfinished one needs the FK again.
-  if (best.status != IkStatus::kConverged) fingerForwardKinematics(finger, data, result.q);
+  if (best.status != IkStatus::Converged) fingerForwardKinematics(finger, data, result.q);
   fingerJacobian(finger, data);
   return result;
 }

@@ -141,7 +141,7 @@ KinematicTree treeFromMjModel(const mjModel* m, const std::string& source) {
       l.name = body_name;
       l.parent = parent_link;
       l.joint.name = body_name + "_weld";
-      l.joint.type = JointType::kFixed;
+      l.joint.type = JointType::Fixed;
       l.joint.X_PJ = X;
       tree.links.push_back(l);
     }
@@ -161,12 +161,12 @@ KinematicTree treeFromMjModel(const mjModel* m, const std::string& source) {
       l.parent = parent_link;
       TreeJoint& tj = l.joint;
       tj.name = joint_name;
-      tj.type = type == mjJNT_HINGE ? JointType::kRevolute : JointType::kPrismatic;
+      tj.type = type == mjJNT_HINGE ? JointType::Revolute : JointType::Prismatic;
       // The joint turns the body about its anchor p: X · T(p) · M(q − ref), the body frame
       // T(−p) after it (carried into the children and contents by `shift`).
       Eigen::Isometry3d X_PJ = i == 0 ? X : translation(-anchor);
       X_PJ.translate(p);
-      if (tj.type == JointType::kRevolute) {
+      if (tj.type == JointType::Revolute) {
         X_PJ.rotate(Eigen::AngleAxisd(-ref, axis.normalized()));
       } else {
         X_PJ.translate(-ref * axis.normalized());
@@ -270,7 +270,7 @@ MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
         << xml::quat(l.joint.X_PJ.linear()) << "\">\n";
       const TreeJoint& j = l.joint;
       if (j.isMoving()) {
-        b << pad << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << (j.type == JointType::kRevolute ? "hinge" : "slide")
+        b << pad << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << (j.type == JointType::Revolute ? "hinge" : "slide")
           << "\" axis=\"" << vec(j.axis) << "\"";
         if (j.limited) b << " limited=\"true\" range=\"" << num(j.lower) << " " << num(j.upper) << "\"";
         if (j.stiffness > 0) b << " stiffness=\"" << num(j.stiffness) << "\"";

@@ -56,7 +56,7 @@ double tendonChord(const TendonJoint& t, double theta_rad) {
 }
 
 double tendonTakeUp(const TendonJoint& t, double theta_rad) {
-  if (t.kind == TendonJoint::Kind::kRadius) return t.sign * t.radius_m * theta_rad;  // (1.6)
+  if (t.kind == TendonJoint::Kind::Radius) return t.sign * t.radius_m * theta_rad;  // (1.6)
   // l − h(θ) = (b1 + b2) − AB(θ) by (1.3), written relative to θ = 0 so that the
   // nominal extension l cancels and straight routing (a1 ≠ a2) still gives 0 at rest.
   return tendonChord(t, 0.0) - tendonChord(t, theta_rad);
@@ -65,7 +65,7 @@ double tendonTakeUp(const TendonJoint& t, double theta_rad) {
 double jointFromTakeUp(const TendonJoint& t, double take_up_m, double lo_rad, double hi_rad,
                        const std::string& field) {
   double theta = 0.0;
-  if (t.kind == TendonJoint::Kind::kRadius) {
+  if (t.kind == TendonJoint::Kind::Radius) {
     theta = take_up_m / (t.sign * t.radius_m);  // (1.7) inverted
   } else {
     // (1.2) inverted: AB → cos(ACB) → θ = π − ACB − β1 − β2.

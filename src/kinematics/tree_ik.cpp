@@ -145,7 +145,7 @@ TreeIkResult solveTreeIk(const KinematicTree& tree, TreeData& data, int link, co
       // an unlimited revolute, ±0.1 m for an unlimited prismatic).
       for (std::size_t k = 0; k < p.vars.size(); ++k) {
         const int c = p.vars[k];
-        const bool prismatic = tree.links[static_cast<std::size_t>(tree.coordinate_links[static_cast<std::size_t>(c)])].joint.type == JointType::kPrismatic;
+        const bool prismatic = tree.links[static_cast<std::size_t>(tree.coordinate_links[static_cast<std::size_t>(c)])].joint.type == JointType::Prismatic;
         const double span = prismatic ? 0.1 : M_PI;
         const double lo = std::isfinite(p.limits(c, 0)) ? p.limits(c, 0) : -span;
         const double hi = std::isfinite(p.limits(c, 1)) ? p.limits(c, 1) : span;
@@ -166,9 +166,9 @@ TreeIkResult solveTreeIk(const KinematicTree& tree, TreeData& data, int link, co
   Eigen::Vector3d e;
   result.residual_m = p.error(best.q, e);
   result.position_m = treePoint(data, link, p_L);
-  result.status = result.residual_m <= o.tolerance_m ? IkStatus::kConverged
-                  : any_improving                    ? IkStatus::kMaxIterations
-                                                     : IkStatus::kUnreachable;
+  result.status = result.residual_m <= o.tolerance_m ? IkStatus::Converged
+                  : any_improving                    ? IkStatus::MaxIterations
+                                                     : IkStatus::Unreachable;
   return result;
 }
 

@@ -23,15 +23,15 @@ void treeForwardKinematics(const KinematicTree& tree, TreeData& data, const Eige
     data.value[i] = v;
     data.axis[i] = R_J * j.axis;
     switch (j.type) {
-      case JointType::kRevolute:
+      case JointType::Revolute:
         C.R = R_J * Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
         C.p = p_J;
         break;
-      case JointType::kPrismatic:
+      case JointType::Prismatic:
         C.R = R_J;
         C.p = p_J + data.axis[i] * v;
         break;
-      case JointType::kFixed:
+      case JointType::Fixed:
         C.R = R_J;
         C.p = p_J;
         break;
@@ -64,7 +64,7 @@ void accumulate(const KinematicTree& tree, const TreeData& data, int link, const
     const TreeJoint& j = tree.links[static_cast<std::size_t>(l)].joint;
     if (j.coordinate < 0) continue;
     const Eigen::Vector3d& a = data.axis[static_cast<std::size_t>(l)];
-    if (j.type == JointType::kRevolute) {
+    if (j.type == JointType::Revolute) {
       // (1.10): [a × (p − o); a], the axis through the joint frame's origin (the child's).
       J.template block<3, 1>(0, j.coordinate) += j.multiplier * a.cross(p - data.X[static_cast<std::size_t>(l)].p);
       if (angular) J.template block<3, 1>(3, j.coordinate) += j.multiplier * a;

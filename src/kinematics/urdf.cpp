@@ -227,10 +227,10 @@ void addSubtree(const urdf::ModelInterface& model, const urdf::Link& link, int p
     tj.X_PJ = pose(j.parent_to_joint_origin_transform);
     tj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
     switch (j.type) {
-      case urdf::Joint::REVOLUTE: tj.type = JointType::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: tj.type = JointType::kRevolute; break;
-      case urdf::Joint::PRISMATIC: tj.type = JointType::kPrismatic; break;
-      default: tj.type = JointType::kFixed; break;
+      case urdf::Joint::REVOLUTE: tj.type = JointType::Revolute; break;
+      case urdf::Joint::CONTINUOUS: tj.type = JointType::Revolute; break;
+      case urdf::Joint::PRISMATIC: tj.type = JointType::Prismatic; break;
+      default: tj.type = JointType::Fixed; break;
     }
     if (j.limits && j.type != urdf::Joint::CONTINUOUS && tj.isMoving()) {
       tj.limited = true;
@@ -363,8 +363,8 @@ std::string writeUrdf(const KinematicTree& tree) {
   for (std::size_t i = 1; i < tree.links.size(); ++i) {
     const TreeLink& l = tree.links[i];
     const TreeJoint& j = l.joint;
-    const char* type = j.type == JointType::kFixed ? "fixed"
-                       : j.type == JointType::kPrismatic ? "prismatic"
+    const char* type = j.type == JointType::Fixed ? "fixed"
+                       : j.type == JointType::Prismatic ? "prismatic"
                        : (j.limited ? "revolute" : "continuous");
     o << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << type << "\">\n";
     o << "    <parent link=\"" << escapeMarkup(tree.links[static_cast<std::size_t>(l.parent)].name) << "\"/><child link=\""
@@ -374,7 +374,7 @@ std::string writeUrdf(const KinematicTree& tree) {
       o << "    <axis xyz=\"" << vec(j.axis) << "\"/>\n";
       if (j.limited) {
         o << "    <limit lower=\"" << num(j.lower) << "\" upper=\"" << num(j.upper) << "\" effort=\"0\" velocity=\"0\"/>\n";
-      } else if (j.type == JointType::kPrismatic) {
+      } else if (j.type == JointType::Prismatic) {
         o << "    <limit lower=\"-1e300\" upper=\"1e300\" effort=\"0\" velocity=\"0\"/>\n";
       }
       if (j.isMimic()) {

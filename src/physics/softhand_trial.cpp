@@ -228,7 +228,7 @@ SoftHandSimulation simulateSoftHandTrial(const SoftHandModel& model, const kin::
   grasp::PidState ps;
   double volts = 0, length = d->ten_length[tendon], tension = 0;
   const double length0 = length;
-  grasp::PidStatus status = grasp::PidStatus::kOk;
+  grasp::PidStatus status = grasp::PidStatus::Ok;
   const int steps_per_period = std::max(1, static_cast<int>(std::lround(model.pid.period_s / p.timestep_s)));
   const double setpoint = grasp::outputAngleFromClosure(model, closure_percent) * motor.gear_ratio;
   s.object = o.name;
@@ -283,7 +283,7 @@ SoftHandSimulation simulateSoftHandTrial(const SoftHandModel& model, const kin::
   for (int k = 0; k < settle; ++k) period();
   s.settled_closure_percent = grasp::closureFromOutputAngle(model, ms.theta_rad / motor.gear_ratio);
   s.tension_N = tension;
-  s.motor_stalled = status == grasp::PidStatus::kSaturated;
+  s.motor_stalled = status == grasp::PidStatus::Saturated;
   s.object_drift_m = (v3(d->xpos + 3 * body) - o.center).norm();
 
   // The settled grasp: contacts on the object, link poses, coordinates.

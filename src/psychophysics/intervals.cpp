@@ -51,13 +51,13 @@ struct MethodName {
   const char* name;
 };
 constexpr MethodName kMethods[] = {
-    {IntervalMethod::wald, "wald"},
-    {IntervalMethod::wald_cc, "wald-cc"},
-    {IntervalMethod::wilson, "wilson"},
-    {IntervalMethod::wilson_cc, "wilson-cc"},
-    {IntervalMethod::agresti_coull, "agresti-coull"},
-    {IntervalMethod::clopper_pearson, "clopper-pearson"},
-    {IntervalMethod::jeffreys, "jeffreys"},
+    {IntervalMethod::Wald, "wald"},
+    {IntervalMethod::WaldCc, "wald-cc"},
+    {IntervalMethod::Wilson, "wilson"},
+    {IntervalMethod::WilsonCc, "wilson-cc"},
+    {IntervalMethod::AgrestiCoull, "agresti-coull"},
+    {IntervalMethod::ClopperPearson, "clopper-pearson"},
+    {IntervalMethod::Jeffreys, "jeffreys"},
 };
 
 Interval clip(double lo, double hi) { return {std::clamp(lo, 0.0, 1.0), std::clamp(hi, 0.0, 1.0)}; }
@@ -97,33 +97,33 @@ Interval binomialInterval(std::size_t successes, std::size_t n, double level, In
   const double z = normalQuantile(1.0 - alpha / 2.0);
   const double m = k / N;
   switch (method) {
-    case IntervalMethod::wald:
-    case IntervalMethod::wald_cc: {
-      const double err = z * std::sqrt(m * (1.0 - m) / N) + (method == IntervalMethod::wald_cc ? 0.5 / N : 0.0);
+    case IntervalMethod::Wald:
+    case IntervalMethod::WaldCc: {
+      const double err = z * std::sqrt(m * (1.0 - m) / N) + (method == IntervalMethod::WaldCc ? 0.5 / N : 0.0);
       return clip(m - err, m + err);
     }
-    case IntervalMethod::wilson:
-    case IntervalMethod::wilson_cc: {
+    case IntervalMethod::Wilson:
+    case IntervalMethod::WilsonCc: {
       // prop.test's one-sample interval: Yates' 1/2 shifts the point before the score bounds,
       // limited to |k - n/2| (R takes the correction against its default null p = 1/2, so
       // at k = n/2 the corrected interval equals the plain one).
-      const double yates = method == IntervalMethod::wilson_cc ? std::min(0.5, std::abs(k - 0.5 * N)) : 0.0;
+      const double yates = method == IntervalMethod::WilsonCc ? std::min(0.5, std::abs(k - 0.5 * N)) : 0.0;
       const double p_up = m + yates / N, p_lo = m - yates / N;
       const double hi = p_up >= 1.0 ? 1.0 : scoreBound(p_up, N, z, +1.0);
       const double lo = p_lo <= 0.0 ? 0.0 : scoreBound(p_lo, N, z, -1.0);
       return clip(lo, hi);
     }
-    case IntervalMethod::agresti_coull: {
+    case IntervalMethod::AgrestiCoull: {
       const double n_t = N + z * z, p_t = (k + 0.5 * z * z) / n_t;
       const double err = z * std::sqrt(p_t * (1.0 - p_t) / n_t);
       return clip(p_t - err, p_t + err);
     }
-    case IntervalMethod::clopper_pearson: {
+    case IntervalMethod::ClopperPearson: {
       const double lo = successes == 0 ? 0.0 : boost::math::ibeta_inv(k, N - k + 1.0, alpha / 2.0);
       const double hi = successes == n ? 1.0 : boost::math::ibeta_inv(k + 1.0, N - k, 1.0 - alpha / 2.0);
       return clip(lo, hi);
     }
-    case IntervalMethod::jeffreys: {
+    case IntervalMethod::Jeffreys: {
       const double lo = successes == 0 ? 0.0 : boost::math::ibeta_inv(k + 0.5, N - k + 0.5, alpha / 2.0);
       const double hi = successes == n ? 1.0 : boost::math::ibeta_inv(k + 0.5, N - k + 0.5, 1.0 - alpha / 2.0);
       return clip(lo, hi);

@@ -16,15 +16,15 @@ struct SigmoidName {
   const char* name;
 };
 constexpr SigmoidName kSigmoids[] = {
-    {Sigmoid::norm, "norm"},       {Sigmoid::logistic, "logistic"}, {Sigmoid::gumbel, "gumbel"},
-    {Sigmoid::rgumbel, "rgumbel"}, {Sigmoid::tdist, "tdist"},       {Sigmoid::weibull, "weibull"},
-    {Sigmoid::logn, "logn"},
+    {Sigmoid::Norm, "norm"},       {Sigmoid::Logistic, "logistic"}, {Sigmoid::Gumbel, "gumbel"},
+    {Sigmoid::ReverseGumbel, "rgumbel"}, {Sigmoid::TDist, "tdist"},       {Sigmoid::Weibull, "weibull"},
+    {Sigmoid::LogNormal, "logn"},
 };
 
 /// The sigmoid whose G a log-stimulus sigmoid applies to ln x.
 Sigmoid linearCore(Sigmoid s) {
-  if (s == Sigmoid::weibull) return Sigmoid::gumbel;
-  if (s == Sigmoid::logn) return Sigmoid::norm;
+  if (s == Sigmoid::Weibull) return Sigmoid::Gumbel;
+  if (s == Sigmoid::LogNormal) return Sigmoid::Norm;
   return s;
 }
 
@@ -46,18 +46,18 @@ std::string sigmoidName(Sigmoid s) {
 
 void parseExperiment(const std::string& text, const std::string& option, PsychometricModel& model) {
   if (text == "2afc") {
-    model.experiment = ExperimentType::nafc;
+    model.experiment = ExperimentType::Nafc;
     model.alternatives = 2;
   } else if (text == "yesno") {
-    model.experiment = ExperimentType::yesno;
+    model.experiment = ExperimentType::YesNo;
   } else if (text == "equal-asymptote") {
-    model.experiment = ExperimentType::equal_asymptote;
+    model.experiment = ExperimentType::EqualAsymptote;
   } else if (text.rfind("nafc:", 0) == 0) {
     const std::string digits = text.substr(5);
     const bool ok = !digits.empty() && digits.size() <= 3 && digits.find_first_not_of("0123456789") == std::string::npos;
     const int n = ok ? std::stoi(digits) : 0;
     if (n < 2) throw InputError(option, "nafc:N needs an integer N in 2..999, got " + showValue(text));
-    model.experiment = ExperimentType::nafc;
+    model.experiment = ExperimentType::Nafc;
     model.alternatives = n;
   } else {
     throw InputError(option, "expected 2afc|nafc:N|yesno|equal-asymptote, got " + showValue(text));
@@ -66,25 +66,25 @@ void parseExperiment(const std::string& text, const std::string& option, Psychom
 
 std::string experimentName(const PsychometricModel& model) {
   switch (model.experiment) {
-    case ExperimentType::nafc:
+    case ExperimentType::Nafc:
       return model.alternatives == 2 ? "2afc" : "nafc:" + std::to_string(model.alternatives);
-    case ExperimentType::yesno:
+    case ExperimentType::YesNo:
       return "yesno";
-    case ExperimentType::equal_asymptote:
+    case ExperimentType::EqualAsymptote:
       return "equal-asymptote";
   }
   return "?";
 }
 
-bool usesLogStimulus(Sigmoid s) { return s == Sigmoid::weibull || s == Sigmoid::logn; }
+bool usesLogStimulus(Sigmoid s) { return s == Sigmoid::Weibull || s == Sigmoid::LogNormal; }
 
 double guessOf(const PsychometricModel& model, const PsychometricParams& p) {
   switch (model.experiment) {
-    case ExperimentType::nafc:
+    case ExperimentType::Nafc:
       return 1.0 / model.alternatives;
-    case ExperimentType::yesno:
+    case ExperimentType::YesNo:
       return p.guess;
-    case ExperimentType::equal_asymptote:
+    case ExperimentType::EqualAsymptote:
       return p.lapse;
   }
   return kUndefined;
@@ -92,15 +92,15 @@ double guessOf(const PsychometricModel& model, const PsychometricParams& p) {
 
 double coreCdf(Sigmoid s, double z) {
   switch (linearCore(s)) {
-    case Sigmoid::norm:
+    case Sigmoid::Norm:
       return 0.5 * std::erfc(-z / std::sqrt(2.0));
-    case Sigmoid::logistic:
+    case Sigmoid::Logistic:
       return 1.0 / (1.0 + std::exp(-z));
-    case Sigmoid::gumbel:
+    case Sigmoid::Gumbel:
       return -std::expm1(-std::exp(z));
-    case Sigmoid::rgumbel:
+    case Sigmoid::ReverseGumbel:
       return std::exp(-std::exp(z));
-    case Sigmoid::tdist:
+    case Sigmoid::TDist:
       return 0.5 + std::atan(z) / M_PI;
     default:
       return kUndefined;
@@ -109,17 +109,17 @@ double coreCdf(Sigmoid s, double z) {
 
 double coreDensity(Sigmoid s, double z) {
   switch (linearCore(s)) {
-    case Sigmoid::norm:
+    case Sigmoid::Norm:
       return std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
-    case Sigmoid::logistic: {
+    case Sigmoid::Logistic: {
       const double e = std::exp(-std::abs(z));
       return e / ((1.0 + e) * (1.0 + e));
     }
-    case Sigmoid::gumbel:
+    case Sigmoid::Gumbel:
       return z > 700.0 ? 0.0 : std::exp(z - std::exp(z));
-    case Sigmoid::rgumbel:
+    case Sigmoid::ReverseGumbel:
       return z > 700.0 ? 0.0 : -std::exp(z - std::exp(z));
-    case Sigmoid::tdist:
+    case Sigmoid::TDist:
       return 1.0 / (M_PI * (1.0 + z * z));
     default:
       return kUndefined;
@@ -128,15 +128,15 @@ double coreDensity(Sigmoid s, double z) {
 
 double coreQuantile(Sigmoid s, double p) {
   switch (linearCore(s)) {
-    case Sigmoid::norm:
+    case Sigmoid::Norm:
       return normalQuantile(p);
-    case Sigmoid::logistic:
+    case Sigmoid::Logistic:
       return std::log(p / (1.0 - p));
-    case Sigmoid::gumbel:
+    case Sigmoid::Gumbel:
       return std::log(-std::log1p(-p));
-    case Sigmoid::rgumbel:
+    case Sigmoid::ReverseGumbel:
       return std::log(-std::log(p));
-    case Sigmoid::tdist:
+    case Sigmoid::TDist:
       return std::tan(M_PI * (p - 0.5));
     default:
       return kUndefined;

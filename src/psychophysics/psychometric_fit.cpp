@@ -47,7 +47,7 @@ struct Problem {
     }
     centre = 0.5 * (b.threshold_lo + b.threshold_hi);
     spread = std::max(b.width_hi / 3.0, 1e-300);
-    dims = m.experiment == ExperimentType::yesno ? 4 : 3;
+    dims = m.experiment == ExperimentType::YesNo ? 4 : 3;
   }
 
   PsychometricParams params(const double* x) const {
@@ -71,7 +71,7 @@ struct Problem {
     hi[1] = bounds.width_hi / spread;
     lo[2] = 0.0;
     // gamma = lambda: 1 - 2 lambda must stay > 0 for the function to rise at all.
-    hi[2] = model.experiment == ExperimentType::equal_asymptote ? std::min(bounds.lapse_hi, 0.4999) : bounds.lapse_hi;
+    hi[2] = model.experiment == ExperimentType::EqualAsymptote ? std::min(bounds.lapse_hi, 0.4999) : bounds.lapse_hi;
     if (dims == 4) {
       lo[3] = 0.0;
       hi[3] = bounds.guess_hi;
@@ -82,7 +82,7 @@ struct Problem {
   double nll(const double* x, double* grad) {
     ++evaluations;
     const double m = centre + spread * x[0], w = spread * x[1], lambda = x[2];
-    const bool equal = model.experiment == ExperimentType::equal_asymptote;
+    const bool equal = model.experiment == ExperimentType::EqualAsymptote;
     const double gamma = dims == 4 ? x[3] : (equal ? lambda : 1.0 / model.alternatives);
     const double a = 1.0 - lambda - gamma;
     double f = 0.0;
@@ -121,7 +121,7 @@ void gridStart(Problem& pr, double* best) {
   const std::size_t L = pr.s.size();
   std::vector<double> F(L);
   double best_f = std::numeric_limits<double>::infinity();
-  const bool equal = pr.model.experiment == ExperimentType::equal_asymptote;
+  const bool equal = pr.model.experiment == ExperimentType::EqualAsymptote;
   const int guesses = pr.dims == 4 ? static_cast<int>(kGuesses.size()) : 1;
   for (int a = 0; a < kThresholds; ++a) {
     const double u = lo[0] + (hi[0] - lo[0]) * a / (kThresholds - 1);
@@ -372,7 +372,7 @@ PsychometricFit fitPsychometric(const PsychometricModel& model, const std::vecto
     fit.profile_ci.lapse = profileInterval(pr, best, f_best, 2, cut);
   }
   auto report = [&] {
-    const ParameterIntervals& r = options.intervals == IntervalKind::profile ? fit.profile_ci : fit.bootstrap_ci;
+    const ParameterIntervals& r = options.intervals == IntervalKind::Profile ? fit.profile_ci : fit.bootstrap_ci;
     fit.threshold_ci = r.threshold;
     fit.width_ci = r.width;
     fit.lapse_ci = r.lapse;

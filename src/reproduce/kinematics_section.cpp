@@ -14,7 +14,7 @@ namespace {
 
 using namespace kinematics;
 
-constexpr IkMethod kMethods[] = {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy};
+constexpr IkMethod kMethods[] = {IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy};
 
 /// The finger's frame origins (palm frame) at σ, for drawing.
 std::vector<Eigen::Vector3d> fingerPolyline(const Finger& f, const Eigen::VectorXd& sigma) {
@@ -61,7 +61,7 @@ Json ikExperiment(Context& ctx, const HandModel& hand, const std::string& finger
     }
     s.style = "-o";
     plot.series.push_back(s);
-    if (m == IkMethod::kSynergy) {
+    if (m == IkMethod::Synergy) {
       // The thesis plots this run (synergy J·S, (1.23)) without numbers: ours is recorded
       // beside a null thesis value.
       ctx.addFigure({figure_id, finger_name + " IK with synergies (1.23): iterations to 1 µm", std::nullopt,
@@ -92,7 +92,7 @@ Json roundTrips(Context& ctx, const HandModel& hand) {
           s[c] = std::uniform_real_distribution<double>(f.dof_limits_rad(c, 0), f.dof_limits_rad(c, 1))(rng);
         }
         const IkResult r = solveFingerIk(f, data, fingertipPosition(f, f.S * s), f.restDofs(), o);
-        converged += r.status == IkStatus::kConverged;
+        converged += r.status == IkStatus::Converged;
         iterations += r.iterations;
         ++total;
       }

@@ -93,14 +93,14 @@ Json psychometricCoverage(Context& ctx) {
   using psy::Sigmoid;
   const bool quick = ctx.quick();
   const int runs = quick ? 20 : 200, samples = quick ? 99 : 999, trials = 100;
-  std::vector<Sigmoid> sigmoids = {Sigmoid::norm,  Sigmoid::logistic, Sigmoid::gumbel, Sigmoid::rgumbel,
-                                   Sigmoid::tdist, Sigmoid::weibull,  Sigmoid::logn};
+  std::vector<Sigmoid> sigmoids = {Sigmoid::Norm,  Sigmoid::Logistic, Sigmoid::Gumbel, Sigmoid::ReverseGumbel,
+                                   Sigmoid::TDist, Sigmoid::Weibull,  Sigmoid::LogNormal};
   std::vector<std::string> experiments = {"2afc", "nafc:4", "yesno", "equal-asymptote"};
   Json cases = Json::array();
   double worst = 1.0, worst_bootstrap = 1.0;
   for (const auto s : sigmoids) {
     for (const auto& e : experiments) {
-      if (quick && !((s == Sigmoid::weibull && e == "2afc") || (s == Sigmoid::norm && e == "yesno"))) continue;
+      if (quick && !((s == Sigmoid::Weibull && e == "2afc") || (s == Sigmoid::Norm && e == "yesno"))) continue;
       psy::PsychometricModel model;
       model.sigmoid = s;
       psy::parseExperiment(e, "experiment", model);

@@ -28,7 +28,7 @@ inline std::vector<Contact> sphereContacts(double r) {
 
 /// Random contacts on a sphere of radius r about `o` (normals inward).
 inline std::vector<Contact> randomSphereContacts(int k, double r, const Eigen::Vector3d& o, std::mt19937& rng,
-                                                 ContactType type = ContactType::kHardFinger) {
+                                                 ContactType type = ContactType::HardFinger) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<Contact> out;
   for (int i = 0; i < k; ++i) {

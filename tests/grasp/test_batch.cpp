@@ -103,7 +103,7 @@ TEST(GraspBatch, OptimalRequestsAndBadOptions) {
   std::istringstream in(optimal.dump() + "\n");
   std::ostringstream out;
   BatchOptions o;
-  o.analysis = BatchAnalysis::kOptimal;
+  o.analysis = BatchAnalysis::Optimal;
   const BatchSummary s = runGraspBatch(in, out, o);
   EXPECT_EQ(s.ok, 1u);
   const std::vector<Json> r = records(out.str());

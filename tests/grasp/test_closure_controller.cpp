@@ -27,17 +27,17 @@ TEST(Pid, SaturatesAndHoldsTheIntegral) {
   g.u_max = 5;
   PidState s;
   double u = 0;
-  EXPECT_EQ(pidStep(g, s, 100, 0, u), PidStatus::kSaturated);
+  EXPECT_EQ(pidStep(g, s, 100, 0, u), PidStatus::Saturated);
   EXPECT_EQ(u, 5);
   EXPECT_EQ(s.integral, 0);  // held: the error pushes further into the limit
   // In the linear range the output is the PID sum, the integral the rectangle rule.
   PidState t;
-  EXPECT_EQ(pidStep(g, t, 0.2, 0.0, u), PidStatus::kOk);
+  EXPECT_EQ(pidStep(g, t, 0.2, 0.0, u), PidStatus::Ok);
   EXPECT_NEAR(u, 1 * 0.2 + 10 * 0.2 * 0.01, 1e-15);
   EXPECT_NEAR(t.integral, 0.002, 1e-15);
   // Saturated high by the integral while the error turns negative: integrate (unwind).
   s.integral = 1;
-  EXPECT_EQ(pidStep(g, s, -0.5, 0, u), PidStatus::kSaturated);
+  EXPECT_EQ(pidStep(g, s, -0.5, 0, u), PidStatus::Saturated);
   EXPECT_EQ(u, 5);
   EXPECT_NEAR(s.integral, 1 - 0.005, 1e-12);
   // Derivative on the measurement: a measurement step of 0.01 at kd = 0.1 gives −0.1.
@@ -55,10 +55,10 @@ TEST(Pid, BadInputIsAStatusNotAThrow) {
   g.kp = 1;
   PidState s;
   double u = 3;
-  EXPECT_EQ(pidStep(g, s, NAN, 0, u), PidStatus::kBadInput);
+  EXPECT_EQ(pidStep(g, s, NAN, 0, u), PidStatus::BadInput);
   EXPECT_EQ(u, 0);
   EXPECT_FALSE(s.started);
-  EXPECT_STREQ(toString(PidStatus::kBadInput), "bad_input");
+  EXPECT_STREQ(toString(PidStatus::BadInput), "bad_input");
 }
 
 // P only on the free hand's spring: ω = 0 ⇒ kt kp (θ* − θ) / R = k_z r² θ / (N² η).
@@ -86,7 +86,7 @@ TEST(ClosureController, StepReachesTheCommandedClosureWithinOneCount) {
   bool saturated = false;
   double peak = 0;
   for (int k = 0; k < 12000; ++k) {
-    saturated |= closureStep(m, load, loop, 60) == PidStatus::kSaturated;
+    saturated |= closureStep(m, load, loop, 60) == PidStatus::Saturated;
     peak = std::max(peak, loopClosure(m, loop));
   }
   EXPECT_TRUE(saturated);  // the 12 V limit is hit on the way
@@ -107,7 +107,7 @@ TEST(ClosureController, StallsAgainstARigidLoadAtTheMotorTorque) {
   wall.T_N = {0.0, 0.0, 1e5};
   ClosureLoop loop;
   run(m, wall, loop, 100, 6.0);
-  EXPECT_EQ(loop.status, PidStatus::kSaturated);
+  EXPECT_EQ(loop.status, PidStatus::Saturated);
   EXPECT_NEAR(loop.voltage_V, m.motor.supply_V, 1e-12);
   const double stall = m.motor.stallOutputTorque() / m.spool_radius_m;
   EXPECT_NEAR(loop.tension_N, stall, 0.01 * stall);

@@ -19,13 +19,13 @@ TEST(Contact, SelectionMatrixOfTheThesisHardFinger) {
   Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(3, 6);
   expected.leftCols(3).setIdentity();  // (1.31)
   EXPECT_TRUE(matricesNear(selectionMatrix(c), expected, 0));
-  c.type = ContactType::kSoftFinger;
+  c.type = ContactType::SoftFinger;
   c.normal = {0, 0, 1};
   Eigen::MatrixXd soft = Eigen::MatrixXd::Zero(4, 6);
   soft.topLeftCorner(3, 3).setIdentity();
   soft(3, 5) = 1;
   EXPECT_TRUE(matricesNear(selectionMatrix(c), soft, 0));
-  c.type = ContactType::kFrictionless;
+  c.type = ContactType::Frictionless;
   Eigen::MatrixXd fl = Eigen::MatrixXd::Zero(1, 6);
   fl(0, 2) = 1;
   EXPECT_TRUE(matricesNear(selectionMatrix(c), fl, 0));
@@ -57,8 +57,8 @@ TEST(Contact, GraspMatrixIsTheWrenchOfTheForces) {
   std::mt19937 rng(3);
   const Eigen::Vector3d o(0.01, -0.02, 0.05);
   auto contacts = test::randomSphereContacts(3, 0.04, o, rng);
-  contacts[1].type = ContactType::kSoftFinger;
-  contacts[2].type = ContactType::kFrictionless;
+  contacts[1].type = ContactType::SoftFinger;
+  contacts[2].type = ContactType::Frictionless;
   const Eigen::MatrixXd G = graspMatrix(contacts, o);
   ASSERT_EQ(G.cols(), 3 + 4 + 1);
   const Eigen::VectorXd f = test::randomMatrix(8, 1, rng);
@@ -77,7 +77,7 @@ TEST(Contact, GraspMatrixIsTheWrenchOfTheForces) {
 TEST(Contact, HandJacobianSelectsRowsOfTheContactTwists) {
   std::mt19937 rng(4);
   auto contacts = test::randomSphereContacts(2, 0.04, Eigen::Vector3d::Zero(), rng);
-  contacts[1].type = ContactType::kFrictionless;
+  contacts[1].type = ContactType::Frictionless;
   const Eigen::MatrixXd Jt = test::randomMatrix(12, 5, rng);
   const Eigen::MatrixXd J = handJacobian(contacts, Jt);
   ASSERT_EQ(J.rows(), 4);
@@ -103,7 +103,7 @@ TEST(Contact, TangentsAndStiffnessAndParsing) {
   expectInputError([] { stiffnessMatrix(Eigen::MatrixXd::Constant(1, 1, -1.0), 3, "kc"); }, "kc", "positive");
   expectInputError([] { stiffnessMatrix(Eigen::MatrixXd::Identity(2, 2), 3, "kq"); }, "kq", "3x3");
   expectInputError([] { parseContactType("sticky", "contacts[1].type"); }, "contacts[1].type", "sticky");
-  EXPECT_EQ(parseContactType("soft_finger", "t"), ContactType::kSoftFinger);
+  EXPECT_EQ(parseContactType("soft_finger", "t"), ContactType::SoftFinger);
   EXPECT_TRUE(matricesNear(contactCentroid(test::sphereContacts(1.0)), Eigen::Vector3d::Zero(), 0));
 }
 

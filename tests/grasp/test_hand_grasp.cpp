@@ -18,9 +18,9 @@ class HandGraspTest : public ::testing::Test {
   kin::HandModel model = kin::loadHandModel(BIOAWARE_SOURCE_DIR "/models/hands/the_first_hand.yaml");
   Eigen::VectorXd q = model.jointsFromDofs(Eigen::VectorXd::LinSpaced(model.nu, 0.1, 0.5));
   std::vector<ContactSpec> specs() const {
-    ContactSpec a{"thumb", ContactType::kHardFinger};
-    ContactSpec b{"index", ContactType::kSoftFinger};
-    ContactSpec c{"medium", ContactType::kHardFinger, 1};  // on the proximal phalanx
+    ContactSpec a{"thumb", ContactType::HardFinger};
+    ContactSpec b{"index", ContactType::SoftFinger};
+    ContactSpec c{"medium", ContactType::HardFinger, 1};  // on the proximal phalanx
     c.point_m = Eigen::Vector3d(0.0, 0.0, 0.0);
     return {a, b, c};
   }
@@ -60,7 +60,7 @@ TEST_F(HandGraspTest, ContactJacobianMatchesFiniteDifferencesAndTheFingertipJaco
 
 TEST_F(HandGraspTest, OmegaIsTheHessianOfTheContactPotential) {
   auto s = specs();
-  s[1].type = ContactType::kHardFinger;
+  s[1].type = ContactType::HardFinger;
   s[2].point_m.reset();
   const HandGrasp g = buildHandGrasp(model, q, s, std::nullopt);
   Eigen::VectorXd f(9);

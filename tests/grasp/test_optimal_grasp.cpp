@@ -34,7 +34,7 @@ TEST(OptimalGrasp, AnalyticGradientsMatchFiniteDifferences) {
   std::mt19937 rng(61);
   OptimalGraspProblem p;
   p.contacts = test::randomSphereContacts(3, 0.04, Eigen::Vector3d::Zero(), rng);
-  p.contacts[2].type = ContactType::kFrictionless;
+  p.contacts[2].type = ContactType::Frictionless;
   p.G = graspMatrix(p.contacts, Eigen::Vector3d::Zero());
   p.J = test::randomMatrix(7, 5, rng, 0.05);
   p.Kf = test::randomSpd(7, 1000, 3000, rng);
@@ -93,7 +93,7 @@ TEST(OptimalGrasp, AsPrintedTheOptimumIsTrivial) {
 
 TEST(OptimalGrasp, UnbalanceableWeightIsInfeasible) {
   OptimalGraspProblem p = sphereProblem(0.03, 2.0, 1.5, 0.0);
-  for (auto& c : p.contacts) c.type = ContactType::kFrictionless;
+  for (auto& c : p.contacts) c.type = ContactType::Frictionless;
   p.G = graspMatrix(p.contacts, Eigen::Vector3d::Zero());
   p.J = Eigen::MatrixXd::Identity(2, 6).eval();
   p.J(1, 3) = 1;

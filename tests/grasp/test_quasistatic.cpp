@@ -27,7 +27,7 @@ TEST(QuasiStatic, SolutionLiesInTheNullSpaceOfA) {
     GraspLinearization g = test::randomGrasp(4, 9, rng, preload);
     g.U = test::randomMatrix(9, 6, rng, 0.2);
     for (const QuasiStaticSolution& s : {solveQuasiStatic(g), solveQuasiStaticDense(g)}) {
-    ASSERT_EQ(s.status, QuasiStaticStatus::kOk);
+    ASSERT_EQ(s.status, QuasiStaticStatus::Ok);
     const Eigen::MatrixXd A = quasiStaticMatrix(g);
     // Thesis: c_a − r_a columns of the null space; that is #w + #q (printed "#w − #q").
     EXPECT_EQ(A.cols() - A.rows(), 6 + 9);
@@ -82,8 +82,8 @@ TEST(QuasiStatic, TwoFingerSphereLeavesTheSpinFree) {
   g.J = Eigen::MatrixXd::Identity(6, 6);  // two Cartesian fingers
   g.Kc = 1000.0 * Eigen::MatrixXd::Identity(6, 6);
   const QuasiStaticSolution s = solveQuasiStatic(g);
-  EXPECT_EQ(s.status, QuasiStaticStatus::kObjectUnderconstrained);
-  EXPECT_EQ(solveQuasiStaticDense(g).status, QuasiStaticStatus::kObjectUnderconstrained);
+  EXPECT_EQ(s.status, QuasiStaticStatus::ObjectUnderconstrained);
+  EXPECT_EQ(solveQuasiStaticDense(g).status, QuasiStaticStatus::ObjectUnderconstrained);
   ASSERT_EQ(s.free_object_motions.cols(), 1);
   Eigen::VectorXd spin = Eigen::VectorXd::Zero(6);
   spin(3) = 1;  // rotation about x, the line of the contacts

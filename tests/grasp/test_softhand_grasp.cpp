@@ -45,7 +45,7 @@ TEST_P(ThesisObjects, ForcesBalanceTheObjectAndTheJoints) {
   const CylinderObject o = object();
   const double T = 60;
   const SoftHandGraspResult r = graspObject(m, o, T);
-  ASSERT_EQ(r.status, QuasiStaticStatus::kOk);
+  ASSERT_EQ(r.status, QuasiStaticStatus::Ok);
   ASSERT_GE(r.contacts.size(), 4u);
   // (2.2) without external wrench, written out: Σ f_i = 0 and Σ (p_i − o) × f_i = 0.
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
@@ -193,7 +193,7 @@ TEST(SoftHandGrasp, ClosureLoopOnTheGraspSettlesOnTheTendonLoad) {
   ClosureLoop limited;
   for (int k = 0; k < 15000; ++k) closureStep(m, disk_load, limited, 100);
   EXPECT_NEAR(limited.tension_N, limit, 0.01 * limit);
-  EXPECT_EQ(limited.status, PidStatus::kSaturated);
+  EXPECT_EQ(limited.status, PidStatus::Saturated);
 }
 
 TEST(SoftHandGrasp, BadInputs) {

@@ -114,11 +114,11 @@ TEST_F(Synergies, ResponseFollowsTwoPointSevenAndStatusesNameTheMatrix) {
   // No contact stiffness (Qτ = 0): force-controlled soft synergies are undetermined.
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(8, 8);
   const SynergyMap bad = softForceMap(zero, K, S);
-  EXPECT_EQ(bad.status, SynergyStatus::kSingular);
+  EXPECT_EQ(bad.status, SynergyStatus::Singular);
   EXPECT_NE(bad.reason.find("(2.17)"), std::string::npos) << bad.reason;
   // Ks + Qτ singular.
   const SynergyMap bad2 = softPositionMap(zero, zero, S);
-  EXPECT_EQ(bad2.status, SynergyStatus::kSingular);
+  EXPECT_EQ(bad2.status, SynergyStatus::Singular);
   EXPECT_NE(bad2.reason.find("Ks + Q_tau"), std::string::npos);
   expectInputError([&] { softPositionMap(s.Q_tau, K, S.topRows(5)); }, "S", "8 joint entries");
   expectInputError([&] { adaptiveForceMap(s.Q_tau, K.topRows(3), S.transpose()); }, "Ka", "expected 8x8");

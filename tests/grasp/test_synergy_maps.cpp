@@ -63,11 +63,11 @@ TEST_F(SynergyMaps, PositionControlledSoftImitatesAdaptiveBothControls) {
 TEST_F(SynergyMaps, ThesisConditionsRefuseUnderActuatedHands) {
   const SynergyMap soft = softPositionMap(Q, Ks, S);
   const MapResult c230 = thesisCondition230(soft.dq_per_input, Rgiven, alpha);
-  EXPECT_EQ(c230.status, SynergyStatus::kImpossible);
+  EXPECT_EQ(c230.status, SynergyStatus::Impossible);
   EXPECT_NE(c230.reason.find("rank 2"), std::string::npos) << c230.reason;
   const SynergyMap adaptive = adaptiveForceMap(Q, Ka, Rgiven);
   const MapResult c234 = thesisCondition234(adaptive.dq_per_input, S, Q, beta);
-  EXPECT_EQ(c234.status, SynergyStatus::kImpossible);
+  EXPECT_EQ(c234.status, SynergyStatus::Impossible);
   EXPECT_NE(c234.reason.find("(2.34)"), std::string::npos);
   // Fully actuated (#σ = #q): (2.30) can hold, R = Ŝ⁻¹/α.
   const Eigen::MatrixXd Sfull = test::randomMatrix(8, 8, rng) + 3 * Eigen::MatrixXd::Identity(8, 8);
@@ -84,11 +84,11 @@ TEST_F(SynergyMaps, PositionControlledAdaptiveImitatesSoftDespiteTwoThirty) {
   const SynergyMap adaptive = adaptivePositionMap(Q, Ka, R.matrix);
   ASSERT_TRUE(adaptive.ok());
   EXPECT_TRUE(matricesNear(adaptive.dq_per_input, alpha * soft.dq_per_input, 1e-9));
-  EXPECT_EQ(thesisCondition230(soft.dq_per_input, R.matrix, alpha).status, SynergyStatus::kImpossible);
+  EXPECT_EQ(thesisCondition230(soft.dq_per_input, R.matrix, alpha).status, SynergyStatus::Impossible);
   // Dependent synergies are refused.
   Eigen::MatrixXd dependent = soft.dq_per_input;
   dependent.col(1) = 2 * dependent.col(0);
-  EXPECT_EQ(adaptiveFromSoftPositionControlled(dependent, Ka, Q, alpha).status, SynergyStatus::kSingular);
+  EXPECT_EQ(adaptiveFromSoftPositionControlled(dependent, Ka, Q, alpha).status, SynergyStatus::Singular);
 }
 
 TEST_F(SynergyMaps, ForceControlledSoftImitatesAdaptiveOnlyWithContactStiffness) {
@@ -102,7 +102,7 @@ TEST_F(SynergyMaps, ForceControlledSoftImitatesAdaptiveOnlyWithContactStiffness)
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(8, 8);
   const MapResult refused =
       softFromAdaptiveForceControlled(adaptiveForceMap(zero, Ka, Rgiven).dq_per_input, Ks, zero, beta);
-  EXPECT_EQ(refused.status, SynergyStatus::kImpossible);
+  EXPECT_EQ(refused.status, SynergyStatus::Impossible);
   EXPECT_NE(refused.reason.find("singular"), std::string::npos);
 }
 

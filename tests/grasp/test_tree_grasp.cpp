@@ -47,14 +47,14 @@ TEST(TreeGrasp, SameGraspAsTheDhHand) {
   std::vector<LinkContactSpec> tree_specs;
   const Eigen::Vector3d offset(0.002, -0.001, 0.003);
   for (const std::string finger : {"thumb", "index", "ring"}) {
-    dh_specs.emplace_back(finger, finger == "ring" ? ContactType::kSoftFinger : ContactType::kHardFinger);
+    dh_specs.emplace_back(finger, finger == "ring" ? ContactType::SoftFinger : ContactType::HardFinger);
     LinkContactSpec s;
     s.link = finger + "_tip";
     s.type = dh_specs.back().type;
     tree_specs.push_back(s);
   }
   // A contact off the frame's origin, on an intermediate link: its point in the link frame.
-  dh_specs.emplace_back("little", ContactType::kHardFinger, 3);
+  dh_specs.emplace_back("little", ContactType::HardFinger, 3);
   const HandGrasp first = buildHandGrasp(hand, q_dh, dh_specs, std::nullopt);
   const Eigen::Vector3d p_little = first.contacts.back().p_PC + offset;
   dh_specs.back().point_m = p_little;

@@ -53,7 +53,7 @@ TEST(Workspace, UnderconstrainedObjectAsTheAllocatingSolve) {
   QuasiStaticSolution s;
   solveQuasiStatic(g, ws, s);
   const QuasiStaticSolution ref = solveQuasiStatic(g);
-  EXPECT_EQ(s.status, QuasiStaticStatus::kObjectUnderconstrained);
+  EXPECT_EQ(s.status, QuasiStaticStatus::ObjectUnderconstrained);
   expectSame(s, ref);
   EXPECT_EQ(s.free_object_motions.cols(), ref.free_object_motions.cols());
 }
@@ -67,11 +67,11 @@ TEST(Workspace, SoftPositionResponseEqualsTheMap) {
   const Eigen::Vector3d ds(0.05, -0.02, 0.01);
   SoftPositionWorkspace ws(10);
   Eigen::VectorXd dq;
-  ASSERT_EQ(softPositionResponse(qs.Q_tau, Ks, S, ds, ws, dq), SynergyStatus::kOk);
+  ASSERT_EQ(softPositionResponse(qs.Q_tau, Ks, S, ds, ws, dq), SynergyStatus::Ok);
   EXPECT_TRUE(matricesNear(dq, softPositionMap(qs.Q_tau, Ks, S).dq_per_input * ds, 1e-12));
   // A singular Ks + Qτ goes through the map's rank-revealing path and says so.
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(10, 10);
-  EXPECT_EQ(softPositionResponse(zero, zero, S, ds, ws, dq), SynergyStatus::kSingular);
+  EXPECT_EQ(softPositionResponse(zero, zero, S, ds, ws, dq), SynergyStatus::Singular);
   bioaware::test::expectInputError([&] { softPositionResponse(qs.Q_tau, Ks, S, Eigen::Vector2d(1, 2), ws, dq); }, "input", "3");
 }
 
@@ -94,7 +94,7 @@ TEST(Workspace, SolvesAllocateNothing) {
     graspResponse(s, dq, dw, r);
   };
   once();  // sizes the outputs
-  EXPECT_EQ(s.status, QuasiStaticStatus::kOk);
+  EXPECT_EQ(s.status, QuasiStaticStatus::Ok);
   EXPECT_EQ(bioaware::test::countAllocations([&] {
               for (int k = 0; k < 10; ++k) once();
             }),

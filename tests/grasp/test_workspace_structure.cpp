@@ -71,7 +71,7 @@ void expectAgree(const GraspLinearization& g, const char* what, double rel_alloc
   const Eigen::VectorXd dw = test::randomMatrix(6, 1, rng), dq = test::randomMatrix(g.J.cols(), 1, rng, 0.01);
   Eigen::VectorXd y(6 + g.J.cols() + g.G.cols() + g.J.cols() + 6);
   y << dw, s.W_tau * dw + s.Q_tau * dq, s.W_f * dw + s.Q_f * dq, dq, s.W_u * dw + s.Q_u * dq;
-  if (s.status == QuasiStaticStatus::kOk) {
+  if (s.status == QuasiStaticStatus::Ok) {
     EXPECT_LT((quasiStaticMatrix(g) * y).norm(), 1e-9 * (1 + y.norm()));
   }
 }
@@ -79,14 +79,14 @@ void expectAgree(const GraspLinearization& g, const char* what, double rel_alloc
 TEST(WorkspaceStructure, BlockSparseHandsAgreeWithTheDenseSolve) {
   std::mt19937 rng(31);
   // THE First Hand's layout (4, 4, 3, 4, 5 joints, one contact per finger), hard and soft.
-  expectAgree(fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kHardFinger, rng), "first hand, hard");
-  expectAgree(fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kSoftFinger, rng), "first hand, soft");
+  expectAgree(fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::HardFinger, rng), "first hand, hard");
+  expectAgree(fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::SoftFinger, rng), "first hand, soft");
   // Fingers of 1 to 9 joints (the fixed kernels' 1–8 rows and the general loop), a finger
   // off the object (empty blocks), a finger with two contacts (a block over 6 rows).
-  expectAgree(fingerGrasp({1, 9, 2, 6, 3}, {1, 1, 0, 2, 1}, ContactType::kHardFinger, rng), "mixed, hard");
-  expectAgree(fingerGrasp({7, 8, 3}, {2, 1, 1}, ContactType::kSoftFinger, rng), "mixed, soft");
+  expectAgree(fingerGrasp({1, 9, 2, 6, 3}, {1, 1, 0, 2, 1}, ContactType::HardFinger, rng), "mixed, hard");
+  expectAgree(fingerGrasp({7, 8, 3}, {2, 1, 1}, ContactType::SoftFinger, rng), "mixed, soft");
   // With a preload Ω and a nonzero U.
-  GraspLinearization g = fingerGrasp({3, 5, 4}, {1, 1, 1}, ContactType::kHardFinger, rng);
+  GraspLinearization g = fingerGrasp({3, 5, 4}, {1, 1, 1}, ContactType::HardFinger, rng);
   const Eigen::MatrixXd B = test::randomMatrix(12, 12, rng, 0.3);
   g.Omega = B + B.transpose();
   g.U = test::randomMatrix(12, 6, rng, 0.2);
@@ -103,7 +103,7 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
   // about the line is held only by the 0.1 mm offset), so the Cholesky's cond₁ test sends it
   // to the decomposition (whose rank test still sees 6). The solves then agree only to
   // cond · ε.
-  GraspLinearization g = fingerGrasp({3, 3, 3}, {1, 1, 1}, ContactType::kHardFinger, rng);
+  GraspLinearization g = fingerGrasp({3, 3, 3}, {1, 1, 1}, ContactType::HardFinger, rng);
   std::vector<Contact> line(3);
   for (int i = 0; i < 3; ++i) {
     line[static_cast<std::size_t>(i)].p_PC = Eigen::Vector3d(0.03 * (i - 1), 1e-4 * (i == 1), 0.08);
@@ -126,25 +126,25 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
     QuasiStaticSolution s;
     solveQuasiStatic(g, ws, s);
     const QuasiStaticSolution a = solveQuasiStatic(g);
-    EXPECT_EQ(a.status, QuasiStaticStatus::kObjectUnderconstrained);
+    EXPECT_EQ(a.status, QuasiStaticStatus::ObjectUnderconstrained);
     EXPECT_EQ(s.status, a.status);
     EXPECT_EQ(s.rank, a.rank);
     // Both the minimum-norm solution of the rank-5 problem (truncated at the same threshold).
     EXPECT_TRUE(matricesNear(s.W_u, a.W_u, 1e-6 * a.W_u.cwiseAbs().maxCoeff()));
     EXPECT_TRUE(matricesNear(s.Q_f, a.Q_f, 1e-6 * a.Q_f.cwiseAbs().maxCoeff()));
   }
-  // Exactly collinear: the spin is free (kObjectUnderconstrained), diagonal Kc.
+  // Exactly collinear: the spin is free (ObjectUnderconstrained), diagonal Kc.
   line[1].p_PC.y() = 0.0;
   g.G = graspMatrix(line, Eigen::Vector3d(0, 0, 0.08));
   QuasiStaticWorkspace ws(g.G.cols(), g.J.cols());
   QuasiStaticSolution s;
   solveQuasiStatic(g, ws, s);
-  EXPECT_EQ(s.status, QuasiStaticStatus::kObjectUnderconstrained);
+  EXPECT_EQ(s.status, QuasiStaticStatus::ObjectUnderconstrained);
   EXPECT_EQ(s.rank, solveQuasiStatic(g).rank);
   ASSERT_EQ(s.free_object_motions.cols(), 1);
   EXPECT_NEAR(std::abs(s.free_object_motions(3, 0)), 1.0, 1e-9);  // the spin about x, the line
   // A non-symmetric Kc (no Cholesky) and a symmetric, non-diagonal one.
-  g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kHardFinger, rng);
+  g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::HardFinger, rng);
   g.Kc(0, 1) = 30.0;
   expectAgree(g, "non-symmetric Kc");
   g.Kc(1, 0) = 30.0;
@@ -154,7 +154,7 @@ TEST(WorkspaceStructure, CholeskyFallsBackToTheDecomposition) {
 TEST(WorkspaceStructure, TheBlockAndCholeskyPathsAllocateNothing) {
   BIOAWARE_REQUIRE_ALLOC_COUNT();
   std::mt19937 rng(34);
-  GraspLinearization g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::kHardFinger, rng);
+  GraspLinearization g = fingerGrasp({4, 4, 3, 4, 5}, {1, 1, 1, 1, 1}, ContactType::HardFinger, rng);
   const Eigen::MatrixXd B = test::randomMatrix(20, 20, rng, 0.3);
   g.Omega = B + B.transpose();
   QuasiStaticWorkspace ws(g.G.cols(), g.J.cols());
@@ -164,7 +164,7 @@ TEST(WorkspaceStructure, TheBlockAndCholeskyPathsAllocateNothing) {
   Eigen::VectorXd dq;
   solveQuasiStatic(g, ws, s);  // sizes the outputs
   softPositionResponse(s.Q_tau, Ks, S, Eigen::Vector2d(0.05, -0.02), sw, dq);
-  ASSERT_EQ(s.status, QuasiStaticStatus::kOk);
+  ASSERT_EQ(s.status, QuasiStaticStatus::Ok);
   EXPECT_EQ(bioaware::test::countAllocations([&] {
               for (int k = 0; k < 10; ++k) {
                 solveQuasiStatic(g, ws, s);
@@ -185,7 +185,7 @@ TEST(WorkspaceStructure, SoftPositionResponseAgreesWithPartialPivLu) {
     const Eigen::Vector2d ds(0.3, -0.7);
     SoftPositionWorkspace ws(n);
     Eigen::VectorXd dq;
-    ASSERT_EQ(softPositionResponse(Q, Ks, S, ds, ws, dq), SynergyStatus::kOk);
+    ASSERT_EQ(softPositionResponse(Q, Ks, S, ds, ws, dq), SynergyStatus::Ok);
     const Eigen::VectorXd ref = (Ks + Q).partialPivLu().solve(Ks * S * ds);
     EXPECT_TRUE(matricesNear(dq, ref, 1e-10 * ref.norm()));
   }

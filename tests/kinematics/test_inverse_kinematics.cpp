@@ -52,7 +52,7 @@ TEST_P(RoundTrip, ThousandRandomReachableTargetsPerFinger) {
       const Eigen::Vector3d reached = fingertipPosition(f, f.S * r.sigma);
       EXPECT_NEAR(r.residual_m, (target - reached).norm(), 1e-12);
       EXPECT_TRUE(test::matricesNear(r.position_m, reached, 1e-12));
-      if (r.status == IkStatus::kConverged) {
+      if (r.status == IkStatus::Converged) {
         ++converged;
         EXPECT_LE((target - reached).norm(), o.tolerance_m);
       } else {
@@ -65,7 +65,7 @@ TEST_P(RoundTrip, ThousandRandomReachableTargetsPerFinger) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, RoundTrip,
-                         ::testing::Combine(::testing::Values(IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy),
+                         ::testing::Combine(::testing::Values(IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy),
                                             ::testing::Bool()),
                          [](const auto& info) {
                            return std::string(toString(std::get<0>(info.param))) + (std::get<1>(info.param) ? "_closed_form" : "_clik");
@@ -76,11 +76,11 @@ TEST(InverseKinematics, UnreachableTargetGivesTheClosestPoint) {
   const Finger& f = hand.fingers[static_cast<std::size_t>(hand.fingerIndex("index"))];
   FingerData d(f);
   const Eigen::Vector3d target(0.028, 0.40, 0.0);  // 25 cm beyond the straight finger
-  for (IkMethod m : {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy}) {
+  for (IkMethod m : {IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy}) {
     IkOptions o;
     o.method = m;
     const IkResult r = solveFingerIk(f, d, target, restPose(f), o);
-    EXPECT_EQ(r.status, IkStatus::kUnreachable) << toString(m);
+    EXPECT_EQ(r.status, IkStatus::Unreachable) << toString(m);
     // Brute force over the DoF box: nothing is closer than the returned point (by 1e-6 m).
     std::mt19937 rng(1);
     double best = 1e9;
@@ -90,7 +90,7 @@ TEST(InverseKinematics, UnreachableTargetGivesTheClosestPoint) {
   }
   // Behind the palm, inside no finger's reach: unreachable too.
   const IkResult r = solveFingerIk(f, d, Eigen::Vector3d(0.028, 0.10, -0.05), restPose(f));
-  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_EQ(r.status, IkStatus::Unreachable);
 }
 
 TEST(InverseKinematics, MaxIterationsWhenStoppedWhileImproving) {
@@ -103,7 +103,7 @@ TEST(InverseKinematics, MaxIterationsWhenStoppedWhileImproving) {
   o.closed_form = false;  // the CLIK's own budget (the closed form would start on the answer)
   Eigen::Vector3d target = fingertipPosition(f, f.S * Eigen::Vector3d(0.2, 1.2, 1.0));
   const IkResult r = solveFingerIk(f, d, target, restPose(f), o);
-  EXPECT_EQ(r.status, IkStatus::kMaxIterations);
+  EXPECT_EQ(r.status, IkStatus::MaxIterations);
   EXPECT_EQ(r.iterations, 1);
 }
 
@@ -115,7 +115,7 @@ TEST(InverseKinematics, HistoryDecreasesToTheTolerance) {
   o.record_history = true;
   const Eigen::Vector3d target = fingertipPosition(f, f.S * Eigen::Vector4d(0.1164, 1.0472, 1.5708, 1.2392));
   const IkResult r = solveFingerIk(f, d, target, restPose(f), o);
-  ASSERT_EQ(r.status, IkStatus::kConverged);
+  ASSERT_EQ(r.status, IkStatus::Converged);
   ASSERT_GE(r.error_history_m.size(), 2u);
   for (std::size_t i = 1; i < r.error_history_m.size(); ++i) EXPECT_LT(r.error_history_m[i], r.error_history_m[i - 1]);
   EXPECT_LE(r.error_history_m.back(), 1e-6);
@@ -151,12 +151,12 @@ TEST(InverseKinematics, MethodsAgreeOnNonRedundantFingers) {
   FingerData d(f);
   const Eigen::Vector3d sigma_true(0.15, 0.7, 0.9);
   const Eigen::Vector3d target = fingertipPosition(f, f.S * sigma_true);
-  for (IkMethod m : {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy}) {
+  for (IkMethod m : {IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy}) {
     IkOptions o;
     o.method = m;
     o.tolerance_m = 1e-10;
     const IkResult r = solveFingerIk(f, d, target, restPose(f), o);
-    ASSERT_EQ(r.status, IkStatus::kConverged) << toString(m);
+    ASSERT_EQ(r.status, IkStatus::Converged) << toString(m);
     EXPECT_TRUE(test::matricesNear(r.sigma, Eigen::VectorXd(sigma_true), 1e-6)) << toString(m);
   }
 }
@@ -185,11 +185,11 @@ TEST(JointLimitTask, GradientMatchesDifferencesAndKeepsAwayFromLimits) {
   for (int t = 0; t < 200; ++t) {
     const Eigen::Vector3d target = fingertipPosition(thumb, thumb.S * test::randomDofs(thumb, rng));
     IkOptions a, b;
-    a.method = IkMethod::kPinv;
-    b.method = IkMethod::kSynergy;
+    a.method = IkMethod::Pinv;
+    b.method = IkMethod::Synergy;
     const IkResult ra = solveFingerIk(thumb, d, target, Eigen::VectorXd::Zero(4), a);
     const IkResult rb = solveFingerIk(thumb, d, target, Eigen::VectorXd::Zero(4), b);
-    if (ra.status != IkStatus::kConverged || rb.status != IkStatus::kConverged) continue;
+    if (ra.status != IkStatus::Converged || rb.status != IkStatus::Converged) continue;
     w_pinv += jointLimitDistance(thumb, ra.sigma);
     w_synergy += jointLimitDistance(thumb, rb.sigma);
     ++both;
@@ -209,7 +209,7 @@ TEST(InverseKinematics, WholeHandAtOnceAndBadInput) {
     targets[f.name] = fingertipPosition(f, f.S * truth.segment(f.dof_offset, f.dofs()));
   }
   const HandIkResult r = solveHandIk(hand, data, targets, Eigen::VectorXd::Zero(hand.nu));
-  EXPECT_EQ(r.status, IkStatus::kConverged);
+  EXPECT_EQ(r.status, IkStatus::Converged);
   EXPECT_EQ(r.fingers.size(), 5u);
   for (const Finger& f : hand.fingers) {
     const Eigen::Vector3d reached = fingertipPosition(f, f.S * r.sigma.segment(f.dof_offset, f.dofs()));

@@ -35,7 +35,7 @@ KinematicTree oddTree() {
     l.joint.X_PJ.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
     l.joint.axis = axis;
-    l.joint.limited = type != JointType::kFixed;
+    l.joint.limited = type != JointType::Fixed;
     l.joint.lower = -1.5;
     l.joint.upper = 1.5;
     t.links.push_back(l);
@@ -44,20 +44,20 @@ KinematicTree oddTree() {
   TreeLink base;
   base.name = "base";
   t.links.push_back(base);
-  const int a = link("a", 0, "ja", JointType::kRevolute, {0.01, 0.02, 0.1}, {0.3, -0.2, 0.5}, {1, 2, 3});
-  const int b = link("b", a, "jb", JointType::kPrismatic, {0.05, 0, 0}, {0, 0.4, 0}, {1, 1, 0});
-  link("b_tip", b, "jb_tip", JointType::kFixed, {0, 0.03, 0.01}, {0.1, 0.2, 0.3}, {0, 0, 1});
-  const int c = link("c", a, "jc", JointType::kRevolute, {0, -0.04, 0.02}, {-0.7, 0, 1.1}, {0, -1, 0.2});
+  const int a = link("a", 0, "ja", JointType::Revolute, {0.01, 0.02, 0.1}, {0.3, -0.2, 0.5}, {1, 2, 3});
+  const int b = link("b", a, "jb", JointType::Prismatic, {0.05, 0, 0}, {0, 0.4, 0}, {1, 1, 0});
+  link("b_tip", b, "jb_tip", JointType::Fixed, {0, 0.03, 0.01}, {0.1, 0.2, 0.3}, {0, 0, 1});
+  const int c = link("c", a, "jc", JointType::Revolute, {0, -0.04, 0.02}, {-0.7, 0, 1.1}, {0, -1, 0.2});
   t.links[static_cast<std::size_t>(c)].joint.mimic_of = "ja";
   t.links[static_cast<std::size_t>(c)].joint.multiplier = -0.7;
   t.links[static_cast<std::size_t>(c)].joint.offset = 0.05;
-  const int d = link("d", c, "jd", JointType::kRevolute, {0.03, 0.01, 0}, {0, 0, 0}, {0.2, 0.3, -1});
+  const int d = link("d", c, "jd", JointType::Revolute, {0.03, 0.01, 0}, {0, 0, 0}, {0.2, 0.3, -1});
   t.links[static_cast<std::size_t>(d)].joint.mimic_of = "jc";
   t.links[static_cast<std::size_t>(d)].joint.multiplier = 2.0;
   t.links[static_cast<std::size_t>(d)].joint.offset = -0.1;
-  const int e = link("e", d, "je", JointType::kRevolute, {0.02, 0, 0.02}, {1.0, 0.5, 0}, {0, 0, 1});
+  const int e = link("e", d, "je", JointType::Revolute, {0.02, 0, 0.02}, {1.0, 0.5, 0}, {0, 0, 1});
   t.links[static_cast<std::size_t>(e)].joint.limited = false;
-  link("e_tip", e, "je_tip", JointType::kFixed, {0.015, 0.005, 0}, {0, 0, 0}, {0, 0, 1});
+  link("e_tip", e, "je_tip", JointType::Fixed, {0.015, 0.005, 0}, {0, 0, 0}, {0, 0, 1});
   finalizeTree(t, "odd");
   return t;
 }
@@ -216,7 +216,7 @@ TEST(TreeIk, ReachesRandomFingertipTargetsOfTheFirstHand) {
       const Eigen::Vector3d target = treePoint(data, tip, Eigen::Vector3d::Zero());
       const Eigen::VectorXd start = t.coordinateLimits().rowwise().mean();
       const TreeIkResult r = solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), target, start);
-      EXPECT_EQ(r.status, IkStatus::kConverged) << finger << " trial " << trial << " residual " << r.residual_m;
+      EXPECT_EQ(r.status, IkStatus::Converged) << finger << " trial " << trial << " residual " << r.residual_m;
       // The answer is a real pose: FK at it reaches the target, within the limits.
       treeForwardKinematics(t, data, r.q);
       EXPECT_LT((treePoint(data, tip, Eigen::Vector3d::Zero()) - target).norm(), 1e-6);
@@ -234,7 +234,7 @@ TEST(TreeIk, UnreachableTargetGivesTheClosestPoint) {
   TreeData data(t);
   const int tip = t.linkIndex("index_tip");
   const TreeIkResult r = solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1.0, 0), Eigen::VectorXd::Zero(t.nq));
-  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_EQ(r.status, IkStatus::Unreachable);
   EXPECT_GT(r.residual_m, 0.8);
   test::expectInputError([&] { solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(3)); },
                          "start", "expected 16 joint values");

@@ -104,7 +104,7 @@ TEST(PlanarChain, NoSolutionOutsideTheReachOrTheLimits) {
   EXPECT_FALSE(planarClosedForm(f, c, R, p, outside, start, sigma));
   // Those targets still go to the CLIK, which reports them unreachable.
   FingerData d(f);
-  EXPECT_EQ(solveFingerIk(f, d, outside, f.restDofs()).status, IkStatus::kUnreachable);
+  EXPECT_EQ(solveFingerIk(f, d, outside, f.restDofs()).status, IkStatus::Unreachable);
 }
 
 TEST(PlanarChain, RefusesChainsItCannotSolve) {
@@ -133,7 +133,7 @@ TEST(PlanarChain, ClosedFormStartAgreesWithTheIterativeSolve) {
   const Finger& f = finger("index");
   FingerData d(f);
   std::mt19937 rng(5);
-  for (IkMethod m : {IkMethod::kPinv, IkMethod::kDls, IkMethod::kFictitious, IkMethod::kSynergy}) {
+  for (IkMethod m : {IkMethod::Pinv, IkMethod::Dls, IkMethod::Fictitious, IkMethod::Synergy}) {
     for (int t = 0; t < 50; ++t) {
       const Eigen::Vector3d target = fingertipPosition(f, f.S * test::randomDofs(f, rng));
       IkOptions closed, iterative;
@@ -142,8 +142,8 @@ TEST(PlanarChain, ClosedFormStartAgreesWithTheIterativeSolve) {
       iterative.closed_form = false;
       const IkResult a = solveFingerIk(f, d, target, f.restDofs(), closed);
       const IkResult b = solveFingerIk(f, d, target, f.restDofs(), iterative);
-      ASSERT_EQ(a.status, IkStatus::kConverged);
-      ASSERT_EQ(b.status, IkStatus::kConverged);
+      ASSERT_EQ(a.status, IkStatus::Converged);
+      ASSERT_EQ(b.status, IkStatus::Converged);
       EXPECT_TRUE(a.closed_form);
       EXPECT_FALSE(b.closed_form);
       EXPECT_EQ(a.iterations, 0);  // the closed form's start is already within the tolerance
@@ -155,9 +155,9 @@ TEST(PlanarChain, ClosedFormStartAgreesWithTheIterativeSolve) {
   FingerData dt(thumb);
   const Eigen::Vector3d target = fingertipPosition(thumb, thumb.S * Eigen::Vector4d(0.2, 0.6, 0.8, 0.5));
   IkOptions pinv;
-  pinv.method = IkMethod::kPinv;
+  pinv.method = IkMethod::Pinv;
   EXPECT_FALSE(solveFingerIk(thumb, dt, target, thumb.restDofs(), pinv).closed_form);
-  pinv.method = IkMethod::kSynergy;
+  pinv.method = IkMethod::Synergy;
   EXPECT_TRUE(solveFingerIk(thumb, dt, target, Eigen::Vector4d(0.2, 0, 0, 0), pinv).closed_form);
 }
 

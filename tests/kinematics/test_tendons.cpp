@@ -37,7 +37,7 @@ TEST(Tendons, ChordMatchesIsoscelesTriangle) {
 
 TEST(Tendons, RadiusJointsAreLinear) {
   TendonJoint t;
-  t.kind = TendonJoint::Kind::kRadius;
+  t.kind = TendonJoint::Kind::Radius;
   t.radius_m = 0.006;
   t.sign = -1;
   EXPECT_DOUBLE_EQ(tendonTakeUp(t, 0.2), -0.0012);  // (1.6)

@@ -6,7 +6,7 @@
 
 namespace bioaware::psychophysics {
 
-inline constexpr Sigmoid kAllSigmoids[] = {Sigmoid::norm,  Sigmoid::logistic, Sigmoid::gumbel, Sigmoid::rgumbel,
-                                           Sigmoid::tdist, Sigmoid::weibull,  Sigmoid::logn};
+inline constexpr Sigmoid kAllSigmoids[] = {Sigmoid::Norm,  Sigmoid::Logistic, Sigmoid::Gumbel, Sigmoid::ReverseGumbel,
+                                           Sigmoid::TDist, Sigmoid::Weibull,  Sigmoid::LogNormal};
 
 }  // namespace bioaware::psychophysics

@@ -128,10 +128,10 @@ double betaCdfBySimpson(double p, double a, double b) {
 
 TEST(BinomialInterval, PublishedValuesOfTheIssue) {
   // R: prop.test(5, 10, correct = FALSE, conf.level = 0.9); binom.test(5, 10).
-  auto w = binomialInterval(5, 10, 0.90, IntervalMethod::wilson);
+  auto w = binomialInterval(5, 10, 0.90, IntervalMethod::Wilson);
   EXPECT_NEAR(w.lo, 0.2692718, 5e-8);
   EXPECT_NEAR(w.hi, 0.7307282, 5e-8);
-  auto cp = binomialInterval(5, 10, 0.95, IntervalMethod::clopper_pearson);
+  auto cp = binomialInterval(5, 10, 0.95, IntervalMethod::ClopperPearson);
   EXPECT_NEAR(cp.lo, 0.187086, 5e-7);
   EXPECT_NEAR(cp.hi, 0.812914, 5e-7);
 }
@@ -144,17 +144,17 @@ TEST(BinomialInterval, PublishedValuesOfTheCardsPackage) {
     double lo, hi;
   };
   const Case cases[] = {
-      {5, 10, IntervalMethod::wald_cc, 0.1401025, 0.8598975},
-      {32, 32, IntervalMethod::wald, 1.0, 1.0},
-      {0, 32, IntervalMethod::wald, 0.0, 0.0},
-      {32, 32, IntervalMethod::wilson, 0.8928208, 1.0},
-      {0, 32, IntervalMethod::wilson, 0.0, 0.1071792},
-      {5, 10, IntervalMethod::agresti_coull, 0.2365931, 0.7634069},
-      {32, 32, IntervalMethod::agresti_coull, 0.8726819, 1.0},
-      {0, 32, IntervalMethod::agresti_coull, 0.0, 0.1273181},
-      {5, 10, IntervalMethod::jeffreys, 0.2235287, 0.7764713},
-      {32, 32, IntervalMethod::jeffreys, 0.9250722, 1.0},
-      {0, 32, IntervalMethod::jeffreys, 0.0, 0.07492776},
+      {5, 10, IntervalMethod::WaldCc, 0.1401025, 0.8598975},
+      {32, 32, IntervalMethod::Wald, 1.0, 1.0},
+      {0, 32, IntervalMethod::Wald, 0.0, 0.0},
+      {32, 32, IntervalMethod::Wilson, 0.8928208, 1.0},
+      {0, 32, IntervalMethod::Wilson, 0.0, 0.1071792},
+      {5, 10, IntervalMethod::AgrestiCoull, 0.2365931, 0.7634069},
+      {32, 32, IntervalMethod::AgrestiCoull, 0.8726819, 1.0},
+      {0, 32, IntervalMethod::AgrestiCoull, 0.0, 0.1273181},
+      {5, 10, IntervalMethod::Jeffreys, 0.2235287, 0.7764713},
+      {32, 32, IntervalMethod::Jeffreys, 0.9250722, 1.0},
+      {0, 32, IntervalMethod::Jeffreys, 0.0, 0.07492776},
   };
   for (const auto& c : cases) {
     const auto i = binomialInterval(c.k, c.n, 0.95, c.m);
@@ -170,7 +170,7 @@ TEST(BinomialInterval, WilsonWithContinuityCorrectionMatchesNewcombe1998) {
     double lo, hi;
   };
   for (const Case& c : {Case{81, 263, 0.2535, 0.3682}, Case{0, 20, 0.0, 0.2005}, Case{1, 29, 0.0018, 0.1963}}) {
-    const auto i = binomialInterval(c.k, c.n, 0.95, IntervalMethod::wilson_cc);
+    const auto i = binomialInterval(c.k, c.n, 0.95, IntervalMethod::WilsonCc);
     EXPECT_NEAR(i.lo, c.lo, 5e-5) << c.k << "/" << c.n;
     EXPECT_NEAR(i.hi, c.hi, 5e-5) << c.k << "/" << c.n;
   }
@@ -180,13 +180,13 @@ TEST(BinomialInterval, WilsonWithContinuityCorrectionMatchesNewcombe1998) {
     const double p = k / n;
     const double lo = (2 * n * p + z * z - 1 - z * std::sqrt(z * z - 2 - 1 / n + 4 * p * (n * (1 - p) + 1))) / (2 * (n + z * z));
     const double hi = (2 * n * p + z * z + 1 + z * std::sqrt(z * z + 2 - 1 / n + 4 * p * (n * (1 - p) - 1))) / (2 * (n + z * z));
-    const auto i = binomialInterval(std::size_t(k), std::size_t(n), 0.95, IntervalMethod::wilson_cc);
+    const auto i = binomialInterval(std::size_t(k), std::size_t(n), 0.95, IntervalMethod::WilsonCc);
     EXPECT_NEAR(i.lo, lo, 1e-12) << k << "/" << n;
     EXPECT_NEAR(i.hi, std::min(hi, 1.0), 1e-12) << k << "/" << n;
   }
   // R's prop.test limits Yates' 1/2 to |k - n/2|: at k = n/2 it equals the plain score interval.
-  const auto a = binomialInterval(5, 10, 0.9, IntervalMethod::wilson_cc);
-  const auto b = binomialInterval(5, 10, 0.9, IntervalMethod::wilson);
+  const auto a = binomialInterval(5, 10, 0.9, IntervalMethod::WilsonCc);
+  const auto b = binomialInterval(5, 10, 0.9, IntervalMethod::Wilson);
   EXPECT_DOUBLE_EQ(a.lo, b.lo);
   EXPECT_DOUBLE_EQ(a.hi, b.hi);
 }
@@ -196,22 +196,22 @@ TEST(BinomialInterval, ClopperPearsonBoundsAreTheBinomialTails) {
   for (std::size_t n : {7u, 30u, 120u}) {
     for (std::size_t k = 1; k < n; k += n / 5 + 1) {
       for (double level : {0.9, 0.95, 0.99}) {
-        const auto i = binomialInterval(k, n, level, IntervalMethod::clopper_pearson);
+        const auto i = binomialInterval(k, n, level, IntervalMethod::ClopperPearson);
         const double a2 = (1 - level) / 2;
         EXPECT_NEAR(upperTail(k, n, i.lo), a2, 1e-10) << k << "/" << n;
         EXPECT_NEAR(1.0 - upperTail(k + 1, n, i.hi), a2, 1e-10) << k << "/" << n;
       }
     }
   }
-  EXPECT_EQ(binomialInterval(0, 12, 0.95, IntervalMethod::clopper_pearson).lo, 0.0);
+  EXPECT_EQ(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).lo, 0.0);
   // 0/n: the upper bound solves (1 - p)^n = alpha/2.
-  EXPECT_NEAR(binomialInterval(0, 12, 0.95, IntervalMethod::clopper_pearson).hi, 1 - std::pow(0.025, 1.0 / 12), 1e-12);
-  EXPECT_EQ(binomialInterval(12, 12, 0.95, IntervalMethod::clopper_pearson).hi, 1.0);
+  EXPECT_NEAR(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).hi, 1 - std::pow(0.025, 1.0 / 12), 1e-12);
+  EXPECT_EQ(binomialInterval(12, 12, 0.95, IntervalMethod::ClopperPearson).hi, 1.0);
 }
 
 TEST(BinomialInterval, JeffreysBoundsAreBetaQuantilesBySimpson) {
   for (auto [k, n] : {std::pair<std::size_t, std::size_t>{3, 17}, {9, 30}, {28, 30}}) {
-    const auto i = binomialInterval(k, n, 0.95, IntervalMethod::jeffreys);
+    const auto i = binomialInterval(k, n, 0.95, IntervalMethod::Jeffreys);
     EXPECT_NEAR(betaCdfBySimpson(i.lo, k + 0.5, n - k + 0.5), 0.025, 2e-6) << k << "/" << n;
     EXPECT_NEAR(betaCdfBySimpson(i.hi, k + 0.5, n - k + 0.5), 0.975, 2e-6) << k << "/" << n;
   }
@@ -221,15 +221,15 @@ TEST(BinomialInterval, ClosedFormsOfTheNormalIntervals) {
   const double z = 1.959963984540054;  // Phi^-1(0.975)
   EXPECT_NEAR(normalQuantile(0.975), z, 1e-14);
   // 18/30: Wald with the exact z, Wilson equal to wilsonInterval at the same z.
-  auto w = binomialInterval(18, 30, 0.95, IntervalMethod::wald);
+  auto w = binomialInterval(18, 30, 0.95, IntervalMethod::Wald);
   EXPECT_NEAR(w.lo, 0.6 - z * std::sqrt(0.24 / 30), 1e-14);
-  auto s = binomialInterval(18, 30, 0.95, IntervalMethod::wilson);
+  auto s = binomialInterval(18, 30, 0.95, IntervalMethod::Wilson);
   const auto ref = wilsonInterval(18, 30, z);
   EXPECT_NEAR(s.lo, ref.lo, 1e-14);
   EXPECT_NEAR(s.hi, ref.hi, 1e-14);
   // Agresti-Coull: Wald around (k + z^2/2) / (n + z^2).
   const double nt = 30 + z * z, pt = (18 + z * z / 2) / nt;
-  auto ac = binomialInterval(18, 30, 0.95, IntervalMethod::agresti_coull);
+  auto ac = binomialInterval(18, 30, 0.95, IntervalMethod::AgrestiCoull);
   EXPECT_NEAR(ac.hi, pt + z * std::sqrt(pt * (1 - pt) / nt), 1e-14);
   // Every interval inside [0, 1] and around the estimate.
   for (int m = 0; m < 7; ++m) {
@@ -245,9 +245,9 @@ TEST(BinomialInterval, ClosedFormsOfTheNormalIntervals) {
 
 TEST(BinomialInterval, BadInputNamesTheField) {
   using bioaware::test::expectInputError;
-  expectInputError([] { binomialInterval(11, 10, 0.95, IntervalMethod::wilson); }, "successes", "11");
-  expectInputError([] { binomialInterval(0, 0, 0.95, IntervalMethod::wilson); }, "trials", "0");
-  expectInputError([] { binomialInterval(1, 10, 1.5, IntervalMethod::wilson); }, "level", "1.5");
+  expectInputError([] { binomialInterval(11, 10, 0.95, IntervalMethod::Wilson); }, "successes", "11");
+  expectInputError([] { binomialInterval(0, 0, 0.95, IntervalMethod::Wilson); }, "trials", "0");
+  expectInputError([] { binomialInterval(1, 10, 1.5, IntervalMethod::Wilson); }, "level", "1.5");
   expectInputError([] { parseIntervalMethod("exact", "--method"); }, "--method", "'exact'");
   for (const char* name : {"wald", "wald-cc", "wilson", "wilson-cc", "agresti-coull", "clopper-pearson", "jeffreys"})
     EXPECT_EQ(intervalMethodName(parseIntervalMethod(name, "--method")), name);

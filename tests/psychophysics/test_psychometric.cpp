@@ -36,24 +36,24 @@ TEST(Psychometric, SigmoidsAreTheIssuesClosedForms) {
     model.threshold_pc = pc;
     const double zpc = normalQuantile(pc);
     for (double x : {-0.4, 0.2, 1.1, 1.3, 1.9, 3.0}) {
-      model.sigmoid = Sigmoid::norm;
+      model.sigmoid = Sigmoid::Norm;
       EXPECT_NEAR(sigmoidF(model, x, m, w), Phi(2 * Phiinv95 * (x - m) / w + zpc), 1e-14);
-      model.sigmoid = Sigmoid::logistic;
+      model.sigmoid = Sigmoid::Logistic;
       EXPECT_NEAR(sigmoidF(model, x, m, w), 1 / (1 + std::exp(-2 * std::log(1 / a - 1) * (x - m) / w + std::log(1 / pc - 1))), 1e-14);
-      model.sigmoid = Sigmoid::gumbel;
+      model.sigmoid = Sigmoid::Gumbel;
       const double Cg = std::log(-std::log(a)) - std::log(-std::log(1 - a));
       EXPECT_NEAR(sigmoidF(model, x, m, w), 1 - std::exp(-std::exp(Cg * (x - m) / w + std::log(-std::log(1 - pc)))), 1e-14);
-      model.sigmoid = Sigmoid::rgumbel;
+      model.sigmoid = Sigmoid::ReverseGumbel;
       const double Cr = std::log(-std::log(1 - a)) - std::log(-std::log(a));
       EXPECT_NEAR(sigmoidF(model, x, m, w), std::exp(-std::exp(Cr * (x - m) / w + std::log(-std::log(pc)))), 1e-14);
-      model.sigmoid = Sigmoid::tdist;  // Cauchy: t with 1 dof, quantile tan(pi (p - 1/2))
+      model.sigmoid = Sigmoid::TDist;  // Cauchy: t with 1 dof, quantile tan(pi (p - 1/2))
       const double Ct = 2 * std::tan(M_PI * (0.5 - a));
       EXPECT_NEAR(sigmoidF(model, x, m, w), 0.5 + std::atan(Ct * (x - m) / w + std::tan(M_PI * (pc - 0.5))) / M_PI, 1e-14);
       if (x > 0) {
-        model.sigmoid = Sigmoid::weibull;  // gumbel on ln x
+        model.sigmoid = Sigmoid::Weibull;  // gumbel on ln x
         EXPECT_NEAR(sigmoidF(model, x, m, w),
                     1 - std::exp(-std::exp(Cg * (std::log(x) - m) / w + std::log(-std::log(1 - pc)))), 1e-14);
-        model.sigmoid = Sigmoid::logn;
+        model.sigmoid = Sigmoid::LogNormal;
         EXPECT_NEAR(sigmoidF(model, x, m, w), Phi(2 * Phiinv95 * (std::log(x) - m) / w + zpc), 1e-14);
       }
     }
@@ -63,7 +63,7 @@ TEST(Psychometric, SigmoidsAreTheIssuesClosedForms) {
 TEST(Psychometric, WeibullIsTheClassicalWeibullInItsScaleAndShape) {
   // 1 - exp(-(x/s)^k) is gumbel on ln x: k = C / w, ln s = m - w ln(-ln(1 - pc)) / C.
   PsychometricModel model;
-  model.sigmoid = Sigmoid::weibull;
+  model.sigmoid = Sigmoid::Weibull;
   const double m = std::log(2.0), w = 0.8;
   const double C = std::log(-std::log(0.05)) - std::log(-std::log(0.95));
   const double k = C / w, scale = std::exp(m - w * std::log(-std::log(0.5)) / C);

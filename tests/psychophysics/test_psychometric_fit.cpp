@@ -25,7 +25,7 @@ PsychometricModel makeModel(Sigmoid s, const char* experiment) {
 /// True parameters for an experiment type: threshold 1 and width 1 in s (= x or ln x).
 PsychometricParams truth(const PsychometricModel& m) {
   PsychometricParams p{1.0, 1.0, 0.02, 0.0};
-  if (m.experiment == ExperimentType::yesno) p.guess = 0.1;
+  if (m.experiment == ExperimentType::YesNo) p.guess = 0.1;
   p.guess = guessOf(m, p);
   return p;
 }
@@ -51,7 +51,7 @@ constexpr const char* kExperiments[] = {"2afc", "nafc:4", "yesno", "equal-asympt
 }  // namespace
 
 TEST(PsychometricFit, DevianceIsTheSaturatedLikelihoodRatio) {
-  const auto m = makeModel(Sigmoid::logistic, "2afc");
+  const auto m = makeModel(Sigmoid::Logistic, "2afc");
   const PsychometricParams p{0.0, 2.0, 0.0, 0.5};
   std::vector<StimulusLevel> levels = {{-1, 6, 10}, {0, 8, 10}, {1, 10, 10}};
   double d = 0;
@@ -89,7 +89,7 @@ TEST(PsychometricFit, TheOptimumIsStationaryByFiniteDifferences) {
   // The analytic gradient drives NLopt; at an interior optimum every central difference of
   // the deviance vanishes (to the step's order), an independent check of that gradient.
   std::mt19937_64 rng(7);
-  for (Sigmoid s : {Sigmoid::norm, Sigmoid::gumbel, Sigmoid::rgumbel, Sigmoid::weibull, Sigmoid::tdist}) {
+  for (Sigmoid s : {Sigmoid::Norm, Sigmoid::Gumbel, Sigmoid::ReverseGumbel, Sigmoid::Weibull, Sigmoid::TDist}) {
     for (const char* e : {"2afc", "yesno", "equal-asymptote"}) {
       const auto m = makeModel(s, e);
       const auto levels = simulate(m, truth(m), 200, rng);
@@ -106,8 +106,8 @@ TEST(PsychometricFit, TheOptimumIsStationaryByFiniteDifferences) {
       };
       check(&PsychometricParams::threshold, p.threshold > bounds.threshold_lo + 1e-3 && p.threshold < bounds.threshold_hi - 1e-3);
       check(&PsychometricParams::width, p.width > bounds.width_lo * 1.001 && p.width < bounds.width_hi * 0.999);
-      if (m.experiment != ExperimentType::equal_asymptote) check(&PsychometricParams::lapse, p.lapse > 1e-4);
-      if (m.experiment == ExperimentType::yesno) check(&PsychometricParams::guess, p.guess > 1e-4);
+      if (m.experiment != ExperimentType::EqualAsymptote) check(&PsychometricParams::lapse, p.lapse > 1e-4);
+      if (m.experiment == ExperimentType::YesNo) check(&PsychometricParams::guess, p.guess > 1e-4);
       // And no neighbour on a coarse ring is better.
       for (double dm : {-0.02, 0.02})
         for (double dw : {-0.02, 0.02}) {
@@ -122,7 +122,7 @@ TEST(PsychometricFit, TheOptimumIsStationaryByFiniteDifferences) {
 
 TEST(PsychometricFit, BootstrapIsSeededAndBracketsTheEstimate) {
   std::mt19937_64 rng(3);
-  const auto m = makeModel(Sigmoid::weibull, "2afc");
+  const auto m = makeModel(Sigmoid::Weibull, "2afc");
   const auto levels = simulate(m, truth(m), 40, rng);
   FitOptions o;
   o.bootstrap_samples = 199;
@@ -151,7 +151,7 @@ TEST(PsychometricFit, BootstrapIsSeededAndBracketsTheEstimate) {
   EXPECT_GT(a.jnd_ci.hi, a.jnd);
   // The bootstrap's percentile intervals are reported when asked for.
   o.seed = 11;
-  o.intervals = IntervalKind::bootstrap;
+  o.intervals = IntervalKind::Bootstrap;
   const auto d = fitPsychometric(m, levels, o);
   EXPECT_EQ(d.threshold_ci.lo, a.bootstrap_ci.threshold.lo);
   EXPECT_EQ(a.threshold_ci.lo, a.profile_ci.threshold.lo);
@@ -162,7 +162,7 @@ TEST(PsychometricFit, ProfileIntervalEndsRaiseTheDevianceByChiSquare) {
   // the minimum + chi2_1(0.95) = 3.841 (refitted here by an independent coarse search over
   // the other parameters, so the check does not reuse the fit's own optimiser path).
   std::mt19937_64 rng(21);
-  const auto m = makeModel(Sigmoid::logistic, "2afc");
+  const auto m = makeModel(Sigmoid::Logistic, "2afc");
   const auto levels = simulate(m, truth(m), 60, rng);
   FitOptions o;
   o.bootstrap_samples = 0;
@@ -183,7 +183,7 @@ TEST(PsychometricFit, ProfileIntervalEndsRaiseTheDevianceByChiSquare) {
 
 TEST(PsychometricFit, GoodnessOfFitRejectsDataTheModelCannotProduce) {
   // A non-monotonic pattern (high, low, high, ...) is far from every sigmoid: p small.
-  const auto m = makeModel(Sigmoid::logistic, "2afc");
+  const auto m = makeModel(Sigmoid::Logistic, "2afc");
   std::vector<StimulusLevel> levels;
   for (int i = 0; i < 8; ++i) levels.push_back({double(i), std::size_t(i % 2 ? 12 : 38), 40});
   FitOptions o;
@@ -197,7 +197,7 @@ TEST(PsychometricFit, CoverageOfTheReportedIntervalsQuick) {
   // 40 trials for two sigmoids and experiment types, the profile-likelihood intervals the fit
   // reports. At 95 % nominal, 40 runs cover fewer than 33 times with probability < 2 %
   // (binomial), so >= 33 of 40 is required.
-  for (auto [s, e] : {std::pair{Sigmoid::weibull, "2afc"}, std::pair{Sigmoid::norm, "yesno"}}) {
+  for (auto [s, e] : {std::pair{Sigmoid::Weibull, "2afc"}, std::pair{Sigmoid::Norm, "yesno"}}) {
     const auto m = makeModel(s, e);
     const auto p = truth(m);
     int cover_m = 0, cover_w = 0, cover_l = 0;
@@ -231,8 +231,8 @@ TEST(PsychometricFit, PoolsTrialLevelRows) {
 TEST(PsychometricFit, BadDataNamesLineAndColumn) {
   using bioaware::CsvTable;
   using bioaware::test::expectInputError;
-  const auto weibull = makeModel(Sigmoid::weibull, "2afc");
-  const auto norm = makeModel(Sigmoid::norm, "2afc");
+  const auto weibull = makeModel(Sigmoid::Weibull, "2afc");
+  const auto norm = makeModel(Sigmoid::Norm, "2afc");
   auto read = [](const std::string& text, const PsychometricModel& m) {
     return stimulusLevels(CsvTable::parse(text, "d.csv"), m);
   };

@@ -11,8 +11,8 @@
 namespace bioaware::grasp {
 
 enum class BatchAnalysis {
-  kAnalyze,  ///< each line is a `grasp analyze` request (analyzeGrasp)
-  kOptimal,  ///< each line is a `grasp optimal` request (optimalGrasp)
+  Analyze,  ///< each line is a `grasp analyze` request (analyzeGrasp)
+  Optimal,  ///< each line is a `grasp optimal` request (optimalGrasp)
 };
 
 /// "analyze" | "optimal"; InputError(field, ...) otherwise.
@@ -20,7 +20,7 @@ BatchAnalysis parseBatchAnalysis(const std::string& name, const std::string& fie
 
 struct BatchOptions {
   int threads = 0;  ///< worker threads; 0: every core (tbb::info::default_concurrency)
-  BatchAnalysis analysis = BatchAnalysis::kAnalyze;
+  BatchAnalysis analysis = BatchAnalysis::Analyze;
   /// Lines in flight at once (read, being analysed, waiting for their turn to be written):
   /// bounds memory whatever the file's length. 0: 4 per thread.
   int lines_in_flight = 0;

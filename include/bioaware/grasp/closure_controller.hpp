@@ -9,9 +9,9 @@
 namespace bioaware::grasp {
 
 enum class PidStatus {
-  kOk,
-  kSaturated,  ///< the output is at ±u_max; the integrator is held (anti-windup)
-  kBadInput,   ///< a non-finite setpoint or measurement: output 0, state untouched
+  Ok,
+  Saturated,  ///< the output is at ±u_max; the integrator is held (anti-windup)
+  BadInput,   ///< a non-finite setpoint or measurement: output 0, state untouched
 };
 const char* toString(PidStatus status);
 
@@ -57,7 +57,7 @@ struct ClosureLoop {
   PidState pid;
   double voltage_V = 0;
   double tension_N = 0;
-  PidStatus status = PidStatus::kOk;
+  PidStatus status = PidStatus::Ok;
   int substeps = 10;  ///< motor integration steps per control period
 };
 

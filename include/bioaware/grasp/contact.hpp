@@ -10,9 +10,9 @@ namespace bioaware::grasp {
 
 /// Contact models. Rows each contributes to f (and to G's columns, J's rows).
 enum class ContactType {
-  kHardFinger,    ///< point contact with friction: 3 force components (1.31)
-  kSoftFinger,    ///< hard finger + the moment about the normal: 4 components
-  kFrictionless,  ///< the normal force only: 1 component
+  HardFinger,    ///< point contact with friction: 3 force components (1.31)
+  SoftFinger,    ///< hard finger + the moment about the normal: 4 components
+  Frictionless,  ///< the normal force only: 1 component
 };
 
 const char* toString(ContactType type);
@@ -23,7 +23,7 @@ int contactRows(ContactType type);
 
 /// One contact, everything in the palm (base) frame P.
 struct Contact {
-  ContactType type = ContactType::kHardFinger;
+  ContactType type = ContactType::HardFinger;
   Eigen::Vector3d p_PC = Eigen::Vector3d::Zero();   ///< contact point, m
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< unit, from the hand into the object
 };

@@ -15,10 +15,10 @@ namespace bioaware::grasp {
 /// Where a contact is: a finger, a link of it and optionally a point and normal.
 struct ContactSpec {
   ContactSpec() = default;
-  explicit ContactSpec(std::string finger_name, ContactType contact_type = ContactType::kHardFinger, int link_index = -1)
+  explicit ContactSpec(std::string finger_name, ContactType contact_type = ContactType::HardFinger, int link_index = -1)
       : finger(std::move(finger_name)), type(contact_type), link(link_index) {}
   std::string finger;
-  ContactType type = ContactType::kHardFinger;
+  ContactType type = ContactType::HardFinger;
   int link = -1;  ///< 1..n: the link after joint `link`; −1: the last link (fingertip)
   std::optional<Eigen::Vector3d> point_m;  ///< palm frame at q; default: the link frame's origin
                                            ///< (for the tip link, the fingertip)
@@ -60,7 +60,7 @@ Eigen::MatrixXd preloadOmega(const kinematics::HandModel& model, const HandGrasp
 /// link's frame, the normal in the root frame.
 struct LinkContactSpec {
   std::string link;
-  ContactType type = ContactType::kHardFinger;
+  ContactType type = ContactType::HardFinger;
   std::optional<Eigen::Vector3d> point_m;  ///< link frame; default: the link frame's origin
   std::optional<Eigen::Vector3d> normal;   ///< root frame, into the object; default: towards the object centre
 };

@@ -30,8 +30,8 @@ void validate(GraspLinearization& grasp);
 Eigen::MatrixXd quasiStaticMatrix(const GraspLinearization& grasp);
 
 enum class QuasiStaticStatus {
-  kOk,                    ///< δτ, δf, δu unique functions of δw, δq
-  kObjectUnderconstrained ///< G Kc Gᵀ singular: some object motions meet no contact spring;
+  Ok,                    ///< δτ, δf, δu unique functions of δw, δq
+  ObjectUnderconstrained ///< G Kc Gᵀ singular: some object motions meet no contact spring;
                           ///< the minimum-norm solution is returned and `free_object_motions`
                           ///< spans the undetermined δu
 };
@@ -39,19 +39,19 @@ const char* toString(QuasiStaticStatus status);
 
 /// (2.7): δy_i = W_i δw + Q_i δq for i = τ, f, u.
 struct QuasiStaticSolution {
-  QuasiStaticStatus status = QuasiStaticStatus::kOk;
+  QuasiStaticStatus status = QuasiStaticStatus::Ok;
   Eigen::MatrixXd W_tau, Q_tau;  ///< nq × 6, nq × nq
   Eigen::MatrixXd W_f, Q_f;      ///< c × 6,  c × nq
   Eigen::MatrixXd W_u, Q_u;      ///< 6 × 6,  6 × nq
   int rank = 0;                  ///< rank of the dependent block (full: nq + c + 6)
-  Eigen::MatrixXd free_object_motions;  ///< 6 × d, empty when kOk
+  Eigen::MatrixXd free_object_motions;  ///< 6 × d, empty when Ok
 };
 
 /// Solves (2.6) for (δτ, δf, δu) as functions of (δw, δq) by block Gauss elimination (the
 /// route of GEROME-B [46]): (2.5) into (2.2) leaves the 6 × 6 G Kc Gᵀ δu = δw + G Kc J δq,
 /// solved by a rank-revealing complete orthogonal decomposition (never an explicit
 /// inverse), then δf from (2.5) and δτ from (2.4). A singular G Kc Gᵀ gives
-/// kObjectUnderconstrained and the minimum-norm δu.
+/// ObjectUnderconstrained and the minimum-norm δu.
 QuasiStaticSolution solveQuasiStatic(const GraspLinearization& grasp);
 /// Preallocated storage of the workspace solve below, sized once for c contact components
 /// and nq ≤ kMaxJoints joints.
@@ -73,8 +73,8 @@ struct QuasiStaticWorkspace {
   std::vector<JointBlock> blocks;  ///< capacity nq, reserved once
 };
 
-/// solveQuasiStatic(grasp) into `out` with no heap allocation when the grasp is kOk (the
-/// free object motions of kObjectUnderconstrained are allocated). The same block elimination,
+/// solveQuasiStatic(grasp) into `out` with no heap allocation when the grasp is Ok (the
+/// free object motions of ObjectUnderconstrained are allocated). The same block elimination,
 /// arranged for small hands (docs/grasp.md, "Bench"): J's finger blocks found per call (the
 /// products skip only exact zeros) for G Kc J and Jᵀ [W_f Q_f], small-product kernels instead
 /// of Eigen's GEMM, a diagonal Kc used as a diagonal, a zero U skipped, and M = G Kc Gᵀ by

@@ -42,7 +42,7 @@ struct SoftHandContact {
 };
 
 struct SoftHandGraspResult {
-  QuasiStaticStatus status = QuasiStaticStatus::kOk;
+  QuasiStaticStatus status = QuasiStaticStatus::Ok;
   double tension_N = 0;
   Eigen::VectorXd q_contact;  ///< 19: the pose closing stopped at (contacts made, f = 0)
   Eigen::VectorXd dq;         ///< 19: the quasi-static displacement under the tension

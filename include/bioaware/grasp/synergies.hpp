@@ -11,21 +11,21 @@
 namespace bioaware::grasp {
 
 enum class SynergyStatus {
-  kOk,
-  kSingular,    ///< a matrix the equation inverts is singular (the reason names it)
-  kImpossible,  ///< no matrix of the requested kind exists (the reason says why)
+  Ok,
+  Singular,    ///< a matrix the equation inverts is singular (the reason names it)
+  Impossible,  ///< no matrix of the requested kind exists (the reason says why)
 };
 const char* toString(SynergyStatus status);
 
 /// δq = dq_per_input · input, with the matrix the equation inverted on the way.
 struct SynergyMap {
-  SynergyStatus status = SynergyStatus::kOk;
-  std::string reason;             ///< empty when kOk
+  SynergyStatus status = SynergyStatus::Ok;
+  std::string reason;             ///< empty when Ok
   Eigen::MatrixXd dq_per_input;   ///< #q × #σ (or #z): Ŝ of (2.25) / R̂ᵀ of (2.31)
   /// Soft: δε per δσ (2.16), #σ × #σ. Adaptive: δη per δz (2.23), #z × #z. Force-controlled
   /// forms: its inverse (δσ per δε, δz per δη).
   Eigen::MatrixXd force_per_position;
-  bool ok() const { return status == SynergyStatus::kOk; }
+  bool ok() const { return status == SynergyStatus::Ok; }
 };
 
 /// (2.14) position-controlled soft synergies: δq = (Ks + Qτ)⁻¹ Ks S δσ; also (2.16).

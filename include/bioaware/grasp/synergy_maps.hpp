@@ -11,10 +11,10 @@ namespace bioaware::grasp {
 
 /// A synergy matrix built by a map, or the reason none exists.
 struct MapResult {
-  SynergyStatus status = SynergyStatus::kOk;
+  SynergyStatus status = SynergyStatus::Ok;
   std::string reason;
   Eigen::MatrixXd matrix;  ///< R (#z × #q) or S (#q × #σ)
-  bool ok() const { return status == SynergyStatus::kOk; }
+  bool ok() const { return status == SynergyStatus::Ok; }
 };
 
 /// (2.27): Rᵀ = α (Ka + Qτ) Ŝ — force-controlled adaptive synergies with stiffness Ka that
@@ -25,7 +25,7 @@ MapResult adaptiveFromSoftForceControlled(const Eigen::Ref<const Eigen::MatrixXd
 
 /// (2.28) solved constructively: R = (1/α) (Ŝᵀ (Ka+Qτ)ᵀ Ŝ)⁻¹ Ŝᵀ (Ka+Qτ)ᵀ satisfies (2.28)
 /// exactly whenever Ŝᵀ(Ka+Qτ)Ŝ is regular. The thesis's (2.30) is a sufficient condition
-/// only (see docs/grasp.md); kSingular when Ŝᵀ(Ka+Qτ)Ŝ is singular or Ŝ rank-deficient.
+/// only (see docs/grasp.md); Singular when Ŝᵀ(Ka+Qτ)Ŝ is singular or Ŝ rank-deficient.
 MapResult adaptiveFromSoftPositionControlled(const Eigen::Ref<const Eigen::MatrixXd>& S_hat,
                                              const Eigen::Ref<const Eigen::MatrixXd>& Ka,
                                              const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, double alpha);
@@ -37,7 +37,7 @@ MapResult softFromAdaptivePositionControlled(const Eigen::Ref<const Eigen::Matri
                                              const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, double beta);
 
 /// (2.18) = β R̂ᵀ solved constructively: S = A⁻¹ R̂ᵀ T, A = (Ks+Qτ)⁻¹Ks,
-/// T = (1/β)(R̂ Qτᵀ A⁻¹ R̂ᵀ)⁻¹. kImpossible when R̂ A⁻ᵀ Qτ R̂ᵀ is singular (e.g. Qτ = 0:
+/// T = (1/β)(R̂ Qτᵀ A⁻¹ R̂ᵀ)⁻¹. Impossible when R̂ A⁻ᵀ Qτ R̂ᵀ is singular (e.g. Qτ = 0:
 /// without contact stiffness a soft synergy force fixes no displacement).
 MapResult softFromAdaptiveForceControlled(const Eigen::Ref<const Eigen::MatrixXd>& R_hat_T,
                                           const Eigen::Ref<const Eigen::MatrixXd>& Ks,
@@ -47,12 +47,12 @@ MapResult softFromAdaptiveForceControlled(const Eigen::Ref<const Eigen::MatrixXd
 Eigen::MatrixXd adaptiveFromSoftEqualStiffness(const Eigen::Ref<const Eigen::MatrixXd>& S,
                                                const Eigen::Ref<const Eigen::MatrixXd>& Kq, double alpha);
 
-/// The thesis's condition (2.30), Ŝ R = I/α (#q × #q): kImpossible with the reason when
-/// rank(Ŝ R) ≤ #σ < #q (always, for a true under-actuation), kOk when it holds.
+/// The thesis's condition (2.30), Ŝ R = I/α (#q × #q): Impossible with the reason when
+/// rank(Ŝ R) ≤ #σ < #q (always, for a true under-actuation), Ok when it holds.
 MapResult thesisCondition230(const Eigen::Ref<const Eigen::MatrixXd>& S_hat,
                              const Eigen::Ref<const Eigen::MatrixXd>& R, double alpha);
-/// The thesis's condition (2.34), R̂ᵀ Sᵀ = Qτ⁻¹/β: kImpossible when Qτ is singular or
-/// rank(R̂ᵀ Sᵀ) ≤ #z < #q; kOk when it holds.
+/// The thesis's condition (2.34), R̂ᵀ Sᵀ = Qτ⁻¹/β: Impossible when Qτ is singular or
+/// rank(R̂ᵀ Sᵀ) ≤ #z < #q; Ok when it holds.
 MapResult thesisCondition234(const Eigen::Ref<const Eigen::MatrixXd>& R_hat_T,
                              const Eigen::Ref<const Eigen::MatrixXd>& S,
                              const Eigen::Ref<const Eigen::MatrixXd>& Q_tau, double beta);

@@ -11,7 +11,7 @@
 
 namespace bioaware::kinematics {
 
-enum class HandFormat { kYaml, kUrdf, kMjcf };
+enum class HandFormat { Yaml, Urdf, Mjcf };
 const char* toString(HandFormat format);
 
 /// .yaml/.yml → YAML; .urdf → URDF; .xml → URDF if its root element is <robot>, else MJCF.
@@ -19,7 +19,7 @@ HandFormat handFormat(const std::string& path);
 
 struct HandFile {
   std::string path;
-  HandFormat format = HandFormat::kYaml;
+  HandFormat format = HandFormat::Yaml;
   std::optional<HandModel> dh;  ///< the DH hand of a YAML file
   KinematicTree tree;           ///< every format (YAML: treeFromHand)
 };

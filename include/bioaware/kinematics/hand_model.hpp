@@ -28,10 +28,10 @@ struct DhRow {
 /// How a tendon crosses one joint (fig. 1.5).
 struct TendonJoint {
   enum class Kind {
-    kFlexion,  ///< routing points A, B on the two links: (1.1)–(1.5)
-    kRadius,   ///< abduction / palm-arch joint wrapping on radius R': (1.6)–(1.7)
+    Flexion,  ///< routing points A, B on the two links: (1.1)–(1.5)
+    Radius,   ///< abduction / palm-arch joint wrapping on radius R': (1.6)–(1.7)
   };
-  Kind kind = Kind::kFlexion;
+  Kind kind = Kind::Flexion;
   double a1_m = 0, b1_m = 0, a2_m = 0, b2_m = 0;  ///< (1.1): A = (b1, a1) from C, B = (b2, a2)
   double radius_m = 0;                            ///< R' of (1.6)
   int sign = 1;  ///< (1.7): +1 when a positive joint angle shortens the tendon

@@ -12,16 +12,16 @@
 namespace bioaware::kinematics {
 
 enum class IkMethod {
-  kPinv,        ///< (1.12) on J·S plus the null-space joint-limit task (1.24)–(1.26)
-  kDls,         ///< damped least squares on J·S (damping grows near singularities) + (1.24)
-  kFictitious,  ///< coupled distal pair replaced by the fictitious link (1.13)–(1.19)
-  kSynergy,     ///< (1.23): J·S in (1.12), no redundancy task — the thesis's form
+  Pinv,        ///< (1.12) on J·S plus the null-space joint-limit task (1.24)–(1.26)
+  Dls,         ///< damped least squares on J·S (damping grows near singularities) + (1.24)
+  Fictitious,  ///< coupled distal pair replaced by the fictitious link (1.13)–(1.19)
+  Synergy,     ///< (1.23): J·S in (1.12), no redundancy task — the thesis's form
 };
 
 enum class IkStatus {
-  kConverged,      ///< residual <= tolerance
-  kUnreachable,    ///< no configuration within limits reaches the target; closest returned
-  kMaxIterations,  ///< still improving when the iteration budget ran out
+  Converged,      ///< residual <= tolerance
+  Unreachable,    ///< no configuration within limits reaches the target; closest returned
+  MaxIterations,  ///< still improving when the iteration budget ran out
 };
 
 const char* toString(IkMethod method);
@@ -30,7 +30,7 @@ const char* toString(IkStatus status);
 IkMethod parseIkMethod(const std::string& name);
 
 struct IkOptions {
-  IkMethod method = IkMethod::kDls;
+  IkMethod method = IkMethod::Dls;
   double tolerance_m = 1e-6;      ///< on ‖p_d − p‖
   int max_iterations = 200;       ///< per start
   double k0 = 1.0;                ///< (1.25) gain of the joint-limit gradient
@@ -45,7 +45,7 @@ struct IkOptions {
 };
 
 struct IkResult {
-  IkStatus status = IkStatus::kMaxIterations;
+  IkStatus status = IkStatus::MaxIterations;
   Eigen::VectorXd sigma;       ///< finger's actuated DoF (m), within dof limits
   Eigen::VectorXd q;           ///< finger's joints (n) = S σ
   Eigen::Vector3d position_m;  ///< fingertip reached, palm frame
@@ -57,7 +57,7 @@ struct IkResult {
 };
 
 /// Solves fingertip position `target_m` (palm frame) for `finger` from `sigma_start`
-/// (m DoF). Never throws on a bad target: an unreachable one gives kUnreachable and the
+/// (m DoF). Never throws on a bad target: an unreachable one gives Unreachable and the
 /// closest point found. `sigma_start` must have m entries (checked; InputError).
 /// On return `data` holds the frames and Jacobians at the returned configuration.
 IkResult solveFingerIk(const Finger& finger, FingerData& data,
@@ -68,7 +68,7 @@ IkResult solveFingerIk(const Finger& finger, FingerData& data,
 struct HandIkResult {
   std::map<std::string, IkResult> fingers;  ///< by finger name
   Eigen::VectorXd sigma;  ///< nu: solved fingers updated, others kept from the start
-  IkStatus status = IkStatus::kConverged;  ///< the worst over the solved fingers
+  IkStatus status = IkStatus::Converged;  ///< the worst over the solved fingers
 };
 
 /// Several fingertips at once (the fingers' chains are independent: no joint is shared).

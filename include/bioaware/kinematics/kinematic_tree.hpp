@@ -8,7 +8,7 @@
 
 namespace bioaware::kinematics {
 
-enum class JointType { kFixed, kRevolute, kPrismatic };
+enum class JointType { Fixed, Revolute, Prismatic };
 const char* toString(JointType type);
 
 /// Mass properties of a link, in its own frame (URDF <inertial>, MJCF <inertial>).
@@ -37,7 +37,7 @@ struct LinkBox {
 /// `axis` (revolute) or a translation by q along it (prismatic), identity for a fixed joint.
 struct TreeJoint {
   std::string name;
-  JointType type = JointType::kFixed;
+  JointType type = JointType::Fixed;
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent link's frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit, in the joint (= child) frame
   bool limited = false;
@@ -49,7 +49,7 @@ struct TreeJoint {
   std::string mimic_of;  ///< the master joint's name for a mimic joint, empty otherwise
   double stiffness = 0;  ///< N·m/rad or N/m towards 0 (MJCF joint stiffness; elastic bands)
   double damping = 0;    ///< N·m·s/rad or N·s/m
-  bool isMoving() const { return type != JointType::kFixed; }
+  bool isMoving() const { return type != JointType::Fixed; }
   bool isMimic() const { return !mimic_of.empty(); }
 };
 

@@ -8,7 +8,7 @@
 namespace bioaware::kinematics {
 
 struct TreeIkResult {
-  IkStatus status = IkStatus::kMaxIterations;
+  IkStatus status = IkStatus::MaxIterations;
   Eigen::VectorXd q;           ///< nq: the coordinates that move the link solved, the others kept
   Eigen::Vector3d position_m;  ///< the point reached, root frame
   double residual_m = 0;
@@ -21,7 +21,7 @@ struct TreeIkResult {
 /// the coordinates' limits (mimic joints follow their masters; a coupling S is not applied: the
 /// tree's coordinates are the unknowns). Uses options.tolerance_m, max_iterations, restarts,
 /// dls_* and record_history; the method is always damped least squares. Never throws on an
-/// unreachable target (kUnreachable, the closest point); InputError for a wrong q_start size.
+/// unreachable target (Unreachable, the closest point); InputError for a wrong q_start size.
 TreeIkResult solveTreeIk(const KinematicTree& tree, TreeData& data, int link, const Eigen::Vector3d& p_L,
                          const Eigen::Vector3d& target_m, const Eigen::Ref<const Eigen::VectorXd>& q_start,
                          const IkOptions& options = {});

@@ -41,13 +41,13 @@ ProportionEstimate estimateProportion(std::size_t successes, std::size_t n, doub
 /// The binomial intervals of `psychophysics ci --method`, with R's conventions (the `cards`
 /// package's proportion_ci_*, which call stats::prop.test and stats::binom.test).
 enum class IntervalMethod {
-  wald,            ///< m -/+ z sqrt(m(1-m)/n)  (4.7) with the exact z, clipped to [0, 1]
-  wald_cc,         ///< m -/+ (z sqrt(m(1-m)/n) + 1/(2n)), clipped
-  wilson,          ///< score interval (Wilson 1927)
-  wilson_cc,       ///< score interval with Yates' correction as prop.test (Newcombe 1998, method 4)
-  agresti_coull,   ///< Wald on n~ = n + z^2, p~ = (k + z^2/2)/n~, clipped
-  clopper_pearson, ///< exact: Beta(a/2; k, n-k+1), Beta(1-a/2; k+1, n-k) quantiles
-  jeffreys,        ///< Beta(k+1/2, n-k+1/2) quantiles; lower 0 at k = 0, upper 1 at k = n
+  Wald,            ///< m -/+ z sqrt(m(1-m)/n)  (4.7) with the exact z, clipped to [0, 1]
+  WaldCc,          ///< m -/+ (z sqrt(m(1-m)/n) + 1/(2n)), clipped
+  Wilson,          ///< score interval (Wilson 1927)
+  WilsonCc,        ///< score interval with Yates' correction as prop.test (Newcombe 1998, method 4)
+  AgrestiCoull,    ///< Wald on n~ = n + z^2, p~ = (k + z^2/2)/n~, clipped
+  ClopperPearson,  ///< exact: Beta(a/2; k, n-k+1), Beta(1-a/2; k+1, n-k) quantiles
+  Jeffreys,        ///< Beta(k+1/2, n-k+1/2) quantiles; lower 0 at k = 0, upper 1 at k = n
 };
 
 /// "wald" | "wald-cc" | "wilson" | "wilson-cc" | "agresti-coull" | "clopper-pearson" | "jeffreys";

@@ -40,6 +40,6 @@ std::vector<ComparisonResult> analyzePairwise(const std::vector<PairwiseTrial>& 
 
 /// {"SS1":{"n":..,"mean_correct":..,"wald_95":[lo,hi],"wilson_95":[lo,hi],"ci95":[lo,hi]},...}:
 /// wald_95 is (4.7) as the thesis (z = 1.96), ci95 the 95 % interval by `ci`.
-Json pairwiseToJson(const std::vector<ComparisonResult>& results, IntervalMethod ci = IntervalMethod::wilson);
+Json pairwiseToJson(const std::vector<ComparisonResult>& results, IntervalMethod ci = IntervalMethod::Wilson);
 
 }  // namespace bioaware::psychophysics

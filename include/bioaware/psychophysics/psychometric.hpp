@@ -8,18 +8,18 @@ namespace bioaware::psychophysics {
 
 /// The sigmoids of psignifit 4's getSigmoidHandle. `weibull` and `logn` are `gumbel` and
 /// `norm` applied to ln x: their threshold and width are in ln x.
-enum class Sigmoid { norm, logistic, gumbel, rgumbel, tdist, weibull, logn };
+enum class Sigmoid { Norm, Logistic, Gumbel, ReverseGumbel, TDist, Weibull, LogNormal };
 
 /// The experiment fixes or frees the guess rate gamma (the lower asymptote).
 enum class ExperimentType {
-  nafc,             ///< gamma = 1/N (2AFC: N = 2)
-  yesno,            ///< gamma free in [0, 0.5]
-  equal_asymptote,  ///< gamma = lambda
+  Nafc,             ///< gamma = 1/N (2AFC: N = 2)
+  YesNo,            ///< gamma free in [0, 0.5]
+  EqualAsymptote,  ///< gamma = lambda
 };
 
 struct PsychometricModel {
-  Sigmoid sigmoid = Sigmoid::weibull;
-  ExperimentType experiment = ExperimentType::nafc;
+  Sigmoid sigmoid = Sigmoid::Weibull;
+  ExperimentType experiment = ExperimentType::Nafc;
   int alternatives = 2;        ///< N of nAFC (>= 2)
   double threshold_pc = 0.5;   ///< F(m) = threshold_pc, in (0, 1)
   double width_alpha = 0.05;   ///< w = F^-1(1 - alpha) - F^-1(alpha)
@@ -51,7 +51,7 @@ double guessOf(const PsychometricModel& model, const PsychometricParams& p);
 /// cdf of each sigmoid (normal, logistic, 1 - exp(-e^z), exp(-e^z), Cauchy), C its width
 /// constant and z0 = G^-1(threshold_pc).
 struct SigmoidCore {
-  Sigmoid sigmoid = Sigmoid::norm;
+  Sigmoid sigmoid = Sigmoid::Norm;
   double C = 1.0;   ///< width constant
   double z0 = 0.0;  ///< G^-1(threshold_pc)
   bool log_stimulus = false;

@@ -55,12 +55,12 @@ PsychometricParams fitMaximumLikelihood(const PsychometricModel& model, const st
 
 /// How the reported 95 % intervals of threshold, width and lapse are made.
 enum class IntervalKind {
-  profile,    ///< profile likelihood: {theta_j : 2 (min ln L - ...) <= chi2_1(level)} (the default)
-  bootstrap,  ///< percentiles of the parametric bootstrap's refits
+  Profile,    ///< profile likelihood: {theta_j : 2 (min ln L - ...) <= chi2_1(level)} (the default)
+  Bootstrap,  ///< percentiles of the parametric bootstrap's refits
 };
 
 struct FitOptions {
-  IntervalKind intervals = IntervalKind::profile;
+  IntervalKind intervals = IntervalKind::Profile;
   int bootstrap_samples = 999;  ///< parametric bootstrap samples (0: no gof_p, no bootstrap intervals)
   std::uint64_t seed = 1;       ///< seed of the bootstrap
   double ci_level = 0.95;

@@ -55,6 +55,6 @@ std::vector<Ranking> rankingsFromConfusion(const ConfusionMatrix& confusion);
 ///  "relative_accuracy_wald_95":[[lo,hi]x5],"total_accuracy_wald_95":[lo,hi] ((4.7), z = 1.96),
 ///  "relative_accuracy_ci95":[[lo,hi]x5],"total_accuracy_ci95":[lo,hi] (by `ci`)}; null where a
 ///  row has no answer.
-Json rankingToJson(const RankingResult& result, IntervalMethod ci = IntervalMethod::wilson);
+Json rankingToJson(const RankingResult& result, IntervalMethod ci = IntervalMethod::Wilson);
 
 }  // namespace bioaware::psychophysics

@@ -6,6 +6,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/yaml.hpp"
+#include "../kinematics/hand_yaml.hpp"  // the hand of the same file (private to the libraries)
 
 namespace bioaware::grasp {
 

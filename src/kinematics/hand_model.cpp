@@ -5,6 +5,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/yaml.hpp"
+#include "hand_yaml.hpp"
 
 namespace bioaware::kinematics {
 namespace {

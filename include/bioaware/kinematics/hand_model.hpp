@@ -6,10 +6,6 @@
 #include <string>
 #include <vector>
 
-namespace bioaware::yaml {
-struct Field;
-}
-
 namespace bioaware::kinematics {
 
 /// Most joints one finger may have; fixes the size of every per-finger workspace.
@@ -91,10 +87,6 @@ struct LimitViolation {
 std::vector<LimitViolation> dofsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& sigma);
 /// The joints of q (nq) outside their joint_limits_rad, in order (NaN counts as outside).
 std::vector<LimitViolation> jointsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
-
-/// Reads a hand from a parsed file whose other blocks another loader reads (the SoftHand's);
-/// loadHandModel also refuses the keys it does not know (yaml::Field::refuseUnreadKeys).
-HandModel readHandModel(const yaml::Field& root);
 
 /// Loads and validates a hand model YAML (models/hands/*.yaml, format in docs/kinematics.md).
 /// Every problem throws InputError naming the field: missing, wrong type, NaN, negative

@@ -1,7 +1,6 @@
 // Fuzz target: the observer config YAML of `bioaware impedance observe --config`
-// (models/vsa/observer_default.yaml): loadObserverConfig, then the observers it builds.
-#include "bioaware/core/yaml.hpp"
-#include "bioaware/impedance/impedance_observer.hpp"
+// (models/vsa/observer_default.yaml): parseObserverConfig, then the observers it builds.
+#include "bioaware/impedance/model_text.hpp"
 #include "fuzz_util.hpp"
 
 using namespace bioaware;
@@ -9,7 +8,7 @@ using namespace bioaware::impedance;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::guard("observer_config", [&] {
-    const ImpedanceObserverConfig c = loadObserverConfig(yaml::loadString(fuzz::text(data, size), "fuzz.yaml"), 1e-3);
+    const ImpedanceObserverConfig c = parseObserverConfig(fuzz::text(data, size), "fuzz.yaml", 1e-3);
     for (auto kind : {ObserverKind::Decoupled, ObserverKind::Combined}) {
       ImpedanceObserver obs(kind, c);
       ImpedanceSample s;

@@ -1,10 +1,7 @@
 // Fuzz target: VSA experiment YAML (models/vsa/awas.yaml format: model, experiment, observers),
-// read as impedance::loadVsaExperiment does; accepted models give finite torques, and the
-// accepted observer configs build observers whose steps stay finite.
-#include "bioaware/core/yaml.hpp"
-#include "bioaware/impedance/impedance_observer.hpp"
-#include "bioaware/impedance/simulator.hpp"
-#include "bioaware/impedance/vsa_model.hpp"
+// read as impedance::loadVsaExperiment does (parseVsaExperiment); accepted models give finite
+// torques, and the accepted observer configs build observers whose steps stay finite.
+#include "bioaware/impedance/model_text.hpp"
 #include "fuzz_util.hpp"
 
 using namespace bioaware;
@@ -12,18 +9,16 @@ using namespace bioaware::impedance;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::guard("vsa_model", [&] {
-    const yaml::Field root = yaml::loadString(fuzz::text(data, size), "fuzz.yaml");
-    const VsaModel m = loadVsaModel(root["model"]);
+    const VsaExperiment e = parseVsaExperiment(fuzz::text(data, size), "fuzz.yaml");
+    const VsaModel& m = e.model;
     for (double q : {-0.3, 0.0, 0.2}) {
       fuzz::requireFinite(elasticTorque(m, q, 0.1, 0.05), "elastic torque");
       fuzz::requireFinite(linkStiffness(m, q, 0.1, 0.05), "link stiffness");
       fuzz::requireFinite(vsaDynamics(m, VsaState::Constant(0.1), 0.1, 0.1, 0.0), "dynamics");
     }
-    const SimulationConfig sim = loadSimulationConfig(root["experiment"]);
+    const SimulationConfig& sim = e.simulation;
     fuzz::requireFinite(sim.sample_time_s, "sample time");
-    ImpedanceObserverConfig c = loadObserverConfig(root["observers"]["baseline"], sim.sample_time_s);
-    c.B1 = m.B1;
-    c.D1 = m.D1;
+    const ImpedanceObserverConfig& c = e.baseline;  // B1, D1 the model's
     for (auto kind : {ObserverKind::Decoupled, ObserverKind::Combined}) {
       ImpedanceObserver obs(kind, c);
       ImpedanceSample s;

@@ -45,10 +45,9 @@ void observe(const ObserveOptions& o) {
   Plausibility check;
   checkLog(log, T, check);
   for (const auto& w : check.warnings) std::cerr << "warning: " << o.log << ": " << w << '\n';
-  auto config = yaml::readWhole(yaml::loadFile(modelFile(o.config, "--config")),
-                                [T](const yaml::Field& root) { return loadObserverConfig(root, T); });
-  config.B1 = o.B1;
-  config.D1 = o.D1;
+  auto config = loadObserverConfig(modelFile(o.config, "--config"), T);
+  config.B1_kg_m2 = o.B1;
+  config.D1_N_m_s_per_rad = o.D1;
   config.spring_torque = o.spring_torque == "sensor" ? SpringTorqueSource::Sensor : SpringTorqueSource::MotorEquation;
   const ObserverKind kind = o.observer == "combined" ? ObserverKind::Combined : ObserverKind::Decoupled;
   const int window = config.derivative.kind == DerivativeKind::SavitzkyGolay ? 2 * config.derivative.half_window + 1 : 4;
@@ -136,10 +135,10 @@ void simulateLog(const SimulateOptions& o) {
   Json result = {{"samples", run.log.size()},
                  {"model", e.model.name},
                  {"stiffness_range_Nm_per_rad", {lo, hi}},
-                 {"damping_Nms_per_rad", e.model.N},
-                 {"inertia_kgm2", e.model.I},
-                 {"motor_inertia_kgm2", e.model.B1},
-                 {"motor_damping_Nms_per_rad", e.model.D1}};
+                 {"damping_Nms_per_rad", e.model.N_N_m_s_per_rad},
+                 {"inertia_kgm2", e.model.I_kg_m2},
+                 {"motor_inertia_kgm2", e.model.B1_kg_m2},
+                 {"motor_damping_Nms_per_rad", e.model.D1_N_m_s_per_rad}};
   if (!faults.is_null()) result["faults"] = faults;
   result["signal"] = run.stopped ? stopSignal() : 0;
   if (run.stopped)
@@ -159,11 +158,9 @@ void searchRegime(const SearchOptions& o) {
   if (o.threads < 1 || o.threads > 64) throw InputError("--threads", "must be in [1, 64], got " + showValue(o.threads));
   const std::string path = modelFile(o.model, "--model");
   const auto e = loadVsaExperiment(path);
-  const auto root = yaml::loadFile(path);
-  const ThesisFigure thesis = loadThesisFigure(root["thesis_figure"]);
+  const ThesisFigure thesis = loadThesisFigure(path);
   const ImpedanceRegime base = baseRegime(e, "search");
-  const auto grid_field = o.quick ? root["regime_search"]["quick"] : root["regime_search"];
-  const RegimeGrid grid = loadRegimeGrid(grid_field, base);
+  const RegimeGrid grid = loadRegimeGrid(path, base, o.quick);
   std::cerr << "search-regime: " << grid.size() << " cells on " << o.threads << " threads\n";
   const RegimeSearch s = searchRegimes(e, base, grid, thesis.mre, o.factor, o.threads, &std::cerr);
   if (!o.out.empty()) writeRegimeSearchCsv(o.out, s);

@@ -1,6 +1,5 @@
 // bioaware.impedance: VSA models (3.10), (3.31)-(3.37), the RK4 simulator, and the impedance
 // observers of sec. 3.4 (EKF (3.25)-(3.27) + stiffness (3.16)/(3.28)), over a log or step by step.
-#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/evaluation.hpp"
 #include "common.hpp"
 
@@ -90,22 +89,22 @@ void bindImpedance(py::module_& m) {
   py::class_<VsaModel>(m, "VsaModel", "An immutable VSA (3.10): link I, N; motors B1, D1, B2, D2; AwAS or agonist-antagonist.")
       .def_readonly("name", &VsaModel::name)
       .def_property_readonly("kind", [](const VsaModel& v) { return v.kind == VsaKind::Awas ? "awas" : "agonist_antagonist"; })
-      .def_readonly("I", &VsaModel::I).def_readonly("N", &VsaModel::N)
-      .def_readonly("B1", &VsaModel::B1).def_readonly("D1", &VsaModel::D1)
-      .def_readonly("B2", &VsaModel::B2).def_readonly("D2", &VsaModel::D2)
-      .def_readonly("k_s", &VsaModel::k_s).def_readonly("r0", &VsaModel::r0).def_readonly("n", &VsaModel::n)
-      .def_readonly("r_min", &VsaModel::r_min).def_readonly("K_cubic", &VsaModel::K_cubic)
+      .def_readonly("I", &VsaModel::I_kg_m2).def_readonly("N", &VsaModel::N_N_m_s_per_rad)
+      .def_readonly("B1", &VsaModel::B1_kg_m2).def_readonly("D1", &VsaModel::D1_N_m_s_per_rad)
+      .def_readonly("B2", &VsaModel::B2_kg_m2).def_readonly("D2", &VsaModel::D2_N_m_s_per_rad)
+      .def_readonly("k_s", &VsaModel::k_s_N_per_m).def_readonly("r0", &VsaModel::r0_m).def_readonly("n", &VsaModel::n_m_per_rad)
+      .def_readonly("r_min", &VsaModel::r_min_m).def_readonly("K_cubic", &VsaModel::K_cubic_N_m_per_rad3)
       .def_readonly("torque_full_scale_Nm", &VsaModel::torque_full_scale_Nm);
 
   py::class_<ImpedanceObserverConfig>(m, "ObserverConfig", "Tuning of an impedance observer (sec. 3.4-3.5).")
       .def_readonly("sample_time_s", &ImpedanceObserverConfig::sample_time_s)
-      .def_property("B1", [](const ImpedanceObserverConfig& c) { return c.B1; },
-                    [](ImpedanceObserverConfig& c, double v) { c.B1 = positive(v, "B1"); },
+      .def_property("B1", [](const ImpedanceObserverConfig& c) { return c.B1_kg_m2; },
+                    [](ImpedanceObserverConfig& c, double v) { c.B1_kg_m2 = positive(v, "B1"); },
                     "Motor 1 inertia, kg m^2 (spring_torque 'motor_equation').")
-      .def_property("D1", [](const ImpedanceObserverConfig& c) { return c.D1; },
+      .def_property("D1", [](const ImpedanceObserverConfig& c) { return c.D1_N_m_s_per_rad; },
                     [](ImpedanceObserverConfig& c, double v) {
                       if (!(v >= 0.0) || !std::isfinite(v)) throw InputError("D1", "must be >= 0, got " + showValue(v));
-                      c.D1 = v;
+                      c.D1_N_m_s_per_rad = v;
                     })
       .def_property("spring_torque",
                     [](const ImpedanceObserverConfig& c) {
@@ -131,7 +130,7 @@ void bindImpedance(py::module_& m) {
   m.def("load_observer_config",
         [](const std::string& path, double T) {
           const double dt = positive(T, "sample_time_s");
-          return yaml::readWhole(yaml::loadFile(modelFile(path)), [dt](const yaml::Field& root) { return loadObserverConfig(root, dt); });
+          return loadObserverConfig(modelFile(path), dt);
         },
         py::arg("path"), py::arg("sample_time_s"), "Reads an observer map (e.g. models/vsa/observer_default.yaml).");
 

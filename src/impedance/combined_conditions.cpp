@@ -4,12 +4,14 @@
 #include <algorithm>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 
 ImpedanceObserverConfig startedNearTruth(const ImpedanceObserverConfig& config, const VsaModel& m, double e) {
   ImpedanceObserverConfig c = config;
-  const double I0 = m.I * (1.0 + e), N0 = m.N * (1.0 + e);
+  const double I0 = m.I_kg_m2 * (1.0 + e), N0 = m.N_N_m_s_per_rad * (1.0 + e);
   c.ekf.x0[2] = 1.0 / I0;  // (3.26): x3 = 1/I, x4 = N/I
   c.ekf.x0[3] = N0 / I0;
   c.stiffness.initial_Nm_per_rad = (1.0 + e) * linkStiffness(m, 0.0, 0.0, 0.0);  // the run starts at rest
@@ -47,7 +49,7 @@ CombinedCell runCombined(const VsaExperiment& e, const ImpedanceRegime& regime, 
   return c;
 }
 
-std::vector<CombinedStart> loadCombinedGrid(const yaml::Field& f) {
+std::vector<CombinedStart> readCombinedGrid(const yaml::Field& f) {
   struct Start {
     bool printed;
     double error;

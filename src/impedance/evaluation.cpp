@@ -6,23 +6,35 @@
 
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/error.hpp"
+#include "bioaware/impedance/model_text.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 
-VsaExperiment loadVsaExperiment(const std::string& path) {
-  const auto root = yaml::loadFile(path);
+namespace {
+
+VsaExperiment readVsaExperiment(const yaml::Field& root) {
   VsaExperiment e;
-  e.model = loadVsaModel(root["model"]);
-  e.simulation = loadSimulationConfig(root["experiment"]);
-  e.baseline = loadObserverConfig(root["observers"]["baseline"], e.simulation.sample_time_s);
-  e.improved = loadObserverConfig(root["observers"]["improved"], e.simulation.sample_time_s);
-  e.baseline.B1 = e.improved.B1 = e.model.B1;
-  e.baseline.D1 = e.improved.D1 = e.model.D1;
+  e.model = readVsaModel(root["model"]);
+  e.simulation = readSimulationConfig(root["experiment"]);
+  e.baseline = readObserverConfig(root["observers"]["baseline"], e.simulation.sample_time_s);
+  e.improved = readObserverConfig(root["observers"]["improved"], e.simulation.sample_time_s);
+  e.baseline.B1_kg_m2 = e.improved.B1_kg_m2 = e.model.B1_kg_m2;
+  e.baseline.D1_N_m_s_per_rad = e.improved.D1_N_m_s_per_rad = e.model.D1_N_m_s_per_rad;
   // Blocks with loaders of their own (the reproduction's thesis figure, the regime search's
   // grid, the named regimes, the combined observer's conditions): known here, read there.
   for (const char* block : {"thesis_figure", "regime_search", "regimes", "combined_conditions"}) root.has(block);
-  root.refuseUnreadKeys();  // a misspelt optional key would otherwise leave its default
   return e;
+}
+
+}  // namespace
+
+// refuseUnreadKeys: a misspelt optional key would otherwise leave its default.
+VsaExperiment loadVsaExperiment(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readVsaExperiment); }
+
+VsaExperiment parseVsaExperiment(const std::string& yaml_text, const std::string& source) {
+  return yaml::readWhole(yaml::loadString(yaml_text, source), readVsaExperiment);
 }
 
 EstimateSeries runObserver(ObserverKind kind, const ImpedanceObserverConfig& config,

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 
@@ -65,7 +67,7 @@ void ImpedanceObserver::stepDecoupled() noexcept {
   double sigma_rate;
   if (config_.spring_torque == SpringTorqueSource::MotorEquation) {
     // d/dt of Sigma = B1 th1'' + D1 th1' - tau1 (second of (3.10)).
-    sigma_rate = config_.B1 * f1.value(3) + config_.D1 * f1.value(2) - filters_[TAU1].value(1);
+    sigma_rate = config_.B1_kg_m2 * f1.value(3) + config_.D1_N_m_s_per_rad * f1.value(2) - filters_[TAU1].value(1);
   } else {
     sigma_rate = filters_[SIGMA].value(1);
   }
@@ -120,7 +122,7 @@ Eigen::VectorXd diagonal(const yaml::Field& f, int n) { return f.asVector(n); }
 
 }  // namespace
 
-ImpedanceObserverConfig loadObserverConfig(const yaml::Field& f, double T) {
+ImpedanceObserverConfig readObserverConfig(const yaml::Field& f, double T) {
   ImpedanceObserverConfig c;
   c.sample_time_s = T;
   const auto d = f["derivative"];

@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 namespace {
@@ -55,7 +57,7 @@ ImpedanceRegime baseRegime(const VsaExperiment& e, const std::string& name) {
   return r;
 }
 
-ImpedanceRegime loadRegime(const yaml::Field& f, const ImpedanceRegime& base, const std::string& name) {
+ImpedanceRegime readRegime(const yaml::Field& f, const ImpedanceRegime& base, const std::string& name) {
   ImpedanceRegime r = base;
   r.name = name;
   if (f.has("sample_time_s")) r.sample_time_s = positive(f["sample_time_s"]);
@@ -73,7 +75,7 @@ ImpedanceRegime loadRegime(const yaml::Field& f, const ImpedanceRegime& base, co
   if (f.has("torque_noise_fraction")) r.torque_noise_fraction = f["torque_noise_fraction"].asNonNegative();
   if (f.has("discrete_model")) r.discrete_model = parseDiscreteModel(f["discrete_model"].asString(), f.path + ".discrete_model");
   if (f.has("angle_unit")) r.angle_unit = parseAngleUnit(f["angle_unit"].asString(), f.path + ".angle_unit");
-  if (f.has("tau_ext")) r.tau_ext = loadTorqueSignal(f["tau_ext"]);
+  if (f.has("tau_ext")) r.tau_ext = readTorqueSignal(f["tau_ext"]);
   return r;
 }
 
@@ -83,7 +85,7 @@ ImpedanceRegime regimeFromFile(const std::string& path, const std::string& name)
   if (!root.has("regimes") || !root["regimes"].has(name)) {
     throw InputError(root.path + ".regimes", "no regime " + showValue(name));
   }
-  return loadRegime(root["regimes"][name], base, name);
+  return readRegime(root["regimes"][name], base, name);
 }
 
 SimulationConfig simulationIn(const VsaExperiment& e, const ImpedanceRegime& r) {

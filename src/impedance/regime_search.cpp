@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 namespace {
@@ -58,7 +60,7 @@ ImpedanceRegime RegimeGrid::cell(std::size_t index, const ImpedanceRegime& base)
   return r;
 }
 
-RegimeGrid loadRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base) {
+RegimeGrid readRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base) {
   RegimeGrid g;
   g.sample_time_s = axis(f, "sample_time_s", base.sample_time_s, true);
   g.duration_s = axis(f, "duration_s", base.duration_s, true);
@@ -71,7 +73,7 @@ RegimeGrid loadRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base) {
     if (list.size() == 0) throw InputError(list.path, "needs at least one value");
     for (std::size_t i = 0; i < list.size(); ++i) {
       // Each entry read as a regime over the base, so it is checked the same way.
-      const ImpedanceRegime s = loadRegime(list[i], base, base.name);
+      const ImpedanceRegime s = readRegime(list[i], base, base.name);
       g.sensors.emplace_back(s.encoder_bits, s.torque_noise_fraction);
     }
   } else {
@@ -91,7 +93,7 @@ RegimeGrid loadRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base) {
   return g;
 }
 
-ThesisFigure loadThesisFigure(const yaml::Field& f) {
+ThesisFigure readThesisFigure(const yaml::Field& f) {
   ThesisFigure t;
   t.id = f["id"].asString();
   t.mre.stiffness_mre = f["stiffness_mre"].asPositive();

@@ -8,6 +8,8 @@
 #include <random>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 #include "bioaware/core/stop.hpp"
 
 namespace bioaware::impedance {
@@ -70,8 +72,8 @@ SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c, const std::f
   const double sigma_torque = c.torque_noise_fraction * m.torque_full_scale_Nm;
 
   SimulatedRun run;
-  run.inertia_true_kgm2 = m.I;
-  run.damping_true_Nms_per_rad = m.N;
+  run.inertia_true_kgm2 = m.I_kg_m2;
+  run.damping_true_Nms_per_rad = m.N_N_m_s_per_rad;
   const long samples = static_cast<long>(std::floor(c.duration_s / c.sample_time_s + 1e-9)) + 1;
   run.log.reserve(samples);
   run.stiffness_true_Nm_per_rad.reserve(samples);
@@ -113,7 +115,7 @@ SimulatedRun simulate(const VsaModel& m, const SimulationConfig& c, const std::f
   return run;
 }
 
-TorqueSignal loadTorqueSignal(const yaml::Field& f) {
+TorqueSignal readTorqueSignal(const yaml::Field& f) {
   TorqueSignal s;
   if (f.has("offset_Nm")) s.offset_Nm = f["offset_Nm"].asDouble();
   if (f.has("sines")) {
@@ -132,20 +134,20 @@ TorqueSignal loadTorqueSignal(const yaml::Field& f) {
 
 namespace {
 
-MotorTorque loadMotorTorque(const yaml::Field& f) {
+MotorTorque readMotorTorque(const yaml::Field& f) {
   MotorTorque m;
   if (!f.has("motion") && !f.has("stiffness")) {
-    m.motion = loadTorqueSignal(f);
+    m.motion = readTorqueSignal(f);
     return m;
   }
-  if (f.has("motion")) m.motion = loadTorqueSignal(f["motion"]);
-  if (f.has("stiffness")) m.stiffness = loadTorqueSignal(f["stiffness"]);
+  if (f.has("motion")) m.motion = readTorqueSignal(f["motion"]);
+  if (f.has("stiffness")) m.stiffness = readTorqueSignal(f["stiffness"]);
   return m;
 }
 
 }  // namespace
 
-SimulationConfig loadSimulationConfig(const yaml::Field& f) {
+SimulationConfig readSimulationConfig(const yaml::Field& f) {
   SimulationConfig c;
   c.duration_s = f["duration_s"].asPositive();
   c.internal_step_s = f["internal_step_s"].asPositive();
@@ -153,9 +155,9 @@ SimulationConfig loadSimulationConfig(const yaml::Field& f) {
   c.encoder_bits = f["encoder_bits"].asInt();
   c.torque_noise_fraction = f["torque_noise_fraction"].asNonNegative();
   c.seed = static_cast<std::uint64_t>(f["seed"].asInt());
-  c.tau1 = loadMotorTorque(f["tau1"]);
-  c.tau2 = loadMotorTorque(f["tau2"]);
-  if (f.has("tau_ext")) c.tau_ext = loadTorqueSignal(f["tau_ext"]);
+  c.tau1 = readMotorTorque(f["tau1"]);
+  c.tau2 = readMotorTorque(f["tau2"]);
+  if (f.has("tau_ext")) c.tau_ext = readTorqueSignal(f["tau_ext"]);
   return c;
 }
 

@@ -4,31 +4,33 @@
 #include <cmath>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/yaml.hpp"
+#include "model_yaml.hpp"
 
 namespace bioaware::impedance {
 
 double leverArm(const VsaModel& m, double theta2) {
-  const double r = m.r0 - m.n * theta2;  // (3.34)
-  return r < m.r_min ? m.r_min : (r > m.r0 ? m.r0 : r);
+  const double r = m.r0_m - m.n_m_per_rad * theta2;  // (3.34)
+  return r < m.r_min_m ? m.r_min_m : (r > m.r0_m ? m.r0_m : r);
 }
 
 double elasticTorque(const VsaModel& m, double q, double theta1, double theta2) {
   if (m.kind == VsaKind::Awas) {
     const double r = leverArm(m, theta2);  // (3.34)
     const double theta_s = q - theta1;
-    return m.k_s * r * r * std::sin(2.0 * theta_s);  // (3.32)
+    return m.k_s_N_per_m * r * r * std::sin(2.0 * theta_s);  // (3.32)
   }
   const double d1 = q - theta1, d2 = q - theta2;
-  return m.K_cubic * (d1 * d1 * d1 + d2 * d2 * d2);  // (3.37): K1 + K2
+  return m.K_cubic_N_m_per_rad3 * (d1 * d1 * d1 + d2 * d2 * d2);  // (3.37): K1 + K2
 }
 
 double linkStiffness(const VsaModel& m, double q, double theta1, double theta2) {
   if (m.kind == VsaKind::Awas) {
     const double r = leverArm(m, theta2);
-    return 2.0 * m.k_s * r * r * std::cos(2.0 * (q - theta1));  // (3.33)
+    return 2.0 * m.k_s_N_per_m * r * r * std::cos(2.0 * (q - theta1));  // (3.33)
   }
   const double d1 = q - theta1, d2 = q - theta2;
-  return 3.0 * m.K_cubic * (d1 * d1 + d2 * d2);
+  return 3.0 * m.K_cubic_N_m_per_rad3 * (d1 * d1 + d2 * d2);
 }
 
 VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double tau2, double tau_ext) {
@@ -37,50 +39,50 @@ VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double t
   if (m.kind == VsaKind::Awas) {
     const double r = leverArm(m, th2);
     const double theta_s = q - th1;
-    sigma_link = m.k_s * r * r * std::sin(2.0 * theta_s);             // tau_E (3.32)
+    sigma_link = m.k_s_N_per_m * r * r * std::sin(2.0 * theta_s);             // tau_E (3.32)
     load1 = -sigma_link;                                              // B1 th1'' + D1 th1' - tau_E = tau1
     const double s = std::sin(theta_s);
-    load2 = -2.0 * m.k_s * m.n * r * s * s;                           // tau_r (3.35)
+    load2 = -2.0 * m.k_s_N_per_m * m.n_m_per_rad * r * s * s;                           // tau_r (3.35)
   } else {
     const double d1 = q - th1, d2 = q - th2;
-    const double K1 = m.K_cubic * d1 * d1 * d1, K2 = m.K_cubic * d2 * d2 * d2;  // (3.37)
+    const double K1 = m.K_cubic_N_m_per_rad3 * d1 * d1 * d1, K2 = m.K_cubic_N_m_per_rad3 * d2 * d2 * d2;  // (3.37)
     sigma_link = K1 + K2;
     load1 = -K1;  // (3.36) second line
     load2 = -K2;  // (3.36) third line
   }
   VsaState dx;
   dx[0] = dq;
-  dx[1] = (tau_ext - m.N * dq - sigma_link) / m.I;     // (3.10)/(3.31)/(3.36) first line
+  dx[1] = (tau_ext - m.N_N_m_s_per_rad * dq - sigma_link) / m.I_kg_m2;     // (3.10)/(3.31)/(3.36) first line
   dx[2] = dth1;
-  dx[3] = (tau1 - m.D1 * dth1 - load1) / m.B1;
+  dx[3] = (tau1 - m.D1_N_m_s_per_rad * dth1 - load1) / m.B1_kg_m2;
   dx[4] = dth2;
-  dx[5] = (tau2 - m.D2 * dth2 - load2) / m.B2;
+  dx[5] = (tau2 - m.D2_N_m_s_per_rad * dth2 - load2) / m.B2_kg_m2;
   return dx;
 }
 
-VsaModel loadVsaModel(const yaml::Field& f) {
+VsaModel readVsaModel(const yaml::Field& f) {
   VsaModel m;
   m.name = f["name"].asString();
   const std::string kind = f["kind"].asString();
   if (kind == "awas") {
     m.kind = VsaKind::Awas;
-    m.k_s = f["spring_rate_N_per_m"].asPositive();
-    m.r0 = f["lever_arm_r0_m"].asPositive();
-    m.n = f["ballscrew_ratio_m_per_rad"].asPositive();
-    m.r_min = f["lever_arm_min_m"].asNonNegative();
-    if (m.r_min >= m.r0) throw InputError(f.path + ".lever_arm_min_m", "must be below lever_arm_r0_m, got " + showValue(m.r_min));
+    m.k_s_N_per_m = f["spring_rate_N_per_m"].asPositive();
+    m.r0_m = f["lever_arm_r0_m"].asPositive();
+    m.n_m_per_rad = f["ballscrew_ratio_m_per_rad"].asPositive();
+    m.r_min_m = f["lever_arm_min_m"].asNonNegative();
+    if (m.r_min_m >= m.r0_m) throw InputError(f.path + ".lever_arm_min_m", "must be below lever_arm_r0_m, got " + showValue(m.r_min_m));
   } else if (kind == "agonist_antagonist") {
     m.kind = VsaKind::AgonistAntagonist;
-    m.K_cubic = f["cubic_spring_Nm_per_rad3"].asPositive();
+    m.K_cubic_N_m_per_rad3 = f["cubic_spring_Nm_per_rad3"].asPositive();
   } else {
     throw InputError(f.path + ".kind", "expected 'awas' or 'agonist_antagonist', got " + showValue(kind));
   }
-  m.I = f["link_inertia_kgm2"].asPositive();
-  m.N = f["link_damping_Nms_per_rad"].asPositive();
-  m.B1 = f["motor1_inertia_kgm2"].asPositive();
-  m.D1 = f["motor1_damping_Nms_per_rad"].asPositive();
-  m.B2 = f["motor2_inertia_kgm2"].asPositive();
-  m.D2 = f["motor2_damping_Nms_per_rad"].asPositive();
+  m.I_kg_m2 = f["link_inertia_kgm2"].asPositive();
+  m.N_N_m_s_per_rad = f["link_damping_Nms_per_rad"].asPositive();
+  m.B1_kg_m2 = f["motor1_inertia_kgm2"].asPositive();
+  m.D1_N_m_s_per_rad = f["motor1_damping_Nms_per_rad"].asPositive();
+  m.B2_kg_m2 = f["motor2_inertia_kgm2"].asPositive();
+  m.D2_N_m_s_per_rad = f["motor2_damping_Nms_per_rad"].asPositive();
   m.torque_full_scale_Nm = f["torque_full_scale_Nm"].asPositive();
   return m;
 }

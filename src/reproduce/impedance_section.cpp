@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bioaware/core/model_path.hpp"
+#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/combined_conditions.hpp"
 #include "bioaware/impedance/regime_search.hpp"
 #include "bioaware/reproduce/impedance_json.hpp"
@@ -126,12 +127,13 @@ void addPlots(Context& ctx, const Actuator& a, const std::string& fig, const std
 /// The combined observer's conditions study (docs/impedance.md): every start of the model
 /// file's `combined_conditions` grid in the thesis regime; the figures at its `figures` cell.
 Json combinedStudy(Context& ctx, const Actuator& a, const VsaExperiment& e, const ImpedanceRegime& thesis_regime,
-                   const yaml::Field& root, const std::string& fig, const ImpedanceErrors& thesis) {
+                   const std::string& path, const yaml::Field& root, const std::string& fig,
+                   const ImpedanceErrors& thesis) {
   const auto f = root["combined_conditions"];
   Json cells = Json::array();
   // The whole grid in full runs only (each cell is a thesis-regime simulation); --quick keeps
   // the two cells of the figures.
-  const auto grid = ctx.quick() ? std::vector<CombinedStart>{} : loadCombinedGrid(f);
+  const auto grid = ctx.quick() ? std::vector<CombinedStart>{} : loadCombinedGrid(path);
   for (const auto& s : grid) {
     const CombinedCell c = runCombined(e, thesis_regime, s);
     cells.push_back({{"start", s.as_printed ? Json("printed") : Json(s.relative_error)},
@@ -177,7 +179,7 @@ Json runActuator(Context& ctx, const Actuator& a) {
   const std::string path = findModel("vsa/" + a.file).string();
   const auto root = yaml::loadFile(path);
   const VsaExperiment e = loadVsaExperiment(path);
-  const ThesisFigure thesis = loadThesisFigure(root["thesis_figure"]);
+  const ThesisFigure thesis = loadThesisFigure(path);
   const std::string& fig = thesis.id;
 
   // The thesis regime (chosen by `impedance search-regime`, docs/impedance.md).
@@ -244,7 +246,7 @@ Json runActuator(Context& ctx, const Actuator& a) {
                 {"baseline_noise_free", errorsToJson(rc.baseline_errors)},
                 {"stability", {{"largest_index", s_hard.largest}, {"share_above_2", s_hard.share_above_2}}}}}};
   ctx.progress() << "impedance: " << a.label << ", combined observer conditions\n";
-  out["combined"] = combinedStudy(ctx, a, e, thesis_regime, root, fig, thesis.mre);
+  out["combined"] = combinedStudy(ctx, a, e, thesis_regime, path, root, fig, thesis.mre);
   return out;
 }
 
@@ -252,7 +254,8 @@ Json runActuator(Context& ctx, const Actuator& a) {
 VsaModel perturbed(const VsaModel& m, double spread, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(1.0 - spread, 1.0 + spread);
   VsaModel p = m;
-  for (double* x : {&p.I, &p.N, &p.B1, &p.D1, &p.B2, &p.D2, &p.k_s, &p.K_cubic}) *x *= u(rng);
+  for (double* x : {&p.I_kg_m2, &p.N_N_m_s_per_rad, &p.B1_kg_m2, &p.D1_N_m_s_per_rad, &p.B2_kg_m2, &p.D2_N_m_s_per_rad,
+                     &p.k_s_N_per_m, &p.K_cubic_N_m_per_rad3}) *x *= u(rng);
   return p;
 }
 

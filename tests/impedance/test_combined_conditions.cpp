@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "bioaware/core/model_path.hpp"
+#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/combined_conditions.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware;
@@ -79,14 +81,15 @@ TEST(CombinedConditions, ConvergedMeansBelowATenthAndThreeQuartersOfTheStartErro
 }
 
 TEST(CombinedConditions, ReadsTheGridOfTheModelFile) {
-  const auto root = yaml::loadFile(findModel("vsa/awas.yaml").string());
-  const auto grid = loadCombinedGrid(root["combined_conditions"]);
+  const std::string path = findModel("vsa/awas.yaml").string();
+  const auto grid = loadCombinedGrid(path);
+  const auto root = yaml::loadFile(path);
   const auto f = root["combined_conditions"];
   EXPECT_EQ(grid.size(), f["start"].size() * f["tau_ext_amplitude_Nm"].size() * f["angle_unit"].size());
   EXPECT_TRUE(grid.front().as_printed);
-  test::expectInputError([] { loadCombinedGrid(yaml::loadString("start: [printed]\ntau_ext_amplitude_Nm: [0]\n"
-                                                                "tau_ext_frequency_Hz: 0.7\nangle_unit: [grads]",
-                                                                "c.yaml")); },
+  test::expectInputError([] { parseCombinedGrid("start: [printed]\ntau_ext_amplitude_Nm: [0]\n"
+                                                  "tau_ext_frequency_Hz: 0.7\nangle_unit: [grads]",
+                                                  "c.yaml"); },
                          "angle_unit", "grads");
 }
 

@@ -6,6 +6,7 @@
 
 #include "analytic_vsa.hpp"
 #include "bioaware/impedance/evaluation.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware::impedance;
@@ -44,9 +45,9 @@ TEST(DecoupledObserver, ConvergesOnConstantThenStepStiffness) {
 TEST(DecoupledObserver, MotorEquationSourceNeedsOnlyB1AndD1) {
   auto c = improvedConfig();
   c.spring_torque = SpringTorqueSource::MotorEquation;
-  c.B1 = 0.1;
-  c.D1 = 1.0;
-  const auto run = test::linearSpringRun([](double t) { return t < 3.0 ? 40.0 : 100.0; }, 6.0, 0.05, 0.3, c.B1, c.D1);
+  c.B1_kg_m2 = 0.1;
+  c.D1_N_m_s_per_rad = 1.0;
+  const auto run = test::linearSpringRun([](double t) { return t < 3.0 ? 40.0 : 100.0; }, 6.0, 0.05, 0.3, c.B1_kg_m2, c.D1_N_m_s_per_rad);
   expectConverged(runObserver(ObserverKind::Decoupled, c, run.log), run, 0.02, 0.03);
 }
 
@@ -119,19 +120,19 @@ ekf: {Q_diag: [1, 1, 1, 1], R_diag: [1, 1], x0: [0, 0, 0, 0], P0_diag: [1, 1, 1,
 stiffness: {law: rls, forgetting: 0.99, p0: 100, terms: [d1_rate], initial_Nm_per_rad: 0}
 spring_torque: sensor
 )";
-  EXPECT_NO_THROW(loadObserverConfig(bioaware::yaml::loadString(good, "cfg"), 1e-3));
+  EXPECT_NO_THROW(parseObserverConfig(good, "cfg", 1e-3));
   auto bad = [&](const std::string& from, const std::string& to) {
     std::string s = good;
     s.replace(s.find(from), from.size(), to);
-    return bioaware::yaml::loadString(s, "cfg");
+    return s;
   };
-  bioaware::test::expectInputError([&] { loadObserverConfig(bad("law: rls", "law: magic"), 1e-3); },
+  bioaware::test::expectInputError([&] { parseObserverConfig(bad("law: rls", "law: magic"), "cfg", 1e-3); },
                                    "stiffness.law", "magic");
-  bioaware::test::expectInputError([&] { loadObserverConfig(bad("forgetting: 0.99", "forgetting: 1.5"), 1e-3); },
+  bioaware::test::expectInputError([&] { parseObserverConfig(bad("forgetting: 0.99", "forgetting: 1.5"), "cfg", 1e-3); },
                                    "forgetting", "1.5");
-  bioaware::test::expectInputError([&] { loadObserverConfig(bad("R_diag: [1, 1]", "R_diag: [1, 0]"), 1e-3); },
+  bioaware::test::expectInputError([&] { parseObserverConfig(bad("R_diag: [1, 1]", "R_diag: [1, 0]"), "cfg", 1e-3); },
                                    "R_diag", "> 0");
-  bioaware::test::expectInputError([&] { loadObserverConfig(bad("spring_torque: sensor", "spring_torque: x"), 1e-3); },
+  bioaware::test::expectInputError([&] { parseObserverConfig(bad("spring_torque: sensor", "spring_torque: x"), "cfg", 1e-3); },
                                    "spring_torque", "'x'");
 }
 
@@ -142,6 +143,6 @@ ekf: {Q_diag: [1, 1, 1, 1], R_diag: [1, 1], x0: [0, 0, 0, 0], P0_diag: [1, 1, 1,
 stiffness: {law: rls, forgetting: 0.99, p0: 100, terms: [d1_rate, d7_rate], initial_Nm_per_rad: 0}
 spring_torque: sensor
 )";
-  bioaware::test::expectInputError([&] { loadObserverConfig(bioaware::yaml::loadString(text, "cfg"), 1e-3); },
+  bioaware::test::expectInputError([&] { parseObserverConfig(text, "cfg", 1e-3); },
                                    "terms[1]", "d7_rate");
 }

@@ -66,7 +66,7 @@ TEST(Plausibility, AWrongMotorInertiaIsCertainlyWrong) {
   // difference to the spring, and the link dynamics come out with a negative inertia.
   auto config = e.improved;
   config.spring_torque = SpringTorqueSource::MotorEquation;  // the CLI's default: Sigma from (3.10)
-  config.B1 = 20.0 * e.model.B1;
+  config.B1_kg_m2 = 20.0 * e.model.B1_kg_m2;
   Plausibility p;
   double bad[2] = {0, 0};
   checkEstimates(runObserver(ObserverKind::Decoupled, config, run.log), p, bad);

@@ -9,6 +9,7 @@
 #include "analytic_vsa.hpp"
 #include "bioaware/core/model_path.hpp"
 #include "bioaware/impedance/regime.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware;
@@ -72,11 +73,9 @@ TEST(ImpedanceRegime, IntegrationStepDividesTheSampleTime) {
 TEST(ImpedanceRegime, ReadsOverridesAndRejectsBadValues) {
   const auto e = awas();
   const ImpedanceRegime base = baseRegime(e, "hard");
-  const auto r = loadRegime(yaml::loadString("sample_time_s: 2.0e-4\nmotion_scale: 0.1\ndiscrete_model: printed\n"
+  const auto r = parseRegime("sample_time_s: 2.0e-4\nmotion_scale: 0.1\ndiscrete_model: printed\n"
                                              "angle_unit: deg\nencoder_bits: 20\ntorque_noise_fraction: 0\n"
-                                             "tau_ext: {sines: [{amplitude_Nm: 0.5, frequency_Hz: 0.7}]}",
-                                             "r.yaml"),
-                            base, "thesis");
+                                             "tau_ext: {sines: [{amplitude_Nm: 0.5, frequency_Hz: 0.7}]}", "r.yaml", base, "thesis");
   EXPECT_EQ(r.name, "thesis");
   EXPECT_EQ(r.sample_time_s, 2e-4);
   EXPECT_EQ(r.motion_scale, 0.1);
@@ -87,13 +86,13 @@ TEST(ImpedanceRegime, ReadsOverridesAndRejectsBadValues) {
   EXPECT_EQ(r.torque_noise_fraction, 0.0);
   ASSERT_EQ(r.tau_ext.sines.size(), 1u);
   EXPECT_EQ(r.tau_ext.sines[0].amplitude_Nm, 0.5);
-  bioaware::test::expectInputError([&] { loadRegime(yaml::loadString("encoder_bits: 40", "r.yaml"), base, "x"); },
+  bioaware::test::expectInputError([&] { parseRegime("encoder_bits: 40", "r.yaml", base, "x"); },
                          "encoder_bits", "40");
-  bioaware::test::expectInputError([&] { loadRegime(yaml::loadString("discrete_model: euler", "r.yaml"), base, "x"); },
+  bioaware::test::expectInputError([&] { parseRegime("discrete_model: euler", "r.yaml", base, "x"); },
                          "discrete_model", "euler");
-  bioaware::test::expectInputError([&] { loadRegime(yaml::loadString("angle_unit: grad", "r.yaml"), base, "x"); },
+  bioaware::test::expectInputError([&] { parseRegime("angle_unit: grad", "r.yaml", base, "x"); },
                          "angle_unit", "grad");
-  bioaware::test::expectInputError([&] { loadRegime(yaml::loadString("sample_time_s: -1", "r.yaml"), base, "x"); },
+  bioaware::test::expectInputError([&] { parseRegime("sample_time_s: -1", "r.yaml", base, "x"); },
                          "sample_time_s", "-1");
   bioaware::test::expectInputError([&] { regimeFromFile(findModel("vsa/awas.yaml").string(), "no_such"); }, "regimes",
                          "no_such");

@@ -10,6 +10,7 @@
 #include "bioaware/core/csv.hpp"
 #include "bioaware/core/model_path.hpp"
 #include "bioaware/impedance/regime_search.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware;
@@ -18,11 +19,9 @@ using namespace bioaware::impedance;
 TEST(RegimeGrid, EveryCombinationIsOneCell) {
   const auto e = loadVsaExperiment(findModel("vsa/awas.yaml").string());
   const ImpedanceRegime base = baseRegime(e, "x");
-  const RegimeGrid g = loadRegimeGrid(yaml::loadString("sample_time_s: [1.0e-3, 2.0e-4]\nmotion_scale: [0.1, 0.5, 1.0]\n"
+  const RegimeGrid g = parseRegimeGrid("sample_time_s: [1.0e-3, 2.0e-4]\nmotion_scale: [0.1, 0.5, 1.0]\n"
                                                        "sensors: [{encoder_bits: 14}, {encoder_bits: 20, torque_noise_fraction: 0}]\n"
-                                                       "angle_unit: [rad, deg]",
-                                                       "grid.yaml"),
-                                      base);
+                                                       "angle_unit: [rad, deg]", "grid.yaml", base);
   ASSERT_EQ(g.size(), 2u * 3u * 2u * 2u);
   std::set<std::tuple<double, double, int, double, int>> seen;
   for (std::size_t i = 0; i < g.size(); ++i) {
@@ -39,9 +38,9 @@ TEST(RegimeGrid, EveryCombinationIsOneCell) {
   EXPECT_EQ(g.cell(g.size() / 2 - 1, base).sample_time_s, 1e-3);
   // A sensors entry without noise keeps the base's noise.
   EXPECT_EQ(g.cell(0, base).torque_noise_fraction, base.torque_noise_fraction);
-  test::expectInputError([&] { loadRegimeGrid(yaml::loadString("motion_scale: []", "grid.yaml"), base); }, "motion_scale",
+  test::expectInputError([&] { parseRegimeGrid("motion_scale: []", "grid.yaml", base); }, "motion_scale",
                          "at least one");
-  test::expectInputError([&] { loadRegimeGrid(yaml::loadString("angle_unit: [rad, turns]", "grid.yaml"), base); },
+  test::expectInputError([&] { parseRegimeGrid("angle_unit: [rad, turns]", "grid.yaml", base); },
                          "angle_unit", "turns");
 }
 
@@ -63,10 +62,9 @@ TEST(RegimeScore, WithinAFactorOnBothSides) {
 TEST(RegimeSearch, QuickGridIsTheSameOnOneOrTwoThreadsAndItsCsvHasEveryCell) {
   const std::string path = findModel("vsa/awas.yaml").string();
   const auto e = loadVsaExperiment(path);
-  const auto root = yaml::loadFile(path);
   const ImpedanceRegime base = baseRegime(e, "search");
-  const RegimeGrid grid = loadRegimeGrid(root["regime_search"]["quick"], base);
-  const ThesisFigure thesis = loadThesisFigure(root["thesis_figure"]);
+  const RegimeGrid grid = loadRegimeGrid(path, base, true);
+  const ThesisFigure thesis = loadThesisFigure(path);
   EXPECT_EQ(thesis.id, "fig3.5");
   const RegimeSearch one = searchRegimes(e, base, grid, thesis.mre, 2.5, 1, nullptr);
   const RegimeSearch two = searchRegimes(e, base, grid, thesis.mre, 2.5, 2, nullptr);

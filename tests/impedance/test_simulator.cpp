@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "bioaware/impedance/evaluation.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware::impedance;
@@ -30,15 +31,15 @@ TEST(VsaModel, StiffnessIsTheDerivativeOfTheElasticTorque) {
 TEST(VsaModel, AwasSpansTable32Stiffness) {
   const auto m = loadVsaExperiment(kModels + "awas.yaml").model;
   EXPECT_NEAR(linkStiffness(m, 0, 0, 0), 130.0, 1.0);                      // r = r0
-  EXPECT_NEAR(linkStiffness(m, 0, 0, (m.r0 - 0.0274) / m.n), 30.0, 0.5);  // (3.34)
+  EXPECT_NEAR(linkStiffness(m, 0, 0, (m.r0_m - 0.0274) / m.n_m_per_rad), 30.0, 0.5);  // (3.34)
 }
 
 TEST(VsaModel, BadYamlNamesTheField) {
   bioaware::test::expectInputError(
-      [] { loadVsaModel(bioaware::yaml::loadString("name: x\nkind: sarrus\n", "m.yaml")); }, "kind", "sarrus");
+      [] { parseVsaModel("name: x\nkind: sarrus\n", "m.yaml"); }, "kind", "sarrus");
   bioaware::test::expectInputError(
       [] {
-        loadVsaModel(bioaware::yaml::loadString("name: x\nkind: agonist_antagonist\ncubic_spring_Nm_per_rad3: -1\n", "m.yaml"));
+        parseVsaModel("name: x\nkind: agonist_antagonist\ncubic_spring_Nm_per_rad3: -1\n", "m.yaml");
       },
       "cubic_spring_Nm_per_rad3", "-1");
 }

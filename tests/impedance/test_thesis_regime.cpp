@@ -22,7 +22,7 @@ struct Case {
 void expectThesisRegime(const Case& c) {
   const std::string path = findModel(c.file).string();
   const auto e = loadVsaExperiment(path);
-  const ThesisFigure thesis = loadThesisFigure(yaml::loadFile(path)["thesis_figure"]);
+  const ThesisFigure thesis = loadThesisFigure(path);
   const RegimeRun r = runInRegime(e, regimeFromFile(path, "thesis"), {.combined = false, .keep_series = false});
   const RegimeScore s = scoreRegime(r.baseline_errors, r.improved_errors, thesis.mre, 2.5);
   EXPECT_TRUE(s.reproduced) << c.file << ": " << r.baseline_errors.stiffness_mre << " " << r.baseline_errors.damping_mre

@@ -43,7 +43,8 @@ CombinedCell runCombined(const VsaExperiment& experiment, const ImpedanceRegime&
 
 /// The grid of a models/vsa/*.yaml file's `combined_conditions` map: every combination of
 /// `start` (a list of "printed" or relative errors), `tau_ext_amplitude_Nm` and `angle_unit`,
-/// at `tau_ext_frequency_Hz`. InputError naming the key on a bad entry.
-std::vector<CombinedStart> loadCombinedGrid(const yaml::Field& f);
+/// at `tau_ext_frequency_Hz`. InputError naming the key on a bad entry. The text form of the
+/// map, parseCombinedGrid, is in impedance/model_text.hpp.
+std::vector<CombinedStart> loadCombinedGrid(const std::string& path);
 
 }  // namespace bioaware::impedance

@@ -4,7 +4,6 @@
 
 #include <string>
 
-#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/derivative_filter.hpp"
 #include "bioaware/impedance/impedance_log.hpp"
 #include "bioaware/impedance/link_ekf.hpp"
@@ -24,8 +23,8 @@ struct ImpedanceObserverConfig {
   LinkEkfConfig ekf;
   StiffnessObserverConfig stiffness;
   SpringTorqueSource spring_torque = SpringTorqueSource::Sensor;
-  double B1 = 0.0;  ///< motor 1 inertia, kg m^2 (MotorEquation only)
-  double D1 = 0.0;  ///< motor 1 damping, N m s/rad (MotorEquation only)
+  double B1_kg_m2 = 0.0;          ///< motor 1 inertia (MotorEquation only)
+  double D1_N_m_s_per_rad = 0.0;  ///< motor 1 damping (MotorEquation only)
 };
 
 /// An estimate and the time it describes (the sample `lag` steps before the newest one).
@@ -86,7 +85,10 @@ class ImpedanceObserver {
   long resyncs_ = 0;
 };
 
-/// Reads one configuration map (e.g. `observers.improved` of models/vsa/awas.yaml).
-ImpedanceObserverConfig loadObserverConfig(const yaml::Field& f, double sample_time_s);
+/// An observer configuration file (models/vsa/observer_default.yaml, `impedance observe
+/// --config`): the whole file is one configuration map, every key one it knows. The text form,
+/// parseObserverConfig, is in impedance/model_text.hpp; a models/vsa/*.yaml file's
+/// `observers.baseline` and `observers.improved` are read by loadVsaExperiment.
+ImpedanceObserverConfig loadObserverConfig(const std::string& path, double sample_time_s);
 
 }  // namespace bioaware::impedance

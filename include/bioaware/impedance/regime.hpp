@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/evaluation.hpp"
 
 namespace bioaware::impedance {
@@ -40,11 +39,10 @@ struct ImpedanceRegime {
 
 /// The regime an experiment file's `experiment` map describes (all scales 1, corrected, rad).
 ImpedanceRegime baseRegime(const VsaExperiment& experiment, const std::string& name);
-/// `base` with the keys present in `f` in place of its own (the keys of ImpedanceRegime, plus
-/// `discrete_model: printed|corrected`, `angle_unit: rad|deg`, `tau_ext: <signal>`).
-/// Throws InputError naming the key on a bad value.
-ImpedanceRegime loadRegime(const yaml::Field& f, const ImpedanceRegime& base, const std::string& name);
 /// The regime `name` of the file's `regimes` map, over its base regime. InputError if absent.
+/// A regime map gives the keys of ImpedanceRegime it changes, plus `discrete_model:
+/// printed|corrected`, `angle_unit: rad|deg`, `tau_ext: <signal>`; InputError names the key on
+/// a bad value. The text form of one regime map, parseRegime, is in impedance/model_text.hpp.
 ImpedanceRegime regimeFromFile(const std::string& path, const std::string& name);
 
 /// The experiment's simulation in the regime (signals scaled, sensors and sampling replaced).

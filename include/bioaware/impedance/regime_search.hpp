@@ -25,9 +25,10 @@ struct RegimeGrid {
   ImpedanceRegime cell(std::size_t index, const ImpedanceRegime& base) const;
 };
 
-/// Reads a grid map (the `regime_search` map of models/vsa/*.yaml, or its `quick` map): every
-/// axis a non-empty list; an absent axis keeps the base regime's single value.
-RegimeGrid loadRegimeGrid(const yaml::Field& f, const ImpedanceRegime& base);
+/// The grid of a models/vsa/*.yaml file: its `regime_search` map, or with `quick` that map's
+/// `quick` map. Every axis a non-empty list; an absent axis keeps the base regime's single
+/// value. The text form of one grid map, parseRegimeGrid, is in impedance/model_text.hpp.
+RegimeGrid loadRegimeGrid(const std::string& path, const ImpedanceRegime& base, bool quick);
 
 /// The thesis's mean relative errors of one figure (fractions).
 struct ThesisFigure {
@@ -35,7 +36,7 @@ struct ThesisFigure {
   ImpedanceErrors mre;
 };
 /// The `thesis_figure` map of a models/vsa/*.yaml file.
-ThesisFigure loadThesisFigure(const yaml::Field& f);
+ThesisFigure loadThesisFigure(const std::string& path);
 
 /// The verdicts of issue 14 on one cell.
 struct RegimeScore {

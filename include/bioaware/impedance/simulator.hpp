@@ -5,9 +5,9 @@
 #include <functional>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
-#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/impedance_log.hpp"
 #include "bioaware/impedance/vsa_model.hpp"
 
@@ -70,12 +70,10 @@ void checkSimulationSize(const SimulationConfig& config, const std::string& fiel
 SimulatedRun simulate(const VsaModel& model, const SimulationConfig& config,
                       const std::function<void(double)>& progress = {});
 
-/// Reads a signal map: offset_Nm, sines [{amplitude_Nm, frequency_Hz, phase_rad}], sawtooth
-/// {amplitude_Nm, period_s}, each optional.
-TorqueSignal loadTorqueSignal(const yaml::Field& f);
-
-/// Reads the `experiment` map of a models/vsa/*.yaml file. A motor torque is either a signal
-/// (all motion) or a map with `motion` and/or `stiffness` signals.
-SimulationConfig loadSimulationConfig(const yaml::Field& experiment);
+/// The `experiment` map of a models/vsa/*.yaml file. A motor torque is either a signal (all
+/// motion) or a map with `motion` and/or `stiffness` signals; a signal map has offset_Nm, sines
+/// [{amplitude_Nm, frequency_Hz, phase_rad}] and sawtooth {amplitude_Nm, period_s}, each
+/// optional. The text form, parseSimulationConfig, is in impedance/model_text.hpp.
+SimulationConfig loadSimulationConfig(const std::string& path);
 
 }  // namespace bioaware::impedance

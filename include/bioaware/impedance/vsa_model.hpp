@@ -5,7 +5,6 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "bioaware/core/yaml.hpp"
 
 namespace bioaware::impedance {
 
@@ -16,19 +15,19 @@ enum class VsaKind { Awas, AgonistAntagonist };
 struct VsaModel {
   std::string name;
   VsaKind kind = VsaKind::Awas;
-  double I = 0.0;   ///< link inertia, kg m^2
-  double N = 0.0;   ///< link damping, N m s/rad
-  double B1 = 0.0;  ///< motor 1 inertia, kg m^2
-  double D1 = 0.0;  ///< motor 1 damping, N m s/rad
-  double B2 = 0.0;  ///< motor 2 inertia, kg m^2
-  double D2 = 0.0;  ///< motor 2 damping, N m s/rad
+  double I_kg_m2 = 0.0;           ///< link inertia
+  double N_N_m_s_per_rad = 0.0;   ///< link damping
+  double B1_kg_m2 = 0.0;          ///< motor 1 inertia
+  double D1_N_m_s_per_rad = 0.0;  ///< motor 1 damping
+  double B2_kg_m2 = 0.0;          ///< motor 2 inertia
+  double D2_N_m_s_per_rad = 0.0;  ///< motor 2 damping
   // AwAS (3.32)-(3.35)
-  double k_s = 0.0;  ///< spring rate, N/m
-  double r0 = 0.0;   ///< lever arm at theta2 = 0, m
-  double n = 0.0;    ///< ball-screw transmission, m/rad
-  double r_min = 0.0;  ///< end stop of the lever arm, m: (3.34) is clamped to [r_min, r0]
+  double k_s_N_per_m = 0.0;  ///< spring rate
+  double r0_m = 0.0;         ///< lever arm at theta2 = 0
+  double n_m_per_rad = 0.0;  ///< ball-screw transmission
+  double r_min_m = 0.0;      ///< end stop of the lever arm: (3.34) is clamped to [r_min, r0]
   // Agonist-antagonist (3.37)
-  double K_cubic = 0.0;  ///< cubic spring constant, N m/rad^3
+  double K_cubic_N_m_per_rad3 = 0.0;  ///< cubic spring constant
   /// Full scale of the torque sensors (spring and external), N m: sets their noise.
   double torque_full_scale_Nm = 0.0;
 };
@@ -45,7 +44,8 @@ double linkStiffness(const VsaModel& m, double q, double theta1, double theta2);
 /// Time derivative of the state under motor torques tau1, tau2 and external torque tau_ext.
 VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double tau2, double tau_ext);
 
-/// Reads the `model` map of a models/vsa/*.yaml file.
-VsaModel loadVsaModel(const yaml::Field& model);
+/// The `model` map of a models/vsa/*.yaml file (loadVsaExperiment reads the whole file; the
+/// text form, parseVsaModel, is in impedance/model_text.hpp).
+VsaModel loadVsaModel(const std::string& path);
 
 }  // namespace bioaware::impedance

@@ -20,14 +20,14 @@ struct ContactInputs {
     Ellipsoid e;
     e.A = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() *
           Eigen::Vector3d(1.0, 10.0 / 12.0, 0.5).asDiagonal();
-    e.R = 0.01;
+    e.R_m = 0.01;
     surface.shape = e;
     surface.X_SF.p_SF = Eigen::Vector3d(0.001, -0.002, 0.003);
     std::mt19937_64 rng(3);
     std::normal_distribution<double> n;
     for (int i = 0; i < 256; ++i) {
       const Eigen::Vector3d u = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-      const Eigen::Vector3d c = surface.X_SF.p_SF + e.A.inverse() * (e.R * u);
+      const Eigen::Vector3d c = surface.X_SF.p_SF + e.A.inverse() * (e.R_m * u);
       const Eigen::Vector3d nrm = surfaceNormal(surface, c);
       const Eigen::Vector3d f = -3.0 * nrm + 0.5 * nrm.unitOrthogonal();
       wrenches.push_back(wrenchFromContact(surface, c, f, 0.001 * n(rng)));

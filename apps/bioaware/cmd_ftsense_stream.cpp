@@ -177,7 +177,7 @@ void addFtsenseStream(CLI::App& ft) {
         std::cout << seq << " t=" << t << "s ";
         if (r.contact()) {
           std::cout << "contact at (" << 1e3 * r.point.x() << ", " << 1e3 * r.point.y() << ", " << 1e3 * r.point.z()
-                    << ") mm, |f| = " << r.force.norm() << " N, K = " << r.normal_torque << " N·m";
+                    << ") mm, |f| = " << r.force.norm() << " N, K = " << r.normal_torque_N_m << " N·m";
         } else {
           std::cout << "no contact: " << ftsense::describe(r.status);
         }

@@ -35,8 +35,8 @@ Json batch(const BatchArgs& a) {
           {"errors", s.errors},
           {"threads", s.threads},
           {"analysis", a.analysis},
-          {"seconds", s.seconds},
-          {"requests_per_s", s.seconds > 0 ? static_cast<double>(s.requests) / s.seconds : 0.0},
+          {"seconds", s.wall_time_s},
+          {"requests_per_s", s.wall_time_s > 0 ? static_cast<double>(s.requests) / s.wall_time_s : 0.0},
           {"out", a.out}};
 }
 

@@ -110,7 +110,7 @@ Json violationsJson(const std::vector<LimitViolation>& v, bool dofs) {
   Json out = Json::array();
   for (const auto& x : v) {
     out.push_back({{dofs ? "q_index" : "joint_index", x.index}, {"finger", x.finger}, {dofs ? "dof" : "joint", x.local},
-                   {"value_rad", x.value}, {"limits_rad", {x.lo, x.hi}}});
+                   {"value_rad", x.value_rad}, {"limits_rad", {x.lo_rad, x.hi_rad}}});
   }
   return out;
 }
@@ -197,7 +197,7 @@ void addKinematics(CLI::App& app) {
         const std::string option = dofs ? "--q" : "--joints";
         const std::string what = option + "[" + std::to_string(x.index) + "] (" + x.finger + (dofs ? " dof " : " joint ") +
                                  std::to_string(x.local) + ")";
-        const std::string problem = showValue(x.value) + " rad is outside the limits [" + showValue(x.lo) + ", " + showValue(x.hi) +
+        const std::string problem = showValue(x.value_rad) + " rad is outside the limits [" + showValue(x.lo_rad) + ", " + showValue(x.hi_rad) +
                                     "]" + (outside.size() > 1 ? " (and " + std::to_string(outside.size() - 1) + " more)" : "");
         if (a->strict) throw InputError(what, problem);
         std::cerr << "warning: " << what << ": " << problem << "; the pose is computed, listed in outside_limits\n";

@@ -70,7 +70,7 @@ py::dict resultDict(const ContactResult& r) {
   d["point_m"] = toVectorArray(r.point);
   d["force_N"] = toVectorArray(r.force);
   d["normal"] = toVectorArray(r.normal);
-  d["normal_torque_Nm"] = r.normal_torque;
+  d["normal_torque_Nm"] = r.normal_torque_N_m;
   d["iterations"] = r.iterations;
   d["residual"] = r.residual;
   return d;
@@ -136,7 +136,7 @@ void bindFtsense(py::module_& m) {
                 P[3 * i + k] = r.point[k];
                 N[3 * i + k] = r.normal[k];
               }
-              Kd[i] = r.normal_torque;
+              Kd[i] = r.normal_torque_N_m;
               Rd[i] = r.residual;
               S[i] = static_cast<std::int8_t>(statusCode(r.status));
               C[i] = r.contact();

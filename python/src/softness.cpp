@@ -220,10 +220,10 @@ void bindSoftness(py::module_& m) {
           const IndentationCone c = indentationCone(finite(R, "top_radius_m"), finite(A, "contact_area_m2"),
                                                     finite(i, "indentation_m"));
           py::dict d;
-          d["R_m"] = c.R;
-          d["r_m"] = c.r;
-          d["i_m"] = c.i;
-          d["h_m"] = c.h;
+          d["R_m"] = c.R_m;
+          d["r_m"] = c.r_m;
+          d["i_m"] = c.i_m;
+          d["h_m"] = c.h_m;
           return d;
         },
         py::arg("top_radius_m"), py::arg("contact_area_m2"), py::arg("indentation_m"),

@@ -33,9 +33,9 @@ void finish(const Shape& shape, const Wrench& w, const Eigen::Vector3d& c, Conta
   out.force = w.f;
   out.normal = g.normalized();
   const Eigen::Vector3d q = w.m - c.cross(w.f);  // (6.14) with m = c x f + q
-  out.normal_torque = q.dot(out.normal);         // (6.15) q = K n
+  out.normal_torque_N_m = q.dot(out.normal);         // (6.15) q = K n
   const double scale = w.f.norm() * characteristicLength(shape);
-  out.residual = (q - out.normal_torque * out.normal).norm() / scale;
+  out.residual = (q - out.normal_torque_N_m * out.normal).norm() / scale;
 }
 
 ContactResult refused(ContactStatus s) {
@@ -53,7 +53,7 @@ ContactResult refused(ContactStatus s) {
 // - (f'.m')^2 = 0, and c' = (f' x m' + sigma' m' + t f') / (|f'|^2 + sigma'^2) with
 // t = f'.c' = (f'.m') / sigma'. The force presses in (f . n < 0) iff t < 0.
 ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w, const ContactOptions& options) {
-  if (!(e.R > 0.0)) return refused(ContactStatus::InvalidSurface);
+  if (!(e.R_m > 0.0)) return refused(ContactStatus::InvalidSurface);
   const double detA = e.A.determinant();
   const double scaleA = e.A.cwiseAbs().maxCoeff();
   if (!(std::abs(detA) > 1e-12 * scaleA * scaleA * scaleA)) return refused(ContactStatus::InvalidSurface);
@@ -61,7 +61,7 @@ ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w, const Contac
   const Eigen::Matrix3d Ainv = e.A.inverse();
   const Eigen::Vector3d fp = e.A * w.f;
   const Eigen::Vector3d mp = detA * Ainv.transpose() * w.m;
-  const double R2 = e.R * e.R;
+  const double R2 = e.R_m * e.R_m;
   const double F = fp.squaredNorm(), M = mp.squaredNorm(), D = fp.dot(mp);
   const double b = M - R2 * F;
   const double disc = std::sqrt(b * b + 4.0 * R2 * D * D);
@@ -83,7 +83,7 @@ ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w, const Contac
 // c from the plane (a, f_perp); |c_perp| = r and f.n < 0 fix c_perp; the two components of
 // m normal to a are linear in (z, K).
 ContactResult contactCylinder(const Cylinder& cyl, const Wrench& w, const ContactOptions& options) {
-  if (!(cyl.radius > 0.0) || std::abs(cyl.axis.norm() - 1.0) > 1e-9) {
+  if (!(cyl.radius_m > 0.0) || std::abs(cyl.axis.norm() - 1.0) > 1e-9) {
     return refused(ContactStatus::InvalidSurface);
   }
   const double fnorm = w.f.norm();
@@ -95,7 +95,7 @@ ContactResult contactCylinder(const Cylinder& cyl, const Wrench& w, const Contac
   if (!(fp > 1e-9 * fnorm)) return refused(ContactStatus::NotPressing);  // force along the axis
   const Eigen::Vector3d e1 = fperp / fp, e2 = a.cross(e1);
   const double y = -a.dot(w.m) / fp;
-  const double r = cyl.radius;
+  const double r = cyl.radius_m;
   const double x2 = r * r - y * y;
   if (!(x2 > 1e-18 * r * r)) {
     return refused(x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing);
@@ -117,10 +117,10 @@ ContactResult contactPlane(const Plane& p, const Wrench& w, const ContactOptions
   const Eigen::Vector3d& n = p.normal;
   const double fn = n.dot(w.f);
   if (!(fn < -1e-9 * fnorm)) return refused(ContactStatus::NotPressing);
-  const Eigen::Vector3d mt = w.m - p.offset * n.cross(w.f);
+  const Eigen::Vector3d mt = w.m - p.offset_m * n.cross(w.f);
   const Eigen::Vector3d u = n.cross(mt) / fn;
   ContactResult out;
-  finish(p, w, p.offset * n + u, out);
+  finish(p, w, p.offset_m * n + u, out);
   return out;
 }
 
@@ -146,7 +146,7 @@ struct ClosedForm {
   ContactResult operator()(const Ellipsoid& e) const { return contactEllipsoid(e, w, o); }
   ContactResult operator()(const Sphere& s) const {
     Ellipsoid e;
-    e.R = s.radius;
+    e.R_m = s.radius_m;
     return contactEllipsoid(e, w, o);
   }
   ContactResult operator()(const Cylinder& c) const { return contactCylinder(c, w, o); }

@@ -145,7 +145,7 @@ ContactResult contactIterative(const Shape& shape, const Wrench& w, const Contac
       best.point = c;
       best.force = w.f;
       best.normal = g.normalized();
-      best.normal_torque = (w.m - c.cross(w.f)).dot(best.normal);
+      best.normal_torque_N_m = (w.m - c.cross(w.f)).dot(best.normal);
       best.residual = rn;
     }
   }

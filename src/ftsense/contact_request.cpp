@@ -11,7 +11,7 @@ Json contactResultToJson(const ContactResult& r) {
   return Json{{"contact", true},
               {"point_m", toJson(r.point)},
               {"force_N", toJson(r.force)},
-              {"normal_torque_Nm", r.normal_torque},
+              {"normal_torque_Nm", r.normal_torque_N_m},
               {"normal", toJson(r.normal)}};
 }
 

@@ -100,7 +100,7 @@ Surface patchSurface(const SensorModel& model, int face, PatchShape shape) {
   } else {
     Ellipsoid e;
     e.A = model.ellipsoid_patch_semi_axes_m.cwiseInverse().asDiagonal();
-    e.R = 1.0;
+    e.R_m = 1.0;
     s.shape = e;
   }
   // The body-centred shape seen from face F: X_FB = X_BF^-1.

@@ -46,7 +46,7 @@ Surface surfaceFromJson(const Json& spec, const std::string& path) {
     if (!(std::abs(e.A.determinant()) > 1e-12 * scale * scale * scale)) {
       throw InputError(path + ".A", "must be invertible (det = " + showValue(e.A.determinant()) + ")");
     }
-    e.R = positive(spec, spec.contains("R_m") ? "R_m" : "R", path);
+    e.R_m = positive(spec, spec.contains("R_m") ? "R_m" : "R", path);
     s.shape = e;
   } else if (type == "sphere") {
     s.shape = Sphere{positive(spec, "radius_m", path)};
@@ -55,14 +55,14 @@ Surface surfaceFromJson(const Json& spec, const std::string& path) {
   } else if (type == "plane") {
     Plane p;
     p.normal = unit(spec, "normal", path);
-    p.offset = json::number(json::member(spec, "offset_m", path), path + ".offset_m");
+    p.offset_m = json::number(json::member(spec, "offset_m", path), path + ".offset_m");
     s.shape = p;
   } else if (type == "superquadric") {
     Superquadric q;
-    q.a = json::vector(json::member(spec, "semi_axes_m", path), path + ".semi_axes_m", 3);
+    q.semi_axes_m = json::vector(json::member(spec, "semi_axes_m", path), path + ".semi_axes_m", 3);
     for (int i = 0; i < 3; ++i) {
-      if (!(q.a[i] > 0.0)) {
-        throw InputError(path + ".semi_axes_m[" + std::to_string(i) + "]", "must be > 0, got " + showValue(q.a[i]));
+      if (!(q.semi_axes_m[i] > 0.0)) {
+        throw InputError(path + ".semi_axes_m[" + std::to_string(i) + "]", "must be > 0, got " + showValue(q.semi_axes_m[i]));
       }
     }
     for (const char* key : {"e1", "e2"}) {
@@ -93,15 +93,15 @@ Json surfaceToJson(const Surface& surface) {
       [&](const auto& shape) {
         using T = std::decay_t<decltype(shape)>;
         if constexpr (std::is_same_v<T, Ellipsoid>) {
-          j = {{"type", "ellipsoid"}, {"A", matrixToJson(shape.A)}, {"R", shape.R}};
+          j = {{"type", "ellipsoid"}, {"A", matrixToJson(shape.A)}, {"R", shape.R_m}};
         } else if constexpr (std::is_same_v<T, Sphere>) {
-          j = {{"type", "sphere"}, {"radius_m", shape.radius}};
+          j = {{"type", "sphere"}, {"radius_m", shape.radius_m}};
         } else if constexpr (std::is_same_v<T, Cylinder>) {
-          j = {{"type", "cylinder"}, {"radius_m", shape.radius}, {"axis", toJson(shape.axis)}};
+          j = {{"type", "cylinder"}, {"radius_m", shape.radius_m}, {"axis", toJson(shape.axis)}};
         } else if constexpr (std::is_same_v<T, Plane>) {
-          j = {{"type", "plane"}, {"normal", toJson(shape.normal)}, {"offset_m", shape.offset}};
+          j = {{"type", "plane"}, {"normal", toJson(shape.normal)}, {"offset_m", shape.offset_m}};
         } else {
-          j = {{"type", "superquadric"}, {"semi_axes_m", toJson(shape.a)}, {"e1", shape.e1}, {"e2", shape.e2}};
+          j = {{"type", "superquadric"}, {"semi_axes_m", toJson(shape.semi_axes_m)}, {"e1", shape.e1}, {"e2", shape.e2}};
         }
       },
       surface.shape);

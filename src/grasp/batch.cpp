@@ -97,7 +97,7 @@ BatchSummary runGraspBatch(std::istream& requests, std::ostream& out, const Batc
             }));
   });
   if (write_failed) throw InputError("out", "writing the results failed after " + std::to_string(summary.requests) + " records");
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }
 

@@ -22,14 +22,14 @@ PidStatus pidStep(const PidGains& g, PidState& s, double setpoint, double y, dou
   }
   const double dt = g.period_s;
   const double e = setpoint - y;
-  const double dy = s.started ? (y - s.last_measurement) / dt : 0.0;
-  s.last_measurement = y;
+  const double dy = s.started ? (y - s.last_measurement_rad) / dt : 0.0;
+  s.last_measurement_rad = y;
   s.started = true;
-  const double trial = g.kp * e + g.ki * (s.integral + e * dt) - g.kd * dy;
-  const bool high = trial > g.u_max, low = trial < -g.u_max;
+  const double trial = g.kp_V_per_rad * e + g.ki_V_per_rad_s * (s.integral_rad_s + e * dt) - g.kd_V_s_per_rad * dy;
+  const bool high = trial > g.u_max_V, low = trial < -g.u_max_V;
   // Conditional integration: hold ∫e while saturated in the direction the error pushes.
-  if (!(high && e > 0) && !(low && e < 0)) s.integral += e * dt;
-  u = std::clamp(g.kp * e + g.ki * s.integral - g.kd * dy, -g.u_max, g.u_max);
+  if (!(high && e > 0) && !(low && e < 0)) s.integral_rad_s += e * dt;
+  u = std::clamp(g.kp_V_per_rad * e + g.ki_V_per_rad_s * s.integral_rad_s - g.kd_V_s_per_rad * dy, -g.u_max_V, g.u_max_V);
   return (high || low) ? PidStatus::Saturated : PidStatus::Ok;
 }
 

@@ -57,11 +57,11 @@ SoftHandModel readSoftHand(const yaml::Field& root, kin::HandModel hand) {
     throw InputError(mo["encoder_counts_per_rev"].path, "must be >= 1, got " + std::to_string(m.motor.encoder_counts_per_rev));
   }
   const yaml::Field c = s["controller"];
-  m.pid.kp = c["kp_V_per_rad"].asNonNegative();
-  m.pid.ki = c["ki_V_per_rad_s"].asNonNegative();
-  m.pid.kd = c["kd_V_s_per_rad"].asNonNegative();
+  m.pid.kp_V_per_rad = c["kp_V_per_rad"].asNonNegative();
+  m.pid.ki_V_per_rad_s = c["ki_V_per_rad_s"].asNonNegative();
+  m.pid.kd_V_s_per_rad = c["kd_V_s_per_rad"].asNonNegative();
   m.pid.period_s = c["period_s"].asPositive();
-  m.pid.u_max = m.motor.supply_V;
+  m.pid.u_max_V = m.motor.supply_V;
 
   m.friction_coefficient = s["friction_coefficient"].asPositive();
   m.contact_stiffness_N_per_m = s["contact_stiffness_N_per_m"].asPositive();

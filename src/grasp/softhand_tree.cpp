@@ -19,7 +19,7 @@ kin::KinematicTree softHandTree(const SoftHandModel& m, kin::HandGeometry geomet
       for (int j = 0; j < f.joints(); ++j) {
         if (f.S(j, d) == 0.0) continue;
         const int link = tree.linkIndex(f.name + "_link" + std::to_string(j + 1));
-        tree.links[static_cast<std::size_t>(link)].joint.stiffness = m.ka[i] / sum2;
+        tree.links[static_cast<std::size_t>(link)].joint.stiffness_SI = m.ka[i] / sum2;
         if (m.R[i] != 0.0) {
           tendon.links.push_back(link);
           tendon.coefficients.push_back(m.R[i] / sum);

@@ -79,8 +79,8 @@ KinematicTree treeFromHand(const HandModel& hand, const HandGeometry& geometry) 
       j.X_PJ = origin;
       j.axis = Eigen::Vector3d::UnitZ();
       j.limited = true;
-      j.lower = f.joint_limits_rad(i, 0);
-      j.upper = f.joint_limits_rad(i, 1);
+      j.lower_SI = f.joint_limits_rad(i, 0);
+      j.upper_SI = f.joint_limits_rad(i, 1);
       if (mimic) {
         int d = 0;
         while (f.S(i, d) == 0.0) ++d;
@@ -91,12 +91,12 @@ KinematicTree treeFromHand(const HandModel& hand, const HandGeometry& geometry) 
           master_gain[du] = s;
           // The coordinate is this joint's own angle s σ_d: both boxes bound it.
           const double a = s * f.dof_limits_rad(d, 0), b = s * f.dof_limits_rad(d, 1);
-          j.lower = std::max(j.lower, std::min(a, b));
-          j.upper = std::min(j.upper, std::max(a, b));
+          j.lower_SI = std::max(j.lower_SI, std::min(a, b));
+          j.upper_SI = std::min(j.upper_SI, std::max(a, b));
         } else {
           j.mimic_of = master[du];
           j.multiplier = s / master_gain[du];
-          j.offset = 0;
+          j.offset_SI = 0;
         }
       }
       tree.links.push_back(l);

@@ -47,8 +47,8 @@ Eigen::MatrixX2d KinematicTree::coordinateLimits() const {
   Eigen::MatrixX2d L(nq, 2);
   for (int c = 0; c < nq; ++c) {
     const TreeJoint& j = links[static_cast<std::size_t>(coordinate_links[static_cast<std::size_t>(c)])].joint;
-    L(c, 0) = j.limited ? j.lower : -inf;
-    L(c, 1) = j.limited ? j.upper : inf;
+    L(c, 0) = j.limited ? j.lower_SI : -inf;
+    L(c, 1) = j.limited ? j.upper_SI : inf;
   }
   return L;
 }
@@ -98,14 +98,14 @@ void finalizeTree(KinematicTree& tree, const std::string& source) {
                                                                     showValue(j.axis.x()) + ", " + showValue(j.axis.y()) +
                                                                     ", " + showValue(j.axis.z()) + "]");
       j.axis /= n;
-      if (j.limited && !(j.lower <= j.upper)) {
-        fail(jat + " limits", "lower " + showValue(j.lower) + " > upper " + showValue(j.upper));
+      if (j.limited && !(j.lower_SI <= j.upper_SI)) {
+        fail(jat + " limits", "lower " + showValue(j.lower_SI) + " > upper " + showValue(j.upper_SI));
       }
-      if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset)) fail(jat + " mimic", "multiplier and offset must be finite");
+      if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset_SI)) fail(jat + " mimic", "multiplier and offset must be finite");
     } else if (j.isMimic()) {
       fail(jat + " mimic", "a fixed joint cannot mimic another");
     }
-    if (j.stiffness < 0 || j.damping < 0) fail(jat, "stiffness and damping must be >= 0");
+    if (j.stiffness_SI < 0 || j.damping_SI < 0) fail(jat, "stiffness and damping must be >= 0");
   }
 
   // Coordinates: every moving non-mimic joint, in link order.
@@ -117,7 +117,7 @@ void finalizeTree(KinematicTree& tree, const std::string& source) {
     if (!j.isMimic()) {
       j.coordinate = static_cast<int>(tree.coordinate_links.size());
       j.multiplier = 1;
-      j.offset = 0;
+      j.offset_SI = 0;
       tree.coordinate_links.push_back(static_cast<int>(i));
     }
   }
@@ -127,7 +127,7 @@ void finalizeTree(KinematicTree& tree, const std::string& source) {
   for (std::size_t i = 1; i < tree.links.size(); ++i) {
     TreeJoint& j = tree.links[i].joint;
     if (!j.isMoving() || !j.isMimic()) continue;
-    double a = j.multiplier, b = j.offset;
+    double a = j.multiplier, b = j.offset_SI;
     std::string master = j.mimic_of;
     std::vector<std::string> seen{j.name};
     while (true) {
@@ -141,13 +141,13 @@ void finalizeTree(KinematicTree& tree, const std::string& source) {
       if (!m.isMimic()) {
         j.coordinate = m.coordinate;
         j.multiplier = a;
-        j.offset = b;
+        j.offset_SI = b;
         j.mimic_of = master;
         break;
       }
       seen.push_back(master);
       // v_j = a v_m + b with v_m = a' v_m' + b'.
-      b = a * m.offset + b;
+      b = a * m.offset_SI + b;
       a = a * m.multiplier;
       master = m.mimic_of;
     }

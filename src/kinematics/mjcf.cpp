@@ -174,10 +174,10 @@ KinematicTree treeFromMjModel(const mjModel* m, const std::string& source) {
       tj.X_PJ = X_PJ;
       tj.axis = axis;
       tj.limited = m->jnt_limited[j] != 0;
-      tj.lower = m->jnt_range[2 * j];
-      tj.upper = m->jnt_range[2 * j + 1];
-      tj.stiffness = m->jnt_stiffness[j];
-      tj.damping = m->dof_damping[m->jnt_dofadr[j]];
+      tj.lower_SI = m->jnt_range[2 * j];
+      tj.upper_SI = m->jnt_range[2 * j + 1];
+      tj.stiffness_SI = m->jnt_stiffness[j];
+      tj.damping_SI = m->dof_damping[m->jnt_dofadr[j]];
       tree.links.push_back(l);
       parent_link = static_cast<int>(tree.links.size()) - 1;
       link_of_joint[static_cast<std::size_t>(j)] = parent_link;
@@ -206,7 +206,7 @@ KinematicTree treeFromMjModel(const mjModel* m, const std::string& source) {
     const double q10 = m->qpos0[m->jnt_qposadr[j1]], q20 = m->qpos0[m->jnt_qposadr[j2]];
     tj.mimic_of = tree.links[static_cast<std::size_t>(l2)].joint.name;
     tj.multiplier = c[1];
-    tj.offset = q10 + c[0] - c[1] * q20;  // q1 − q1_0 = c0 + c1 (q2 − q2_0)
+    tj.offset_SI = q10 + c[0] - c[1] * q20;  // q1 − q1_0 = c0 + c1 (q2 − q2_0)
   }
   for (int t = 0; t < m->ntendon; ++t) {
     const int adr = m->tendon_adr[t], num = m->tendon_num[t];
@@ -272,9 +272,9 @@ MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
       if (j.isMoving()) {
         b << pad << "  <joint name=\"" << escapeMarkup(j.name) << "\" type=\"" << (j.type == JointType::Revolute ? "hinge" : "slide")
           << "\" axis=\"" << vec(j.axis) << "\"";
-        if (j.limited) b << " limited=\"true\" range=\"" << num(j.lower) << " " << num(j.upper) << "\"";
-        if (j.stiffness > 0) b << " stiffness=\"" << num(j.stiffness) << "\"";
-        if (j.damping > 0) b << " damping=\"" << num(j.damping) << "\"";
+        if (j.limited) b << " limited=\"true\" range=\"" << num(j.lower_SI) << " " << num(j.upper_SI) << "\"";
+        if (j.stiffness_SI > 0) b << " stiffness=\"" << num(j.stiffness_SI) << "\"";
+        if (j.damping_SI > 0) b << " damping=\"" << num(j.damping_SI) << "\"";
         b << "/>\n";
       }
     }
@@ -312,7 +312,7 @@ MjcfParts mjcfParts(const KinematicTree& tree, const MjcfOptions& o) {
     if (!j.isMoving() || !j.isMimic()) continue;
     // q1 = c0 + c1 q2 (MuJoCo's polycoef, at qpos0 = 0).
     e << "    <joint name=\"" << escapeMarkup(j.name) << "_mimic\" joint1=\"" << escapeMarkup(j.name) << "\" joint2=\"" << escapeMarkup(j.mimic_of)
-      << "\" polycoef=\"" << num(j.offset) << " " << num(j.multiplier) << " 0 0 0\"/>\n";
+      << "\" polycoef=\"" << num(j.offset_SI) << " " << num(j.multiplier) << " 0 0 0\"/>\n";
   }
   parts.equality = e.str();
   std::ostringstream t;

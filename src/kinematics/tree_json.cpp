@@ -13,10 +13,10 @@ Json treeDescriptionJson(const KinematicTree& tree) {
       entry["type"] = toString(j.type);
       entry["origin"] = matrixToJson(j.X_PJ.matrix());
       entry["axis"] = toJson(j.axis);
-      entry["limits"] = j.limited ? Json::array({j.lower, j.upper}) : Json::array({Json(), Json()});
-      entry["mimic"] = j.isMimic() ? Json{{"joint", j.mimic_of}, {"multiplier", j.multiplier}, {"offset", j.offset}} : Json();
-      entry["stiffness"] = j.stiffness;
-      entry["damping"] = j.damping;
+      entry["limits"] = j.limited ? Json::array({j.lower_SI, j.upper_SI}) : Json::array({Json(), Json()});
+      entry["mimic"] = j.isMimic() ? Json{{"joint", j.mimic_of}, {"multiplier", j.multiplier}, {"offset", j.offset_SI}} : Json();
+      entry["stiffness"] = j.stiffness_SI;
+      entry["damping"] = j.damping_SI;
     }
     entry["mass_kg"] = l.inertia.mass_kg;
     links.push_back(entry);

@@ -19,7 +19,7 @@ void treeForwardKinematics(const KinematicTree& tree, TreeData& data, const Eige
     // The joint frame X_0J = X_0P · X_PJ; the child is it moved by the joint.
     const Eigen::Matrix3d R_J = P.R * j.X_PJ.linear();
     const Eigen::Vector3d p_J = P.p + P.R * j.X_PJ.translation();
-    const double v = j.coordinate >= 0 ? j.multiplier * q[j.coordinate] + j.offset : 0.0;
+    const double v = j.coordinate >= 0 ? j.multiplier * q[j.coordinate] + j.offset_SI : 0.0;
     data.value[i] = v;
     data.axis[i] = R_J * j.axis;
     switch (j.type) {

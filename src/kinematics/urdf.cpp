@@ -234,21 +234,21 @@ void addSubtree(const urdf::ModelInterface& model, const urdf::Link& link, int p
     }
     if (j.limits && j.type != urdf::Joint::CONTINUOUS && tj.isMoving()) {
       tj.limited = true;
-      tj.lower = j.limits->lower;
-      tj.upper = j.limits->upper;
+      tj.lower_SI = j.limits->lower;
+      tj.upper_SI = j.limits->upper;
     }
     if (j.mimic) {
       tj.mimic_of = j.mimic->joint_name;
       tj.multiplier = j.mimic->multiplier;
-      tj.offset = j.mimic->offset;
+      tj.offset_SI = j.mimic->offset;
     }
-    if (j.dynamics) tj.damping = j.dynamics->damping;
+    if (j.dynamics) tj.damping_SI = j.dynamics->damping;
     for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
       if (attr(e, "name") != j.name) continue;
       if (const TiXmlElement* s = e->FirstChildElement("bioaware:stiffness")) {
         char* end = nullptr;
         const std::string text = attr(s, "value");
-        tj.stiffness = std::strtod(text.c_str(), &end);
+        tj.stiffness_SI = std::strtod(text.c_str(), &end);
         if (text.empty() || *end != '\0') throw InputError("joint '" + j.name + "' <bioaware:stiffness value>", "expected a number, got '" + text + "'");
       }
     }
@@ -373,16 +373,16 @@ std::string writeUrdf(const KinematicTree& tree) {
     if (j.isMoving()) {
       o << "    <axis xyz=\"" << vec(j.axis) << "\"/>\n";
       if (j.limited) {
-        o << "    <limit lower=\"" << num(j.lower) << "\" upper=\"" << num(j.upper) << "\" effort=\"0\" velocity=\"0\"/>\n";
+        o << "    <limit lower=\"" << num(j.lower_SI) << "\" upper=\"" << num(j.upper_SI) << "\" effort=\"0\" velocity=\"0\"/>\n";
       } else if (j.type == JointType::Prismatic) {
         o << "    <limit lower=\"-1e300\" upper=\"1e300\" effort=\"0\" velocity=\"0\"/>\n";
       }
       if (j.isMimic()) {
         o << "    <mimic joint=\"" << escapeMarkup(j.mimic_of) << "\" multiplier=\"" << num(j.multiplier) << "\" offset=\""
-          << num(j.offset) << "\"/>\n";
+          << num(j.offset_SI) << "\"/>\n";
       }
-      if (j.damping > 0) o << "    <dynamics damping=\"" << num(j.damping) << "\"/>\n";
-      if (j.stiffness > 0) o << "    <bioaware:stiffness value=\"" << num(j.stiffness) << "\"/>\n";
+      if (j.damping_SI > 0) o << "    <dynamics damping=\"" << num(j.damping_SI) << "\"/>\n";
+      if (j.stiffness_SI > 0) o << "    <bioaware:stiffness value=\"" << num(j.stiffness_SI) << "\"/>\n";
     }
     o << "  </joint>\n";
   }

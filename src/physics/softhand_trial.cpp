@@ -41,7 +41,7 @@ std::string vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
 kin::KinematicTree sceneTree(const kin::KinematicTree& hand, const SoftHandPhysics& p) {
   kin::KinematicTree tree = hand;
   for (kin::TreeLink& l : tree.links) {
-    if (l.parent >= 0 && l.joint.isMoving()) l.joint.damping = p.joint_damping_Nms_per_rad;
+    if (l.parent >= 0 && l.joint.isMoving()) l.joint.damping_SI = p.joint_damping_Nms_per_rad;
   }
   kin::TreeLink& palm = tree.links[0];
   if (palm.boxes.size() == 1 && p.palm_pads_x > 0 && p.palm_pads_y > 0) {

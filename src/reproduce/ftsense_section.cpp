@@ -35,14 +35,14 @@ Json experimentToJson(const ContactExperiment& e) {
 Json issueTestVector() {
   Ellipsoid e;
   e.A = Eigen::Vector3d(1.0, 10.0 / 12.0, 0.5).asDiagonal();
-  e.R = 0.010;
+  e.R_m = 0.010;
   Wrench w;
   w.f = Eigen::Vector3d(1, 0.5, -5);
   w.m = Eigen::Vector3d(-0.01, 0.02, 0.002);
   const ContactResult r = detectContact(Surface{e, {}}, w);
   return Json{{"expected_point_m", {0.0, 0.0, 0.020}},
               {"point_m", toJson(r.point)},
-              {"normal_torque_Nm", r.normal_torque},
+              {"normal_torque_Nm", r.normal_torque_N_m},
               {"error_m", (r.point - Eigen::Vector3d(0, 0, 0.020)).norm()}};
 }
 

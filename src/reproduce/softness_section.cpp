@@ -348,8 +348,8 @@ Json fydPart(Context& ctx) {
       const double f = fydForceFromDepth(m, crown, i_mm * 1e-3);
       const double area = f / fydForceFromArea(m, crown, 1.0);
       const IndentationCone c = indentationCone(m.vr_top_radius_m, area, i_mm * 1e-3);
-      p.series.push_back({"i = " + std::to_string(int(i_mm)) + " mm, h = " + std::to_string(c.h * 1e3).substr(0, 4) + " mm",
-                          {c.R * 1e3, c.r * 1e3, 0.0}, {0.0, -c.i * 1e3, -c.i * 1e3}, "-"});
+      p.series.push_back({"i = " + std::to_string(int(i_mm)) + " mm, h = " + std::to_string(c.h_m * 1e3).substr(0, 4) + " mm",
+                          {c.R_m * 1e3, c.r_m * 1e3, 0.0}, {0.0, -c.i_m * 1e3, -c.i_m * 1e3}, "-"});
     }
     p.caption = "Lateral surface from the upper base R to the contact radius sqrt(C_area/pi), then the contact disc; h from (4.6).";
     ctx.addPlot(p);
@@ -363,8 +363,8 @@ Json fydPart(Context& ctx) {
             {"deadband", {{"switches_per_s_at_rest", sw_band}, {"final_error_mm", err_band}, {"settle_s", settle_band}}}}},
           {"segmentation",
            {{"frames", frames}, {"thesis_method_mean_relative_error", e_thesis / frames}, {"automatic_mean_relative_error", e_auto / frames}}},
-          {"vr_example", {{"contact_area_mm2", 150.0}, {"indentation_mm", 5.0}, {"cone_height_mm", cone.h * 1e3},
-                          {"contact_radius_mm", cone.r * 1e3}, {"mesh_vertices", mesh.vertices.size()}, {"mesh_triangles", mesh.triangles.size()}}}};
+          {"vr_example", {{"contact_area_mm2", 150.0}, {"indentation_mm", 5.0}, {"cone_height_mm", cone.h_m * 1e3},
+                          {"contact_radius_mm", cone.r_m * 1e3}, {"mesh_vertices", mesh.vertices.size()}, {"mesh_triangles", mesh.triangles.size()}}}};
 }
 
 }  // namespace

@@ -275,7 +275,7 @@ Json samplesJson(const std::vector<Sample>& batch, const Sample& last, const Str
   const double R = loop.device().info().cone_top_radius_m;
   if (last.area_m2 > 0.0 && last.depth_est_m > 0.0 && std::sqrt(last.area_m2 / std::numbers::pi) < R) {
     const auto c = softness::indentationCone(R, last.area_m2, last.depth_est_m);  // (4.2)-(4.6)
-    cone = {{"R_mm", c.R * 1e3}, {"r_mm", c.r * 1e3}, {"i_mm", c.i * 1e3}, {"h_mm", c.h * 1e3}};
+    cone = {{"R_mm", c.R_m * 1e3}, {"r_mm", c.r_m * 1e3}, {"i_mm", c.i_m * 1e3}, {"h_mm", c.h_m * 1e3}};
   }
   const auto mode = ControlMode(last.mode);
   Json ref;

@@ -133,11 +133,11 @@ IndentationCone indentationCone(double R, double area, double i) {
   if (!(area >= 0.0)) throw InputError("contact_area", "must be >= 0, got " + showValue(area));
   if (!(i >= 0.0)) throw InputError("indentation", "must be >= 0, got " + showValue(i));
   IndentationCone c;
-  c.R = R;
-  c.r = std::sqrt(area / std::numbers::pi);  // assumption (a)
-  if (!(c.r < R)) throw InputError("contact_area", "radius " + showValue(c.r) + " m is not smaller than the upper base " + showValue(R) + " m");
-  c.i = i;
-  c.h = R * i / (R - c.r);  // (4.6) = i + r* i / (R - r*), (4.4)-(4.5)
+  c.R_m = R;
+  c.r_m = std::sqrt(area / std::numbers::pi);  // assumption (a)
+  if (!(c.r_m < R)) throw InputError("contact_area", "radius " + showValue(c.r_m) + " m is not smaller than the upper base " + showValue(R) + " m");
+  c.i_m = i;
+  c.h_m = R * i / (R - c.r_m);  // (4.6) = i + r* i / (R - r*), (4.4)-(4.5)
   return c;
 }
 
@@ -147,8 +147,8 @@ Mesh indentationMesh(const IndentationCone& c, int segments, int rings) {
   Mesh mesh;
   // Ring j at depth z_j = i j / rings with radius R (1 - z_j / h) on the cone of height h.
   for (int j = 0; j <= rings; ++j) {
-    const double z = c.i * j / rings;
-    const double rad = c.h > 0.0 ? c.R * (1.0 - z / c.h) : c.R;
+    const double z = c.i_m * j / rings;
+    const double rad = c.h_m > 0.0 ? c.R_m * (1.0 - z / c.h_m) : c.R_m;
     for (int k = 0; k < segments; ++k) {
       const double a = 2.0 * std::numbers::pi * k / segments;
       mesh.vertices.push_back({rad * std::cos(a), rad * std::sin(a), -z});
@@ -164,7 +164,7 @@ Mesh indentationMesh(const IndentationCone& c, int segments, int rings) {
   }
   // The contact disc: a fan around its centre.
   const int centre = int(mesh.vertices.size());
-  mesh.vertices.push_back({0.0, 0.0, -c.i});
+  mesh.vertices.push_back({0.0, 0.0, -c.i_m});
   const int base = rings * segments;
   for (int k = 0; k < segments; ++k) mesh.triangles.push_back({centre, base + (k + 1) % segments, base + k});
   return mesh;

@@ -49,7 +49,7 @@ void expectRecovered(const Surface& s, const Vector3d& c, const Vector3d& f, dou
   ASSERT_TRUE(r.contact()) << describe(r.status) << " for " << shapeName(s.shape);
   EXPECT_LT((r.point - c).norm(), 1e-9) << shapeName(s.shape) << " got " << r.point.transpose()
                                        << " expected " << c.transpose();
-  EXPECT_NEAR(r.normal_torque, K, 1e-9);
+  EXPECT_NEAR(r.normal_torque_N_m, K, 1e-9);
   EXPECT_LT((r.normal - surfaceNormal(s, c)).norm(), 1e-8);
   EXPECT_LT(r.force.dot(r.normal), 0.0);
 }
@@ -70,7 +70,7 @@ TEST(Contact, IssueTestVectorEllipsoid) {
   const ContactResult r = detectContact(s, w);
   ASSERT_TRUE(r.contact());
   EXPECT_TRUE(bioaware::test::matricesNear(r.point, Vector3d(0, 0, 0.020), 1e-12));
-  EXPECT_NEAR(r.normal_torque, 0.002, 1e-12);
+  EXPECT_NEAR(r.normal_torque_N_m, 0.002, 1e-12);
   EXPECT_TRUE(bioaware::test::matricesNear(r.normal, Vector3d(0, 0, 1), 1e-12));
   const ContactResult it = detectContactIterative(s, w);
   ASSERT_TRUE(it.contact());
@@ -141,7 +141,7 @@ TEST(Contact, IterativeSolverAgreesWithClosedForms) {
     const ContactResult closed = detectContact(s, w), iter = detectContactIterative(s, w);
     ASSERT_TRUE(closed.contact() && iter.contact());
     EXPECT_LT((closed.point - iter.point).norm(), 1e-9);
-    EXPECT_NEAR(closed.normal_torque, iter.normal_torque, 1e-9);
+    EXPECT_NEAR(closed.normal_torque_N_m, iter.normal_torque_N_m, 1e-9);
     EXPECT_GT(iter.iterations, 0);
     // A superquadric with e1 = e2 = 1 is the axis-aligned ellipsoid.
     const Vector3d semi(rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03));
@@ -178,7 +178,7 @@ TEST(Contact, RandomSuperquadrics) {
     const ContactResult r = detectContact(s, wrenchFromContact(s, c, f, K));
     ASSERT_TRUE(r.contact()) << describe(r.status) << " trial " << trial;
     EXPECT_LT((r.point - c).norm(), 1e-9) << "trial " << trial;
-    EXPECT_NEAR(r.normal_torque, K, 1e-9);
+    EXPECT_NEAR(r.normal_torque_N_m, K, 1e-9);
     ++solved;
   }
   EXPECT_EQ(solved, 100);
@@ -197,7 +197,7 @@ TEST(Contact, DegenerateCasesAreResultsWithAReason) {
   axial.m = Vector3d(0.005, 0, 0).cross(axial.f);  // axis through x = 5 mm
   const ContactResult r = detectContact(sphere, axial);
   ASSERT_TRUE(r.contact());
-  EXPECT_NEAR(r.normal_torque, 0.0, 1e-15);
+  EXPECT_NEAR(r.normal_torque_N_m, 0.0, 1e-15);
   EXPECT_TRUE(bioaware::test::matricesNear(r.point, Vector3d(0.005, 0, std::sqrt(0.02 * 0.02 - 0.005 * 0.005)), 1e-12));
 
   // The axis misses the sphere and f.m = 0: no contact can produce the wrench.

@@ -13,7 +13,7 @@ TEST(ContactNoMalloc, ClosedFormsAndIterative) {
   BIOAWARE_REQUIRE_ALLOC_COUNT();
   Ellipsoid e;
   e.A = Eigen::Vector3d(1.0, 10.0 / 12, 0.5).asDiagonal();
-  e.R = 0.01;
+  e.R_m = 0.01;
   const Surface surfaces[] = {{e, {}}, {Sphere{0.02}, {}}, {Cylinder{0.01, Eigen::Vector3d::UnitZ()}, {}},
                               {Plane{Eigen::Vector3d::UnitZ(), 0.02}, {}},
                               {Superquadric{Eigen::Vector3d(0.01, 0.012, 0.02), 0.7, 0.8}, {}}};

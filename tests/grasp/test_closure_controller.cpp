@@ -20,29 +20,29 @@ void run(const SoftHandModel& m, const TendonLoad& load, ClosureLoop& loop, doub
 
 TEST(Pid, SaturatesAndHoldsTheIntegral) {
   PidGains g;
-  g.kp = 1;
-  g.ki = 10;
-  g.kd = 0;
+  g.kp_V_per_rad = 1;
+  g.ki_V_per_rad_s = 10;
+  g.kd_V_s_per_rad = 0;
   g.period_s = 0.01;
-  g.u_max = 5;
+  g.u_max_V = 5;
   PidState s;
   double u = 0;
   EXPECT_EQ(pidStep(g, s, 100, 0, u), PidStatus::Saturated);
   EXPECT_EQ(u, 5);
-  EXPECT_EQ(s.integral, 0);  // held: the error pushes further into the limit
+  EXPECT_EQ(s.integral_rad_s, 0);  // held: the error pushes further into the limit
   // In the linear range the output is the PID sum, the integral the rectangle rule.
   PidState t;
   EXPECT_EQ(pidStep(g, t, 0.2, 0.0, u), PidStatus::Ok);
   EXPECT_NEAR(u, 1 * 0.2 + 10 * 0.2 * 0.01, 1e-15);
-  EXPECT_NEAR(t.integral, 0.002, 1e-15);
+  EXPECT_NEAR(t.integral_rad_s, 0.002, 1e-15);
   // Saturated high by the integral while the error turns negative: integrate (unwind).
-  s.integral = 1;
+  s.integral_rad_s = 1;
   EXPECT_EQ(pidStep(g, s, -0.5, 0, u), PidStatus::Saturated);
   EXPECT_EQ(u, 5);
-  EXPECT_NEAR(s.integral, 1 - 0.005, 1e-12);
+  EXPECT_NEAR(s.integral_rad_s, 1 - 0.005, 1e-12);
   // Derivative on the measurement: a measurement step of 0.01 at kd = 0.1 gives −0.1.
   PidGains d;
-  d.kd = 0.1;
+  d.kd_V_s_per_rad = 0.1;
   d.period_s = 0.01;
   PidState ds;
   pidStep(d, ds, 0, 0, u);
@@ -52,7 +52,7 @@ TEST(Pid, SaturatesAndHoldsTheIntegral) {
 
 TEST(Pid, BadInputIsAStatusNotAThrow) {
   PidGains g;
-  g.kp = 1;
+  g.kp_V_per_rad = 1;
   PidState s;
   double u = 3;
   EXPECT_EQ(pidStep(g, s, NAN, 0, u), PidStatus::BadInput);
@@ -64,13 +64,13 @@ TEST(Pid, BadInputIsAStatusNotAThrow) {
 // P only on the free hand's spring: ω = 0 ⇒ kt kp (θ* − θ) / R = k_z r² θ / (N² η).
 TEST(ClosureController, ProportionalLoopMatchesTheClosedFormSteadyState) {
   SoftHandModel m = test::softHandModel();
-  m.pid.ki = 0;
-  m.pid.kd = 0;
+  m.pid.ki_V_per_rad_s = 0;
+  m.pid.kd_V_s_per_rad = 0;
   const TendonLoad load = TendonLoad::freeHand(m);
   ClosureLoop loop;
   run(m, load, loop, 50, 8.0);
   const GearMotorModel& g = m.motor;
-  const double a = g.torque_constant_Nm_per_A * m.pid.kp / g.resistance_ohm;
+  const double a = g.torque_constant_Nm_per_A * m.pid.kp_V_per_rad / g.resistance_ohm;
   const double k = m.freeTendonStiffness() * m.spool_radius_m * m.spool_radius_m / (g.gear_ratio * g.gear_ratio * g.gear_efficiency);
   const double target = outputAngleFromClosure(m, 50) * g.gear_ratio;
   const double expect = target * a / (a + k);
@@ -112,9 +112,9 @@ TEST(ClosureController, StallsAgainstARigidLoadAtTheMotorTorque) {
   const double stall = m.motor.stallOutputTorque() / m.spool_radius_m;
   EXPECT_NEAR(loop.tension_N, stall, 0.01 * stall);
   // Anti-windup: the integral stopped growing while saturated.
-  const double held = loop.pid.integral;
+  const double held = loop.pid.integral_rad_s;
   run(m, wall, loop, 100, 1.0);
-  EXPECT_EQ(loop.pid.integral, held);
+  EXPECT_EQ(loop.pid.integral_rad_s, held);
 }
 
 TEST(ClosureController, StepAllocatesNothing) {

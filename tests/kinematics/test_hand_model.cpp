@@ -99,8 +99,8 @@ TEST(HandModel, PosesOutsideTheLimitsAreListed) {
   EXPECT_EQ(out[0].index, 0);
   EXPECT_EQ(out[0].finger, m.fingers.front().name);
   EXPECT_EQ(out[0].local, 0);
-  EXPECT_EQ(out[0].value, 100.0);
-  EXPECT_EQ(out[0].hi, m.fingers.front().dof_limits_rad(0, 1));
+  EXPECT_EQ(out[0].value_rad, 100.0);
+  EXPECT_EQ(out[0].hi_rad, m.fingers.front().dof_limits_rad(0, 1));
   EXPECT_EQ(out[1].index, m.nu - 1);
   EXPECT_EQ(out[1].finger, m.fingers.back().name);
   // On the limit is inside (the tendon maps accept it too); NaN is outside.

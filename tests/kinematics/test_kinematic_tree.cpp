@@ -36,8 +36,8 @@ KinematicTree oddTree() {
                              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
     l.joint.axis = axis;
     l.joint.limited = type != JointType::Fixed;
-    l.joint.lower = -1.5;
-    l.joint.upper = 1.5;
+    l.joint.lower_SI = -1.5;
+    l.joint.upper_SI = 1.5;
     t.links.push_back(l);
     return static_cast<int>(t.links.size()) - 1;
   };
@@ -50,11 +50,11 @@ KinematicTree oddTree() {
   const int c = link("c", a, "jc", JointType::Revolute, {0, -0.04, 0.02}, {-0.7, 0, 1.1}, {0, -1, 0.2});
   t.links[static_cast<std::size_t>(c)].joint.mimic_of = "ja";
   t.links[static_cast<std::size_t>(c)].joint.multiplier = -0.7;
-  t.links[static_cast<std::size_t>(c)].joint.offset = 0.05;
+  t.links[static_cast<std::size_t>(c)].joint.offset_SI = 0.05;
   const int d = link("d", c, "jd", JointType::Revolute, {0.03, 0.01, 0}, {0, 0, 0}, {0.2, 0.3, -1});
   t.links[static_cast<std::size_t>(d)].joint.mimic_of = "jc";
   t.links[static_cast<std::size_t>(d)].joint.multiplier = 2.0;
-  t.links[static_cast<std::size_t>(d)].joint.offset = -0.1;
+  t.links[static_cast<std::size_t>(d)].joint.offset_SI = -0.1;
   const int e = link("e", d, "je", JointType::Revolute, {0.02, 0, 0.02}, {1.0, 0.5, 0}, {0, 0, 1});
   t.links[static_cast<std::size_t>(e)].joint.limited = false;
   link("e_tip", e, "je_tip", JointType::Fixed, {0.015, 0.005, 0}, {0, 0, 0}, {0, 0, 1});
@@ -117,7 +117,7 @@ TEST(KinematicTree, SoftHandRollingHalvesAreMimicPairs) {
   EXPECT_DOUBLE_EQ(second.multiplier, 1.0);
   // The master's limits: the joint's own [0, 45°] and half the DoF's [0, 90°].
   const TreeJoint& master = t.links[static_cast<std::size_t>(t.linkIndex("index_link2"))].joint;
-  EXPECT_NEAR(master.upper, M_PI / 4, 1e-15);
+  EXPECT_NEAR(master.upper_SI, M_PI / 4, 1e-15);
   const auto names = t.jointNames();
   ASSERT_EQ(names.size(), 19u);
   EXPECT_EQ(names[0], "thumb_j1");
@@ -196,8 +196,8 @@ TEST(KinematicTree, ValidationNamesTheJointOrLink) {
   test::expectInputError(broken([](KinematicTree& t) { t.links[3].name = "a"; }), "link 'a'", "duplicate link name");
   test::expectInputError(broken([](KinematicTree& t) { t.links[2].parent = 5; }), "link 'b'", "parent must come before");
   test::expectInputError(broken([](KinematicTree& t) {
-                           t.links[1].joint.lower = 1;
-                           t.links[1].joint.upper = 0;
+                           t.links[1].joint.lower_SI = 1;
+                           t.links[1].joint.upper_SI = 0;
                          }),
                          "joint 'ja' limits", "lower 1 > upper 0");
   test::expectInputError([] { oddTree().linkIndex("zz", "contacts[0].link"); }, "contacts[0].link", "unknown link 'zz'");

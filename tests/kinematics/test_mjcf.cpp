@@ -162,7 +162,7 @@ TEST(Mjcf, HandWrittenModelWithAnchorsRefsAndEqualities) {
   const TreeJoint& curl = t.links[static_cast<std::size_t>(t.linkIndex("nail"))].joint;
   EXPECT_EQ(curl.mimic_of, "yaw");
   EXPECT_DOUBLE_EQ(curl.multiplier, -1.5);
-  EXPECT_DOUBLE_EQ(curl.offset, 0.05);
+  EXPECT_DOUBLE_EQ(curl.offset_SI, 0.05);
   const Compiled c = compile(kTwoHinges);
   ASSERT_TRUE(c.m);
   std::mt19937 rng(37);

@@ -137,8 +137,8 @@ TEST(Urdf, TendonsStiffnessAndSynergiesSurviveTheRoundTrip) {
   KinematicTree a = treeFromHand(hand);
   ASSERT_EQ(a.nq, hand.nq);
   ASSERT_EQ(a.S.cols(), hand.nu);
-  a.links[3].joint.stiffness = 0.25;
-  a.links[3].joint.damping = 0.01;
+  a.links[3].joint.stiffness_SI = 0.25;
+  a.links[3].joint.damping_SI = 0.01;
   a.tendons.push_back({"flexor", {2, 3}, {0.006, -0.007}});
   finalizeTree(a, "edited");
   const KinematicTree b = parseUrdf(writeUrdf(a), "edited.urdf");
@@ -146,6 +146,6 @@ TEST(Urdf, TendonsStiffnessAndSynergiesSurviveTheRoundTrip) {
   ASSERT_EQ(b.tendons.size(), 1u);
   EXPECT_EQ(b.tendons[0].name, "flexor");
   EXPECT_TRUE(matricesNear(b.tendonMatrixRow(b.tendons[0]), a.tendonMatrixRow(a.tendons[0]), 0));
-  EXPECT_EQ(b.links[3].joint.stiffness, 0.25);
-  EXPECT_EQ(b.links[3].joint.damping, 0.01);
+  EXPECT_EQ(b.links[3].joint.stiffness_SI, 0.25);
+  EXPECT_EQ(b.links[3].joint.damping_SI, 0.01);
 }

@@ -81,11 +81,11 @@ TEST(Fyd, CrownReachesTheReferenceAndTheDeadbandStopsTheChatter) {
 TEST(Fyd, ConeHeightByTheSimilarTriangles) {
   const double R = 30e-3, area = 100e-6, i = 5e-3;
   const IndentationCone c = indentationCone(R, area, i);
-  EXPECT_NEAR(c.r, std::sqrt(area / std::numbers::pi), 1e-15);
+  EXPECT_NEAR(c.r_m, std::sqrt(area / std::numbers::pi), 1e-15);
   // (4.4): OC = r* i / (R - r*) and (4.5): h = i + OC, independently of (4.6).
-  EXPECT_NEAR(c.h, i + c.r * i / (R - c.r), 1e-15);
+  EXPECT_NEAR(c.h_m, i + c.r_m * i / (R - c.r_m), 1e-15);
   // The cone's radius at depth i is the contact radius.
-  EXPECT_NEAR(R * (1.0 - i / c.h), c.r, 1e-15);
+  EXPECT_NEAR(R * (1.0 - i / c.h_m), c.r_m, 1e-15);
   test::expectInputError([] { indentationCone(10e-3, 1e-3, 1e-3); }, "contact_area", "not smaller");
 }
 
@@ -106,11 +106,11 @@ TEST(Fyd, MeshHasTheContactDiscAndTheLateralSurface) {
     (t < std::size_t(2 * rings * seg) ? lateral : disc) += area;
   }
   EXPECT_NEAR(disc, 150e-6, 1e-3 * 150e-6);
-  const double slant = std::hypot(c.R - c.r, c.i);
-  EXPECT_NEAR(lateral, std::numbers::pi * (c.R + c.r) * slant, 1e-3 * lateral);
+  const double slant = std::hypot(c.R_m - c.r_m, c.i_m);
+  EXPECT_NEAR(lateral, std::numbers::pi * (c.R_m + c.r_m) * slant, 1e-3 * lateral);
   const auto cones = nestedCones(30e-3, {50e-6, 100e-6}, {2e-3, 4e-3});
   ASSERT_EQ(cones.size(), 2u);
-  EXPECT_GT(cones[1].h, cones[0].h);
+  EXPECT_GT(cones[1].h_m, cones[0].h_m);
 }
 
 }  // namespace

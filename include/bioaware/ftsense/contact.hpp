@@ -42,7 +42,7 @@ struct ContactResult {
   Eigen::Vector3d point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< p = f
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< outward unit normal n(c)
-  double normal_torque = 0.0;                        ///< K, N·m (q = K n)
+  double normal_torque_N_m = 0.0;                    ///< K (q = K n)
   int iterations = 0;                                ///< 0 for the closed forms
   double residual = 0.0;  ///< |c x f + K n - m| / (|f| L) at the solution (dimensionless)
   bool contact() const { return status == ContactStatus::Contact; }

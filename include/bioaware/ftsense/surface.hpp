@@ -16,26 +16,26 @@ struct Pose {
 /// (6.16) r^T A^T A r - R^2 = 0 in F; A any invertible 3x3 (rotated, anisotropic).
 struct Ellipsoid {
   Eigen::Matrix3d A = Eigen::Matrix3d::Identity();  ///< dimensionless shape matrix
-  double R = 1.0;                                   ///< m
+  double R_m = 1.0;
 };
 /// |r| = radius in F (centre at the origin of F).
 struct Sphere {
-  double radius = 1.0;  ///< m
+  double radius_m = 1.0;
 };
 /// Infinite circular cylinder |r - (a.r) a| = radius, axis a (unit) through the origin of F.
 struct Cylinder {
-  double radius = 1.0;                             ///< m
+  double radius_m = 1.0;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit
 };
 /// Plane n.r = d in F, outward normal n (unit): contact presses against -n.
 struct Plane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, outward
-  double offset = 0.0;                                ///< d, m
+  double offset_m = 0.0;                              ///< d
 };
 /// Barr's superquadric ((|x/a1|^(2/e2) + |y/a2|^(2/e2))^(e2/e1) + |z/a3|^(2/e1)) - 1 = 0.
 /// e1 = e2 = 1 is the ellipsoid of semi-axes a1, a2, a3; e < 1 tends to a box.
 struct Superquadric {
-  Eigen::Vector3d a = Eigen::Vector3d::Ones();  ///< semi-axes a1, a2, a3, m
+  Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Ones();  ///< a1, a2, a3
   double e1 = 1.0, e2 = 1.0;                    ///< shape exponents, in (0, 2)
 };
 

@@ -31,7 +31,7 @@ struct BatchSummary {
   std::size_t ok = 0;        ///< analysed
   std::size_t errors = 0;    ///< error records
   int threads = 0;           ///< threads used
-  double seconds = 0;        ///< wall time of the whole batch
+  double wall_time_s = 0;    ///< of the whole batch
 };
 
 /// The record of request line `line` (1-based) with text `text`:

@@ -10,18 +10,18 @@ namespace bioaware::grasp {
 
 enum class PidStatus {
   Ok,
-  Saturated,  ///< the output is at ±u_max; the integrator is held (anti-windup)
+  Saturated,  ///< the output is at ±u_max_V; the integrator is held (anti-windup)
   BadInput,   ///< a non-finite setpoint or measurement: output 0, state untouched
 };
 const char* toString(PidStatus status);
 
 struct PidState {
-  double integral = 0;          ///< ∫e dt (rad·s)
-  double last_measurement = 0;  ///< for the derivative on the measurement
+  double integral_rad_s = 0;        ///< ∫e dt
+  double last_measurement_rad = 0;  ///< for the derivative on the measurement
   bool started = false;
 };
 
-/// One PID period: u = kp e + ki ∫e + kd d(−y)/dt, e = setpoint − y, clamped to ±u_max.
+/// One PID period: u = kp e + ki ∫e + kd d(−y)/dt, e = setpoint − y, clamped to ±u_max_V.
 /// Anti-windup by conditional integration: the integral grows only when the output is not
 /// saturated or the error drives it back. Allocates nothing, never throws.
 PidStatus pidStep(const PidGains& gains, PidState& state, double setpoint, double measurement, double& output);

@@ -26,11 +26,11 @@ struct GearMotorModel {
   double stallOutputTorque() const;
 };
 
-/// Discrete PID gains on the motor-shaft angle (rad → V); output limited to ±u_max.
+/// Discrete PID gains on the motor-shaft angle (rad → V); output limited to ±u_max_V.
 struct PidGains {
-  double kp = 0, ki = 0, kd = 0;
+  double kp_V_per_rad = 0, ki_V_per_rad_s = 0, kd_V_s_per_rad = 0;
   double period_s = 1e-3;
-  double u_max = 12;
+  double u_max_V = 12;
 };
 
 /// The whole SoftHand model, loaded once (loadSoftHand) and never changed afterwards.

@@ -81,7 +81,7 @@ struct LimitViolation {
   int index = 0;        ///< in the hand's DoF (σ) or joint (q) vector
   std::string finger;
   int local = 0;        ///< DoF or joint index within the finger
-  double value = 0.0, lo = 0.0, hi = 0.0;  ///< rad
+  double value_rad = 0.0, lo_rad = 0.0, hi_rad = 0.0;
 };
 /// The actuated DoF of σ (nu) outside their dof_limits_rad, in order (NaN counts as outside).
 std::vector<LimitViolation> dofsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& sigma);

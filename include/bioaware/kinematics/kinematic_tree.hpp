@@ -41,14 +41,14 @@ struct TreeJoint {
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in the parent link's frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit, in the joint (= child) frame
   bool limited = false;
-  double lower = 0, upper = 0;  ///< rad or m, of this joint's own value
-  /// This joint's value is multiplier · q[coordinate] + offset (URDF mimic, MJCF joint equality);
+  double lower_SI = 0, upper_SI = 0;  ///< rad (revolute) or m (prismatic), of this joint's own value
+  /// This joint's value is multiplier · q[coordinate] + offset_SI (URDF mimic, MJCF joint equality);
   /// an independent joint has multiplier 1, offset 0. −1 for a fixed joint.
   int coordinate = -1;
-  double multiplier = 1, offset = 0;
+  double multiplier = 1, offset_SI = 0;
   std::string mimic_of;  ///< the master joint's name for a mimic joint, empty otherwise
-  double stiffness = 0;  ///< N·m/rad or N/m towards 0 (MJCF joint stiffness; elastic bands)
-  double damping = 0;    ///< N·m·s/rad or N·s/m
+  double stiffness_SI = 0;  ///< N·m/rad or N/m towards 0 (MJCF joint stiffness; elastic bands)
+  double damping_SI = 0;    ///< N·m·s/rad or N·s/m
   bool isMoving() const { return type != JointType::Fixed; }
   bool isMimic() const { return !mimic_of.empty(); }
 };

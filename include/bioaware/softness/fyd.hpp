@@ -80,7 +80,7 @@ double potentiometer(const FydModel& m, double position_m, std::mt19937_64& rng)
 /// (4.2)-(4.6): the truncated cone of the indentation. R: upper base radius, r*: contact
 /// radius sqrt(C_area / pi) (assumption a), i: indentation, h = R i / (R - r*) (4.6).
 struct IndentationCone {
-  double R = 0.0, r = 0.0, i = 0.0, h = 0.0;
+  double R_m = 0.0, r_m = 0.0, i_m = 0.0, h_m = 0.0;
 };
 /// Throws InputError when the contact is not smaller than the upper base or i < 0.
 IndentationCone indentationCone(double top_radius_m, double contact_area_m2, double indentation_m);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bioaware/reproduce/report.hpp"
+#include "args.hpp"
 #include "commands.hpp"
 
 namespace bioaware::cli {
@@ -19,7 +20,10 @@ void addReproduce(CLI::App& app) {
   cmd->add_flag("--quick", opts->quick, "Small, fast version of every experiment");
   cmd->add_flag("--json", *json, "Print the results object on stdout");
   cmd->callback([opts, json] {
-    const Json results = reproduce::run(*opts, std::cerr);
+    // The library names its fields; the command line its SECTION arguments and --out.
+    const Json results = asOption("SECTION", "only", [&] {
+      return asOption("--out", "out_dir", [&] { return reproduce::run(*opts, std::cerr); });
+    });
     if (*json) {
       emit(results, true);
     } else {

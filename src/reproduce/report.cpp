@@ -132,14 +132,14 @@ Json run(const RunOptions& options, std::ostream& progress) {
     if (!known) {
       std::string names;
       for (const auto& s : all) names += (names.empty() ? "" : ", ") + s.name;
-      throw InputError("SECTION", "unknown section '" + name + "' (known: " + names + ")");
+      throw InputError("only", "unknown section '" + name + "' (known: " + names + ")");
     }
   }
   const fs::path dir(options.out_dir);
   if (options.write_files) {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) throw InputError("--out", "cannot create '" + dir.string() + "': " + ec.message());
+    if (ec) throw InputError("out_dir", "cannot create '" + dir.string() + "': " + ec.message());
   }
 
   Json results = Json::object();

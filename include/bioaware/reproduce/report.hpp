@@ -117,7 +117,8 @@ struct RunOptions {
 };
 
 /// Runs the sections, writes out_dir/results.json and out_dir/index.html with the plots,
-/// returns the results object. Unknown section names throw InputError.
+/// returns the results object. Unknown section names throw InputError("only", ...), a folder
+/// that cannot be made InputError("out_dir", ...).
 Json run(const RunOptions& options, std::ostream& progress);
 
 /// The results object's figure entry (also used by tests).

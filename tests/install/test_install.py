@@ -125,6 +125,24 @@ class InstalledPackage(unittest.TestCase):
         # Only the plot script of scripts/ is for users.
         self.assertEqual(os.listdir(os.path.join(self.share, "scripts")), ["plot.py"])
 
+    def test_headers_carry_no_yaml_type(self):
+        # docs/conventions.md: only core/yaml.hpp, the boundary's own helper, names yaml-cpp;
+        # no other installed header includes it or yaml-cpp, or takes a yaml::Field.
+        include = os.path.join(self.prefix, "include", "bioaware")
+        helper = os.path.join(include, "core", "yaml.hpp")
+        hits = []
+        for root, _, files in os.walk(include):
+            for name in files:
+                path = os.path.join(root, name)
+                if path == helper:
+                    continue
+                with open(path, encoding="utf-8") as f:
+                    text = f.read()
+                for needle in ("bioaware/core/yaml.hpp", "yaml-cpp/", "yaml::Field", "YAML::"):
+                    if needle in text:
+                        hits.append(f"{os.path.relpath(path, include)}: {needle}")
+        self.assertEqual(hits, [], "installed headers naming a yaml-cpp type")
+
     def test_no_source_or_build_path_installed(self):
         needles = {os.path.realpath(ARGS.source).encode(), os.path.realpath(ARGS.build).encode()}
         if os.path.abspath(ARGS.source) != os.path.realpath(ARGS.source):

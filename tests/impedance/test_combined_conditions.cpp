@@ -33,8 +33,8 @@ Thesis awasThesis() {
 TEST(CombinedConditions, StartedNearTruthMovesOnlyTheStart) {
   const auto t = awasThesis();
   const auto c = startedNearTruth(t.e.baseline, t.e.model, 0.1);
-  EXPECT_NEAR(1.0 / c.ekf.x0[2], 1.1 * t.e.model.I, 1e-12);
-  EXPECT_NEAR(c.ekf.x0[3] / c.ekf.x0[2], 1.1 * t.e.model.N, 1e-12);
+  EXPECT_NEAR(1.0 / c.ekf.x0[2], 1.1 * t.e.model.I_kg_m2, 1e-12);
+  EXPECT_NEAR(c.ekf.x0[3] / c.ekf.x0[2], 1.1 * t.e.model.N_N_m_s_per_rad, 1e-12);
   EXPECT_NEAR(c.stiffness.initial_Nm_per_rad, 1.1 * linkStiffness(t.e.model, 0, 0, 0), 1e-9);
   EXPECT_EQ(c.ekf.Q, t.e.baseline.ekf.Q);
   EXPECT_EQ(c.ekf.P0, t.e.baseline.ekf.P0);

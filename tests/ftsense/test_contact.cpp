@@ -60,7 +60,7 @@ TEST(Contact, IssueTestVectorEllipsoid) {
   // Semi-axes (10, 12, 20) mm: A = diag(1/10, 1/12, 1/20) * R, R = 10 mm.
   Surface s;
   Ellipsoid e;
-  e.R = 0.010;
+  e.R_m = 0.010;
   e.A = Vector3d(1.0 / 10, 1.0 / 12, 1.0 / 20).asDiagonal();
   e.A *= 10.0;
   s.shape = e;
@@ -91,9 +91,9 @@ TEST(Contact, RandomGeneralEllipsoidsAnyPose) {
           rng.rotation();
     if (trial % 2) e.A += 0.3 * Matrix3d::Random();  // not symmetric, still invertible
     if (std::abs(e.A.determinant()) < 0.05) continue;
-    e.R = rng.uniform(0.005, 0.03);
+    e.R_m = rng.uniform(0.005, 0.03);
     Surface s{e, rng.pose()};
-    const Vector3d cF = e.A.inverse() * (e.R * rng.unit());
+    const Vector3d cF = e.A.inverse() * (e.R_m * rng.unit());
     const Vector3d c = toSensor(s.X_SF, cF);
     const Vector3d f = rng.pressingForce(surfaceNormal(s, c));
     expectRecovered(s, c, f, rng.uniform(-0.01, 0.01));
@@ -122,7 +122,7 @@ TEST(Contact, RandomSpheresCylindersPlanes) {
       Surface s{p, rng.pose()};
       Vector3d t = rng.unit();
       t -= t.dot(p.normal) * p.normal;
-      const Vector3d c = toSensor(s.X_SF, p.offset * p.normal + rng.uniform(0, 0.03) * t);
+      const Vector3d c = toSensor(s.X_SF, p.offset_m * p.normal + rng.uniform(0, 0.03) * t);
       expectRecovered(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.01, 0.01));
     }
   }
@@ -134,9 +134,9 @@ TEST(Contact, IterativeSolverAgreesWithClosedForms) {
     Ellipsoid e;
     e.A = Vector3d(rng.uniform(0.6, 1.6), rng.uniform(0.6, 1.6), rng.uniform(0.6, 1.6)).asDiagonal();
     e.A = rng.rotation() * e.A;
-    e.R = rng.uniform(0.01, 0.03);
+    e.R_m = rng.uniform(0.01, 0.03);
     Surface s{e, rng.pose()};
-    const Vector3d c = toSensor(s.X_SF, e.A.inverse() * (e.R * rng.unit()));
+    const Vector3d c = toSensor(s.X_SF, e.A.inverse() * (e.R_m * rng.unit()));
     const Wrench w = wrenchFromContact(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.005, 0.005));
     const ContactResult closed = detectContact(s, w), iter = detectContactIterative(s, w);
     ASSERT_TRUE(closed.contact() && iter.contact());
@@ -147,7 +147,7 @@ TEST(Contact, IterativeSolverAgreesWithClosedForms) {
     const Vector3d semi(rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03));
     Ellipsoid aligned;
     aligned.A = semi.cwiseInverse().asDiagonal();
-    aligned.R = 1.0;
+    aligned.R_m = 1.0;
     Surface se{aligned, s.X_SF}, sq{Superquadric{semi, 1.0, 1.0}, s.X_SF};
     const Vector3d c2 = toSensor(s.X_SF, aligned.A.inverse() * rng.unit());
     const Wrench w2 = wrenchFromContact(se, c2, rng.pressingForce(surfaceNormal(se, c2)), 0.001);
@@ -167,9 +167,9 @@ TEST(Contact, RandomSuperquadrics) {
     // Barr's parametrisation; eta up to +-1.4 reaches close to the boxy edges.
     const double eta = rng.uniform(-1.4, 1.4), omega = rng.uniform(-3.1, 3.1);
     auto spow = [](double v, double e) { return (v < 0 ? -1.0 : 1.0) * std::pow(std::abs(v), e); };
-    const Vector3d cF(q.a.x() * spow(std::cos(eta), q.e1) * spow(std::cos(omega), q.e2),
-                      q.a.y() * spow(std::cos(eta), q.e1) * spow(std::sin(omega), q.e2),
-                      q.a.z() * spow(std::sin(eta), q.e1));
+    const Vector3d cF(q.semi_axes_m.x() * spow(std::cos(eta), q.e1) * spow(std::cos(omega), q.e2),
+                      q.semi_axes_m.y() * spow(std::cos(eta), q.e1) * spow(std::sin(omega), q.e2),
+                      q.semi_axes_m.z() * spow(std::sin(eta), q.e1));
     ASSERT_NEAR(surfaceFunction(q, cF, nullptr), 0.0, 1e-12);
     const Vector3d c = toSensor(s.X_SF, cF);
     const Vector3d n = surfaceNormal(s, c);
@@ -227,7 +227,7 @@ TEST(Contact, DegenerateCasesAreResultsWithAReason) {
   // A singular ellipsoid is refused, not divided by.
   Ellipsoid flat;
   flat.A = Vector3d(1, 1, 0).asDiagonal();
-  flat.R = 0.01;
+  flat.R_m = 0.01;
   EXPECT_EQ(detectContact(Surface{flat, {}}, axial).status, ContactStatus::InvalidSurface);
   for (auto s : {ContactStatus::Contact, ContactStatus::ForceBelowThreshold, ContactStatus::AxisMissesSurface,
                  ContactStatus::NotPressing, ContactStatus::NoConvergence, ContactStatus::InvalidSurface}) {

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "bioaware/core/model_path.hpp"
+#include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/combined_conditions.hpp"
+#include "bioaware/impedance/model_text.hpp"
 #include "test_util.hpp"
 
 using namespace bioaware;
@@ -31,8 +33,8 @@ Thesis awasThesis() {
 TEST(CombinedConditions, StartedNearTruthMovesOnlyTheStart) {
   const auto t = awasThesis();
   const auto c = startedNearTruth(t.e.baseline, t.e.model, 0.1);
-  EXPECT_NEAR(1.0 / c.ekf.x0[2], 1.1 * t.e.model.I, 1e-12);
-  EXPECT_NEAR(c.ekf.x0[3] / c.ekf.x0[2], 1.1 * t.e.model.N, 1e-12);
+  EXPECT_NEAR(1.0 / c.ekf.x0[2], 1.1 * t.e.model.I_kg_m2, 1e-12);
+  EXPECT_NEAR(c.ekf.x0[3] / c.ekf.x0[2], 1.1 * t.e.model.N_N_m_s_per_rad, 1e-12);
   EXPECT_NEAR(c.stiffness.initial_Nm_per_rad, 1.1 * linkStiffness(t.e.model, 0, 0, 0), 1e-9);
   EXPECT_EQ(c.ekf.Q, t.e.baseline.ekf.Q);
   EXPECT_EQ(c.ekf.P0, t.e.baseline.ekf.P0);
@@ -79,14 +81,15 @@ TEST(CombinedConditions, ConvergedMeansBelowATenthAndThreeQuartersOfTheStartErro
 }
 
 TEST(CombinedConditions, ReadsTheGridOfTheModelFile) {
-  const auto root = yaml::loadFile(findModel("vsa/awas.yaml").string());
-  const auto grid = loadCombinedGrid(root["combined_conditions"]);
+  const std::string path = findModel("vsa/awas.yaml").string();
+  const auto grid = loadCombinedGrid(path);
+  const auto root = yaml::loadFile(path);
   const auto f = root["combined_conditions"];
   EXPECT_EQ(grid.size(), f["start"].size() * f["tau_ext_amplitude_Nm"].size() * f["angle_unit"].size());
   EXPECT_TRUE(grid.front().as_printed);
-  test::expectInputError([] { loadCombinedGrid(yaml::loadString("start: [printed]\ntau_ext_amplitude_Nm: [0]\n"
-                                                                "tau_ext_frequency_Hz: 0.7\nangle_unit: [grads]",
-                                                                "c.yaml")); },
+  test::expectInputError([] { parseCombinedGrid("start: [printed]\ntau_ext_amplitude_Nm: [0]\n"
+                                                  "tau_ext_frequency_Hz: 0.7\nangle_unit: [grads]",
+                                                  "c.yaml"); },
                          "angle_unit", "grads");
 }
 

@@ -35,29 +35,29 @@ KinematicTree oddTree() {
     l.joint.X_PJ.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
     l.joint.axis = axis;
-    l.joint.limited = type != JointType::kFixed;
-    l.joint.lower = -1.5;
-    l.joint.upper = 1.5;
+    l.joint.limited = type != JointType::Fixed;
+    l.joint.lower_SI = -1.5;
+    l.joint.upper_SI = 1.5;
     t.links.push_back(l);
     return static_cast<int>(t.links.size()) - 1;
   };
   TreeLink base;
   base.name = "base";
   t.links.push_back(base);
-  const int a = link("a", 0, "ja", JointType::kRevolute, {0.01, 0.02, 0.1}, {0.3, -0.2, 0.5}, {1, 2, 3});
-  const int b = link("b", a, "jb", JointType::kPrismatic, {0.05, 0, 0}, {0, 0.4, 0}, {1, 1, 0});
-  link("b_tip", b, "jb_tip", JointType::kFixed, {0, 0.03, 0.01}, {0.1, 0.2, 0.3}, {0, 0, 1});
-  const int c = link("c", a, "jc", JointType::kRevolute, {0, -0.04, 0.02}, {-0.7, 0, 1.1}, {0, -1, 0.2});
+  const int a = link("a", 0, "ja", JointType::Revolute, {0.01, 0.02, 0.1}, {0.3, -0.2, 0.5}, {1, 2, 3});
+  const int b = link("b", a, "jb", JointType::Prismatic, {0.05, 0, 0}, {0, 0.4, 0}, {1, 1, 0});
+  link("b_tip", b, "jb_tip", JointType::Fixed, {0, 0.03, 0.01}, {0.1, 0.2, 0.3}, {0, 0, 1});
+  const int c = link("c", a, "jc", JointType::Revolute, {0, -0.04, 0.02}, {-0.7, 0, 1.1}, {0, -1, 0.2});
   t.links[static_cast<std::size_t>(c)].joint.mimic_of = "ja";
   t.links[static_cast<std::size_t>(c)].joint.multiplier = -0.7;
-  t.links[static_cast<std::size_t>(c)].joint.offset = 0.05;
-  const int d = link("d", c, "jd", JointType::kRevolute, {0.03, 0.01, 0}, {0, 0, 0}, {0.2, 0.3, -1});
+  t.links[static_cast<std::size_t>(c)].joint.offset_SI = 0.05;
+  const int d = link("d", c, "jd", JointType::Revolute, {0.03, 0.01, 0}, {0, 0, 0}, {0.2, 0.3, -1});
   t.links[static_cast<std::size_t>(d)].joint.mimic_of = "jc";
   t.links[static_cast<std::size_t>(d)].joint.multiplier = 2.0;
-  t.links[static_cast<std::size_t>(d)].joint.offset = -0.1;
-  const int e = link("e", d, "je", JointType::kRevolute, {0.02, 0, 0.02}, {1.0, 0.5, 0}, {0, 0, 1});
+  t.links[static_cast<std::size_t>(d)].joint.offset_SI = -0.1;
+  const int e = link("e", d, "je", JointType::Revolute, {0.02, 0, 0.02}, {1.0, 0.5, 0}, {0, 0, 1});
   t.links[static_cast<std::size_t>(e)].joint.limited = false;
-  link("e_tip", e, "je_tip", JointType::kFixed, {0.015, 0.005, 0}, {0, 0, 0}, {0, 0, 1});
+  link("e_tip", e, "je_tip", JointType::Fixed, {0.015, 0.005, 0}, {0, 0, 0}, {0, 0, 1});
   finalizeTree(t, "odd");
   return t;
 }
@@ -117,7 +117,7 @@ TEST(KinematicTree, SoftHandRollingHalvesAreMimicPairs) {
   EXPECT_DOUBLE_EQ(second.multiplier, 1.0);
   // The master's limits: the joint's own [0, 45°] and half the DoF's [0, 90°].
   const TreeJoint& master = t.links[static_cast<std::size_t>(t.linkIndex("index_link2"))].joint;
-  EXPECT_NEAR(master.upper, M_PI / 4, 1e-15);
+  EXPECT_NEAR(master.upper_SI, M_PI / 4, 1e-15);
   const auto names = t.jointNames();
   ASSERT_EQ(names.size(), 19u);
   EXPECT_EQ(names[0], "thumb_j1");
@@ -196,8 +196,8 @@ TEST(KinematicTree, ValidationNamesTheJointOrLink) {
   test::expectInputError(broken([](KinematicTree& t) { t.links[3].name = "a"; }), "link 'a'", "duplicate link name");
   test::expectInputError(broken([](KinematicTree& t) { t.links[2].parent = 5; }), "link 'b'", "parent must come before");
   test::expectInputError(broken([](KinematicTree& t) {
-                           t.links[1].joint.lower = 1;
-                           t.links[1].joint.upper = 0;
+                           t.links[1].joint.lower_SI = 1;
+                           t.links[1].joint.upper_SI = 0;
                          }),
                          "joint 'ja' limits", "lower 1 > upper 0");
   test::expectInputError([] { oddTree().linkIndex("zz", "contacts[0].link"); }, "contacts[0].link", "unknown link 'zz'");
@@ -216,7 +216,7 @@ TEST(TreeIk, ReachesRandomFingertipTargetsOfTheFirstHand) {
       const Eigen::Vector3d target = treePoint(data, tip, Eigen::Vector3d::Zero());
       const Eigen::VectorXd start = t.coordinateLimits().rowwise().mean();
       const TreeIkResult r = solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), target, start);
-      EXPECT_EQ(r.status, IkStatus::kConverged) << finger << " trial " << trial << " residual " << r.residual_m;
+      EXPECT_EQ(r.status, IkStatus::Converged) << finger << " trial " << trial << " residual " << r.residual_m;
       // The answer is a real pose: FK at it reaches the target, within the limits.
       treeForwardKinematics(t, data, r.q);
       EXPECT_LT((treePoint(data, tip, Eigen::Vector3d::Zero()) - target).norm(), 1e-6);
@@ -234,7 +234,7 @@ TEST(TreeIk, UnreachableTargetGivesTheClosestPoint) {
   TreeData data(t);
   const int tip = t.linkIndex("index_tip");
   const TreeIkResult r = solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1.0, 0), Eigen::VectorXd::Zero(t.nq));
-  EXPECT_EQ(r.status, IkStatus::kUnreachable);
+  EXPECT_EQ(r.status, IkStatus::Unreachable);
   EXPECT_GT(r.residual_m, 0.8);
   test::expectInputError([&] { solveTreeIk(t, data, tip, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(3)); },
                          "start", "expected 16 joint values");

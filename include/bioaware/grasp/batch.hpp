@@ -11,8 +11,8 @@
 namespace bioaware::grasp {
 
 enum class BatchAnalysis {
-  kAnalyze,  ///< each line is a `grasp analyze` request (analyzeGrasp)
-  kOptimal,  ///< each line is a `grasp optimal` request (optimalGrasp)
+  Analyze,  ///< each line is a `grasp analyze` request (analyzeGrasp)
+  Optimal,  ///< each line is a `grasp optimal` request (optimalGrasp)
 };
 
 /// "analyze" | "optimal"; InputError(field, ...) otherwise.
@@ -20,7 +20,7 @@ BatchAnalysis parseBatchAnalysis(const std::string& name, const std::string& fie
 
 struct BatchOptions {
   int threads = 0;  ///< worker threads; 0: every core (tbb::info::default_concurrency)
-  BatchAnalysis analysis = BatchAnalysis::kAnalyze;
+  BatchAnalysis analysis = BatchAnalysis::Analyze;
   /// Lines in flight at once (read, being analysed, waiting for their turn to be written):
   /// bounds memory whatever the file's length. 0: 4 per thread.
   int lines_in_flight = 0;
@@ -31,7 +31,7 @@ struct BatchSummary {
   std::size_t ok = 0;        ///< analysed
   std::size_t errors = 0;    ///< error records
   int threads = 0;           ///< threads used
-  double seconds = 0;        ///< wall time of the whole batch
+  double wall_time_s = 0;    ///< of the whole batch
 };
 
 /// The record of request line `line` (1-based) with text `text`:

@@ -6,10 +6,6 @@
 #include <string>
 #include <vector>
 
-namespace bioaware::yaml {
-struct Field;
-}
-
 namespace bioaware::kinematics {
 
 /// Most joints one finger may have; fixes the size of every per-finger workspace.
@@ -28,10 +24,10 @@ struct DhRow {
 /// How a tendon crosses one joint (fig. 1.5).
 struct TendonJoint {
   enum class Kind {
-    kFlexion,  ///< routing points A, B on the two links: (1.1)–(1.5)
-    kRadius,   ///< abduction / palm-arch joint wrapping on radius R': (1.6)–(1.7)
+    Flexion,  ///< routing points A, B on the two links: (1.1)–(1.5)
+    Radius,   ///< abduction / palm-arch joint wrapping on radius R': (1.6)–(1.7)
   };
-  Kind kind = Kind::kFlexion;
+  Kind kind = Kind::Flexion;
   double a1_m = 0, b1_m = 0, a2_m = 0, b2_m = 0;  ///< (1.1): A = (b1, a1) from C, B = (b2, a2)
   double radius_m = 0;                            ///< R' of (1.6)
   int sign = 1;  ///< (1.7): +1 when a positive joint angle shortens the tendon
@@ -85,16 +81,12 @@ struct LimitViolation {
   int index = 0;        ///< in the hand's DoF (σ) or joint (q) vector
   std::string finger;
   int local = 0;        ///< DoF or joint index within the finger
-  double value = 0.0, lo = 0.0, hi = 0.0;  ///< rad
+  double value_rad = 0.0, lo_rad = 0.0, hi_rad = 0.0;
 };
 /// The actuated DoF of σ (nu) outside their dof_limits_rad, in order (NaN counts as outside).
 std::vector<LimitViolation> dofsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& sigma);
 /// The joints of q (nq) outside their joint_limits_rad, in order (NaN counts as outside).
 std::vector<LimitViolation> jointsOutsideLimits(const HandModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
-
-/// Reads a hand from a parsed file whose other blocks another loader reads (the SoftHand's);
-/// loadHandModel also refuses the keys it does not know (yaml::Field::refuseUnreadKeys).
-HandModel readHandModel(const yaml::Field& root);
 
 /// Loads and validates a hand model YAML (models/hands/*.yaml, format in docs/kinematics.md).
 /// Every problem throws InputError naming the field: missing, wrong type, NaN, negative

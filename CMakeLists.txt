@@ -45,6 +45,7 @@ find_package(Boost 1.74 REQUIRED)   # server: Beast/Asio (header-only)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)   # server: MATLAB .mat recordings
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)   # ftsense: ATI .cal calibration files
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 include(cmake/bioaware_sanitize.cmake)   # BIOAWARE_SANITIZE, BIOAWARE_FUZZ, BIOAWARE_BENCH
@@ -58,7 +59,7 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
 bioaware_add_module(kinematics DEPS bioaware_core)
 bioaware_add_module(grasp DEPS bioaware_kinematics NLopt::nlopt Qhull::qhull_r)
 bioaware_add_module(psychophysics DEPS bioaware_core)
-bioaware_add_module(ftsense DEPS bioaware_core)
+bioaware_add_module(ftsense DEPS bioaware_core PkgConfig::TINYXML2)
 bioaware_add_module(devices DEPS bioaware_core)
 bioaware_add_module(impedance DEPS bioaware_core)
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

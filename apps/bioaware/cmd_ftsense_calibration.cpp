@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/ftsense/ati_calibration.hpp"
 #include "bioaware/ftsense/calibration.hpp"
 #include "cmd_ftsense.hpp"
 #include "commands.hpp"
@@ -84,14 +85,30 @@ void addFtsenseCalibration(CLI::App& ft) {
   {
     struct Opts {
       std::string calibration, data;
+      AtiEvaluateOptions ati;
       bool json = false;
     };
     auto o = std::make_shared<Opts>();
-    auto* cmd = ft.add_subcommand("evaluate", "Per-face, per-axis rms error of a calibration on a dataset, % of full scale");
-    cmd->add_option("--calibration", o->calibration, "Calibration YAML (from `ftsense calibrate --out`)")->required();
-    cmd->add_option("--data", o->data, "Dataset CSV")->required();
+    auto* cmd = ft.add_subcommand("evaluate",
+                                  "Per-face, per-axis rms error of a calibration on a dataset (% of full scale), or the "
+                                  "wrenches of gauge voltages through an ATI .cal calibration");
+    cmd->add_option("--calibration", o->calibration,
+                    "Calibration YAML (from `ftsense calibrate --out`) or an ATI calibration file FTxxxxx.cal")->required();
+    cmd->add_option("--data", o->data, "Dataset CSV (YAML calibration)");
+    cmd->add_option("--gauges", o->ati.gauges, "Gauge voltages CSV, columns g1_V..g6_V (ATI .cal calibration)");
+    cmd->add_option("--bias-samples", o->ati.bias_samples,
+                    "With --gauges: subtract the mean of the first N samples (the unloaded sensor's bias)")->capture_default_str();
+    cmd->add_option("--out", o->ati.out, "With --gauges: write the wrenches to this CSV (fx_N .. tz_Nm)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->callback([o] {
+      if (ftsense::looksLikeAtiCalibration(o->calibration)) {
+        if (!o->data.empty()) throw InputError("--data", "an ATI .cal calibration converts gauge voltages: give --gauges G.csv");
+        if (o->ati.gauges.empty()) throw InputError("--gauges", "required with an ATI .cal calibration (columns g1_V..g6_V)");
+        emit(evaluateAtiCalibration(o->calibration, o->ati), o->json);
+        return;
+      }
+      if (!o->ati.gauges.empty()) throw InputError("--gauges", "needs an ATI .cal calibration; a YAML calibration is evaluated on --data");
+      if (o->data.empty()) throw InputError("--data", "required with a YAML calibration (dataset CSV)");
       const ftsense::Calibration cal = ftsense::loadCalibration(o->calibration);
       const ftsense::Evaluation e = ftsense::evaluate(cal, ftsense::readDataset(o->data));
       Json faces = Json::array();

@@ -194,4 +194,29 @@ ReadStatus NetFtClient::read(NetFtSample& out) {
   return ReadStatus::Ok;
 }
 
+NetFtStream::NetFtStream(const NetFtConfig& config, bool bias, double restart_after_s)
+    : client_(config), bias_(bias), restart_after_s_(restart_after_s) {}
+
+static double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void NetFtStream::start() {
+  if (bias_) client_.setSoftwareBias();
+  client_.startStreaming(0, false);
+  silent_since_s_ = steadySeconds();
+}
+
+ReadStatus NetFtStream::read(NetFtSample& out) {
+  const ReadStatus rs = client_.read(out);
+  const double now = steadySeconds();
+  if (rs == ReadStatus::Ok) {
+    silent_since_s_ = now;
+  } else if (now - silent_since_s_ > restart_after_s_) {
+    client_.startStreaming(0, false);
+    silent_since_s_ = now;
+  }
+  return rs;
+}
+
 }  // namespace bioaware::devices

@@ -20,22 +20,35 @@ Json ContactDemo::describe() const {
               {"controller", "contact detection (6.14)-(6.16)"}};
 }
 
-Json ContactDemo::at(double t) {
+ftsense::Surface ContactDemo::patch() {
   ftsense::Surface surface{ftsense::Sphere{kRadius}, {}};
   surface.X_SF.p_SF = Eigen::Vector3d(0.0, 0.0, kCentreZ);
+  return surface;
+}
+
+ftsense::Wrench ContactDemo::measure(double t, double force_scale, Eigen::Vector3d* true_point) {
+  const ftsense::Surface surface = patch();
   // The contact wanders over the upper cap (polar angle up to ~50 deg), pressing along -n with
   // 0.5..1.5 N and a tangential part of 20 %.
   const double polar = 0.45 + 0.4 * std::sin(0.37 * t), azimuth = 0.8 * t;
   const Eigen::Vector3d n(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
   const Eigen::Vector3d c = surface.X_SF.p_SF + kRadius * n;
   const Eigen::Vector3d tangent = Eigen::Vector3d(-std::sin(azimuth), std::cos(azimuth), 0.0);
-  const double magnitude = 1.0 + 0.5 * std::sin(1.3 * t);
+  const double magnitude = force_scale * (1.0 + 0.5 * std::sin(1.3 * t));
   const Eigen::Vector3d f = magnitude * (-n + 0.2 * std::sin(0.9 * t) * tangent);
   ftsense::Wrench w = ftsense::wrenchFromContact(surface, c, f, 0.0);
   for (int i = 0; i < 3; ++i) {
     w.f[i] += kForceNoise * unit_(rng_);
     w.m[i] += kTorqueNoise * unit_(rng_);
   }
+  if (true_point) *true_point = c;
+  return w;
+}
+
+Json ContactDemo::at(double t) {
+  const ftsense::Surface surface = patch();
+  Eigen::Vector3d c;
+  const ftsense::Wrench w = measure(t, 1.0, &c);
   const ftsense::ContactResult r = ftsense::detectContact(surface, w);
   auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
   Json out{{"type", "contact"},

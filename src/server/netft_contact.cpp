@@ -19,7 +19,7 @@ constexpr double kStale_s = 0.5;
 
 NetFtContact::NetFtContact(const NetFtContactOptions& options) : opt_(options) {
   try {
-    client_ = std::make_unique<devices::NetFtClient>(opt_.netft);
+    stream_ = std::make_unique<devices::NetFtStream>(opt_.netft, opt_.bias);
   } catch (const InputError& e) {
     throw InputError("netft.host", e.what());
   }
@@ -30,8 +30,7 @@ NetFtContact::~NetFtContact() { stopThread(); }
 void NetFtContact::startThread() {
   if (thread_.joinable()) return;
   stop_.store(false);
-  if (opt_.bias) client_->setSoftwareBias();
-  client_->startStreaming(0, false);
+  stream_->start();
   thread_ = std::thread([this] { run(); });
 }
 
@@ -41,24 +40,15 @@ void NetFtContact::stopThread() {
 }
 
 void NetFtContact::run() {
-  double silent_since = nowSeconds();
   while (!stop_.load(std::memory_order_acquire)) {
     devices::NetFtSample s;
-    const devices::ReadStatus rs = client_->read(s);  // at most netft.timeout_s
-    const double now = nowSeconds();
-    if (rs == devices::ReadStatus::Ok) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      wrench_ = s.wrench;
-      status_word_ = s.status;
-      ft_sequence_ = s.ft_sequence;
-      last_t_ = now;
-      silent_since = now;
-      samples_.fetch_add(1, std::memory_order_relaxed);
-    } else if (now - silent_since > 1.0) {
-      // Silent for a second: the device may have restarted or missed the request; ask again.
-      client_->startStreaming(0, false);
-      silent_since = now;
-    }
+    if (stream_->read(s) != devices::ReadStatus::Ok) continue;  // at most netft.timeout_s
+    std::lock_guard<std::mutex> lock(mutex_);
+    wrench_ = s.wrench;
+    status_word_ = s.status;
+    ft_sequence_ = s.ft_sequence;
+    last_t_ = nowSeconds();
+    samples_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 
@@ -66,6 +56,38 @@ Json NetFtContact::describe() const {
   return Json{{"name", "ATI Net F/T"}, {"kind", "ft"}, {"simulated", false},
               {"link", opt_.netft.host + ":" + std::to_string(opt_.netft.port)},
               {"controller", "contact detection (6.14)-(6.16)"}};
+}
+
+Json measuredContactJson(double t, const Eigen::Matrix<double, 6, 1>& w, double age, double min_force_N,
+                         double sphere_radius, const Eigen::Vector3d& sphere_centre, const std::string& no_data) {
+  ftsense::Surface surface{ftsense::Sphere{sphere_radius}, {}};
+  surface.X_SF.p_SF = sphere_centre;
+  auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
+  Json out{{"type", "contact"},
+           {"t_s", t},
+           {"sphere", {{"radius_mm", sphere_radius * 1e3}, {"centre_mm", mm(sphere_centre)}}},
+           {"true_point_mm", nullptr}};
+  out["stale"] = age < 0.0 || age > kStale_s;
+  if (age < 0.0) {
+    out["force_N"] = Json::array({0.0, 0.0, 0.0});
+    out["status"] = no_data;
+    out["contact"] = false;
+    return out;
+  }
+  ftsense::Wrench wr;
+  wr.f = w.head<3>();
+  wr.m = w.tail<3>();
+  ftsense::ContactOptions copts;
+  copts.min_force_N = min_force_N;
+  const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
+  out["force_N"] = Json::array({wr.f.x(), wr.f.y(), wr.f.z()});
+  out["status"] = age > kStale_s ? "stale: no record for " + std::to_string(age) + " s" : ftsense::describe(r.status);
+  out["contact"] = r.contact() && age <= kStale_s;
+  if (r.contact()) {
+    out["point_mm"] = mm(r.point);
+    out["normal"] = Json::array({r.normal.x(), r.normal.y(), r.normal.z()});
+  }
+  return out;
 }
 
 Json NetFtContact::at(double t) {
@@ -79,38 +101,12 @@ Json NetFtContact::at(double t) {
     seq = ft_sequence_;
     last = last_t_;
   }
-  ftsense::Surface surface{ftsense::Sphere{opt_.sphere_radius}, {}};
-  surface.X_SF.p_SF = opt_.sphere_centre;
-  auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
-  Json out{{"type", "contact"},
-           {"t_s", t},
-           {"source", "netft"},
-           {"sphere", {{"radius_mm", opt_.sphere_radius * 1e3}, {"centre_mm", mm(opt_.sphere_centre)}}},
-           {"true_point_mm", nullptr},
-           {"samples", samples()},
-           {"ft_sequence", seq},
-           {"sensor_status", status_word}};
-  const double age = last < 0.0 ? -1.0 : nowSeconds() - last;
-  out["stale"] = last < 0.0 || age > kStale_s;
-  if (last < 0.0) {
-    out["force_N"] = Json::array({0.0, 0.0, 0.0});
-    out["status"] = "no data from the Net F/T yet";
-    out["contact"] = false;
-    return out;
-  }
-  ftsense::Wrench wr;
-  wr.f = w.head<3>();
-  wr.m = w.tail<3>();
-  ftsense::ContactOptions copts;
-  copts.min_force_N = opt_.min_force_N;
-  const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
-  out["force_N"] = Json::array({wr.f.x(), wr.f.y(), wr.f.z()});
-  out["status"] = age > kStale_s ? "stale: no record for " + std::to_string(age) + " s" : ftsense::describe(r.status);
-  out["contact"] = r.contact() && age <= kStale_s;
-  if (r.contact()) {
-    out["point_mm"] = mm(r.point);
-    out["normal"] = Json::array({r.normal.x(), r.normal.y(), r.normal.z()});
-  }
+  Json out = measuredContactJson(t, w, last < 0.0 ? -1.0 : nowSeconds() - last, opt_.min_force_N, opt_.sphere_radius,
+                                 opt_.sphere_centre, "no data from the Net F/T yet");
+  out["source"] = "netft";
+  out["samples"] = samples();
+  out["ft_sequence"] = seq;
+  out["sensor_status"] = status_word;
   return out;
 }
 

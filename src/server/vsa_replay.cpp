@@ -44,6 +44,8 @@ bool VsaReplay::stepOnce() {
   p.damping_true = run_.damping_true_Nms_per_rad;
   p.inertia_est = e.inertia_kgm2;
   p.inertia_true = run_.inertia_true_kgm2;
+  p.sample = run_.log[index_ - 1];
+  p.sample.t_s += t_offset_;
   ring_->push(p);  // full: the server is not reading; the point is dropped (display only)
   return true;
 }

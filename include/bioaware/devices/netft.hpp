@@ -115,4 +115,22 @@ class NetFtClient {
   Eigen::Matrix<double, 6, 1> tare_ = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
+/// Endless real-time streaming for a long-running reader (the dashboard, the DDS bridge):
+/// start() sends the device bias when asked and starts streaming; read() asks again after
+/// `restart_after_s` of silence (a device that rebooted, or missed the request).
+class NetFtStream {
+ public:
+  /// Resolves the host and opens the socket (InputError on a bad host, as NetFtClient).
+  NetFtStream(const NetFtConfig& config, bool bias, double restart_after_s = 1.0);
+  void start();
+  /// As NetFtClient::read: waits at most timeout_s, allocates nothing, never throws.
+  ReadStatus read(NetFtSample& out);
+  const NetFtClient& client() const { return client_; }
+
+ private:
+  NetFtClient client_;
+  bool bias_;
+  double restart_after_s_, silent_since_s_ = 0.0;
+};
+
 }  // namespace bioaware::devices

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "bioaware/core/json.hpp"
+#include "bioaware/ftsense/contact.hpp"
 
 namespace bioaware::server {
 
@@ -23,6 +24,12 @@ class ContactSource {
 class ContactDemo final : public ContactSource {
  public:
   explicit ContactDemo(std::uint64_t seed = 1) : rng_(seed) {}
+  /// The fingertip patch: a sphere of 10 mm centred 20 mm above the sensor origin.
+  static ftsense::Surface patch();
+  /// What the simulated sensor reads at t [s]: the wrench (N, N m, with noise) of the contact
+  /// wandering over the cap, its force scaled by `force_scale` (0: released, noise only), and
+  /// the true contact point [m].
+  ftsense::Wrench measure(double t_s, double force_scale, Eigen::Vector3d* true_point);
   /// The state at time t [s]: {"type":"contact", sphere, true and detected point, force, normal,
   /// status, error}. Lengths in mm, forces in N.
   Json at(double t_s) override;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "bioaware/devices/netft.hpp"
@@ -21,6 +22,13 @@ struct NetFtContactOptions {
   Eigen::Vector3d sphere_centre{0.0, 0.0, 0.020};  ///< m: ... centred here in the sensor frame
   bool bias = false;                      ///< send the device's software bias before streaming
 };
+
+/// The Contact page's message for a measured wrench w (N, N m; no truth): the patch sphere
+/// (radius [m], centre [m] in the sensor frame), the contact detected by (6.14)-(6.16) above
+/// min_force_N, and `stale` when the latest sample is older than 0.5 s. age_s < 0: no sample
+/// yet (`status` then says `no_data`).
+Json measuredContactJson(double t_s, const Eigen::Matrix<double, 6, 1>& w, double age_s, double min_force_N,
+                         double sphere_radius, const Eigen::Vector3d& sphere_centre, const std::string& no_data);
 
 class NetFtContact final : public ContactSource {
  public:
@@ -38,7 +46,7 @@ class NetFtContact final : public ContactSource {
  private:
   void run();
   NetFtContactOptions opt_;
-  std::unique_ptr<devices::NetFtClient> client_;
+  std::unique_ptr<devices::NetFtStream> stream_;
   mutable std::mutex mutex_;
   Eigen::Matrix<double, 6, 1> wrench_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::uint32_t status_word_ = 0, ft_sequence_ = 0;

@@ -20,6 +20,7 @@ struct ImpedancePoint {
   double stiffness_est = 0.0, stiffness_true = 0.0;  ///< N m/rad
   double damping_est = 0.0, damping_true = 0.0;      ///< N m s/rad (NaN while the EKF warms up)
   double inertia_est = 0.0, inertia_true = 0.0;      ///< kg m^2 (NaN while the EKF warms up)
+  impedance::ImpedanceSample sample;                 ///< the sensors' sample just fed (t_s on the replay's clock)
 };
 
 class VsaReplay {

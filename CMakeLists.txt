@@ -66,6 +66,30 @@ bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc openc
 bioaware_add_module(faults DEPS bioaware_impedance bioaware_softness bioaware_devices)
 bioaware_add_module(server DEPS bioaware_devices bioaware_psychophysics bioaware_softness bioaware_impedance bioaware_ftsense Boost::boost Threads::Threads PkgConfig::MATIO)
 
+# network (DESIGN.md layer 5, beside server): the ROS 2-compatible DDS bridge on Cyclone DDS, its
+# message types generated from idl/ by idlc at build time (docs/network.md). Optional.
+option(BIOAWARE_NETWORK "Build the network module (Cyclone DDS): bioaware bridge, serve's ft_sensor: dds" ON)
+if(BIOAWARE_NETWORK)
+  # idlc generates C: compile it with the C++ compiler's C sibling (clang++-14 -> clang-14 in
+  # the sanitizer tree, whose -fsanitize=fuzzer-no-link gcc would not take).
+  if(NOT CMAKE_C_COMPILER AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    string(REGEX REPLACE "clang\\+\\+" "clang" BIOAWARE_C_COMPILER "${CMAKE_CXX_COMPILER}")
+    set(CMAKE_C_COMPILER ${BIOAWARE_C_COMPILER})
+  endif()
+  enable_language(C)
+  if(CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+  endif()
+  find_package(CycloneDDS 0.10 REQUIRED)
+  add_subdirectory(idl)
+  bioaware_add_module(network DEPS bioaware_server CycloneDDS::ddsc)
+  # The generated sources are compiled into this library only; their headers are public.
+  target_link_libraries(bioaware_network PRIVATE bioaware_ros2_types)
+  target_include_directories(bioaware_network PUBLIC ${CMAKE_BINARY_DIR}/idl)
+  # DDS tests (GoogleTest and the bridge's) run on the loopback-only Cyclone configuration.
+  set(BIOAWARE_DDS_TEST_CONFIG ${CMAKE_SOURCE_DIR}/tests/network/cyclonedds-loopback.xml)
+endif()
+
 # Reproduction of the thesis's experiments: one section per module.
 file(GLOB BIOAWARE_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cpp)
 add_library(bioaware_reproduce ${BIOAWARE_REPRODUCE_SOURCES})
@@ -79,6 +103,9 @@ add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
 target_link_libraries(bioaware PRIVATE bioaware_reproduce CLI11::CLI11)
 target_compile_definitions(bioaware PRIVATE
   BIOAWARE_VERSION="${PROJECT_VERSION}" BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(BIOAWARE_NETWORK)
+  target_compile_definitions(bioaware PRIVATE BIOAWARE_HAVE_NETWORK=1)
+endif()
 
 # Benchmarks against peers measured in the same run.
 if(BIOAWARE_BENCH)
@@ -88,6 +115,9 @@ target_link_libraries(bioaware-bench PRIVATE ${BIOAWARE_MODULE_LIBRARIES}
   benchmark::benchmark orocos-kdl)
 target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(BIOAWARE_NETWORK)   # network/wrench_publish runs bioaware-dds-probe as its subscriber
+  target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_HAVE_NETWORK=1)
+endif()
 endif()
 
 # CLI contract tests: run the real binary, check its JSON and exit codes.
@@ -114,6 +144,20 @@ add_custom_target(web ALL DEPENDS ${CMAKE_BINARY_DIR}/web/index.html)
 # Test peers for serve's real-device configurations: the FYD-2 board on a pty, a fake Net F/T.
 add_executable(bioaware-fake-devices tests/peers/fake_devices.cpp)
 target_link_libraries(bioaware-fake-devices PRIVATE bioaware_devices Threads::Threads)
+
+# The DDS tests (docs/network.md): a second process subscribing to the bridge, built from the
+# project's IDL; the bridge's contract with it on the loopback-only Cyclone configuration.
+if(BIOAWARE_NETWORK)
+  add_executable(bioaware-dds-probe tests/peers/dds_probe.cpp)
+  target_link_libraries(bioaware-dds-probe PRIVATE bioaware_network)
+  if(TARGET bioaware-bench)
+    add_dependencies(bioaware-bench bioaware-dds-probe)
+  endif()
+  add_test(NAME network_bridge
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/network/test_bridge.py $<TARGET_FILE:bioaware>
+            $<TARGET_FILE:bioaware-dds-probe> ${BIOAWARE_DDS_TEST_CONFIG} $<TARGET_FILE:bioaware-fake-devices>)
+  set_tests_properties(network_bridge PROPERTIES TIMEOUT 600 LABELS network)
+endif()
 
 # Dashboard: the server's contract over raw sockets, and the end-to-end test in chromium.
 add_test(NAME dashboard_server

@@ -27,6 +27,7 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      for (const auto& [name, counter] : run.counters) counters_[run.run_name.str()][name] = counter.value;
       ns_[run.run_name.str()] = run.GetAdjustedRealTime() *
                                  (run.time_unit == benchmark::kNanosecond ? 1.0
                                   : run.time_unit == benchmark::kMicrosecond ? 1e3
@@ -35,10 +36,13 @@ class CollectingReporter : public benchmark::ConsoleReporter {
     if (!quiet_) ConsoleReporter::ReportRuns(runs);
   }
   const std::map<std::string, double>& ns() const { return ns_; }
+  /// The user counters of a run (e.g. latency percentiles), by benchmark name.
+  const std::map<std::string, std::map<std::string, double>>& counters() const { return counters_; }
 
  private:
   bool quiet_;
   std::map<std::string, double> ns_;
+  std::map<std::string, std::map<std::string, double>> counters_;
 };
 
 }  // namespace
@@ -64,10 +68,15 @@ int main(int argc, char** argv) {
   registerSoftness();
   registerFyd2Board();
   registerFtsense();
+  registerNetwork();
 
   for (auto& p : registry()) {
-    benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
-    if (p.peer_benchmark) benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark);
+    auto shape = [&p](benchmark::internal::Benchmark* b) {
+      if (p.iterations > 0) b->Iterations(p.iterations);
+      if (p.manual_time) b->UseManualTime();
+    };
+    shape(benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours));
+    if (p.peer_benchmark) shape(benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark));
   }
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());
@@ -88,8 +97,13 @@ int main(int argc, char** argv) {
       peer_ns = p.peer_external_ns();
     }
     const double ratio = peer_ns / ours->second;
-    out["benchmarks"].push_back({{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
-                                 {"peer_ns", peer_ns}, {"ratio", ratio}});
+    bioaware::Json entry{{"name", p.name}, {"ours_ns", ours->second}, {"peer", p.peer},
+                         {"peer_ns", peer_ns}, {"ratio", ratio}};
+    for (const char* side : {"ours", "peer"}) {
+      const auto c = reporter.counters().find(p.name + "/" + side);
+      if (c != reporter.counters().end() && !c->second.empty()) entry[std::string(side) + "_counters"] = c->second;
+    }
+    out["benchmarks"].push_back(entry);
     if (!json) {
       std::cout << p.name << ": ours " << ours->second << " ns, " << p.peer << " " << peer_ns
                 << " ns, ratio " << ratio << "\n";

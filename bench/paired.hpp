@@ -19,6 +19,12 @@ struct PairedBenchmark {
   /// ... or, for an external peer (an Octave script over a whole log), a function that
   /// measures it and returns nanoseconds per operation. Exactly one of the two is set.
   std::function<double()> peer_external_ns;
+  /// > 0: exactly this many iterations of ours and of the peer (a distribution over a fixed
+  /// count of samples, e.g. 10 000 latencies) instead of Google Benchmark's choice.
+  int iterations = 0;
+  /// Ours and the peer report each iteration's time themselves (SetIterationTime): a time
+  /// measured elsewhere, e.g. by the subscriber process.
+  bool manual_time = false;
 };
 
 void add(PairedBenchmark paired);
@@ -30,5 +36,6 @@ void registerImpedance();   ///< impedance_bench.cpp
 void registerSoftness();    ///< softness_bench.cpp
 void registerFyd2Board();   ///< fyd2_board_bench.cpp
 void registerFtsense();     ///< ftsense_bench.cpp
+void registerNetwork();     ///< network_bench.cpp (a no-op without BIOAWARE_NETWORK)
 
 }  // namespace bioaware::bench

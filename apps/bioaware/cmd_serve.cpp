@@ -20,6 +20,9 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "serve_config.hpp"
+#ifdef BIOAWARE_HAVE_NETWORK
+#include "bioaware/network/dds_contact.hpp"
+#endif
 
 namespace bioaware::cli {
 namespace {
@@ -69,8 +72,9 @@ void addServe(CLI::App& app) {
   auto* cmd = app.add_subcommand("serve", "Live dashboard (HTTP + WebSocket) on the simulated FYD-2 (default), the simulated FYD, or the FYD-2 board over serial");
   cmd->add_option("--config", o->config,
                   "YAML: device (fyd2-sim | fyd-sim | fyd2-board), serial {port, baud, reply_timeout_ms, attempts, "
-                  "motor_zero_counts}, rate_hz (board), ft_sensor (sim | netft | none), netft {host, counts_per_force, "
-                  "counts_per_torque, timeout_ms, min_force_N, bias, sphere_radius_mm, sphere_centre_mm}, vsa (sim | none), "
+                  "motor_zero_counts}, rate_hz (board), ft_sensor (sim | netft | dds | none), netft {host, counts_per_force, "
+                  "counts_per_torque, timeout_ms, min_force_N, bias, sphere_radius_mm, sphere_centre_mm}, topic and domain "
+                  "(ft_sensor dds), vsa (sim | none), "
                   "fyd2_model, fyd_model, vsa_model, controller (improved | thesis), render_frames, seed, max_clients");
   cmd->add_option("--bind", o->bind, "host:port; beyond loopback --token is required")->capture_default_str();
   cmd->add_option("--token", o->token, "Shared secret every control message must carry");
@@ -129,6 +133,17 @@ void addServe(CLI::App& app) {
     }
     std::unique_ptr<server::NetFtContact> netft;
     if (c.ft_sensor == "netft") netft = std::make_unique<server::NetFtContact>(c.netft);
+#ifdef BIOAWARE_HAVE_NETWORK
+    std::unique_ptr<network::DdsContact> dds;
+    if (c.ft_sensor == "dds") {
+      network::DdsContactOptions d;
+      d.topic = c.dds_topic;
+      d.domain = c.dds_domain;
+      dds = std::make_unique<network::DdsContact>(d);
+    }
+#else
+    if (c.ft_sensor == "dds") throw InputError("ft_sensor", "dds: this bioaware was built without the network module");
+#endif
     std::unique_ptr<server::VsaReplay> vsa;
     if (c.vsa == "sim") vsa = std::make_unique<server::VsaReplay>(modelFile(c.vsa_model, "vsa_model"));
     auto loopp = device ? std::make_unique<server::DeviceLoop>(fyd2, std::move(device), lo)
@@ -141,10 +156,16 @@ void addServe(CLI::App& app) {
     srv.setImpedance(vsa.get());
     if (c.ft_sensor == "none") srv.setContact(nullptr);
     if (netft) srv.setContact(netft.get());
+#ifdef BIOAWARE_HAVE_NETWORK
+    if (dds) srv.setContact(dds.get());
+#endif
     recorder.start();
     loop.startThread();
     if (vsa) vsa->startThread();
     if (netft) netft->startThread();
+#ifdef BIOAWARE_HAVE_NETWORK
+    if (dds) dds->startThread();
+#endif
     std::cerr << "serve: dashboard on http://" << (so.address.find(':') != std::string::npos ? "[" + so.address + "]" : so.address)
               << ":" << srv.port() << "/  (recording to " << recorder.csvPath() << ")" << std::endl;
     std::thread timer;
@@ -156,6 +177,9 @@ void addServe(CLI::App& app) {
     const int sig = srv.run();
     if (timer.joinable()) timer.join();
     if (netft) netft->stopThread();
+#ifdef BIOAWARE_HAVE_NETWORK
+    if (dds) dds->stopThread();
+#endif
     if (vsa) vsa->stopThread();
     loop.stopThread();   // no tick after this
     recorder.finish();   // every sample the loop produced, CSV closed, .mat written

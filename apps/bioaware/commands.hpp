@@ -21,5 +21,6 @@ void addSoftness(CLI::App& app);       // cmd_softness.cpp
 void addPsychophysics(CLI::App& app);  // cmd_psychophysics.cpp
 void addFtsense(CLI::App& app);        // cmd_ftsense*.cpp
 void addServe(CLI::App& app);          // cmd_serve.cpp
+void addBridge(CLI::App& app);         // cmd_bridge.cpp
 
 }  // namespace bioaware::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addPsychophysics(app);  // ch. 4.2-4.3
   bioaware::cli::addFtsense(app);        // ch. 6
   bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
+  bioaware::cli::addBridge(app);         // the lab network (ROS 2 / DDS)
 
   try {
     app.parse(argc, argv);

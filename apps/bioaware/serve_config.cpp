@@ -40,7 +40,7 @@ std::string oneOf(const yaml::Field& f, const std::set<std::string>& values) {
 void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   const yaml::Field root = yaml::loadFile(path);
   onlyKeys(root, {"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
-                  "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "vsa"});
+                  "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "topic", "domain", "vsa"});
   if (root.node.IsNull()) return;
   if (root.has("device")) cfg.device = oneOf(root["device"], {"fyd2-sim", "fyd-sim", "fyd2-board"});
   if (root.has("fyd2_model")) cfg.fyd2_model = root["fyd2_model"].asString();
@@ -89,7 +89,7 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   }
   if (board && cfg.serial.device.empty())
     throw InputError(root.path + "serial.port", "missing: device fyd2-board needs serial: {port: /dev/ttyUSB0}");
-  if (root.has("ft_sensor")) cfg.ft_sensor = oneOf(root["ft_sensor"], {"sim", "netft", "none"});
+  if (root.has("ft_sensor")) cfg.ft_sensor = oneOf(root["ft_sensor"], {"sim", "netft", "dds", "none"});
   if (root.has("netft")) {
     const yaml::Field n = root["netft"];
     if (cfg.ft_sensor != "netft") throw InputError(n.path, "only with ft_sensor: netft");
@@ -110,6 +110,19 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) {
   }
   if (cfg.ft_sensor == "netft" && !(root.has("netft") && root["netft"].has("host")))
     throw InputError(root.path + "netft.host", "missing: ft_sensor netft needs netft: {host: HOST[:PORT]}");
+  if (root.has("topic")) {
+    if (cfg.ft_sensor != "dds") throw InputError(root["topic"].path, "only with ft_sensor: dds");
+    cfg.dds_topic = root["topic"].asString();
+    const std::string& t = cfg.dds_topic;
+    if (t.size() < 2 || t[0] != '/' || t.back() == '/')
+      throw InputError(root["topic"].path, "must be an absolute ROS 2 topic name such as /bioaware/ft/wrench, got " + showValue(t));
+  }
+  if (root.has("domain")) {
+    if (cfg.ft_sensor != "dds") throw InputError(root["domain"].path, "only with ft_sensor: dds");
+    const int d = root["domain"].asInt();
+    if (d < 0 || d > 232) throw InputError(root["domain"].path, "must be a DDS domain id 0..232, got " + showValue(d));
+    cfg.dds_domain = d;
+  }
   if (root.has("vsa")) cfg.vsa = oneOf(root["vsa"], {"sim", "none"});
 }
 

@@ -27,8 +27,11 @@ struct ServeConfig {
   devices::Fyd2SerialConfig serial;
   std::array<int, 2> motor_zero_counts{0, 0};  ///< encoder counts of theta = 0 (multi-turn)
   // sensors beside the FYD(-2)
-  std::string ft_sensor = "sim";    ///< sim | netft | none
+  std::string ft_sensor = "sim";    ///< sim | netft | dds | none
   server::NetFtContactOptions netft;
+  // ft_sensor: dds (a WrenchStamped topic on DDS, e.g. another PC's `bioaware bridge`)
+  std::string dds_topic = "/bioaware/ft/wrench";  ///< `topic`: ROS 2 topic name
+  int dds_domain = 0;                              ///< `domain`: DDS domain id, 0..232
   std::string vsa = "sim";          ///< sim | none
 };
 

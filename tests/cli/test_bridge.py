@@ -1,0 +1,77 @@
+"""Contract of `bioaware bridge` and serve's ft_sensor: dds at the command line: bad options and
+configurations exit 2 naming the field and the value, before anything joins DDS; a timed run
+prints one JSON summary counting the samples per topic (on the loopback-only configuration)."""
+import os
+import time
+
+from clitest import CliTestCase, SRC
+
+# DDS on this machine only (tests/network/cyclonedds-loopback.xml), a tag of this run.
+DDS_ENV = {"CYCLONEDDS_URI": "file://" + os.path.abspath(os.path.join(SRC, "tests/network/cyclonedds-loopback.xml")),
+           "BIOAWARE_DDS_TAG": f"cli-{os.getpid()}-{time.time_ns()}"}
+
+
+class BridgeCli(CliTestCase):
+    def write(self, text):
+        cfg = os.path.join(self.tmpdir(), "c.yaml")
+        with open(cfg, "w") as f:
+            f.write(text)
+        return cfg
+
+    def test_bad_options_name_the_option(self):
+        self.bad_input("bridge", "--source", "camera", "--duration-s", "1", mentions=("--source", "camera"), env=DDS_ENV)
+        self.bad_input("bridge", "--domain", "233", mentions=("--domain", "233"), env=DDS_ENV)
+        self.bad_input("bridge", "--domain", "-1", mentions=("--domain",), env=DDS_ENV)
+        self.bad_input("bridge", "--duration-s", "-2", mentions=("--duration-s",), env=DDS_ENV)
+        self.bad_input("bridge", "--source", "netft", mentions=("netft.host",), env=DDS_ENV)
+
+    def test_bad_configurations_name_the_field(self):
+        cases = [("ft_sensor: netft\n", ("netft.host",)),
+                 ("ft_sensor: netft\nnetft: {host: \"127.0.0.1:99999\"}\n", ("netft.host", "port")),
+                 ("device: fyd-sim\n", ("device", "fyd-sim")),
+                 ("vsa_model: no_such_vsa\n", ("vsa_model", "no_such_vsa")),
+                 ("ft_sensor: dds\n", ("ft_sensor", "dds")),
+                 ("bridge_rate: 5\n", ("bridge_rate",))]
+        for text, mentions in cases:
+            with self.subTest(config=text):
+                self.bad_input("bridge", "--config", self.write(text), "--duration-s", "1", mentions=mentions, env=DDS_ENV)
+
+    def test_timed_run_counts_the_samples_per_topic(self):
+        out = self.json_ok_env("bridge", "--domain", "90", "--duration-s", "1", "--json")
+        self.assertEqual(out["ended_by"], "duration")
+        for topic in ("/bioaware/ft/wrench", "/bioaware/ft/contact", "/bioaware/vsa/joint_state",
+                      "/bioaware/vsa/impedance", "/bioaware/fyd2/state"):
+            self.assertGreater(out["samples"][topic], 0, topic)
+        self.assertEqual(out["types"]["/bioaware/ft/contact"], "geometry_msgs/msg/PointStamped")
+        self.assertEqual(out["commands"]["received"], 0)
+
+    def json_ok_env(self, *args):
+        import json
+        from clitest import run
+        rc, out, err = run(*args, env=DDS_ENV, timeout=120)
+        self.assertEqual(rc, 0, err)
+        lines = [l for l in out.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, out)
+        return json.loads(lines[0])
+
+
+class ServeDdsConfig(CliTestCase):
+    def write(self, text):
+        cfg = os.path.join(self.tmpdir(), "c.yaml")
+        with open(cfg, "w") as f:
+            f.write(text)
+        return cfg
+
+    def test_bad_dds_keys_name_the_field(self):
+        cases = [("topic: /bioaware/ft/wrench\n", ("topic", "ft_sensor: dds")),
+                 ("domain: 3\n", ("domain", "ft_sensor: dds")),
+                 ("ft_sensor: dds\ntopic: bioaware/ft\n", ("topic", "bioaware/ft")),
+                 ("ft_sensor: dds\ntopic: /bio-aware\n", ("topic", "/bio-aware")),
+                 ("ft_sensor: dds\ndomain: 300\n", ("domain", "300")),
+                 ("ft_sensor: ddss\n", ("ft_sensor", "ddss"))]
+        for text, mentions in cases:
+            with self.subTest(config=text):
+                d = self.tmpdir()
+                self.bad_input("serve", "--config", self.write(text), "--bind", "127.0.0.1:0", "--record", d,
+                               "--duration-s", "1", mentions=mentions, env=DDS_ENV)
+                self.assertEqual(os.listdir(d), [], "a refused configuration records nothing")

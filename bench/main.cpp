@@ -27,8 +27,10 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      for (const auto& [name, counter] : run.counters) counters_[run.run_name.str()][name] = counter.value;
-      ns_[run.run_name.str()] = run.GetAdjustedRealTime() *
+      // By the registered name: a fixed iteration count or manual time add suffixes to str().
+      const std::string name = run.run_name.function_name;
+      for (const auto& [counter, value] : run.counters) counters_[name][counter] = value.value;
+      ns_[name] = run.GetAdjustedRealTime() *
                                  (run.time_unit == benchmark::kNanosecond ? 1.0
                                   : run.time_unit == benchmark::kMicrosecond ? 1e3
                                   : run.time_unit == benchmark::kMillisecond ? 1e6 : 1e9);

@@ -119,22 +119,11 @@ double oneSample(Probe& probe, Send send, int& resent, std::chrono::milliseconds
   return -1.0;
 }
 
-void oursDds(benchmark::State& state) {
-  loopbackConfig();
-  Probe probe({"latency", "--domain", std::to_string(kDomain), "--samples", std::to_string(2 * kSamples)});
-  std::string l;
-  if (!probe.ok() || !probe.line(l, std::chrono::seconds(30)) || l != "ready") {
-    state.SkipWithError("bioaware-dds-probe did not start (is it built beside bioaware-bench?)");
-    return;
-  }
-  network::Participant pp(kDomain);
-  network::Writer<network::WrenchStampedMsg> writer(pp, network::kWrenchTopic);
-  network::WrenchMessage msg("ft_sensor");
-  Eigen::Matrix<double, 6, 1> w;
-  w << 0.3, -0.2, -2.5, 0.004, 0.003, 2e-4;
-  auto send = [&] { writer.write(msg.fill(network::wallClock(), w)); };
+/// Times one sample per iteration, each the probe's take of it, once a first one went through
+/// (discovery both ways before the clock starts).
+template <class Send>
+void timeSamples(benchmark::State& state, Probe& probe, Send send) {
   int resent = 0;
-  // Discovery both ways: one sample through before timing.
   if (oneSample(probe, send, resent, std::chrono::milliseconds(400)) < 0) {
     state.SkipWithError("the probe never received a sample");
     return;
@@ -152,6 +141,22 @@ void oursDds(benchmark::State& state) {
     latency.push_back(s);
   }
   report(state, latency, resent);
+}
+
+void oursDds(benchmark::State& state) {
+  loopbackConfig();
+  Probe probe({"latency", "--domain", std::to_string(kDomain), "--samples", std::to_string(2 * kSamples)});
+  std::string l;
+  if (!probe.ok() || !probe.line(l, std::chrono::seconds(30)) || l != "ready") {
+    state.SkipWithError("bioaware-dds-probe did not start (is it built beside bioaware-bench?)");
+    return;
+  }
+  network::Participant pp(kDomain);
+  network::Writer<network::WrenchStampedMsg> writer(pp, network::kWrenchTopic);
+  network::WrenchMessage msg("ft_sensor");
+  Eigen::Matrix<double, 6, 1> w;
+  w << 0.3, -0.2, -2.5, 0.004, 0.003, 2e-4;
+  timeSamples(state, probe, [&] { writer.write(msg.fill(network::wallClock(), w)); });
 }
 
 void peerUdp(benchmark::State& state) {
@@ -174,22 +179,8 @@ void peerUdp(benchmark::State& state) {
     std::memcpy(datagram, &now, 8);
     ::sendto(fd, datagram, sizeof datagram, 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
   };
-  int resent = 0;
-  oneSample(probe, send, resent, std::chrono::milliseconds(400));
-  resent = 0;
-  std::vector<double> latency;
-  latency.reserve(kSamples);
-  for (auto _ : state) {
-    const double s = oneSample(probe, send, resent, std::chrono::milliseconds(200));
-    if (s < 0) {
-      state.SkipWithError("datagrams lost");
-      break;
-    }
-    state.SetIterationTime(s);
-    latency.push_back(s);
-  }
+  timeSamples(state, probe, send);
   ::close(fd);
-  report(state, latency, resent);
 }
 
 }  // namespace

@@ -11,13 +11,14 @@ DDS_ENV = {"CYCLONEDDS_URI": "file://" + os.path.abspath(os.path.join(SRC, "test
            "BIOAWARE_DDS_TAG": f"cli-{os.getpid()}-{time.time_ns()}"}
 
 
-class BridgeCli(CliTestCase):
-    def write(self, text):
-        cfg = os.path.join(self.tmpdir(), "c.yaml")
-        with open(cfg, "w") as f:
-            f.write(text)
-        return cfg
+def write_config(test, text):
+    cfg = os.path.join(test.tmpdir(), "c.yaml")
+    with open(cfg, "w") as f:
+        f.write(text)
+    return cfg
 
+
+class BridgeCli(CliTestCase):
     def test_bad_options_name_the_option(self):
         self.bad_input("bridge", "--source", "camera", "--duration-s", "1", mentions=("--source", "camera"), env=DDS_ENV)
         self.bad_input("bridge", "--domain", "233", mentions=("--domain", "233"), env=DDS_ENV)
@@ -34,7 +35,7 @@ class BridgeCli(CliTestCase):
                  ("bridge_rate: 5\n", ("bridge_rate",))]
         for text, mentions in cases:
             with self.subTest(config=text):
-                self.bad_input("bridge", "--config", self.write(text), "--duration-s", "1", mentions=mentions, env=DDS_ENV)
+                self.bad_input("bridge", "--config", write_config(self, text), "--duration-s", "1", mentions=mentions, env=DDS_ENV)
 
     def test_timed_run_counts_the_samples_per_topic(self):
         out = self.json_ok_env("bridge", "--domain", "90", "--duration-s", "1", "--json")
@@ -56,12 +57,6 @@ class BridgeCli(CliTestCase):
 
 
 class ServeDdsConfig(CliTestCase):
-    def write(self, text):
-        cfg = os.path.join(self.tmpdir(), "c.yaml")
-        with open(cfg, "w") as f:
-            f.write(text)
-        return cfg
-
     def test_bad_dds_keys_name_the_field(self):
         cases = [("topic: /bioaware/ft/wrench\n", ("topic", "ft_sensor: dds")),
                  ("domain: 3\n", ("domain", "ft_sensor: dds")),
@@ -72,6 +67,6 @@ class ServeDdsConfig(CliTestCase):
         for text, mentions in cases:
             with self.subTest(config=text):
                 d = self.tmpdir()
-                self.bad_input("serve", "--config", self.write(text), "--bind", "127.0.0.1:0", "--record", d,
+                self.bad_input("serve", "--config", write_config(self, text), "--bind", "127.0.0.1:0", "--record", d,
                                "--duration-s", "1", mentions=mentions, env=DDS_ENV)
                 self.assertEqual(os.listdir(d), [], "a refused configuration records nothing")

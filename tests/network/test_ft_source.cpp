@@ -75,7 +75,9 @@ TEST(NetFtSource, DeliversTheDevicesWrenchesWithItsSequence) {
   while (got < 50 && std::chrono::steady_clock::now() < end) {
     if (src.next(s) != FtRead::Ok) continue;
     EXPECT_NEAR((s.wrench - wrench(s.sequence)).norm(), 0.0, 2e-6);
-    if (got > 0) EXPECT_GT(s.sequence, last_seq);
+    if (got > 0) {
+      EXPECT_GT(s.sequence, last_seq);
+    }
     last_seq = s.sequence;
     ++got;
   }

@@ -60,6 +60,21 @@ dds_entity_t createReader(const Participant& p, const dds_topic_descriptor_t* de
 int matched(dds_entity_t endpoint, bool writer);
 void deleteEntity(dds_entity_t e);
 
+/// What a writer and a reader share: the DDS entity on a ROS 2 topic, deleted with the object.
+class Endpoint {
+ public:
+  Endpoint(const Endpoint&) = delete;
+  Endpoint& operator=(const Endpoint&) = delete;
+  const std::string& rosTopic() const { return ros_topic_; }
+  dds_entity_t handle() const { return handle_; }  ///< the DDS writer or reader (its QoS, status)
+
+ protected:
+  Endpoint(std::string ros_topic, dds_entity_t handle) : ros_topic_(std::move(ros_topic)), handle_(handle) {}
+  ~Endpoint() { deleteEntity(handle_); }
+  std::string ros_topic_;
+  dds_entity_t handle_;
+};
+
 /// A reader's wait set on "any sample": wait() blocks until data or the timeout.
 class DataWait {
  public:
@@ -77,14 +92,10 @@ class DataWait {
 
 /// Publishes T on a ROS 2 topic. write() is safe from one thread at a time, never throws.
 template <class T>
-class Writer {
+class Writer : public detail::Endpoint {
  public:
   Writer(const Participant& p, const std::string& ros_topic, Qos q = Qos::SensorData)
-      : ros_topic_(ros_topic),
-        handle_(detail::createWriter(p, RosType<T>::descriptor(), ddsTopicName(ros_topic, "topic"), q)) {}
-  ~Writer() { detail::deleteEntity(handle_); }
-  Writer(const Writer&) = delete;
-  Writer& operator=(const Writer&) = delete;
+      : Endpoint(ros_topic, detail::createWriter(p, RosType<T>::descriptor(), ddsTopicName(ros_topic, "topic"), q)) {}
 
   /// False (and counted in failed()) when DDS refuses the sample.
   bool write(const T& sample) noexcept {
@@ -99,27 +110,19 @@ class Writer {
   std::uint64_t failed() const { return failed_.load(std::memory_order_relaxed); }
   /// Readers matched now (discovery takes a moment after creation).
   int matchedReaders() const { return detail::matched(handle_, true); }
-  const std::string& rosTopic() const { return ros_topic_; }
-  dds_entity_t handle() const { return handle_; }  ///< the DDS writer (its QoS, status)
 
  private:
-  std::string ros_topic_;
-  dds_entity_t handle_;
   std::atomic<std::uint64_t> written_{0}, failed_{0};
 };
 
 /// Subscribes T on a ROS 2 topic; take() lends the samples to a callback (no copy).
 template <class T>
-class Reader {
+class Reader : public detail::Endpoint {
  public:
   /// `depth` > 0: keep that many samples instead of the profile's (matching is unaffected).
   Reader(const Participant& p, const std::string& ros_topic, Qos q = Qos::SensorData, int depth = 0)
-      : ros_topic_(ros_topic),
-        handle_(detail::createReader(p, RosType<T>::descriptor(), ddsTopicName(ros_topic, "topic"), q, depth)),
+      : Endpoint(ros_topic, detail::createReader(p, RosType<T>::descriptor(), ddsTopicName(ros_topic, "topic"), q, depth)),
         wait_(p, handle_) {}
-  ~Reader() { detail::deleteEntity(handle_); }
-  Reader(const Reader&) = delete;
-  Reader& operator=(const Reader&) = delete;
 
   /// Waits at most `timeout` for data, then takes every sample there is and calls
   /// on_sample(const T&, const dds_sample_info_t&) for each valid one. Returns how many, or -1
@@ -144,13 +147,9 @@ class Reader {
     }
   }
   int matchedWriters() const { return detail::matched(handle_, false); }
-  const std::string& rosTopic() const { return ros_topic_; }
-  dds_entity_t handle() const { return handle_; }  ///< the DDS reader (its QoS, status)
 
  private:
-  std::string ros_topic_;
-  dds_entity_t handle_;
-  detail::DataWait wait_;
+  detail::DataWait wait_;  ///< destroyed before the reader itself (Endpoint's destructor)
 };
 
 }  // namespace bioaware::network

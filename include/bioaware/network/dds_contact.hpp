@@ -4,14 +4,11 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <atomic>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "bioaware/network/dds.hpp"
-#include "bioaware/server/contact_demo.hpp"
+#include "bioaware/server/measured_contact.hpp"
 
 namespace bioaware::network {
 
@@ -23,30 +20,21 @@ struct DdsContactOptions {
   Eigen::Vector3d sphere_centre{0.0, 0.0, 0.020};  ///< m: ... centred here in the sensor frame
 };
 
-class DdsContact final : public server::ContactSource {
+/// Its messages are server::NetFtContact's with source "dds", topic, frame_id, publishers.
+class DdsContact final : public server::MeasuredContact {
  public:
   /// Joins the domain and subscribes (InputError naming `topic` or `domain` on a bad value).
   explicit DdsContact(const DdsContactOptions& options);
   ~DdsContact() override;
-  void startThread();
-  void stopThread();
-  /// As server::NetFtContact's message, with source "dds", topic, frame_id, samples, publishers.
-  Json at(double t_s) override;
   Json describe() const override;
-  std::uint64_t samples() const { return samples_.load(std::memory_order_relaxed); }
 
  private:
-  void run();
+  void readSome() override;
+  void annotate(Json& out) const override;
   DdsContactOptions opt_;
   std::unique_ptr<Participant> pp_;
   std::unique_ptr<Reader<WrenchStampedMsg>> reader_;
-  mutable std::mutex mutex_;
-  Eigen::Matrix<double, 6, 1> wrench_ = Eigen::Matrix<double, 6, 1>::Zero();
-  std::string frame_id_;
-  double last_t_ = -1.0;  ///< steady-clock seconds of the latest sample (-1: none yet)
-  std::atomic<std::uint64_t> samples_{0};
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  std::string frame_id_;  ///< of the latest sample (under the lock)
 };
 
 }  // namespace bioaware::network

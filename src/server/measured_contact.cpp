@@ -1,0 +1,79 @@
+// MeasuredContact: the reader thread and the latest wrench; the contact message detected on it.
+#include "bioaware/server/measured_contact.hpp"
+
+#include <chrono>
+
+#include "bioaware/ftsense/contact.hpp"
+
+namespace bioaware::server {
+namespace {
+/// A record older than this is shown as stale (the sensor stopped sending).
+constexpr double kStale_s = 0.5;
+}  // namespace
+
+Json measuredContactJson(double t, const Eigen::Matrix<double, 6, 1>& w, double age, double min_force_N,
+                         double sphere_radius, const Eigen::Vector3d& sphere_centre, const std::string& no_data) {
+  ftsense::Surface surface{ftsense::Sphere{sphere_radius}, {}};
+  surface.X_SF.p_SF = sphere_centre;
+  auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
+  Json out{{"type", "contact"},
+           {"t_s", t},
+           {"sphere", {{"radius_mm", sphere_radius * 1e3}, {"centre_mm", mm(sphere_centre)}}},
+           {"true_point_mm", nullptr}};
+  out["stale"] = age < 0.0 || age > kStale_s;
+  if (age < 0.0) {
+    out["force_N"] = Json::array({0.0, 0.0, 0.0});
+    out["status"] = no_data;
+    out["contact"] = false;
+    return out;
+  }
+  ftsense::Wrench wr;
+  wr.f = w.head<3>();
+  wr.m = w.tail<3>();
+  ftsense::ContactOptions copts;
+  copts.min_force_N = min_force_N;
+  const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
+  out["force_N"] = Json::array({wr.f.x(), wr.f.y(), wr.f.z()});
+  out["status"] = age > kStale_s ? "stale: no record for " + std::to_string(age) + " s" : ftsense::describe(r.status);
+  out["contact"] = r.contact() && age <= kStale_s;
+  if (r.contact()) {
+    out["point_mm"] = mm(r.point);
+    out["normal"] = Json::array({r.normal.x(), r.normal.y(), r.normal.z()});
+  }
+  return out;
+}
+
+MeasuredContact::MeasuredContact(double min_force_N, double sphere_radius, const Eigen::Vector3d& sphere_centre,
+                                 std::string no_data)
+    : min_force_N_(min_force_N), sphere_radius_(sphere_radius), sphere_centre_(sphere_centre), no_data_(std::move(no_data)) {}
+
+MeasuredContact::~MeasuredContact() { stopThread(); }
+
+double MeasuredContact::steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void MeasuredContact::startThread() {
+  if (thread_.joinable()) return;
+  stop_.store(false);
+  starting();
+  thread_ = std::thread([this] {
+    while (!stop_.load(std::memory_order_acquire)) readSome();
+  });
+}
+
+void MeasuredContact::stopThread() {
+  stop_.store(true);
+  if (thread_.joinable()) thread_.join();
+}
+
+Json MeasuredContact::at(double t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Json out = measuredContactJson(t, wrench_, last_t_ < 0.0 ? -1.0 : steadySeconds() - last_t_, min_force_N_,
+                                 sphere_radius_, sphere_centre_, no_data_);
+  out["samples"] = samples();
+  annotate(out);
+  return out;
+}
+
+}  // namespace bioaware::server

@@ -43,6 +43,15 @@ cal = {"method": "global", "flange_face": 6, "full_scale": [10, 10, 10, 0.5, 0.5
        "matrix": [[1.0 if i == j else 0.0 for j in range(36)] for i in range(36)]}
 put("fuzz_sensor_model", "calibration.yaml", b"\x02" + json.dumps(cal).encode())  # JSON is YAML
 put("fuzz_sensor_model", "calibration_short_bias.yaml", b"\x02" + json.dumps(dict(cal, bias=[0] * 5)).encode())
+
+# ATI calibration files (XML): the two test vectors, a truncated copy, a unit error, huge values.
+for name in ("ati_gamma_FT8578.cal", "ati_nano17_FT8577.cal"):
+    with open(os.path.join(ROOT, "tests", "ftsense", "data", name), "rb") as f:
+        xml = f.read()
+    put("fuzz_ati_calibration", name, xml)
+put("fuzz_ati_calibration", "truncated.cal", xml[: len(xml) // 2])
+put("fuzz_ati_calibration", "unit.cal", xml.replace(b'ForceUnits="N"', b'ForceUnits="stone"'))
+put("fuzz_ati_calibration", "huge.cal", xml.replace(b'ForceUnits="N"', b'ForceUnits="kN"').replace(b"3.74583", b"9e307"))
 put("fuzz_fyd_model", "fyd.yaml", b"\x00" + model("softness/fyd.yaml"))
 put("fuzz_fyd_model", "fyd2.yaml", b"\x01" + model("softness/fyd2.yaml"))
 put("fuzz_fyd_model", "fyd2_truncated.yaml", b"\x01" + model("softness/fyd2.yaml")[:400])

@@ -196,6 +196,9 @@ AtiCalibration parseAtiCalibration(const std::string& xml, const std::string& so
     cal.basic = toolTransformMatrix(cal.tool_transform).inverse() * cal.user_axis;
     cal.max_load = user_max;
   }
+  // Finite numbers can overflow in SI (1e306 kN): refuse rather than compute with infinities.
+  if (!cal.matrix.allFinite() || !cal.basic.allFinite() || !cal.max_load.allFinite() || !cal.tool_transform.allFinite())
+    throw InputError(cw, "values beyond the range of a double once converted to SI");
   return cal;
 }
 

@@ -224,5 +224,9 @@ TEST(AtiCalibration, BadFilesNameTheElementAndValue) {
   EXPECT_NE(m.find("scale"), std::string::npos) << m;
   m = expectInputError("<FTSensor NumGages=\"6\"><Calibration ForceUnits=\"N\" TorqueUnits=\"N-m\"/></FTSensor>");
   EXPECT_NE(m.find("no calibration rows"), std::string::npos) << m;
+  std::string huge = minimalCal("kN", "N-m", "m", "");
+  huge.replace(huge.find("values=\"1 0 0 0 0 0 \""), 21, "values=\"9e307 0 0 0 0 0\"");
+  m = expectInputError(huge);  // finite in the file, infinite in N
+  EXPECT_NE(m.find("range of a double"), std::string::npos) << m;
   EXPECT_THROW(loadAtiCalibration(dataFile("no_such_file.cal")), InputError);
 }

@@ -38,6 +38,13 @@ std::string minimalCal(const std::string& force_units, const std::string& torque
   return xml + transform + "</Calibration></FTSensor>";
 }
 
+/// `text` with its first `from` replaced by `to`.
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.substr(0, at) + to + text.substr(at + from.size());
+}
+
 std::string expectInputError(const std::string& xml) {
   try {
     parseAtiCalibration(xml, "t.cal");
@@ -209,24 +216,17 @@ TEST(AtiCalibration, BadFilesNameTheElementAndValue) {
   EXPECT_NE(m.find("DistUnits"), std::string::npos) << m;
   m = expectInputError(minimalCal("N", "N-m", "m", "<BasicTransform Dz=\"nan\"/>"));
   EXPECT_NE(m.find("BasicTransform[@Dz]"), std::string::npos) << m;
-  std::string short_row = ok;
-  short_row.replace(short_row.find("values=\"1 0 0 0 0 0 \""), 21, "values=\"1 0 0 0 0\"");
-  m = expectInputError(short_row);
+  m = expectInputError(replaced(ok, "values=\"1 0 0 0 0 0 \"", "values=\"1 0 0 0 0\""));
   EXPECT_NE(m.find("Axis[1][@values]"), std::string::npos) << m;
   EXPECT_NE(m.find("got 5"), std::string::npos) << m;
-  std::string no_tz = ok;
-  no_tz.replace(no_tz.find("Name=\"Tz\""), 9, "Name=\"Fx\"");
-  m = expectInputError(no_tz);
+  m = expectInputError(replaced(ok, "Name=\"Tz\"", "Name=\"Fx\""));
   EXPECT_NE(m.find("twice"), std::string::npos) << m;
-  std::string zero_scale = ok;
-  zero_scale.replace(zero_scale.find("scale=\"2\""), 9, "scale=\"0\"");
-  m = expectInputError(zero_scale);
+  m = expectInputError(replaced(ok, "scale=\"2\"", "scale=\"0\""));
   EXPECT_NE(m.find("scale"), std::string::npos) << m;
   m = expectInputError("<FTSensor NumGages=\"6\"><Calibration ForceUnits=\"N\" TorqueUnits=\"N-m\"/></FTSensor>");
   EXPECT_NE(m.find("no calibration rows"), std::string::npos) << m;
-  std::string huge = minimalCal("kN", "N-m", "m", "");
-  huge.replace(huge.find("values=\"1 0 0 0 0 0 \""), 21, "values=\"9e307 0 0 0 0 0\"");
-  m = expectInputError(huge);  // finite in the file, infinite in N
+  // Finite in the file, infinite in N.
+  m = expectInputError(replaced(minimalCal("kN", "N-m", "m", ""), "values=\"1 0 0 0 0 0 \"", "values=\"9e307 0 0 0 0 0\""));
   EXPECT_NE(m.find("range of a double"), std::string::npos) << m;
   EXPECT_THROW(loadAtiCalibration(dataFile("no_such_file.cal")), InputError);
 }

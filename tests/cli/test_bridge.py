@@ -4,11 +4,17 @@ prints one JSON summary counting the samples per topic (on the loopback-only con
 import os
 import time
 
-from clitest import CliTestCase, SRC
+from clitest import CliTestCase, SRC, run
 
 # DDS on this machine only (tests/network/cyclonedds-loopback.xml), a tag of this run.
 DDS_ENV = {"CYCLONEDDS_URI": "file://" + os.path.abspath(os.path.join(SRC, "tests/network/cyclonedds-loopback.xml")),
            "BIOAWARE_DDS_TAG": f"cli-{os.getpid()}-{time.time_ns()}"}
+
+
+def without_network():
+    """True when this bioaware was built with -DBIOAWARE_NETWORK=OFF (no bridge, no ft_sensor: dds)."""
+    _, _, err = run("bridge", "--domain", "999")
+    return "without the network module" in err
 
 
 def write_config(test, text):
@@ -19,6 +25,10 @@ def write_config(test, text):
 
 
 class BridgeCli(CliTestCase):
+    def setUp(self):
+        if without_network():
+            self.skipTest("built without the network module")
+
     def test_bad_options_name_the_option(self):
         self.bad_input("bridge", "--source", "camera", "--duration-s", "1", mentions=("--source", "camera"), env=DDS_ENV)
         self.bad_input("bridge", "--domain", "233", mentions=("--domain", "233"), env=DDS_ENV)
@@ -48,7 +58,6 @@ class BridgeCli(CliTestCase):
 
     def json_ok_env(self, *args):
         import json
-        from clitest import run
         rc, out, err = run(*args, env=DDS_ENV, timeout=120)
         self.assertEqual(rc, 0, err)
         lines = [l for l in out.splitlines() if l.strip()]
@@ -57,6 +66,10 @@ class BridgeCli(CliTestCase):
 
 
 class ServeDdsConfig(CliTestCase):
+    def setUp(self):
+        if without_network():
+            self.skipTest("built without the network module")
+
     def test_bad_dds_keys_name_the_field(self):
         cases = [("topic: /bioaware/ft/wrench\n", ("topic", "ft_sensor: dds")),
                  ("domain: 3\n", ("domain", "ft_sensor: dds")),

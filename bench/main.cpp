@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   registerSoftness();
   registerFyd2Board();
   registerFtsense();
+  registerPsychophysics();
   registerNetwork();
 
   for (auto& p : registry()) {

@@ -36,6 +36,7 @@ void registerImpedance();   ///< impedance_bench.cpp
 void registerSoftness();    ///< softness_bench.cpp
 void registerFyd2Board();   ///< fyd2_board_bench.cpp
 void registerFtsense();     ///< ftsense_bench.cpp
+void registerPsychophysics();  ///< psychophysics_bench.cpp
 void registerNetwork();     ///< network_bench.cpp (a no-op without BIOAWARE_NETWORK)
 
 }  // namespace bioaware::bench

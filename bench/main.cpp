@@ -27,8 +27,11 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      // By the registered name: options such as manual time add suffixes to run_name.str().
-      ns_[run.run_name.function_name] = run.GetAdjustedRealTime() *
+      // By the registered name: options such as manual time or a fixed iteration count add
+      // suffixes to run_name.str().
+      const std::string name = run.run_name.function_name;
+      for (const auto& [counter, value] : run.counters) counters_[name][counter] = value.value;
+      ns_[name] = run.GetAdjustedRealTime() *
                                  (run.time_unit == benchmark::kNanosecond ? 1.0
                                   : run.time_unit == benchmark::kMicrosecond ? 1e3
                                   : run.time_unit == benchmark::kMillisecond ? 1e6 : 1e9);
@@ -36,10 +39,13 @@ class CollectingReporter : public benchmark::ConsoleReporter {
     if (!quiet_) ConsoleReporter::ReportRuns(runs);
   }
   const std::map<std::string, double>& ns() const { return ns_; }
+  /// The user counters of a run (e.g. latency percentiles), by benchmark name.
+  const std::map<std::string, std::map<std::string, double>>& counters() const { return counters_; }
 
  private:
   bool quiet_;
   std::map<std::string, double> ns_;
+  std::map<std::string, std::map<std::string, double>> counters_;
 };
 
 }  // namespace
@@ -68,14 +74,16 @@ int main(int argc, char** argv) {
   registerFyd2Board();
   registerFtsense();
   registerPsychophysics();
+  registerNetwork();
 
   for (auto& p : registry()) {
-    auto* ours = benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours);
-    auto* peer = p.peer_benchmark ? benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark) : nullptr;
-    if (p.manual_time) {
-      ours->UseManualTime()->Iterations(1);
-      if (peer) peer->UseManualTime()->Iterations(1);
-    }
+    auto shape = [&p](benchmark::internal::Benchmark* b) {
+      if (p.iterations > 0) b->Iterations(p.iterations);
+      else if (p.manual_time) b->Iterations(1);
+      if (p.manual_time) b->UseManualTime();
+    };
+    shape(benchmark::RegisterBenchmark((p.name + "/ours").c_str(), p.ours));
+    if (p.peer_benchmark) shape(benchmark::RegisterBenchmark((p.name + "/peer").c_str(), p.peer_benchmark));
   }
   int bargc = static_cast<int>(args.size());
   benchmark::Initialize(&bargc, args.data());
@@ -102,6 +110,10 @@ int main(int argc, char** argv) {
       const bioaware::Json extra = p.extra(ours->second, peer_ns);  // kept alive for items()
       for (const auto& [key, value] : extra.items()) entry[key] = value;
       if (!json) std::cout << p.name << ": " << extra.dump() << "\n";
+    }
+    for (const char* side : {"ours", "peer"}) {
+      const auto c = reporter.counters().find(p.name + "/" + side);
+      if (c != reporter.counters().end() && !c->second.empty()) entry[std::string(side) + "_counters"] = c->second;
     }
     out["benchmarks"].push_back(entry);
     if (!json) {

@@ -28,6 +28,15 @@ if(BIOAWARE_SERVER AND BIOAWARE_CLI)
             $<TARGET_FILE:bioaware> $<TARGET_FILE:bioaware-fake-devices>)
   set_tests_properties(dashboard_server PROPERTIES TIMEOUT 300 LABELS dashboard)
 endif()
+# The bridge's contract with a second process (bioaware-dds-probe) on the repository's
+# loopback-only Cyclone configuration (docs/network.md).
+if(BIOAWARE_NETWORK AND BIOAWARE_CLI)
+  add_test(NAME network_bridge
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/network/test_bridge.py $<TARGET_FILE:bioaware>
+            $<TARGET_FILE:bioaware-dds-probe> ${CMAKE_CURRENT_SOURCE_DIR}/network/cyclonedds-loopback.xml
+            $<TARGET_FILE:bioaware-fake-devices>)
+  set_tests_properties(network_bridge PROPERTIES TIMEOUT 600 LABELS network)
+endif()
 # The browser run once, in the main tree; the sanitizer tree runs the server tests above.
 if(BIOAWARE_WEB AND BIOAWARE_CLI AND NOT BIOAWARE_SANITIZE)
   foreach(page e2e e2e_fyd e2e_layout)

@@ -18,6 +18,11 @@ struct ImpedancePoint {
   double stiffness_est_Nm_per_rad = 0.0, stiffness_true_Nm_per_rad = 0.0;
   double damping_est_Nms_per_rad = 0.0, damping_true_Nms_per_rad = 0.0;  ///< est NaN while the EKF warms up
   double inertia_est_kgm2 = 0.0, inertia_true_kgm2 = 0.0;                ///< est NaN while the EKF warms up
+  /// The sensors' sample just fed to the observer (the estimate describes one `lag` back):
+  /// its time on the replay's clock, link and motor angles (3.10), spring and motor torques.
+  double sample_t_s = 0.0;
+  double q_rad = 0.0, theta1_rad = 0.0, theta2_rad = 0.0;
+  double tau_spring_Nm = 0.0, tau1_Nm = 0.0, tau2_Nm = 0.0;
 };
 
 class VsaReplay {

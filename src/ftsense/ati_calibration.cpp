@@ -22,7 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kLbf_N = 4.4482216152605;   // 1 lbf (exact: 0.45359237 kg x 9.80665 m/s^2)
 constexpr double kInch_m = 0.0254;
 constexpr double kGravity = 9.80665;         // kgf and gf: standard gravity
-const char* kAxes[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
+const char* kAtiAxes[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
 
 /// SI factor of a unit name, from the unit sets ATI's ftconfig.c accepts.
 double unitFactor(const std::string& unit, const std::map<std::string, double>& known, const std::string& field) {
@@ -103,7 +103,7 @@ bool readRows(const tinyxml2::XMLElement* cal, const char* tag, const std::strin
     const std::string name = attribute(e, "Name", here, true);
     int axis = -1;
     for (int a = 0; a < 6; ++a)
-      if (name == kAxes[a]) axis = a;
+      if (name == kAtiAxes[a]) axis = a;
     if (axis < 0) throw InputError(here + "[@Name]", "must be one of Fx Fy Fz Tx Ty Tz, got " + showValue(name));
     if (seen[axis]) throw InputError(here + "[@Name]", "axis " + name + " appears twice");
     seen[axis] = true;
@@ -120,7 +120,7 @@ bool readRows(const tinyxml2::XMLElement* cal, const char* tag, const std::strin
   }
   if (count == 0) return false;
   for (int a = 0; a < 6; ++a)
-    if (!seen[a]) throw InputError(where + "/" + tag, std::string("missing the ") + kAxes[a] + " row (a 6-axis transducer has Fx Fy Fz Tx Ty Tz)");
+    if (!seen[a]) throw InputError(where + "/" + tag, std::string("missing the ") + kAtiAxes[a] + " row (a 6-axis transducer has Fx Fy Fz Tx Ty Tz)");
   return true;
 }
 

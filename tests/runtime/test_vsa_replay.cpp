@@ -30,3 +30,22 @@ TEST(VsaReplay, EstimatesFollowTheTruth) {
   EXPECT_LT(rel[rel.size() / 2], 0.2);  // median relative error after 2 s
   EXPECT_TRUE(std::isfinite(last.inertia_est_kgm2));
 }
+
+// Each point carries the sample fed to the observer (the bridge's JointState): its time is at
+// or after the estimate's (which describes a sample `lag` back), its angles and torques finite.
+TEST(VsaReplay, PointsCarryTheSampleFed) {
+  VsaReplay r(std::string(BIOAWARE_SOURCE_DIR) + "/models/vsa/awas.yaml");
+  ASSERT_GT(r.replaySome(500), 0);
+  ImpedancePoint p;
+  double fed_prev = -1.0;
+  int points = 0;
+  while (r.pop(p)) {
+    ++points;
+    EXPECT_GE(p.sample_t_s, p.t_s);
+    EXPECT_GT(p.sample_t_s, fed_prev);
+    fed_prev = p.sample_t_s;
+    for (double v : {p.q_rad, p.theta1_rad, p.theta2_rad, p.tau_spring_Nm, p.tau1_Nm, p.tau2_Nm})
+      EXPECT_TRUE(std::isfinite(v));
+  }
+  EXPECT_GT(points, 0);
+}

@@ -68,7 +68,8 @@ bioaware_add_module(physics DEPS bioaware_grasp
   TEST_DEPS mujoco::mujoco opencv_imgcodecs)
 bioaware_add_module(psychophysics DEPS bioaware_core PRIVATE_DEPS NLopt::nlopt Boost::boost
   FIND NLopt "Boost 1.74")
-bioaware_add_module(ftsense DEPS bioaware_core)
+bioaware_add_module(ftsense DEPS bioaware_core PRIVATE_DEPS PkgConfig::TINYXML2
+  PKG_CONFIG "TINYXML2 tinyxml2")   # ATI calibration files (FTxxxxx.cal, XML)
 bioaware_add_module(devices DEPS bioaware_core Threads::Threads FIND Threads TEST_DEPS Boost::boost)
 bioaware_add_module(impedance DEPS bioaware_core PRIVATE_DEPS Threads::Threads FIND Threads)   # threads: the regime search
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_videoio
@@ -81,6 +82,43 @@ bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_d
 if(BIOAWARE_SERVER)
   bioaware_add_module(server DEPS bioaware_runtime bioaware_grasp bioaware_psychophysics
     bioaware_ftsense PRIVATE_DEPS Boost::boost Threads::Threads FIND "Boost 1.74" Threads)
+endif()
+# network (DESIGN.md layer 5, beside server): the ROS 2-compatible DDS bridge on Cyclone DDS, its
+# message types generated from idl/ by idlc at build time (docs/network.md). Needs the server.
+cmake_dependent_option(BIOAWARE_NETWORK
+  "The network module (Cyclone DDS): bioaware bridge, serve's ft_sensor: dds" ON "BIOAWARE_SERVER" OFF)
+if(BIOAWARE_NETWORK)
+  # idlc generates C: compile it with the C++ compiler's C sibling (clang++-14 -> clang-14 in
+  # the sanitizer tree, whose -fsanitize=fuzzer-no-link gcc would not take).
+  if(NOT CMAKE_C_COMPILER AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    string(REGEX REPLACE "clang\\+\\+" "clang" BIOAWARE_C_COMPILER "${CMAKE_CXX_COMPILER}")
+    set(CMAKE_C_COMPILER ${BIOAWARE_C_COMPILER})
+  endif()
+  enable_language(C)
+  if(CMAKE_CXX_COMPILER_LAUNCHER AND NOT CMAKE_C_COMPILER_LAUNCHER)
+    set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+  endif()
+  find_package(CycloneDDS 0.10 REQUIRED)   # idlc_generate, for idl/
+  add_subdirectory(idl)
+  bioaware_add_module(network DEPS bioaware_server CycloneDDS::ddsc FIND "CycloneDDS 0.10"
+    PC_REQUIRES CycloneDDS)
+  # The generated C sources are compiled into this library; their headers, which the public
+  # headers include, are installed beside bioaware's own (include/bioaware/ros2).
+  get_target_property(BIOAWARE_ROS2_SOURCES bioaware_ros2_types INTERFACE_SOURCES)
+  target_sources(bioaware_network PRIVATE ${BIOAWARE_ROS2_SOURCES})
+  add_dependencies(bioaware_network bioaware_ros2_types_generate)   # idlc before any compile
+  target_include_directories(bioaware_network PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bioaware/ros2>)
+  install(CODE "set(BIOAWARE_IDL_BUILD_DIR \"${PROJECT_BINARY_DIR}/idl\")
+    set(BIOAWARE_IDL_DEST \"${CMAKE_INSTALL_INCLUDEDIR}/bioaware/ros2\")" COMPONENT bioaware)
+  install(SCRIPT cmake/bioaware_install_idl_headers.cmake COMPONENT bioaware)
+  # The DDS test peer: a second process subscribing to the bridge, built from the project's
+  # IDL (tests/network/test_bridge.py; the bench's network/wrench_publish subscriber).
+  if(BIOAWARE_TESTS OR BIOAWARE_BENCH)
+    add_executable(bioaware-dds-probe tests/peers/dds_probe.cpp)
+    bioaware_target_defaults(bioaware-dds-probe)
+    target_link_libraries(bioaware-dds-probe PRIVATE bioaware_network)
+  endif()
 endif()
 # The fault matrix (docs/faults.md) is test support: its harness lives with its tests.
 bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware_devices)
@@ -98,7 +136,10 @@ if(BIOAWARE_CLI)
   if(BIOAWARE_SERVER)
     list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_server)
   else()
-    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|serve_config)\\.cpp$")
+    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|cmd_bridge|serve_config)\\.cpp$")
+  endif()
+  if(BIOAWARE_NETWORK)
+    list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_network)
   endif()
   add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
   # Each subcommand file has its own anonymous-namespace options structs: not batched together.
@@ -107,6 +148,9 @@ if(BIOAWARE_CLI)
   target_link_libraries(bioaware PRIVATE ${BIOAWARE_CLI_LIBRARIES})
   target_compile_definitions(bioaware PRIVATE BIOAWARE_VERSION="${PROJECT_VERSION}"
     BIOAWARE_WITH_SERVER=$<BOOL:${BIOAWARE_SERVER}>)
+  if(BIOAWARE_NETWORK)
+    target_compile_definitions(bioaware PRIVATE BIOAWARE_HAVE_NETWORK=1)
+  endif()
   set_target_properties(bioaware PROPERTIES INSTALL_RPATH "$ORIGIN/${BIOAWARE_BIN_TO_LIB}")
   install(TARGETS bioaware RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bioaware)
 endif()
@@ -123,6 +167,10 @@ if(BIOAWARE_BENCH)
     benchmark::benchmark orocos-kdl Boost::boost)
   target_include_directories(bioaware-bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(BIOAWARE_NETWORK)   # network/wrench_publish runs bioaware-dds-probe as its subscriber
+    target_compile_definitions(bioaware-bench PRIVATE BIOAWARE_HAVE_NETWORK=1)
+    add_dependencies(bioaware-bench bioaware-dds-probe)
+  endif()
 endif()
 
 # Python bindings (pybind11): build/python/bioaware, tests through pytest (docs/python.md).

@@ -24,8 +24,12 @@ struct PairedBenchmark {
   /// Optional: more fields of this entry's JSON (throughputs, distributions), given the two
   /// times per operation measured.
   std::function<Json(double ours_ns, double peer_ns)> extra;
-  /// Both bodies set their iteration's time themselves (state.SetIterationTime), one
-  /// iteration each: for a figure that is not a duration of the body (a loop's p99.9 period).
+  /// > 0: exactly this many iterations of ours and of the peer (a distribution over a fixed
+  /// count of samples, e.g. 10 000 latencies) instead of Google Benchmark's choice.
+  int iterations = 0;
+  /// Both bodies set their iteration's time themselves (state.SetIterationTime): a figure that
+  /// is not a duration of the body (a loop's p99.9 period, a time measured by the subscriber
+  /// process); one iteration each unless `iterations` says how many.
   bool manual_time = false;
 };
 
@@ -41,5 +45,6 @@ void registerSoftness();    ///< softness_bench.cpp
 void registerFyd2Board();   ///< fyd2_board_bench.cpp
 void registerFtsense();     ///< ftsense_bench.cpp
 void registerPsychophysics();  ///< psychophysics_bench.cpp
+void registerNetwork();     ///< network_bench.cpp (a no-op without BIOAWARE_NETWORK)
 
 }  // namespace bioaware::bench

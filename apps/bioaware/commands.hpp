@@ -27,5 +27,6 @@ void addPsychophysics(CLI::App& app);  // cmd_psychophysics.cpp
 void addPsychophysicsFit(CLI::App& psychophysics);  // cmd_psychophysics_fit.cpp: fit, ci
 void addFtsense(CLI::App& app);        // cmd_ftsense*.cpp
 void addServe(CLI::App& app);          // cmd_serve.cpp
+void addBridge(CLI::App& app);         // cmd_bridge.cpp
 
 }  // namespace bioaware::cli

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   bioaware::cli::addFtsense(app);        // ch. 6
 #if BIOAWARE_WITH_SERVER
   bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
+  bioaware::cli::addBridge(app);         // the lab network (ROS 2 / DDS)
 #endif
 
   try {

@@ -43,7 +43,8 @@ bool VsaReplay::stepOnce() {
     r.t_offset_s += r.run.log.back().t_s + r.experiment.simulation.sample_time_s;
     r.restart();
   }
-  const auto status = r.observer->step(r.run.log[r.index]);
+  const impedance::ImpedanceSample& fed = r.run.log[r.index];
+  const auto status = r.observer->step(fed);
   ++r.index;
   if (status != impedance::StepStatus::Ok) return false;
   const impedance::ImpedanceEstimate e = r.observer->estimate();
@@ -58,6 +59,13 @@ bool VsaReplay::stepOnce() {
   p.damping_true_Nms_per_rad = r.run.damping_true_Nms_per_rad;
   p.inertia_est_kgm2 = e.inertia_kgm2;
   p.inertia_true_kgm2 = r.run.inertia_true_kgm2;
+  p.sample_t_s = r.t_offset_s + fed.t_s;
+  p.q_rad = fed.q_rad;
+  p.theta1_rad = fed.theta1_rad;
+  p.theta2_rad = fed.theta2_rad;
+  p.tau_spring_Nm = fed.tau_spring_Nm;
+  p.tau1_Nm = fed.tau1_Nm;
+  p.tau2_Nm = fed.tau2_Nm;
   ring_->push(p);  // full: the transport is not reading; the point is dropped (display only)
   return true;
 }

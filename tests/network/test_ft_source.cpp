@@ -37,7 +37,7 @@ TEST(SimulatedFtSource, SamplesAreStampedCountedAndTheirContactsLieOnThePatch) {
     const ftsense::ContactResult r = ftsense::detectContact(src.patch(), w, copts);
     if (r.contact()) {
       ++contacts;
-      EXPECT_NEAR((r.point - src.patch().X_SF.p_SF).norm(), sphere.radius, 1e-4);  // on the 10 mm sphere
+      EXPECT_NEAR((r.point - src.patch().X_SF.p_SF).norm(), sphere.radius_m, 1e-4);  // on the 10 mm sphere
       EXPECT_GE(w.f.norm(), 0.4);  // the demo presses 0.5..1.5 N
     } else {
       ++released;

@@ -63,6 +63,10 @@ Json piJson(const Fyd2PiSpec& p) {
 
 Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g, const Fyd2ThesisTargets& t,
                                   std::ostream* progress) {
+  // Refused before any session runs: a by_theta row needs the model's table.
+  for (auto cf : g.area_corrections)
+    if (cf == AreaCorrectionSource::ByTheta && base.area_correction_by_theta.empty())
+      throw InputError("area_correction", "by_theta needs contact.area_correction_by_theta in the model");
   Fyd2RegimeSearch out;
   const auto stiff_readings = readings(base.thesis_stiffness, g.stiffness_error_units, {Fyd2PiSpec::XiPairing::Latest}, g);
   for (double speed : g.stiffness_finger_speeds_m_per_s) {
@@ -95,8 +99,6 @@ Fyd2RegimeSearch searchFyd2Regime(const Fyd2Model& base, const Fyd2RegimeGrid& g
     for (double latency : latencies) {
       Fyd2Model m = base;
       for (double& l : m.lambda.y) l *= scale;
-      if (cf == AreaCorrectionSource::ByTheta && m.area_correction_by_theta.empty())
-        throw InputError("area_correction", "by_theta needs contact.area_correction_by_theta in the model");
       m.area_correction_source = cf;
       m.finger.speed_m_per_s = g.fa_finger_speed_m_per_s, m.camera_latency_s = latency, m.frame_rate_hz = rate;
       double ours[2];

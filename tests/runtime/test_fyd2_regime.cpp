@@ -208,6 +208,21 @@ double largestAreaAt(const Fyd2Model& m, double force_N) {
   return best;
 }
 
+TEST(Fyd2RegimeSearch, ByThetaWithoutTheTableIsRefusedBeforeAnySessionRuns) {
+  Fyd2Model m = defaultFyd2Model();
+  m.area_correction_by_theta = {};
+  Fyd2RegimeGrid g;
+  g.area_corrections = {softness::AreaCorrectionSource::Constant, softness::AreaCorrectionSource::ByTheta};
+  std::ostringstream progress;
+  try {
+    searchFyd2Regime(m, g, {}, &progress);
+    FAIL() << "a by_theta grid without contact.area_correction_by_theta was accepted";
+  } catch (const bioaware::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("area_correction"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(progress.str(), "") << "sessions ran before the refusal";
+}
+
 TEST(Fyd2Regime, UnderTable51sCfTheSpecimensLieBeyondTheDevice) {
   // A pair is within +-25 % when F is within 25 % of xi A^2, i.e. A >= sqrt(F / (1.25 xi)).
   // Under table 5.1's C.F. of theta (1.5-2 where lambda is soft) and fyd2.yaml's lambda table,

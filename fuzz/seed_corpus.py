@@ -183,6 +183,9 @@ put("fuzz_serve_config", "netft.yaml",
 put("fuzz_serve_config", "misspelt.yaml", "devise: fyd-sim\n")
 put("fuzz_serve_config", "overflow.yaml", "device: fyd2-board\nrate_hz: 1e999\nserial: {port: x}\n")
 put("fuzz_serve_config", "not_a_map.yaml", "- device\n")
+put("fuzz_serve_config", "realtime.yaml",
+    "device: fyd2-sim\nrealtime: {enabled: true, fifo_priority: 70, lock_memory: false, spin_us: 800}\n")
+put("fuzz_serve_config", "realtime_spin_too_long.yaml", "realtime: {spin_us: 1000}\n")
 put("fuzz_fault_plan", "vsa_sensors.yaml", model("faults/vsa_sensors.yaml"))
 put("fuzz_fault_plan", "plan.json", '{"seed": 3, "faults": [{"kind": "delay", "channel": "q_rad", "start_s": 0.01, "magnitude": 0.02}]}')
 put("fuzz_fault_plan", "misspelt.yaml", "faults: [{kind: drop, start: 1}]\n")

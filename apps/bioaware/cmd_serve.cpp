@@ -105,6 +105,7 @@ void addServe(CLI::App& app) {
     lo.controller = c.improved ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
     lo.render_frames = c.render_frames;
     lo.seed = c.seed;
+    lo.realtime = c.realtime;
     const int max_clients = c.max_clients >= 0 ? c.max_clients : o->max_clients;
     if (max_clients < 1 || max_clients > 256) throw InputError("--max-clients", "must be in 1..256, got " + showValue(max_clients));
     if (!(o->duration >= 0.0 && o->duration <= 1e8))

@@ -27,7 +27,7 @@ void loadServeConfig(const std::string& path, ServeConfig& cfg) { parseServeConf
 
 void parseServeConfig(const yaml::Field& root, ServeConfig& cfg) {
   root.onlyKeys({"device", "fyd2_model", "fyd_model", "vsa_model", "controller", "render_frames", "seed",
-                  "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "topic", "domain", "vsa"});
+                  "max_clients", "rate_hz", "serial", "ft_sensor", "netft", "topic", "domain", "vsa", "realtime"});
   if (root.node.IsNull()) return;
   if (root.has("device")) cfg.device = oneOf(root["device"], {"fyd2-sim", "fyd-sim", "fyd2-board"});
   if (root.has("fyd2_model")) cfg.fyd2_model = root["fyd2_model"].asString();
@@ -43,6 +43,24 @@ void parseServeConfig(const yaml::Field& root, ServeConfig& cfg) {
     const double r = root["rate_hz"].asDouble();
     if (!(r >= 1.0 && r <= 1000.0)) throw InputError(root["rate_hz"].path, "must be in 1..1000 Hz, got " + showValue(r));
     cfg.rate_hz = r;
+  }
+  if (root.has("realtime")) {
+    const yaml::Field r = root["realtime"];
+    r.onlyKeys({"enabled", "fifo_priority", "lock_memory", "spin_us"});
+    if (r.has("enabled")) cfg.realtime.enabled = r["enabled"].asBool();
+    if (r.has("fifo_priority")) {
+      const int p = r["fifo_priority"].asInt();
+      if (p < 1 || p > 99) throw InputError(r["fifo_priority"].path, "must be a SCHED_FIFO priority 1..99, got " + showValue(p));
+      cfg.realtime.fifo_priority = p;
+    }
+    if (r.has("lock_memory")) cfg.realtime.lock_memory = r["lock_memory"].asBool();
+    if (r.has("spin_us")) {
+      // The simulations run their loop at 1 kHz; the board at rate_hz.
+      const double period_us = 1e6 / (board ? cfg.rate_hz : 1000.0), us = r["spin_us"].asNonNegative();
+      if (!(us < period_us))
+        throw InputError(r["spin_us"].path, "must be below the loop's period of " + showValue(period_us) + " us, got " + showValue(us));
+      cfg.realtime.spin_s = us * 1e-6;
+    }
   }
   if (root.has("serial")) {
     const yaml::Field s = root["serial"];

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bioaware/core/realtime.hpp"
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/devices/fyd2_board.hpp"
 #include "bioaware/server/netft_contact.hpp"
@@ -34,6 +35,9 @@ struct ServeConfig {
   std::string dds_topic = "/bioaware/ft/wrench";  ///< `topic`: ROS 2 topic name
   int dds_domain = 0;                              ///< `domain`: DDS domain id, 0..232
   std::string vsa = "sim";          ///< sim | none
+  /// `realtime: {enabled, fifo_priority, lock_memory, spin_us}`: the device loop thread's set-up
+  /// (docs/runtime.md, "The real-time loop"); spin_us must stay below the loop's period.
+  rt::RealtimeOptions realtime;
 };
 
 /// Reads `path` into `cfg` (keys absent keep their value). Throws InputError naming the

@@ -1,5 +1,5 @@
 // The real-time loop's pieces (realtime.hpp): SCHED_FIFO, mlockall, the prefaulted stack,
-// clock_nanosleep to absolute deadlines, and the lock-free period histogram.
+// clock_nanosleep to absolute deadlines (with an optional spin), and the lock-free histograms.
 #include "bioaware/core/realtime.hpp"
 
 #include <pthread.h>
@@ -28,7 +28,7 @@ namespace {
 
 Json RealtimeReport::toJson() const {
   Json j{{"requested", requested}, {"sched_fifo", fifo}, {"priority", priority},
-         {"memory_locked", memory_locked}, {"stack_prefaulted_bytes", stack_prefaulted_bytes}};
+         {"memory_locked", memory_locked}, {"stack_prefaulted_bytes", stack_prefaulted_bytes}, {"spin_s", spin_s}};
   if (!fifo_error.empty()) j["sched_fifo_error"] = fifo_error;
   if (!lock_error.empty()) j["memory_lock_error"] = lock_error;
   return j;
@@ -37,6 +37,7 @@ Json RealtimeReport::toJson() const {
 RealtimeReport enterRealtime(const RealtimeOptions& o) {
   RealtimeReport r;
   r.requested = o.enabled;
+  r.spin_s = o.spin_s;
   if (!o.enabled) return r;
   sched_param sp{};
   sp.sched_priority = std::clamp(o.fifo_priority, sched_get_priority_min(SCHED_FIFO), sched_get_priority_max(SCHED_FIFO));
@@ -57,7 +58,8 @@ RealtimeReport enterRealtime(const RealtimeOptions& o) {
   return r;
 }
 
-PeriodicClock::PeriodicClock(std::int64_t period_ns) : period_ns_(std::max<std::int64_t>(period_ns, 1)) {}
+PeriodicClock::PeriodicClock(std::int64_t period_ns, std::int64_t spin_ns)
+    : period_ns_(std::max<std::int64_t>(period_ns, 1)), spin_ns_(std::clamp<std::int64_t>(spin_ns, 0, period_ns_ - 1)) {}
 
 std::int64_t PeriodicClock::now_ns() {
   timespec ts{};
@@ -77,44 +79,74 @@ std::int64_t PeriodicClock::waitNext(std::uint64_t& missed) {
     missed = static_cast<std::uint64_t>(behind);
     next_ns_ += behind * period_ns_;
   }
-  const timespec ts{static_cast<time_t>(next_ns_ / 1000000000), static_cast<long>(next_ns_ % 1000000000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  const std::int64_t wake = next_ns_ - spin_ns_;
+  if (now < wake) {
+    const timespec ts{static_cast<time_t>(wake / 1000000000), static_cast<long>(wake % 1000000000)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
   }
-  return now_ns();
+  now = now_ns();
+  // The spin: the vCPU stays running through the deadline, so no halt-to-run wake-up delay
+  // falls on the tick (RealtimeOptions::spin_s).
+  while (now < next_ns_) now = now_ns();
+  return now;
 }
 
-PeriodStats::PeriodStats(std::int64_t nominal_period_ns) : nominal_ns_(nominal_period_ns) {}
-
-void PeriodStats::reset() {
+void DurationHistogram::reset() {
   for (auto& b : bins_) b.store(0, std::memory_order_relaxed);
   count_.store(0, std::memory_order_relaxed);
-  missed_.store(0, std::memory_order_relaxed);
   sum_ns_.store(0, std::memory_order_relaxed);
   worst_ns_.store(0, std::memory_order_relaxed);
-  first_ns_.store(0, std::memory_order_relaxed);
-  last_ns_.store(0, std::memory_order_relaxed);
 }
 
-int PeriodStats::binOf(std::int64_t period_ns) {
-  const std::int64_t us = std::max<std::int64_t>(period_ns, 0) / 1000;
+int DurationHistogram::binOf(std::int64_t ns) {
+  const std::int64_t us = std::max<std::int64_t>(ns, 0) / 1000;
   if (us < kFineBins) return static_cast<int>(us);
   const std::int64_t coarse = (us - kFineBins) / 100;
   return coarse < kCoarseBins ? kFineBins + static_cast<int>(coarse) : kBins - 1;
 }
 
-double PeriodStats::binUpper_s(int bin) {
+double DurationHistogram::binUpper_s(int bin) {
   if (bin < kFineBins) return (bin + 1) * 1e-6;
   if (bin < kBins - 1) return (kFineBins + (bin - kFineBins + 1) * 100) * 1e-6;
   return 1.0;  // the overflow bin: at least a second (worst gives the value)
 }
 
-void PeriodStats::record(std::int64_t period_ns) {
+void DurationHistogram::record(std::int64_t ns) {
   // One writer: load + store is enough (no read-modify-write needed for the bin count).
-  auto& b = bins_[static_cast<std::size_t>(binOf(period_ns))];
+  auto& b = bins_[static_cast<std::size_t>(binOf(ns))];
   b.store(b.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
-  sum_ns_.store(sum_ns_.load(std::memory_order_relaxed) + period_ns, std::memory_order_relaxed);
-  if (period_ns > worst_ns_.load(std::memory_order_relaxed)) worst_ns_.store(period_ns, std::memory_order_relaxed);
+  sum_ns_.store(sum_ns_.load(std::memory_order_relaxed) + ns, std::memory_order_relaxed);
+  if (ns > worst_ns_.load(std::memory_order_relaxed)) worst_ns_.store(ns, std::memory_order_relaxed);
   count_.store(count_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+}
+
+std::uint64_t DurationHistogram::population() const {
+  std::uint64_t n = 0;
+  for (const auto& b : bins_) n += b.load(std::memory_order_relaxed);
+  return n;
+}
+
+double DurationHistogram::percentile_s(double p, std::uint64_t n) const {
+  if (n == 0) return 0.0;
+  const double worst_s = worst_ns() * 1e-9;
+  const auto need = std::max<std::uint64_t>(static_cast<std::uint64_t>(std::ceil(p * static_cast<double>(n))), 1);
+  std::uint64_t cum = 0;
+  for (int i = 0; i < kBins; ++i) {
+    cum += bins_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed);
+    if (cum >= need) return std::min(binUpper_s(i), std::max(worst_s, 1e-9));
+  }
+  return worst_s;
+}
+
+PeriodStats::PeriodStats(std::int64_t nominal_period_ns) : nominal_ns_(nominal_period_ns) {}
+
+void PeriodStats::reset() {
+  periods_.reset();
+  latencies_.reset();
+  missed_.store(0, std::memory_order_relaxed);
+  first_ns_.store(0, std::memory_order_relaxed);
+  last_ns_.store(0, std::memory_order_relaxed);
 }
 
 void PeriodStats::setSpan(std::int64_t first_wake_ns, std::int64_t last_wake_ns) {
@@ -126,29 +158,23 @@ PeriodStats::Summary PeriodStats::summary() const {
   Summary s;
   s.nominal_s = nominal_ns_ * 1e-9;
   s.missed_deadlines = missed_.load(std::memory_order_relaxed);
-  s.worst_s = worst_ns_.load(std::memory_order_relaxed) * 1e-9;
-  // The bins are read one by one while the loop may add to them: their sum, not count_, is
-  // the population the percentiles are taken over.
-  std::uint64_t n = 0;
-  for (const auto& b : bins_) n += b.load(std::memory_order_relaxed);
+  s.worst_s = periods_.worst_ns() * 1e-9;
+  s.latency_worst_s = latencies_.worst_ns() * 1e-9;
+  const std::uint64_t w = latencies_.population();
+  s.wakeups = w;
+  s.latency_p50_s = latencies_.percentile_s(0.5, w);
+  s.latency_p99_s = latencies_.percentile_s(0.99, w);
+  s.latency_p999_s = latencies_.percentile_s(0.999, w);
+  const std::uint64_t n = periods_.population();
   s.periods = n;
   if (n == 0) return s;
-  s.mean_s = sum_ns_.load(std::memory_order_relaxed) * 1e-9 / static_cast<double>(count_.load(std::memory_order_acquire));
+  const std::uint64_t count = periods_.count();
+  s.mean_s = periods_.sum_ns() * 1e-9 / static_cast<double>(count);
   const std::int64_t span = last_ns_.load(std::memory_order_relaxed) - first_ns_.load(std::memory_order_relaxed);
-  s.rate_hz = span > 0 ? static_cast<double>(count_.load(std::memory_order_relaxed)) / (span * 1e-9) : 0.0;
-  const auto percentile = [&](double p) {
-    // The smallest bin whose cumulative count reaches ceil(p n).
-    const auto need = static_cast<std::uint64_t>(std::ceil(p * static_cast<double>(n)));
-    std::uint64_t cum = 0;
-    for (int i = 0; i < kBins; ++i) {
-      cum += bins_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed);
-      if (cum >= std::max<std::uint64_t>(need, 1)) return std::min(binUpper_s(i), std::max(s.worst_s, 1e-9));
-    }
-    return s.worst_s;
-  };
-  s.p50_s = percentile(0.5);
-  s.p99_s = percentile(0.99);
-  s.p999_s = percentile(0.999);
+  s.rate_hz = span > 0 ? static_cast<double>(count) / (span * 1e-9) : 0.0;
+  s.p50_s = periods_.percentile_s(0.5, n);
+  s.p99_s = periods_.percentile_s(0.99, n);
+  s.p999_s = periods_.percentile_s(0.999, n);
   return s;
 }
 
@@ -161,7 +187,12 @@ Json PeriodStats::Summary::toJson() const {
           {"period_p99_s", p99_s},
           {"period_p999_s", p999_s},
           {"period_worst_s", worst_s},
-          {"missed_deadlines", missed_deadlines}};
+          {"missed_deadlines", missed_deadlines},
+          {"wakeups", wakeups},
+          {"latency_p50_s", latency_p50_s},
+          {"latency_p99_s", latency_p99_s},
+          {"latency_p999_s", latency_p999_s},
+          {"latency_worst_s", latency_worst_s}};
 }
 
 }  // namespace bioaware::rt

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bioaware/core/error.hpp"
 #include "bioaware/core/stop.hpp"
 #include "bioaware/runtime/fyd2_device.hpp"
 
@@ -55,6 +56,11 @@ DeviceLoop::DeviceLoop(const softness::Fyd2Model& model, std::unique_ptr<Device>
       record_(*recordp_),
       stream_(*streamp_),
       period_stats_(std::make_unique<rt::PeriodStats>(std::llround(1e9 / options.rate_hz))) {
+  const double period_s = 1.0 / options_.rate_hz, spin = options_.realtime.spin_s;
+  // A spin of the whole period would never sleep: under SCHED_FIFO the kernel throttles such a
+  // thread for 50 ms of every second (the RT budget), far worse than any wake-up delay.
+  if (!(spin >= 0.0 && spin < period_s))
+    throw InputError("realtime.spin_s", "must be in [0, " + showValue(period_s) + ") s (below the loop's period), got " + showValue(spin));
   reference_SI_ = device_->initialReference_N_per_m();
   manual_stretch_rad_ = limits().stretch_min_rad;
   device_->configure(ControlMode::Stiffness, reference_SI_);
@@ -181,7 +187,7 @@ void DeviceLoop::run() {
   // that no tick waits for the scheduler behind the I/O threads or for a page fault.
   realtime_report_ = rt::enterRealtime(options_.realtime);
   realtime_ready_.store(true, std::memory_order_release);
-  rt::PeriodicClock clock(std::llround(1e9 / options_.rate_hz));
+  rt::PeriodicClock clock(std::llround(1e9 / options_.rate_hz), std::llround(options_.realtime.spin_s * 1e9));
   rt::PeriodStats& stats = *period_stats_;
   clock.start();
   std::int64_t last = 0, first_wake = 0, window_start = 0;
@@ -195,6 +201,7 @@ void DeviceLoop::run() {
     std::uint64_t missed = 0;
     const std::int64_t now = clock.waitNext(missed);  // absolute deadline; overruns skipped
     if (missed > 0) stats.addMissed(missed);
+    stats.recordLatency(now - clock.deadline_ns());
     const double p = (now - last) * 1e-9;
     if (first) {
       first_wake = window_start = now;

@@ -28,6 +28,23 @@ class ServeCli(CliTestCase):
         self.assertTrue(rt["requested"])
         self.assertTrue(rt["sched_fifo"] or "sched_fifo_error" in rt)
         self.assertTrue(rt["memory_locked"] or "memory_lock_error" in rt)
+        self.assertEqual(rt["spin_s"], 0.0)
+        # Wake-up latency (wake-up minus its absolute deadline): one per tick, ordered, >= 0.
+        self.assertEqual(loop["wakeups"], out["ticks"])
+        self.assertGreaterEqual(loop["latency_p50_s"], 0.0)
+        self.assertLessEqual(loop["latency_p50_s"], loop["latency_p99_s"])
+        self.assertLessEqual(loop["latency_p99_s"], loop["latency_p999_s"])
+        self.assertLessEqual(loop["latency_p999_s"], loop["latency_worst_s"] + 1e-12)
+
+    def test_a_spinning_loop_reports_its_spin(self):
+        d, cfg = self.write("realtime: {spin_us: 500, fifo_priority: 70, lock_memory: false}\nvsa: none\n")
+        out = self.json_ok("serve", "--config", cfg, "--bind", "127.0.0.1:0", "--record", d, "--duration-s", "1", "--json")
+        rt = out["loop"]["realtime"]
+        self.assertEqual(rt["spin_s"], 0.0005)
+        self.assertFalse(rt["memory_locked"])
+        if rt["sched_fifo"]:
+            self.assertEqual(rt["priority"], 70)
+        self.assertEqual(out["loop"]["wakeups"], out["ticks"])
 
     def test_bad_options(self):
         self.bad_input("serve", "--bind", "0.0.0.0:0", "--duration-s", "1", mentions=("--token",))
@@ -69,6 +86,11 @@ class ServeCli(CliTestCase):
             ("ft_sensor: netft\nnetft: {host: no.such.host.invalid}\n", ("netft.host", "no.such.host.invalid")),
             ("netft: {host: 127.0.0.1}\n", ("netft", "ft_sensor")),
             ("vsa: real\n", ("vsa", "real")),
+            ("realtime: {spin_us: 1000}\n", ("realtime.spin_us", "1000")),
+            ("realtime: {spin_us: -5}\n", ("realtime.spin_us", "-5")),
+            ("device: fyd2-board\nrate_hz: 100\nrealtime: {spin_us: 10000}\nserial: {port: /dev/ttyUSB0}\n", ("realtime.spin_us", "10000")),
+            ("realtime: {fifo_priority: 0}\n", ("realtime.fifo_priority", "0")),
+            ("realtime: {spin: 3}\n", ("realtime.spin", "unknown key")),
         ]
         for text, mentions in cases:
             with self.subTest(config=text):

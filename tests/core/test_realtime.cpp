@@ -100,6 +100,55 @@ TEST(PeriodicClock, DeadlinesAreAbsoluteAndOverrunsSkipped) {
   EXPECT_GE(woke, last + 5500000);
 }
 
+TEST(PeriodStats, LatenciesAreTheirOwnDistribution) {
+  // Latencies (wake-up minus deadline) against their sorted values, apart from the periods.
+  std::mt19937 rng(5);
+  std::exponential_distribution<double> late(1.0 / 30e-6);
+  PeriodStats stats(1000000);
+  std::vector<std::int64_t> lat;
+  for (int i = 0; i < 50000; ++i) {
+    auto ns = static_cast<std::int64_t>(late(rng) * 1e9);
+    if (i % 4999 == 0) ns = 1800000 + i;  // the VM's rare 1.8 ms wake-ups
+    lat.push_back(ns);
+    stats.recordLatency(ns);
+  }
+  stats.recordLatency(-40);  // a clock read before the deadline counts as 0, never negative
+  lat.push_back(0);
+  const PeriodStats::Summary s = stats.summary();
+  std::sort(lat.begin(), lat.end());
+  const auto exact = [&](double q) { return lat[static_cast<std::size_t>(std::ceil(q * lat.size())) - 1] * 1e-9; };
+  EXPECT_EQ(s.wakeups, lat.size());
+  EXPECT_EQ(s.periods, 0u);  // nothing recorded as a period
+  for (const auto& [q, got] : {std::pair{0.5, s.latency_p50_s}, std::pair{0.99, s.latency_p99_s}, std::pair{0.999, s.latency_p999_s}}) {
+    EXPECT_GE(got, exact(q)) << q;
+    EXPECT_LE(got, exact(q) + 1e-6) << q;
+  }
+  EXPECT_DOUBLE_EQ(s.latency_worst_s, lat.back() * 1e-9);
+  const bioaware::Json j = s.toJson();
+  for (const char* key : {"wakeups", "latency_p50_s", "latency_p99_s", "latency_p999_s", "latency_worst_s"}) EXPECT_TRUE(j.contains(key)) << key;
+  stats.reset();
+  EXPECT_EQ(stats.summary().wakeups, 0u);
+  EXPECT_EQ(stats.summary().latency_worst_s, 0.0);
+}
+
+TEST(PeriodicClock, ASpinningWaitNeverReturnsBeforeItsDeadline) {
+  // Half of each 2 ms period spun: the wake-up is at or after the deadline, every time, and
+  // deadline_ns() is the one just waited for (absolute: start + k period).
+  PeriodicClock clock(2000000, 1000000);
+  clock.start();
+  const std::int64_t d0 = clock.deadline_ns();
+  std::uint64_t missed = 0;
+  for (int k = 1; k <= 20; ++k) {
+    const std::int64_t woke = clock.waitNext(missed);
+    EXPECT_GE(woke, clock.deadline_ns());
+    if (missed == 0) EXPECT_EQ(clock.deadline_ns(), d0 + k * 2000000LL);
+  }
+  // A spin of a whole period or more is cut to just under it: the clock still sleeps once.
+  PeriodicClock whole(1000000, 5000000);
+  whole.start();
+  EXPECT_GE(whole.waitNext(missed), whole.deadline_ns());
+}
+
 TEST(Realtime, TheThreadGetsWhatIsPermittedAndSaysWhy) {
   RealtimeReport report;
   int policy = -1;
@@ -123,6 +172,7 @@ TEST(Realtime, TheThreadGetsWhatIsPermittedAndSaysWhy) {
   EXPECT_FALSE(report.memory_locked);
   EXPECT_GE(report.stack_prefaulted_bytes, 256u * 1024u);
   EXPECT_EQ(report.toJson()["sched_fifo"], report.fifo);
+  EXPECT_EQ(report.toJson()["spin_s"], 0.0);
 
   RealtimeOptions off;
   off.enabled = false;

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <string>
 #include <thread>
 
+#include "bioaware/core/error.hpp"
 #include "bioaware/runtime/device_loop.hpp"
 #include "bioaware/softness/fyd2_model.hpp"
 
@@ -45,6 +48,32 @@ TEST(DeviceLoopRealtime, EveryPeriodIsCountedAndTheSetUpReported) {
   const bioaware::Json j = s.toJson();
   for (const char* key : {"rate_hz", "period_p50_s", "period_p99_s", "period_p999_s", "period_worst_s", "missed_deadlines"}) {
     EXPECT_TRUE(j.contains(key)) << key;
+  }
+}
+
+TEST(DeviceLoopRealtime, ASpinningLoopCountsEveryWakeUp) {
+  LoopOptions o;
+  o.realtime.lock_memory = false;
+  o.realtime.spin_s = 0.5e-3;
+  DeviceLoop loop(defaultFyd2Model(), o);
+  runFor(loop, 100);
+  const bioaware::rt::PeriodStats::Summary s = loop.periodStats();
+  EXPECT_EQ(s.wakeups, loop.ticks());  // every tick's wake-up, the first one too
+  EXPECT_LE(s.latency_p50_s, s.latency_p999_s);
+  EXPECT_LE(s.latency_p999_s, s.latency_worst_s + 1e-12);
+  EXPECT_DOUBLE_EQ(loop.realtimeReport().spin_s, 0.5e-3);
+}
+
+TEST(DeviceLoopRealtime, ASpinOfThePeriodOrMoreIsRefused) {
+  for (double spin : {1e-3, 2e-3, -1e-6, std::nan("")}) {
+    LoopOptions o;
+    o.realtime.spin_s = spin;
+    try {
+      DeviceLoop loop(defaultFyd2Model(), o);
+      ADD_FAILURE() << "accepted spin_s " << spin;
+    } catch (const bioaware::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("realtime.spin_s"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 // prefaulted stack), absolute-deadline sleeping, and lock-free period statistics.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -17,6 +18,12 @@ struct RealtimeOptions {
   int fifo_priority = 80;       ///< SCHED_FIFO priority (1–99); above the kernel's threaded IRQs (50)
   bool lock_memory = true;      ///< mlockall(MCL_CURRENT | MCL_FUTURE): no page fault on the tick
   std::size_t stack_prefault_bytes = 256 * 1024;  ///< stack touched once before the first tick
+  /// The last spin_s before each deadline is busy-waited rather than slept (0: sleep only),
+  /// whatever `enabled` says. On a virtual machine a halted vCPU wakes 0.1–2 ms late now and
+  /// then, however idle the host looks; spinning keeps it running (docs/performance.md). It
+  /// costs that share of a core, and under SCHED_FIFO it must stay below the kernel's RT
+  /// budget (sched_rt_runtime_us / sched_rt_period_us, 95 %) or the thread is throttled.
+  double spin_s = 0.0;
 };
 
 /// What the calling thread got; every refusal says why (errno's text).
@@ -28,6 +35,7 @@ struct RealtimeReport {
   bool memory_locked = false;
   std::string lock_error;
   std::size_t stack_prefaulted_bytes = 0;
+  double spin_s = 0.0;  ///< busy-waited before each deadline (the option, echoed)
   Json toJson() const;
 };
 
@@ -39,8 +47,11 @@ RealtimeReport enterRealtime(const RealtimeOptions& options);
 /// clock_nanosleep(TIMER_ABSTIME), so the loop's rate does not drift with the work's duration.
 class PeriodicClock {
  public:
-  explicit PeriodicClock(std::int64_t period_ns);
+  /// `spin_ns` (in [0, period)): the last stretch before each deadline is busy-waited.
+  explicit PeriodicClock(std::int64_t period_ns, std::int64_t spin_ns = 0);
   std::int64_t period_ns() const { return period_ns_; }
+  /// The deadline the last waitNext slept to (its wake-up minus this is the latency).
+  std::int64_t deadline_ns() const { return next_ns_; }
   /// Sets deadline 0 to now.
   void start();
   /// Sleeps until the next deadline; returns the wake-up time (ns, CLOCK_MONOTONIC). When the
@@ -51,23 +62,54 @@ class PeriodicClock {
 
  private:
   std::int64_t period_ns_;
+  std::int64_t spin_ns_;
   std::int64_t next_ns_ = 0;
 };
 
-/// Distribution of the loop's periods (wake-up to wake-up). One writer (the loop thread), any
-/// number of readers: every field is an atomic updated with relaxed stores, so no reader can
-/// block the loop (no lock anywhere). Fixed size, allocated with its owner.
-class PeriodStats {
+/// A fixed histogram of durations for one writer and any number of readers (relaxed atomics,
+/// no lock): bins 1 µs wide below 5 ms, 100 µs wide from 5 ms to 1 s, then one overflow bin.
+class DurationHistogram {
  public:
-  /// Bins: 1 µs wide below 5 ms, 100 µs wide from 5 ms to 1 s, then one overflow bin.
   static constexpr int kFineBins = 5000;
   static constexpr int kCoarseBins = 9950;
   static constexpr int kBins = kFineBins + kCoarseBins + 1;
 
+  void reset();
+  void record(std::int64_t ns);
+  /// The population: the bins' sum, read one by one (the writer may be adding meanwhile).
+  std::uint64_t population() const;
+  std::uint64_t count() const { return count_.load(std::memory_order_acquire); }
+  std::int64_t sum_ns() const { return sum_ns_.load(std::memory_order_relaxed); }
+  std::int64_t worst_ns() const { return worst_ns_.load(std::memory_order_relaxed); }
+  /// The upper edge of the smallest bin whose cumulative count reaches ceil(p n), capped by the
+  /// worst: never below the true order statistic, at most one bin above it. 0 when empty.
+  double percentile_s(double p, std::uint64_t n) const;
+
+  static int binOf(std::int64_t ns);
+  static double binUpper_s(int bin);
+
+ private:
+  std::array<std::atomic<std::uint32_t>, kBins> bins_{};
+  std::atomic<std::uint64_t> count_{0};
+  std::atomic<std::int64_t> sum_ns_{0}, worst_ns_{0};
+};
+
+/// Distribution of the loop's periods (wake-up to wake-up) and of its wake-up latencies (how
+/// long after its absolute deadline each tick woke, the figure cyclictest reports). One writer
+/// (the loop thread), any number of readers, no lock anywhere. Fixed size, allocated with its
+/// owner.
+class PeriodStats {
+ public:
+  static constexpr int kFineBins = DurationHistogram::kFineBins;
+  static constexpr int kCoarseBins = DurationHistogram::kCoarseBins;
+  static constexpr int kBins = DurationHistogram::kBins;
+
   explicit PeriodStats(std::int64_t nominal_period_ns);
   void reset();
   /// The loop thread: one period (wake-up to wake-up).
-  void record(std::int64_t period_ns);
+  void record(std::int64_t period_ns) { periods_.record(period_ns); }
+  /// The loop thread: one wake-up's latency (wake-up time minus its deadline, ≥ 0).
+  void recordLatency(std::int64_t latency_ns) { latencies_.record(std::max<std::int64_t>(latency_ns, 0)); }
   void addMissed(std::uint64_t n) { missed_.fetch_add(n, std::memory_order_relaxed); }
   /// The loop thread: the wall time the recorded ticks span (for the rate).
   void setSpan(std::int64_t first_wake_ns, std::int64_t last_wake_ns);
@@ -76,20 +118,23 @@ class PeriodStats {
     std::uint64_t periods = 0;
     double rate_hz = 0, mean_s = 0, p50_s = 0, p99_s = 0, p999_s = 0, worst_s = 0, nominal_s = 0;
     std::uint64_t missed_deadlines = 0;
-    Json toJson() const;  ///< {rate_hz, period_p50_s, period_p99_s, period_p999_s, ...}
+    std::uint64_t wakeups = 0;  ///< latencies recorded
+    double latency_p50_s = 0, latency_p99_s = 0, latency_p999_s = 0, latency_worst_s = 0;
+    /// {rate_hz, period_p50_s, ..., missed_deadlines, wakeups, latency_p50_s, ..., latency_worst_s}
+    Json toJson() const;
   };
   /// Any thread. Percentiles are bin upper edges (1 µs resolution below 5 ms), never below the
   /// true value; worst is exact.
   Summary summary() const;
 
-  static int binOf(std::int64_t period_ns);
-  static double binUpper_s(int bin);
+  static int binOf(std::int64_t period_ns) { return DurationHistogram::binOf(period_ns); }
+  static double binUpper_s(int bin) { return DurationHistogram::binUpper_s(bin); }
 
  private:
   std::int64_t nominal_ns_;
-  std::array<std::atomic<std::uint32_t>, kBins> bins_{};
-  std::atomic<std::uint64_t> count_{0}, missed_{0};
-  std::atomic<std::int64_t> sum_ns_{0}, worst_ns_{0}, first_ns_{0}, last_ns_{0};
+  DurationHistogram periods_, latencies_;
+  std::atomic<std::uint64_t> missed_{0};
+  std::atomic<std::int64_t> first_ns_{0}, last_ns_{0};
 };
 
 }  // namespace bioaware::rt

@@ -1,0 +1,1 @@
+realtime: {spin_us: 1000}

@@ -22,34 +22,33 @@ std::size_t segment(const std::vector<double>& v, double x) {
   return std::clamp<std::size_t>(i, 1, v.size() - 1);
 }
 
+/// ys(q) on the polyline (xs, ys), xs increasing; the end segments extended beyond the ends.
+double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double q) {
+  const std::size_t i = segment(xs, q);
+  const double t = (q - xs[i - 1]) / (xs[i] - xs[i - 1]);
+  return ys[i - 1] + t * (ys[i] - ys[i - 1]);
+}
+
+/// The same, held at ys.front() / ys.back() beyond the ends.
+double interpolateClamped(const std::vector<double>& xs, const std::vector<double>& ys, double q) {
+  if (q <= xs.front()) return ys.front();
+  if (q >= xs.back()) return ys.back();
+  return interpolate(xs, ys, q);
+}
+
 }  // namespace
 
-double MonotoneTable::at(double xq) const {
-  const std::size_t i = segment(x, xq);
-  const double t = (xq - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + t * (y[i] - y[i - 1]);
-}
+double MonotoneTable::at(double xq) const { return interpolate(x, y, xq); }
 
-double MonotoneTable::inverse(double yq) const {
-  if (yq <= y.front()) return x.front();
-  if (yq >= y.back()) return x.back();
-  const std::size_t i = segment(y, yq);
-  const double t = (yq - y[i - 1]) / (y[i] - y[i - 1]);
-  return x[i - 1] + t * (x[i] - x[i - 1]);
-}
+// y increasing too: the inverse is the same polyline read from y to x.
+double MonotoneTable::inverse(double yq) const { return interpolateClamped(y, x, yq); }
 
 double MonotoneTable::slope(double xq) const {
   const std::size_t i = segment(x, xq);
   return (y[i] - y[i - 1]) / (x[i] - x[i - 1]);
 }
 
-double ClampedTable::at(double xq) const {
-  if (xq <= x.front()) return y.front();
-  if (xq >= x.back()) return y.back();
-  const std::size_t i = segment(x, xq);
-  const double t = (xq - x[i - 1]) / (x[i] - x[i - 1]);
-  return y[i - 1] + t * (y[i] - y[i - 1]);
-}
+double ClampedTable::at(double xq) const { return interpolateClamped(x, y, xq); }
 
 const char* toString(AreaCorrectionSource s) { return s == AreaCorrectionSource::ByTheta ? "by_theta" : "constant"; }
 

@@ -125,13 +125,20 @@ TEST(Fyd2RegimeSearch, EveryRowIsItsSessionAndTheBestIsTheClosest) {
   EXPECT_NE(md.find("| N_per_mm | deg | positional | per_sample | 100 | 30 |"), std::string::npos) << md;
 }
 
-TEST(Fyd2RegimeSearch, CameraAndLambdaRowsAreTheirSessions) {
-  const Fyd2Model m = defaultFyd2Model();
-  const softness::Fyd2Regime& r = findRegime(m, "thesis");
+/// A grid of one reading, the thesis regime's, with no other axis set: a test adds the one axis
+/// it is about.
+Fyd2RegimeGrid thesisReadingGrid(const softness::Fyd2Regime& r) {
   Fyd2RegimeGrid g;
   g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
   g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form}, g.integrals = {r.thesis_fa.integral};
   g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing}, g.stiffness_finger_speeds_m_per_s = {0.03};
+  return g;
+}
+
+TEST(Fyd2RegimeSearch, CameraAndLambdaRowsAreTheirSessions) {
+  const Fyd2Model m = defaultFyd2Model();
+  const softness::Fyd2Regime& r = findRegime(m, "thesis");
+  Fyd2RegimeGrid g = thesisReadingGrid(r);
   g.camera_frame_rates_hz = {10.0, 20.0}, g.camera_latencies_s = {0.1}, g.camera_latency_frames = {1.0};
   g.lambda_scales = {1.0, 1.5};
   g.duration_s = 2.0, g.render_frames = false;
@@ -160,10 +167,7 @@ TEST(Fyd2RegimeSearch, CameraAndLambdaRowsAreTheirSessions) {
 TEST(Fyd2RegimeSearch, AreaCorrectionRowsAreTheirSessions) {
   const Fyd2Model m = defaultFyd2Model();
   const softness::Fyd2Regime& r = findRegime(m, "thesis");
-  Fyd2RegimeGrid g;
-  g.stiffness_error_units = {r.thesis_stiffness.error_unit}, g.fa_error_units = {r.thesis_fa.error_unit};
-  g.command_units = {r.thesis_fa.command_unit}, g.forms = {r.thesis_fa.form}, g.integrals = {r.thesis_fa.integral};
-  g.rates_hz = {r.thesis_fa.rate_hz}, g.xi_pairings = {r.thesis_fa.xi_pairing}, g.stiffness_finger_speeds_m_per_s = {0.03};
+  Fyd2RegimeGrid g = thesisReadingGrid(r);
   g.camera_latencies_s = {r.camera_latency_s};
   g.area_corrections = {softness::AreaCorrectionSource::Constant, softness::AreaCorrectionSource::ByTheta};
   g.duration_s = 2.0, g.render_frames = false;

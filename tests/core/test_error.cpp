@@ -39,8 +39,8 @@ TEST(Error, LongValuesAreElidedInTheMiddle) {
     const std::string cut = boundedText(accents, max);
     EXPECT_LE(cut.size(), max + 4);
     for (std::size_t i = 0; i < cut.size(); ++i) {
-      if (cut[i] == '\xC3') EXPECT_EQ(cut[i + 1], '\xA9') << "cut inside a character at " << i;
-      if (cut[i] == '\xA9') EXPECT_TRUE(i > 0 && (cut[i - 1] == '\xC3')) << "stray continuation byte at " << i;
+      if (cut[i] == '\xC3') { EXPECT_EQ(cut[i + 1], '\xA9') << "cut inside a character at " << i; }
+      if (cut[i] == '\xA9') { EXPECT_TRUE(i > 0 && (cut[i - 1] == '\xC3')) << "stray continuation byte at " << i; }
     }
   }
 }

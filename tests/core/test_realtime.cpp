@@ -23,7 +23,7 @@ TEST(PeriodStats, BinsCoverEveryPeriodFromAbove) {
     ASSERT_LT(b, PeriodStats::kBins);
     if (ns < 1000000000) {
       EXPECT_GT(PeriodStats::binUpper_s(b), ns * 1e-9) << ns;
-      if (b > 0) EXPECT_LE(PeriodStats::binUpper_s(b - 1), ns * 1e-9 + 1e-15) << ns;
+      if (b > 0) { EXPECT_LE(PeriodStats::binUpper_s(b - 1), ns * 1e-9 + 1e-15) << ns; }
     } else {
       EXPECT_EQ(b, PeriodStats::kBins - 1);
     }
@@ -141,7 +141,7 @@ TEST(PeriodicClock, ASpinningWaitNeverReturnsBeforeItsDeadline) {
   for (int k = 1; k <= 20; ++k) {
     const std::int64_t woke = clock.waitNext(missed);
     EXPECT_GE(woke, clock.deadline_ns());
-    if (missed == 0) EXPECT_EQ(clock.deadline_ns(), d0 + k * 2000000LL);
+    if (missed == 0) { EXPECT_EQ(clock.deadline_ns(), d0 + k * 2000000LL); }
   }
   // A spin of a whole period or more is cut to just under it: the clock still sleeps once.
   PeriodicClock whole(1000000, 5000000);

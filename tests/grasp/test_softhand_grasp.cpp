@@ -91,7 +91,7 @@ TEST_P(ThesisObjects, ForcesBalanceTheObjectAndTheJoints) {
   }
   EXPECT_EQ(released, r.opening_contacts);
   EXPECT_LT(r.opening_contacts, static_cast<int>(r.contacts.size()) / 2);
-  if (!o.palm_points.empty()) EXPECT_GT(r.squeeze_N, 0);  // the palm carries what the fingers push
+  if (!o.palm_points.empty()) { EXPECT_GT(r.squeeze_N, 0); }  // the palm carries what the fingers push
   EXPECT_GT(r.holding_torque_friction_Nm, 0);
 }
 
@@ -106,7 +106,7 @@ TEST_P(ThesisObjects, ContactsLieOnTheObjectAndOnTheirLinks) {
     const Eigen::Vector3d v = c.point - o.center;
     const bool edge = std::abs(std::abs(v.dot(o.axis)) - 0.5 * o.height_m) < 1e-9 &&
                       std::abs((v - v.dot(o.axis) * o.axis).norm() - o.radius_m) < 1e-9;
-    if (edge) EXPECT_GT(c.normal.dot(-n), 0);  // on the rim the normal is the approach direction
+    if (edge) { EXPECT_GT(c.normal.dot(-n), 0); }  // on the rim the normal is the approach direction
     else EXPECT_NEAR(c.normal.dot(-n), 1, 1e-9);
     if (c.finger < 0) continue;
     // The link's spine (FK) passes one link radius from the contact point (to the bisection's 1 µm).
@@ -122,7 +122,7 @@ TEST_P(ThesisObjects, ContactsLieOnTheObjectAndOnTheirLinks) {
   // Joints that never stopped are on the free closure.
   const Eigen::VectorXd free = freeClosurePose(m, 40);
   for (int i = 0; i < m.joints(); ++i) {
-    if (std::isinf(r.freeze_tension_N[i])) EXPECT_NEAR(r.q_contact[i], free[i], 1e-15);
+    if (std::isinf(r.freeze_tension_N[i])) { EXPECT_NEAR(r.q_contact[i], free[i], 1e-15); }
     else EXPECT_LE(r.q_contact[i], free[i] + 1e-12);
   }
 }

@@ -56,8 +56,8 @@ TEST(HardRegime, TheThesisStiffnessLawDivergesWhereAlphaTDeflectionRateExceedsTw
     for (int k = 0; k < 200; ++k) o.step(K * rate, rate, 0.0, 0.0, T);
     const double predicted = std::pow(std::abs(1.0 - index), 200) * K;
     EXPECT_NEAR(std::abs(o.stiffness() - K), predicted, 1e-6 * std::max(1.0, predicted)) << index;
-    if (index < 2.0) EXPECT_LT(std::abs(o.stiffness() - K), 1e-3 * K) << index;
-    if (index > 2.0) EXPECT_GT(std::abs(o.stiffness() - K), 1e3 * K) << index;
+    if (index < 2.0) { EXPECT_LT(std::abs(o.stiffness() - K), 1e-3 * K) << index; }
+    if (index > 2.0) { EXPECT_GT(std::abs(o.stiffness() - K), 1e3 * K) << index; }
   }
   // The AwAS hard regime crosses the bound (its log's largest alpha |d_k - d_(k-1)| > 2), and
   // the thesis's stiffness estimate diverges there.

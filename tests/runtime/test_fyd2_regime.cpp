@@ -116,7 +116,7 @@ TEST(Fyd2RegimeSearch, EveryRowIsItsSessionAndTheBestIsTheClosest) {
   }
   if (s.best_stiffness >= 0) {
     for (const auto& r : s.stiffness)
-      if (r.ours_ok) EXPECT_LE(s.stiffness[s.best_stiffness].distance, r.distance);
+      if (r.ours_ok) { EXPECT_LE(s.stiffness[s.best_stiffness].distance, r.distance); }
   }
   const Json j = toJson(s);
   EXPECT_EQ(j["stiffness"].size(), 2u);

@@ -1,17 +1,11 @@
 // The wording of a request beyond a device's limits.
 #include "bioaware/core/limits.hpp"
 
-#include <cmath>
-#include <cstdio>
+#include "bioaware/core/number_text.hpp"
 
 namespace bioaware {
 namespace {
-std::string shortNumber(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string shortNumber(double v) { return significant(v, 4); }
 }  // namespace
 
 std::string beyondLimits(const std::string& quantity, double value, const Limits& limits, const std::string& unit,

@@ -3,16 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "bioaware/core/number_text.hpp"
 
 namespace bioaware::impedance {
 namespace {
 
-std::string g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string g(double v) { return significant(v, 3); }
 
 bool invalid(double x) { return !(x > 0.0) || !std::isfinite(x); }
 

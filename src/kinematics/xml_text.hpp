@@ -3,16 +3,15 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <cstdio>
 #include <string>
+
+#include "bioaware/core/number_text.hpp"
 
 namespace bioaware::kinematics::xml {
 
 inline std::string num(double v) {
   if (v == 0) return "0";  // also turns −0 into 0
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return significant(v, 17);
 }
 
 inline std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }

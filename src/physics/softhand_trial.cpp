@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/number_text.hpp"
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/grasp/closure_controller.hpp"
 #include "bioaware/grasp/softhand_tree.hpp"
@@ -25,12 +26,7 @@ using grasp::SoftHandModel;
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
+std::string num(double v) { return significant(v, 17); }
 std::string vec(const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::string s;
   for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? " " : "") + num(v[i]);

@@ -1,17 +1,15 @@
 // Adaptive sessions: the plan whose keys come from a staircase or QUEST, replayed on resume.
 #include "bioaware/psychophysics/adaptive_session.hpp"
 
-#include <cstdio>
 #include <string>
+
+#include "bioaware/core/number_text.hpp"
 
 namespace bioaware::psychophysics {
 namespace {
 
-std::string format(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+// Six digits: the stimuli of a plan as its CSV writes them, so a resumed session replays them.
+std::string format(double x) { return significant(x, 6); }
 
 bool standardFirst(std::uint64_t seed, std::size_t trial) {
   auto rng = trialRng(seed, trial);

@@ -82,6 +82,14 @@ rk = "subject,repetition,specimen,ranked_as\n" + "".join(
     "s1,%d,SS%d,%d\n" % (r, sp, ((sp + r) % 5) + 1) for r in range(1, 3) for sp in range(1, 6))
 put("fuzz_psychophysics_responses", "ranking.csv", b"\x01" + rk.encode())
 put("fuzz_psychophysics_responses", "ranking_twice.csv", b"\x01subject,repetition,specimen,ranked_as\ns1,1,SS1,1\ns1,1,SS1,2\n")
+# psychophysics fit --data: byte 0 picks sigmoid (mod 7) and experiment ((/7) mod 3).
+levels = "stimulus,n_correct,n_total\n0.2,11,20\n0.4,13,20\n0.6,16,20\n0.8,19,20\n1.0,20,20\n"
+put("fuzz_psychophysics_levels", "weibull_2afc.csv", b"\x05" + levels.encode())
+put("fuzz_psychophysics_levels", "logistic_yesno.csv", b"\x08" + levels.encode())
+put("fuzz_psychophysics_levels", "trial_rows.csv", b"\x00stimulus,n_correct,n_total\n1,0,1\n1,1,1\n2,1,1\n3,1,1\n3,0,1\n")
+put("fuzz_psychophysics_levels", "too_few_levels.csv", b"\x00stimulus,n_correct,n_total\n1,1,2\n2,2,2\n")
+put("fuzz_psychophysics_levels", "more_correct_than_trials.csv", b"\x00stimulus,n_correct,n_total\n1,3,2\n2,1,2\n3,2,2\n")
+put("fuzz_psychophysics_levels", "log_of_zero.csv", b"\x05stimulus,n_correct,n_total\n0,1,2\n1,1,2\n2,2,2\n")
 
 # JSON requests (from tests/cli).
 ell = {"type": "ellipsoid", "A": [[1.0, 0, 0], [0, 10.0 / 12, 0], [0, 0, 0.5]], "R": 0.010}

@@ -19,6 +19,15 @@ contact:
   # The simulated device's real contact area is this factor times the model (5.5); its value
   # is the mean of table 5.1's C.F. column (1.5 2 1.5 2.6 3.2 5 6 4.8 -> 3.325).
   area_correction: 3.325
+  # Table 5.1's C.F. column itself, per characterization curve (motor angle theta): the
+  # factor the thesis fits between the measured area and (5.5) at each of its motor positions
+  # (ch. 5.3.1, "different for each characterization curve"). Linear between the angles, held
+  # at the ends. The plant follows it only in a regime that says `area_correction: by_theta`;
+  # none does: with these specimens and lambda table it puts both specimens beyond the device's
+  # reach (`softness search-regime --cf-sweep`, docs/softness.md "Device parameters").
+  area_correction_by_theta:
+    theta_deg: [10, 20, 30, 40, 50, 60, 70, 80]
+    factor: [1.5, 2, 1.5, 2.6, 3.2, 5, 6, 4.8]
 
 motors:
   # Maxon REmax with 256:1 gearhead, 3 W (thesis ch. 5.1). Output-side values, ASSUMED from the
@@ -53,7 +62,9 @@ load_cell:
 
 camera:
   # Kraun "Rainbow Compact" 1.3 MP webcam (ch. 5.1). Rate and latency ASSUMED typical of a
-  # USB UVC webcam; measure a real one with `bioaware softness capture`.
+  # USB UVC webcam; measure a real one with `bioaware softness capture`. 30 fps is the top of a
+  # 1.3 MP USB 2.0 webcam's modes; `softness search-regime --camera-sweep` shows 7.5-60 fps
+  # (docs/softness.md): no rate brings figs. 5.9 and 5.10 into range together, so it stays.
   frame_rate_hz: 30.0
   latency_s: 0.1
   # In the simulator each frame is rendered (synthetic_frame.hpp) and segmented; a reduced
@@ -118,3 +129,46 @@ control:
     trim_limit: 0.2              # chosen: the trim corrects the characterization by at most ~20 %
     kappa_gain: 0.3              # per frame, online area-correction estimate (F(A) loop)
     depth_rate_filter_s: 0.02    # chosen: smooths the 1 kHz load cell's noise in the depth rate
+
+# Regimes of the FYD-2 experiments (issue 14 part 3, docs/softness.md "Regimes"): the reading of
+# the thesis's PI loops (its gains stay control's P and I: a regime that names them is refused)
+# and the experiment's conditions the thesis does not print. `bioaware softness search-regime`
+# runs the whole grid; its table is in docs/softness.md. The control block above is the
+# device's default (softness track, the dashboard) and equals the hard regime's reading.
+regimes:
+  # The closest row of the search (smallest distance to figs. 5.7-5.10) where ours stays good.
+  thesis:
+    thesis_stiffness:
+      error_unit: N_per_mm         # chosen: the thesis gives sigma in N/mm (ch. 5.3.2)
+      command_unit: deg            # chosen: the board sets motor positions in degrees (AS5045 0.0875 deg, ch. 5.1)
+      discrete_form: incremental   # chosen: "a PI control is used to move the motor positions" (ch. 5.3.2)
+      integral: per_second         # chosen (search): Simulink's discrete integrator K T z/(z-1)
+      rate_hz: 100.0               # chosen (search): a 10 ms Simulink fixed step
+    thesis_fa:
+      error_unit: relative         # chosen (search): on xi in N/mm^4 (~1e-5) P = 5 does nothing
+      command_unit: deg
+      discrete_form: incremental
+      integral: per_second
+      rate_hz: 100.0
+      xi_pairing: exposure         # chosen (search): xi_a "each time" a frame comes (ch. 5.3.3), on the force at its exposure
+    stiffness_finger_speed_mm_per_s: 5.0   # chosen (search): fig. 5.7 gives no speed; a slow press
+    fa_finger_speed_mm_per_s: 30.0         # thesis ch. 5.3.3
+    camera_latency_s: 0.033                # chosen (search): one frame at 30 fps
+  # The regime before issue 14: where the thesis's PI reaches 0.47 N/mm and 3-4 % within +-25 %.
+  hard:
+    thesis_stiffness:
+      error_unit: N_per_mm
+      command_unit: deg
+      discrete_form: incremental
+      integral: per_sample
+      rate_hz: 100.0
+    thesis_fa:
+      error_unit: relative
+      command_unit: deg
+      discrete_form: incremental
+      integral: per_sample
+      rate_hz: 100.0
+      xi_pairing: latest
+    stiffness_finger_speed_mm_per_s: 30.0  # the F(A) experiments' speed (ch. 5.3.3) for fig. 5.7 too
+    fa_finger_speed_mm_per_s: 30.0
+    camera_latency_s: 0.1                  # ASSUMED typical of a USB UVC webcam (camera.latency_s)

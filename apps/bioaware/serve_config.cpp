@@ -86,7 +86,8 @@ void parseServeConfig(const yaml::Field& root, ServeConfig& cfg) {
     if (s.has("motor_zero_counts")) {
       const auto z = s["motor_zero_counts"].asVector(2);
       for (int i = 0; i < 2; ++i) {
-        if (z[i] != double(int(z[i])) || std::abs(z[i]) > 1e8)
+        // The range first: int() of a double beyond int's is undefined (found by fuzz_serve_config).
+        if (!(std::abs(z[i]) <= 1e8) || z[i] != std::trunc(z[i]))
           throw InputError(s["motor_zero_counts"][std::size_t(i)].path, "must be an integer count, got " + showValue(z[i]));
         cfg.motor_zero_counts[std::size_t(i)] = int(z[i]);
       }

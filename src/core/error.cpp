@@ -39,6 +39,15 @@ std::string validUtf8(const std::string& s) {
 
 }  // namespace
 
+std::size_t firstInvalidUtf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8Length(text, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
 std::string boundedText(const std::string& text, std::size_t max) {
   const auto eol = text.find_first_of("\r\n");
   const bool cut = eol != std::string::npos;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -281,7 +282,19 @@ void addSubtree(const urdf::ModelInterface& model, const urdf::Link& link, int p
 
 }  // namespace
 
-KinematicTree parseUrdf(const std::string& xml, const std::string& source) {
+KinematicTree parseUrdf(const std::string& text, const std::string& source) {
+  // TinyXML 2.6 (ours and urdfdom's parser) steps over a UTF-8 sequence by its lead byte's
+  // length without looking for the end, so a sequence the file cuts short sends it past the
+  // terminating NUL (found by fuzz_urdf). A file that is not UTF-8 is refused first, and the
+  // text both parsers get ends in spare NULs, which stop any other such step.
+  if (const std::size_t at = firstInvalidUtf8(text); at != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
+    throw InputError(source, std::string("not UTF-8 text: byte ") + byte + " at line " + std::to_string(line) +
+                                 " (offset " + std::to_string(at) + "); a URDF is read as UTF-8 XML");
+  }
+  const std::string xml = text + std::string(4, '\0');
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

@@ -44,3 +44,12 @@ TEST(Error, LongValuesAreElidedInTheMiddle) {
     }
   }
 }
+
+TEST(InputError, TheFirstByteThatIsNotUtf8) {
+  using bioaware::firstInvalidUtf8;
+  EXPECT_EQ(firstInvalidUtf8(""), std::string::npos);
+  EXPECT_EQ(firstInvalidUtf8("plain \xC3\xA9t\xC3\xA9 \xE2\x80\xA6 \xF0\x9F\x96\x90"), std::string::npos);
+  EXPECT_EQ(firstInvalidUtf8("ab\xA0"), 2u);          // a continuation byte with no lead
+  EXPECT_EQ(firstInvalidUtf8("ab\xF3\xA0\xA0"), 2u);  // a 4-byte lead cut short by the end
+  EXPECT_EQ(firstInvalidUtf8("\xC3(x"), 0u);          // a lead followed by no continuation
+}

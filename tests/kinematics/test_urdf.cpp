@@ -105,6 +105,19 @@ TEST(Urdf, RefusalsNameTheElement) {
   expectInputError([] { loadUrdf("/nonexistent/hand.urdf"); }, "/nonexistent/hand.urdf", "cannot read");
 }
 
+TEST(Urdf, TextThatIsNotUtf8IsRefusedBeforeTheXmlParser) {
+  using test::expectInputError;
+  // fuzz_urdf's find: a 4-byte lead (0xF3) the file cuts short made TinyXML read past the end
+  // (a heap overflow under ASan). Now an InputError with the byte and its line.
+  const std::string cut = std::string("<?xml version=\"1.0\"?>\n<robot name=\"twig\">\n  <link name=\"arm\xA0\xF3\xA0");
+  expectInputError([&] { parseUrdf(cut, "cut.urdf"); }, "cut.urdf", "not UTF-8 text: byte 0xA0 at line 3");
+  expectInputError([&] { parseUrdf(std::string(kTwig) + "<!-- \xF3 -->", "x.urdf"); }, "x.urdf", "byte 0xF3");
+  // UTF-8 names (a lab's own language) are read, and the spare NULs change nothing.
+  const KinematicTree t = parseUrdf(std::string(kTwig).replace(std::string(kTwig).find("twig"), 4, "zweig\xC3\xA4"), "x.urdf");
+  EXPECT_EQ(t.name, "zweig\xC3\xA4");
+  EXPECT_EQ(t.links.size(), parseUrdf(kTwig, "x.urdf").links.size());
+}
+
 TEST(Urdf, YamlHandsRoundTripWithIdenticalFk) {
   std::mt19937 rng(11);
   for (const std::string stem : {"the_first_hand", "pisa_iit_softhand"}) {

@@ -16,6 +16,11 @@ inline constexpr std::size_t kMaxErrorMessage = 300;
 /// elided with "…" when longer (the end of a path or a value is often what tells).
 std::string boundedText(const std::string& text, std::size_t max);
 
+/// The offset of the first byte of `text` that does not begin a complete UTF-8 sequence (a
+/// stray continuation byte, or a lead byte whose sequence the text cuts short), or npos when
+/// the whole text is UTF-8.
+std::size_t firstInvalidUtf8(const std::string& text);
+
 /// Bad input at a boundary. `field()` is a path such as
 /// "models/hands/x.yaml: fingers[1].dh[2].a_m"; what() is "<field>: <problem>", bounded to
 /// kMaxErrorMessage characters on one line. The CLI maps it to exit status 2.

@@ -133,15 +133,17 @@ TEST(PeriodStats, LatenciesAreTheirOwnDistribution) {
 
 TEST(PeriodicClock, ASpinningWaitNeverReturnsBeforeItsDeadline) {
   // Half of each 2 ms period spun: the wake-up is at or after the deadline, every time, and
-  // deadline_ns() is the one just waited for (absolute: start + k period).
+  // deadline_ns() is the one just waited for (absolute: start + (k + deadlines skipped so far)
+  // periods, so also on a loaded machine that makes the clock skip some).
   PeriodicClock clock(2000000, 1000000);
   clock.start();
   const std::int64_t d0 = clock.deadline_ns();
-  std::uint64_t missed = 0;
+  std::uint64_t missed = 0, skipped = 0;
   for (int k = 1; k <= 20; ++k) {
     const std::int64_t woke = clock.waitNext(missed);
+    skipped += missed;
     EXPECT_GE(woke, clock.deadline_ns());
-    if (missed == 0) { EXPECT_EQ(clock.deadline_ns(), d0 + k * 2000000LL); }
+    EXPECT_EQ(clock.deadline_ns(), d0 + (k + static_cast<std::int64_t>(skipped)) * 2000000LL);
   }
   // A spin of a whole period or more is cut to just under it: the clock still sleeps once.
   PeriodicClock whole(1000000, 5000000);

@@ -126,33 +126,77 @@ bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware
 bioaware_add_module(reproduce DEPS bioaware_kinematics bioaware_grasp bioaware_physics
   bioaware_impedance bioaware_softness bioaware_runtime bioaware_psychophysics bioaware_ftsense)
 
-# The command line (`serve` with BIOAWARE_SERVER only).
+# The command line: a small launcher (`bioaware`) and one library per top-level command, which the
+# launcher loads only when that command runs (apps/bioaware/main.cpp). `bioaware --version` then
+# loads core alone, and `kinematics fk` no OpenCV, MuJoCo or Cyclone DDS.
 if(BIOAWARE_CLI)
   find_package(CLI11 REQUIRED)
-  find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
-  file(GLOB BIOAWARE_CLI_SOURCES CONFIGURE_DEPENDS apps/bioaware/*.cpp)
-  set(BIOAWARE_CLI_LIBRARIES bioaware_reproduce bioaware_runtime bioaware_physics bioaware_devices
-    opencv_imgcodecs CLI11::CLI11)
-  if(BIOAWARE_SERVER)
-    list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_server)
-  else()
-    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|cmd_bridge|serve_config)\\.cpp$")
-  endif()
-  if(BIOAWARE_NETWORK)
-    list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_network)
-  endif()
-  add_executable(bioaware ${BIOAWARE_CLI_SOURCES})
-  # Each subcommand file has its own anonymous-namespace options structs: not batched together.
-  set_target_properties(bioaware PROPERTIES UNITY_BUILD OFF)
+  set(BIOAWARE_CLI_DIR ${PROJECT_SOURCE_DIR}/apps/bioaware)
+  add_library(bioaware_cli_common STATIC ${BIOAWARE_CLI_DIR}/args.cpp ${BIOAWARE_CLI_DIR}/emit.cpp
+    ${BIOAWARE_CLI_DIR}/progress.cpp ${BIOAWARE_CLI_DIR}/run.cpp)
+  bioaware_target_defaults(bioaware_cli_common)
+  target_link_libraries(bioaware_cli_common PUBLIC bioaware_core CLI11::CLI11)
+  target_compile_definitions(bioaware_cli_common PRIVATE BIOAWARE_VERSION="${PROJECT_VERSION}")
+
+  add_executable(bioaware ${BIOAWARE_CLI_DIR}/main.cpp ${BIOAWARE_CLI_DIR}/command_table.cpp)
   bioaware_target_defaults(bioaware)
-  target_link_libraries(bioaware PRIVATE ${BIOAWARE_CLI_LIBRARIES})
-  target_compile_definitions(bioaware PRIVATE BIOAWARE_VERSION="${PROJECT_VERSION}"
+  target_link_libraries(bioaware PRIVATE bioaware_cli_common ${CMAKE_DL_LIBS})
+  # The command libraries' folder relative to the executable, the same in the build tree and
+  # installed: <libdir>/bioaware/cli.
+  set(BIOAWARE_CLI_LIBRARY_DIR ${BIOAWARE_BIN_TO_LIB}/bioaware/cli)
+  cmake_path(NORMAL_PATH BIOAWARE_CLI_LIBRARY_DIR)
+  cmake_path(APPEND PROJECT_BINARY_DIR bin ${BIOAWARE_CLI_LIBRARY_DIR} OUTPUT_VARIABLE BIOAWARE_CLI_LIBRARY_OUTPUT)
+  cmake_path(NORMAL_PATH BIOAWARE_CLI_LIBRARY_OUTPUT)
+  target_compile_definitions(bioaware PRIVATE BIOAWARE_CLI_LIBRARY_DIR="${BIOAWARE_CLI_LIBRARY_DIR}"
     BIOAWARE_WITH_SERVER=$<BOOL:${BIOAWARE_SERVER}>)
-  if(BIOAWARE_NETWORK)
-    target_compile_definitions(bioaware PRIVATE BIOAWARE_HAVE_NETWORK=1)
-  endif()
   set_target_properties(bioaware PROPERTIES INSTALL_RPATH "$ORIGIN/${BIOAWARE_BIN_TO_LIB}")
   install(TARGETS bioaware RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bioaware)
+
+  # bioaware_add_command(NAME REGISTER fn DEPS target... [SOURCES file...] [SOFTNESS]): the library
+  # libbioaware_cli_NAME.so from apps/bioaware/cmd_NAME*.cpp (and SOURCES), whose entry point calls
+  # fn(app) (commands.hpp); SOFTNESS: its --verbose reaches the camera back-ends.
+  function(bioaware_add_command name)
+    cmake_parse_arguments(ARG "SOFTNESS" "REGISTER" "DEPS;SOURCES" ${ARGN})
+    file(GLOB sources CONFIGURE_DEPENDS ${BIOAWARE_CLI_DIR}/cmd_${name}*.cpp)
+    set(target bioaware_cli_${name})
+    add_library(${target} MODULE ${BIOAWARE_CLI_DIR}/command_library.cpp ${sources} ${ARG_SOURCES})
+    bioaware_target_defaults(${target})
+    target_link_libraries(${target} PRIVATE bioaware_cli_common ${ARG_DEPS})
+    target_compile_definitions(${target} PRIVATE BIOAWARE_CLI_REGISTER=${ARG_REGISTER}
+      BIOAWARE_VERSION="${PROJECT_VERSION}" $<$<BOOL:${ARG_SOFTNESS}>:BIOAWARE_CLI_WITH_SOFTNESS>)
+    if(BIOAWARE_NETWORK)
+      target_compile_definitions(${target} PRIVATE BIOAWARE_HAVE_NETWORK=1)
+    endif()
+    # Each subcommand file has its own anonymous-namespace options structs: not batched together.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD OFF PREFIX "lib"
+      LIBRARY_OUTPUT_DIRECTORY ${BIOAWARE_CLI_LIBRARY_OUTPUT} INSTALL_RPATH "$ORIGIN/../..")
+    install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bioaware/cli COMPONENT bioaware)
+    add_dependencies(bioaware ${target})   # building the CLI builds every command
+  endfunction()
+
+  bioaware_add_command(reproduce REGISTER addReproduce DEPS bioaware_reproduce SOFTNESS)
+  bioaware_add_command(kinematics REGISTER addKinematics DEPS bioaware_kinematics bioaware_grasp)
+  bioaware_add_command(grasp REGISTER addGrasp DEPS bioaware_grasp bioaware_physics)
+  bioaware_add_command(impedance REGISTER addImpedance DEPS bioaware_impedance bioaware_reproduce)
+  find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+  bioaware_add_command(softness REGISTER addSoftness DEPS bioaware_softness bioaware_runtime opencv_imgcodecs SOFTNESS)
+  bioaware_add_command(psychophysics REGISTER addPsychophysics DEPS bioaware_psychophysics)
+  bioaware_add_command(ftsense REGISTER addFtsense DEPS bioaware_ftsense bioaware_devices)
+  if(BIOAWARE_SERVER)
+    set(serve_deps bioaware_server bioaware_runtime)
+    if(BIOAWARE_NETWORK)
+      list(APPEND serve_deps bioaware_network)
+    endif()
+    bioaware_add_command(serve REGISTER addServe DEPS ${serve_deps}
+      SOURCES ${BIOAWARE_CLI_DIR}/serve_config.cpp SOFTNESS)
+    # Without BIOAWARE_NETWORK the bridge says so (exit 2) instead of being unknown.
+    set(bridge_deps bioaware_server)
+    if(BIOAWARE_NETWORK)
+      set(bridge_deps bioaware_network)
+    endif()
+    bioaware_add_command(bridge REGISTER addBridge DEPS ${bridge_deps}
+      SOURCES ${BIOAWARE_CLI_DIR}/serve_config.cpp)
+  endif()
 endif()
 
 # Benchmarks against peers measured in the same run.

@@ -1,95 +1,73 @@
-// bioaware: the command line. Subcommands live one per file (commands.hpp); this file
-// maps every error to its exit status: bad input 2, internal failure 1.
+// bioaware: the command line's launcher. It answers --help and --version itself and hands any
+// other command to that command's library, loaded only then (command_table.hpp), so that
+// `bioaware --version` or `kinematics fk` never load OpenCV, MuJoCo or Cyclone DDS.
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <iostream>
+#include <string>
+#include <vector>
 
-#include "bioaware/core/error.hpp"
-#include "bioaware/core/stop.hpp"
-#include "bioaware/softness/capture.hpp"
-#include "commands.hpp"
+#include "command_table.hpp"
+#include "run.hpp"
 
-#ifndef BIOAWARE_VERSION
-#define BIOAWARE_VERSION "0.0.0"
-#endif
-#ifndef BIOAWARE_WITH_SERVER  // CMake's BIOAWARE_SERVER
-#define BIOAWARE_WITH_SERVER 1
+#ifndef BIOAWARE_CLI_LIBRARY_DIR  // the command libraries' folder, relative to the executable's
+#define BIOAWARE_CLI_LIBRARY_DIR "../lib/bioaware/cli"
 #endif
 
 namespace {
 
-/// "bioaware foo", "bioaware softness foo": the first word that is no subcommand where one
-/// is expected, with the valid ones ("unknown subcommand foo (valid: ...)"), or "" when the
-/// command line names its subcommands (the parse error is then CLI11's own).
-std::string unknownSubcommand(const CLI::App& app, int argc, char** argv) {
-  const CLI::App* at = &app;
-  std::string chain;
+/// The folder of this executable (/proc/self/exe, symbolic links resolved).
+std::string executableDir() {
+  std::vector<char> buf(4096);
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) return ".";
+  const std::string path(buf.data(), static_cast<std::size_t>(n));
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+/// The command word of argv: the first argument after the top-level --verbose that is no
+/// option, or "" when an option (--help, --version, a mistake) comes first.
+std::string commandWord(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word == "--verbose") continue;
-    if (word.empty() || word[0] == '-') return "";  // an option: CLI11 knows what it takes
-    const auto subs = at->get_subcommands([](const CLI::App*) { return true; });
-    if (subs.empty()) return "";
-    const CLI::App* next = nullptr;
-    for (const CLI::App* s : subs) if (s->get_name() == word) next = s;
-    if (!next) {
-      std::string valid;
-      for (const CLI::App* s : subs) valid += (valid.empty() ? "" : ", ") + s->get_name();
-      return "unknown subcommand " + chain + word + " (valid: " + valid + ")";
-    }
-    chain += word + " ";
-    at = next;
+    if (word.empty() || word[0] == '-') return "";
+    return word;
   }
   return "";
+}
+
+int runCommandLibrary(const bioaware::cli::CommandEntry& command, int argc, char** argv) {
+  const std::string path = executableDir() + "/" BIOAWARE_CLI_LIBRARY_DIR "/libbioaware_cli_" +
+                           std::string(command.library) + ".so";
+  void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!library) {
+    std::cerr << "internal error: the library of `bioaware " << command.name << "` cannot be loaded: " << dlerror()
+              << '\n';
+    return 1;
+  }
+  using Main = int (*)(int, char**);
+  auto entry = reinterpret_cast<Main>(dlsym(library, "bioaware_cli_main"));
+  if (!entry) {
+    std::cerr << "internal error: " << path << " has no bioaware_cli_main\n";
+    return 1;
+  }
+  return entry(argc, argv);  // the library stays loaded until exit: its statics outlive the call
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // SIGINT/SIGTERM stop every long-running loop in order (core/stop.hpp: the loops hold a
-  // StopListener and poll the flag); a command that polls nothing ends at once as before.
-  bioaware::installStopSignalHandlers();
-
-  CLI::App app{"bioaware: bio-inspired robotic hands and haptics (A. Serio's thesis in C++)",
-               "bioaware"};
-  app.set_version_flag("--version", std::string("bioaware ") + BIOAWARE_VERSION);
-  app.require_subcommand(1);
-  app.fallthrough(false);
-  bool verbose = false;
-  app.add_flag("--verbose", verbose, "Also print the camera back-ends' (OpenCV, GStreamer) warnings on stderr");
-  app.parse_complete_callback([&verbose] { bioaware::softness::showVideoBackendWarnings(verbose); });
-
-  bioaware::cli::addReproduce(app);
-  bioaware::cli::addKinematics(app);     // ch. 1
-  bioaware::cli::addGrasp(app);          // ch. 1.5.2, ch. 2
-  bioaware::cli::addImpedance(app);      // ch. 3
-  bioaware::cli::addSoftness(app);       // ch. 4-5
-  bioaware::cli::addPsychophysics(app);  // ch. 4.2-4.3
-  bioaware::cli::addFtsense(app);        // ch. 6
-#if BIOAWARE_WITH_SERVER
-  bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
-  bioaware::cli::addBridge(app);         // the lab network (ROS 2 / DDS)
-#endif
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    if (const std::string unknown = unknownSubcommand(app, argc, argv); !unknown.empty()) {
-      std::cerr << "error: " << unknown << "\nRun with --help for more information.\n";
-      return 2;
-    }
-    app.exit(e);  // prints CLI11's message on stderr
-    return 2;
-  } catch (const bioaware::InputError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error: " << bioaware::boundedText(e.what(), bioaware::kMaxErrorMessage) << '\n';
-    return 1;
+  if (const auto* command = bioaware::cli::findCommand(commandWord(argc, argv))) {
+    return runCommandLibrary(*command, argc, argv);
   }
-  return 0;
+  // No known command: the overview, the version, or the error CLI11 gives for what was typed.
+  CLI::App app{bioaware::cli::kAppDescription, "bioaware"};
+  bool verbose = false;
+  bioaware::cli::addTopLevelOptions(app, verbose);
+  for (const auto& c : bioaware::cli::commandTable()) app.add_subcommand(std::string(c.name), std::string(c.description));
+  app.footer("Run `bioaware COMMAND --help` for a command's subcommands and options.");
+  return bioaware::cli::runApp(app, argc, argv);
 }

@@ -18,6 +18,8 @@ void addReproduce(CLI::App& app) {
   cmd->add_option("sections", opts->only, "Sections to run (default: all)");
   cmd->add_option("--out", opts->out_dir, "Report folder")->capture_default_str();
   cmd->add_flag("--quick", opts->quick, "Small, fast version of every experiment");
+  cmd->add_option("--threads", opts->threads, "Sections run at once, 1..64 (default 0: one per core)")
+      ->check(CLI::Range(0u, 64u));
   cmd->add_flag("--json", *json, "Print the results object on stdout");
   cmd->callback([opts, json] {
     // The library names its fields; the command line its SECTION arguments and --out.

@@ -3,8 +3,13 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +32,50 @@ bool withinTolerance(const Figure& f) {
   const double ratio = o / t;
   return ratio > 0.0 && ratio >= 1.0 / f.within_factor && ratio <= f.within_factor;
 }
+
+/// Writes whole lines to one stream from many threads: the sections' progress lines stay whole.
+class LineSerializer {
+ public:
+  explicit LineSerializer(std::ostream& out) : out_(out) {}
+  void write(const std::string& line) {
+    const std::lock_guard lock(mutex_);
+    out_ << line << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::mutex mutex_;
+};
+
+/// A section's own progress stream: it collects characters and hands each complete line (and
+/// what remains at a flush or at its end) to the serializer.
+class LineBuffer : public std::stringbuf {
+ public:
+  explicit LineBuffer(LineSerializer& lines) : lines_(lines) {}
+  ~LineBuffer() override { pass(true); }
+  int sync() override {  // std::endl, std::flush: the complete lines so far
+    pass(false);
+    return 0;
+  }
+
+ private:
+  void pass(bool all) {
+    std::string text = str();
+    const std::size_t end = all ? text.size() : text.rfind('\n') + 1;
+    if (end == 0 || end > text.size()) return;
+    lines_.write(text.substr(0, end));
+    str(text.substr(end));
+  }
+  LineSerializer& lines_;
+};
+
+class LineStream : public std::ostream {
+ public:
+  explicit LineStream(LineSerializer& lines) : std::ostream(nullptr), buffer_(lines) { rdbuf(&buffer_); }
+
+ private:
+  LineBuffer buffer_;
+};
 
 std::string formatNumber(double v) {
   std::ostringstream o;
@@ -142,37 +191,77 @@ Json run(const RunOptions& options, std::ostream& progress) {
     if (ec) throw InputError("out_dir", "cannot create '" + dir.string() + "': " + ec.message());
   }
 
+  // The sections asked for, in report order; they run on `threads` workers (each its own
+  // Context) and are merged in this order, so the report does not depend on which ends first.
+  std::vector<const Section*> chosen;
+  const auto asked = [&](const std::string& name) {
+    return !name.empty() && std::find(options.only.begin(), options.only.end(), name) != options.only.end();
+  };
+  for (const auto& section : all) {
+    if (options.only.empty() || asked(section.name) || asked(section.part_of)) chosen.push_back(&section);
+  }
+  struct Outcome {
+    Json own;
+    std::vector<Figure> figures;
+    std::vector<Plot> plots;
+    std::vector<Regime> regimes;
+    double seconds = 0;
+    std::exception_ptr error;
+  };
+  std::vector<Outcome> outcomes(chosen.size());
+  LineSerializer lines(progress);
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < chosen.size(); i = next++) {
+      const Section& section = *chosen[i];
+      LineStream out(lines);
+      out << "reproduce: " << section.name << " ..." << std::endl;
+      const auto start = std::chrono::steady_clock::now();
+      Context ctx(dir.string(), options.quick, out);
+      Outcome& o = outcomes[i];
+      try {
+        o.own = section.run(ctx);
+      } catch (...) {
+        o.error = std::current_exception();
+        continue;
+      }
+      o.figures = ctx.figures();
+      o.plots = ctx.plots();
+      o.regimes = ctx.regimes();
+      o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out << "reproduce: " << section.name << " done in " << formatNumber(o.seconds) << " s" << std::endl;
+    }
+  };
+  const unsigned threads = std::min<std::size_t>(
+      chosen.size(), options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+  }
+
   Json results = Json::object();
   results["figures"] = Json::array();
   results["sections"] = Json::array();
   results["regimes"] = Json::array();
   std::vector<std::pair<std::string, Plot>> plots;
-  for (const auto& section : all) {
-    const auto asked = [&](const std::string& name) {
-      return !name.empty() && std::find(options.only.begin(), options.only.end(), name) != options.only.end();
-    };
-    if (!options.only.empty() && !asked(section.name) && !asked(section.part_of)) continue;
-    progress << "reproduce: " << section.name << " ..." << std::endl;
-    const auto start = std::chrono::steady_clock::now();
-    Context ctx(dir.string(), options.quick, progress);
-    Json own = section.run(ctx);
-    for (auto it = own.begin(); it != own.end(); ++it) {
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const Section& section = *chosen[i];
+    Outcome& o = outcomes[i];
+    if (o.error) std::rethrow_exception(o.error);  // the first failing section in report order
+    for (auto it = o.own.begin(); it != o.own.end(); ++it) {
       if (results.contains(it.key())) {
         throw std::logic_error("reproduce: section '" + section.name + "' reuses key '" + it.key() + "'");
       }
       results[it.key()] = it.value();
     }
-    for (const auto& f : ctx.figures()) results["figures"].push_back(figureToJson(f, section.name));
-    for (const auto& p : ctx.plots()) plots.emplace_back(section.name, p);
-    for (const auto& r : ctx.regimes()) {
+    for (const auto& f : o.figures) results["figures"].push_back(figureToJson(f, section.name));
+    for (const auto& p : o.plots) plots.emplace_back(section.name, p);
+    for (const auto& r : o.regimes) {
       results["regimes"].push_back(
           {{"name", r.name}, {"section", section.name}, {"description", r.description}, {"parameters", r.parameters}});
     }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    results["sections"].push_back({{"name", section.name}, {"seconds", seconds}});
-    progress << "reproduce: " << section.name << " done in " << formatNumber(seconds) << " s"
-             << std::endl;
+    results["sections"].push_back({{"name", section.name}, {"seconds", o.seconds}});
   }
 
   results["summary"] = summarizeFigures(results["figures"]);

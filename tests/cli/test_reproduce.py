@@ -94,6 +94,24 @@ class ReproduceCli(CliTestCase):
         rc, _, _ = run("reproduce", "--no-such-flag")
         self.assertEqual(rc, 2)
 
+    def test_sections_on_threads_give_the_same_report(self):
+        """Sections run at once (--threads) and merge in report order: the same figures and
+        keys as one at a time, and every progress line whole."""
+        reports, errs = [], []
+        for threads in ("1", "3"):
+            d = self.tmpdir()
+            rc, out, err = run("reproduce", "kinematics", "ftsense", "psychophysics", "--quick", "--json",
+                               "--threads", threads, "--out", d)
+            self.assertEqual(rc, 0, err[-2000:])
+            obj = json.loads(out)
+            self.assertEqual([s["name"] for s in obj.pop("sections")], ["kinematics", "psychophysics", "ftsense"])
+            reports.append(obj)
+            errs.append(err)
+        self.assertEqual(reports[0], reports[1])
+        for line in errs[1].splitlines():
+            self.assertRegex(line, r"^(reproduce: |  |kinematics: |ftsense: |psychophysics: |psychometric )", line)
+        self.bad_input("reproduce", "kinematics", "--threads", "65", "--json", mentions=("--threads",))
+
     def test_quick_report_written(self):
         obj = self.report()
         out_dir = self._dir.name

@@ -114,6 +114,9 @@ struct RunOptions {
   std::string out_dir = "out/report";
   bool quick = false;
   bool write_files = true;  ///< results.json, index.html, PNGs
+  /// Sections run at once, each on its own thread; 0: one per core. The report is the same
+  /// whatever the number (sections share no state and are merged in report order).
+  unsigned threads = 0;
 };
 
 /// Runs the sections, writes out_dir/results.json and out_dir/index.html with the plots,

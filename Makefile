@@ -4,10 +4,13 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DBIOAWARE_BENCH=ON
 
-.PHONY: deps configure build test demo bench clean
+.PHONY: deps deps-demo configure build test demo bench clean
 
 deps:
 	@scripts/install-deps
+
+deps-demo:
+	@scripts/install-deps --demo
 
 $(BUILD)/build.ninja:
 	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
@@ -21,7 +24,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900
 	$(MAKE) sanitize
 
-demo: build
+# The demo builds only what it runs: the CLI and the libraries under it (no tests, benchmarks,
+# Python extension or dashboard front end), from the packages of `install-deps --demo`.
+demo: deps-demo configure
+	cmake --build $(BUILD) -j $(JOBS) --target bioaware
 	$(BUILD)/bin/bioaware reproduce --out out/report
 	@echo "report: out/report/index.html"
 

@@ -123,8 +123,11 @@ endif()
 # The fault matrix (docs/faults.md) is test support: its harness lives with its tests.
 bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware_devices)
 # Reproduction of the thesis's experiments: one section per module.
+# cmark-gfm (GitHub's Markdown, BSD-2) renders docs/ into the report, where its links open them.
+find_library(BIOAWARE_CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
 bioaware_add_module(reproduce DEPS bioaware_kinematics bioaware_grasp bioaware_physics
-  bioaware_impedance bioaware_softness bioaware_runtime bioaware_psychophysics bioaware_ftsense)
+  bioaware_impedance bioaware_softness bioaware_runtime bioaware_psychophysics bioaware_ftsense
+  PRIVATE_DEPS PkgConfig::CMARK_GFM ${BIOAWARE_CMARK_GFM_EXTENSIONS} PKG_CONFIG "CMARK_GFM libcmark-gfm")
 
 # The command line: a small launcher (`bioaware`) and one library per top-level command, which the
 # launcher loads only when that command runs (apps/bioaware/main.cpp). `bioaware --version` then

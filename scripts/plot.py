@@ -42,8 +42,15 @@ def main(spec_file, out_dir):
         ax.set_xlabel(p["xlabel"])
         ax.set_ylabel(p["ylabel"])
         ax.grid(True, alpha=0.3)
-        if any(s["label"] for s in p["series"]):
-            ax.legend(fontsize=8)
+        labelled = [s for s in p["series"] if s["label"]]
+        if labelled:
+            # A legend inside the axes may sit on data points (markers cannot be avoided the way
+            # 'best' avoids lines): below the axes for a plot with point series, else inside.
+            if any("-" not in s.get("style", "-") and ":" not in s.get("style", "-") for s in labelled):
+                ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.2),
+                          ncol=min(3, len(labelled)), frameon=False)
+            else:
+                ax.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(f"{out_dir}/{p['file']}")
         plt.close(fig)

@@ -47,6 +47,14 @@ if(BIOAWARE_WEB AND BIOAWARE_CLI AND NOT BIOAWARE_SANITIZE)
   endforeach()
 endif()
 
+# The reproduction report in the browser: its width, its columns, its "why" links (tests/report/).
+if(BIOAWARE_WEB AND BIOAWARE_CLI AND NOT BIOAWARE_SANITIZE)
+  add_test(NAME report_e2e
+    COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/report/e2e_report.mjs $<TARGET_FILE:bioaware>
+            ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(report_e2e PROPERTIES TIMEOUT 300 LABELS report)
+endif()
+
 # The installed package (tests/install/): `cmake --install` to a temporary prefix, an outside
 # CMake project through find_package and another through add_subdirectory, pkg-config, the
 # installed CLI, reproduce and Python package run away from the source tree, and a grep of the

@@ -17,6 +17,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
+#include "docs_html.hpp"
 #include "report_html.hpp"
 
 namespace bioaware::reproduce {
@@ -270,6 +271,13 @@ Json run(const RunOptions& options, std::ostream& progress) {
     std::vector<Plot> only_plots;
     for (const auto& sp : plots) only_plots.push_back(sp.second);
     renderPlots(only_plots, dir, progress);
+    // The pages the rows' "why" links open, rendered beside the report (docs/ of the build or
+    // the installation; a report without them still opens, its links then dead).
+    try {
+      renderDocs(findShareFile("docs/architecture.md", "docs").parent_path(), dir / "docs");
+    } catch (const InputError& e) {
+      progress << "reproduce: the explanations are not in the report: " << e.what() << '\n';
+    }
     writeReportHtml(results, plots, dir);
   }
   return results;

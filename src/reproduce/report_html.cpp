@@ -30,20 +30,24 @@ std::string anchorOf(const std::string& id) {
   return a;
 }
 
-/// "docs/impedance.md#x" as a link from the report folder to the docs the build or the
-/// installation ships (share/bioaware/docs), or as written when they cannot be found.
-std::string docsHref(const std::string& explanation, const fs::path& dir) {
+/// "docs/impedance.md#the-thesis-regime" as a link from the report to its own rendering of that page
+/// (docs/impedance.html#the-thesis-regime, written by renderDocs beside index.html).
+std::string docsHref(const std::string& explanation) {
   const auto hash = explanation.find('#');
-  const std::string file = explanation.substr(0, hash);
+  std::string file = explanation.substr(0, hash);
   const std::string anchor = hash == std::string::npos ? "" : explanation.substr(hash);
-  try {
-    const fs::path target = findShareFile(file, "explanation");
-    std::error_code ec;
-    const fs::path rel = fs::relative(fs::absolute(target), fs::absolute(dir), ec);
-    return (ec || rel.empty() ? target.string() : rel.string()) + anchor;
-  } catch (const InputError&) {
-    return explanation;
-  }
+  if (file.size() > 3 && file.compare(file.size() - 3, 3, ".md") == 0) file.replace(file.size() - 3, 3, ".html");
+  return file + anchor;
+}
+
+/// The tolerance a reproduction or consistency row is judged by: "×2.5" (a factor either way)
+/// or "±0.01" (absolute, in the row's unit); "—" for the kinds that have none.
+std::string tolerance(const Json& f) {
+  const Json& t = f["tolerance"];
+  if (!t.is_object()) return "&mdash;";
+  if (t.contains("abs")) return "&plusmn;" + number(t["abs"]);
+  if (t.contains("factor")) return "&times;" + number(t["factor"]);
+  return "&mdash;";
 }
 
 const char* verdictClass(const std::string& v) {
@@ -52,25 +56,29 @@ const char* verdictClass(const std::string& v) {
   return "neutral";
 }
 
-void row(std::ostream& h, const Json& f, const fs::path& dir) {
+void row(std::ostream& h, const Json& f) {
   const std::string v = f["verdict"].get<std::string>();
+  // Cells of short words and numbers ("w") are never broken inside a word; the id and the
+  // description wrap where they must.
   h << "<tr id=\"" << anchorOf(f["id"].get<std::string>()) << "\"><td class=\"id\">" << escapeMarkup(f["id"].get<std::string>())
-    << "</td><td>" << escapeMarkup(f["description"].get<std::string>()) << "</td><td class=\"num\">"
-    << (f["thesis"].is_null() ? std::string("&mdash;") : number(f["thesis"])) << "</td><td class=\"num\">"
-    << number(f["ours"]) << "</td><td>" << escapeMarkup(f["unit"].get<std::string>()) << "</td><td>"
-    << escapeMarkup(f["kind"].get<std::string>()) << "</td><td>" << escapeMarkup(f["regime"].get<std::string>())
-    << "</td><td class=\"" << verdictClass(v) << "\">" << escapeMarkup(v);
+    << "</td><td>" << escapeMarkup(f["description"].get<std::string>()) << "</td><td class=\"num w\">"
+    << (f["thesis"].is_null() ? std::string("&mdash;") : number(f["thesis"])) << "</td><td class=\"num w\">"
+    << number(f["ours"]) << "</td><td class=\"num w\">" << tolerance(f) << "</td><td class=\"w\">"
+    << escapeMarkup(f["unit"].get<std::string>()) << "</td><td class=\"w\">" << escapeMarkup(f["kind"].get<std::string>())
+    << "</td><td class=\"w\">" << escapeMarkup(f["regime"].get<std::string>()) << "</td><td class=\"w " << verdictClass(v)
+    << "\">" << escapeMarkup(v);
   if (f.contains("explanation") && f["explanation"].is_string()) {
-    h << "<br><a href=\"" << escapeMarkup(docsHref(f["explanation"].get<std::string>(), dir)) << "\">why</a>";
+    h << "<br><a href=\"" << escapeMarkup(docsHref(f["explanation"].get<std::string>())) << "\">why</a>";
   }
   h << "</td></tr>\n";
 }
 
 void tableHead(std::ostream& h) {
-  h << "<table><colgroup><col class=\"c-id\"><col><col class=\"c-num\"><col class=\"c-num\"><col class=\"c-unit\">"
-       "<col class=\"c-kind\"><col class=\"c-regime\"><col class=\"c-verdict\"></colgroup>"
-       "<tr><th>id</th><th>what</th><th>thesis</th><th>ours</th><th>unit</th><th>kind</th><th>regime</th>"
-       "<th>verdict</th></tr>\n";
+  h << "<table><colgroup><col class=\"c-id\"><col><col class=\"c-num\"><col class=\"c-num\"><col class=\"c-tol\">"
+       "<col class=\"c-unit\"><col class=\"c-kind\"><col class=\"c-regime\"><col class=\"c-verdict\"></colgroup>"
+       "<tr><th>id</th><th>what</th><th>thesis</th><th>ours</th><th title=\"a reproduction or consistency row "
+       "holds when ours is within this of the thesis: a factor either way, or an absolute difference\">tolerance</th>"
+       "<th>unit</th><th>kind</th><th>regime</th><th>verdict</th></tr>\n";
 }
 
 std::string scalar(const Json& v) {
@@ -151,14 +159,15 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
        "<title>bioaware: the thesis reproduced</title><style>"
        "body{font-family:sans-serif;font-size:14px;max-width:1240px;margin:1em auto;padding:0 12px;color:#222}"
        "h1{font-size:1.6em}h2{margin-top:1.6em;border-bottom:2px solid #ccc}"
-       "table{border-collapse:collapse;width:100%;table-layout:fixed;font-size:13px}"
-       "td,th{border:1px solid #ccc;padding:3px 5px;text-align:left;vertical-align:top;overflow-wrap:anywhere}"
+       "table{border-collapse:collapse;width:100%;table-layout:fixed;font-size:12px}"
+       "td,th{border:1px solid #ccc;padding:3px 4px;text-align:left;vertical-align:top;overflow-wrap:anywhere}"
+       "td.w,th{overflow-wrap:normal}"
        "th{background:#f0f0f0}td.num{text-align:right;font-variant-numeric:tabular-nums}td.id{font-family:monospace}"
-       "col.c-id{width:140px}col.c-num{width:74px}col.c-unit{width:70px}col.c-kind{width:104px}"
-       "col.c-regime{width:96px}col.c-verdict{width:100px}"
+       "col.c-id{width:104px}col.c-num{width:80px}col.c-tol{width:72px}col.c-unit{width:66px}col.c-kind{width:90px}"
+       "col.c-regime{width:104px}col.c-verdict{width:86px}"
        ".good{color:#070}.bad{color:#a00}.neutral{color:#555}"
        ".block{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start;margin:10px 0}"
-       ".block .rows{flex:1 1 680px;min-width:0}.block .plots{flex:0 1 400px}"
+       ".block .rows{flex:1 1 760px;min-width:0}.block .plots{flex:0 1 340px}"
        "figure{margin:0 0 8px 0}img{width:100%;height:auto;border:1px solid #ddd}"
        "figcaption{font-size:12px;color:#444}"
        "table.counts{width:auto}table.counts td,table.counts th{padding:3px 10px}"
@@ -218,7 +227,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       if (e.empty()) {
         h << "(no explanation given)";
       } else {
-        h << "<a href=\"" << escapeMarkup(docsHref(e, dir)) << "\">" << escapeMarkup(e) << "</a>";
+        h << "<a href=\"" << escapeMarkup(docsHref(e)) << "\">" << escapeMarkup(e) << "</a>";
       }
       h << ": ";
       bool first = true;
@@ -272,7 +281,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       if (plain.empty()) return;
       h << "<div class=\"block\"><div class=\"rows\">";
       tableHead(h);
-      for (const Json* f : plain) row(h, *f, dir);
+      for (const Json* f : plain) row(h, *f);
       h << "</table></div></div>\n";
       plain.clear();
     };
@@ -281,7 +290,7 @@ void writeReportHtml(const Json& results, const std::vector<std::pair<std::strin
       tableHead(h);
       for (const Json* f : rows) {
         const auto c = claimed.find((*f)["id"].get<std::string>());
-        if (c != claimed.end() && c->second == p) row(h, *f, dir);
+        if (c != claimed.end() && c->second == p) row(h, *f);
       }
       h << "</table></div><div class=\"plots\">";
       const Plot& plot = *section_plots[p];

@@ -36,6 +36,12 @@ bench: build
 	$(BUILD)/bin/bioaware-bench --json
 	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_contact.py --json
 
+# The API reference (Doxygen): $(BUILD)/api-docs/html/index.html; fails on an undocumented
+# public function (scripts/api-docs).
+.PHONY: docs
+docs: deps
+	scripts/api-docs $(BUILD)/api-docs
+
 clean:
 	rm -rf $(BUILD) out
 

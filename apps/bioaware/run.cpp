@@ -3,6 +3,7 @@
 #include "run.hpp"
 
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "bioaware/core/error.hpp"
@@ -68,6 +69,12 @@ int runApp(CLI::App& app, int argc, char** argv) {
     return 2;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // A request larger than memory is the input's size, not a fault of the program: the
+    // commands refuse sizes beyond their stated budgets before allocating; this is the net
+    // under what no budget foresaw.
+    std::cerr << "error: the request needs more memory than this machine can give; make it smaller\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << boundedText(e.what(), kMaxErrorMessage) << '\n';

@@ -14,8 +14,9 @@ inline constexpr const char* kAppDescription =
 void addTopLevelOptions(CLI::App& app, bool& verbose);
 
 /// Parses argv with `app` and runs the chosen subcommand's callback. Returns the exit status:
-/// 0, 2 for a parse error or an InputError (printed as "error: <field>: <problem>"), 1 for any
-/// other exception ("internal error: ..."). Help and version print and return 0.
+/// 0, 2 for a parse error, an InputError (printed as "error: <field>: <problem>") or a request
+/// beyond memory (std::bad_alloc), 1 for any other exception ("internal error: ..."). Help and
+/// version print and return 0.
 int runApp(CLI::App& app, int argc, char** argv);
 
 }  // namespace bioaware::cli

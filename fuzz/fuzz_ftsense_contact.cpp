@@ -1,7 +1,7 @@
 // Fuzz target: the JSON request of `bioaware ftsense contact`, through the very function the
 // CLI calls (ftsense::contactRequest): bad input ends in InputError only (never "internal
 // error"); an accepted result is finite, a contact found has a finite point, force and normal.
-#include "bioaware/ftsense/contact_request.hpp"
+#include "bioaware/ftsense/json.hpp"
 #include "fuzz_util.hpp"
 
 using namespace bioaware;

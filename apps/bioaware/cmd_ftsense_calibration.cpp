@@ -5,13 +5,13 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/ftsense/ati_calibration.hpp"
 #include "bioaware/ftsense/calibration.hpp"
+#include "bioaware/ftsense/json.hpp"
+#include "args.hpp"
 #include "cmd_ftsense.hpp"
 #include "commands.hpp"
 
 namespace bioaware::cli {
 namespace {
-
-const char* kAxis[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 
 std::vector<std::vector<int>> parseLoadings(const std::string& text) {
   std::vector<std::vector<int>> sets;
@@ -34,15 +34,22 @@ std::vector<std::vector<int>> parseLoadings(const std::string& text) {
   return sets;
 }
 
-Json diagnosticsToJson(const ftsense::CalibrationDiagnostics& d) {
-  Json notes = Json::array();
-  for (const auto& n : d.notes) notes.push_back(n);
-  return Json{{"samples", d.samples},
-              {"samples_per_face", d.samples_per_face},
-              {"gauge_rank", d.gauge_rank},
-              {"unknowns", d.unknowns},
-              {"condition", d.condition},
-              {"notes", notes}};
+/// Runs `fn`; an InputError about a library field (or an element of it, "face_sets[2]") comes
+/// out naming the option that gave it.
+template <class F>
+decltype(auto) withOptions(const std::vector<std::pair<std::string, std::string>>& fields, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const InputError& e) {
+    for (const auto& [field, option] : fields) {
+      const std::string& f = e.field();
+      if (f == field || (f.rfind(field + "[", 0) == 0)) {
+        const std::string what = e.what();
+        throw InputError(option, what.substr(std::min(what.size(), f.size() + 2)));
+      }
+    }
+    throw;
+  }
 }
 
 }  // namespace
@@ -68,18 +75,12 @@ void addFtsenseCalibration(CLI::App& ft) {
       opts.method = ftsense::parseMethod(o->method, "--method");
       opts.estimate_offsets = !o->no_offsets;
       opts.flange_face = o->flange_face;
-      if (o->flange_face < 1 || o->flange_face > 6) {
-        throw InputError("--flange-face", "must be a face 1..6, got " + showValue(o->flange_face));
-      }
       const ftsense::SensorModel model = ftsense::loadSensorModel(o->sensor);
-      const ftsense::Calibration cal = ftsense::calibrate(ftsense::readDataset(o->data), opts, model.full_scale);
+      const ftsense::CalibrationDataset data = ftsense::readDataset(o->data);
+      const ftsense::Calibration cal =
+          asOption("--flange-face", "flange_face", [&] { return ftsense::calibrate(data, opts, model.full_scale); });
       if (!o->out.empty()) ftsense::saveCalibration(cal, o->out);
-      emit(Json{{"method", ftsense::methodName(cal.method)},
-                {"matrix", matrixToJson(cal.C)},
-                {"bias", toJson(cal.bias)},
-                {"fit_rms_percent_fs", cal.fit_rms_percent_fs},
-                {"diagnostics", diagnosticsToJson(cal.diagnostics)}},
-           o->json);
+      emit(ftsense::calibrationToJson(cal), o->json);
     });
   }
   {
@@ -111,16 +112,7 @@ void addFtsenseCalibration(CLI::App& ft) {
       if (o->data.empty()) throw InputError("--data", "required with a YAML calibration (dataset CSV)");
       const ftsense::Calibration cal = ftsense::loadCalibration(o->calibration);
       const ftsense::Evaluation e = ftsense::evaluate(cal, ftsense::readDataset(o->data));
-      Json faces = Json::array();
-      for (int f = 0; f < 6; ++f) {
-        Json axes;
-        for (int a = 0; a < 6; ++a) axes[kAxis[a]] = e.rms_percent_fs(f, a);
-        faces.push_back(Json{{"face", f + 1}, {"rms_percent_fs", axes}});
-      }
-      emit(Json{{"method", ftsense::methodName(cal.method)},
-                {"faces", faces},
-                {"overall_rms_percent_fs", e.overall_rms_percent_fs}},
-           o->json);
+      emit(ftsense::evaluationToJson(cal, e), o->json);
     });
   }
   {
@@ -147,24 +139,13 @@ void addFtsenseCalibration(CLI::App& ft) {
       if (o->flange != "frame" && o->flange != "face") {
         throw InputError("--flange", "expected 'frame' or 'face', got " + showValue(o->flange));
       }
-      if (o->flange_face < 1 || o->flange_face > 6) {
-        throw InputError("--flange-face", "must be a face 1..6, got " + showValue(o->flange_face));
-      }
       const auto flange = o->flange == "frame" ? ftsense::Flange::Frame : ftsense::Flange::Face;
-      for (const auto& s : sets) {
-        for (int f : s) {
-          if (flange == ftsense::Flange::Frame && f == o->flange_face) {
-            throw InputError("--loadings", "face " + std::to_string(f) + " is covered by flange 1 and cannot be loaded");
-          }
-        }
-      }
-      if (o->per_set < 1) throw InputError("--per-set", "must be >= 1, got " + showValue(o->per_set));
-      if (!(o->load_fraction > 0.0 && o->load_fraction <= 1.0)) {
-        throw InputError("--load-fraction", "must be in (0, 1], got " + showValue(o->load_fraction));
-      }
       const ftsense::SensorModel model = ftsense::loadSensorModel(o->sensor);
       std::mt19937_64 rng(o->seed);
-      const auto d = ftsense::simulateRig(model, sets, o->per_set, o->load_fraction, flange, o->flange_face, rng);
+      const auto d = withOptions(
+          {{"face_sets", "--loadings"}, {"per_set", "--per-set"}, {"load_fraction", "--load-fraction"},
+           {"flange_face", "--flange-face"}},
+          [&] { return ftsense::simulateRig(model, sets, o->per_set, o->load_fraction, flange, o->flange_face, rng); });
       ftsense::writeDataset(d, o->out);
       emit(Json{{"samples", d.samples()}, {"out", o->out}, {"flange", o->flange}, {"flange_face", o->flange_face}},
            o->json);

@@ -13,9 +13,8 @@
 #include "bioaware/core/stop.hpp"
 #include "bioaware/devices/netft.hpp"
 #include "bioaware/ftsense/contact.hpp"
-#include "bioaware/ftsense/contact_request.hpp"
 #include "bioaware/ftsense/contact_experiment.hpp"
-#include "bioaware/ftsense/surface_json.hpp"
+#include "bioaware/ftsense/json.hpp"
 #include "cmd_ftsense.hpp"
 #include "args.hpp"
 #include "commands.hpp"
@@ -106,6 +105,7 @@ void addFtsenseStream(CLI::App& ft) {
     }
     ftsense::ContactOptions copts;
     copts.min_force_N = o->min_force_N;
+    const ftsense::ContactSurface compiled(surface);  // the closed form's constants, once
 
     std::unique_ptr<devices::NetFtClient> client;
     std::unique_ptr<SimulatedNano17> sim;
@@ -161,13 +161,11 @@ void addFtsenseStream(CLI::App& ft) {
         status = s.status;
       }
       ++read;
-      ftsense::Wrench wr;
-      wr.f = w.head<3>();
-      wr.m = w.tail<3>();
-      const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
+      const ftsense::ContactResult r = ftsense::contact(compiled, {w.head<3>(), w.tail<3>()}, copts);
       contacts += r.contact() ? 1 : 0;
       if (o->json) {
         Json j = ftsense::contactResultToJson(r);
+        j["contact_status"] = j["status"];  // "status" is the Net F/T's status word here
         j["t_s"] = t;
         j["ft_sequence"] = seq;
         j["status"] = status;
@@ -176,8 +174,9 @@ void addFtsenseStream(CLI::App& ft) {
       } else {
         std::cout << seq << " t=" << t << "s ";
         if (r.contact()) {
-          std::cout << "contact at (" << 1e3 * r.point.x() << ", " << 1e3 * r.point.y() << ", " << 1e3 * r.point.z()
-                    << ") mm, |f| = " << r.force.norm() << " N, K = " << r.normal_torque_N_m << " N·m";
+          std::cout << "contact at (" << 1e3 * r.point_m.x() << ", " << 1e3 * r.point_m.y() << ", "
+                    << 1e3 * r.point_m.z() << ") mm, f_n = " << r.normal_force_N << " N, f_t = " << r.tangential_force_N
+                    << " N, K = " << r.normal_torque_Nm << " N·m";
         } else {
           std::cout << "no contact: " << ftsense::describe(r.status);
         }

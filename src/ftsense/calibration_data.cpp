@@ -133,20 +133,46 @@ Eigen::VectorXd faceWrenches(const SensorModel& model, const std::vector<int>& f
 CalibrationDataset simulateRig(const SensorModel& model, const std::vector<std::vector<int>>& face_sets,
                                int per_set, double load_fraction, Flange flange, int flange_face,
                                std::mt19937_64& rng) {
+  for (std::size_t i = 0; i < face_sets.size(); ++i) {
+    if (face_sets[i].empty()) throw InputError("face_sets[" + std::to_string(i) + "]", "empty face set");
+    for (int f : face_sets[i]) {
+      if (f < 1 || f > kFaces) {
+        throw InputError("face_sets[" + std::to_string(i) + "]", "faces are 1..6, got " + std::to_string(f));
+      }
+      if (flange == Flange::Frame && f == flange_face) {
+        throw InputError("face_sets[" + std::to_string(i) + "]",
+                         "face " + std::to_string(f) + " is covered by flange 1 and cannot be loaded");
+      }
+    }
+  }
+  if (face_sets.empty()) throw InputError("face_sets", "no face set given");
+  if (flange_face < 1 || flange_face > kFaces) {
+    throw InputError("flange_face", "must be a face 1..6, got " + std::to_string(flange_face));
+  }
+  if (!(load_fraction > 0.0 && load_fraction <= 1.0)) {
+    throw InputError("load_fraction", "must be in (0, 1], got " + showValue(load_fraction));
+  }
+  if (per_set < 1) throw InputError("per_set", "must be >= 1, got " + std::to_string(per_set));
+  // Refused before anything is allocated: the dataset holds W and S (2 x 36 doubles) and the
+  // loaded faces of every sample, about kRigBytesPerSample bytes.
+  const long long total_samples = static_cast<long long>(face_sets.size()) * per_set;
+  if (total_samples > kMaxRigSamples) {
+    throw InputError("per_set", std::to_string(per_set) + " wrenches x " + std::to_string(face_sets.size()) +
+                                    " face sets = " + std::to_string(total_samples) + " samples would need about " +
+                                    std::to_string(total_samples * kRigBytesPerSample / 1000000) +
+                                    " MB; the rig's memory budget is " + std::to_string(kMaxRigSamples) +
+                                    " samples (about " + std::to_string(kMaxRigSamples * kRigBytesPerSample / 1000000) +
+                                    " MB)");
+  }
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::normal_distribution<double> n(0.0, 1.0);
   CalibrationDataset d;
-  const Eigen::Index total = static_cast<Eigen::Index>(face_sets.size()) * per_set;
+  const Eigen::Index total = static_cast<Eigen::Index>(total_samples);
   d.W.resize(kAxes, total);
   d.S.resize(kAxes, total);
+  d.loaded.reserve(static_cast<std::size_t>(total));
   Eigen::Index col = 0;
   for (const auto& faces : face_sets) {
-    for (int f : faces) {
-      if (f < 1 || f > kFaces) throw std::invalid_argument("simulateRig: face " + std::to_string(f));
-      if (flange == Flange::Frame && f == flange_face) {
-        throw std::invalid_argument("simulateRig: flange 1 makes face " + std::to_string(f) + " inaccessible");
-      }
-    }
     for (int k = 0; k < per_set; ++k, ++col) {
       std::vector<Vector6d> applied, reference;
       for (std::size_t i = 0; i < faces.size(); ++i) {

@@ -1,196 +1,260 @@
-// Contact centroid from a wrench: the closed forms of ref. [81] for quadrics, our own for
-// the plane and the cylinder, and the dispatch over the surface's pose (thesis 6.14-6.16).
+// Contact detection on a compiled surface (thesis 6.14-6.16): the constants computed once, the
+// dispatch to each shape's solver, the soft pad's fixed point and the force split.
 #include "bioaware/ftsense/contact.hpp"
 
-#include <Eigen/LU>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+
+#include "contact_detail.hpp"
 
 namespace bioaware::ftsense {
 
+const char* toString(ContactStatus status) {
+  switch (status) {
+    case ContactStatus::Ok: return "ok";
+    case ContactStatus::ForceBelowThreshold: return "force_below_threshold";
+    case ContactStatus::AxisMissesSurface: return "axis_misses_surface";
+    case ContactStatus::NotPressing: return "not_pressing";
+    case ContactStatus::NoConvergence: return "no_convergence";
+    case ContactStatus::InvalidSurface: return "invalid_surface";
+  }
+  return "invalid_surface";
+}
+
 const char* describe(ContactStatus status) {
   switch (status) {
-    case ContactStatus::Contact: return "contact";
+    case ContactStatus::Ok: return "contact";
     case ContactStatus::ForceBelowThreshold: return "force below the contact threshold";
     case ContactStatus::AxisMissesSurface:
       return "the wrench cannot come from a contact on this surface (the wrench axis misses it)";
     case ContactStatus::NotPressing:
       return "the force does not press into the surface (parallel to it or pulling away)";
     case ContactStatus::NoConvergence: return "the iterative contact solver did not converge";
-    case ContactStatus::InvalidSurface: return "degenerate surface (singular shape or non-positive size)";
+    case ContactStatus::InvalidSurface:
+      return "degenerate surface (singular shape, non-positive size or an inconsistent pad)";
   }
   return "unknown";
 }
 
-namespace {
-
-/// Fills normal, K and the residual once the point c (frame F) is known.
-void finish(const Shape& shape, const Wrench& w, const Eigen::Vector3d& c, ContactResult& out) {
-  Eigen::Vector3d g;
-  surfaceFunction(shape, c, &g);
-  out.status = ContactStatus::Contact;
-  out.point = c;
-  out.force = w.f;
-  out.normal = g.normalized();
-  const Eigen::Vector3d q = w.m - c.cross(w.f);  // (6.14) with m = c x f + q
-  out.normal_torque_N_m = q.dot(out.normal);         // (6.15) q = K n
-  const double scale = w.f.norm() * characteristicLength(shape);
-  out.residual = (q - out.normal_torque_N_m * out.normal).norm() / scale;
+SurfaceWrench toSurfaceFrame(const Pose& X, const SensorWrench& w) {
+  SurfaceWrench out;
+  out.force_N = X.R_SF.transpose() * w.force_N;
+  out.moment_Nm = X.R_SF.transpose() * (w.moment_Nm - X.p_SF_m.cross(w.force_N));
+  return out;
 }
 
-ContactResult refused(ContactStatus s) {
-  ContactResult r;
-  r.status = s;
-  return r;
+namespace detail {
+
+void finishContact(const SensorWrench& w, const Solved& s, double length_m, const ContactOptions& options,
+                   ContactResult& out) {
+  const Eigen::Vector3d& f = w.force_N;
+  const Eigen::Vector3d& n = s.normal;
+  out.status = ContactStatus::Ok;
+  out.point_m = s.point_m;
+  out.force_N = f;
+  out.normal = n;
+  const Eigen::Vector3d q = w.moment_Nm - s.point_m.cross(f);  // (6.14) with m = c x f + q
+  out.normal_torque_Nm = q.dot(n);                             // (6.15) q = K n
+  out.residual = (q - out.normal_torque_Nm * n).norm() / (f.norm() * length_m);
+  out.normal_force_N = -f.dot(n);
+  out.tangential_force_N = (f + out.normal_force_N * n).norm();
+  out.torsion_Nm = std::abs(out.normal_torque_Nm);
+  out.friction_ratio = out.tangential_force_N / out.normal_force_N;
+  if (std::isfinite(options.friction_coefficient)) {
+    out.inside_friction_cone = out.friction_ratio <= options.friction_coefficient;  // Coulomb
+  }
+  out.iterations = s.iterations;
+}
+
+}  // namespace detail
+
+namespace {
+
+bool isRotation(const Eigen::Matrix3d& R) {
+  return R.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
+         R.determinant() > 0.0;
+}
+
+/// The smallest size a pad may not reach (its thickness must stay below it), per shape.
+double smallestSize(const ContactSurface::Constants& k, const Shape& shape) {
+  if (std::holds_alternative<Plane>(shape)) return INFINITY;
+  if (std::holds_alternative<Sphere>(shape) || std::holds_alternative<Cylinder>(shape)) return k.size_m;
+  return k.semi_axes_m.minCoeff();
 }
 
 }  // namespace
 
-// Ref. [81]: with c' = A c the ellipsoid becomes the sphere |c'| = R and, by
-// (A x) x (A y) = det(A) A^-T (x x y), the equilibrium m = c x f + sigma A^T A c becomes
-// m' = c' x f' + sigma' c' with f' = A f, m' = det(A) A^-T m, sigma' = det(A) sigma.
-// Dotting and crossing with f' gives, for s = sigma'^2, R^2 s^2 + (R^2 |f'|^2 - |m'|^2) s
-// - (f'.m')^2 = 0, and c' = (f' x m' + sigma' m' + t f') / (|f'|^2 + sigma'^2) with
-// t = f'.c' = (f'.m') / sigma'. The force presses in (f . n < 0) iff t < 0.
-ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w, const ContactOptions& options) {
-  if (!(e.R_m > 0.0)) return refused(ContactStatus::InvalidSurface);
-  const double detA = e.A.determinant();
-  const double scaleA = e.A.cwiseAbs().maxCoeff();
-  if (!(std::abs(detA) > 1e-12 * scaleA * scaleA * scaleA)) return refused(ContactStatus::InvalidSurface);
-  if (!(w.f.norm() >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Matrix3d Ainv = e.A.inverse();
-  const Eigen::Vector3d fp = e.A * w.f;
-  const Eigen::Vector3d mp = detA * Ainv.transpose() * w.m;
-  const double R2 = e.R_m * e.R_m;
-  const double F = fp.squaredNorm(), M = mp.squaredNorm(), D = fp.dot(mp);
-  const double b = M - R2 * F;
-  const double disc = std::sqrt(b * b + 4.0 * R2 * D * D);
-  // t^2 = D^2 / s, written without cancellation on either sign of b.
-  const double t2 = b < 0.0 ? 0.5 * (disc - b) : (disc + b > 0.0 ? 2.0 * R2 * D * D / (disc + b) : 0.0);
-  if (!(t2 > 1e-24 * R2 * F)) {
-    // f.m = 0 (K = 0) and the wrench axis does not cross the ellipsoid (or only touches it).
-    return refused(b > 1e-12 * R2 * F ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing);
+ContactSurface::ContactSurface(const Surface& surface) : surface_(surface) {
+  const Eigen::Matrix3d& R = surface.rotation;
+  if (!isRotation(R) || !surface.center_m.allFinite()) return;
+  k_.center_m = surface.center_m;
+  bool ok = false;
+  if (const auto* e = std::get_if<Ellipsoid>(&surface.shape)) {
+    const double detA = e->A.determinant(), scaleA = e->A.cwiseAbs().maxCoeff();
+    if (e->R > 0.0 && std::isfinite(e->R) && e->A.allFinite() && std::abs(detA) > 1e-12 * scaleA * scaleA * scaleA) {
+      Eigen::Matrix3d V;  // principal axes in F
+      ellipsoidAxes(*e, k_.semi_axes_m, V);
+      k_.axes = R * V;
+      k_.axes_sign = k_.axes.determinant() > 0.0 ? 1.0 : -1.0;
+      ok = k_.semi_axes_m.allFinite();
+    }
+  } else if (const auto* s = std::get_if<Sphere>(&surface.shape)) {
+    k_.size_m = s->radius_m;
+    ok = s->radius_m > 0.0 && std::isfinite(s->radius_m);
+  } else if (const auto* c = std::get_if<Cylinder>(&surface.shape)) {
+    k_.size_m = c->radius_m;
+    k_.direction = R * c->axis;
+    ok = c->radius_m > 0.0 && std::isfinite(c->radius_m) && std::abs(c->axis.norm() - 1.0) <= 1e-9;
+  } else if (const auto* p = std::get_if<Plane>(&surface.shape)) {
+    k_.direction = R * p->normal;
+    k_.size_m = p->offset_m + k_.direction.dot(surface.center_m);  // n_S . x = d + n_S . c0
+    ok = std::abs(p->normal.norm() - 1.0) <= 1e-9 && std::isfinite(k_.size_m);
+  } else if (const auto* q = std::get_if<Superquadric>(&surface.shape)) {
+    k_.semi_axes_m = q->semi_axes_m;
+    ok = (q->semi_axes_m.array() > 0.0).all() && q->semi_axes_m.allFinite() && q->e1 > 0.0 && q->e1 < 2.0 &&
+         q->e2 > 0.0 && q->e2 < 2.0;
+    if (ok) k_.enclosing_scale = detail::enclosingScale(*q);
   }
-  const double t = -std::sqrt(t2);  // the pressing root
-  const double sigma = D / t;
-  const Eigen::Vector3d cp = (fp.cross(mp) + sigma * mp + t * fp) / (F + sigma * sigma);
-  ContactResult out;
-  finish(e, w, Ainv * cp, out);
-  return out;
-}
-
-// Our closed form: q = K n is normal to the axis a, so a.m = (c x f).a fixes the distance of
-// c from the plane (a, f_perp); |c_perp| = r and f.n < 0 fix c_perp; the two components of
-// m normal to a are linear in (z, K).
-ContactResult contactCylinder(const Cylinder& cyl, const Wrench& w, const ContactOptions& options) {
-  if (!(cyl.radius_m > 0.0) || std::abs(cyl.axis.norm() - 1.0) > 1e-9) {
-    return refused(ContactStatus::InvalidSurface);
+  if (!ok) return;
+  k_.length_m = std::holds_alternative<Ellipsoid>(surface.shape) ? k_.semi_axes_m.maxCoeff()
+                                                                  : characteristicLength(surface.shape);
+  const Pad& pad = surface.pad;
+  if (pad.soft()) {
+    const bool lawOk = pad.thickness_m > 0.0 && pad.thickness_m < smallestSize(k_, surface.shape) &&
+                       (pad.model == PadModel::Power
+                            ? pad.force_at_thickness_N > 0.0 && pad.exponent > 0.0
+                            : pad.stiffness_N_per_m > 0.0 && pad.stiffness_N_per_m2 >= 0.0);
+    if (!lawOk) return;
   }
-  const double fnorm = w.f.norm();
-  if (!(fnorm >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Vector3d& a = cyl.axis;
-  const double fa = a.dot(w.f);
-  const Eigen::Vector3d fperp = w.f - fa * a;
-  const double fp = fperp.norm();
-  if (!(fp > 1e-9 * fnorm)) return refused(ContactStatus::NotPressing);  // force along the axis
-  const Eigen::Vector3d e1 = fperp / fp, e2 = a.cross(e1);
-  const double y = -a.dot(w.m) / fp;
-  const double r = cyl.radius_m;
-  const double x2 = r * r - y * y;
-  if (!(x2 > 1e-18 * r * r)) {
-    return refused(x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing);
-  }
-  const double x = -std::sqrt(x2);  // f.n = fp x / r < 0: the force presses in
-  const double K = r * (e1.dot(w.m) - fa * y) / x;
-  const double z = (e2.dot(w.m) + fa * x - K * y / r) / fp;
-  ContactResult out;
-  finish(cyl, w, x * e1 + y * e2 + z * a, out);
-  return out;
-}
-
-// Our closed form: with m~ = m - d n x f and c = d n + u (u normal to n), the components of
-// m~ normal to n give u = n x m~ / (n.f); K is what is left along n.
-ContactResult contactPlane(const Plane& p, const Wrench& w, const ContactOptions& options) {
-  if (std::abs(p.normal.norm() - 1.0) > 1e-9) return refused(ContactStatus::InvalidSurface);
-  const double fnorm = w.f.norm();
-  if (!(fnorm >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Vector3d& n = p.normal;
-  const double fn = n.dot(w.f);
-  if (!(fn < -1e-9 * fnorm)) return refused(ContactStatus::NotPressing);
-  const Eigen::Vector3d mt = w.m - p.offset_m * n.cross(w.f);
-  const Eigen::Vector3d u = n.cross(mt) / fn;
-  ContactResult out;
-  finish(p, w, p.offset_m * n + u, out);
-  return out;
+  valid_ = true;
 }
 
 namespace {
 
-Wrench toSurfaceFrame(const Pose& X, const Wrench& w) {
-  Wrench out;
-  out.f = X.R_SF.transpose() * w.f;
-  out.m = X.R_SF.transpose() * (w.m - X.p_SF.cross(w.f));
-  return out;
-}
-
-void toSensorFrame(const Pose& X, ContactResult& r) {
-  if (!r.contact()) return;
-  r.point = X.R_SF * r.point + X.p_SF;
-  r.force = X.R_SF * r.force;
-  r.normal = X.R_SF * r.normal;
-}
-
-struct ClosedForm {
-  const Wrench& w;
-  const ContactOptions& o;
-  ContactResult operator()(const Ellipsoid& e) const { return contactEllipsoid(e, w, o); }
-  ContactResult operator()(const Sphere& s) const {
-    Ellipsoid e;
-    e.R_m = s.radius_m;
-    return contactEllipsoid(e, w, o);
+/// One solve on the compiled surface indented by `d`, sensor frame.
+detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, const SurfaceWrench& w_F, double d,
+                             const ContactOptions& o) {
+  const ContactSurface::Constants& k = cs.constants();
+  const Shape& shape = cs.surface().shape;
+  switch (shape.index()) {
+    case 0: return detail::ellipsoidContact(k, d, w);
+    case 1: return detail::sphereContact(k, d, w);
+    case 2: return detail::cylinderContact(k, d, w);
+    case 3: return detail::planeContact(k, d, w);
+    default: break;
   }
-  ContactResult operator()(const Cylinder& c) const { return contactCylinder(c, w, o); }
-  ContactResult operator()(const Plane& p) const { return contactPlane(p, w, o); }
-  ContactResult operator()(const Superquadric&) const { return ContactResult{}; }
-};
+  Superquadric q = std::get<Superquadric>(shape);
+  q.semi_axes_m.array() -= d;
+  detail::Solved s = detail::superquadricContact(q, k.enclosing_scale, w_F, o);
+  if (s.status == ContactStatus::Ok) {  // F -> S
+    s.point_m = cs.surface().rotation * s.point_m + k.center_m;
+    s.normal = cs.surface().rotation * s.normal;
+  }
+  return s;
+}
 
-
+constexpr int kMaxPadSteps = 50;
 
 }  // namespace
 
-ContactResult detectContact(const Surface& surface, const Wrench& w, const ContactOptions& options) {
-  const Wrench wF = toSurfaceFrame(surface.X_SF, w);
-  ContactResult r;
-  if (std::holds_alternative<Superquadric>(surface.shape)) {
-    if (!options.allow_iterative) return refused(ContactStatus::InvalidSurface);
-    r = contactIterative(surface.shape, wF, options);
-  } else {
-    r = std::visit(ClosedForm{wF, options}, surface.shape);
+ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
+  ContactResult out;
+  if (!surface.valid()) return out;  // InvalidSurface
+  if (!(w.force_N.norm() >= options.min_force_N)) {
+    out.status = ContactStatus::ForceBelowThreshold;
+    return out;
   }
-  toSensorFrame(surface.X_SF, r);
-  return r;
+  const bool superquadric = std::holds_alternative<Superquadric>(surface.surface().shape);
+  if (superquadric && !options.allow_iterative) return out;
+  const SurfaceWrench w_F = superquadric ? toSurfaceFrame(surface.surface().pose(), w) : SurfaceWrench{};
+  double d = 0.0;
+  detail::Solved s = solveIndented(surface, w, w_F, d, options);
+  const Pad& pad = surface.surface().pad;
+  int iterations = s.iterations;
+  if (pad.soft() && s.status == ContactStatus::Ok) {
+    // Fixed point d = law^-1(-f . n(d)): the normal of the indented surface sets the normal
+    // force, which sets the indentation. A contraction for any pad softer than |f| / L.
+    bool converged = false;
+    for (int step = 1; step <= kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
+      const double next = padIndentation(pad, -w.force_N.dot(s.normal));
+      if (std::abs(next - d) <= 1e-12 * pad.thickness_m) {
+        converged = true;
+        break;
+      }
+      d = next;
+      s = solveIndented(surface, w, w_F, d, options);
+      iterations += 1 + s.iterations;
+    }
+    if (!converged && s.status == ContactStatus::Ok) s.status = ContactStatus::NoConvergence;
+  }
+  if (s.status != ContactStatus::Ok) {
+    out.status = s.status;
+    out.iterations = iterations;
+    return out;
+  }
+  detail::finishContact(w, s, surface.constants().length_m, options, out);
+  out.indentation_m = d;
+  out.iterations = iterations;
+  return out;
 }
 
-ContactResult detectContactIterative(const Surface& surface, const Wrench& w,
-                                     const ContactOptions& options) {
-  ContactResult r = contactIterative(surface.shape, toSurfaceFrame(surface.X_SF, w), options);
-  toSensorFrame(surface.X_SF, r);
-  return r;
+ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options) {
+  return contact(ContactSurface(surface), w, options);
 }
 
-Wrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& c_S,
-                         const Eigen::Vector3d& f_S, double K) {
-  Wrench w;
-  w.f = f_S;
-  w.m = c_S.cross(f_S) + K * surfaceNormal(surface, c_S);  // m = c x f + K n
+std::vector<ContactResult> contact(const ContactRequest& request) {
+  const ContactSurface surface(request.surface);
+  std::vector<ContactResult> out;
+  out.reserve(request.wrenches.size());
+  for (const SensorWrench& w : request.wrenches) out.push_back(contact(surface, w, request.options));
+  return out;
+}
+
+ContactResult contactByIteration(const Surface& surface, const SensorWrench& w, const ContactOptions& options) {
+  const ContactSurface cs(surface);
+  ContactResult out;
+  if (!cs.valid()) return out;
+  const Pose X = surface.pose();
+  const SurfaceWrench w_F = toSurfaceFrame(X, w);
+  double d = 0.0;
+  int iterations = 0;
+  for (int step = 0; step <= kMaxPadSteps; ++step) {
+    out = contactIterative(surface.pad.soft() ? indentedShape(surface.shape, d) : surface.shape, w_F, options);
+    iterations += out.iterations;
+    if (!out.contact() || !surface.pad.soft()) break;
+    const double next = padIndentation(surface.pad, -w_F.force_N.dot(out.normal));
+    if (std::abs(next - d) <= 1e-12 * surface.pad.thickness_m) break;
+    d = next;
+    if (step == kMaxPadSteps) out.status = ContactStatus::NoConvergence;
+  }
+  out.iterations = iterations;
+  if (!out.contact()) return out;
+  detail::Solved s;
+  s.point_m = X.R_SF * out.point_m + X.p_SF_m;
+  s.normal = X.R_SF * out.normal;
+  s.iterations = iterations;
+  const double residual = out.residual;
+  detail::finishContact(w, s, cs.constants().length_m, options, out);
+  out.residual = residual;  // the solver's own, on its scaled equations
+  out.indentation_m = d;
+  return out;
+}
+
+SensorWrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& c_S, const Eigen::Vector3d& f_S,
+                               double K) {
+  SensorWrench w;
+  w.force_N = f_S;
+  w.moment_Nm = c_S.cross(f_S) + K * surfaceNormal(surface, c_S);  // m = c x f + K n
   return w;
 }
 
 Eigen::Vector3d surfaceNormal(const Surface& surface, const Eigen::Vector3d& c_S) {
-  const Eigen::Vector3d c_F = surface.X_SF.R_SF.transpose() * (c_S - surface.X_SF.p_SF);
+  const Eigen::Vector3d c_F = surface.rotation.transpose() * (c_S - surface.center_m);
   Eigen::Vector3d g;
   surfaceFunction(surface.shape, c_F, &g);
-  return surface.X_SF.R_SF * g.normalized();
+  return surface.rotation * g.normalized();
 }
 
 }  // namespace bioaware::ftsense

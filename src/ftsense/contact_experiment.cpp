@@ -33,21 +33,18 @@ template <class Measure>
 ContactExperiment run(double height, int perPoint, const FingertipPress& press, std::mt19937_64& rng,
                       Measure measure) {
   ContactExperiment out;
-  Surface plane{Plane{Eigen::Vector3d::UnitZ(), height}, {}};
+  const ContactSurface plane(Surface::plane(Eigen::Vector3d::UnitZ(), height));
   double sum = 0.0;
   for (const auto& xy : fig621Points()) {
     for (int k = 0; k < perPoint; ++k) {
       Touch t;
       t.target = Eigen::Vector3d(xy.x(), xy.y(), height);
       const Vector6d measured = measure(pressWrench(t.target, press, rng));
-      Wrench w;
-      w.f = measured.head<3>();
-      w.m = measured.tail<3>();
-      const ContactResult r = detectContact(plane, w);
+      const ContactResult r = contact(plane, {measured.head<3>(), measured.tail<3>()});
       t.contact = r.contact();
-      t.estimate = r.point;
+      t.estimate = r.point_m;
       if (t.contact) {
-        t.error_m = (r.point - t.target).norm();
+        t.error_m = (r.point_m - t.target).norm();
         sum += t.error_m;
         out.max_error_m = std::max(out.max_error_m, t.error_m);
       } else {

@@ -4,7 +4,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "bioaware/ftsense/contact.hpp"
+#include "contact_detail.hpp"
 
 namespace bioaware::ftsense {
 namespace {
@@ -15,7 +15,7 @@ using Mat4 = Eigen::Matrix<double, 4, 4>;
 /// Scaled unknowns x = (c / L, K / (|f| L)); residual (moment error / (|f| L), S / (|grad S| L)).
 struct Problem {
   const Shape& shape;
-  const Wrench& w;
+  const SurfaceWrench& w;
   double L, fL;
 
   bool residual(const Vec4& x, Vec4& r) const {
@@ -24,7 +24,7 @@ struct Problem {
     const double S = surfaceFunction(shape, c, &g);
     const double gn = g.norm();
     if (!(gn > 0.0) || !std::isfinite(S)) return false;
-    r.head<3>() = (c.cross(w.f) + (x[3] * fL) * (g / gn) - w.m) / fL;
+    r.head<3>() = (c.cross(w.force_N) + (x[3] * fL) * (g / gn) - w.moment_Nm) / fL;
     r[3] = S / (gn * L);
     return r.allFinite();
   }
@@ -72,9 +72,9 @@ bool levenbergMarquardt(const Problem& p, Vec4& x, const ContactOptions& o, int&
 
 }  // namespace
 
-ContactResult contactIterative(const Shape& shape, const Wrench& w, const ContactOptions& o) {
+ContactResult contactIterative(const Shape& shape, const SurfaceWrench& w, const ContactOptions& o) {
   ContactResult best;
-  const double fnorm = w.f.norm();
+  const double fnorm = w.force_N.norm();
   if (!(fnorm >= o.min_force_N)) {
     best.status = ContactStatus::ForceBelowThreshold;
     return best;
@@ -87,8 +87,8 @@ ContactResult contactIterative(const Shape& shape, const Wrench& w, const Contac
   const Problem p{shape, w, L, fnorm * L};
   // The wrench axis: c_a + lambda u; where it enters the surface along the force (S from
   // + to -) is the K = 0 solution, and the start of the solve.
-  const Eigen::Vector3d u = w.f / fnorm;
-  const Eigen::Vector3d ca = w.f.cross(w.m) / (fnorm * fnorm);
+  const Eigen::Vector3d u = w.force_N / fnorm;
+  const Eigen::Vector3d ca = w.force_N.cross(w.moment_Nm) / (fnorm * fnorm);
   const double span = 3.0 * (L + ca.norm());
   constexpr int kSamples = 240;
   double lambdaPrev = -span;
@@ -138,19 +138,18 @@ ContactResult contactIterative(const Shape& shape, const Wrench& w, const Contac
     const Eigen::Vector3d c = L * x.head<3>();
     Eigen::Vector3d g;
     surfaceFunction(shape, c, &g);
-    if (!(w.f.dot(g) < 0.0)) continue;  // keep only a force that presses in
+    if (!(w.force_N.dot(g) < 0.0)) continue;  // keep only a force that presses in
     if (rn < bestResidual) {
       bestResidual = rn;
-      best.status = ContactStatus::Contact;
-      best.point = c;
-      best.force = w.f;
-      best.normal = g.normalized();
-      best.normal_torque_N_m = (w.m - c.cross(w.f)).dot(best.normal);
+      detail::Solved found;
+      found.point_m = c;
+      found.normal = g.normalized();
+      detail::finishContact({w.force_N, w.moment_Nm}, found, L, o, best);
       best.residual = rn;
     }
   }
   best.iterations = totalIterations;
-  if (!best.contact() && std::abs(w.f.dot(w.m)) <= 1e-12 * fnorm * fnorm * L && nStarts == 1 &&
+  if (!best.contact() && std::abs(w.force_N.dot(w.moment_Nm)) <= 1e-12 * fnorm * fnorm * L && nStarts == 1 &&
       bestDistance > 1e-9 * L) {
     best.status = ContactStatus::AxisMissesSurface;  // K = 0 and the axis never meets S
   }

@@ -26,7 +26,7 @@ std::array<Pose, kFaces> cubeFaces(double side) {
   for (int i = 0; i < kFaces; ++i) {
     const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normals[i]);
     faces[i].R_SF = q.toRotationMatrix();
-    faces[i].p_SF = 0.5 * side * normals[i];
+    faces[i].p_SF_m = 0.5 * side * normals[i];
   }
   return faces;
 }
@@ -98,15 +98,12 @@ Surface patchSurface(const SensorModel& model, int face, PatchShape shape) {
   if (shape == PatchShape::Sphere) {
     s.shape = Sphere{model.sphere_patch_radius_m};
   } else {
-    Ellipsoid e;
-    e.A = model.ellipsoid_patch_semi_axes_m.cwiseInverse().asDiagonal();
-    e.R_m = 1.0;
-    s.shape = e;
+    s.shape = Ellipsoid::fromSemiAxes(model.ellipsoid_patch_semi_axes_m);
   }
   // The body-centred shape seen from face F: X_FB = X_BF^-1.
   const Pose& X_BF = model.faces[face - 1];
-  s.X_SF.R_SF = X_BF.R_SF.transpose();
-  s.X_SF.p_SF = -X_BF.R_SF.transpose() * X_BF.p_SF;
+  s.rotation = X_BF.R_SF.transpose();
+  s.center_m = -X_BF.R_SF.transpose() * X_BF.p_SF_m;
   return s;
 }
 
@@ -121,10 +118,10 @@ Eigen::VectorXd gaugeReadings(const SensorModel& model, const Eigen::VectorXd& w
 
 Vector6d transformWrench(const Pose& X_OA, const Pose& X_OB, const Vector6d& w_A) {
   const Eigen::Vector3d f_O = X_OA.R_SF * w_A.head<3>();
-  const Eigen::Vector3d m_O = X_OA.R_SF * w_A.tail<3>() + X_OA.p_SF.cross(f_O);
+  const Eigen::Vector3d m_O = X_OA.R_SF * w_A.tail<3>() + X_OA.p_SF_m.cross(f_O);
   Vector6d w_B;
   w_B.head<3>() = X_OB.R_SF.transpose() * f_O;
-  w_B.tail<3>() = X_OB.R_SF.transpose() * (m_O - X_OB.p_SF.cross(f_O));
+  w_B.tail<3>() = X_OB.R_SF.transpose() * (m_O - X_OB.p_SF_m.cross(f_O));
   return w_B;
 }
 

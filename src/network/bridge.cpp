@@ -120,15 +120,13 @@ struct Bridge::Impl {
     PointMessage point(ft->frameId());
     ftsense::ContactOptions copts;
     copts.min_force_N = ft->minForce();
+    const ftsense::ContactSurface patch(ft->patch());  // compiled once for the stream
     FtSample s;
     while (!stop_ft.load(std::memory_order_acquire)) {
       if (ft->next(s) != FtRead::Ok) continue;
       wrench_w->write(wrench.fill(s.stamp, s.wrench));
-      ftsense::Wrench w;
-      w.f = s.wrench.head<3>();
-      w.m = s.wrench.tail<3>();
-      const ftsense::ContactResult r = ftsense::detectContact(ft->patch(), w, copts);
-      if (r.contact()) contact_w->write(point.fill(s.stamp, r.point));
+      const ftsense::ContactResult r = ftsense::contact(patch, {s.wrench.head<3>(), s.wrench.tail<3>()}, copts);
+      if (r.contact()) contact_w->write(point.fill(s.stamp, r.point_m));
     }
   }
 

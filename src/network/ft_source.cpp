@@ -27,8 +27,8 @@ FtRead SimulatedFtSource::next(FtSample& out) {
   next_ += period;
   if (clock::now() - next_ > std::chrono::milliseconds(100)) next_ = clock::now();  // fell behind: no burst
   const double cycle = std::fmod(t, press_s_ + release_s_);
-  const ftsense::Wrench w = demo_.measure(t, cycle < press_s_ ? 1.0 : 0.0, nullptr);
-  out.wrench << w.f, w.m;
+  const ftsense::SensorWrench w = demo_.measure(t, cycle < press_s_ ? 1.0 : 0.0, nullptr);
+  out.wrench << w.force_N, w.moment_Nm;
   out.stamp = wallClock();
   out.sequence = index_++;
   out.status = 0;
@@ -46,8 +46,7 @@ NetFtSource::NetFtSource(const server::NetFtContactOptions& options) : options_(
   } catch (const InputError& e) {
     throw InputError("netft.host", e.what());
   }
-  patch_ = ftsense::Surface{ftsense::Sphere{options_.sphere_radius_m}, {}};
-  patch_.X_SF.p_SF = options_.sphere_centre_m;
+  patch_ = ftsense::Surface::sphere(options_.sphere_radius_m, options_.sphere_centre_m);
   stream_->start();
 }
 

@@ -35,15 +35,13 @@ Json experimentToJson(const ContactExperiment& e) {
 Json issueTestVector() {
   Ellipsoid e;
   e.A = Eigen::Vector3d(1.0, 10.0 / 12.0, 0.5).asDiagonal();
-  e.R_m = 0.010;
-  Wrench w;
-  w.f = Eigen::Vector3d(1, 0.5, -5);
-  w.m = Eigen::Vector3d(-0.01, 0.02, 0.002);
-  const ContactResult r = detectContact(Surface{e, {}}, w);
+  e.R = 0.010;
+  const ContactResult r =
+      contact(Surface{e}, {Eigen::Vector3d(1, 0.5, -5), Eigen::Vector3d(-0.01, 0.02, 0.002)});
   return Json{{"expected_point_m", {0.0, 0.0, 0.020}},
-              {"point_m", toJson(r.point)},
-              {"normal_torque_Nm", r.normal_torque_N_m},
-              {"error_m", (r.point - Eigen::Vector3d(0, 0, 0.020)).norm()}};
+              {"point_m", toJson(r.point_m)},
+              {"normal_torque_Nm", r.normal_torque_Nm},
+              {"error_m", (r.point_m - Eigen::Vector3d(0, 0, 0.020)).norm()}};
 }
 
 Json runFtsense(Context& ctx) {
@@ -184,22 +182,19 @@ Json runFtsense(Context& ctx) {
       double lo = 0.0, hi = 0.08;
       for (int it = 0; it < 80; ++it) {
         const double mid = 0.5 * (lo + hi);
-        const Eigen::Vector3d pF = patch.X_SF.R_SF.transpose() * (Eigen::Vector3d(x, y, mid) - patch.X_SF.p_SF);
+        const Eigen::Vector3d pF = patch.rotation.transpose() * (Eigen::Vector3d(x, y, mid) - patch.center_m);
         (surfaceFunction(patch.shape, pF, nullptr) < 0.0 ? lo : hi) = mid;
       }
       const Eigen::Vector3d c(x, y, 0.5 * (lo + hi));
       const Eigen::Vector3d nrm = surfaceNormal(patch, c);
       const Eigen::Vector3d f = -2.5 * nrm + 0.5 * nrm.unitOrthogonal();
-      const Wrench w = wrenchFromContact(patch, c, f, 2e-4);
+      const SensorWrench w = wrenchFromContact(patch, c, f, 2e-4);
       Vector6d w6;
-      w6 << w.f, w.m;
+      w6 << w.force_N, w.moment_Nm;
       const Vector6d read = readFaceWrench(model, global, 5, w6, &rng);
-      Wrench measured;
-      measured.f = read.head<3>();
-      measured.m = read.tail<3>();
-      const ContactResult r = detectContact(patch, measured);
+      const ContactResult r = contact(patch, {read.head<3>(), read.tail<3>()});
       if (r.contact()) {
-        sum += (r.point - c).norm();
+        sum += (r.point_m - c).norm();
         ++n;
       } else {
         ++missed;

@@ -13,8 +13,7 @@ constexpr double kStale_s = 0.5;
 
 Json measuredContactJson(double t, const Eigen::Matrix<double, 6, 1>& w, double age, double min_force_N,
                          double sphere_radius_m, const Eigen::Vector3d& sphere_centre_m, const std::string& no_data) {
-  ftsense::Surface surface{ftsense::Sphere{sphere_radius_m}, {}};
-  surface.X_SF.p_SF = sphere_centre_m;
+  const ftsense::Surface surface = ftsense::Surface::sphere(sphere_radius_m, sphere_centre_m);
   auto mm = [](const Eigen::Vector3d& v) { return Json::array({v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}); };
   Json out{{"type", "contact"},
            {"t_s", t},
@@ -27,17 +26,15 @@ Json measuredContactJson(double t, const Eigen::Matrix<double, 6, 1>& w, double 
     out["contact"] = false;
     return out;
   }
-  ftsense::Wrench wr;
-  wr.f = w.head<3>();
-  wr.m = w.tail<3>();
+  const ftsense::SensorWrench wr{w.head<3>(), w.tail<3>()};
   ftsense::ContactOptions copts;
   copts.min_force_N = min_force_N;
-  const ftsense::ContactResult r = ftsense::detectContact(surface, wr, copts);
-  out["force_N"] = Json::array({wr.f.x(), wr.f.y(), wr.f.z()});
+  const ftsense::ContactResult r = ftsense::contact(surface, wr, copts);
+  out["force_N"] = Json::array({wr.force_N.x(), wr.force_N.y(), wr.force_N.z()});
   out["status"] = age > kStale_s ? "stale: no record for " + std::to_string(age) + " s" : ftsense::describe(r.status);
   out["contact"] = r.contact() && age <= kStale_s;
   if (r.contact()) {
-    out["point_mm"] = mm(r.point);
+    out["point_mm"] = mm(r.point_m);
     out["normal"] = Json::array({r.normal.x(), r.normal.y(), r.normal.z()});
   }
   return out;

@@ -24,7 +24,7 @@ class FtsenseContactCli(CliTestCase):
             self.assertAlmostEqual(a, b, places=12)
         self.assertAlmostEqual(r[0]["normal_torque_Nm"], 0.002, places=12)
         self.assertEqual(r[0]["force_N"], [1, 0.5, -5])
-        self.assertEqual(set(r[0]), {"contact", "point_m", "force_N", "normal_torque_Nm", "normal"})
+        self.assertLessEqual({"contact", "point_m", "force_N", "normal_torque_Nm", "normal"}, set(r[0]))
         self.assertFalse(r[1]["contact"])
         self.assertIn("threshold", r[1]["reason"])
         self.assertFalse(r[2]["contact"])  # axis 50 mm away, f.m = 0

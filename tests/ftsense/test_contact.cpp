@@ -28,7 +28,7 @@ struct Rng {
   Pose pose() {
     Pose X;
     X.R_SF = rotation();
-    X.p_SF = Vector3d(uniform(-0.03, 0.03), uniform(-0.03, 0.03), uniform(-0.03, 0.03));
+    X.p_SF_m = Vector3d(uniform(-0.03, 0.03), uniform(-0.03, 0.03), uniform(-0.03, 0.03));
     return X;
   }
   /// A force pressing into the surface of outward normal n, inside a friction cone mu = 0.8.
@@ -41,17 +41,19 @@ struct Rng {
   }
 };
 
-Vector3d toSensor(const Pose& X, const Vector3d& p) { return X.R_SF * p + X.p_SF; }
+Vector3d toSensor(const Pose& X, const Vector3d& p) { return X.R_SF * p + X.p_SF_m; }
+
+Surface placed(const Shape& shape, const Pose& X) { return Surface{shape, X.p_SF_m, X.R_SF}; }
 
 void expectRecovered(const Surface& s, const Vector3d& c, const Vector3d& f, double K, bool iterative = false) {
-  const Wrench w = wrenchFromContact(s, c, f, K);
-  const ContactResult r = iterative ? detectContactIterative(s, w) : detectContact(s, w);
+  const SensorWrench w = wrenchFromContact(s, c, f, K);
+  const ContactResult r = iterative ? contactByIteration(s, w) : contact(s, w);
   ASSERT_TRUE(r.contact()) << describe(r.status) << " for " << shapeName(s.shape);
-  EXPECT_LT((r.point - c).norm(), 1e-9) << shapeName(s.shape) << " got " << r.point.transpose()
+  EXPECT_LT((r.point_m - c).norm(), 1e-9) << shapeName(s.shape) << " got " << r.point_m.transpose()
                                        << " expected " << c.transpose();
-  EXPECT_NEAR(r.normal_torque_N_m, K, 1e-9);
+  EXPECT_NEAR(r.normal_torque_Nm, K, 1e-9);
   EXPECT_LT((r.normal - surfaceNormal(s, c)).norm(), 1e-8);
-  EXPECT_LT(r.force.dot(r.normal), 0.0);
+  EXPECT_LT(r.force_N.dot(r.normal), 0.0);
 }
 
 }  // namespace
@@ -60,27 +62,27 @@ TEST(Contact, IssueTestVectorEllipsoid) {
   // Semi-axes (10, 12, 20) mm: A = diag(1/10, 1/12, 1/20) * R, R = 10 mm.
   Surface s;
   Ellipsoid e;
-  e.R_m = 0.010;
+  e.R = 0.010;
   e.A = Vector3d(1.0 / 10, 1.0 / 12, 1.0 / 20).asDiagonal();
   e.A *= 10.0;
   s.shape = e;
-  Wrench w;
-  w.f = Vector3d(1, 0.5, -5);
-  w.m = Vector3d(-0.01, 0.02, 0.002);
-  const ContactResult r = detectContact(s, w);
+  SensorWrench w;
+  w.force_N = Vector3d(1, 0.5, -5);
+  w.moment_Nm = Vector3d(-0.01, 0.02, 0.002);
+  const ContactResult r = contact(s, w);
   ASSERT_TRUE(r.contact());
-  EXPECT_TRUE(bioaware::test::matricesNear(r.point, Vector3d(0, 0, 0.020), 1e-12));
-  EXPECT_NEAR(r.normal_torque_N_m, 0.002, 1e-12);
+  EXPECT_TRUE(bioaware::test::matricesNear(r.point_m, Vector3d(0, 0, 0.020), 1e-12));
+  EXPECT_NEAR(r.normal_torque_Nm, 0.002, 1e-12);
   EXPECT_TRUE(bioaware::test::matricesNear(r.normal, Vector3d(0, 0, 1), 1e-12));
-  const ContactResult it = detectContactIterative(s, w);
+  const ContactResult it = contactByIteration(s, w);
   ASSERT_TRUE(it.contact());
-  EXPECT_LT((it.point - r.point).norm(), 1e-10);
+  EXPECT_LT((it.point_m - r.point_m).norm(), 1e-10);
   // The thesis's printed m = q + p x c would give the mirrored moment: that wrench is a
   // different contact (or none), so the convention matters.
-  Wrench printed = w;
-  printed.m = Vector3d(0, 0, 0.002) + w.f.cross(Vector3d(0, 0, 0.020));
-  const ContactResult wrong = detectContact(s, printed);
-  EXPECT_TRUE(!wrong.contact() || (wrong.point - r.point).norm() > 1e-3);
+  SensorWrench printed = w;
+  printed.moment_Nm = Vector3d(0, 0, 0.002) + w.force_N.cross(Vector3d(0, 0, 0.020));
+  const ContactResult wrong = contact(s, printed);
+  EXPECT_TRUE(!wrong.contact() || (wrong.point_m - r.point_m).norm() > 1e-3);
 }
 
 TEST(Contact, RandomGeneralEllipsoidsAnyPose) {
@@ -91,10 +93,10 @@ TEST(Contact, RandomGeneralEllipsoidsAnyPose) {
           rng.rotation();
     if (trial % 2) e.A += 0.3 * Matrix3d::Random();  // not symmetric, still invertible
     if (std::abs(e.A.determinant()) < 0.05) continue;
-    e.R_m = rng.uniform(0.005, 0.03);
-    Surface s{e, rng.pose()};
-    const Vector3d cF = e.A.inverse() * (e.R_m * rng.unit());
-    const Vector3d c = toSensor(s.X_SF, cF);
+    e.R = rng.uniform(0.005, 0.03);
+    Surface s = placed(e, rng.pose());
+    const Vector3d cF = e.A.inverse() * (e.R * rng.unit());
+    const Vector3d c = toSensor(s.pose(), cF);
     const Vector3d f = rng.pressingForce(surfaceNormal(s, c));
     expectRecovered(s, c, f, rng.uniform(-0.01, 0.01));
   }
@@ -105,24 +107,24 @@ TEST(Contact, RandomSpheresCylindersPlanes) {
   for (int trial = 0; trial < 200; ++trial) {
     const double r = rng.uniform(0.005, 0.03);
     {
-      Surface s{Sphere{r}, rng.pose()};
-      const Vector3d c = toSensor(s.X_SF, r * rng.unit());
+      Surface s = placed(Sphere{r}, rng.pose());
+      const Vector3d c = toSensor(s.pose(), r * rng.unit());
       expectRecovered(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.01, 0.01));
     }
     {
       const Vector3d a = rng.unit();
-      Surface s{Cylinder{r, a}, rng.pose()};
+      Surface s = placed(Cylinder{r, a}, rng.pose());
       Vector3d radial = rng.unit();
       radial = (radial - radial.dot(a) * a).normalized();
-      const Vector3d c = toSensor(s.X_SF, r * radial + rng.uniform(-0.05, 0.05) * a);
+      const Vector3d c = toSensor(s.pose(), r * radial + rng.uniform(-0.05, 0.05) * a);
       expectRecovered(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.01, 0.01));
     }
     {
       Plane p{rng.unit(), rng.uniform(-0.02, 0.02)};
-      Surface s{p, rng.pose()};
+      Surface s = placed(p, rng.pose());
       Vector3d t = rng.unit();
       t -= t.dot(p.normal) * p.normal;
-      const Vector3d c = toSensor(s.X_SF, p.offset_m * p.normal + rng.uniform(0, 0.03) * t);
+      const Vector3d c = toSensor(s.pose(), p.offset_m * p.normal + rng.uniform(0, 0.03) * t);
       expectRecovered(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.01, 0.01));
     }
   }
@@ -134,26 +136,26 @@ TEST(Contact, IterativeSolverAgreesWithClosedForms) {
     Ellipsoid e;
     e.A = Vector3d(rng.uniform(0.6, 1.6), rng.uniform(0.6, 1.6), rng.uniform(0.6, 1.6)).asDiagonal();
     e.A = rng.rotation() * e.A;
-    e.R_m = rng.uniform(0.01, 0.03);
-    Surface s{e, rng.pose()};
-    const Vector3d c = toSensor(s.X_SF, e.A.inverse() * (e.R_m * rng.unit()));
-    const Wrench w = wrenchFromContact(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.005, 0.005));
-    const ContactResult closed = detectContact(s, w), iter = detectContactIterative(s, w);
+    e.R = rng.uniform(0.01, 0.03);
+    Surface s = placed(e, rng.pose());
+    const Vector3d c = toSensor(s.pose(), e.A.inverse() * (e.R * rng.unit()));
+    const SensorWrench w = wrenchFromContact(s, c, rng.pressingForce(surfaceNormal(s, c)), rng.uniform(-0.005, 0.005));
+    const ContactResult closed = contact(s, w), iter = contactByIteration(s, w);
     ASSERT_TRUE(closed.contact() && iter.contact());
-    EXPECT_LT((closed.point - iter.point).norm(), 1e-9);
-    EXPECT_NEAR(closed.normal_torque_N_m, iter.normal_torque_N_m, 1e-9);
+    EXPECT_LT((closed.point_m - iter.point_m).norm(), 1e-9);
+    EXPECT_NEAR(closed.normal_torque_Nm, iter.normal_torque_Nm, 1e-9);
     EXPECT_GT(iter.iterations, 0);
     // A superquadric with e1 = e2 = 1 is the axis-aligned ellipsoid.
     const Vector3d semi(rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03));
     Ellipsoid aligned;
     aligned.A = semi.cwiseInverse().asDiagonal();
-    aligned.R_m = 1.0;
-    Surface se{aligned, s.X_SF}, sq{Superquadric{semi, 1.0, 1.0}, s.X_SF};
-    const Vector3d c2 = toSensor(s.X_SF, aligned.A.inverse() * rng.unit());
-    const Wrench w2 = wrenchFromContact(se, c2, rng.pressingForce(surfaceNormal(se, c2)), 0.001);
-    const ContactResult a = detectContact(se, w2), b = detectContact(sq, w2);
+    aligned.R = 1.0;
+    const Surface se = placed(aligned, s.pose()), sq = placed(Superquadric{semi, 1.0, 1.0}, s.pose());
+    const Vector3d c2 = toSensor(s.pose(), aligned.A.inverse() * rng.unit());
+    const SensorWrench w2 = wrenchFromContact(se, c2, rng.pressingForce(surfaceNormal(se, c2)), 0.001);
+    const ContactResult a = contact(se, w2), b = contact(sq, w2);
     ASSERT_TRUE(a.contact() && b.contact());
-    EXPECT_LT((a.point - b.point).norm(), 1e-9);
+    EXPECT_LT((a.point_m - b.point_m).norm(), 1e-9);
   }
 }
 
@@ -163,7 +165,7 @@ TEST(Contact, RandomSuperquadrics) {
   for (int trial = 0; trial < 100; ++trial) {
     Superquadric q{Vector3d(rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03), rng.uniform(0.01, 0.03)),
                    rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0)};
-    Surface s{q, rng.pose()};
+    Surface s = placed(q, rng.pose());
     // Barr's parametrisation; eta up to +-1.4 reaches close to the boxy edges.
     const double eta = rng.uniform(-1.4, 1.4), omega = rng.uniform(-3.1, 3.1);
     auto spow = [](double v, double e) { return (v < 0 ? -1.0 : 1.0) * std::pow(std::abs(v), e); };
@@ -171,65 +173,65 @@ TEST(Contact, RandomSuperquadrics) {
                       q.semi_axes_m.y() * spow(std::cos(eta), q.e1) * spow(std::sin(omega), q.e2),
                       q.semi_axes_m.z() * spow(std::sin(eta), q.e1));
     ASSERT_NEAR(surfaceFunction(q, cF, nullptr), 0.0, 1e-12);
-    const Vector3d c = toSensor(s.X_SF, cF);
+    const Vector3d c = toSensor(s.pose(), cF);
     const Vector3d n = surfaceNormal(s, c);
     const Vector3d f = rng.pressingForce(n);  // anywhere in a friction cone mu = 0.8
     const double K = rng.uniform(-0.005, 0.005);
-    const ContactResult r = detectContact(s, wrenchFromContact(s, c, f, K));
+    const ContactResult r = contact(s, wrenchFromContact(s, c, f, K));
     ASSERT_TRUE(r.contact()) << describe(r.status) << " trial " << trial;
-    EXPECT_LT((r.point - c).norm(), 1e-9) << "trial " << trial;
-    EXPECT_NEAR(r.normal_torque_N_m, K, 1e-9);
+    EXPECT_LT((r.point_m - c).norm(), 1e-9) << "trial " << trial;
+    EXPECT_NEAR(r.normal_torque_Nm, K, 1e-9);
     ++solved;
   }
   EXPECT_EQ(solved, 100);
 }
 
 TEST(Contact, DegenerateCasesAreResultsWithAReason) {
-  Surface sphere{Sphere{0.02}, {}};
-  Wrench tiny;
-  tiny.f = Vector3d(0, 0, -1e-3);
-  EXPECT_EQ(detectContact(sphere, tiny).status, ContactStatus::ForceBelowThreshold);
-  EXPECT_EQ(detectContactIterative(sphere, tiny).status, ContactStatus::ForceBelowThreshold);
+  Surface sphere{Sphere{0.02}};
+  SensorWrench tiny;
+  tiny.force_N = Vector3d(0, 0, -1e-3);
+  EXPECT_EQ(contact(sphere, tiny).status, ContactStatus::ForceBelowThreshold);
+  EXPECT_EQ(contactByIteration(sphere, tiny).status, ContactStatus::ForceBelowThreshold);
 
-  // f.m = 0 (K = 0): the contact is where the wrench axis enters the sphere.
-  Wrench axial;
-  axial.f = Vector3d(0, 0, -2);
-  axial.m = Vector3d(0.005, 0, 0).cross(axial.f);  // axis through x = 5 mm
-  const ContactResult r = detectContact(sphere, axial);
+  // f.moment_Nm = 0 (K = 0): the contact is where the wrench axis enters the sphere.
+  SensorWrench axial;
+  axial.force_N = Vector3d(0, 0, -2);
+  axial.moment_Nm = Vector3d(0.005, 0, 0).cross(axial.force_N);  // axis through x = 5 mm
+  const ContactResult r = contact(sphere, axial);
   ASSERT_TRUE(r.contact());
-  EXPECT_NEAR(r.normal_torque_N_m, 0.0, 1e-15);
-  EXPECT_TRUE(bioaware::test::matricesNear(r.point, Vector3d(0.005, 0, std::sqrt(0.02 * 0.02 - 0.005 * 0.005)), 1e-12));
+  EXPECT_NEAR(r.normal_torque_Nm, 0.0, 1e-15);
+  EXPECT_TRUE(bioaware::test::matricesNear(r.point_m, Vector3d(0.005, 0, std::sqrt(0.02 * 0.02 - 0.005 * 0.005)), 1e-12));
 
-  // The axis misses the sphere and f.m = 0: no contact can produce the wrench.
-  Wrench miss;
-  miss.f = Vector3d(0, 0, -2);
-  miss.m = Vector3d(0.05, 0, 0).cross(miss.f);
-  EXPECT_EQ(detectContact(sphere, miss).status, ContactStatus::AxisMissesSurface);
-  EXPECT_EQ(detectContactIterative(sphere, miss).status, ContactStatus::AxisMissesSurface);
-  Surface cyl{Cylinder{0.01, Vector3d::UnitZ()}, {}};
-  Wrench missCyl;
-  missCyl.f = Vector3d(-2, 0, 0);
-  missCyl.m = Vector3d(0, 0.03, 0).cross(missCyl.f);
-  EXPECT_EQ(detectContact(cyl, missCyl).status, ContactStatus::AxisMissesSurface);
+  // The axis misses the sphere and f.moment_Nm = 0: no contact can produce the wrench.
+  SensorWrench miss;
+  miss.force_N = Vector3d(0, 0, -2);
+  miss.moment_Nm = Vector3d(0.05, 0, 0).cross(miss.force_N);
+  EXPECT_EQ(contact(sphere, miss).status, ContactStatus::AxisMissesSurface);
+  EXPECT_EQ(contactByIteration(sphere, miss).status, ContactStatus::AxisMissesSurface);
+  Surface cyl{Cylinder{0.01, Vector3d::UnitZ()}};
+  SensorWrench missCyl;
+  missCyl.force_N = Vector3d(-2, 0, 0);
+  missCyl.moment_Nm = Vector3d(0, 0.03, 0).cross(missCyl.force_N);
+  EXPECT_EQ(contact(cyl, missCyl).status, ContactStatus::AxisMissesSurface);
 
   // A force along the cylinder's axis, or pulling away from a plane, does not press.
-  Wrench along;
-  along.f = Vector3d(0, 0, -3);
-  EXPECT_EQ(detectContact(cyl, along).status, ContactStatus::NotPressing);
-  Surface plane{Plane{Vector3d::UnitZ(), 0.01}, {}};
-  Wrench pull;
-  pull.f = Vector3d(0.1, 0, 2);
-  EXPECT_EQ(detectContact(plane, pull).status, ContactStatus::NotPressing);
-  Wrench parallel;
-  parallel.f = Vector3d(2, 0, 0);
-  EXPECT_EQ(detectContact(plane, parallel).status, ContactStatus::NotPressing);
+  SensorWrench along;
+  along.force_N = Vector3d(0, 0, -3);
+  EXPECT_EQ(contact(cyl, along).status, ContactStatus::NotPressing);
+  Surface plane{Plane{Vector3d::UnitZ(), 0.01}};
+  SensorWrench pull;
+  pull.force_N = Vector3d(0.1, 0, 2);
+  EXPECT_EQ(contact(plane, pull).status, ContactStatus::NotPressing);
+  SensorWrench parallel;
+  parallel.force_N = Vector3d(2, 0, 0);
+  EXPECT_EQ(contact(plane, parallel).status, ContactStatus::NotPressing);
 
   // A singular ellipsoid is refused, not divided by.
   Ellipsoid flat;
   flat.A = Vector3d(1, 1, 0).asDiagonal();
-  flat.R_m = 0.01;
-  EXPECT_EQ(detectContact(Surface{flat, {}}, axial).status, ContactStatus::InvalidSurface);
-  for (auto s : {ContactStatus::Contact, ContactStatus::ForceBelowThreshold, ContactStatus::AxisMissesSurface,
+  flat.R = 0.01;
+  EXPECT_EQ(contact(Surface{flat}, axial).status, ContactStatus::InvalidSurface);
+  for (auto s : {ContactStatus::Ok, ContactStatus::ForceBelowThreshold, ContactStatus::AxisMissesSurface,
                  ContactStatus::NotPressing, ContactStatus::NoConvergence, ContactStatus::InvalidSurface}) {
     EXPECT_GT(std::string(describe(s)).size(), 5u);
   }
@@ -237,16 +239,16 @@ TEST(Contact, DegenerateCasesAreResultsWithAReason) {
 
 TEST(Contact, ErrorGrowsWithTorqueNoise) {
   // Noise sensitivity: a torque error dm moves the centroid by about |dm| / |f|.
-  Surface plane{Plane{Vector3d::UnitZ(), 0.01}, {}};
+  Surface plane{Plane{Vector3d::UnitZ(), 0.01}};
   const Vector3d c(0.005, -0.003, 0.01), f(0.3, 0.2, -4.0);
-  const Wrench w = wrenchFromContact(plane, c, f, 0.0);
+  const SensorWrench w = wrenchFromContact(plane, c, f, 0.0);
   double previous = 0.0;
   for (double noise : {1e-5, 1e-4, 1e-3}) {
-    Wrench noisy = w;
-    noisy.m += Vector3d(noise, -noise, 0);
-    const ContactResult r = detectContact(plane, noisy);
+    SensorWrench noisy = w;
+    noisy.moment_Nm += Vector3d(noise, -noise, 0);
+    const ContactResult r = contact(plane, noisy);
     ASSERT_TRUE(r.contact());
-    const double err = (r.point - c).norm();
+    const double err = (r.point_m - c).norm();
     EXPECT_GT(err, previous);
     EXPECT_NEAR(err, std::sqrt(2.0) * noise / 4.0, 0.2 * std::sqrt(2.0) * noise / 4.0);
     previous = err;

@@ -56,26 +56,23 @@ TEST(ContactExperiment, CurvedPatchesOfFig62ThroughTheCalibratedObject) {
         for (int k = 0; k < 80; ++k) {
           const double mid = 0.5 * (lo + hi);
           const Eigen::Vector3d p(x, 0.0, mid);
-          const Eigen::Vector3d pF = patch.X_SF.R_SF.transpose() * (p - patch.X_SF.p_SF);
+          const Eigen::Vector3d pF = patch.rotation.transpose() * (p - patch.center_m);
           (surfaceFunction(patch.shape, pF, nullptr) < 0.0 ? lo : hi) = mid;
         }
         c.z() = 0.5 * (lo + hi);
         const Eigen::Vector3d n = surfaceNormal(patch, c);
         const Eigen::Vector3d f = -2.0 * n + 0.4 * n.unitOrthogonal();
-        const Wrench w = wrenchFromContact(patch, c, f, 2e-4);
+        const SensorWrench w = wrenchFromContact(patch, c, f, 2e-4);
         Vector6d w6;
-        w6 << w.f, w.m;
+        w6 << w.force_N, w.moment_Nm;
         const Vector6d read = readFaceWrench(m, cal, face, w6, &rng);
-        Wrench measured;
-        measured.f = read.head<3>();
-        measured.m = read.tail<3>();
-        const ContactResult r = detectContact(patch, measured);
+        const ContactResult r = contact(patch, {read.head<3>(), read.tail<3>()});
         ASSERT_TRUE(r.contact()) << describe(r.status);
-        EXPECT_LT((r.point - c).norm(), 1e-3) << "face " << face;
+        EXPECT_LT((r.point_m - c).norm(), 1e-3) << "face " << face;
       }
     }
   }
   // The sphere patch seen from face 5 is the sphere centred 23 mm below the face.
   const Surface s5 = patchSurface(m, 5, PatchShape::Sphere);
-  EXPECT_TRUE(s5.X_SF.p_SF.isApprox(Eigen::Vector3d(0, 0, -0.023), 1e-12));
+  EXPECT_TRUE(s5.center_m.isApprox(Eigen::Vector3d(0, 0, -0.023), 1e-12));
 }

@@ -53,6 +53,21 @@ bool looksLikeAtiCalibration(const std::string& path);
 /// Sizes must be cal.gauges (Eigen asserts); allocates nothing.
 Vector6d wrenchFromGauges(const AtiCalibration& cal, const Eigen::VectorXd& volts, const Eigen::VectorXd& bias);
 
+/// The wrenches of a run of gauge voltages (`ftsense evaluate --gauges`).
+struct AtiEvaluation {
+  int bias_samples = 0;     ///< the first samples whose mean was taken as the unloaded bias
+  Eigen::VectorXd bias_V;   ///< gauges: that mean (zero without bias samples)
+  Eigen::Matrix<double, Eigen::Dynamic, 6> wrenches;  ///< samples x 6: fx_N fy_N fz_N tx_Nm ty_Nm tz_Nm
+  int over_range = 0;       ///< samples with an axis beyond its rated load
+};
+/// Every row of `volts` (samples x cal.gauges, V) through the calibration, less the mean of
+/// the first `bias_samples` rows. Throws InputError("bias_samples", ...) outside 0..rows.
+AtiEvaluation evaluateAtiGauges(const AtiCalibration& cal, const Eigen::MatrixXd& volts, int bias_samples);
+/// "fx_N" .. "tz_Nm": the columns of the wrench CSV.
+const std::vector<std::string>& atiWrenchColumns();
+/// The wrenches as CSV with atiWrenchColumns(); throws InputError naming the path if unwritable.
+void writeAtiWrenches(const AtiEvaluation& evaluation, const std::string& path);
+
 /// Gauge voltages per sample (rows) from a CSV with columns g1_V .. gN_V; throws InputError
 /// naming the file, line and column.
 Eigen::MatrixXd readGaugeVoltages(const std::string& path, int gauges);

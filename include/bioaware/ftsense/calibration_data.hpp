@@ -33,10 +33,15 @@ enum class Flange {
           ///< of every load (the row W_j^6 of (6.9)) and can itself be loaded
 };
 
+constexpr long long kRigBytesPerSample = 2 * 36 * 8 + 64;  ///< W and S columns, the loaded faces
+constexpr long long kMaxRigSamples = 1000000;               ///< about 640 MB of dataset
+
 /// The simulated rig: for each set of faces, `per_set` random wrenches (uniform within
 /// +-load_fraction of full scale per axis) applied at once; the reference is the ATI Delta
 /// reading (its noise from the model), the gauges the model's readings with noise.
-/// With Flange::Frame a set containing the flange face is refused (std::invalid_argument).
+/// Throws InputError("face_sets[i]" | "flange_face" | "load_fraction" | "per_set", ...) for a
+/// face outside 1..6, a set holding the face flange 1 covers, a fraction outside (0, 1], and a
+/// dataset beyond the memory budget of kMaxRigSamples samples (before allocating anything).
 CalibrationDataset simulateRig(const SensorModel& model, const std::vector<std::vector<int>>& face_sets,
                                int per_set, double load_fraction, Flange flange, int flange_face,
                                std::mt19937_64& rng);

@@ -1,9 +1,11 @@
 // Contact point detection from a force/torque measurement (thesis 6.2, ref. [81] Bicchi,
-// Salisbury, Brock 1993): closed forms for quadrics and planes, Levenberg–Marquardt otherwise.
+// Salisbury, Brock 1993): closed forms for quadrics and planes, Newton/LM for superquadrics.
 #pragma once
 
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "bioaware/ftsense/surface.hpp"
 
@@ -11,67 +13,130 @@ namespace bioaware::ftsense {
 
 /// Why a wrench gave a contact or not. Real-time safe: no strings built, nothing thrown.
 enum class ContactStatus {
-  Contact,             ///< a contact centroid was found
+  Ok,                  ///< a contact centroid was found
   ForceBelowThreshold, ///< |f| < min_force_N: nothing touches the surface
   AxisMissesSurface,   ///< K = 0 would be needed and the wrench axis does not meet the surface
   NotPressing,         ///< the force cannot press into the surface (parallel to it, or pulling)
-  NoConvergence,       ///< the iterative solver did not converge (general surfaces only)
-  InvalidSurface,      ///< the surface is degenerate (singular A, non-positive size)
+  NoConvergence,       ///< the iterative solver (or a soft pad's fixed point) did not converge
+  InvalidSurface,      ///< the surface is degenerate (singular A, non-positive size, bad pad)
 };
-
-/// A short sentence saying what the status means (static storage).
+/// "ok", "force_below_threshold", "axis_misses_surface", "not_pressing", "no_convergence",
+/// "invalid_surface" (static storage): the word the JSON and Python print.
+const char* toString(ContactStatus status);
+/// A short sentence saying what the status means (static storage), the JSON's "reason".
 const char* describe(ContactStatus status);
 
-/// Measured wrench at the sensor origin, sensor frame: f in N, m in N·m.
-struct Wrench {
-  Eigen::Vector3d f = Eigen::Vector3d::Zero();
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+/// The measured wrench at the sensor origin, in the sensor frame S.
+struct SensorWrench {
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
 };
+/// The same wrench about the origin of a surface's own frame F, expressed in F (what the
+/// per-shape solvers take): a distinct type, so that a sensor-frame wrench cannot be passed.
+struct SurfaceWrench {
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
+};
+/// f_F = R^T f_S, m_F = R^T (m_S - p x f_S) for the pose X_SF = (R, p).
+SurfaceWrench toSurfaceFrame(const Pose& X_SF, const SensorWrench& w);
 
 struct ContactOptions {
   double min_force_N = 1e-2;     ///< below this |f| there is no contact
   int max_iterations = 60;       ///< Levenberg–Marquardt iterations per start
   double tolerance = 1e-13;      ///< on the scaled residual (dimensionless)
   bool allow_iterative = true;   ///< superquadrics need it; false -> InvalidSurface
+  /// mu of the Coulomb cone |f_t| <= mu f_n; NaN: not checked (inside_friction_cone empty).
+  double friction_coefficient = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// (6.14)-(6.15) with the physical convention m = c x f + q (the thesis prints p x c):
-/// the contact centroid c (m, sensor frame), force p = f (N), normal torque q = K n (N·m).
+/// (6.14)-(6.15) with the physical convention m = c x f + q (the thesis prints p x c), f the
+/// force the surface feels (pressing into it): the contact centroid c, the force p = f, the
+/// normal torque q = K n, and the split of f along the normal n. Sensor frame throughout.
+/// The field names are the keys of the JSON result.
 struct ContactResult {
   ContactStatus status = ContactStatus::InvalidSurface;
-  Eigen::Vector3d point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< p = f
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< outward unit normal n(c)
-  double normal_torque_N_m = 0.0;                    ///< K (q = K n)
-  int iterations = 0;                                ///< 0 for the closed forms
+  Eigen::Vector3d point_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();  ///< p = f
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();   ///< outward unit normal n(c) (of the indented surface)
+  double normal_torque_Nm = 0.0;    ///< K (q = K n), signed
+  double normal_force_N = 0.0;      ///< -f . n, > 0 for a contact
+  double tangential_force_N = 0.0;  ///< |f + f_n n|
+  double torsion_Nm = 0.0;          ///< |K|, the torsional moment about the normal
+  double friction_ratio = 0.0;      ///< tangential_force_N / normal_force_N
+  std::optional<bool> inside_friction_cone;  ///< friction_ratio <= mu, when mu is given
+  double indentation_m = 0.0;       ///< pad indentation at normal_force_N (0 without a pad)
+  int iterations = 0;  ///< solver iterations (pad fixed-point steps for the closed forms)
   double residual = 0.0;  ///< |c x f + K n - m| / (|f| L) at the solution (dimensionless)
-  bool contact() const { return status == ContactStatus::Contact; }
+  bool contact() const { return status == ContactStatus::Ok; }
 };
 
-/// Contact on `surface` from the wrench `w` (sensor frame, sensor origin): closed form for
-/// ellipsoids, spheres, cylinders and planes; Levenberg–Marquardt for superquadrics.
-/// The solution kept is the one where the force presses into the surface (f . n < 0).
+/// A surface compiled for contact detection: the shape expressed in the sensor frame and the
+/// constants of its closed form computed once (an ellipsoid's principal axes and semi-axes, a
+/// plane's offset from the sensor origin, a superquadric's enclosing ellipsoid), so that a
+/// contact costs no inverse, determinant or decomposition. Construction never throws: a
+/// degenerate surface gives ContactStatus::InvalidSurface from contact().
+class ContactSurface {
+ public:
+  explicit ContactSurface(const Surface& surface);
+  const Surface& surface() const { return surface_; }
+  bool valid() const { return valid_; }
+
+  /// The closed-form constants (sensor frame). Public for the solvers in src/ftsense only.
+  struct Constants {
+    Eigen::Vector3d center_m = Eigen::Vector3d::Zero();     ///< origin of F in S
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();     ///< ellipsoid: principal axes in S (columns)
+    Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Ones();  ///< ellipsoid, superquadric
+    double axes_sign = 1.0;             ///< det(axes) (+-1): the sign of det(A)
+    Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< cylinder axis, plane normal in S
+    double size_m = 1.0;                ///< sphere, cylinder radius; plane offset from the sensor origin
+    double length_m = 1.0;              ///< L of the residual, characteristicLength()
+    double enclosing_scale = 1.0;       ///< superquadric: its enclosing ellipsoid is scale * semi-axes
+  };
+  const Constants& constants() const { return k_; }
+
+ private:
+  Surface surface_;
+  Constants k_;
+  bool valid_ = false;
+};
+
+/// Contact on `surface` from the wrench `w` (sensor frame, sensor origin): closed forms for
+/// ellipsoids, spheres, cylinders and planes; for superquadrics Newton's method started at the
+/// closed form of the enclosing ellipsoid, Levenberg–Marquardt from the wrench axis if that fails.
+/// The solution kept is the one where the force presses into the surface (f . n < 0). With a
+/// pad, the surface indented by the pad's law at the normal force (solved by fixed point).
 /// Allocates nothing; never throws.
-ContactResult detectContact(const Surface& surface, const Wrench& w,
-                            const ContactOptions& options = {});
+ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options = {});
+/// Same, compiling `surface` first (allocates nothing either; compile once for a stream).
+ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options = {});
 
-/// Same, always by the iterative solver on S(c) = 0 (any shape: the check of the closed forms).
-ContactResult detectContactIterative(const Surface& surface, const Wrench& w,
-                                     const ContactOptions& options = {});
+/// A batch: one surface, its options and the wrenches measured on it (the `ftsense contact`
+/// request, docs/ftsense.md).
+struct ContactRequest {
+  Surface surface;
+  ContactOptions options;
+  std::vector<SensorWrench> wrenches;
+};
+/// The contact of each wrench, the surface compiled once. Allocates the result only.
+std::vector<ContactResult> contact(const ContactRequest& request);
 
-/// Closed forms in the surface's own frame (f, m about the origin of F, expressed in F).
-ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w_F, const ContactOptions& options);
-ContactResult contactCylinder(const Cylinder& c, const Wrench& w_F, const ContactOptions& options);
-ContactResult contactPlane(const Plane& p, const Wrench& w_F, const ContactOptions& options);
+/// Same, always by the Levenberg–Marquardt solver on S(c) = 0 (any shape: the check of the
+/// closed forms, and the peer the superquadric's Newton solve is measured against).
+ContactResult contactByIteration(const Surface& surface, const SensorWrench& w, const ContactOptions& options = {});
+
+/// The general ellipsoid closed form (ref. [81]) in the ellipsoid's own frame, for any A and
+/// nothing precomputed (A is inverted on every call). Allocates nothing; never throws.
+ContactResult contactEllipsoid(const Ellipsoid& e, const SurfaceWrench& w_F, const ContactOptions& options);
 /// Levenberg–Marquardt on (6.14)-(6.15) and S(c) = 0 for any shape, in its own frame:
 /// unknowns c and K, started from where the wrench axis enters the surface.
-ContactResult contactIterative(const Shape& shape, const Wrench& w_F, const ContactOptions& options);
+ContactResult contactIterative(const Shape& shape, const SurfaceWrench& w_F, const ContactOptions& options);
 
-/// The wrench a contact (c, f, K) produces at the sensor origin: m = c x f + K n(c).
-Wrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& c_S,
-                         const Eigen::Vector3d& f_S, double K);
+/// The wrench a contact (c, f, K) on the unloaded surface produces at the sensor origin:
+/// m = c x f + K n(c).
+SensorWrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& point_m,
+                               const Eigen::Vector3d& force_N, double normal_torque_Nm);
 
-/// Outward unit normal of the surface at a point of it (sensor frame).
-Eigen::Vector3d surfaceNormal(const Surface& surface, const Eigen::Vector3d& c_S);
+/// Outward unit normal of the (unloaded) surface at a point of it (sensor frame).
+Eigen::Vector3d surfaceNormal(const Surface& surface, const Eigen::Vector3d& point_m);
 
 }  // namespace bioaware::ftsense

@@ -1,23 +1,35 @@
 // The known surfaces a contact can lie on (ellipsoid, sphere, cylinder, plane, superquadric),
-// each in its own frame F placed in the sensor frame S by the pose X_SF.
+// each in its own frame F placed in the sensor frame S, optionally covered by a soft pad.
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <utility>
 #include <variant>
+
+#include "bioaware/ftsense/pad.hpp"
 
 namespace bioaware::ftsense {
 
-/// Pose X_SF of a surface frame F in the sensor frame S: p_S = R_SF p_F + p_SF.
+/// Pose X_SF of a frame F in a frame S: p_S = R_SF p_F + p_SF_m.
 struct Pose {
   Eigen::Matrix3d R_SF = Eigen::Matrix3d::Identity();  ///< rotation (orthonormal, det +1)
-  Eigen::Vector3d p_SF = Eigen::Vector3d::Zero();      ///< origin of F in S, m
+  Eigen::Vector3d p_SF_m = Eigen::Vector3d::Zero();    ///< origin of F in S
 };
 
 /// (6.16) r^T A^T A r - R^2 = 0 in F; A any invertible 3x3 (rotated, anisotropic).
 struct Ellipsoid {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();  ///< dimensionless shape matrix
-  double R_m = 1.0;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();  ///< dimensionless shape matrix (1/m when R = 1)
+  double R = 1.0;                                   ///< m when A is dimensionless; see fromSemiAxes
+  /// The ellipsoid of semi-axes a_i along the columns of `axes` (a rotation, in F):
+  /// A = diag(1/a) axes^T, R = 1, so that sum_i ((axes_i . r) / a_i)^2 = 1.
+  static Ellipsoid fromSemiAxes(const Eigen::Vector3d& semi_axes_m,
+                                const Eigen::Matrix3d& axes = Eigen::Matrix3d::Identity());
 };
+/// Principal semi-axes a and axes V of |A r| = R, from the symmetric eigenproblem
+/// A^T A = V diag(R^2 / a^2) V^T (a in descending order; allocates nothing, never throws).
+void ellipsoidAxes(const Ellipsoid& e, Eigen::Vector3d& semi_axes_m, Eigen::Matrix3d& axes);
+
 /// |r| = radius in F (centre at the origin of F).
 struct Sphere {
   double radius_m = 1.0;
@@ -36,16 +48,35 @@ struct Plane {
 /// e1 = e2 = 1 is the ellipsoid of semi-axes a1, a2, a3; e < 1 tends to a box.
 struct Superquadric {
   Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Ones();  ///< a1, a2, a3
-  double e1 = 1.0, e2 = 1.0;                    ///< shape exponents, in (0, 2)
+  double e1 = 1.0, e2 = 1.0;                              ///< shape exponents, in (0, 2)
 };
 
 using Shape = std::variant<Ellipsoid, Sphere, Cylinder, Plane, Superquadric>;
 
-/// A shape placed in the sensor frame.
+/// A shape placed in the sensor frame: p_S = rotation p_F + center_m (the names are the keys
+/// of the JSON SPEC), with the pad that covers it (none by default: a rigid surface).
 struct Surface {
+  Surface(Shape shape_ = Ellipsoid{}, const Eigen::Vector3d& center = Eigen::Vector3d::Zero(),
+          const Eigen::Matrix3d& rotation_ = Eigen::Matrix3d::Identity(), const Pad& pad_ = {})
+      : shape(std::move(shape_)), center_m(center), rotation(rotation_), pad(pad_) {}
   Shape shape;
-  Pose X_SF;
+  Eigen::Vector3d center_m = Eigen::Vector3d::Zero();       ///< origin of F in S
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();   ///< R_SF (orthonormal, det +1)
+  Pad pad;
+
+  Pose pose() const { return {rotation, center_m}; }
+  static Surface sphere(double radius_m, const Eigen::Vector3d& center_m = Eigen::Vector3d::Zero());
+  static Surface plane(const Eigen::Vector3d& normal, double offset_m);
+  static Surface cylinder(double radius_m, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ());
+  static Surface ellipsoid(const Eigen::Vector3d& semi_axes_m,
+                           const Eigen::Matrix3d& axes = Eigen::Matrix3d::Identity());
+  static Surface superquadric(const Eigen::Vector3d& semi_axes_m, double e1, double e2);
 };
+
+/// Checks a surface as the JSON reader does (positive sizes, unit or non-zero directions, an
+/// invertible A, a rotation, exponents in (0, 2), a consistent pad); throws InputError naming
+/// `path` + ".radius_m" and so on. Directions are normalised in place.
+void checkSurface(Surface& surface, const std::string& path);
 
 /// S(r) of the shape in its own frame F and, when `gradient` is not null, dS/dr.
 /// S < 0 inside, S > 0 outside; the gradient points outwards.
@@ -57,5 +88,10 @@ double characteristicLength(const Shape& shape);
 
 /// Human name of the shape type ("ellipsoid", ...), as in the JSON SPEC.
 const char* shapeName(const Shape& shape);
+
+/// The shape shrunk by `indentation_m` along its normal, as a pad compressed that much leaves it:
+/// exact for spheres, cylinders and planes (their offset surfaces); semi-axes a_i - d for
+/// ellipsoids and superquadrics (the approximation of Ciotti et al.'s soft-finger sensing).
+Shape indentedShape(const Shape& shape, double indentation_m);
 
 }  // namespace bioaware::ftsense

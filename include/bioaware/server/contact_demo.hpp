@@ -1,6 +1,6 @@
 // The dashboard's Contact view (ch. 6): a simulated F/T sensor under a spherical fingertip
 // patch, a contact wandering over it with a varying force, and the contact point found from
-// the noisy wrench by ftsense::detectContact (6.14)-(6.16).
+// the noisy wrench by ftsense::contact (6.14)-(6.16).
 #pragma once
 
 #include <random>
@@ -29,7 +29,7 @@ class ContactDemo final : public ContactSource {
   /// What the simulated sensor reads at t [s]: the wrench (N, N m, with noise) of the contact
   /// wandering over the cap, its force scaled by `force_scale` (0: released, noise only), and
   /// the true contact point [m].
-  ftsense::Wrench measure(double t_s, double force_scale, Eigen::Vector3d* true_point);
+  ftsense::SensorWrench measure(double t_s, double force_scale, Eigen::Vector3d* true_point);
   /// The state at time t [s]: {"type":"contact", sphere, true and detected point, force, normal,
   /// status, error}. Lengths in mm, forces in N.
   Json at(double t_s) override;

@@ -1,11 +1,15 @@
-// ftsense benchmarks: the ellipsoid closed form vs our Levenberg–Marquardt solver on the same
-// wrenches, and the global calibration (SVD least squares) vs plain normal equations (LDLT).
+// ftsense benchmarks: contact detection on each surface against the published closed forms
+// (bench/ftsense_its_peer.hpp) on the same 1000 contacts, the superquadric's Newton solve
+// against our Levenberg–Marquardt, and the global calibration (SVD) vs normal equations (LDLT).
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
 #include <random>
 
 #include "bioaware/ftsense/calibration.hpp"
 #include "bioaware/ftsense/contact.hpp"
+#include "ftsense_its_peer.hpp"
 #include "paired.hpp"
 
 namespace bioaware::bench {
@@ -13,31 +17,186 @@ namespace {
 
 using namespace bioaware::ftsense;
 
-struct ContactInputs {
+/// 1000 contacts on one surface placed by a rotation and a displacement: points spread over it,
+/// forces pressing in with up to 0.8 of tangential force, normal torques up to 1 mN·m.
+struct ContactCase {
   Surface surface;
-  std::vector<Wrench> wrenches;
-  ContactInputs() {
-    Ellipsoid e;
-    e.A = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() *
-          Eigen::Vector3d(1.0, 10.0 / 12.0, 0.5).asDiagonal();
-    e.R_m = 0.01;
-    surface.shape = e;
-    surface.X_SF.p_SF = Eigen::Vector3d(0.001, -0.002, 0.003);
-    std::mt19937_64 rng(3);
-    std::normal_distribution<double> n;
-    for (int i = 0; i < 256; ++i) {
-      const Eigen::Vector3d u = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-      const Eigen::Vector3d c = surface.X_SF.p_SF + e.A.inverse() * (e.R_m * u);
-      const Eigen::Vector3d nrm = surfaceNormal(surface, c);
-      const Eigen::Vector3d f = -3.0 * nrm + 0.5 * nrm.unitOrthogonal();
-      wrenches.push_back(wrenchFromContact(surface, c, f, 0.001 * n(rng)));
-    }
-  }
+  ItsClosedForm peer;
+  std::vector<SensorWrench> wrenches;
+  std::vector<Eigen::Vector3d> points;
 };
 
-const ContactInputs& contactInputs() {
-  static const ContactInputs in;
-  return in;
+ContactCase makeCase(const Shape& shape, ItsClosedForm::Type type, const Eigen::Vector3d& coeff, unsigned seed) {
+  ContactCase k;
+  k.surface = Surface{shape, Eigen::Vector3d(0.001, -0.002, 0.003),
+                      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix()};
+  k.peer.type = type;
+  k.peer.coeff = coeff;
+  k.peer.R_sb = k.surface.rotation.transpose();
+  k.peer.d = k.surface.center_m;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  while (k.points.size() < 1000) {
+    // A point of the surface in F: along a random ray from the origin (bisection on S), the
+    // cylinder and the plane over a 40 mm square.
+    Eigen::Vector3d c;
+    if (type == ItsClosedForm::Plane) {
+      c = Eigen::Vector3d(0.02 * u(rng), 0.02 * u(rng), coeff[0]);
+    } else {
+      Eigen::Vector3d dir(n(rng), n(rng), n(rng));
+      Eigen::Vector3d base = Eigen::Vector3d::Zero();
+      if (type == ItsClosedForm::Cylinder) {
+        dir.z() = 0.0;
+        base.z() = 0.02 * u(rng);
+      }
+      dir.normalize();
+      double lo = 0.0, hi = 0.1;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (surfaceFunction(shape, base + mid * dir, nullptr) < 0.0 ? lo : hi) = mid;
+      }
+      c = base + 0.5 * (lo + hi) * dir;
+    }
+    const Eigen::Vector3d cS = k.surface.rotation * c + k.surface.center_m;
+    const Eigen::Vector3d nrm = surfaceNormal(k.surface, cS);
+    Eigen::Vector3d t = Eigen::Vector3d(n(rng), n(rng), n(rng));
+    t = (t - t.dot(nrm) * nrm).normalized();
+    const double fn = 0.5 + 4.5 * (0.5 + 0.5 * u(rng));
+    const Eigen::Vector3d f = -fn * nrm + 0.8 * fn * (0.5 + 0.5 * u(rng)) * t;
+    k.wrenches.push_back(wrenchFromContact(k.surface, cS, f, 1e-3 * u(rng)));
+    k.points.push_back(cS);
+  }
+  return k;
+}
+
+const ContactCase& contactCase(int which) {
+  static const ContactCase cases[] = {
+      // The peer's plane z = a is pressed along +z (its outward normal is -z): ours the same.
+      makeCase(Plane{-Eigen::Vector3d::UnitZ(), -0.01}, ItsClosedForm::Plane, Eigen::Vector3d(0.01, -1, -1), 11),
+      makeCase(Sphere{0.01}, ItsClosedForm::Sphere, Eigen::Vector3d::Constant(0.01), 12),
+      makeCase(Cylinder{0.008, Eigen::Vector3d::UnitZ()}, ItsClosedForm::Cylinder, Eigen::Vector3d(0.008, 0.008, -1), 13),
+      makeCase(Ellipsoid::fromSemiAxes(Eigen::Vector3d(0.010, 0.012, 0.020)), ItsClosedForm::Ellipsoid,
+               Eigen::Vector3d(0.010, 0.012, 0.020), 14),
+      makeCase(Superquadric{Eigen::Vector3d(0.010, 0.012, 0.020), 0.7, 0.8}, ItsClosedForm::Ellipsoid,
+               Eigen::Vector3d(0.010, 0.012, 0.020), 15)};
+  return cases[which];
+}
+
+/// Nanoseconds per call of `solve(i)` over the case's wrenches: the best of 5 passes of 20 x 1000.
+template <class Solve>
+double timePerCall(const ContactCase& k, Solve solve) {
+  double best = INFINITY;
+  for (int pass = 0; pass < 5; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int rep = 0; rep < 20; ++rep) {
+      for (std::size_t i = 0; i < k.wrenches.size(); ++i) benchmark::DoNotOptimize(solve(i));
+    }
+    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, ns / (20.0 * k.wrenches.size()));
+  }
+  return best;
+}
+
+/// The largest error of ours and of the peer on the case (the peer's point mapped back to the
+/// sensor frame), and how many contacts the peer returns no finite point for.
+Json accuracy(const ContactCase& k, bool peerIsIts) {
+  const ContactSurface cs(k.surface);
+  double ours = 0.0, peer = 0.0;
+  int peerNotFinite = 0;
+  for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
+    const ContactResult r = contact(cs, k.wrenches[i]);
+    ours = std::max(ours, r.contact() ? (r.point_m - k.points[i]).norm() : INFINITY);
+    Eigen::Vector3d cP;
+    if (peerIsIts) {
+      ItsClosedForm p = k.peer;
+      p.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+      cP = k.peer.R_sb.transpose() * p.c + k.peer.d;
+    } else {
+      cP = contactByIteration(k.surface, k.wrenches[i]).point_m;
+    }
+    if (!cP.allFinite()) {
+      ++peerNotFinite;
+    } else {
+      peer = std::max(peer, (cP - k.points[i]).norm());
+    }
+  }
+  return Json{{"contacts", k.wrenches.size()}, {"ours_max_error_m", ours}, {"peer_max_error_m", peer},
+              {"peer_no_point", peerNotFinite}};
+}
+
+void addContact(int which, const char* name) {
+  const bool superquadric = which == 4;
+  PairedBenchmark b;
+  b.name = std::string("ftsense/contact_") + name;
+  b.peer = superquadric ? "bioaware Levenberg-Marquardt from the wrench axis (contactByIteration), same wrenches"
+                        : "Ciotti's published closed form (its::IntrinsicTactileSensing, Centro Piaggio), re-implemented "
+                          "in bench/ftsense_its_peer.hpp, same wrenches";
+  b.ours = [which](benchmark::State& state) {
+    const ContactCase& k = contactCase(which);
+    const ContactSurface cs(k.surface);
+    std::size_t i = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(contact(cs, k.wrenches[i++ % k.wrenches.size()]));
+  };
+  if (superquadric) {
+    b.peer_benchmark = [which](benchmark::State& state) {
+      const ContactCase& k = contactCase(which);
+      std::size_t i = 0;
+      for (auto _ : state) benchmark::DoNotOptimize(contactByIteration(k.surface, k.wrenches[i++ % k.wrenches.size()]));
+    };
+  } else {
+    b.peer_benchmark = [which](benchmark::State& state) {
+      const ContactCase& k = contactCase(which);
+      ItsClosedForm peer = k.peer;
+      std::size_t i = 0;
+      for (auto _ : state) {
+        const SensorWrench& w = k.wrenches[i++ % k.wrenches.size()];
+        benchmark::DoNotOptimize(peer.solve(w.force_N, w.moment_Nm, 1e-2));
+        benchmark::DoNotOptimize(peer.c.data());
+      }
+    };
+  }
+  // The general path in the same run: the ellipsoid closed form with nothing precomputed (A
+  // inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
+  b.extra = [which, superquadric](double ours_ns, double) {
+    const ContactCase& k = contactCase(which);
+    Json j = accuracy(k, !superquadric);
+    if (superquadric) {
+      const ContactSurface cs(k.surface);
+      double iterations = 0.0;
+      for (const SensorWrench& w : k.wrenches) iterations += contact(cs, w).iterations;
+      j["ours_mean_iterations"] = iterations / k.wrenches.size();
+      j["ours_us"] = ours_ns * 1e-3;
+      return j;
+    }
+    const bool quadric = which == 1 || which == 3;
+    Ellipsoid general;
+    if (which == 1) {
+      general.A = Eigen::Matrix3d::Identity() / 0.01;
+    } else if (which == 3) {
+      general = std::get<Ellipsoid>(k.surface.shape);
+    }
+    const Pose X = k.surface.pose();
+    const double general_ns = quadric ? timePerCall(k, [&](std::size_t i) {
+      return contactEllipsoid(general, toSurfaceFrame(X, k.wrenches[i]), {});
+    })
+                                      : timePerCall(k, [&](std::size_t i) { return contactByIteration(k.surface, k.wrenches[i]); });
+    // The same pair by the best of 5 passes (less sensitive to a loaded machine than the mean).
+    const ContactSurface csx(k.surface);
+    ItsClosedForm px = k.peer;
+    const double ours_best = timePerCall(k, [&](std::size_t i) { return contact(csx, k.wrenches[i]); });
+    const double peer_best = timePerCall(k, [&](std::size_t i) {
+      return px.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+    });
+    j["ours_best_ns"] = ours_best;
+    j["peer_best_ns"] = peer_best;
+    j["ratio_best"] = peer_best / ours_best;
+    j["general_path"] = quadric ? "contactEllipsoid (general A, inverted per call)" : "contactByIteration (LM on S(c) = 0)";
+    j["general_ns"] = general_ns;
+    j["ratio_vs_general"] = general_ns / ours_ns;
+    return j;
+  };
+  add(std::move(b));
 }
 
 struct CalibrationInputs {
@@ -59,22 +218,8 @@ const CalibrationInputs& calibrationInputs() {
 }  // namespace
 
 void registerFtsense() {
-  add({"ftsense/contact_ellipsoid", "bioaware LM solver (contactIterative, same wrenches)",
-       [](benchmark::State& state) {
-         const auto& in = contactInputs();
-         std::size_t i = 0;
-         for (auto _ : state) {
-           benchmark::DoNotOptimize(detectContact(in.surface, in.wrenches[i++ % in.wrenches.size()]));
-         }
-       },
-       [](benchmark::State& state) {
-         const auto& in = contactInputs();
-         std::size_t i = 0;
-         for (auto _ : state) {
-           benchmark::DoNotOptimize(detectContactIterative(in.surface, in.wrenches[i++ % in.wrenches.size()]));
-         }
-       },
-       {}});
+  const char* names[] = {"plane", "sphere", "cylinder", "ellipsoid", "superquadric"};
+  for (int i = 0; i < 5; ++i) addContact(i, names[i]);
   add({"ftsense/calibrate_global", "normal equations C^T = (X X^T)^-1 X W^T by Eigen LDLT (same data)",
        [](benchmark::State& state) {
          const auto& in = calibrationInputs();

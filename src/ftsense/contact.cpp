@@ -1,137 +1,105 @@
-// Contact detection on a compiled surface (thesis 6.14-6.16): the constants computed once, the
-// dispatch to each shape's solver, the soft pad's fixed point and the force split.
+// Contact detection on a compiled surface (thesis 6.14-6.16), the hot path in one translation
+// unit: the closed forms in the sensor frame, the dispatch, and a soft pad's fixed point.
 #include "bioaware/ftsense/contact.hpp"
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
-#include <algorithm>
 #include <cmath>
 
 #include "contact_detail.hpp"
 
 namespace bioaware::ftsense {
+namespace {
 
-const char* toString(ContactStatus status) {
-  switch (status) {
-    case ContactStatus::Ok: return "ok";
-    case ContactStatus::ForceBelowThreshold: return "force_below_threshold";
-    case ContactStatus::AxisMissesSurface: return "axis_misses_surface";
-    case ContactStatus::NotPressing: return "not_pressing";
-    case ContactStatus::NoConvergence: return "no_convergence";
-    case ContactStatus::InvalidSurface: return "invalid_surface";
-  }
-  return "invalid_surface";
+using detail::Solved;
+using detail::unitSphereContact;
+
+// A sphere about c0 is the case A = I/r' (r' = r - indentation): f' = f/r', m' = m/r'^2 with
+// R = 1, i.e. the same solve on |c| = r' with f and m themselves. No rotation is needed.
+Solved sphereClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const double r = k.size_m - indentation_m;
+  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(w.force_N);
+  Eigen::Vector3d c;
+  s.status = unitSphereContact(w.force_N, m, r, c);
+  if (s.status != ContactStatus::Ok) return s;
+  s.point_m = k.center_m + c;
+  s.normal = c * (indentation_m == 0.0 ? k.inv_size : 1.0 / r);
+  return s;
 }
 
-const char* describe(ContactStatus status) {
-  switch (status) {
-    case ContactStatus::Ok: return "contact";
-    case ContactStatus::ForceBelowThreshold: return "force below the contact threshold";
-    case ContactStatus::AxisMissesSurface:
-      return "the wrench cannot come from a contact on this surface (the wrench axis misses it)";
-    case ContactStatus::NotPressing:
-      return "the force does not press into the surface (parallel to it or pulling away)";
-    case ContactStatus::NoConvergence: return "the iterative contact solver did not converge";
-    case ContactStatus::InvalidSurface:
-      return "degenerate surface (singular shape, non-positive size or an inconsistent pad)";
-  }
-  return "unknown";
+// The ellipsoid in its principal axes W (sensor frame) and semi-axes a: A = diag(1/a) W^T,
+// R = 1, so f' = (W^T f) / a, m' = det(A) A^-T m = (sign det W / (a1 a2 a3)) a .* (W^T m),
+// c = W (a .* c') and n ~ A^T A c = W (c' ./ a): four products by W, no inverse. An
+// indentation shrinks each semi-axis by the same length.
+Solved ellipsoidClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const bool rigid = indentation_m == 0.0;  // else the semi-axes shrink: their inverses anew
+  const Eigen::Vector3d a = rigid ? k.semi_axes_m : Eigen::Vector3d(k.semi_axes_m.array() - indentation_m);
+  const Eigen::Vector3d ia = rigid ? k.inv_semi_axes : Eigen::Vector3d(a.cwiseInverse());
+  const Eigen::Vector3d fW = k.axes.transpose() * w.force_N;
+  const Eigen::Vector3d mW = k.axes.transpose() * (w.moment_Nm - k.center_m.cross(w.force_N));
+  const Eigen::Vector3d fp = fW.cwiseProduct(ia);
+  const Eigen::Vector3d mp = (k.axes_sign * ia[0] * ia[1] * ia[2]) * a.cwiseProduct(mW);
+  Eigen::Vector3d cp;
+  s.status = unitSphereContact(fp, mp, 1.0, cp);
+  if (s.status != ContactStatus::Ok) return s;
+  s.point_m = k.center_m + k.axes * a.cwiseProduct(cp);
+  s.normal = (k.axes * cp.cwiseProduct(ia)).normalized();
+  return s;
 }
 
-SurfaceWrench toSurfaceFrame(const Pose& X, const SensorWrench& w) {
-  SurfaceWrench out;
-  out.force_N = X.R_SF.transpose() * w.force_N;
-  out.moment_Nm = X.R_SF.transpose() * (w.moment_Nm - X.p_SF_m.cross(w.force_N));
-  return out;
-}
-
-namespace detail {
-
-void finishContact(const SensorWrench& w, const Solved& s, double length_m, const ContactOptions& options,
-                   ContactResult& out) {
+// Our closed form: q = K n is normal to the axis a, so a.m = (c x f).a fixes the distance of
+// c from the plane (a, f_perp); |c_perp| = r and f.n < 0 fix c_perp; the two components of
+// m normal to a are linear in (z, K). Written in the sensor frame about the axis point c0.
+Solved cylinderClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const Eigen::Vector3d& a = k.direction;
   const Eigen::Vector3d& f = w.force_N;
-  const Eigen::Vector3d& n = s.normal;
-  out.status = ContactStatus::Ok;
-  out.point_m = s.point_m;
-  out.force_N = f;
-  out.normal = n;
-  const Eigen::Vector3d q = w.moment_Nm - s.point_m.cross(f);  // (6.14) with m = c x f + q
-  out.normal_torque_Nm = q.dot(n);                             // (6.15) q = K n
-  out.residual = (q - out.normal_torque_Nm * n).norm() / (f.norm() * length_m);
-  out.normal_force_N = -f.dot(n);
-  out.tangential_force_N = (f + out.normal_force_N * n).norm();
-  out.torsion_Nm = std::abs(out.normal_torque_Nm);
-  out.friction_ratio = out.tangential_force_N / out.normal_force_N;
-  if (std::isfinite(options.friction_coefficient)) {
-    out.inside_friction_cone = out.friction_ratio <= options.friction_coefficient;  // Coulomb
+  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(f);
+  const double fa = a.dot(f);
+  const Eigen::Vector3d fperp = f - fa * a;
+  const double fp = fperp.norm();
+  if (!(fp * fp > 1e-18 * f.squaredNorm())) {  // force along the axis
+    s.status = ContactStatus::NotPressing;
+    return s;
   }
-  out.iterations = s.iterations;
-}
-
-}  // namespace detail
-
-namespace {
-
-bool isRotation(const Eigen::Matrix3d& R) {
-  return R.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
-         R.determinant() > 0.0;
-}
-
-/// The smallest size a pad may not reach (its thickness must stay below it), per shape.
-double smallestSize(const ContactSurface::Constants& k, const Shape& shape) {
-  if (std::holds_alternative<Plane>(shape)) return INFINITY;
-  if (std::holds_alternative<Sphere>(shape) || std::holds_alternative<Cylinder>(shape)) return k.size_m;
-  return k.semi_axes_m.minCoeff();
-}
-
-}  // namespace
-
-ContactSurface::ContactSurface(const Surface& surface) : surface_(surface) {
-  const Eigen::Matrix3d& R = surface.rotation;
-  if (!isRotation(R) || !surface.center_m.allFinite()) return;
-  k_.center_m = surface.center_m;
-  bool ok = false;
-  if (const auto* e = std::get_if<Ellipsoid>(&surface.shape)) {
-    const double detA = e->A.determinant(), scaleA = e->A.cwiseAbs().maxCoeff();
-    if (e->R > 0.0 && std::isfinite(e->R) && e->A.allFinite() && std::abs(detA) > 1e-12 * scaleA * scaleA * scaleA) {
-      Eigen::Matrix3d V;  // principal axes in F
-      ellipsoidAxes(*e, k_.semi_axes_m, V);
-      k_.axes = R * V;
-      k_.axes_sign = k_.axes.determinant() > 0.0 ? 1.0 : -1.0;
-      ok = k_.semi_axes_m.allFinite();
-    }
-  } else if (const auto* s = std::get_if<Sphere>(&surface.shape)) {
-    k_.size_m = s->radius_m;
-    ok = s->radius_m > 0.0 && std::isfinite(s->radius_m);
-  } else if (const auto* c = std::get_if<Cylinder>(&surface.shape)) {
-    k_.size_m = c->radius_m;
-    k_.direction = R * c->axis;
-    ok = c->radius_m > 0.0 && std::isfinite(c->radius_m) && std::abs(c->axis.norm() - 1.0) <= 1e-9;
-  } else if (const auto* p = std::get_if<Plane>(&surface.shape)) {
-    k_.direction = R * p->normal;
-    k_.size_m = p->offset_m + k_.direction.dot(surface.center_m);  // n_S . x = d + n_S . c0
-    ok = std::abs(p->normal.norm() - 1.0) <= 1e-9 && std::isfinite(k_.size_m);
-  } else if (const auto* q = std::get_if<Superquadric>(&surface.shape)) {
-    k_.semi_axes_m = q->semi_axes_m;
-    ok = (q->semi_axes_m.array() > 0.0).all() && q->semi_axes_m.allFinite() && q->e1 > 0.0 && q->e1 < 2.0 &&
-         q->e2 > 0.0 && q->e2 < 2.0;
-    if (ok) k_.enclosing_scale = detail::enclosingScale(*q);
+  const Eigen::Vector3d e1 = fperp / fp, e2 = a.cross(e1);
+  const double y = -a.dot(m) / fp;
+  const double r = k.size_m - indentation_m;
+  const double x2 = r * r - y * y;
+  if (!(x2 > 1e-18 * r * r)) {
+    s.status = x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing;
+    return s;
   }
-  if (!ok) return;
-  k_.length_m = std::holds_alternative<Ellipsoid>(surface.shape) ? k_.semi_axes_m.maxCoeff()
-                                                                  : characteristicLength(surface.shape);
-  const Pad& pad = surface.pad;
-  if (pad.soft()) {
-    const bool lawOk = pad.thickness_m > 0.0 && pad.thickness_m < smallestSize(k_, surface.shape) &&
-                       (pad.model == PadModel::Power
-                            ? pad.force_at_thickness_N > 0.0 && pad.exponent > 0.0
-                            : pad.stiffness_N_per_m > 0.0 && pad.stiffness_N_per_m2 >= 0.0);
-    if (!lawOk) return;
-  }
-  valid_ = true;
+  const double x = -std::sqrt(x2);  // f.n = fp x / r < 0: the force presses in
+  const double ir = indentation_m == 0.0 ? k.inv_size : 1.0 / r;
+  // K = r (e1.m - fa y) / x; with K y / r = (e1.m - fa y) y / x, one division by x.
+  const double Kyr = (e1.dot(m) - fa * y) * y / x;
+  const double z = (e2.dot(m) + fa * x - Kyr) / fp;
+  s.status = ContactStatus::Ok;
+  s.point_m = k.center_m + x * e1 + y * e2 + z * a;
+  s.normal = (x * ir) * e1 + (y * ir) * e2;
+  return s;
 }
 
-namespace {
+// Our closed form: with m~ = m - d n x f and c = d n + u (u normal to n), the components of
+// m~ normal to n give u = n x m~ / (n.f); K is what is left along n. d is the plane's offset
+// from the sensor origin (precomputed), less the indentation.
+Solved planeClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const Eigen::Vector3d& n = k.direction;
+  const double fn = n.dot(w.force_N);
+  if (!(fn < 0.0 && fn * fn > 1e-18 * w.force_N.squaredNorm())) {
+    s.status = ContactStatus::NotPressing;
+    return s;
+  }
+  const double d = k.size_m - indentation_m;
+  const Eigen::Vector3d mt = w.moment_Nm - d * n.cross(w.force_N);
+  s.status = ContactStatus::Ok;
+  s.point_m = d * n + n.cross(mt) / fn;
+  s.normal = n;
+  return s;
+}
 
 /// One solve on the compiled surface indented by `d`, sensor frame.
 detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, const SurfaceWrench& w_F, double d,
@@ -139,10 +107,10 @@ detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, co
   const ContactSurface::Constants& k = cs.constants();
   const Shape& shape = cs.surface().shape;
   switch (shape.index()) {
-    case 0: return detail::ellipsoidContact(k, d, w);
-    case 1: return detail::sphereContact(k, d, w);
-    case 2: return detail::cylinderContact(k, d, w);
-    case 3: return detail::planeContact(k, d, w);
+    case 0: return ellipsoidClosedForm(k, d, w);
+    case 1: return sphereClosedForm(k, d, w);
+    case 2: return cylinderClosedForm(k, d, w);
+    case 3: return planeClosedForm(k, d, w);
     default: break;
   }
   Superquadric q = std::get<Superquadric>(shape);
@@ -155,14 +123,12 @@ detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, co
   return s;
 }
 
-constexpr int kMaxPadSteps = 50;
-
 }  // namespace
 
 ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
   ContactResult out;
   if (!surface.valid()) return out;  // InvalidSurface
-  if (!(w.force_N.norm() >= options.min_force_N)) {
+  if (!(w.force_N.squaredNorm() >= options.min_force_N * options.min_force_N)) {
     out.status = ContactStatus::ForceBelowThreshold;
     return out;
   }
@@ -177,7 +143,7 @@ ContactResult contact(const ContactSurface& surface, const SensorWrench& w, cons
     // Fixed point d = law^-1(-f . n(d)): the normal of the indented surface sets the normal
     // force, which sets the indentation. A contraction for any pad softer than |f| / L.
     bool converged = false;
-    for (int step = 1; step <= kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
+    for (int step = 1; step <= detail::kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
       const double next = padIndentation(pad, -w.force_N.dot(s.normal));
       if (std::abs(next - d) <= 1e-12 * pad.thickness_m) {
         converged = true;
@@ -198,63 +164,6 @@ ContactResult contact(const ContactSurface& surface, const SensorWrench& w, cons
   out.indentation_m = d;
   out.iterations = iterations;
   return out;
-}
-
-ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options) {
-  return contact(ContactSurface(surface), w, options);
-}
-
-std::vector<ContactResult> contact(const ContactRequest& request) {
-  const ContactSurface surface(request.surface);
-  std::vector<ContactResult> out;
-  out.reserve(request.wrenches.size());
-  for (const SensorWrench& w : request.wrenches) out.push_back(contact(surface, w, request.options));
-  return out;
-}
-
-ContactResult contactByIteration(const Surface& surface, const SensorWrench& w, const ContactOptions& options) {
-  const ContactSurface cs(surface);
-  ContactResult out;
-  if (!cs.valid()) return out;
-  const Pose X = surface.pose();
-  const SurfaceWrench w_F = toSurfaceFrame(X, w);
-  double d = 0.0;
-  int iterations = 0;
-  for (int step = 0; step <= kMaxPadSteps; ++step) {
-    out = contactIterative(surface.pad.soft() ? indentedShape(surface.shape, d) : surface.shape, w_F, options);
-    iterations += out.iterations;
-    if (!out.contact() || !surface.pad.soft()) break;
-    const double next = padIndentation(surface.pad, -w_F.force_N.dot(out.normal));
-    if (std::abs(next - d) <= 1e-12 * surface.pad.thickness_m) break;
-    d = next;
-    if (step == kMaxPadSteps) out.status = ContactStatus::NoConvergence;
-  }
-  out.iterations = iterations;
-  if (!out.contact()) return out;
-  detail::Solved s;
-  s.point_m = X.R_SF * out.point_m + X.p_SF_m;
-  s.normal = X.R_SF * out.normal;
-  s.iterations = iterations;
-  const double residual = out.residual;
-  detail::finishContact(w, s, cs.constants().length_m, options, out);
-  out.residual = residual;  // the solver's own, on its scaled equations
-  out.indentation_m = d;
-  return out;
-}
-
-SensorWrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& c_S, const Eigen::Vector3d& f_S,
-                               double K) {
-  SensorWrench w;
-  w.force_N = f_S;
-  w.moment_Nm = c_S.cross(f_S) + K * surfaceNormal(surface, c_S);  // m = c x f + K n
-  return w;
-}
-
-Eigen::Vector3d surfaceNormal(const Surface& surface, const Eigen::Vector3d& c_S) {
-  const Eigen::Vector3d c_F = surface.rotation.transpose() * (c_S - surface.center_m);
-  Eigen::Vector3d g;
-  surfaceFunction(surface.shape, c_F, &g);
-  return surface.rotation * g.normalized();
 }
 
 }  // namespace bioaware::ftsense

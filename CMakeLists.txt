@@ -57,21 +57,21 @@ bioaware_add_module(core DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_jso
   PRIVATE_DEPS ${CMAKE_DL_LIBS} FIND "Eigen3 3.4 NO_MODULE" yaml-cpp "nlohmann_json 3"
   PC_REQUIRES eigen3 yaml-cpp nlohmann_json)
 bioaware_add_module(kinematics DEPS bioaware_core
-  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco FIND urdfdom "mujoco 2.2"   # URDF, MJCF
+  PRIVATE_DEPS urdfdom::urdfdom_model mujoco::mujoco PRIVATE_FIND urdfdom "mujoco 2.2"   # URDF, MJCF
   TEST_DEPS urdfdom::urdfdom_model mujoco::mujoco)   # the tests check against the parsers' own
 bioaware_add_module(grasp DEPS bioaware_kinematics PRIVATE_DEPS NLopt::nlopt Qhull::qhull_r TBB::tbb
-  FIND NLopt Qhull TBB)   # TBB: `grasp batch` on every core (oneTBB's pipeline)
+  PRIVATE_FIND NLopt Qhull TBB)   # TBB: `grasp batch` on every core (oneTBB's pipeline)
 # Layer 3: MuJoCo scenes of the models, rendered offscreen through EGL (no display).
 bioaware_add_module(physics DEPS bioaware_grasp
   PRIVATE_DEPS mujoco::mujoco OpenGL::EGL opencv_imgcodecs opencv_imgproc
-  FIND "mujoco 2.2" "OpenGL COMPONENTS EGL" "OpenCV 4 COMPONENTS core imgproc imgcodecs"
+  PRIVATE_FIND "mujoco 2.2" "OpenGL COMPONENTS EGL" "OpenCV 4 COMPONENTS core imgproc imgcodecs"
   TEST_DEPS mujoco::mujoco opencv_imgcodecs)
 bioaware_add_module(psychophysics DEPS bioaware_core PRIVATE_DEPS NLopt::nlopt Boost::boost
-  FIND NLopt "Boost 1.74")
+  PRIVATE_FIND NLopt "Boost 1.74")
 bioaware_add_module(ftsense DEPS bioaware_core PRIVATE_DEPS PkgConfig::TINYXML2
   PKG_CONFIG "TINYXML2 tinyxml2")   # ATI calibration files (FTxxxxx.cal, XML)
 bioaware_add_module(devices DEPS bioaware_core Threads::Threads FIND Threads TEST_DEPS Boost::boost)
-bioaware_add_module(impedance DEPS bioaware_core PRIVATE_DEPS Threads::Threads FIND Threads)   # threads: the regime search
+bioaware_add_module(impedance DEPS bioaware_core PRIVATE_DEPS Threads::Threads PRIVATE_FIND Threads)   # threads: the regime search
 bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc opencv_videoio
   PRIVATE_DEPS opencv_imgcodecs
   FIND "OpenCV 4 COMPONENTS core imgproc imgcodecs videoio" PC_REQUIRES opencv4)
@@ -81,7 +81,7 @@ bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_d
   Threads::Threads FIND Threads)
 if(BIOAWARE_SERVER)
   bioaware_add_module(server DEPS bioaware_runtime bioaware_grasp bioaware_psychophysics
-    bioaware_ftsense PRIVATE_DEPS Boost::boost Threads::Threads FIND "Boost 1.74" Threads)
+    bioaware_ftsense PRIVATE_DEPS Boost::boost Threads::Threads PRIVATE_FIND "Boost 1.74" Threads)
 endif()
 # network (DESIGN.md layer 5, beside server): the ROS 2-compatible DDS bridge on Cyclone DDS, its
 # message types generated from idl/ by idlc at build time (docs/network.md). Needs the server.

@@ -20,32 +20,45 @@ endfunction()
 #   [FIND "Pkg args"...]      find_package() calls the targets above need (each one string of
 #                             find_package arguments: "OpenCV 4 COMPONENTS core imgproc");
 #                             bioawareConfig.cmake replays them with find_dependency()
+#   [PRIVATE_FIND "Pkg args"...]  the same for packages only PRIVATE_DEPS use: replayed only
+#                             when the libraries are static (a shared library's exported target
+#                             names no private dependency, so its users need not have them)
 #   [PKG_CONFIG "PREFIX module"...]  pkg_check_modules(PREFIX IMPORTED_TARGET module): the
 #                             target PkgConfig::PREFIX, replayed in bioawareConfig.cmake too
+#                             (unless only PRIVATE_DEPS use it and the libraries are shared)
 #   [PC_REQUIRES name...]     pkg-config names of what the public headers include (for .pc)
 #   [TEST_DEPS target...])    extra link dependencies of the module's tests
 # builds the library bioaware_NAME (alias and exported name bioaware::NAME) from src/NAME/*.cpp,
 # installs it with include/bioaware/NAME/, and, with BUILD_TESTING, its GoogleTest executable
 # bioaware_NAME_tests from tests/NAME/*.cpp. Module dependencies are given as bioaware_OTHER.
 function(bioaware_add_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;FIND;PKG_CONFIG;PC_REQUIRES;TEST_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;FIND;PRIVATE_FIND;PKG_CONFIG;PC_REQUIRES;TEST_DEPS" ${ARGN})
   set(target bioaware_${name})
   set(dependency_lines "")
-  foreach(spec IN LISTS ARG_FIND)
+  foreach(spec IN LISTS ARG_FIND ARG_PRIVATE_FIND)
     separate_arguments(args UNIX_COMMAND "${spec}")
     find_package(${args} REQUIRED)
-    string(APPEND dependency_lines "find_dependency(${spec})\n")
+    if(NOT BIOAWARE_SHARED OR spec IN_LIST ARG_FIND)
+      string(APPEND dependency_lines "find_dependency(${spec})\n")
+    endif()
   endforeach()
   if(ARG_PKG_CONFIG)
     find_package(PkgConfig REQUIRED)
-    string(APPEND dependency_lines "find_dependency(PkgConfig)\n")
   endif()
+  set(pkg_config_replayed FALSE)
   foreach(spec IN LISTS ARG_PKG_CONFIG)
     separate_arguments(args UNIX_COMMAND "${spec}")
     list(GET args 0 prefix)
     list(SUBLIST args 1 -1 modules)
     if(NOT TARGET PkgConfig::${prefix})
       pkg_check_modules(${prefix} REQUIRED IMPORTED_TARGET ${modules})
+    endif()
+    if(BIOAWARE_SHARED AND NOT "PkgConfig::${prefix}" IN_LIST ARG_DEPS)
+      continue()  # a shared library's private dependency: not in its exported target
+    endif()
+    if(NOT pkg_config_replayed)
+      string(APPEND dependency_lines "find_dependency(PkgConfig)\n")
+      set(pkg_config_replayed TRUE)
     endif()
     # find_dependency's convention by hand: a missing module marks bioaware not found.
     string(APPEND dependency_lines

@@ -215,6 +215,33 @@ class InstalledPackage(unittest.TestCase):
         return run(["cmake", "-S", src, "-B", os.path.join(src, "b"), f"-DCMAKE_PREFIX_PATH={self.prefix}",
                     f"-DCMAKE_CXX_COMPILER={ARGS.cxx}"], cwd=src, check=False)
 
+    def test_components_ask_only_for_what_their_targets_need(self):
+        # Shared libraries export no private dependency: find_package(COMPONENTS ftsense) needs
+        # no tinyxml2 development files (its pkg-config data hidden here), and no component's
+        # dependency file replays a package only its sources use.
+        private = {"ftsense": ["tinyxml2"], "kinematics": ["urdfdom", "mujoco"], "grasp": ["NLopt", "Qhull", "TBB"],
+                   "psychophysics": ["NLopt", "Boost"], "io": ["matio"], "physics": ["mujoco", "OpenGL"]}
+        for m, packages in private.items():
+            if m not in self.modules:
+                continue
+            with open(os.path.join(self.config_dir, f"bioaware-{m}-dependencies.cmake")) as f:
+                text = f.read()
+            for pkg in packages:
+                self.assertNotIn(pkg, text, f"bioaware::{m} asks for {pkg}")
+        empty = os.path.join(self.tmp, "no-pkg-config-data")
+        os.makedirs(empty, exist_ok=True)
+        src = os.path.join(self.tmp, "probe-ftsense")
+        os.makedirs(src)
+        with open(os.path.join(src, "CMakeLists.txt"), "w") as f:
+            f.write("cmake_minimum_required(VERSION 3.21)\nproject(probe LANGUAGES CXX)\n"
+                    "find_package(bioaware REQUIRED COMPONENTS ftsense)\n"
+                    'message(STATUS "probe: ftsense=${bioaware_ftsense_FOUND}")\n')
+        p = run(["cmake", "-S", src, "-B", os.path.join(src, "b"), f"-DCMAKE_PREFIX_PATH={self.prefix}",
+                 f"-DCMAKE_CXX_COMPILER={ARGS.cxx}"], cwd=src, check=False,
+                env=clean_env(PKG_CONFIG_LIBDIR=empty, PKG_CONFIG_PATH=empty))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("probe: ftsense=TRUE", p.stdout)
+
     def test_components_reported(self):
         p = self.find_package_result("probe-optional", "COMPONENTS kinematics OPTIONAL_COMPONENTS nosuch")
         self.assertEqual(p.returncode, 0, p.stderr)

@@ -56,20 +56,7 @@ Pad padFromObject(const py::object& obj) {
   return pad;
 }
 
-py::dict padDict(const Pad& p) {
-  py::dict d;
-  d["model"] = toString(p.model);
-  if (!p.soft()) return d;
-  d["thickness_m"] = p.thickness_m;
-  if (p.model == PadModel::Power) {
-    d["force_at_thickness_N"] = p.force_at_thickness_N;
-    d["exponent"] = p.exponent;
-  } else {
-    d["stiffness_N_per_m"] = p.stiffness_N_per_m;
-    if (p.model == PadModel::Quadratic) d["stiffness_N_per_m2"] = p.stiffness_N_per_m2;
-  }
-  return d;
-}
+py::object padDict(const Pad& p) { return py::module_::import("json").attr("loads")(padToJson(p).dump()); }
 
 /// The shape placed by center_m and rotation (None: the sensor frame's), with its pad; checked.
 Surface placedSurface(Shape shape, const py::object& center_m, const py::object& rotation, const py::object& pad) {

@@ -141,7 +141,8 @@ ContactResult contact(const ContactSurface& surface, const SensorWrench& w, cons
   int iterations = s.iterations;
   if (pad.soft() && s.status == ContactStatus::Ok) {
     // Fixed point d = law^-1(-f . n(d)): the normal of the indented surface sets the normal
-    // force, which sets the indentation. A contraction for any pad softer than |f| / L.
+    // force, which sets the indentation. It contracts by about |f_t| / (k L) a step: any pad
+    // stiffer than |f_t| / L (real pads are so by orders of magnitude) converges.
     bool converged = false;
     for (int step = 1; step <= detail::kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
       const double next = padIndentation(pad, -w.force_N.dot(s.normal));

@@ -75,13 +75,7 @@ Surface surfaceFromJson(const Json& spec, const std::string& path) {
   if (type == "ellipsoid") {
     if (json::optional(spec, "semi_axes_m")) {
       if (json::optional(spec, "A")) throw InputError(path + ".A", "give either A and R or semi_axes_m, not both");
-      const Eigen::Vector3d a = vector3At(spec, "semi_axes_m", path);
-      for (int i = 0; i < 3; ++i) {
-        if (!(a[i] > 0.0)) {
-          throw InputError(path + ".semi_axes_m[" + std::to_string(i) + "]", "must be > 0, got " + showValue(a[i]));
-        }
-      }
-      s.shape = Ellipsoid::fromSemiAxes(a);
+      s.shape = Ellipsoid::fromSemiAxes(checkedSemiAxes(vector3At(spec, "semi_axes_m", path), path + ".semi_axes_m"));
     } else {
       Ellipsoid e;
       e.A = json::matrix(json::member(spec, "A", path), path + ".A", 3, 3);

@@ -128,6 +128,11 @@ double smallestSemiAxis(const Ellipsoid& e) {
 
 }  // namespace
 
+const Eigen::Vector3d& checkedSemiAxes(const Eigen::Vector3d& a, const std::string& field) {
+  for (int i = 0; i < 3; ++i) checkedPositive(a[i], field + "[" + std::to_string(i) + "]");
+  return a;
+}
+
 void checkSurface(Surface& s, const std::string& path) {
   double smallest = INFINITY;  // the size a pad must stay thinner than
   if (auto* e = std::get_if<Ellipsoid>(&s.shape)) {
@@ -146,7 +151,7 @@ void checkSurface(Surface& s, const std::string& path) {
     p->normal = checkedDirection(p->normal, path + ".normal");
     if (!std::isfinite(p->offset_m)) throw InputError(path + ".offset_m", "must be finite, got " + showValue(p->offset_m));
   } else if (auto* q = std::get_if<Superquadric>(&s.shape)) {
-    for (int i = 0; i < 3; ++i) checkedPositive(q->semi_axes_m[i], path + ".semi_axes_m[" + std::to_string(i) + "]");
+    checkedSemiAxes(q->semi_axes_m, path + ".semi_axes_m");
     smallest = q->semi_axes_m.minCoeff();
     for (const auto& [key, v] : {std::pair{"e1", q->e1}, std::pair{"e2", q->e2}}) {
       if (!(v > 0.0 && v < 2.0)) throw InputError(path + "." + key, "must be in (0, 2), got " + showValue(v));

@@ -27,10 +27,10 @@ TEST(DdsContact, DetectsTheContactOfThePublishedWrench) {
   // A press of 1.2 N along -n at a known point of the demo's patch (the default patch).
   const ftsense::Surface patch = server::ContactDemo::patch();
   const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 0.9).normalized();
-  const Eigen::Vector3d c = patch.X_SF.p_SF + 0.010 * n;
-  const ftsense::Wrench wr = ftsense::wrenchFromContact(patch, c, -1.2 * n, 0.0);
+  const Eigen::Vector3d c = patch.center_m + 0.010 * n;
+  const ftsense::SensorWrench wr = ftsense::wrenchFromContact(patch, c, -1.2 * n, 0.0);
   Eigen::Matrix<double, 6, 1> v;
-  v << wr.f, wr.m;
+  v << wr.force_N, wr.moment_Nm;
   WrenchMessage msg("lab_ft");
   Json j;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);

@@ -31,17 +31,15 @@ TEST(SimulatedFtSource, SamplesAreStampedCountedAndTheirContactsLieOnThePatch) {
     EXPECT_GE(s.stamp, last_stamp);
     last_stamp = s.stamp;
     ASSERT_TRUE(s.wrench.allFinite());
-    ftsense::Wrench w;
-    w.f = s.wrench.head<3>();
-    w.m = s.wrench.tail<3>();
-    const ftsense::ContactResult r = ftsense::detectContact(src.patch(), w, copts);
+    const ftsense::SensorWrench w{s.wrench.head<3>(), s.wrench.tail<3>()};
+    const ftsense::ContactResult r = ftsense::contact(src.patch(), w, copts);
     if (r.contact()) {
       ++contacts;
-      EXPECT_NEAR((r.point - src.patch().X_SF.p_SF).norm(), sphere.radius_m, 1e-4);  // on the 10 mm sphere
-      EXPECT_GE(w.f.norm(), 0.4);  // the demo presses 0.5..1.5 N
+      EXPECT_NEAR((r.point_m - src.patch().center_m).norm(), sphere.radius_m, 1e-4);  // on the 10 mm sphere
+      EXPECT_GE(w.force_N.norm(), 0.4);  // the demo presses 0.5..1.5 N
     } else {
       ++released;
-      EXPECT_LT(w.f.norm(), src.minForce());  // released: the sensor noise only
+      EXPECT_LT(w.force_N.norm(), src.minForce());  // released: the sensor noise only
     }
   }
   EXPECT_GT(contacts, 10);

@@ -86,9 +86,11 @@ class ContactSurface {
     Eigen::Vector3d center_m = Eigen::Vector3d::Zero();     ///< origin of F in S
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();     ///< ellipsoid: principal axes in S (columns)
     Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Ones();  ///< ellipsoid, superquadric
+    Eigen::Vector3d inv_semi_axes = Eigen::Vector3d::Ones();  ///< 1 / semi_axes_m
     double axes_sign = 1.0;             ///< det(axes) (+-1): the sign of det(A)
     Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< cylinder axis, plane normal in S
     double size_m = 1.0;                ///< sphere, cylinder radius; plane offset from the sensor origin
+    double inv_size = 1.0;              ///< 1 / radius (sphere, cylinder)
     double length_m = 1.0;              ///< L of the residual, characteristicLength()
     double enclosing_scale = 1.0;       ///< superquadric: its enclosing ellipsoid is scale * semi-axes
   };

@@ -78,6 +78,9 @@ struct Surface {
 /// `path` + ".radius_m" and so on. Directions are normalised in place.
 void checkSurface(Surface& surface, const std::string& path);
 
+/// `semi_axes_m` itself when every entry is > 0 and finite; else InputError(field + "[i]", ...).
+const Eigen::Vector3d& checkedSemiAxes(const Eigen::Vector3d& semi_axes_m, const std::string& field);
+
 /// S(r) of the shape in its own frame F and, when `gradient` is not null, dS/dr.
 /// S < 0 inside, S > 0 outside; the gradient points outwards.
 double surfaceFunction(const Shape& shape, const Eigen::Vector3d& r_F, Eigen::Vector3d* gradient);

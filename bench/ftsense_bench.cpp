@@ -158,7 +158,7 @@ void addContact(int which, const char* name) {
   }
   // The general path in the same run: the ellipsoid closed form with nothing precomputed (A
   // inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
-  b.extra = [which, superquadric](double ours_ns, double) {
+  b.extra = [which, superquadric](double ours_ns, double) {  // ours_ns: Google Benchmark's mean
     const ContactCase& k = contactCase(which);
     Json j = accuracy(k, !superquadric);
     if (superquadric) {
@@ -192,8 +192,8 @@ void addContact(int which, const char* name) {
     j["peer_best_ns"] = peer_best;
     j["ratio_best"] = peer_best / ours_best;
     j["general_path"] = quadric ? "contactEllipsoid (general A, inverted per call)" : "contactByIteration (LM on S(c) = 0)";
-    j["general_ns"] = general_ns;
-    j["ratio_vs_general"] = general_ns / ours_ns;
+    j["general_ns"] = general_ns;  // best of 5 passes, as ours_best_ns
+    j["ratio_vs_general"] = general_ns / ours_best;
     return j;
   };
   add(std::move(b));

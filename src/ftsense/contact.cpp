@@ -1,196 +1,170 @@
-// Contact centroid from a wrench: the closed forms of ref. [81] for quadrics, our own for
-// the plane and the cylinder, and the dispatch over the surface's pose (thesis 6.14-6.16).
+// Contact detection on a compiled surface (thesis 6.14-6.16), the hot path in one translation
+// unit: the closed forms in the sensor frame, the dispatch, and a soft pad's fixed point.
 #include "bioaware/ftsense/contact.hpp"
 
-#include <Eigen/LU>
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "contact_detail.hpp"
+
 namespace bioaware::ftsense {
-
-const char* describe(ContactStatus status) {
-  switch (status) {
-    case ContactStatus::Contact: return "contact";
-    case ContactStatus::ForceBelowThreshold: return "force below the contact threshold";
-    case ContactStatus::AxisMissesSurface:
-      return "the wrench cannot come from a contact on this surface (the wrench axis misses it)";
-    case ContactStatus::NotPressing:
-      return "the force does not press into the surface (parallel to it or pulling away)";
-    case ContactStatus::NoConvergence: return "the iterative contact solver did not converge";
-    case ContactStatus::InvalidSurface: return "degenerate surface (singular shape or non-positive size)";
-  }
-  return "unknown";
-}
-
 namespace {
 
-/// Fills normal, K and the residual once the point c (frame F) is known.
-void finish(const Shape& shape, const Wrench& w, const Eigen::Vector3d& c, ContactResult& out) {
-  Eigen::Vector3d g;
-  surfaceFunction(shape, c, &g);
-  out.status = ContactStatus::Contact;
-  out.point = c;
-  out.force = w.f;
-  out.normal = g.normalized();
-  const Eigen::Vector3d q = w.m - c.cross(w.f);  // (6.14) with m = c x f + q
-  out.normal_torque_N_m = q.dot(out.normal);         // (6.15) q = K n
-  const double scale = w.f.norm() * characteristicLength(shape);
-  out.residual = (q - out.normal_torque_N_m * out.normal).norm() / scale;
+using detail::Solved;
+using detail::unitSphereContact;
+
+// A sphere about c0 is the case A = I/r' (r' = r - indentation): f' = f/r', m' = m/r'^2 with
+// R = 1, i.e. the same solve on |c| = r' with f and m themselves. No rotation is needed.
+Solved sphereClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const double r = k.size_m - indentation_m;
+  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(w.force_N);
+  Eigen::Vector3d c;
+  s.status = unitSphereContact(w.force_N, m, r, c);
+  if (s.status != ContactStatus::Ok) return s;
+  s.point_m = k.center_m + c;
+  s.normal = c * (indentation_m == 0.0 ? k.inv_size : 1.0 / r);
+  return s;
 }
 
-ContactResult refused(ContactStatus s) {
-  ContactResult r;
-  r.status = s;
-  return r;
-}
-
-}  // namespace
-
-// Ref. [81]: with c' = A c the ellipsoid becomes the sphere |c'| = R and, by
-// (A x) x (A y) = det(A) A^-T (x x y), the equilibrium m = c x f + sigma A^T A c becomes
-// m' = c' x f' + sigma' c' with f' = A f, m' = det(A) A^-T m, sigma' = det(A) sigma.
-// Dotting and crossing with f' gives, for s = sigma'^2, R^2 s^2 + (R^2 |f'|^2 - |m'|^2) s
-// - (f'.m')^2 = 0, and c' = (f' x m' + sigma' m' + t f') / (|f'|^2 + sigma'^2) with
-// t = f'.c' = (f'.m') / sigma'. The force presses in (f . n < 0) iff t < 0.
-ContactResult contactEllipsoid(const Ellipsoid& e, const Wrench& w, const ContactOptions& options) {
-  if (!(e.R_m > 0.0)) return refused(ContactStatus::InvalidSurface);
-  const double detA = e.A.determinant();
-  const double scaleA = e.A.cwiseAbs().maxCoeff();
-  if (!(std::abs(detA) > 1e-12 * scaleA * scaleA * scaleA)) return refused(ContactStatus::InvalidSurface);
-  if (!(w.f.norm() >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Matrix3d Ainv = e.A.inverse();
-  const Eigen::Vector3d fp = e.A * w.f;
-  const Eigen::Vector3d mp = detA * Ainv.transpose() * w.m;
-  const double R2 = e.R_m * e.R_m;
-  const double F = fp.squaredNorm(), M = mp.squaredNorm(), D = fp.dot(mp);
-  const double b = M - R2 * F;
-  const double disc = std::sqrt(b * b + 4.0 * R2 * D * D);
-  // t^2 = D^2 / s, written without cancellation on either sign of b.
-  const double t2 = b < 0.0 ? 0.5 * (disc - b) : (disc + b > 0.0 ? 2.0 * R2 * D * D / (disc + b) : 0.0);
-  if (!(t2 > 1e-24 * R2 * F)) {
-    // f.m = 0 (K = 0) and the wrench axis does not cross the ellipsoid (or only touches it).
-    return refused(b > 1e-12 * R2 * F ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing);
-  }
-  const double t = -std::sqrt(t2);  // the pressing root
-  const double sigma = D / t;
-  const Eigen::Vector3d cp = (fp.cross(mp) + sigma * mp + t * fp) / (F + sigma * sigma);
-  ContactResult out;
-  finish(e, w, Ainv * cp, out);
-  return out;
+// The ellipsoid in its principal axes W (sensor frame) and semi-axes a: A = diag(1/a) W^T,
+// R = 1, so f' = (W^T f) / a, m' = det(A) A^-T m = (sign det W / (a1 a2 a3)) a .* (W^T m),
+// c = W (a .* c') and n ~ A^T A c = W (c' ./ a): four products by W, no inverse. An
+// indentation shrinks each semi-axis by the same length.
+Solved ellipsoidClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const bool rigid = indentation_m == 0.0;  // else the semi-axes shrink: their inverses anew
+  const Eigen::Vector3d a = rigid ? k.semi_axes_m : Eigen::Vector3d(k.semi_axes_m.array() - indentation_m);
+  const Eigen::Vector3d ia = rigid ? k.inv_semi_axes : Eigen::Vector3d(a.cwiseInverse());
+  const Eigen::Vector3d fW = k.axes.transpose() * w.force_N;
+  const Eigen::Vector3d mW = k.axes.transpose() * (w.moment_Nm - k.center_m.cross(w.force_N));
+  const Eigen::Vector3d fp = fW.cwiseProduct(ia);
+  const Eigen::Vector3d mp = (k.axes_sign * ia[0] * ia[1] * ia[2]) * a.cwiseProduct(mW);
+  Eigen::Vector3d cp;
+  s.status = unitSphereContact(fp, mp, 1.0, cp);
+  if (s.status != ContactStatus::Ok) return s;
+  s.point_m = k.center_m + k.axes * a.cwiseProduct(cp);
+  s.normal = (k.axes * cp.cwiseProduct(ia)).normalized();
+  return s;
 }
 
 // Our closed form: q = K n is normal to the axis a, so a.m = (c x f).a fixes the distance of
 // c from the plane (a, f_perp); |c_perp| = r and f.n < 0 fix c_perp; the two components of
-// m normal to a are linear in (z, K).
-ContactResult contactCylinder(const Cylinder& cyl, const Wrench& w, const ContactOptions& options) {
-  if (!(cyl.radius_m > 0.0) || std::abs(cyl.axis.norm() - 1.0) > 1e-9) {
-    return refused(ContactStatus::InvalidSurface);
-  }
-  const double fnorm = w.f.norm();
-  if (!(fnorm >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Vector3d& a = cyl.axis;
-  const double fa = a.dot(w.f);
-  const Eigen::Vector3d fperp = w.f - fa * a;
+// m normal to a are linear in (z, K). Written in the sensor frame about the axis point c0.
+Solved cylinderClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const Eigen::Vector3d& a = k.direction;
+  const Eigen::Vector3d& f = w.force_N;
+  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(f);
+  const double fa = a.dot(f);
+  const Eigen::Vector3d fperp = f - fa * a;
   const double fp = fperp.norm();
-  if (!(fp > 1e-9 * fnorm)) return refused(ContactStatus::NotPressing);  // force along the axis
+  if (!(fp * fp > 1e-18 * f.squaredNorm())) {  // force along the axis
+    s.status = ContactStatus::NotPressing;
+    return s;
+  }
   const Eigen::Vector3d e1 = fperp / fp, e2 = a.cross(e1);
-  const double y = -a.dot(w.m) / fp;
-  const double r = cyl.radius_m;
+  const double y = -a.dot(m) / fp;
+  const double r = k.size_m - indentation_m;
   const double x2 = r * r - y * y;
   if (!(x2 > 1e-18 * r * r)) {
-    return refused(x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing);
+    s.status = x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing;
+    return s;
   }
   const double x = -std::sqrt(x2);  // f.n = fp x / r < 0: the force presses in
-  const double K = r * (e1.dot(w.m) - fa * y) / x;
-  const double z = (e2.dot(w.m) + fa * x - K * y / r) / fp;
-  ContactResult out;
-  finish(cyl, w, x * e1 + y * e2 + z * a, out);
-  return out;
+  const double ir = indentation_m == 0.0 ? k.inv_size : 1.0 / r;
+  // K = r (e1.m - fa y) / x; with K y / r = (e1.m - fa y) y / x, one division by x.
+  const double Kyr = (e1.dot(m) - fa * y) * y / x;
+  const double z = (e2.dot(m) + fa * x - Kyr) / fp;
+  s.status = ContactStatus::Ok;
+  s.point_m = k.center_m + x * e1 + y * e2 + z * a;
+  s.normal = (x * ir) * e1 + (y * ir) * e2;
+  return s;
 }
 
 // Our closed form: with m~ = m - d n x f and c = d n + u (u normal to n), the components of
-// m~ normal to n give u = n x m~ / (n.f); K is what is left along n.
-ContactResult contactPlane(const Plane& p, const Wrench& w, const ContactOptions& options) {
-  if (std::abs(p.normal.norm() - 1.0) > 1e-9) return refused(ContactStatus::InvalidSurface);
-  const double fnorm = w.f.norm();
-  if (!(fnorm >= options.min_force_N)) return refused(ContactStatus::ForceBelowThreshold);
-  const Eigen::Vector3d& n = p.normal;
-  const double fn = n.dot(w.f);
-  if (!(fn < -1e-9 * fnorm)) return refused(ContactStatus::NotPressing);
-  const Eigen::Vector3d mt = w.m - p.offset_m * n.cross(w.f);
-  const Eigen::Vector3d u = n.cross(mt) / fn;
-  ContactResult out;
-  finish(p, w, p.offset_m * n + u, out);
-  return out;
-}
-
-namespace {
-
-Wrench toSurfaceFrame(const Pose& X, const Wrench& w) {
-  Wrench out;
-  out.f = X.R_SF.transpose() * w.f;
-  out.m = X.R_SF.transpose() * (w.m - X.p_SF.cross(w.f));
-  return out;
-}
-
-void toSensorFrame(const Pose& X, ContactResult& r) {
-  if (!r.contact()) return;
-  r.point = X.R_SF * r.point + X.p_SF;
-  r.force = X.R_SF * r.force;
-  r.normal = X.R_SF * r.normal;
-}
-
-struct ClosedForm {
-  const Wrench& w;
-  const ContactOptions& o;
-  ContactResult operator()(const Ellipsoid& e) const { return contactEllipsoid(e, w, o); }
-  ContactResult operator()(const Sphere& s) const {
-    Ellipsoid e;
-    e.R_m = s.radius_m;
-    return contactEllipsoid(e, w, o);
+// m~ normal to n give u = n x m~ / (n.f); K is what is left along n. d is the plane's offset
+// from the sensor origin (precomputed), less the indentation.
+Solved planeClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
+  Solved s;
+  const Eigen::Vector3d& n = k.direction;
+  const double fn = n.dot(w.force_N);
+  if (!(fn < 0.0 && fn * fn > 1e-18 * w.force_N.squaredNorm())) {
+    s.status = ContactStatus::NotPressing;
+    return s;
   }
-  ContactResult operator()(const Cylinder& c) const { return contactCylinder(c, w, o); }
-  ContactResult operator()(const Plane& p) const { return contactPlane(p, w, o); }
-  ContactResult operator()(const Superquadric&) const { return ContactResult{}; }
-};
+  const double d = k.size_m - indentation_m;
+  const Eigen::Vector3d mt = w.moment_Nm - d * n.cross(w.force_N);
+  s.status = ContactStatus::Ok;
+  s.point_m = d * n + n.cross(mt) / fn;
+  s.normal = n;
+  return s;
+}
 
-
+/// One solve on the compiled surface indented by `d`, sensor frame.
+detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, const SurfaceWrench& w_F, double d,
+                             const ContactOptions& o) {
+  const ContactSurface::Constants& k = cs.constants();
+  const Shape& shape = cs.surface().shape;
+  switch (shape.index()) {
+    case 0: return ellipsoidClosedForm(k, d, w);
+    case 1: return sphereClosedForm(k, d, w);
+    case 2: return cylinderClosedForm(k, d, w);
+    case 3: return planeClosedForm(k, d, w);
+    default: break;
+  }
+  Superquadric q = std::get<Superquadric>(shape);
+  q.semi_axes_m.array() -= d;
+  detail::Solved s = detail::superquadricContact(q, k.enclosing_scale, w_F, o);
+  if (s.status == ContactStatus::Ok) {  // F -> S
+    s.point_m = cs.surface().rotation * s.point_m + k.center_m;
+    s.normal = cs.surface().rotation * s.normal;
+  }
+  return s;
+}
 
 }  // namespace
 
-ContactResult detectContact(const Surface& surface, const Wrench& w, const ContactOptions& options) {
-  const Wrench wF = toSurfaceFrame(surface.X_SF, w);
-  ContactResult r;
-  if (std::holds_alternative<Superquadric>(surface.shape)) {
-    if (!options.allow_iterative) return refused(ContactStatus::InvalidSurface);
-    r = contactIterative(surface.shape, wF, options);
-  } else {
-    r = std::visit(ClosedForm{wF, options}, surface.shape);
+ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
+  ContactResult out;
+  if (!surface.valid()) return out;  // InvalidSurface
+  if (!(w.force_N.squaredNorm() >= options.min_force_N * options.min_force_N)) {
+    out.status = ContactStatus::ForceBelowThreshold;
+    return out;
   }
-  toSensorFrame(surface.X_SF, r);
-  return r;
-}
-
-ContactResult detectContactIterative(const Surface& surface, const Wrench& w,
-                                     const ContactOptions& options) {
-  ContactResult r = contactIterative(surface.shape, toSurfaceFrame(surface.X_SF, w), options);
-  toSensorFrame(surface.X_SF, r);
-  return r;
-}
-
-Wrench wrenchFromContact(const Surface& surface, const Eigen::Vector3d& c_S,
-                         const Eigen::Vector3d& f_S, double K) {
-  Wrench w;
-  w.f = f_S;
-  w.m = c_S.cross(f_S) + K * surfaceNormal(surface, c_S);  // m = c x f + K n
-  return w;
-}
-
-Eigen::Vector3d surfaceNormal(const Surface& surface, const Eigen::Vector3d& c_S) {
-  const Eigen::Vector3d c_F = surface.X_SF.R_SF.transpose() * (c_S - surface.X_SF.p_SF);
-  Eigen::Vector3d g;
-  surfaceFunction(surface.shape, c_F, &g);
-  return surface.X_SF.R_SF * g.normalized();
+  const bool superquadric = std::holds_alternative<Superquadric>(surface.surface().shape);
+  if (superquadric && !options.allow_iterative) return out;
+  const SurfaceWrench w_F = superquadric ? toSurfaceFrame(surface.surface().pose(), w) : SurfaceWrench{};
+  double d = 0.0;
+  detail::Solved s = solveIndented(surface, w, w_F, d, options);
+  const Pad& pad = surface.surface().pad;
+  int iterations = s.iterations;
+  if (pad.soft() && s.status == ContactStatus::Ok) {
+    // Fixed point d = law^-1(-f . n(d)): the normal of the indented surface sets the normal
+    // force, which sets the indentation. It contracts by about |f_t| / (k L) a step: any pad
+    // stiffer than |f_t| / L (real pads are so by orders of magnitude) converges.
+    bool converged = false;
+    for (int step = 1; step <= detail::kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
+      const double next = padIndentation(pad, -w.force_N.dot(s.normal));
+      if (std::abs(next - d) <= 1e-12 * pad.thickness_m) {
+        converged = true;
+        break;
+      }
+      d = next;
+      s = solveIndented(surface, w, w_F, d, options);
+      iterations += 1 + s.iterations;
+    }
+    if (!converged && s.status == ContactStatus::Ok) s.status = ContactStatus::NoConvergence;
+  }
+  if (s.status != ContactStatus::Ok) {
+    out.status = s.status;
+    out.iterations = iterations;
+    return out;
+  }
+  detail::finishContact(w, s, surface.constants().length_m, options, out);
+  out.indentation_m = d;
+  out.iterations = iterations;
+  return out;
 }
 
 }  // namespace bioaware::ftsense

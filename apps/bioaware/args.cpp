@@ -1,6 +1,7 @@
 // Checked parsing of CLI values.
 #include "args.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -33,6 +34,11 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
                                  std::to_string(values.size()) + " ('" + text + "')");
   }
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+InputError renamedInputError(const InputError& e, const std::string& option) {
+  const std::string what = e.what();
+  return InputError(option, what.substr(std::min(what.size(), e.field().size() + 2)));
 }
 
 double withinLimits(double value, const Limits& limits, bool clamp, const std::string& option,

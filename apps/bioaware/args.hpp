@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -20,6 +21,8 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
 /// through the model search path (bioaware/core/model_path.hpp); InputError(option, ...) if none.
 std::string modelFile(const std::string& name_or_path, const std::string& option);
 
+/// The same InputError about `option` instead of its field ("B1_kg_m2: ..." -> "--motor-inertia: ...").
+InputError renamedInputError(const InputError& e, const std::string& option);
 /// Runs `fn`; an InputError it throws about the library's own field (`field`) comes out naming
 /// the CLI option instead ("bind: not an IP ..." -> "--bind: not an IP ..."): library messages
 /// never name a flag, the command line always does.
@@ -29,8 +32,20 @@ decltype(auto) asOption(const std::string& option, const std::string& field, F&&
     return std::forward<F>(fn)();
   } catch (const InputError& e) {
     if (e.field() != field) throw;
-    const std::string what = e.what();
-    throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)));
+    throw renamedInputError(e, option);
+  }
+}
+/// asOption for several fields of one library call: `options` pairs each CLI option with the
+/// library field it sets, {{"--motor-inertia", "B1_kg_m2"}, {"--truth", "truth"}}.
+template <class F>
+decltype(auto) asOptions(std::initializer_list<std::pair<const char*, const char*>> options, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const InputError& e) {
+    for (const auto& [option, field] : options) {
+      if (e.field() == field) throw renamedInputError(e, option);
+    }
+    throw;
   }
 }
 /// A request a device or model can do is returned as is. One beyond `limits` is refused,

@@ -4,10 +4,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/keys.hpp"
+#include "bioaware/core/text_file.hpp"
 
 namespace bioaware {
 namespace {
@@ -108,21 +110,9 @@ char detectDelimiter(const std::vector<std::pair<std::size_t, std::string>>& lin
 
 }  // namespace
 
-CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
-}
+CsvTable CsvTable::read(const std::string& path) { return parse(readTextFile(path), path); }
 
-CsvTable CsvTable::readRecording(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRecording(text.str(), path);
-}
+CsvTable CsvTable::readRecording(const std::string& path) { return parseRecording(readTextFile(path), path); }
 
 CsvTable CsvTable::parseRecording(const std::string& text, const std::string& source) {
   const std::size_t end = text.rfind('\n');
@@ -207,7 +197,11 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
                      std::size_t flush_every)
     : out_(path, std::ios::trunc), columns_(header.size()),
       flush_every_(flush_every == 0 ? 1 : flush_every), path_(path) {
-  if (!out_) throw InputError(path, "cannot open the file for writing");
+  if (!out_) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a file");
+    throw InputError(path, "cannot open the file for writing");
+  }
   out_.precision(17);
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << '\n';

@@ -94,6 +94,10 @@ fs::path findModel(std::string_view name_or_path, const std::string& field) {
   const fs::path given{std::string(name_or_path)};
   if (given.empty()) throw InputError(field, "empty model name");
   if (isFile(given)) return given;
+  // A folder where a file is meant: said so, not "no such file" (it exists) nor a search.
+  if (!given.is_relative() || given.has_parent_path() || given.has_extension()) {
+    if (isDirectory(given)) throw InputError(field, showValue(given.string()) + " is a directory, not a model file");
+  }
   const auto folders = modelSearchPath();
   const bool bare = !given.has_parent_path() && !given.has_extension();
   if (!bare) {
@@ -123,6 +127,7 @@ fs::path findModel(std::string_view name_or_path, const std::string& field) {
       throw InputError(field, "model name " + showValue(given.string()) + " is ambiguous in " + dir.string() + ": " + list);
     }
   }
+  if (isDirectory(given)) throw InputError(field, showValue(given.string()) + " is a directory, not a model file");
   throw InputError(field, "no model named " + showValue(given.string()) + " (" + searchedText(folders) + ")");
 }
 

@@ -7,6 +7,7 @@
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/keys.hpp"
+#include "bioaware/core/text_file.hpp"
 
 namespace bioaware::yaml {
 namespace {
@@ -181,10 +182,9 @@ Eigen::Vector2d Field::asInterval() const {
 }
 
 Field loadFile(const std::string& path) {
+  const std::string text = readTextFile(path);  // a directory named as one, not "cannot open"
   try {
-    return {YAML::LoadFile(path), path + ": ", std::make_shared<KeyLog>()};
-  } catch (const YAML::BadFile&) {
-    throw InputError(fieldName(path), "cannot open the file");
+    return {YAML::Load(text), path + ": ", std::make_shared<KeyLog>()};
   } catch (const YAML::ParserException& e) {
     throw InputError(fieldName(path), std::string("invalid YAML: ") + e.what());
   }

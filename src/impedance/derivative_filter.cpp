@@ -3,13 +3,18 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::impedance {
 
+const char* toString(DerivativeKind kind) {
+  return kind == DerivativeKind::SavitzkyGolay ? "savitzky_golay" : "backward_difference";
+}
+
 DerivativeFilter::DerivativeFilter(const DerivativeFilterConfig& c, double T) {
-  if (!(T > 0.0)) throw std::invalid_argument("sample_time_s must be > 0, got " + std::to_string(T));
+  if (!(T > 0.0) || !std::isfinite(T)) throw InputError("sample_time_s", "must be > 0 s and finite, got " + showValue(T));
   if (c.kind == DerivativeKind::BackwardDifference) {
     // (3.30) applied d times: x^(d) ~ sum_j (-1)^j C(d, j) x_{k-j} / T^d.
     window_ = 4;
@@ -20,15 +25,18 @@ DerivativeFilter::DerivativeFilter(const DerivativeFilterConfig& c, double T) {
     }
     return;
   }
-  if (c.degree < 3) throw std::invalid_argument("savitzky-golay degree must be >= 3, got " + std::to_string(c.degree));
-  window_ = 2 * c.half_window + 1;
-  if (window_ > kMaxWindow) {
-    throw std::invalid_argument("savitzky-golay window " + std::to_string(window_) + " exceeds " +
-                                std::to_string(kMaxWindow));
+  if (c.degree < 3) throw InputError("derivative.degree", "a Savitzky-Golay fit needs degree >= 3 (derivatives up to the third), got " + showValue(c.degree));
+  // In long arithmetic: a half window near INT_MAX must be refused, not overflow.
+  const long window = 2L * c.half_window + 1;
+  if (c.half_window < 0 || window > kMaxWindow) {
+    throw InputError("derivative.half_window", "must be in [0, " + std::to_string((kMaxWindow - 1) / 2) +
+                                                   "] (a window of at most " + std::to_string(kMaxWindow) +
+                                                   " samples), got " + showValue(c.half_window));
   }
+  window_ = static_cast<int>(window);
   if (window_ <= c.degree) {
-    throw std::invalid_argument("savitzky-golay half_window " + std::to_string(c.half_window) +
-                                " too short for degree " + std::to_string(c.degree));
+    throw InputError("derivative.half_window", showValue(c.half_window) + " is too short for degree " +
+                                                   showValue(c.degree) + " (needs 2 half_window + 1 > degree)");
   }
   lag_ = c.half_window;
   // Least-squares polynomial in s = (centre time - sample time)/T... written in s_j = h - j,

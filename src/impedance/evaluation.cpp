@@ -12,8 +12,6 @@
 
 namespace bioaware::impedance {
 
-namespace {
-
 VsaExperiment readVsaExperiment(const yaml::Field& root) {
   VsaExperiment e;
   e.model = readVsaModel(root["model"]);
@@ -27,8 +25,6 @@ VsaExperiment readVsaExperiment(const yaml::Field& root) {
   for (const char* block : {"thesis_figure", "regime_search", "regimes", "combined_conditions"}) root.has(block);
   return e;
 }
-
-}  // namespace
 
 // refuseUnreadKeys: a misspelt optional key would otherwise leave its default.
 VsaExperiment loadVsaExperiment(const std::string& path) { return yaml::readWhole(yaml::loadFile(path), readVsaExperiment); }
@@ -96,6 +92,59 @@ ImpedanceTruth truthFrom(const CsvTable& t) {
 }  // namespace
 
 ImpedanceTruth readImpedanceTruth(const std::string& path) { return truthFrom(CsvTable::read(path)); }
+
+const std::vector<std::string>& impedanceEstimateColumns() {
+  static const std::vector<std::string> cols = {"t_s", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "inertia_kgm2"};
+  return cols;
+}
+
+void writeImpedanceTruth(const std::string& path, const ImpedanceTruth& truth) {
+  CsvWriter w(path, impedanceEstimateColumns(), 1000);
+  for (std::size_t i = 0; i < truth.t_s.size(); ++i) {
+    w.row({truth.t_s[i], truth.stiffness_Nm_per_rad[i], truth.damping_Nms_per_rad[i], truth.inertia_kgm2[i]});
+  }
+  w.flush();
+}
+
+void writeImpedanceTruth(const std::string& path, const SimulatedRun& run) {
+  CsvWriter w(path, impedanceEstimateColumns(), 1000);
+  for (std::size_t i = 0; i < run.log.size(); ++i) {
+    w.row({run.log[i].t_s, run.stiffness_true_Nm_per_rad[i], run.damping_true_Nms_per_rad, run.inertia_true_kgm2});
+  }
+  w.flush();
+}
+
+void writeImpedanceEstimates(const std::string& path, const EstimateSeries& series) {
+  CsvWriter w(path, impedanceEstimateColumns(), 1000);
+  for (const auto& e : series.estimates) w.row({e.t_s, e.stiffness_Nm_per_rad, e.damping_Nms_per_rad, e.inertia_kgm2});
+  w.flush();
+}
+
+namespace {
+EstimateSeries estimatesFrom(const CsvTable& t) {
+  std::size_t idx[4];
+  for (int c = 0; c < 4; ++c) idx[c] = t.column(impedanceEstimateColumns()[static_cast<std::size_t>(c)]);
+  EstimateSeries s;
+  s.estimates.resize(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    // An empty cell is "no estimate yet" (the EKF's 1/I not yet positive): NaN, as written.
+    double v[4];
+    v[0] = t.number(r, idx[0]);
+    for (int c = 1; c < 4; ++c) v[c] = t.isEmpty(r, idx[c]) ? std::nan("") : t.number(r, idx[c]);
+    s.estimates[r] = {v[0], v[1], v[2], v[3]};
+    if (r > 0 && !(v[0] > s.estimates[r - 1].t_s))
+      throw InputError(t.source() + ":" + std::to_string(t.line(r)), "column 't_s': time must increase strictly, got " +
+                                                                         showValue(v[0]) + " after " + showValue(s.estimates[r - 1].t_s));
+  }
+  return s;
+}
+}  // namespace
+
+EstimateSeries readImpedanceEstimates(const std::string& path) { return estimatesFrom(CsvTable::read(path)); }
+
+EstimateSeries parseImpedanceEstimates(const std::string& text, const std::string& source) {
+  return estimatesFrom(CsvTable::parse(text, source));
+}
 
 ImpedanceTruth parseImpedanceTruth(const std::string& text, const std::string& source) {
   return truthFrom(CsvTable::parse(text, source));

@@ -2,7 +2,6 @@
 #include "bioaware/impedance/impedance_observer.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/yaml.hpp"
@@ -10,9 +9,44 @@
 
 namespace bioaware::impedance {
 
+const char* toString(SpringTorqueSource s) { return s == SpringTorqueSource::Sensor ? "sensor" : "motor_equation"; }
+
+const char* toString(StepStatus s) {
+  switch (s) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::WarmingUp: return "warming_up";
+    case StepStatus::RejectedNonFinite: return "rejected_non_finite";
+    case StepStatus::Resynchronized: return "resynchronized";
+  }
+  return "unknown";
+}
+
+const char* toString(ObserverKind k) { return k == ObserverKind::Combined ? "combined" : "decoupled"; }
+
+ObserverKind parseObserverKind(const std::string& text, const std::string& field) {
+  if (text == "decoupled") return ObserverKind::Decoupled;
+  if (text == "combined") return ObserverKind::Combined;
+  throw InputError(field, "expected 'decoupled' or 'combined', got " + showValue(text));
+}
+
+SpringTorqueSource parseSpringTorqueSource(const std::string& text, const std::string& field) {
+  if (text == "sensor") return SpringTorqueSource::Sensor;
+  if (text == "motor_equation") return SpringTorqueSource::MotorEquation;
+  throw InputError(field, "expected 'sensor' or 'motor_equation', got " + showValue(text));
+}
+
+namespace {
+
+/// The sample time checked before any member is built from it (the EKF and the filters take it).
+double checkedObserverSampleTime(double T) {
+  if (!(T > 0.0) || !std::isfinite(T)) throw InputError("sample_time_s", "must be > 0 s and finite, got " + showValue(T));
+  return T;
+}
+
+}  // namespace
+
 ImpedanceObserver::ImpedanceObserver(ObserverKind kind, const ImpedanceObserverConfig& c)
-    : kind_(kind), config_(c), ekf_(c.ekf, c.sample_time_s), stiffness_(c.stiffness) {
-  if (!(c.sample_time_s > 0.0)) throw std::invalid_argument("sample_time_s must be > 0");
+    : kind_(kind), config_(c), ekf_(c.ekf, checkedObserverSampleTime(c.sample_time_s)), stiffness_(c.stiffness) {
   for (auto& f : filters_) f = DerivativeFilter(c.derivative, c.sample_time_s);
 }
 
@@ -164,15 +198,7 @@ ImpedanceObserverConfig readObserverConfig(const yaml::Field& f, double T) {
     if (c.stiffness.forgetting > 1.0) throw InputError(s.path + ".forgetting", "must be in (0, 1], got " + showValue(c.stiffness.forgetting));
     const auto terms = s["terms"];
     c.stiffness.terms.clear();
-    for (std::size_t i = 0; i < terms.size(); ++i) {
-      const std::string name = terms[i].asString();
-      try {
-        c.stiffness.terms.push_back(regressorTermFromName(name));
-      } catch (const std::invalid_argument&) {
-        throw InputError(terms[i].path, "unknown term " + showValue(name) +
-                                            " (see RegressorTerm in stiffness_observer.hpp)");
-      }
-    }
+    for (std::size_t i = 0; i < terms.size(); ++i) c.stiffness.terms.push_back(regressorTermFromName(terms[i].asString(), terms[i].path));
     if (c.stiffness.terms.empty() || c.stiffness.terms.size() > StiffnessObserver::kMaxTerms) {
       throw InputError(terms.path, "needs 1 to 8 terms");
     }
@@ -180,14 +206,8 @@ ImpedanceObserverConfig readObserverConfig(const yaml::Field& f, double T) {
     throw InputError(s.path + ".law", "expected 'gradient' or 'rls', got " + showValue(law));
   }
   c.stiffness.initial_Nm_per_rad = s["initial_Nm_per_rad"].asDouble();
-  const std::string src = f["spring_torque"].asString();
-  if (src == "sensor") {
-    c.spring_torque = SpringTorqueSource::Sensor;
-  } else if (src == "motor_equation") {
-    c.spring_torque = SpringTorqueSource::MotorEquation;
-  } else {
-    throw InputError(f.path + ".spring_torque", "expected 'sensor' or 'motor_equation', got " + showValue(src));
-  }
+  const auto src = f["spring_torque"];
+  c.spring_torque = parseSpringTorqueSource(src.asString(), src.path);
   return c;
 }
 

@@ -9,6 +9,15 @@
 
 namespace bioaware::impedance {
 
+const char* toString(EkfStatus s) {
+  switch (s) {
+    case EkfStatus::Ok: return "ok";
+    case EkfStatus::NonFiniteInput: return "non_finite_input";
+    case EkfStatus::CovarianceRepaired: return "covariance_repaired";
+  }
+  return "unknown";
+}
+
 LinkEkf::LinkEkf(const LinkEkfConfig& config, double T) : config_(config), T_(T), x_(config.x0), P_(config.P0) {}
 
 Eigen::Vector4d LinkEkf::transition(const Eigen::Vector4d& x, double u, double T, EkfDiscreteModel model) noexcept {

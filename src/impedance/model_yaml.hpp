@@ -9,6 +9,7 @@
 
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/combined_conditions.hpp"
+#include "bioaware/impedance/evaluation.hpp"
 #include "bioaware/impedance/impedance_observer.hpp"
 #include "bioaware/impedance/regime.hpp"
 #include "bioaware/impedance/regime_search.hpp"
@@ -17,6 +18,8 @@
 
 namespace bioaware::impedance {
 
+/// A whole models/vsa/*.yaml file (its blocks with loaders of their own are only marked known).
+VsaExperiment readVsaExperiment(const yaml::Field& root);
 /// The `model` map.
 VsaModel readVsaModel(const yaml::Field& model);
 /// A signal map: offset_Nm, sines [{amplitude_Nm, frequency_Hz, phase_rad}], sawtooth

@@ -198,4 +198,32 @@ void writeRegimeSearchCsv(const std::string& path, const RegimeSearch& search) {
   if (!out) throw InputError(path, "write failed");
 }
 
+RegimeSearchSummary searchRegime(const RegimeSearchRequest& request, std::ostream* progress) {
+  if (!(request.factor >= 1.0 && request.factor <= 100.0)) {
+    throw InputError("factor", "must be in [1, 100], got " + showValue(request.factor));
+  }
+  if (request.threads < 1 || request.threads > 64) {
+    throw InputError("threads", "must be in [1, 64], got " + showValue(request.threads));
+  }
+  const VsaExperiment e = loadVsaExperiment(request.model_path);
+  const ThesisFigure thesis = loadThesisFigure(request.model_path);
+  const ImpedanceRegime base = baseRegime(e, "search");
+  const RegimeGrid grid = loadRegimeGrid(request.model_path, base, request.quick);
+  if (progress) *progress << "search-regime: " << grid.size() << " cells on " << request.threads << " threads\n";
+  RegimeSearchSummary s;
+  s.search = searchRegimes(e, base, grid, thesis.mre, request.factor, request.threads, progress);
+  s.model = e.model.name;
+  s.figure = thesis.id;
+  s.thesis = thesis.mre;
+  s.factor = request.factor;
+  s.cells = s.search.cells.size();
+  for (const auto& c : s.search.cells) {
+    s.reproduced += c.score.reproduced;
+    s.reproduced_and_improved_half += c.score.reproduced && c.score.improved_half;
+  }
+  if (s.search.best >= 0) s.best = s.search.cells[static_cast<std::size_t>(s.search.best)];
+  if (s.search.closest >= 0) s.closest = s.search.cells[static_cast<std::size_t>(s.search.closest)];
+  return s;
+}
+
 }  // namespace bioaware::impedance

@@ -2,29 +2,55 @@
 #include "bioaware/impedance/stiffness_observer.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::impedance {
 
-RegressorTerm regressorTermFromName(const std::string& n) {
-  static const std::pair<const char*, RegressorTerm> names[] = {
-      {"d1_rate", RegressorTerm::D1Rate},           {"d1_d1_rate", RegressorTerm::D1TimesD1Rate},
-      {"d1sq_d1_rate", RegressorTerm::D1SquaredD1Rate}, {"d2_rate", RegressorTerm::D2Rate},
-      {"d2_d2_rate", RegressorTerm::D2TimesD2Rate},   {"d2sq_d2_rate", RegressorTerm::D2SquaredD2Rate},
-      {"theta1_rate", RegressorTerm::Theta1Rate},     {"theta2_rate", RegressorTerm::Theta2Rate},
-      {"d1_theta2_rate", RegressorTerm::D1TimesTheta2Rate},
-      {"theta2_d1_rate", RegressorTerm::Theta2D1Rate},       {"theta2sq_d1_rate", RegressorTerm::Theta2SquaredD1Rate},
-      {"theta2_d1_theta2_rate", RegressorTerm::Theta2D1Theta2Rate}};
-  for (const auto& [name, term] : names) {
-    if (n == name) return term;
+namespace {
+
+const std::pair<const char*, RegressorTerm> kRegressorTermNames[] = {
+    {"d1_rate", RegressorTerm::D1Rate},
+    {"d1_d1_rate", RegressorTerm::D1TimesD1Rate},
+    {"d1sq_d1_rate", RegressorTerm::D1SquaredD1Rate},
+    {"d2_rate", RegressorTerm::D2Rate},
+    {"d2_d2_rate", RegressorTerm::D2TimesD2Rate},
+    {"d2sq_d2_rate", RegressorTerm::D2SquaredD2Rate},
+    {"theta1_rate", RegressorTerm::Theta1Rate},
+    {"theta2_rate", RegressorTerm::Theta2Rate},
+    {"d1_theta2_rate", RegressorTerm::D1TimesTheta2Rate},
+    {"theta2_d1_rate", RegressorTerm::Theta2D1Rate},
+    {"theta2sq_d1_rate", RegressorTerm::Theta2SquaredD1Rate},
+    {"theta2_d1_theta2_rate", RegressorTerm::Theta2D1Theta2Rate}};
+
+}  // namespace
+
+const char* toString(StiffnessLaw law) { return law == StiffnessLaw::Gradient ? "gradient" : "rls"; }
+
+const char* toString(RegressorTerm t) {
+  for (const auto& [name, term] : kRegressorTermNames) {
+    if (term == t) return name;
   }
-  throw std::invalid_argument("unknown regressor term '" + n + "'");
+  return "unknown";
+}
+
+RegressorTerm regressorTermFromName(const std::string& n, const std::string& field) {
+  std::string known;
+  for (const auto& [name, term] : kRegressorTermNames) {
+    if (n == name) return term;
+    known += (known.empty() ? "" : ", ") + std::string(name);
+  }
+  throw InputError(field, "unknown term " + showValue(n) + " (known: " + known + ")");
 }
 
 StiffnessObserver::StiffnessObserver(const StiffnessObserverConfig& c) : config_(c) {
   if (c.law == StiffnessLaw::RecursiveLeastSquares) {
     if (c.terms.empty() || c.terms.size() > static_cast<std::size_t>(kMaxTerms)) {
-      throw std::invalid_argument("the RLS stiffness model needs 1 to 8 terms");
+      throw InputError("stiffness.terms", "the RLS stiffness model needs 1 to " + std::to_string(kMaxTerms) +
+                                              " terms, got " + std::to_string(c.terms.size()));
+    }
+    if (!(c.forgetting > 0.0 && c.forgetting <= 1.0)) {
+      throw InputError("stiffness.forgetting", "must be in (0, 1], got " + showValue(c.forgetting));
     }
     n_ = static_cast<int>(c.terms.size());
     for (int i = 0; i < n_; ++i) terms_[i] = c.terms[i];

@@ -9,6 +9,8 @@
 
 namespace bioaware::impedance {
 
+const char* toString(VsaKind kind) { return kind == VsaKind::Awas ? "awas" : "agonist_antagonist"; }
+
 double leverArm(const VsaModel& m, double theta2) {
   const double r = m.r0_m - m.n_m_per_rad * theta2;  // (3.34)
   return r < m.r_min_m ? m.r_min_m : (r > m.r0_m ? m.r0_m : r);

@@ -11,7 +11,7 @@
 #include "bioaware/core/yaml.hpp"
 #include "bioaware/impedance/combined_conditions.hpp"
 #include "bioaware/impedance/regime_search.hpp"
-#include "bioaware/reproduce/impedance_json.hpp"
+#include "bioaware/impedance/json.hpp"
 #include "bioaware/reproduce/sections.hpp"
 
 namespace bioaware::reproduce {
@@ -139,10 +139,10 @@ Json combinedStudy(Context& ctx, const Actuator& a, const VsaExperiment& e, cons
     cells.push_back({{"start", s.as_printed ? Json("printed") : Json(s.relative_error)},
                      {"tau_ext_amplitude_Nm", s.tau_ext_amplitude_Nm},
                      {"angle_unit", toString(s.angle_unit)},
-                     {"baseline", errorsToJson(c.baseline)},
-                     {"improved", errorsToJson(c.improved)},
-                     {"baseline_tail", errorsToJson(c.baseline_tail)},
-                     {"improved_tail", errorsToJson(c.improved_tail)},
+                     {"baseline", impedance::toJson(c.baseline)},
+                     {"improved", impedance::toJson(c.improved)},
+                     {"baseline_tail", impedance::toJson(c.baseline_tail)},
+                     {"improved_tail", impedance::toJson(c.improved_tail)},
                      {"baseline_converged", c.baseline_converged},
                      {"improved_converged", c.improved_converged}});
   }
@@ -164,14 +164,14 @@ Json combinedStudy(Context& ctx, const Actuator& a, const VsaExperiment& e, cons
   ImpedanceRegime shown = thesis_regime;
   shown.angle_unit = near.angle_unit;
   shown.tau_ext.sines = {{near.tau_ext_amplitude_Nm, near.tau_ext_frequency_Hz, 0.0}};
-  Json params = regimeToJson(shown);
+  Json params = impedance::toJson(shown);
   params["initial_error_fraction"] = near.relative_error;
   ctx.addRegime({"combined", "the thesis regime with a sine torque on the link and every estimate started (1 + e) x the truth "
                              "(the hypotheses of sec. 3.4.2)",
                  {{a.label, params}}});
   return {{"cells", cells},
-          {"as_printed", {{"baseline", errorsToJson(printed.baseline)}, {"improved", errorsToJson(printed.improved)}}},
-          {"figures_cell", {{"baseline", errorsToJson(good.baseline)}, {"improved", errorsToJson(good.improved)},
+          {"as_printed", {{"baseline", impedance::toJson(printed.baseline)}, {"improved", impedance::toJson(printed.improved)}}},
+          {"figures_cell", {{"baseline", impedance::toJson(good.baseline)}, {"improved", impedance::toJson(good.improved)},
                             {"baseline_converged", good.baseline_converged}, {"improved_converged", good.improved_converged}}}};
 }
 
@@ -194,7 +194,7 @@ Json runActuator(Context& ctx, const Actuator& a) {
   addPlots(ctx, a, fig, "thesis", rt, "");
   ctx.addRegime({"thesis", "where the thesis's observers with the thesis's tuning reach figs. 3.5/3.7 (chosen by the search "
                            "of docs/impedance.md; models/vsa/*.yaml regimes.thesis)",
-                 {{a.label, regimeToJson(thesis_regime)}}});
+                 {{a.label, impedance::toJson(thesis_regime)}}});
 
   // The hard regime: the experiment block of the model file (today's regime).
   ImpedanceRegime hard = baseRegime(e, "hard");
@@ -208,7 +208,7 @@ Json runActuator(Context& ctx, const Actuator& a) {
   addPlots(ctx, a, fig, "hard", rh, ".hard");
   ctx.addRegime({"hard", "the experiment blocks of models/vsa/*.yaml: 1 kHz, 14-bit encoders, 0.2 % FS torque noise, fast "
                          "wide motion",
-                 {{a.label, regimeToJson(hard)}}});
+                 {{a.label, impedance::toJson(hard)}}});
   ImpedanceRegime clean = hard;
   clean.name = "hard_noise_free";
   clean.encoder_bits = 32;
@@ -218,7 +218,7 @@ Json runActuator(Context& ctx, const Actuator& a) {
              a.label + ", the thesis's decoupled observer with its tuning, sensor noise off", rc.baseline_errors, thesis.mre,
              "reproduction", "hard_noise_free", kWhyHard);
   ctx.addRegime({"hard_noise_free", "the hard regime with the sensor noise off (32-bit encoders, no torque noise)",
-                 {{a.label, regimeToJson(clean)}}});
+                 {{a.label, impedance::toJson(clean)}}});
 
   // Why the hard regime diverges: alpha T |d'| against the bound 2 of (3.28).
   const Stability s_thesis = stabilityOf(rt.run, e.baseline.stiffness.alpha, thesis_regime.angle_unit);
@@ -233,17 +233,17 @@ Json runActuator(Context& ctx, const Actuator& a) {
   }
 
   Json out = {{"thesis",
-               {{"regime", regimeToJson(thesis_regime)},
-                {"baseline", errorsToJson(rt.baseline_errors)},
-                {"improved", errorsToJson(rt.improved_errors)},
+               {{"regime", impedance::toJson(thesis_regime)},
+                {"baseline", impedance::toJson(rt.baseline_errors)},
+                {"improved", impedance::toJson(rt.improved_errors)},
                 {"reproduced", st.reproduced},
                 {"improved_half", st.improved_half},
                 {"stability", {{"largest_index", s_thesis.largest}, {"share_above_2", s_thesis.share_above_2}}}}},
               {"hard",
-               {{"regime", regimeToJson(hard)},
-                {"baseline", errorsToJson(rh.baseline_errors)},
-                {"improved", errorsToJson(rh.improved_errors)},
-                {"baseline_noise_free", errorsToJson(rc.baseline_errors)},
+               {{"regime", impedance::toJson(hard)},
+                {"baseline", impedance::toJson(rh.baseline_errors)},
+                {"improved", impedance::toJson(rh.improved_errors)},
+                {"baseline_noise_free", impedance::toJson(rc.baseline_errors)},
                 {"stability", {{"largest_index", s_hard.largest}, {"share_above_2", s_hard.share_above_2}}}}}};
   ctx.progress() << "impedance: " << a.label << ", combined observer conditions\n";
   out["combined"] = combinedStudy(ctx, a, e, thesis_regime, path, root, fig, thesis.mre);

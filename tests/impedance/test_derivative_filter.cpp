@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bioaware/impedance/derivative_filter.hpp"
+#include "bioaware/core/error.hpp"
 
 using namespace bioaware::impedance;
 
@@ -44,8 +45,8 @@ TEST(DerivativeFilter, SavitzkyGolayOnASineIsClose) {
 }
 
 TEST(DerivativeFilter, BadConfigurationsThrow) {
-  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 200, 3}, 1e-3), std::invalid_argument);
-  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 5, 2}, 1e-3), std::invalid_argument);
-  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 1, 3}, 1e-3), std::invalid_argument);
-  EXPECT_THROW(DerivativeFilter({DerivativeKind::BackwardDifference, 0, 3}, 0.0), std::invalid_argument);
+  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 200, 3}, 1e-3), bioaware::InputError);
+  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 5, 2}, 1e-3), bioaware::InputError);
+  EXPECT_THROW(DerivativeFilter({DerivativeKind::SavitzkyGolay, 1, 3}, 1e-3), bioaware::InputError);
+  EXPECT_THROW(DerivativeFilter({DerivativeKind::BackwardDifference, 0, 3}, 0.0), bioaware::InputError);
 }

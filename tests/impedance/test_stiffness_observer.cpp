@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bioaware/impedance/stiffness_observer.hpp"
+#include "bioaware/core/error.hpp"
 
 using namespace bioaware::impedance;
 
@@ -91,5 +92,5 @@ TEST(StiffnessObserver, PolynomialTermsFollowANonlinearSpring) {
     if (t > 1.0) worst = std::max(worst, std::abs(obs.stiffness() - (k1 + 3 * k3 * d * d)));
   }
   EXPECT_LT(worst, 1e-3);
-  EXPECT_THROW(regressorTermFromName("nonsense"), std::invalid_argument);
+  EXPECT_THROW(regressorTermFromName("nonsense"), bioaware::InputError);
 }

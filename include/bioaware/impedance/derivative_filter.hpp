@@ -7,6 +7,8 @@
 namespace bioaware::impedance {
 
 enum class DerivativeKind { BackwardDifference, SavitzkyGolay };
+/// "backward_difference" | "savitzky_golay", the words of an observer file's `derivative.kind`.
+const char* toString(DerivativeKind kind);
 
 /// Settings of a derivative filter. Savitzky-Golay: window 2*half_window+1 samples, fit of
 /// `degree` (>= 3 so that derivatives up to the third exist), evaluated at the window centre,
@@ -24,8 +26,9 @@ class DerivativeFilter {
   static constexpr int kOrders = 4;
 
   DerivativeFilter() : DerivativeFilter(DerivativeFilterConfig{}, 1e-3) {}
-  /// Throws std::invalid_argument on a bad configuration (window too large, degree < 3,
-  /// window too short for the degree, sample_time_s <= 0).
+  /// Throws InputError naming the field ("sample_time_s", "derivative.degree",
+  /// "derivative.half_window") on a bad configuration: sample_time_s not > 0 and finite, a
+  /// degree below 3, a window above kMaxWindow or too short for the degree.
   DerivativeFilter(const DerivativeFilterConfig& config, double sample_time_s);
 
   void push(double x) noexcept;
@@ -36,6 +39,11 @@ class DerivativeFilter {
   double value(int order) const noexcept;
   int lag() const noexcept { return lag_; }
   int window() const noexcept { return window_; }
+  /// The samples a filter of `config` needs before its first value: 2 half_window + 1
+  /// (Savitzky-Golay) or 4 (the third backward difference of (3.30)).
+  static int windowOf(const DerivativeFilterConfig& config) noexcept {
+    return config.kind == DerivativeKind::SavitzkyGolay ? 2 * config.half_window + 1 : 4;
+  }
 
  private:
   std::array<std::array<double, kMaxWindow>, kOrders> coeff_{};  ///< coeff_[d][j] multiplies x_{k-j}

@@ -48,6 +48,20 @@ struct ImpedanceTruth {
 /// Throws InputError naming the file, line and column.
 ImpedanceTruth readImpedanceTruth(const std::string& path);
 ImpedanceTruth parseImpedanceTruth(const std::string& text, const std::string& source);
+/// The truth CSV (the truth of a run, or one read), in the columns the reader takes.
+void writeImpedanceTruth(const std::string& path, const ImpedanceTruth& truth);
+void writeImpedanceTruth(const std::string& path, const SimulatedRun& run);
+
+/// The columns of the estimate CSV, the truth CSV's too (a truth is what the estimates should
+/// have been): t_s, stiffness_Nm_per_rad, damping_Nms_per_rad, inertia_kgm2.
+const std::vector<std::string>& impedanceEstimateColumns();
+/// The estimate CSV of `impedance observe --out`: one row per estimate, t_s the time it
+/// describes; an undefined estimate (no positive 1/I yet) an empty cell.
+void writeImpedanceEstimates(const std::string& path, const EstimateSeries& series);
+/// Reads it back (an empty cell is NaN; `lag` and `rejected` are not in the file: 0).
+/// Throws InputError naming the file, line and column.
+EstimateSeries readImpedanceEstimates(const std::string& path);
+EstimateSeries parseImpedanceEstimates(const std::string& text, const std::string& source);
 
 /// The errors of meanRelativeErrors against a truth file: each estimate with t >= start_s
 /// scored against the truth sample nearest its time (estimates beyond the truth's span by

@@ -16,6 +16,10 @@ enum class SpringTorqueSource {
   Sensor,         ///< the torque sensor between motor and link (tau_spring)
   MotorEquation,  ///< second of (3.10): Sigma = B1 th1'' + D1 th1' - tau1
 };
+/// "sensor" | "motor_equation", the words of an observer file's `spring_torque`.
+const char* toString(SpringTorqueSource source);
+/// The word of toString; InputError(field, ...) otherwise.
+SpringTorqueSource parseSpringTorqueSource(const std::string& text, const std::string& field);
 
 struct ImpedanceObserverConfig {
   double sample_time_s = 1e-3;
@@ -42,11 +46,18 @@ enum class StepStatus {
   Resynchronized,     ///< the time stamp jumped (a gap, or the clock went back): the derivative
                       ///< windows restart, no estimate until they are full again
 };
+/// "ok", "warming_up", "rejected_non_finite", "resynchronized".
+const char* toString(StepStatus status);
 
 enum class ObserverKind { Decoupled, Combined };
+/// "decoupled" | "combined", as `impedance observe --observer` and Python name them.
+const char* toString(ObserverKind kind);
+/// The word of toString; InputError(field, ...) otherwise.
+ObserverKind parseObserverKind(const std::string& text, const std::string& field);
 
-/// Both observers share this class; `kind` selects the data flow. Construction may throw
-/// std::invalid_argument on a bad config; step() allocates nothing and never throws.
+/// Both observers share this class; `kind` selects the data flow. Construction throws
+/// InputError naming the field on a bad config (sample_time_s, derivative.*, stiffness.*);
+/// step() allocates nothing and never throws.
 class ImpedanceObserver {
  public:
   ImpedanceObserver(ObserverKind kind, const ImpedanceObserverConfig& config);

@@ -27,6 +27,8 @@ struct LinkEkfConfig {
 };
 
 enum class EkfStatus { Ok, NonFiniteInput, CovarianceRepaired };
+/// "ok", "non_finite_input", "covariance_repaired".
+const char* toString(EkfStatus status);
 
 /// Fixed-size EKF: a step allocates nothing and never throws.
 class LinkEkf {

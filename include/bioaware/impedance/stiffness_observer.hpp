@@ -12,6 +12,8 @@ enum class StiffnessLaw {
   Gradient,               ///< (3.16)/(3.28): K' = alpha (Sigma' - K (q' - th1')) sgn(q' - th1')
   RecursiveLeastSquares,  ///< Sigma' = sum_i c_i phi_i, exponential forgetting (see RegressorTerm)
 };
+/// "gradient" | "rls", the words of an observer file's `stiffness.law`.
+const char* toString(StiffnessLaw law);
 
 /// Terms of the RLS model of Sigma' (d1 = q - th1, d2 = q - th2). The d-terms are the local
 /// polynomial expansion of a spring's stiffness in its deflection (sec. 3.2.1's "finite
@@ -23,8 +25,10 @@ enum class RegressorTerm { D1Rate, D1TimesD1Rate, D1SquaredD1Rate, D2Rate, D2Tim
 /// "d1_rate", "d1_d1_rate", "d1sq_d1_rate", "d2_rate", "d2_d2_rate", "d2sq_d2_rate",
 /// "theta1_rate", "theta2_rate", "d1_theta2_rate", and for a stiffness set by theta2 (an ESV)
 /// "theta2_d1_rate" (th2 d1'), "theta2sq_d1_rate" (th2^2 d1'), "theta2_d1_theta2_rate" (th2 d1 th2');
-/// throws std::invalid_argument otherwise.
-RegressorTerm regressorTermFromName(const std::string& name);
+/// throws InputError(field, ...) listing them otherwise.
+RegressorTerm regressorTermFromName(const std::string& name, const std::string& field = "stiffness.terms");
+/// The name regressorTermFromName reads.
+const char* toString(RegressorTerm term);
 
 struct StiffnessObserverConfig {
   StiffnessLaw law = StiffnessLaw::Gradient;
@@ -56,7 +60,8 @@ class StiffnessObserver {
   using Vector = Eigen::Matrix<double, kMaxTerms, 1>;
   using Matrix = Eigen::Matrix<double, kMaxTerms, kMaxTerms>;
 
-  /// Throws std::invalid_argument for an empty or too long term list.
+  /// Throws InputError("stiffness.terms", ...) for an RLS law with an empty or too long term
+  /// list, InputError("stiffness.forgetting", ...) for a forgetting factor outside (0, 1].
   explicit StiffnessObserver(const StiffnessObserverConfig& config);
   /// One update with the measured elastic-torque rate (N m/s). Returns false (state
   /// unchanged) when an input is not finite.

@@ -9,6 +9,8 @@
 namespace bioaware::impedance {
 
 enum class VsaKind { Awas, AgonistAntagonist };
+/// "awas" | "agonist_antagonist", the words of a model file's `model.kind`.
+const char* toString(VsaKind kind);
 
 /// Immutable VSA description (SI units). Symbols of (3.10): link I, N; position motor B1, D1;
 /// stiffness (or second) motor B2, D2. Motor values are already scaled by the transmissions.

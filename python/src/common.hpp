@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/core/json.hpp"
 #include "bioaware/core/model_path.hpp"
 
 namespace bioaware::python {
@@ -126,6 +127,29 @@ py::array_t<T> fromStdVector(const std::vector<T>& v) {
   py::array_t<T> out(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
   return out;
+}
+
+/// A result's JSON form (the CLI's contract, the module's json.hpp) as Python values: dicts in
+/// key order, lists, floats, ints, bools, str, None. No JSON text is made: the tree is walked.
+inline py::object fromJsonTree(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = fromJsonTree(it.value());
+      return std::move(d);
+    }
+    case Json::value_t::array: {
+      py::list l;
+      for (const auto& e : j) l.append(fromJsonTree(e));
+      return std::move(l);
+    }
+    case Json::value_t::string: return py::str(j.get<std::string>());
+    case Json::value_t::boolean: return py::bool_(j.get<bool>());
+    case Json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case Json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case Json::value_t::number_float: return py::float_(j.get<double>());
+    default: return py::none();
+  }
 }
 
 void bindKinematics(py::module_& m);

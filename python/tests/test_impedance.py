@@ -116,3 +116,88 @@ def test_bad_inputs(tmp_path, experiment):
         cfg.B1 = float("nan")
     with pytest.raises(ValueError, match="spring_torque"):
         cfg.spring_torque = "magic"
+
+
+def test_observe_matches_cli_with_a_model_as_config(tmp_path):
+    """`observe` and `impedance observe --config agonist_antagonist --truth`: the same result."""
+    log_csv, truth_csv, est_csv = (str(tmp_path / n) for n in ("log.csv", "truth.csv", "est.csv"))
+    sim = run_cli("impedance", "simulate", "--model", "agonist_antagonist", "--duration", 4, "--out", log_csv,
+                  "--truth", truth_csv, "--json")
+    cli = run_cli("impedance", "observe", "--log", log_csv, "--config", "agonist_antagonist", "--truth", truth_csv,
+                  "--out", est_csv, "--json")
+    ours = imp.observe(log_csv, config="agonist_antagonist", truth=truth_csv, log_name=log_csv)
+    series = ours.pop("series")
+    assert ours == cli
+    assert ours["errors"]["stiffness_mre"] < 0.03  # the model's own tuning, Sigma from its sensor
+    est = imp.read_impedance_estimates(est_csv)
+    np.testing.assert_array_equal(est.stiffness_Nm_per_rad, series.stiffness_Nm_per_rad)
+    # The same from arrays: the simulated run as log and as truth.
+    experiment = imp.load_vsa_experiment("agonist_antagonist")
+    summary = imp.simulate_experiment(experiment, duration_s=4.0)
+    assert summary["samples"] == sim["samples"]
+    from_run = imp.observe(summary["run"], config="agonist_antagonist", truth=summary["run"])
+    assert from_run["final"] == pytest.approx(cli["final"], rel=1e-12)
+
+
+def test_observe_overrides_only_what_is_given(tmp_path):
+    tuning = imp.load_observer_tuning("agonist_antagonist")
+    assert tuning.model.name == "agonist_antagonist" and tuning.config.spring_torque == "sensor"
+    assert tuning.config.B1 == tuning.model.B1
+    bare = imp.load_observer_tuning("observer_default")
+    assert bare.model is None and bare.config.spring_torque == "motor_equation"
+    run = imp.simulate(imp.load_vsa_experiment("agonist_antagonist"), duration_s=3.0)
+    with pytest.raises(ValueError, match="B1_kg_m2"):
+        imp.observe(run)  # the default tuning's motor equation needs B1
+    a = imp.observe(run, config="agonist_antagonist")
+    b = imp.observe(run, config="agonist_antagonist", spring_torque="motor_equation")
+    assert a["final"] != b["final"]  # given: it overrides the model's 'sensor'
+    c = imp.observe(run, config="agonist_antagonist", motor_inertia_kgm2=tuning.model.B1)
+    assert c["final"] == a["final"]  # the model's own B1 given: nothing changes
+
+
+def test_observe_names_estimates_that_cannot_be(tmp_path):
+    log_csv, est_csv = str(tmp_path / "log.csv"), str(tmp_path / "est.csv")
+    run_cli("impedance", "simulate", "--model", "agonist_antagonist", "--duration", 6, "--out", log_csv, "--json")
+    args = ("impedance", "observe", "--log", log_csv, "--motor-inertia", 1e-4, "--motor-damping", 0.0127,
+            "--observer", "combined", "--config", "agonist_antagonist", "--out", est_csv, "--json")
+    cli = run_cli(*args)
+    ours = imp.observe(log_csv, config="agonist_antagonist", observer="combined", motor_inertia_kgm2=1e-4,
+                       motor_damping_Nms_per_rad=0.0127, log_name=log_csv)
+    ours.pop("series")
+    assert ours == cli
+    assert any("stiffness estimate" in w for w in cli["warnings"]), cli["warnings"]
+    with pytest.warns(UserWarning, match="estimate"):
+        imp.run_observer("combined", imp.load_observer_tuning("agonist_antagonist").config, log_csv)
+
+
+def test_simulate_experiment_matches_cli_with_faults(tmp_path):
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("seed: 3\nfaults:\n  - {kind: drop, start_s: 0.2, duration_s: 0.4, probability: 0.5}\n")
+    log_csv, truth_csv = str(tmp_path / "log.csv"), str(tmp_path / "truth.csv")
+    cli = run_cli("impedance", "simulate", "--model", "awas", "--duration", 1, "--seed", 4, "--faults", str(plan),
+                  "--out", log_csv, "--truth", truth_csv, "--json")
+    ours = imp.simulate_experiment("awas", duration_s=1.0, seed=4, faults=str(plan))
+    log, run = ours.pop("log"), ours.pop("run")
+    ours["faults"]["plan"] = cli["faults"]["plan"]  # the CLI names the plan by the path it was given
+    assert ours == cli
+    np.testing.assert_array_equal(imp.read_impedance_log(log_csv), log)
+    truth = imp.read_impedance_truth(truth_csv)
+    np.testing.assert_array_equal(truth["stiffness_Nm_per_rad"], run.stiffness_true_Nm_per_rad)
+    with pytest.raises(ValueError, match="duration_s"):
+        imp.simulate_experiment("awas", duration_s=float("inf"))
+    with pytest.raises(ValueError, match="of memory"):
+        imp.simulate_experiment("awas", duration_s=1e9)
+
+
+def test_search_regime_matches_cli(tmp_path):
+    out = str(tmp_path / "cells.csv")
+    cli = run_cli("impedance", "search-regime", "--model", "awas", "--quick", "--json")
+    ours = imp.search_regime("awas", quick=True, out_csv=out)
+    rows = ours.pop("rows")
+    assert ours == cli
+    assert len(rows) == cli["cells"] == 4
+    assert min(r["distance"] for r in rows) == pytest.approx(cli["closest"]["distance"], rel=1e-12)
+    with open(out) as f:
+        assert len(f.readlines()) == 5
+    with pytest.raises(ValueError, match="factor"):
+        imp.search_regime("awas", quick=True, factor=0.5)

@@ -123,7 +123,11 @@ int samplesBeforeFirstEstimate(const ImpedanceObserverConfig& config) { return D
 
 ObserveResult observe(const ObserveRequest& request) {
   ImpedanceObserverConfig config = request.config;
-  config.sample_time_s = medianSampleTime(request.log, request.log_name);
+  // The tuning's own sample time when the log agrees with it to the rounding of its time
+  // stamps (t_s written to 17 digits: steps differ in their last bits), else the log's.
+  const double median = medianSampleTime(request.log, request.log_name), declared = config.sample_time_s;
+  const bool agrees = declared > 0.0 && std::abs(median - declared) <= 1e-9 * declared;
+  config.sample_time_s = agrees ? declared : median;
   checkMotorParameters(config);
   const int window = samplesBeforeFirstEstimate(config);
   if (request.log.size() < static_cast<std::size_t>(std::max(window, 0))) {

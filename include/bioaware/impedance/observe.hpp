@@ -39,7 +39,8 @@ struct ObserveRequest {
   std::vector<ImpedanceSample> log;  ///< in time order (readImpedanceLog)
   std::string log_name = "log";      ///< names the log in messages (its path)
   ObserverKind observer = ObserverKind::Decoupled;
-  /// The tuning. Its sample_time_s is replaced by the log's (medianSampleTime). With
+  /// The tuning. Its sample_time_s is replaced by the log's (medianSampleTime) unless the two
+  /// agree to 1e-9 (the rounding of written time stamps): then the tuning's is kept. With
   /// spring_torque MotorEquation, B1_kg_m2 > 0 and D1_N_m_s_per_rad >= 0 are required.
   ImpedanceObserverConfig config;
   std::optional<VsaModel> model;        ///< the actuator, when known: its ranges judge the estimates
@@ -56,7 +57,7 @@ struct ObserveErrors : ImpedanceErrors {
 struct ObserveResult {
   std::size_t samples = 0;       ///< rows of the log
   long skipped_samples = 0;      ///< samples with a gap (a non-finite value) skipped, the state held
-  double sample_time_s = 0.0;    ///< the median step of t_s
+  double sample_time_s = 0.0;    ///< the median step of t_s (or the tuning's, when they agree)
   ImpedanceEstimate final;       ///< the last estimate (damping, inertia NaN: none yet); t_s not printed
   std::vector<std::string> warnings;    ///< the log and estimates that cannot be right, one sentence each
   std::optional<ObserveErrors> errors;  ///< with a truth

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <iostream>
 #include <vector>
 
 #include "bioaware/core/error.hpp"
@@ -39,16 +38,6 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
 InputError renamedInputError(const InputError& e, const std::string& option) {
   const std::string what = e.what();
   return InputError(option, what.substr(std::min(what.size(), e.field().size() + 2)));
-}
-
-double withinLimits(double value, const Limits& limits, bool clamp, const std::string& option,
-                    const std::string& quantity, const std::string& unit, const std::string& owner) {
-  if (limits.contains(value)) return value;
-  const std::string what = beyondLimits(quantity, value, limits, unit, owner);
-  if (!clamp || !std::isfinite(value)) throw InputError(option, what + "; --clamp runs at the nearest limit");
-  const double v = limits.clamp(value);
-  std::cerr << "warning: " << option << ": " << what << "; clamped to " << v << " " << unit << " (--clamp)\n";
-  return v;
 }
 
 std::string modelFile(const std::string& name_or_path, const std::string& option) {

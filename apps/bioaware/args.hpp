@@ -48,11 +48,21 @@ decltype(auto) asOptions(std::initializer_list<std::pair<const char*, const char
     throw;
   }
 }
-/// A request a device or model can do is returned as is. One beyond `limits` is refused,
-/// InputError(option, "stiffness 0.5 N/mm beyond the FYD's 0.0459–0.2034 N/mm; --clamp runs at
-/// the nearest limit"), unless `clamp`: then the nearest limit is returned and stderr says so.
-/// Never clamped silently.
-double withinLimits(double value, const Limits& limits, bool clamp, const std::string& option,
-                    const std::string& quantity, const std::string& unit, const std::string& owner);
+/// asOption for a library call that checks a request against limits (core/limits.hpp): a
+/// refusal beyond them, `clamp` not given, says that --clamp would run at the nearest limit.
+template <class F>
+decltype(auto) asClampable(const std::string& option, const std::string& field, bool clamp, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const BeyondLimitsError& e) {
+    if (e.field() != field) throw;
+    const std::string what = e.what();
+    throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)) +
+                                 (clamp ? "" : "; --clamp runs at the nearest limit"));
+  } catch (const InputError& e) {
+    if (e.field() != field) throw;
+    throw renamedInputError(e, option);
+  }
+}
 
 }  // namespace bioaware::cli

@@ -1,10 +1,15 @@
 // bioaware.softness: contact-area segmentation on NumPy images (4.1), synthetic frames, the FYD
 // (ch. 4: characterization, Initialization, crown control, (4.2)-(4.6) cones) and the FYD-2
-// (ch. 5: contact model (5.1)-(5.11), simulator, controllers, safety; sessions: bioaware.runtime).
+// (ch. 5: contact model (5.1)-(5.11), simulator, controllers, safety; sessions: bioaware.runtime);
+// area / synth / capture / initialize_fyd / track / search_regime: the CLI's commands, typed.
 #include <random>
 
+#include "bioaware/runtime/fyd2_search_request.hpp"
+#include "bioaware/runtime/fyd2_track_json.hpp"
 #include "bioaware/softness/contact_area.hpp"
+#include "bioaware/softness/frame_file.hpp"
 #include "bioaware/softness/fyd.hpp"
+#include "bioaware/softness/json.hpp"
 #include "bioaware/softness/fyd2_control.hpp"
 #include "bioaware/softness/fyd2_safety.hpp"
 #include "bioaware/softness/synthetic_frame.hpp"
@@ -52,6 +57,13 @@ py::dict areaDict(const AreaResult& r) {
   d["coverage"] = r.coverage;  // fraction of the frame; above 0.8 no plausible contact
   d["reason"] = r.reason;      // why not found, "" when found
   return d;
+}
+
+/// A FYD or FYD-2 model argument: the model itself, or a path or name.
+template <class Model, class Load>
+Model modelArgument(const py::object& obj, Load load) {
+  if (py::isinstance<py::str>(obj)) return load(modelFile(obj.cast<std::string>()));
+  return obj.cast<Model>();
 }
 
 double checkedThreshold(double t) {
@@ -117,27 +129,21 @@ void bindSoftness(py::module_& m) {
         [](int width, int height, double frame_area_mm2, double area_mm2, double cx, double cy, double ecc,
            double background_level, double contact_level, double vignetting, double texture, double noise,
            std::uint64_t seed, bool background) {
-          if (width < 8 || height < 8 || width > 8192 || height > 8192) {
-            throw InputError("width/height", "must be in [8, 8192], got " + std::to_string(width) + "x" + std::to_string(height));
-          }
           SyntheticFrameSpec s;
           s.width = width;
           s.height = height;
-          s.frame_area_mm2 = positive(frame_area_mm2, "frame_area_mm2");
-          if (!(area_mm2 >= 0.0) || !(area_mm2 < frame_area_mm2)) {
-            throw InputError("area_mm2", "must be in [0, frame_area_mm2), got " + showValue(area_mm2));
-          }
+          s.frame_area_mm2 = frame_area_mm2;
           s.area_mm2 = area_mm2;
-          s.center_x_px = finite(cx, "center_x_px");
-          s.center_y_px = finite(cy, "center_y_px");
-          s.eccentricity = positive(ecc, "eccentricity");
-          s.background_level = finite(background_level, "background_level");
-          s.contact_level = finite(contact_level, "contact_level");
-          s.vignetting = finite(vignetting, "vignetting");
-          s.texture_amplitude = finite(texture, "texture_amplitude");
-          if (!(noise >= 0.0) || !std::isfinite(noise)) throw InputError("noise_std", "must be >= 0, got " + showValue(noise));
+          s.center_x_px = cx;
+          s.center_y_px = cy;
+          s.eccentricity = ecc;
+          s.background_level = background_level;
+          s.contact_level = contact_level;
+          s.vignetting = vignetting;
+          s.texture_amplitude = texture;
           s.noise_std = noise;
           s.seed = seed;
+          checkSyntheticFrameSpec(s);  // `softness synth`'s checks: sizes, memory, a contact inside the frame
           return matToArray(background ? syntheticBackground(s) : syntheticFrame(s));
         },
         py::arg("width") = 320, py::arg("height") = 240, py::arg("frame_area_mm2") = 1200.0, py::arg("area_mm2") = 100.0,
@@ -146,7 +152,145 @@ void bindSoftness(py::module_& m) {
         py::arg("texture_amplitude") = 6.0, py::arg("noise_std") = 3.0, py::arg("seed") = 1,
         py::arg("background") = false,
         "A synthetic uint8 (H, W, 3) BGR frame of the fabric's underside with a contact disc of area_mm2\n"
-        "(its expected covered area is exactly area_mm2); background=True: the same scene without contact.");
+        "(its expected covered area is exactly area_mm2); background=True: the same scene without contact.\n"
+        "ValueError for a frame beyond 512 MiB or a disc that would be clipped by the frame.");
+  m.def("read_frame", [](const std::string& path) { return matToArray(readFrame(path, "path")); }, py::arg("path"),
+        "An image file as a uint8 (H, W, 3) BGR frame; ValueError for a missing file, a directory, no image.");
+  m.def("write_frame",
+        [](const std::string& path, const py::object& image) {
+          py::array keep;
+          writeFrame(path, imageMat(image, "image", keep), "path");
+        },
+        py::arg("path"), py::arg("image"), "Writes a uint8 frame in the format the extension names (ValueError: none).");
+  m.def("synth",
+        [](const std::string& out, const py::object& background_out, double area_mm2, double frame_area_mm2, int width,
+           int height, double vignetting, double noise, std::uint64_t seed) {
+          SynthRequest r;
+          r.out = out;
+          if (!background_out.is_none()) r.background_out = background_out.cast<std::string>();
+          r.spec.area_mm2 = area_mm2;
+          r.spec.frame_area_mm2 = frame_area_mm2;
+          r.spec.width = width;
+          r.spec.height = height;
+          r.spec.vignetting = vignetting;
+          r.spec.noise_std = noise;
+          r.spec.seed = seed;
+          return fromJsonTree(toJson(writeSyntheticFrames(r)));
+        },
+        py::arg("out"), py::arg("background_out") = py::none(), py::arg("area_mm2") = SyntheticFrameSpec{}.area_mm2,
+        py::arg("frame_area_mm2") = SyntheticFrameSpec{}.frame_area_mm2, py::arg("width") = SyntheticFrameSpec{}.width,
+        py::arg("height") = SyntheticFrameSpec{}.height, py::arg("vignetting") = SyntheticFrameSpec{}.vignetting,
+        py::arg("noise_std") = SyntheticFrameSpec{}.noise_std, py::arg("seed") = SyntheticFrameSpec{}.seed,
+        "`softness synth`: writes the frame (and the background) as image files; returns the CLI's JSON object.");
+  m.def("area",
+        [](const py::object& image, double frame_area_mm2, const py::object& threshold, const py::object& crown_mm,
+           const py::object& background, const py::object& fyd_model, bool clamp) {
+          AreaRequest r;
+          py::array keep_image, keep_background;
+          r.image = py::isinstance<py::str>(image) ? readFrame(image.cast<std::string>(), "image") : imageMat(image, "image", keep_image);
+          r.frame_area_mm2 = frame_area_mm2;
+          if (!threshold.is_none()) r.threshold = threshold.cast<double>();
+          if (!crown_mm.is_none()) {
+            r.crown_mm = crown_mm.cast<double>();
+            r.fyd = modelArgument<FydModel>(fyd_model, [](const std::string& p) { return loadFydModel(p); });
+          }
+          if (!background.is_none()) {
+            r.background = py::isinstance<py::str>(background) ? readFrame(background.cast<std::string>(), "background")
+                                                               : imageMat(background, "background", keep_background);
+          }
+          r.clamp = clamp;
+          return fromJsonTree(toJson(analyzeArea(r)));
+        },
+        py::arg("image"), py::arg("frame_area_mm2"), py::arg("threshold") = py::none(), py::arg("crown_mm") = py::none(),
+        py::arg("background") = py::none(), py::arg("fyd_model") = "fyd", py::arg("clamp") = false,
+        "`softness area`: the contact area of a frame (uint8 array or image path) by the thesis's threshold (given,\n"
+        "or the FYD table's at crown_mm) or the automatic method (with an optional background); the CLI's JSON object.");
+  m.def("capture",
+        [](const std::string& source, double frame_area_mm2, int frames, int width, int height, bool background_first) {
+          CaptureRequest r;
+          r.source = source;
+          r.frame_area_mm2 = frame_area_mm2;
+          r.frames = frames;
+          r.width = width;
+          r.height = height;
+          r.background_first = background_first;
+          CaptureReport rep;
+          {
+            py::gil_scoped_release release;
+            rep = capture(r);
+          }
+          return fromJsonTree(toJson(rep));
+        },
+        py::arg("source"), py::arg("frame_area_mm2"), py::arg("frames") = 100, py::arg("width") = 0, py::arg("height") = 0,
+        py::arg("background_first") = true,
+        "`softness capture`: frames from a camera, video or image sequence, timed and segmented; the CLI's JSON object.");
+  m.def("initialize_fyd",
+        [](const py::object& model, double stiffness_N_per_mm, bool clamp) {
+          const FydModel f = modelArgument<FydModel>(model, [](const std::string& p) { return loadFydModel(p); });
+          return fromJsonTree(toJson(initializeFyd(f, {stiffness_N_per_mm, clamp})));
+        },
+        py::arg("model"), py::arg("stiffness_N_per_mm"), py::arg("clamp") = false,
+        "`softness init`: FYD Initialization, a stiffness (N/mm, within the FYD's range unless clamp) to its crown\n"
+        "position, F(A) slope and threshold; the CLI's JSON object.");
+  m.def("track",
+        [](const py::object& model, const std::string& mode, const std::string& controller, int specimen,
+           double reference_SI, double duration_s, std::uint64_t seed, const std::string& regime, bool render_frames,
+           bool clamp) {
+          const Fyd2Model f = modelArgument<Fyd2Model>(model, [](const std::string& p) { return loadFyd2Model(p); });
+          runtime::TrackRequest r;
+          r.mode = runtime::parseTrackMode(mode, "mode");
+          r.controller = runtime::parseControllerFamily(controller, "controller");
+          r.specimen = specimen;
+          r.reference_SI = reference_SI;
+          r.duration_s = duration_s;
+          r.seed = seed;
+          r.regime = regime;
+          r.render_frames = render_frames;
+          r.clamp = clamp;
+          runtime::TrackResult t;
+          {
+            py::gil_scoped_release release;
+            t = runtime::track(f, r);
+          }
+          py::dict d = fromJsonTree(toJson(t));
+          py::dict log;
+          log["t_s"] = fromStdVector(t.session.log.t_s);
+          log["depth_mm"] = fromStdVector(t.session.log.depth_mm);
+          log["force_N"] = fromStdVector(t.session.log.force_N);
+          log["stretch_deg"] = fromStdVector(t.session.log.stretch_deg);
+          log["stiffness_N_per_mm"] = fromStdVector(t.session.log.stiffness_true_N_per_mm);
+          d["log"] = log;
+          return d;
+        },
+        py::arg("model") = "fyd2", py::arg("mode") = "stiffness", py::arg("controller") = "improved", py::arg("specimen") = 1,
+        py::arg("reference_SI") = 0.0, py::arg("duration_s") = 10.0, py::arg("seed") = 1, py::arg("regime") = "",
+        py::arg("render_frames") = true, py::arg("clamp") = false,
+        "`softness track`: a session on the simulated FYD-2; reference_SI is sigma_r in N/m or xi in N/m^4 (0: the\n"
+        "model's). Returns the CLI's JSON object with 'log' (the --csv columns as arrays).");
+  m.def("search_regime",
+        [](const py::object& model, double duration_s, bool quick, const std::string& sweep, bool render_frames) {
+          const Fyd2Model f = modelArgument<Fyd2Model>(model, [](const std::string& p) { return loadFyd2Model(p); });
+          runtime::Fyd2SearchRequest r;
+          r.duration_s = duration_s;
+          r.quick = quick;
+          r.render_frames = render_frames;
+          bool known = false;
+          for (auto s : {runtime::Fyd2Sweep::None, runtime::Fyd2Sweep::Camera, runtime::Fyd2Sweep::Lambda,
+                         runtime::Fyd2Sweep::AreaCorrection}) {
+            if (sweep == toString(s)) r.sweep = s, known = true;
+          }
+          if (!known) throw InputError("sweep", "expected 'none', 'camera', 'lambda' or 'area_correction', got " + showValue(sweep));
+          runtime::Fyd2RegimeSearch s;
+          {
+            py::gil_scoped_release release;
+            s = runtime::searchFyd2Regime(f, r);
+          }
+          return fromJsonTree(runtime::toJson(s));
+        },
+        py::arg("model") = "fyd2", py::arg("duration_s") = 12.0, py::arg("quick") = false, py::arg("sweep") = "none",
+        py::arg("render_frames") = true,
+        "`softness search-regime` (sweep 'camera' | 'lambda' | 'area_correction' as --camera-sweep, --lambda-sweep,\n"
+        "--cf-sweep); the CLI's JSON object.");
 
   // --- FYD (ch. 4) -------------------------------------------------------------------------------
   py::class_<FydModel>(m, "FydModel", "The FYD: table 4.1 specimens, characterization k(P), crown drive.")

@@ -102,4 +102,22 @@ CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_are
   return rep;
 }
 
+CaptureReport capture(const CaptureRequest& r) {
+  if (r.frames < 1) throw InputError("frames", "must be >= 1, got " + showValue(r.frames));
+  for (const auto& [field, v] : {std::pair{"width", r.width}, std::pair{"height", r.height}}) {
+    if (v < 0 || v > kMaxCaptureSide_px) {
+      throw InputError(field, "must be in 0.." + std::to_string(kMaxCaptureSide_px) + " px (0: the camera's own), got " +
+                                  showValue(v));
+    }
+  }
+  if (!(r.frame_area_mm2 > 0.0) || !std::isfinite(r.frame_area_mm2)) {
+    throw InputError("frame_area_mm2", "must be > 0 mm^2 and finite, got " + showValue(r.frame_area_mm2));
+  }
+  FrameSource src(r.source, r.width, r.height);
+  CaptureReport rep = captureAreas(src, r.frames, r.frame_area_mm2, r.background_first);
+  rep.source = r.source;
+  rep.signal = rep.stopped ? stopSignal() : 0;
+  return rep;
+}
+
 }  // namespace bioaware::softness

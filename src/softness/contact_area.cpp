@@ -97,8 +97,10 @@ std::vector<ContactBlob> contactBlobs(const cv::Mat& mask, double frame_area_mm2
   for (int i = 1; i < n; ++i) {
     const int a = stats.at<int>(i, cv::CC_STAT_AREA);
     if (a < min_pixels) continue;
-    blobs.push_back({a * px, centroids.at<double>(i, 0), centroids.at<double>(i, 1), stats.at<int>(i, cv::CC_STAT_LEFT),
-                     stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)});
+    blobs.push_back({a * px,
+                     {centroids.at<double>(i, 0), centroids.at<double>(i, 1)},
+                     {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                      stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)}});
   }
   std::stable_sort(blobs.begin(), blobs.end(), [](const ContactBlob& a, const ContactBlob& b) { return a.area_mm2 > b.area_mm2; });
   return blobs;
@@ -130,10 +132,10 @@ void AutoSegmenter::recordBlobs(int n, int scale, double pixel_area_mm2) {
   blobs_.clear();
   for (int i = 1; i < n; ++i) {
     const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
-    blobs_.push_back({double(a) * scale * scale * pixel_area_mm2, centroids_.at<double>(i, 0) * scale,
-                      centroids_.at<double>(i, 1) * scale, stats_.at<int>(i, cv::CC_STAT_LEFT) * scale,
-                      stats_.at<int>(i, cv::CC_STAT_TOP) * scale, stats_.at<int>(i, cv::CC_STAT_WIDTH) * scale,
-                      stats_.at<int>(i, cv::CC_STAT_HEIGHT) * scale});
+    blobs_.push_back({double(a) * scale * scale * pixel_area_mm2,
+                      {centroids_.at<double>(i, 0) * scale, centroids_.at<double>(i, 1) * scale},
+                      {stats_.at<int>(i, cv::CC_STAT_LEFT) * scale, stats_.at<int>(i, cv::CC_STAT_TOP) * scale,
+                       stats_.at<int>(i, cv::CC_STAT_WIDTH) * scale, stats_.at<int>(i, cv::CC_STAT_HEIGHT) * scale}});
   }
   std::stable_sort(blobs_.begin(), blobs_.end(), [](const ContactBlob& a, const ContactBlob& b) { return a.area_mm2 > b.area_mm2; });
 }

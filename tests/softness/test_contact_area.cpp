@@ -158,8 +158,8 @@ TEST(ContactPlausibility, EveryBlobIsListedLargestFirst) {
   const auto blobs = thesisBlobs(f, 100.0, frame_area);
   ASSERT_EQ(blobs.size(), 2u);
   EXPECT_GT(blobs[0].area_mm2, blobs[1].area_mm2);
-  EXPECT_NEAR(blobs[0].centroid_x_px, 220.0, 0.5);
-  EXPECT_NEAR(blobs[1].centroid_y_px, 120.0, 0.5);
+  EXPECT_NEAR(blobs[0].centroid_px[0], 220.0, 0.5);
+  EXPECT_NEAR(blobs[1].centroid_px[1], 120.0, 0.5);
   // The thesis method counts both; the blobs' areas add up to its count.
   const AreaResult t = segmentThesis(f, 100.0, frame_area);
   EXPECT_DOUBLE_EQ(blobs[0].area_mm2 + blobs[1].area_mm2, t.area_mm2);
@@ -168,7 +168,7 @@ TEST(ContactPlausibility, EveryBlobIsListedLargestFirst) {
   const AreaResult a = seg.segment(f, frame_area);
   ASSERT_TRUE(a.found);
   ASSERT_EQ(seg.lastBlobs().size(), 2u);
-  EXPECT_NEAR(seg.lastBlobs()[0].centroid_x_px, 220.0, 1.0);
+  EXPECT_NEAR(seg.lastBlobs()[0].centroid_px[0], 220.0, 1.0);
   EXPECT_NEAR(a.area_mm2, 3.14159265 * 24 * 24, 0.06 * 3.14159265 * 24 * 24);
 }
 

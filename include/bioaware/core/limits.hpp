@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "bioaware/core/error.hpp"
+
 namespace bioaware {
 
 /// A closed interval of a quantity in the unit it is shown in (N/mm, mm, N).
@@ -17,5 +19,19 @@ struct Limits {
 /// digits: the words of a refused request.
 std::string beyondLimits(const std::string& quantity, double value, const Limits& limits, const std::string& unit,
                          const std::string& owner);
+
+/// The refusal of a finite request beyond limits that clamping would have run (a boundary may
+/// say how: the CLI's --clamp). Any other refusal of the same field is a plain InputError.
+class BeyondLimitsError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// A request checked against what its owner can do: `value` when `limits` contain it; with
+/// `clamp`, the nearest limit; else BeyondLimitsError(field, beyondLimits(...)). A value that
+/// is no finite number is refused (InputError) whether or not `clamp` is set: it has no
+/// nearest limit. Never clamped silently: `clamped` says so, for the caller to report.
+double withinLimits(double value, const Limits& limits, bool clamp, bool& clamped, const std::string& field,
+                    const std::string& quantity, const std::string& unit, const std::string& owner);
 
 }  // namespace bioaware

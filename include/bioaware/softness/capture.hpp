@@ -33,8 +33,10 @@ class FrameSource {
   cv::VideoCapture capture_;
 };
 
-/// Timing and areas of a capture session.
+/// Timing and areas of a capture session: what `softness capture --json` prints (the JSON keys
+/// are these fields' names, `stopped` aside: it is `signal`).
 struct CaptureReport {
+  std::string source;  ///< the source read
   int frames = 0;
   int width = 0, height = 0;
   std::string backend;
@@ -45,6 +47,7 @@ struct CaptureReport {
   double segmentation_mean_s = 0.0;  ///< time of the automatic segmentation per frame
   std::vector<double> area_mm2;      ///< one per frame (0 when no contact)
   bool stopped = false;              ///< ended early by a stop request (SIGINT/SIGTERM, core/stop.hpp)
+  int signal = 0;                    ///< the stop signal that ended it, 0: none
 };
 
 /// Reads up to `max_frames` frames; the first one is the background of the automatic method
@@ -52,5 +55,20 @@ struct CaptureReport {
 /// report then covers the frames read). Throws InputError when no frame can be read.
 CaptureReport captureAreas(FrameSource& source, int max_frames, double frame_area_mm2,
                            bool background_first = true);
+
+/// The largest camera frame size asked for, px a side (a 16K sensor).
+inline constexpr int kMaxCaptureSide_px = 16384;
+
+/// `softness capture`: the source opened and read through captureAreas.
+struct CaptureRequest {
+  std::string source;           ///< FrameSource's forms
+  int frames = 100;             ///< at most this many, >= 1
+  int width = 0, height = 0;    ///< asked of a camera, 0..kMaxCaptureSide_px (0: as it is)
+  double frame_area_mm2 = 0.0;  ///< fabric area a frame covers, > 0
+  bool background_first = true; ///< the first frame is the automatic method's background
+};
+/// Throws InputError naming the field (frames, width, height, frame_area_mm2, source) before
+/// the source is opened where it can.
+CaptureReport capture(const CaptureRequest& request);
 
 }  // namespace bioaware::softness

@@ -2,6 +2,7 @@
 // the thesis's fixed-threshold red-channel binarization (4.1) and an automatic method.
 #pragma once
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -26,8 +27,8 @@ inline constexpr double kMaxContactCoverage = 0.8;
 /// One connected bright region of a frame, largest first in a list.
 struct ContactBlob {
   double area_mm2 = 0.0;
-  double centroid_x_px = 0.0, centroid_y_px = 0.0;
-  int left = 0, top = 0, width = 0, height = 0;  ///< bounding box, px
+  std::array<double, 2> centroid_px{0.0, 0.0};  ///< x (column), y (row)
+  std::array<int, 4> box_px{0, 0, 0, 0};        ///< bounding box: left, top, width, height
 };
 
 /// The 8-connected regions of `mask` (CV_8U, non-zero inside), largest first, each in mm^2

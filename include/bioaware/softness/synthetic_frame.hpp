@@ -24,8 +24,25 @@ struct SyntheticFrameSpec {
   std::uint64_t seed = 1;
 };
 
+/// The memory one frame may take while rendered (the BGR image and its float noise, 7 bytes a
+/// pixel): a larger request is refused up front with what it would need, instead of failing
+/// in OpenCV's allocator. 512 MiB holds an 8192 x 8192 frame.
+inline constexpr double kMaxSyntheticFrameBytes = 512.0 * 1024.0 * 1024.0;
+
+/// The contact area, mm^2, the largest disc of `spec`'s centre, eccentricity and edge holds
+/// while it lies wholly inside the frame (0 when its centre is outside).
+double largestUnclippedContact_mm2(const SyntheticFrameSpec& spec);
+
+/// The checks of a request for a frame (the CLI's `softness synth`, Python): every field
+/// finite and in range, the frame within kMaxSyntheticFrameBytes, and the contact inside the
+/// frame (a clipped disc would not cover `area_mm2`). Throws InputError naming the field
+/// (width, height, area_mm2, frame_area_mm2, ...), the value and the limit.
+void checkSyntheticFrameSpec(const SyntheticFrameSpec& spec);
+
 /// An 8-bit BGR frame. The disc's expected covered area is exactly `area_mm2` (the edge
-/// profile is linear, symmetric about the nominal radius).
+/// profile is linear, symmetric about the nominal radius) when it lies inside the frame
+/// (largestUnclippedContact_mm2). Throws InputError for a size below 8 x 8 or beyond
+/// kMaxSyntheticFrameBytes, or a non-positive frame area, eccentricity or edge width.
 cv::Mat syntheticFrame(const SyntheticFrameSpec& spec);
 
 /// The same scene without contact (area 0) and with another noise draw: the background.

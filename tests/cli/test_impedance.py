@@ -1,5 +1,6 @@
 """Contract of `bioaware impedance observe`, `simulate` and `search-regime`, and of `reproduce impedance`."""
 import csv
+from concurrent.futures import ThreadPoolExecutor
 import json
 import math
 import os
@@ -232,3 +233,116 @@ class SearchRegimeCli(CliTestCase):
         with open(path, "w") as f:
             f.write(text)
         self.bad_input("impedance", "search-regime", "--model", path, "--json", mentions=("regime_search",))
+
+
+EXTREMES = ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan")
+
+
+class ImpedanceConfigMeansWhatItSays(CliTestCase):
+    """`observe --config`: a model's name takes its tuned observer; a file's keys stay unless an option is given."""
+
+    def simulate(self, d):
+        log, truth = os.path.join(d, "log.csv"), os.path.join(d, "truth.csv")
+        self.json_ok("impedance", "simulate", "--model", "agonist_antagonist", "--out", log, "--truth", truth, "--json")
+        return log, truth
+
+    def test_a_model_name_and_its_improved_block_agree(self):
+        d = self.tmpdir()
+        log, truth = self.simulate(d)
+        est = os.path.join(d, "est.csv")
+        by_name = self.json_ok("impedance", "observe", "--log", log, "--config", "agonist_antagonist", "--truth", truth,
+                               "--out", est, "--json")
+        self.assertAlmostEqual(by_name["errors"]["stiffness_mre"], 0.0103, delta=0.002)
+        self.assertEqual(by_name["warnings"], [])
+        by_path = self.json_ok("impedance", "observe", "--log", log, "--config", "models/vsa/agonist_antagonist.yaml",
+                               "--truth", truth, "--out", est, "--json")
+        self.assertEqual(by_path, by_name)
+        # The model's observers.improved block alone, as a file: its spring_torque (sensor) holds
+        # although --motor-inertia and --motor-damping are given.
+        src = open(os.path.join(SRC, "models", "vsa", "agonist_antagonist.yaml")).read()
+        block = src.split("\n  improved:\n")[1].split("\n\n")[0]
+        config = os.path.join(d, "improved.yaml")
+        with open(config, "w") as f:
+            f.write("\n".join(line[4:] for line in block.splitlines()) + "\n")
+        from_file = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", 1e-4, "--motor-damping", 0.0127,
+                                 "--config", config, "--truth", truth, "--out", est, "--json")
+        self.assertAlmostEqual(from_file["errors"]["stiffness_mre"], by_name["errors"]["stiffness_mre"], places=12)
+        # Given on the command line, the option overrides the file.
+        overridden = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", 1e-4, "--motor-damping", 0.0127,
+                                  "--spring-torque", "motor_equation", "--config", config, "--truth", truth, "--out", est,
+                                  "--json")
+        self.assertNotEqual(overridden["final"], from_file["final"])
+        # The default tuning takes Sigma from the motor equation: B1 is needed.
+        self.bad_input("impedance", "observe", "--log", log, "--out", est, "--json", mentions=("--motor-inertia",))
+
+    def test_nonsense_estimates_are_flagged(self):
+        d = self.tmpdir()
+        log, truth = self.simulate(d)
+        est = os.path.join(d, "est.csv")
+        obj = self.json_ok("impedance", "observe", "--log", log, "--motor-inertia", 1e-4, "--motor-damping", 0.0127,
+                           "--observer", "combined", "--truth", truth, "--out", est, "--json")
+        final, warnings = obj["final"], obj["warnings"]
+        truth_k = [float(r["stiffness_Nm_per_rad"]) for r in csv.DictReader(open(truth))]
+        self.assertGreater(final["stiffness_Nm_per_rad"], 3 * max(truth_k))  # the combined observer diverged ...
+        self.assertTrue(any("stiffness" in w for w in warnings), warnings)  # ... and says so
+        if final["damping_Nms_per_rad"] is not None and final["damping_Nms_per_rad"] < 0:
+            self.assertTrue(any("damping" in w and "negative" in w for w in warnings), warnings)
+        if final["inertia_kgm2"] is not None and final["inertia_kgm2"] > 3 * 0.0179:
+            self.assertTrue(any("inertia" in w for w in warnings), warnings)
+        # Without a truth, the model named as config judges them.
+        obj = self.json_ok("impedance", "observe", "--log", log, "--observer", "combined", "--config", "agonist_antagonist",
+                           "--out", est, "--json")
+        self.assertTrue(any("agonist_antagonist" in w for w in obj["warnings"]), obj["warnings"])
+
+
+class ImpedanceNumericExtremes(CliTestCase):
+    """Every numeric option at 0, -1, 2^31, 2^63, 1e999 and nan: a result or a refusal (0 or 2), never 1."""
+
+    def check(self, args, option, judged=None):
+        """`judged`: the file a refusal may name instead (estimates that cannot be right are the log's)."""
+        # The runs are independent and mostly wait for the process to start: run them side by side.
+        with ThreadPoolExecutor(2) as pool:
+            results = list(pool.map(lambda v: (v, *run(*args, option, v, "--json")), EXTREMES))
+        for value, rc, out, err in results:
+            self.assertIn(rc, (0, 2), f"{option} {value}: exit {rc}; stderr: {err}")
+            self.assertNotIn("internal error", err, f"{option} {value}")
+            if rc == 2:
+                self.assertEqual(out.strip(), "", f"{option} {value}")
+                self.assertTrue(option in err or (judged and judged in err), f"{option} {value}: names nothing: {err}")
+                self.assertLess(len(err), 400, f"{option} {value}: a bound printed in full? {err}")
+
+    def test_every_numeric_option(self):
+        d = self.tmpdir()
+        log, est = os.path.join(d, "log.csv"), os.path.join(d, "est.csv")
+        self.json_ok("impedance", "simulate", "--model", "awas", "--duration", 1, "--out", log, "--json")
+        sim = ("impedance", "simulate", "--model", "awas", "--out", os.path.join(d, "s.csv"))
+        self.check(sim, "--duration")
+        self.check(sim + ("--duration", "0.5"), "--seed")
+        obs = ("impedance", "observe", "--log", log, "--out", est)
+        self.check(obs + ("--motor-damping", "1.5"), "--motor-inertia", judged=log)
+        self.check(obs + ("--motor-inertia", "0.15"), "--motor-damping", judged=log)
+        search = ("impedance", "search-regime", "--model", "awas", "--quick")
+        self.check(search + ("--threads", "2"), "--factor")
+        self.check(search, "--threads")
+
+    def test_refusals_are_one_line_with_readable_bounds(self):
+        rc, out, err = run("impedance", "simulate", "--model", "awas", "--duration", "1e999", "--out", "/tmp/never.csv")
+        self.assertEqual(rc, 2, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertNotIn("0000000000", err)
+        self.assertIn("--duration", err)
+        d = self.tmpdir()
+        self.bad_input("impedance", "observe", "--log", d, "--motor-inertia", 1, "--motor-damping", 1, "--out",
+                       os.path.join(d, "e.csv"), mentions=("is a directory",))
+        self.bad_input("impedance", "simulate", "--model", d, "--out", os.path.join(d, "x.csv"),
+                       mentions=("--model", "is a directory"))
+
+    def test_help_states_columns_and_units(self):
+        rc, out, _ = run("impedance", "observe", "--help")
+        self.assertEqual(rc, 0)
+        for text in ("t_s,q_rad,theta1_rad,theta2_rad,tau1_Nm,tau2_Nm,tau_spring_Nm,tau_ext_Nm", "kg m^2", "N m s/rad",
+                     "stiffness_Nm_per_rad", "8 columns"):
+            self.assertIn(text, out)
+        rc, out, _ = run("impedance", "simulate", "--help")
+        self.assertIn("Duration, s", out)
+        self.assertIn("integer >= 0", out)

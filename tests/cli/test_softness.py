@@ -1,6 +1,7 @@
 """Contract of `bioaware softness area|synth|capture|track|search-regime|init` and `reproduce softness`."""
 import json
 import os
+from concurrent.futures import ThreadPoolExecutor
 
 from clitest import NO_LEAK_CHECK, CliTestCase, run
 
@@ -170,3 +171,81 @@ class SoftnessCli(CliTestCase):
         self.bad_input("softness", "search-regime", "--quick", "--markdown", "/nonexistent/dir/x.md", "--json",
                        mentions=("--markdown",))
         self.bad_input("softness", "track", "--mode", "stiffness", "--regime", "easy", "--json", mentions=("regime", "easy"))
+
+
+EXTREMES = ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan")
+
+
+class SoftnessRefusals(CliTestCase):
+    """Sizes beyond memory, formats without a writer, clipped contacts and directories are refused (exit 2)."""
+
+    def test_sizes_formats_and_clipped_contacts(self):
+        d = self.tmpdir()
+        err = self.bad_input("softness", "synth", "--width", 200000, "--height", 200000, "--out", os.path.join(d, "f.png"),
+                             mentions=("--width", "200000 x 200000 px", "GiB", "at most 512 MiB"))
+        self.assertFalse(os.path.exists(os.path.join(d, "f.png")))
+        self.bad_input("softness", "synth", "--out", os.path.join(d, "f.txt"), mentions=("--out", ".txt"))
+        self.bad_input("softness", "synth", "--out", os.path.join(d, "f.png"), "--background-out", os.path.join(d, "b.txt"),
+                       mentions=("--background-out",))
+        self.bad_input("softness", "synth", "--area-mm2", 5000, "--frame-area-mm2", 1200, "--out", os.path.join(d, "f.png"),
+                       mentions=("--area-mm2", "5000", "clipped"))
+        # The largest contact that fits is drawn, and measured as drawn.
+        big = os.path.join(d, "big.png")
+        self.json_ok("softness", "synth", "--area-mm2", 690, "--frame-area-mm2", 1200, "--noise", 0, "--out", big, "--json")
+        area = self.json_ok("softness", "area", "--image", big, "--frame-area-mm2", 1200, "--json")
+        self.assertAlmostEqual(area["area_mm2"], 690, delta=0.03 * 690)
+        self.bad_input("softness", "synth", "--out", d, mentions=("--out", "is a directory"))
+        self.bad_input("softness", "area", "--image", d, "--frame-area-mm2", 1200, mentions=("--image", "is a directory"))
+
+    def test_clamp_is_suggested_only_when_it_was_not_given(self):
+        err = self.bad_input("softness", "init", "--stiffness-N-per-mm", 0.5, "--json", mentions=("--clamp",))
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        for args in (("softness", "init", "--stiffness-N-per-mm", "nan", "--clamp"),
+                     ("softness", "init", "--stiffness-N-per-mm", "1e999", "--clamp"),
+                     ("softness", "track", "--mode", "stiffness", "--reference", "1e999", "--clamp")):
+            err = self.bad_input(*args, "--json")
+            self.assertNotIn("--clamp runs", err, args)
+
+    def check(self, args, option):
+        # The runs are independent and mostly wait for the process to start: run them side by side.
+        with ThreadPoolExecutor(2) as pool:
+            results = list(pool.map(lambda v: (v, *run(*args, option, v, "--json", timeout=120)), EXTREMES))
+        for value, rc, out, err in results:
+            self.assertIn(rc, (0, 2), f"{option} {value}: exit {rc}; stderr: {err}")
+            self.assertNotIn("internal error", err, f"{option} {value}")
+            if rc == 2:
+                self.assertEqual(out.strip(), "", f"{option} {value}")
+                self.assertIn(option, err, f"{option} {value}: the refusal names the option")
+                self.assertLess(len(err), 400, f"{option} {value}: {err}")
+
+    def test_every_numeric_option(self):
+        d = self.tmpdir()
+        img = os.path.join(d, "f.png")
+        self.json_ok("softness", "synth", "--out", img, "--json")
+        self.json_ok("softness", "synth", "--out", os.path.join(d, "s_000.png"), "--json")
+        synth = ("softness", "synth", "--out", os.path.join(d, "x.png"))
+        for option in ("--area-mm2", "--frame-area-mm2", "--width", "--height", "--vignetting", "--noise", "--seed"):
+            self.check(synth, option)
+        area = ("softness", "area", "--image", img)
+        self.check(area, "--frame-area-mm2")
+        self.check(area + ("--frame-area-mm2", "1200"), "--threshold")
+        self.check(area + ("--frame-area-mm2", "1200"), "--crown-mm")
+        capture = ("softness", "capture", "--source", os.path.join(d, "s_%03d.png"))
+        self.check(capture, "--frame-area-mm2")
+        for option in ("--frames", "--width", "--height"):
+            self.check(capture + ("--frame-area-mm2", "1200"), option)
+        track = ("softness", "track", "--mode", "fa", "--no-render")
+        self.check(track, "--duration-s")
+        for option in ("--specimen", "--reference", "--seed"):
+            self.check(track + ("--duration-s", "0.3"), option)
+        self.check(("softness", "search-regime", "--quick", "--no-render"), "--duration-s")
+        self.check(("softness", "init"), "--stiffness-N-per-mm")
+
+    def test_help_states_counts_orders_units(self):
+        for sub, texts in (("synth", ("px", "mm^2", "512 MiB")), ("area", ("mm^2", "0..255", "at most 20")),
+                           ("capture", ("px", "mm^2", "one per frame")), ("track", ("N/mm", "N/mm^4", "t_s,depth_mm")),
+                           ("init", ("N/mm",)), ("search-regime", ("s, in (0, 120]",))):
+            rc, out, _ = run("softness", sub, "--help")
+            self.assertEqual(rc, 0, sub)
+            for t in texts:
+                self.assertIn(t, out, sub)

@@ -114,3 +114,59 @@ def test_bad_inputs(frame):
         soft.load_fyd2_model("/nonexistent/nope.yaml")
     with pytest.raises(ValueError, match="indentation"):
         soft.indentation_cone(0.03, 1e-4, float("nan"))
+
+
+def test_area_synth_init_match_cli(tmp_path):
+    """`area`, `synth`, `initialize_fyd` against `softness area|synth|init --json` on the same input."""
+    img, bg = str(tmp_path / "f.png"), str(tmp_path / "bg.png")
+    cli = run_cli("softness", "synth", "--out", img, "--background-out", bg, "--area-mm2", 150, "--seed", 4, "--json")
+    ours = soft.synth(str(tmp_path / "g.png"), background_out=str(tmp_path / "h.png"), area_mm2=150.0, seed=4)
+    assert {k: v for k, v in ours.items() if k != "out"} == {k: v for k, v in cli.items() if k != "out"}
+    np.testing.assert_array_equal(soft.read_frame(img), soft.read_frame(str(tmp_path / "g.png")))
+    for extra, kw in (((), {}), (("--threshold", 115), {"threshold": 115}), (("--crown-mm", 15), {"crown_mm": 15.0}),
+                      (("--background", bg), {"background": bg}), (("--crown-mm", 99, "--clamp"), {"crown_mm": 99.0, "clamp": True})):
+        cli = run_cli("softness", "area", "--image", img, "--frame-area-mm2", 1200, *extra, "--json")
+        assert soft.area(img, 1200.0, **kw) == cli, extra
+        assert soft.area(soft.read_frame(img), 1200.0, **kw) == cli, extra  # the array, not the file
+    with pytest.raises(ValueError, match="crown_mm"):
+        soft.area(img, 1200.0, crown_mm=99.0)
+    for k, extra in ((0.118, ()), (0.5, ("--clamp",))):
+        cli = run_cli("softness", "init", "--stiffness-N-per-mm", k, *extra, "--json")
+        assert soft.initialize_fyd("fyd", k, clamp=bool(extra)) == cli
+    with pytest.raises(ValueError, match="stiffness_N_per_mm"):
+        soft.initialize_fyd(soft.default_fyd_model(), 0.5)
+
+
+def test_synth_refusals():
+    with pytest.raises(ValueError, match="512 MiB"):
+        soft.synthetic_frame(width=200000, height=200000)
+    with pytest.raises(ValueError, match="clipped"):
+        soft.synthetic_frame(area_mm2=5000.0, frame_area_mm2=1200.0)
+    with pytest.raises(ValueError, match="no image format"):
+        soft.synth("/tmp/bioaware_never.txt")
+    with pytest.raises(ValueError, match="is a directory"):
+        soft.read_frame("/tmp")
+
+
+def test_capture_track_search_match_cli(tmp_path):
+    for i, a in enumerate((0, 80, 160)):
+        soft.synth(str(tmp_path / ("f_%03d.png" % i)), area_mm2=a, seed=i + 1)
+    pattern = str(tmp_path / "f_%03d.png")
+    cli = run_cli("softness", "capture", "--source", pattern, "--frame-area-mm2", 1200, "--json")
+    ours = soft.capture(pattern, 1200.0)
+    assert ours["area_mm2"] == cli["area_mm2"] and ours["frames"] == cli["frames"] == 3
+    assert set(ours) == set(cli)
+    cli = run_cli("softness", "track", "--mode", "fa", "--specimen", 2, "--duration-s", 2, "--no-render", "--json")
+    ours = soft.track("fyd2", mode="fa", specimen=2, duration_s=2.0, render_frames=False)
+    log = ours.pop("log")
+    assert ours == cli
+    assert len(log["t_s"]) > 10 and set(log) == {"t_s", "depth_mm", "force_N", "stretch_deg", "stiffness_N_per_mm"}
+    cli = run_cli("softness", "track", "--mode", "stiffness", "--reference", 100, "--clamp", "--duration-s", 1,
+                  "--no-render", "--json")
+    ours = soft.track(mode="stiffness", reference_SI=100e3, clamp=True, duration_s=1.0, render_frames=False)
+    ours.pop("log")
+    assert ours == cli
+    cli = run_cli("softness", "search-regime", "--camera-sweep", "--duration-s", 1, "--no-render", "--json")
+    assert soft.search_regime(duration_s=1.0, sweep="camera", render_frames=False) == cli
+    with pytest.raises(ValueError, match="sweep"):
+        soft.search_regime(sweep="magic")

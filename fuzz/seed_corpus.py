@@ -38,6 +38,8 @@ for name in ("awas", "agonist_antagonist"):
 put("fuzz_vsa_model", "nan_inertia.yaml", model("vsa/awas.yaml").replace(b"spring_rate_N_per_m:", b"spring_rate_N_per_m: .nan #"))
 put("fuzz_observer_config", "observer_default.yaml", model("vsa/observer_default.yaml"))
 put("fuzz_observer_config", "bad_kind.yaml", "derivative: {kind: magic}\n")
+# `--config` also takes a model: its tuned observer (observers.improved) with its motor.
+put("fuzz_observer_config", "agonist_antagonist.yaml", model("vsa/agonist_antagonist.yaml"))
 put("fuzz_sensor_model", "sensorized_object.yaml", b"\x00" + model("sensors/sensorized_object.yaml"))
 put("fuzz_sensor_model", "nano17.yaml", b"\x01" + model("sensors/ati_nano17.yaml"))
 cal = {"method": "global", "flange_face": 6, "full_scale": [10, 10, 10, 0.5, 0.5, 0.5],

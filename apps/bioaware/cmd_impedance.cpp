@@ -14,14 +14,14 @@
 namespace bioaware::cli {
 namespace {
 
-struct ObserveOptions {
+struct ImpedanceObserveOptions {
   std::string log, out, truth, observer = "decoupled", spring_torque, config = "observer_default";
   double B1 = 0.0, D1 = 0.0;
   bool json = false;
   CLI::Option *B1_given = nullptr, *D1_given = nullptr;
 };
 
-void observe(const ObserveOptions& o) {
+void observe(const ImpedanceObserveOptions& o) {
   using namespace impedance;
   ObserveRequest request;
   request.observer = parseObserverKind(o.observer, "--observer");
@@ -49,7 +49,7 @@ void observe(const ObserveOptions& o) {
   emit(toJson(r), o.json);
 }
 
-struct SimulateOptions {
+struct ImpedanceSimulateOptions {
   std::string model, out, truth, faults;
   double duration_s = 0.0;
   std::int64_t seed = 0;
@@ -57,7 +57,7 @@ struct SimulateOptions {
   CLI::Option *duration_given = nullptr, *seed_given = nullptr;
 };
 
-void simulateLog(const SimulateOptions& o) {
+void simulateLog(const ImpedanceSimulateOptions& o) {
   using namespace impedance;
   SimulateRequest request;
   const std::string path = modelFile(o.model, "--model");
@@ -78,13 +78,13 @@ void simulateLog(const SimulateOptions& o) {
   emit(toJson(r), o.json);
 }
 
-struct SearchOptions {
+struct ImpedanceSearchOptions {
   impedance::RegimeSearchRequest request;
   std::string model, out;
   bool json = false;
 };
 
-void searchRegime(SearchOptions o) {
+void searchRegime(ImpedanceSearchOptions o) {
   using namespace impedance;
   o.request.model_path = modelFile(o.model, "--model");
   const RegimeSearchSummary s = asOptions({{"--factor", "factor"}, {"--threads", "threads"}},
@@ -103,7 +103,7 @@ void searchRegime(SearchOptions o) {
 void addImpedance(CLI::App& app) {
   auto* cmd = app.add_subcommand("impedance", "Impedance observers for variable stiffness actuators (thesis ch. 3)");
   cmd->require_subcommand(1);
-  auto o = std::make_shared<ObserveOptions>();
+  auto o = std::make_shared<ImpedanceObserveOptions>();
   auto* obs = cmd->add_subcommand("observe", "Run an impedance observer over a recorded VSA log (sec. 3.4)");
   obs->add_option("--log", o->log,
                   "Log CSV, one row per sample, a header naming 8 columns in any order (extra ones ignored): "
@@ -138,7 +138,7 @@ void addImpedance(CLI::App& app) {
                 "Print {samples, skipped_samples, sample_time_s, final, warnings[, errors]} as one JSON object");
   obs->callback([o] { observe(*o); });
 
-  auto so = std::make_shared<SimulateOptions>();
+  auto so = std::make_shared<ImpedanceSimulateOptions>();
   auto* sim = cmd->add_subcommand("simulate", "Simulate a VSA model's experiment (models/vsa/*.yaml) into a log CSV");
   sim->add_option("--model", so->model, "Model: a YAML file or a model name, e.g. awas or agonist_antagonist")->required();
   sim->add_option("--out", so->out,
@@ -157,7 +157,7 @@ void addImpedance(CLI::App& app) {
                 "motor_inertia_kgm2, motor_damping_Nms_per_rad[, faults], signal} as one JSON object");
   sim->callback([so] { simulateLog(*so); });
 
-  auto ro = std::make_shared<SearchOptions>();
+  auto ro = std::make_shared<ImpedanceSearchOptions>();
   auto* search = cmd->add_subcommand(
       "search-regime",
       "Search the regimes the thesis leaves open for one where its observers reach its figs. 3.5/3.7 (docs/impedance.md)");

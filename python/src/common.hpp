@@ -152,6 +152,13 @@ inline py::object fromJsonTree(const Json& j) {
   }
 }
 
+/// `fn()` with the GIL released (a long C++ computation that touches no Python object).
+template <class F>
+auto withoutGil(F&& fn) {
+  py::gil_scoped_release release;
+  return std::forward<F>(fn)();
+}
+
 void bindKinematics(py::module_& m);
 void bindGrasp(py::module_& m);
 void bindImpedance(py::module_& m);

@@ -196,11 +196,7 @@ void bindImpedance(py::module_& m) {
           r.observer = parseKind(kind);
           r.config = config;
           r.log = logArgument(log, "log");
-          ObserveResult out;
-          {
-            py::gil_scoped_release release;
-            out = observe(r);
-          }
+          ObserveResult out = withoutGil([&] { return observe(r); });
           warnEach(out.warnings);
           return std::move(out.series);
         },
@@ -231,11 +227,7 @@ void bindImpedance(py::module_& m) {
           r.log = logArgument(log, "log");
           r.log_name = log_name;
           r.truth = truthArgument(truth);
-          ObserveResult out;
-          {
-            py::gil_scoped_release release;
-            out = observe(r);
-          }
+          ObserveResult out = withoutGil([&] { return observe(r); });
           py::dict d = fromJsonTree(toJson(out));
           d["series"] = py::cast(std::move(out.series));
           return d;
@@ -264,11 +256,7 @@ void bindImpedance(py::module_& m) {
             r.faults_name = faults.cast<std::string>();
             r.faults = loadFaultPlan(r.faults_name);
           }
-          SimulateResult out;
-          {
-            py::gil_scoped_release release;
-            out = simulateExperiment(r);
-          }
+          SimulateResult out = withoutGil([&] { return simulateExperiment(r); });
           py::dict d = fromJsonTree(toJson(out));
           d["log"] = logToArray(out.sensorLog());
           d["run"] = py::cast(std::move(out.run));
@@ -286,11 +274,7 @@ void bindImpedance(py::module_& m) {
           r.quick = quick;
           r.factor = factor;
           r.threads = threads;
-          RegimeSearchSummary s;
-          {
-            py::gil_scoped_release release;
-            s = searchRegime(r);
-          }
+          RegimeSearchSummary s = withoutGil([&] { return searchRegime(r); });
           if (!out_csv.is_none()) writeRegimeSearchCsv(out_csv.cast<std::string>(), s.search);
           py::dict d = fromJsonTree(toJson(s));
           py::list rows;

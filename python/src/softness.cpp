@@ -214,11 +214,7 @@ void bindSoftness(py::module_& m) {
           r.width = width;
           r.height = height;
           r.background_first = background_first;
-          CaptureReport rep;
-          {
-            py::gil_scoped_release release;
-            rep = capture(r);
-          }
+          CaptureReport rep = withoutGil([&] { return capture(r); });
           return fromJsonTree(toJson(rep));
         },
         py::arg("source"), py::arg("frame_area_mm2"), py::arg("frames") = 100, py::arg("width") = 0, py::arg("height") = 0,
@@ -247,11 +243,7 @@ void bindSoftness(py::module_& m) {
           r.regime = regime;
           r.render_frames = render_frames;
           r.clamp = clamp;
-          runtime::TrackResult t;
-          {
-            py::gil_scoped_release release;
-            t = runtime::track(f, r);
-          }
+          runtime::TrackResult t = withoutGil([&] { return runtime::track(f, r); });
           py::dict d = fromJsonTree(toJson(t));
           py::dict log;
           log["t_s"] = fromStdVector(t.session.log.t_s);
@@ -280,12 +272,7 @@ void bindSoftness(py::module_& m) {
             if (sweep == toString(s)) r.sweep = s, known = true;
           }
           if (!known) throw InputError("sweep", "expected 'none', 'camera', 'lambda' or 'area_correction', got " + showValue(sweep));
-          runtime::Fyd2RegimeSearch s;
-          {
-            py::gil_scoped_release release;
-            s = runtime::searchFyd2Regime(f, r);
-          }
-          return fromJsonTree(runtime::toJson(s));
+          return fromJsonTree(runtime::toJson(withoutGil([&] { return runtime::searchFyd2Regime(f, r); })));
         },
         py::arg("model") = "fyd2", py::arg("duration_s") = 12.0, py::arg("quick") = false, py::arg("sweep") = "none",
         py::arg("render_frames") = true,

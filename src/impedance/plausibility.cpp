@@ -33,6 +33,27 @@ std::string rangeText(const Limits& r, const std::string& unit) {
   return r.lo == r.hi ? g(r.lo) + " " + unit : g(r.lo) + "\xE2\x80\x93" + g(r.hi) + " " + unit;
 }
 
+void checkSampleTime(double T, Plausibility& out) {
+  if (T > kMaxSampleTime_s) {
+    out.warnings.push_back("the median sample time " + g(T) + " s is implausible for a VSA log (the observers need " +
+                           g(1.0 / kMaxSampleTime_s) + " Hz or more): is t_s in milliseconds?");
+  } else if (T < kMinSampleTime_s) {
+    out.warnings.push_back("the median sample time " + g(T) + " s is implausible (below " + g(kMinSampleTime_s) +
+                           " s): is t_s in seconds?");
+  }
+}
+
+void checkAngles(double largest_q, double largest_theta1, Plausibility& out) {
+  // The link and the motor that moves it; theta2 may turn many times (AwAS's pretension
+  // motor drives a screw: 17.7 rad in its own experiment).
+  const std::pair<const char*, double> angles[] = {{"q_rad", largest_q}, {"theta1_rad", largest_theta1}};
+  for (const auto& [name, largest] : angles) {
+    if (largest > kMaxPlausibleAngle_rad) {
+      out.warnings.push_back(std::string(name) + " reaches " + g(largest) + ", more than two turns: degrees instead of rad?");
+    }
+  }
+}
+
 }  // namespace
 
 EstimateRange modelRange(const VsaModel& model, const std::vector<ImpedanceSample>& log) {
@@ -54,27 +75,6 @@ EstimateRange truthRange(const ImpedanceTruth& truth) {
   for (double v : truth.damping_Nms_per_rad) widen(r.damping_Nms_per_rad, v, fd);
   for (double v : truth.inertia_kgm2) widen(r.inertia_kgm2, v, fi);
   return r;
-}
-
-void checkSampleTime(double T, Plausibility& out) {
-  if (T > kMaxSampleTime_s) {
-    out.warnings.push_back("the median sample time " + g(T) + " s is implausible for a VSA log (the observers need " +
-                           g(1.0 / kMaxSampleTime_s) + " Hz or more): is t_s in milliseconds?");
-  } else if (T < kMinSampleTime_s) {
-    out.warnings.push_back("the median sample time " + g(T) + " s is implausible (below " + g(kMinSampleTime_s) +
-                           " s): is t_s in seconds?");
-  }
-}
-
-void checkAngles(double largest_q, double largest_theta1, Plausibility& out) {
-  // The link and the motor that moves it; theta2 may turn many times (AwAS's pretension
-  // motor drives a screw: 17.7 rad in its own experiment).
-  const std::pair<const char*, double> angles[] = {{"q_rad", largest_q}, {"theta1_rad", largest_theta1}};
-  for (const auto& [name, largest] : angles) {
-    if (largest > kMaxPlausibleAngle_rad) {
-      out.warnings.push_back(std::string(name) + " reaches " + g(largest) + ", more than two turns: degrees instead of rad?");
-    }
-  }
 }
 
 void checkLog(const std::vector<ImpedanceSample>& log, double T, Plausibility& out) {

@@ -53,9 +53,6 @@ EstimateRange truthRange(const ImpedanceTruth& truth);
 /// theta1_rad of `log` (gaps ignored; theta2 may turn many times, as AwAS's screw motor does).
 /// Adds to `out`.
 void checkLog(const std::vector<ImpedanceSample>& log, double sample_time_s, Plausibility& out);
-/// The two parts of checkLog, for a stream whose largest angles are tracked as it runs.
-void checkSampleTime(double sample_time_s, Plausibility& out);
-void checkAngles(double largest_abs_q_rad, double largest_abs_theta1_rad, Plausibility& out);
 
 /// Checks the estimates' second half: the fraction with stiffness or inertia NaN or <= 0.
 /// Adds to `out`; `fraction_bad` (optional) receives {stiffness, inertia} fractions.

@@ -29,7 +29,7 @@ model:
   # Stiffness motor (Faulhaber DC + gearhead, seen at the ball-screw shaft): our choice.
   motor2_inertia_kgm2: 2.0e-4
   motor2_damping_Nms_per_rad: 0.05
-  # Torque sensors sized to table 3.2's 80 N m peak output torque (issue 3: sigma = 0.2% FS).
+  # Torque sensors sized to table 3.2's 80 N m peak output torque (noise sigma = 0.2 % FS).
   torque_full_scale_Nm: 80.0
 
 # The simulated experiment of fig. 3.5: sinusoidal torques on both motors, tau_ext = 0.

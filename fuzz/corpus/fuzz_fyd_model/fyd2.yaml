@@ -130,7 +130,7 @@ control:
     kappa_gain: 0.3              # per frame, online area-correction estimate (F(A) loop)
     depth_rate_filter_s: 0.02    # chosen: smooths the 1 kHz load cell's noise in the depth rate
 
-# Regimes of the FYD-2 experiments (issue 14 part 3, docs/softness.md "Regimes"): the reading of
+# Regimes of the FYD-2 experiments (docs/softness.md "Regimes"): the reading of
 # the thesis's PI loops (its gains stay control's P and I: a regime that names them is refused)
 # and the experiment's conditions the thesis does not print. `bioaware softness search-regime`
 # runs the whole grid; its table is in docs/softness.md. The control block above is the
@@ -154,7 +154,7 @@ regimes:
     stiffness_finger_speed_mm_per_s: 5.0   # chosen (search): fig. 5.7 gives no speed; a slow press
     fa_finger_speed_mm_per_s: 30.0         # thesis ch. 5.3.3
     camera_latency_s: 0.033                # chosen (search): one frame at 30 fps
-  # The regime before issue 14: where the thesis's PI reaches 0.47 N/mm and 3-4 % within +-25 %.
+  # The regime before the regime search: where the thesis's PI reaches 0.47 N/mm and 3-4 % within +-25 %.
   hard:
     thesis_stiffness:
       error_unit: N_per_mm

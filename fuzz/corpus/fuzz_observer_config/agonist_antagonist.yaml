@@ -10,7 +10,7 @@ model:
   motor2_damping_Nms_per_rad: 0.0127 # S_2 = S_1, table 3.1
   # K, table 3.1 (printed "10 F/m^3"; for the angular springs of (3.37) the unit is N m/rad^3).
   cubic_spring_Nm_per_rad3: 10.0
-  torque_full_scale_Nm: 2.0          # issue 3: 2 N m sensor, sigma = 0.2% FS
+  torque_full_scale_Nm: 2.0          # a 2 N m torque sensor; its noise sigma = 0.2 % FS (experiment)
 
 # The simulated experiment of fig. 3.7: sinusoids plus sawtooth on both motors, tau_ext = 0.
 # tau1 = m + c, tau2 = m - c: the co-contraction c (offset, sine and sawtooth: `stiffness`) sets

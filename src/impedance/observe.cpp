@@ -140,7 +140,7 @@ ObserveResult observe(const ObserveRequest& request) {
 
 ImpedanceObservation::ImpedanceObservation(ObserverKind kind, const ImpedanceObserverConfig& config,
                                            std::optional<VsaModel> model, std::string source)
-    : observer_((checkMotorParameters(config), kind), config),
+    : observer_((checkMotorParameters(config), kind), config),  // B1, D1 checked before the observer is built
       config_(config),
       model_(std::move(model)),
       source_(std::move(source)) {

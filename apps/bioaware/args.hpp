@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -20,6 +21,8 @@ Eigen::VectorXd parseNumberList(const std::string& text, const std::string& opti
 /// through the model search path (bioaware/core/model_path.hpp); InputError(option, ...) if none.
 std::string modelFile(const std::string& name_or_path, const std::string& option);
 
+/// The same InputError about `option` instead of its field ("B1_kg_m2: ..." -> "--motor-inertia: ...").
+InputError renamedInputError(const InputError& e, const std::string& option);
 /// Runs `fn`; an InputError it throws about the library's own field (`field`) comes out naming
 /// the CLI option instead ("bind: not an IP ..." -> "--bind: not an IP ..."): library messages
 /// never name a flag, the command line always does.
@@ -29,15 +32,37 @@ decltype(auto) asOption(const std::string& option, const std::string& field, F&&
     return std::forward<F>(fn)();
   } catch (const InputError& e) {
     if (e.field() != field) throw;
-    const std::string what = e.what();
-    throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)));
+    throw renamedInputError(e, option);
   }
 }
-/// A request a device or model can do is returned as is. One beyond `limits` is refused,
-/// InputError(option, "stiffness 0.5 N/mm beyond the FYD's 0.0459–0.2034 N/mm; --clamp runs at
-/// the nearest limit"), unless `clamp`: then the nearest limit is returned and stderr says so.
-/// Never clamped silently.
-double withinLimits(double value, const Limits& limits, bool clamp, const std::string& option,
-                    const std::string& quantity, const std::string& unit, const std::string& owner);
+/// asOption for several fields of one library call: `options` pairs each CLI option with the
+/// library field it sets, {{"--motor-inertia", "B1_kg_m2"}, {"--truth", "truth"}}.
+template <class F>
+decltype(auto) asOptions(std::initializer_list<std::pair<const char*, const char*>> options, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const InputError& e) {
+    for (const auto& [option, field] : options) {
+      if (e.field() == field) throw renamedInputError(e, option);
+    }
+    throw;
+  }
+}
+/// asOption for a library call that checks a request against limits (core/limits.hpp): a
+/// refusal beyond them, `clamp` not given, says that --clamp would run at the nearest limit.
+template <class F>
+decltype(auto) asClampable(const std::string& option, const std::string& field, bool clamp, F&& fn) {
+  try {
+    return std::forward<F>(fn)();
+  } catch (const BeyondLimitsError& e) {
+    if (e.field() != field) throw;
+    const std::string what = e.what();
+    throw InputError(option, what.substr(std::min(what.size(), field.size() + 2)) +
+                                 (clamp ? "" : "; --clamp runs at the nearest limit"));
+  } catch (const InputError& e) {
+    if (e.field() != field) throw;
+    throw renamedInputError(e, option);
+  }
+}
 
 }  // namespace bioaware::cli

@@ -2,6 +2,7 @@
 // with errors that name the option and the offending value (exit status 2).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <initializer_list>
 #include <string>
@@ -48,6 +49,18 @@ decltype(auto) asOptions(std::initializer_list<std::pair<const char*, const char
     throw;
   }
 }
+/// Makes every numeric option of `app` and its subcommands refuse, as one-line
+/// "--option: problem" errors (exit status 2), what CLI11 2.1 would otherwise take: an
+/// integer beyond the 64-bit range (it saturates 99999999999999999999 to INT64_MAX), a
+/// negative value for an unsigned option (it wraps -1 to 2^64 - 1), and a real beyond the
+/// range of a double (1e999 would be infinity). runApp calls it once every option is added.
+void checkNumericOptions(CLI::App& app);
+
+/// The one-line message of a CLI11 parse error: "--subjects: beyond the 32-bit integer range
+/// (...), got '4294967297'" for its "Could not convert: --subjects = 4294967297"; CLI11's own
+/// text, on one line, for any other.
+std::string parseErrorMessage(const CLI::ParseError& e, const CLI::App& app);
+
 /// asOption for a library call that checks a request against limits (core/limits.hpp): a
 /// refusal beyond them, `clamp` not given, says that --clamp would run at the nearest limit.
 template <class F>

@@ -6,6 +6,7 @@
 #include <new>
 #include <string>
 
+#include "args.hpp"
 #include "bioaware/core/error.hpp"
 
 #ifndef BIOAWARE_VERSION
@@ -52,6 +53,9 @@ void addTopLevelOptions(CLI::App& app, bool& verbose) {
 }
 
 int runApp(CLI::App& app, int argc, char** argv) {
+  // Integers beyond 64 bits, negative unsigned values and reals beyond a double are refused
+  // (CLI11 would saturate, wrap or take infinity).
+  checkNumericOptions(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -65,7 +69,9 @@ int runApp(CLI::App& app, int argc, char** argv) {
       std::cerr << "error: " << unknown << "\nRun with --help for more information.\n";
       return 2;
     }
-    app.exit(e);  // prints CLI11's message on stderr
+    // One line naming the option ("--subjects: beyond the 32-bit integer range ..."), not
+    // CLI11's "Could not convert: --subjects = 4294967297" and its second line.
+    std::cerr << "error: " << parseErrorMessage(e, app) << '\n';
     return 2;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -1,8 +1,7 @@
 // Fuzz target: the response CSVs of `bioaware psychophysics pairwise|ranking --responses`
 // (first byte chooses), parsed and analysed as the CLI does; results must be finite.
 #include "bioaware/core/csv.hpp"
-#include "bioaware/psychophysics/pairwise.hpp"
-#include "bioaware/psychophysics/ranking.hpp"
+#include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/responses.hpp"
 #include "fuzz_util.hpp"
 
@@ -16,11 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const CsvTable table = CsvTable::parse(text, "fuzz.csv");
     if (data[0] % 2 == 0) {
       const auto trials = psy::pairwiseResponses(table);
-      fuzz::requireFiniteJson(psy::pairwiseToJson(psy::analyzePairwise(trials)), "pairwise result");
+      fuzz::requireFiniteJson(psy::toJson(psy::analyzePairwise(trials)), "pairwise result");
     } else {
       const auto trials = psy::rankingResponses(table);
       for (const auto& t : trials) fuzz::require(psy::isPermutation(t.ranked_as), "a ranking is a permutation");
-      fuzz::requireFiniteJson(psy::rankingToJson(psy::analyzeRanking(trials)), "ranking result");
+      fuzz::requireFiniteJson(psy::toJson(psy::analyzeRanking(trials)), "ranking result");
     }
   });
   return 0;

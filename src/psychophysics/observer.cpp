@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
+
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::psychophysics {
 namespace {
@@ -84,7 +85,13 @@ double expectedRankingAccuracy(const WeberObserver& o) {
 
 double fitWeberFraction(std::array<double, kSpecimens> stiffness_N_per_m, double total_accuracy) {
   if (!(total_accuracy > 1.0 / kSpecimens && total_accuracy < 1.0)) {
-    throw std::invalid_argument("fitWeberFraction: total accuracy must lie in (0.2, 1)");
+    throw InputError("total_accuracy", "must lie in (0.2, 1), got " + showValue(total_accuracy));
+  }
+  for (int i = 0; i < kSpecimens; ++i) {
+    if (!(stiffness_N_per_m[i] > 0 && std::isfinite(stiffness_N_per_m[i]))) {
+      throw InputError("stiffness_N_per_m[" + std::to_string(i) + "]", "must be finite and > 0, got " +
+                                                                          showValue(stiffness_N_per_m[i]));
+    }
   }
   WeberObserver o{stiffness_N_per_m, 0.0};
   double lo = std::log(1e-3), hi = std::log(10.0);  // accuracy(lo) > target > accuracy(hi)

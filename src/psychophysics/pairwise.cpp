@@ -4,18 +4,27 @@
 #include <algorithm>
 #include <array>
 #include <random>
-#include <stdexcept>
+
+#include "bioaware/core/error.hpp"
 
 namespace bioaware::psychophysics {
 
 std::vector<PairwiseTrial> pairwiseSchedule(const std::vector<std::string>& subjects,
                                             int repetitions, std::uint64_t seed, int standard) {
-  if (repetitions < 1) throw std::invalid_argument("pairwiseSchedule: repetitions must be >= 1");
-  if (standard < 0 || standard >= kSpecimenCount) throw std::invalid_argument("pairwiseSchedule: standard");
+  if (repetitions < 1) throw InputError("repetitions", "must be >= 1, got " + std::to_string(repetitions));
+  if (subjects.size() * static_cast<std::size_t>(repetitions) > kMaxSessionsPerSchedule) {
+    throw InputError("repetitions", "subjects x repetitions = " + std::to_string(subjects.size()) + " x " +
+                                        std::to_string(repetitions) + " exceeds the limit " +
+                                        std::to_string(kMaxSessionsPerSchedule));
+  }
+  if (standard < 0 || standard >= kSpecimenCount) {
+    throw InputError("standard", "must be a specimen index 0..4, got " + std::to_string(standard));
+  }
   std::mt19937_64 rng(seed);
   std::vector<int> comparisons;
   for (int i = 0; i < kSpecimenCount; ++i) if (i != standard) comparisons.push_back(i);
   std::vector<PairwiseTrial> out;
+  out.reserve(subjects.size() * static_cast<std::size_t>(repetitions) * comparisons.size());
   for (const auto& subject : subjects) {
     for (int r = 1; r <= repetitions; ++r) {
       std::shuffle(comparisons.begin(), comparisons.end(), rng);
@@ -32,37 +41,26 @@ std::vector<PairwiseTrial> pairwiseSchedule(const std::vector<std::string>& subj
   return out;
 }
 
-std::vector<ComparisonResult> analyzePairwise(const std::vector<PairwiseTrial>& trials, double z) {
+PairwiseAnalysis analyzePairwise(const std::vector<PairwiseTrial>& trials, IntervalMethod ci) {
   std::array<std::size_t, kSpecimenCount> n{}, correct{};
   for (const auto& t : trials) {
     if (t.comparison < 0 || t.comparison >= kSpecimenCount) {
-      throw std::invalid_argument("analyzePairwise: comparison index out of range");
+      throw InputError("comparison", "must be a specimen index 0..4, got " + std::to_string(t.comparison));
     }
     ++n[t.comparison];
     if (t.correct) ++correct[t.comparison];
   }
-  std::vector<ComparisonResult> out;
+  PairwiseAnalysis out;
+  out.ci_method = ci;
   for (int i = 0; i < kSpecimenCount; ++i) {
     if (n[i] == 0) continue;
-    out.push_back({i, estimateProportion(correct[i], n[i], z)});
+    ComparisonResult r;
+    static_cast<ProportionEstimate&>(r) = estimateProportion(correct[i], n[i]);
+    r.comparison = i;
+    r.ci95 = binomialInterval(correct[i], n[i], 0.95, ci);
+    out.comparisons.push_back(r);
   }
   return out;
-}
-
-Json pairwiseToJson(const std::vector<ComparisonResult>& results, IntervalMethod ci) {
-  Json comparisons = Json::object();
-  for (const auto& r : results) {
-    const auto& e = r.estimate;
-    comparisons[specimenLabel(r.comparison)] = {
-        {"n", e.n},
-        {"correct", e.successes},
-        {"mean_correct", numberOrNull(e.mean)},
-        {"wald_95", {numberOrNull(e.wald.lo), numberOrNull(e.wald.hi)}},
-        {"wilson_95", {numberOrNull(e.wilson.lo), numberOrNull(e.wilson.hi)}}};
-    const Interval i = binomialInterval(e.successes, e.n, 0.95, ci);
-    comparisons[specimenLabel(r.comparison)]["ci95"] = {i.lo, i.hi};
-  }
-  return comparisons;
 }
 
 }  // namespace bioaware::psychophysics

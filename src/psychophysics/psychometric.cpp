@@ -32,19 +32,19 @@ constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-Sigmoid parseSigmoid(const std::string& text, const std::string& option) {
+Sigmoid parseSigmoid(const std::string& text, const std::string& field) {
   for (const auto& s : kSigmoids)
     if (text == s.name) return s.sigmoid;
-  throw InputError(option, "expected weibull|logistic|norm|gumbel|rgumbel|logn|tdist, got " + showValue(text));
+  throw InputError(field, "expected weibull|logistic|norm|gumbel|rgumbel|logn|tdist, got " + showValue(text));
 }
 
-std::string sigmoidName(Sigmoid s) {
+std::string toString(Sigmoid s) {
   for (const auto& n : kSigmoids)
     if (n.sigmoid == s) return n.name;
   return "?";
 }
 
-void parseExperiment(const std::string& text, const std::string& option, PsychometricModel& model) {
+void parseExperiment(const std::string& text, const std::string& field, PsychometricModel& model) {
   if (text == "2afc") {
     model.experiment = ExperimentType::Nafc;
     model.alternatives = 2;
@@ -56,12 +56,24 @@ void parseExperiment(const std::string& text, const std::string& option, Psychom
     const std::string digits = text.substr(5);
     const bool ok = !digits.empty() && digits.size() <= 3 && digits.find_first_not_of("0123456789") == std::string::npos;
     const int n = ok ? std::stoi(digits) : 0;
-    if (n < 2) throw InputError(option, "nafc:N needs an integer N in 2..999, got " + showValue(text));
+    if (n < 2) throw InputError(field, "nafc:N needs an integer N in 2..999, got " + showValue(text));
     model.experiment = ExperimentType::Nafc;
     model.alternatives = n;
   } else {
-    throw InputError(option, "expected 2afc|nafc:N|yesno|equal-asymptote, got " + showValue(text));
+    throw InputError(field, "expected 2afc|nafc:N|yesno|equal-asymptote, got " + showValue(text));
   }
+}
+
+std::string toString(ExperimentType e) {
+  switch (e) {
+    case ExperimentType::Nafc:
+      return "nafc";
+    case ExperimentType::YesNo:
+      return "yesno";
+    case ExperimentType::EqualAsymptote:
+      return "equal-asymptote";
+  }
+  return "?";
 }
 
 std::string experimentName(const PsychometricModel& model) {
@@ -74,6 +86,18 @@ std::string experimentName(const PsychometricModel& model) {
       return "equal-asymptote";
   }
   return "?";
+}
+
+void checkModel(const PsychometricModel& model) {
+  if (model.experiment == ExperimentType::Nafc && !(model.alternatives >= 2 && model.alternatives <= 999)) {
+    throw InputError("alternatives", "nafc needs 2..999 alternatives, got " + std::to_string(model.alternatives));
+  }
+  if (!(model.threshold_pc > 0.0 && model.threshold_pc < 1.0)) {
+    throw InputError("threshold_pc", "must lie in (0, 1), got " + showValue(model.threshold_pc));
+  }
+  if (!(model.width_alpha > 0.0 && model.width_alpha < 0.5)) {
+    throw InputError("width_alpha", "must lie in (0, 0.5), got " + showValue(model.width_alpha));
+  }
 }
 
 bool usesLogStimulus(Sigmoid s) { return s == Sigmoid::Weibull || s == Sigmoid::LogNormal; }

@@ -182,7 +182,7 @@ double localSearch(Problem& pr, double* x, int fixed = -1) {
 /// negative log-likelihood over the other coordinates rises by cut above the optimum,
 /// bracketed by doubling steps outward and refined by bisection, each profile point warm-
 /// started from the nearest one solved; a box border when the profile stays below.
-ParameterInterval profileInterval(Problem& pr, const std::array<double, 4>& best, double f_best, int j, double cut) {
+Interval profileInterval(Problem& pr, const std::array<double, 4>& best, double f_best, int j, double cut) {
   std::array<double, 4> lo{}, hi{};
   pr.box(lo.data(), hi.data());
   const double target = f_best + cut;
@@ -241,10 +241,29 @@ double quantile(std::vector<double> v, double p) {
   return v[i] + (h - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-ParameterInterval percentile(const std::vector<double>& v, double level, std::size_t needed) {
+Interval percentile(const std::vector<double>& v, double level, std::size_t needed) {
   const auto finite = static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [](double x) { return std::isfinite(x); }));
   if (finite < needed) return {kNotEstimated, kNotEstimated};
   return {quantile(v, 0.5 * (1.0 - level)), quantile(v, 0.5 * (1.0 + level))};
+}
+
+/// Each row's stimulus finite (> 0 on ln x) and counts within n_correct <= n_total <= kMaxLevelTrials.
+void checkLevelRows(const std::vector<StimulusLevel>& rows, const PsychometricModel& model) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!std::isfinite(r.stimulus)) throw InputError("stimulus" + at, "must be finite, got " + showValue(r.stimulus));
+    if (usesLogStimulus(model.sigmoid) && !(r.stimulus > 0.0)) {
+      throw InputError("stimulus" + at, "the " + toString(model.sigmoid) + " sigmoid works on ln x and needs a stimulus > 0, got " +
+                                            showValue(r.stimulus));
+    }
+    if (r.n_total > kMaxLevelTrials) {
+      throw InputError("n_total" + at, "must be at most " + std::to_string(kMaxLevelTrials) + ", got " + std::to_string(r.n_total));
+    }
+    if (r.n_correct > r.n_total) {
+      throw InputError("n_correct" + at, std::to_string(r.n_correct) + " exceeds n_total " + std::to_string(r.n_total));
+    }
+  }
 }
 
 }  // namespace
@@ -263,12 +282,22 @@ std::vector<StimulusLevel> poolLevels(const std::vector<StimulusLevel>& rows) {
   return out;
 }
 
+std::vector<StimulusLevel> pooledLevels(const std::vector<StimulusLevel>& rows, const PsychometricModel& model) {
+  checkLevelRows(rows, model);
+  auto levels = poolLevels(rows);
+  if (levels.size() < 3) {
+    throw InputError("levels", "a psychometric fit needs at least 3 stimulus levels with trials, got " +
+                                   std::to_string(levels.size()));
+  }
+  return levels;
+}
+
 std::vector<StimulusLevel> stimulusLevels(const CsvTable& t, const PsychometricModel& model) {
   const std::size_t cs = t.column("stimulus"), ck = t.column("n_correct"), cn = t.column("n_total");
   auto where = [&](std::size_t r) { return t.source() + ":" + std::to_string(t.line(r)); };
   auto count = [&](std::size_t r, std::size_t c) {
     const double v = t.number(r, c);
-    if (v < 0 || v != std::floor(v) || v > 1e12) {
+    if (v < 0 || v != std::floor(v) || v > static_cast<double>(kMaxLevelTrials)) {
       throw InputError(where(r), "column '" + t.header()[c] + "': expected a count (an integer >= 0), got '" +
                                      t.text(r, c) + "'");
     }
@@ -284,7 +313,7 @@ std::vector<StimulusLevel> stimulusLevels(const CsvTable& t, const PsychometricM
       throw InputError(where(r), "column 'n_correct': " + t.text(r, ck) + " exceeds n_total " + t.text(r, cn));
     }
     if (usesLogStimulus(model.sigmoid) && !(l.stimulus > 0.0)) {
-      throw InputError(where(r), "column 'stimulus': the " + sigmoidName(model.sigmoid) +
+      throw InputError(where(r), "column 'stimulus': the " + toString(model.sigmoid) +
                                      " sigmoid works on ln x and needs a stimulus > 0, got '" + t.text(r, cs) + "'");
     }
     rows.push_back(l);
@@ -302,13 +331,13 @@ std::vector<StimulusLevel> readStimulusLevels(const std::string& path, const Psy
 }
 
 FitBounds fitBounds(const PsychometricModel& model, const std::vector<StimulusLevel>& levels) {
-  if (levels.size() < 2) throw std::invalid_argument("fitBounds: at least 2 levels");
+  if (levels.size() < 2) throw InputError("levels", "the fit's box needs at least 2 levels, got " + std::to_string(levels.size()));
   const bool log_s = usesLogStimulus(model.sigmoid);
   std::vector<double> s;
   for (const auto& l : levels) s.push_back(log_s ? std::log(l.stimulus) : l.stimulus);
   std::sort(s.begin(), s.end());
   s.erase(std::unique(s.begin(), s.end()), s.end());
-  if (s.size() < 2) throw std::invalid_argument("fitBounds: at least 2 distinct levels");
+  if (s.size() < 2) throw InputError("levels", "the fit's box needs at least 2 distinct stimuli, got 1");
   const double spread = s.back() - s.front();
   double spacing = spread;
   for (std::size_t i = 1; i < s.size(); ++i) spacing = std::min(spacing, s[i] - s[i - 1]);
@@ -344,105 +373,136 @@ PsychometricParams fitMaximumLikelihood(const PsychometricModel& model, const st
   return pr.params(x.data());
 }
 
+std::string toString(IntervalKind kind) { return kind == IntervalKind::Profile ? "profile" : "bootstrap"; }
+
+IntervalKind parseIntervalKind(const std::string& text, const std::string& field) {
+  if (text == "profile") return IntervalKind::Profile;
+  if (text == "bootstrap") return IntervalKind::Bootstrap;
+  throw InputError(field, "expected profile or bootstrap, got " + showValue(text));
+}
+
+std::string toString(ParameterUnit unit) { return unit == ParameterUnit::LnStimulus ? "ln_stimulus" : "stimulus"; }
+
+ParameterUnit parameterUnit(Sigmoid s) { return usesLogStimulus(s) ? ParameterUnit::LnStimulus : ParameterUnit::Stimulus; }
+
+PsychometricParams PsychometricFit::params() const {
+  PsychometricParams p;
+  p.threshold = threshold;
+  p.width = width;
+  p.lapse = lapse;
+  p.guess = guess;
+  return p;
+}
+
+void checkFitOptions(const FitOptions& options) {
+  if (!(options.ci_level > 0 && options.ci_level < 1)) {
+    throw InputError("ci_level", "must lie in (0, 1), got " + showValue(options.ci_level));
+  }
+  if (!(options.jnd_pc > 0 && options.jnd_pc < 1)) throw InputError("jnd_pc", "must lie in (0, 1), got " + showValue(options.jnd_pc));
+  if (options.bootstrap_samples < 0 || options.bootstrap_samples > kMaxBootstrapSamples) {
+    throw InputError("bootstrap_samples", "must be in 0.." + std::to_string(kMaxBootstrapSamples) + ", got " +
+                                              std::to_string(options.bootstrap_samples));
+  }
+  if (options.reference && !(*options.reference > 0 && std::isfinite(*options.reference))) {
+    throw InputError("reference", "must be a finite stimulus > 0, got " + showValue(*options.reference));
+  }
+}
+
 PsychometricFit fitPsychometric(const PsychometricModel& model, const std::vector<StimulusLevel>& levels,
                                 const FitOptions& options) {
-  if (levels.size() < 3) throw std::invalid_argument("fitPsychometric: at least 3 stimulus levels");
-  if (!(options.ci_level > 0 && options.ci_level < 1)) throw std::invalid_argument("fitPsychometric: ci_level");
+  checkModel(model);
+  checkLevelRows(levels, model);
+  {
+    std::vector<double> stimuli;
+    for (const auto& l : levels)
+      if (l.n_total > 0) stimuli.push_back(l.stimulus);
+    std::sort(stimuli.begin(), stimuli.end());
+    const auto distinct = std::unique(stimuli.begin(), stimuli.end()) - stimuli.begin();
+    if (distinct < 3) {
+      throw InputError("levels", "a psychometric fit needs at least 3 stimulus levels with trials, got " +
+                                     std::to_string(distinct));
+    }
+  }
+  checkFitOptions(options);
   PsychometricFit fit;
   fit.model = model;
-  fit.levels = levels;
   fit.jnd_pc = options.jnd_pc;
+  fit.parameter_unit = parameterUnit(model.sigmoid);
   const FitBounds bounds = fitBounds(model, levels);
   Problem pr(model, levels, bounds);
   std::array<double, 4> best{};
   gridStart(pr, best.data());
   const double f_best = localSearch(pr, best.data());
-  fit.params = pr.params(best.data());
-  fit.guess = guessOf(model, fit.params);
-  fit.deviance = deviance(model, fit.params, levels);
-  fit.jnd = psychometricInverse(model, fit.params, options.jnd_pc);
+  const PsychometricParams ml = pr.params(best.data());
+  fit.threshold = ml.threshold;
+  fit.width = ml.width;
+  fit.lapse = ml.lapse;
+  fit.guess = guessOf(model, ml);
+  fit.deviance = deviance(model, ml, levels);
+  fit.jnd = psychometricInverse(model, ml, options.jnd_pc);
+  for (const auto& l : levels) fit.levels.push_back({l.stimulus, l.n_correct, l.n_total, psychometric(model, ml, l.stimulus)});
 
   // Profile likelihood: the deviance rises by the chi2_1 quantile, the -ln L by half of it.
   const double chi2 = 2.0 * boost::math::gamma_p_inv(0.5, options.ci_level);
   const double cut = 0.5 * chi2;
   {
-    const ParameterInterval u = profileInterval(pr, best, f_best, 0, cut), v = profileInterval(pr, best, f_best, 1, cut);
-    fit.profile_ci.threshold = {pr.centre + pr.spread * u.lo, pr.centre + pr.spread * u.hi};
-    fit.profile_ci.width = {pr.spread * v.lo, pr.spread * v.hi};
+    const Interval u = profileInterval(pr, best, f_best, 0, cut), v = profileInterval(pr, best, f_best, 1, cut);
+    fit.profile_ci.threshold = {pr.centre + pr.spread * u.lower, pr.centre + pr.spread * u.upper};
+    fit.profile_ci.width = {pr.spread * v.lower, pr.spread * v.upper};
     fit.profile_ci.lapse = profileInterval(pr, best, f_best, 2, cut);
   }
-  auto report = [&] {
-    const ParameterIntervals& r = options.intervals == IntervalKind::Profile ? fit.profile_ci : fit.bootstrap_ci;
-    fit.threshold_ci = r.threshold;
-    fit.width_ci = r.width;
-    fit.lapse_ci = r.lapse;
-  };
 
-  const int B = std::max(0, options.bootstrap_samples);
+  const int B = options.bootstrap_samples;
   fit.bootstrap_samples = B;
+  Interval jnd_ci{kNotEstimated, kNotEstimated};
   if (B == 0) {
     fit.bootstrap_ci = {{kNotEstimated, kNotEstimated}, {kNotEstimated, kNotEstimated}, {kNotEstimated, kNotEstimated}};
-    fit.guess_ci = fit.jnd_ci = {kNotEstimated, kNotEstimated};
+    fit.guess_ci = {kNotEstimated, kNotEstimated};
     fit.gof_p = kNotEstimated;
-    report();
-    return fit;
-  }
-  // Parametric bootstrap: samples drawn from the fitted function at the observed levels and
-  // trial counts, each refitted from the ML estimate (a warm start: no grid).
-  std::vector<double> psi_hat(levels.size());
-  for (std::size_t i = 0; i < levels.size(); ++i) psi_hat[i] = psychometric(model, fit.params, levels[i].stimulus);
-  std::mt19937_64 rng(options.seed);
-  std::vector<double> m_b, w_b, l_b, g_b, j_b;
-  std::size_t at_least_as_bad = 0;
-  Problem boot = pr;
-  std::vector<StimulusLevel> sample = levels;
-  for (int b = 0; b < B; ++b) {
-    for (std::size_t i = 0; i < levels.size(); ++i) {
-      std::binomial_distribution<long long> draw(static_cast<long long>(levels[i].n_total), psi_hat[i]);
-      sample[i].n_correct = static_cast<std::size_t>(draw(rng));
-      boot.k[i] = static_cast<double>(sample[i].n_correct);
+  } else {
+    // Parametric bootstrap: samples drawn from the fitted function at the observed levels and
+    // trial counts, each refitted from the ML estimate (a warm start: no grid).
+    std::vector<double> psi_hat(levels.size());
+    for (std::size_t i = 0; i < levels.size(); ++i) psi_hat[i] = psychometric(model, ml, levels[i].stimulus);
+    std::mt19937_64 rng(options.seed);
+    std::vector<double> m_b, w_b, l_b, g_b, j_b;
+    std::size_t at_least_as_bad = 0;
+    Problem boot = pr;
+    std::vector<StimulusLevel> sample = levels;
+    for (int b = 0; b < B; ++b) {
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        std::binomial_distribution<long long> draw(static_cast<long long>(levels[i].n_total), psi_hat[i]);
+        sample[i].n_correct = static_cast<std::size_t>(draw(rng));
+        boot.k[i] = static_cast<double>(sample[i].n_correct);
+      }
+      std::array<double, 4> x = best;
+      localSearch(boot, x.data());
+      const PsychometricParams p = boot.params(x.data());
+      m_b.push_back(p.threshold);
+      w_b.push_back(p.width);
+      l_b.push_back(p.lapse);
+      g_b.push_back(guessOf(model, p));
+      j_b.push_back(psychometricInverse(model, p, options.jnd_pc));
+      if (deviance(model, p, sample) >= fit.deviance) ++at_least_as_bad;
     }
-    std::array<double, 4> x = best;
-    localSearch(boot, x.data());
-    const PsychometricParams p = boot.params(x.data());
-    m_b.push_back(p.threshold);
-    w_b.push_back(p.width);
-    l_b.push_back(p.lapse);
-    g_b.push_back(guessOf(model, p));
-    j_b.push_back(psychometricInverse(model, p, options.jnd_pc));
-    if (deviance(model, p, sample) >= fit.deviance) ++at_least_as_bad;
+    const std::size_t needed = static_cast<std::size_t>(B) / 2 + 1;
+    fit.bootstrap_ci.threshold = percentile(m_b, options.ci_level, needed);
+    fit.bootstrap_ci.width = percentile(w_b, options.ci_level, needed);
+    fit.bootstrap_ci.lapse = percentile(l_b, options.ci_level, needed);
+    fit.guess_ci = percentile(g_b, options.ci_level, needed);
+    jnd_ci = percentile(j_b, options.ci_level, needed);
+    fit.gof_p = (1.0 + static_cast<double>(at_least_as_bad)) / (B + 1.0);
   }
-  const std::size_t needed = static_cast<std::size_t>(B) / 2 + 1;
-  fit.bootstrap_ci.threshold = percentile(m_b, options.ci_level, needed);
-  fit.bootstrap_ci.width = percentile(w_b, options.ci_level, needed);
-  fit.bootstrap_ci.lapse = percentile(l_b, options.ci_level, needed);
-  fit.guess_ci = percentile(g_b, options.ci_level, needed);
-  fit.jnd_ci = percentile(j_b, options.ci_level, needed);
-  fit.gof_p = (1.0 + static_cast<double>(at_least_as_bad)) / (B + 1.0);
-  report();
+  fit.ci95 = options.intervals == IntervalKind::Profile ? fit.profile_ci : fit.bootstrap_ci;
+  // The same numbers in the stimulus unit: F is monotone in s = ln x, so e^ maps the interval.
+  const bool log_s = fit.parameter_unit == ParameterUnit::LnStimulus;
+  auto asStimulus = [log_s](double s) { return log_s ? std::exp(s) : s; };
+  fit.threshold_stimulus = asStimulus(fit.threshold);
+  fit.threshold_stimulus_ci95 = {asStimulus(fit.ci95.threshold.lower), asStimulus(fit.ci95.threshold.upper)};
+  fit.jnd_stimulus = fit.jnd;
+  fit.jnd_stimulus_ci95 = jnd_ci;
+  if (options.reference) fit.weber_fraction = fit.jnd / *options.reference;
   return fit;
-}
-
-Json fitToJson(const PsychometricFit& fit) {
-  auto interval = [](const ParameterInterval& i) { return Json::array({numberOrNull(i.lo), numberOrNull(i.hi)}); };
-  Json levels = Json::array();
-  for (const auto& l : fit.levels) {
-    levels.push_back({{"stimulus", l.stimulus},
-                      {"n_correct", l.n_correct},
-                      {"n_total", l.n_total},
-                      {"psi", numberOrNull(psychometric(fit.model, fit.params, l.stimulus))}});
-  }
-  return Json{{"threshold", numberOrNull(fit.params.threshold)},
-              {"width", numberOrNull(fit.params.width)},
-              {"lapse", numberOrNull(fit.params.lapse)},
-              {"guess", numberOrNull(fit.guess)},
-              {"deviance", numberOrNull(fit.deviance)},
-              {"ci95", {{"threshold", interval(fit.threshold_ci)},
-                        {"width", interval(fit.width_ci)},
-                        {"lapse", interval(fit.lapse_ci)}}},
-              {"gof_p", numberOrNull(fit.gof_p)},
-              {"jnd", numberOrNull(fit.jnd)},
-              {"levels", levels}};
 }
 
 }  // namespace bioaware::psychophysics

@@ -39,10 +39,23 @@ std::vector<std::string> splitCells(const std::string& line) {
   return cells;
 }
 
-void checkCell(const std::string& cell) {
+/// A cell of column `column` (a subject's name, an answer) that the CSV could not hold.
+void checkCell(const std::string& column, const std::string& cell) {
   if (cell.find_first_of(",\"\n\r") != std::string::npos) {
-    throw std::invalid_argument("session cell '" + cell + "' contains a comma, quote or newline");
+    throw InputError(column, "the session cell " + showValue(cell) + " contains a comma, quote or newline");
   }
+}
+
+/// The plan's own shape, fixed by the code that builds it (pairwisePlan, rankingPlan,
+/// adaptivePlan): a wrong one is a programming error, not an input's.
+void checkPlanShape(const SessionPlan& plan) {
+  if (plan.rows_per_trial == 0) throw std::invalid_argument("runSession: rows_per_trial must be >= 1");
+  if (plan.next_key && plan.rows_per_trial != 1) throw std::invalid_argument("runSession: adaptive trials are one row");
+}
+
+void checkPlanKey(const SessionPlan& plan, const std::vector<std::string>& key) {
+  if (key.size() > plan.header.size()) throw std::invalid_argument("runSession: key longer than header");
+  for (std::size_t k = 0; k < key.size(); ++k) checkCell(plan.header[k], key[k]);
 }
 
 struct FileCloser {
@@ -53,10 +66,7 @@ struct FileCloser {
 std::optional<std::vector<std::string>> keyOf(const SessionPlan& plan, std::size_t t) {
   if (plan.next_key) {
     auto key = plan.next_key(t);
-    if (key) {
-      if (key->size() > plan.header.size()) throw std::invalid_argument("runSession: key longer than header");
-      for (const auto& c : *key) checkCell(c);
-    }
+    if (key) checkPlanKey(plan, *key);
     return key;
   }
   if (t >= plan.keys.size()) return std::nullopt;
@@ -121,12 +131,8 @@ std::size_t scanExisting(const SessionPlan& plan, const std::string& path, const
 }  // namespace
 
 SessionStatus runSession(const SessionPlan& plan, const std::string& csv_path, const TrialResponder& respond) {
-  if (plan.rows_per_trial == 0) throw std::invalid_argument("runSession: rows_per_trial must be >= 1");
-  for (const auto& key : plan.keys) {
-    if (key.size() > plan.header.size()) throw std::invalid_argument("runSession: key longer than header");
-    for (const auto& c : key) checkCell(c);
-  }
-  if (plan.next_key && plan.rows_per_trial != 1) throw std::invalid_argument("runSession: adaptive trials are one row");
+  checkPlanShape(plan);
+  for (const auto& key : plan.keys) checkPlanKey(plan, key);
   SessionStatus status;
   std::size_t keep = 0;
   std::error_code ec;
@@ -163,7 +169,7 @@ SessionStatus runSession(const SessionPlan& plan, const std::string& csv_path, c
       std::vector<std::string> row = *key;
       row.insert(row.end(), cells.begin(), cells.end());
       if (row.size() != plan.header.size()) throw std::logic_error("runSession: responder gave a wrong cell count");
-      for (const auto& c : row) checkCell(c);
+      for (std::size_t k = key->size(); k < row.size(); ++k) checkCell(plan.header[k], row[k]);
       chunk += joinCells(row) + "\n";
       rows.push_back(std::move(row));
     }

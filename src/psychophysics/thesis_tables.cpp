@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
@@ -31,20 +30,25 @@ std::vector<ThesisRankingTable> loadThesisRankingTables(const std::string& path)
     const Eigen::MatrixXd m = t["confusion"].asMatrix(kSpecimenCount, kSpecimenCount);
     for (int r = 0; r < kSpecimenCount; ++r) {
       for (int c = 0; c < kSpecimenCount; ++c) {
-        if (m(r, c) < 0 || m(r, c) != std::floor(m(r, c))) {
-          throw InputError(t["confusion"][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].path, "a count must be an integer >= 0, got " + showValue(m(r, c)));
+        if (m(r, c) < 0 || m(r, c) != std::floor(m(r, c)) || m(r, c) > 1e6) {
+          throw InputError(t["confusion"][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].path,
+                           "a count must be an integer in 0..1000000, got " + showValue(m(r, c)));
         }
         table.confusion(r, c) = static_cast<int>(m(r, c));
       }
     }
+    // The matrix must decompose into subjects x repetitions rankings; rankingsFromConfusion's
+    // message says why not, placed at the matrix in the file.
+    std::size_t rankings = 0;
     try {
-      const auto rankings = rankingsFromConfusion(table.confusion);
-      if (static_cast<int>(rankings.size()) != table.subjects * table.repetitions) {
-        throw std::invalid_argument("holds " + std::to_string(rankings.size()) + " rankings, not subjects x repetitions = " +
-                                    std::to_string(table.subjects * table.repetitions));
-      }
-    } catch (const std::invalid_argument& e) {
-      throw InputError(t["confusion"].path, e.what());
+      rankings = rankingsFromConfusion(table.confusion).size();
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      throw InputError(t["confusion"].path, what.substr(std::min(what.size(), e.field().size() + 2)));
+    }
+    if (static_cast<long long>(rankings) != static_cast<long long>(table.subjects) * table.repetitions) {
+      throw InputError(t["confusion"].path, "holds " + std::to_string(rankings) + " rankings, not subjects x repetitions = " +
+                                                std::to_string(static_cast<long long>(table.subjects) * table.repetitions));
     }
     const Eigen::VectorXd rel = t["stated_relative_accuracy_percent"].asVector(kSpecimenCount);
     for (int k = 0; k < kSpecimenCount; ++k) table.stated_relative_percent[k] = rel(k);

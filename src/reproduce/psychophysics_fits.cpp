@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bioaware/psychophysics/intervals.hpp"
+#include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/psychometric_fit.hpp"
 #include "bioaware/psychophysics/specimens.hpp"
 
@@ -51,11 +52,12 @@ Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& c
       for (const auto& l : levels) f << l.stimulus << ',' << l.n_correct << ',' << l.n_total << '\n';
     }
     const auto fit = psy::fitPsychometric(model, levels, options);
-    Json j = psy::fitToJson(fit);
-    j["threshold_N_per_m"] = std::exp(fit.params.threshold);  // Weibull: m is ln(N/m)
-    j["jnd_ci95"] = pair(fit.jnd_ci.lo, fit.jnd_ci.hi);
+    Json j = psy::toJson(fit);
+    j["threshold_N_per_m"] = fit.threshold_stimulus;  // Weibull: m is ln(N/m), this e^m
+    const psy::Interval& jnd_ci = fit.jnd_stimulus_ci95;
+    j["jnd_ci95"] = pair(jnd_ci.lower, jnd_ci.upper);
     j["weber_fraction"] = numberOrNull(fit.jnd / standard);
-    j["weber_fraction_ci95"] = pair(fit.jnd_ci.lo / standard, fit.jnd_ci.hi / standard);
+    j["weber_fraction_ci95"] = pair(jnd_ci.lower / standard, jnd_ci.upper / standard);
     j["sigmoid"] = "weibull";
     j["experiment"] = "2afc";
     j["bootstrap_samples"] = options.bootstrap_samples;
@@ -77,7 +79,7 @@ Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& c
     for (int i = 0; i <= 120; ++i) {
       const double x = 0.5 * std::pow(120.0, i / 120.0);  // 0.5 .. 60 N/m
       curve.x.push_back(x);
-      curve.y.push_back(psy::psychometric(model, fit.params, x));
+      curve.y.push_back(psy::psychometric(model, fit.params(), x));
     }
     plot.series.push_back(data);
     plot.series.push_back(curve);
@@ -106,7 +108,7 @@ Json psychometricCoverage(Context& ctx) {
       psy::parseExperiment(e, "experiment", model);
       psy::PsychometricParams truth{1.0, 1.0, 0.02, 0.1};  // threshold, width in s = x or ln x
       truth.guess = psy::guessOf(model, truth);
-      auto inside = [](const psy::ParameterInterval& i, double v) { return i.lo <= v && v <= i.hi ? 1 : 0; };
+      auto inside = [](const psy::Interval& i, double v) { return i.lower <= v && v <= i.upper ? 1 : 0; };
       std::array<int, 6> covered{};  // profile m, w, lambda; bootstrap m, w, lambda
       for (int r = 0; r < runs; ++r) {
         std::mt19937_64 rng(100000 + 1000 * static_cast<int>(s) + r);
@@ -133,11 +135,11 @@ Json psychometricCoverage(Context& ctx) {
       for (int k = 0; k < 6; ++k) c[k] = static_cast<double>(covered[k]) / runs;
       worst = std::min({worst, c[0], c[1], c[2]});
       worst_bootstrap = std::min({worst_bootstrap, c[3], c[4], c[5]});
-      cases.push_back({{"sigmoid", psy::sigmoidName(s)},
+      cases.push_back({{"sigmoid", psy::toString(s)},
                        {"experiment", e},
                        {"profile", {{"threshold", c[0]}, {"width", c[1]}, {"lapse", c[2]}}},
                        {"bootstrap", {{"threshold", c[3]}, {"width", c[4]}, {"lapse", c[5]}}}});
-      ctx.progress() << "psychometric coverage " << psy::sigmoidName(s) << " " << e << ": profile " << c[0] << " "
+      ctx.progress() << "psychometric coverage " << psy::toString(s) << " " << e << ": profile " << c[0] << " "
                      << c[1] << " " << c[2] << ", bootstrap " << c[3] << " " << c[4] << " " << c[5] << "\n";
     }
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bioaware/core/csv.hpp"
+#include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/observer.hpp"
 #include "bioaware/psychophysics/pairwise.hpp"
 #include "bioaware/psychophysics/ranking.hpp"
@@ -41,12 +42,12 @@ std::string rankingCsv(const std::vector<psy::RankingTrial>& trials) {
   return s.str();
 }
 
-/// Exact coverage of an interval for a binomial(n, p) sample.
-double coverage(psy::Interval (*interval)(std::size_t, std::size_t, double), double p, std::size_t n) {
+/// Exact coverage of an interval (at its z) for a binomial(n, p) sample.
+double coverage(psy::Interval (*interval)(std::size_t, std::size_t, double), double z, double p, std::size_t n) {
   double c = 0.0;
   for (std::size_t k = 0; k <= n; ++k) {
-    const auto ci = interval(k, n, psy::kThesisZ95);
-    if (ci.lo <= p && p <= ci.hi) {
+    const auto ci = interval(k, n, z);
+    if (ci.lower <= p && p <= ci.upper) {
       c += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
                     (k ? k * std::log(p) : 0.0) + (n - k ? (n - k) * std::log1p(-p) : 0.0));
     }
@@ -93,7 +94,7 @@ Json runPsychophysics(Context& ctx) {
     const auto reread = psy::rankingResponses(CsvTable::parse(csv, table.id + " reconstructed trials"));
     const auto result = psy::analyzeRanking(reread);
     const double w = psy::fitWeberFraction(psy::kTable41Stiffness_N_per_m, result.total_accuracy);
-    Json r = psy::rankingToJson(result);
+    Json r = psy::toJson(result);
     r["table"] = table.id;
     r["weber_fraction"] = w;
     {  // what the fitted observer would give: compare its pattern with the table's
@@ -142,19 +143,19 @@ Json runPsychophysics(Context& ctx) {
     Plot::Series mean{conditionName(table.condition) + " simulated", {}, {}, colour + "o"};
     Plot::Series bars{conditionName(table.condition) + " Wilson 95%", {}, {}, colour + "-"};
     Plot::Series predicted{conditionName(table.condition) + " model", {}, {}, colour + "x"};
-    for (const auto& c : analysis) {
+    for (const auto& c : analysis.comparisons) {
       const double p = psy::pairwiseCorrectProbability(observer, c.comparison, psy::kStandard);
       const std::string label = psy::specimenLabel(c.comparison);
       model[label] = p;
-      cover[label] = {{"wald", coverage(psy::waldInterval, p, c.estimate.n)},
-                      {"wilson", coverage(psy::wilsonInterval, p, c.estimate.n)}};
+      cover[label] = {{"wald", coverage(psy::waldInterval, psy::kThesisZ95, p, c.n)},
+                      {"wilson", coverage(psy::wilsonInterval, psy::kZ95, p, c.n)}};
       const double x = c.comparison + 1 + offset;
       mean.x.push_back(x);
-      mean.y.push_back(c.estimate.mean);
+      mean.y.push_back(c.mean_correct);
       predicted.x.push_back(x);
       predicted.y.push_back(p);
       bars.x.insert(bars.x.end(), {x, x, NAN});
-      bars.y.insert(bars.y.end(), {c.estimate.wilson.lo, c.estimate.wilson.hi, NAN});
+      bars.y.insert(bars.y.end(), {c.wilson_95.lower, c.wilson_95.upper, NAN});
     }
     fig413.series.push_back(mean);
     fig413.series.push_back(bars);
@@ -164,7 +165,7 @@ Json runPsychophysics(Context& ctx) {
                                  {"repetitions", repetitions},
                                  {"model_correct", model},
                                  {"interval_coverage", cover},
-                                 {"comparisons", psy::pairwiseToJson(analysis)}};
+                                 {"comparisons", psy::toJson(analysis)["comparisons"]}};
     ctx.addFigure({"fig4.13." + table.condition + ".SS4",
                    conditionName(table.condition) + " SS4-SS3 P(correct) of the observer fitted to " + table.id +
                        " (thesis: plot only)",

@@ -10,6 +10,7 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/psychophysics/adaptive_session.hpp"
 #include "bioaware/psychophysics/intervals.hpp"
+#include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/psychometric_fit.hpp"
 #include "bioaware/psychophysics/responses.hpp"
 #include "bioaware/psychophysics/session.hpp"
@@ -35,12 +36,7 @@ long long integer(const Json& j, const std::string& key, long long lo, long long
   return x;
 }
 
-Json interval(const psy::Interval& i) { return Json::array({numberOrNull(i.lo), numberOrNull(i.hi)}); }
-
-Json proportion(const psy::ProportionEstimate& e) {
-  return Json{{"n", e.n}, {"correct", e.successes}, {"mean_correct", numberOrNull(e.mean)},
-              {"wald_95", interval(e.wald)}, {"wilson_95", interval(e.wilson)}};
-}
+Json proportion(const psy::ProportionEstimate& e) { return psy::toJson(e); }
 
 }  // namespace
 
@@ -189,7 +185,7 @@ void PsychophysicsSession::write() {
 }
 
 Json PsychophysicsSession::adaptiveResults() const {
-  Json res{{"procedure", procedure_->summary()}};
+  Json res{{"procedure", psy::toJson(procedure_->summary())}};
   if (answered_ == 0) return res;
   const CsvTable table = CsvTable::read(csv_);
   std::size_t correct = 0;
@@ -204,11 +200,12 @@ Json PsychophysicsSession::adaptiveResults() const {
     psy::FitOptions options;
     options.bootstrap_samples = adaptive_key_.empty() ? 999 : 0;
     const auto fit = psy::fitPsychometric(model, levels, options);
-    Json f = psy::fitToJson(fit);
+    Json f = psy::toJson(fit);
     const double standard = psy::kTable41Stiffness_N_per_m[psy::kStandard];
+    const psy::Interval& jnd_ci = fit.jnd_stimulus_ci95;
     f["weber_fraction"] = numberOrNull(fit.jnd / standard);
-    f["weber_fraction_ci95"] = Json::array({numberOrNull(fit.jnd_ci.lo / standard), numberOrNull(fit.jnd_ci.hi / standard)});
-    f["jnd_ci95"] = Json::array({numberOrNull(fit.jnd_ci.lo), numberOrNull(fit.jnd_ci.hi)});
+    f["weber_fraction_ci95"] = Json::array({numberOrNull(jnd_ci.lower / standard), numberOrNull(jnd_ci.upper / standard)});
+    f["jnd_ci95"] = psy::intervalPair(jnd_ci);
     res["fit"] = f;
   } catch (const InputError&) {
     res["fit"] = nullptr;  // fewer than 3 stimulus levels so far
@@ -259,7 +256,7 @@ Json PsychophysicsSession::json() const {
     // The results of the file itself, through the readers the CLI uses.
     if (ranking_) {
       const psy::RankingResult rr = psy::analyzeRanking(psy::readRankingResponses(csv_));
-      res = psy::rankingToJson(rr);
+      res = psy::toJson(rr);
       Json rel = Json::array();
       for (int i = 0; i < psy::kSpecimenCount; ++i)
         rel.push_back(proportion(psy::estimateProportion(std::size_t(rr.confusion(i, i)), std::size_t(rr.confusion.row(i).sum()))));
@@ -270,9 +267,9 @@ Json PsychophysicsSession::json() const {
     } else {
       const auto trials = psy::readPairwiseResponses(csv_);
       Json comps = Json::array();
-      for (const auto& c : psy::analyzePairwise(trials))
-        if (c.estimate.n > 0) {
-          Json e = proportion(c.estimate);
+      for (const auto& c : psy::analyzePairwise(trials).comparisons)
+        if (c.n > 0) {
+          Json e = proportion(c);
           e["comparison"] = psy::specimenLabel(c.comparison);
           comps.push_back(e);
         }

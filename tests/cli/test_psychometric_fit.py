@@ -5,7 +5,9 @@ import os
 
 from clitest import CliTestCase
 
-FIT_KEYS = {"threshold", "width", "lapse", "guess", "deviance", "ci95", "gof_p", "jnd", "levels"}
+FIT_KEYS = {"threshold", "width", "lapse", "guess", "deviance", "ci95", "gof_p", "jnd", "levels",
+            # the units labelled: threshold and width in parameter_unit, the same as stimuli
+            "parameter_unit", "threshold_stimulus", "threshold_stimulus_ci95", "jnd_stimulus", "jnd_stimulus_ci95"}
 METHODS = ("wald", "wald-cc", "wilson", "wilson-cc", "agresti-coull", "clopper-pearson", "jeffreys")
 
 

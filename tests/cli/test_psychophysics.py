@@ -5,7 +5,8 @@ import os
 
 from clitest import CliTestCase, run
 
-Z = 1.96
+Z = 1.96  # (4.7)'s Wald, as the thesis
+Z_WILSON = 1.959963984540054  # Wilson's z everywhere: the exact quantile
 
 
 def write(path, text):
@@ -30,7 +31,7 @@ class PsychophysicsCli(CliTestCase):
         self.assertEqual(c["SS1"]["n"], 30)
         self.assertEqual(c["SS1"]["mean_correct"], 1.0)
         self.assertEqual(c["SS1"]["wald_95"], [1.0, 1.0])
-        self.assertAlmostEqual(c["SS1"]["wilson_95"][0], 30 / (30 + Z * Z), places=12)
+        self.assertAlmostEqual(c["SS1"]["wilson_95"][0], 30 / (30 + Z_WILSON * Z_WILSON), places=12)
         self.assertEqual(c["SS1"]["wilson_95"][1], 1.0)
         m = 0.6
         half = Z * math.sqrt(m * (1 - m) / 30)
@@ -39,7 +40,7 @@ class PsychophysicsCli(CliTestCase):
         self.assertAlmostEqual(c["SS4"]["wald_95"][1], m + half, places=12)
         lo, hi = c["SS4"]["wilson_95"]
         for p in (lo, hi):  # the score equation at both bounds
-            self.assertAlmostEqual((m - p) ** 2, Z * Z * p * (1 - p) / 30, places=12)
+            self.assertAlmostEqual((m - p) ** 2, Z_WILSON * Z_WILSON * p * (1 - p) / 30, places=12)
 
     def test_ranking_confusion_and_accuracy(self):
         d = self.tmpdir()

@@ -1,6 +1,7 @@
 // Staircases and QUEST: their rules step by step, convergence to the target percentage with the
 // simulated observer over seeded runs, and adaptive sessions that resume byte for byte.
 #include "bioaware/psychophysics/adaptive.hpp"
+#include "bioaware/psychophysics/json.hpp"
 
 #include <gtest/gtest.h>
 
@@ -139,8 +140,11 @@ TEST(Quest, FindsTheThresholdOfAnObserverOfItsOwnModel) {
       q.update(x, std::bernoulli_distribution(q.probabilityCorrect(std::log10(x), T))(rng));
     }
     close += std::abs(q.mean() - T) < 0.15;
-    const auto j = q.summary();
-    EXPECT_LT(j["threshold_ci95"][0].get<double>(), j["threshold_ci95"][1].get<double>());
+    const auto summary = q.summary();
+    ASSERT_TRUE(summary.threshold_ci95.has_value());
+    EXPECT_LT(summary.threshold_ci95->lower, summary.threshold_ci95->upper);
+    EXPECT_NEAR(summary.threshold, std::pow(10.0, q.mean()), 1e-12);
+    EXPECT_FALSE(summary.reversals.has_value());
   }
   EXPECT_GE(close, 36);
 }
@@ -178,4 +182,63 @@ TEST(AdaptiveSession, ResumedSessionWritesTheSameFileAndFeedsTheFit) {
         whole + ":2", "another session");
   }
   bioaware::test::expectInputError([] { makeProcedure("staircase-2u1d", "--protocol"); }, "--protocol", "'staircase-2u1d'");
+}
+
+TEST(Adaptive, SummariesAndTheirJson) {
+  // The `procedure` object of `psychophysics simulate`: each procedure's own fields.
+  Staircase st(StaircaseConfig{});
+  for (bool correct : {true, true, false, true, true, false, false}) st.update(st.next(), correct);
+  const auto s = st.summary();
+  EXPECT_EQ(s.procedure, "staircase-1u2d");
+  EXPECT_EQ(s.trials, 7);
+  ASSERT_TRUE(s.reversals.has_value());
+  EXPECT_EQ(*s.reversals, st.reversals());
+  EXPECT_DOUBLE_EQ(s.target_p, std::sqrt(0.5));
+  const auto j = toJson(s);
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"procedure", "trials", "reversals", "threshold", "target_p", "finished"}));
+  Quest q(QuestConfig{});
+  keys.clear();
+  const auto jq = toJson(q.summary());
+  for (auto it = jq.begin(); it != jq.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"procedure", "trials", "threshold", "log10_threshold_mean",
+                                            "log10_threshold_sd", "threshold_ci95", "target_p", "finished"}));
+  // Before any reversal a staircase has no threshold: null.
+  EXPECT_TRUE(toJson(Staircase(StaircaseConfig{}).summary())["threshold"].is_null());
+}
+
+TEST(Adaptive, ConfigurationsOutsideTheirDomainNameTheField) {
+  using bioaware::test::expectInputError;
+  auto staircase = [](auto edit) {
+    StaircaseConfig c;
+    edit(c);
+    Staircase s(c);
+  };
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.down = 0; }); }, "down", "0");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.steps.clear(); }); }, "steps", "at least one");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.steps = {0.2, -0.1}; }); }, "steps[1]", "-0.1");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.min = 300; }); }, "min", "300");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.min = 0; }); }, "min", "log steps");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.start = NAN; }); }, "start", "nan");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.stop_reversals = 0; }); }, "stop_reversals", "0");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.max_trials = -3; }); }, "max_trials", "-3");
+  expectInputError([&] { staircase([](StaircaseConfig& c) { c.estimate_reversals = 0; }); }, "estimate_reversals", "0");
+  Staircase st(StaircaseConfig{});
+  expectInputError([&] { st.update(-1.0, true); }, "stimulus", "-1");
+  auto quest = [](auto edit) {
+    QuestConfig c;
+    edit(c);
+    Quest q(c);
+  };
+  expectInputError([&] { quest([](QuestConfig& c) { c.t_guess_sd = 0; }); }, "t_guess_sd", "0");
+  expectInputError([&] { quest([](QuestConfig& c) { c.grain = 1e-9; }); }, "range", "1000000");
+  expectInputError([&] { quest([](QuestConfig& c) { c.gamma = 1; }); }, "gamma", "1");
+  expectInputError([&] { quest([](QuestConfig& c) { c.delta = -0.1; }); }, "delta", "-0.1");
+  expectInputError([&] { quest([](QuestConfig& c) { c.beta = 0; }); }, "beta", "0");
+  expectInputError([&] { quest([](QuestConfig& c) { c.p_threshold = 0.4; }); }, "p_threshold", "0.4");
+  expectInputError([&] { quest([](QuestConfig& c) { c.trials = 0; }); }, "trials", "0");
+  expectInputError([&] { quest([](QuestConfig& c) { c.min = 0; }); }, "min", "0");
+  Quest q(QuestConfig{});
+  expectInputError([&] { q.update(0.0, true); }, "stimulus", "0");
 }

@@ -16,44 +16,44 @@ TEST(Intervals, WaldIsTheThesisFormula) {
   const auto w = waldInterval(18, 30);
   const double half = 1.96 * std::sqrt(0.6 * 0.4 / 30.0);
   EXPECT_NEAR(half, 0.1753077294359835, 1e-15);
-  EXPECT_NEAR(w.lo, 0.6 - half, 1e-15);
-  EXPECT_NEAR(w.hi, 0.6 + half, 1e-15);
+  EXPECT_NEAR(w.lower, 0.6 - half, 1e-15);
+  EXPECT_NEAR(w.upper, 0.6 + half, 1e-15);
 }
 
 TEST(Intervals, WaldDegeneratesAndIsClippedAtTheEnds) {
   auto w = waldInterval(0, 30);
-  EXPECT_EQ(w.lo, 0.0);
-  EXPECT_EQ(w.hi, 0.0);  // the known defect the Wilson interval repairs
+  EXPECT_EQ(w.lower, 0.0);
+  EXPECT_EQ(w.upper, 0.0);  // the known defect the Wilson interval repairs
   w = waldInterval(30, 30);
-  EXPECT_EQ(w.lo, 1.0);
-  EXPECT_EQ(w.hi, 1.0);
+  EXPECT_EQ(w.lower, 1.0);
+  EXPECT_EQ(w.upper, 1.0);
   w = waldInterval(29, 30);  // 0.9667 + 0.0642 > 1: clipped
-  EXPECT_EQ(w.hi, 1.0);
-  EXPECT_NEAR(w.lo, 29.0 / 30 - 1.96 * std::sqrt(29.0 / 30 * (1.0 / 30) / 30), 1e-15);
+  EXPECT_EQ(w.upper, 1.0);
+  EXPECT_NEAR(w.lower, 29.0 / 30 - 1.96 * std::sqrt(29.0 / 30 * (1.0 / 30) / 30), 1e-15);
 }
 
 TEST(Intervals, WilsonAtZeroAndAllSuccesses) {
-  const double z2 = 1.96 * 1.96;
+  const double z2 = kZ95 * kZ95;  // Wilson's z is the exact quantile by default
   for (std::size_t n : {1u, 5u, 30u, 36u, 1000u}) {
     const auto a = wilsonInterval(0, n);
-    EXPECT_EQ(a.lo, 0.0);
-    EXPECT_NEAR(a.hi, z2 / (n + z2), 1e-14) << n;
+    EXPECT_EQ(a.lower, 0.0);
+    EXPECT_NEAR(a.upper, z2 / (n + z2), 1e-14) << n;
     const auto b = wilsonInterval(n, n);
-    EXPECT_NEAR(b.lo, n / (n + z2), 1e-14) << n;
-    EXPECT_EQ(b.hi, 1.0);
+    EXPECT_NEAR(b.lower, n / (n + z2), 1e-14) << n;
+    EXPECT_EQ(b.upper, 1.0);
   }
 }
 
 TEST(Intervals, WilsonMatchesNewcombe1998) {
   // Newcombe, Stat. Med. 17:857 (1998), table I, method 3 (score, no continuity correction).
   auto w = wilsonInterval(81, 263);
-  EXPECT_NEAR(w.lo, 0.2553, 5e-5);
-  EXPECT_NEAR(w.hi, 0.3662, 5e-5);
+  EXPECT_NEAR(w.lower, 0.2553, 5e-5);
+  EXPECT_NEAR(w.upper, 0.3662, 5e-5);
   w = wilsonInterval(15, 148);
-  EXPECT_NEAR(w.lo, 0.0624, 5e-5);
-  EXPECT_NEAR(w.hi, 0.1605, 5e-5);
+  EXPECT_NEAR(w.lower, 0.0624, 5e-5);
+  EXPECT_NEAR(w.upper, 0.1605, 5e-5);
   w = wilsonInterval(0, 20);
-  EXPECT_NEAR(w.hi, 0.1611, 5e-5);
+  EXPECT_NEAR(w.upper, 0.1611, 5e-5);
 }
 
 TEST(Intervals, WilsonBoundsSolveTheScoreEquation) {
@@ -61,9 +61,9 @@ TEST(Intervals, WilsonBoundsSolveTheScoreEquation) {
   for (std::size_t k : {1u, 7u, 15u, 22u, 29u}) {
     const double n = 30, m = k / n, z = 1.96;
     const auto w = wilsonInterval(k, 30, z);
-    for (double p : {w.lo, w.hi}) EXPECT_NEAR((m - p) * (m - p), z * z * p * (1 - p) / n, 1e-14) << k;
-    EXPECT_LT(w.lo, m);
-    EXPECT_GT(w.hi, m);
+    for (double p : {w.lower, w.upper}) EXPECT_NEAR((m - p) * (m - p), z * z * p * (1 - p) / n, 1e-14) << k;
+    EXPECT_LT(w.lower, m);
+    EXPECT_GT(w.upper, m);
   }
 }
 
@@ -72,7 +72,7 @@ double coverage(Interval (*f)(std::size_t, std::size_t, double), double p, std::
   double c = 0.0;
   for (std::size_t k = 0; k <= n; ++k) {
     const auto ci = f(k, n, kThesisZ95);
-    if (ci.lo <= p && p <= ci.hi) {
+    if (ci.lower <= p && p <= ci.upper) {
       c += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
                     k * std::log(p) + (n - k) * std::log1p(-p));
     }
@@ -93,10 +93,45 @@ TEST(Intervals, WilsonCoversBetterNearOne) {
 TEST(Intervals, EstimateAndEmptySample) {
   const auto e = estimateProportion(25, 30);
   EXPECT_EQ(e.n, 30u);
-  EXPECT_DOUBLE_EQ(e.mean, 25.0 / 30);
-  EXPECT_TRUE(std::isnan(estimateProportion(0, 0).mean));
-  EXPECT_TRUE(std::isnan(waldInterval(0, 0).lo));
-  EXPECT_TRUE(std::isnan(wilsonInterval(0, 0).hi));
+  EXPECT_EQ(e.correct, 25u);
+  EXPECT_DOUBLE_EQ(e.mean_correct, 25.0 / 30);
+  EXPECT_TRUE(std::isnan(estimateProportion(0, 0).mean_correct));
+  EXPECT_TRUE(std::isnan(estimateProportion(0, 0).wilson_95.upper));
+  EXPECT_TRUE(std::isnan(waldInterval(0, 0).lower));
+  EXPECT_TRUE(std::isnan(wilsonInterval(0, 0).upper));
+}
+
+TEST(Intervals, OneWilsonZEverywhere) {
+  // The constant is the exact quantile to the last bit, and every Wilson interval of a
+  // proportion is the same one: the estimate's wilson_95, wilsonInterval's default and `ci
+  // --method wilson` at 95 %, bit for bit, at every k of several n.
+  EXPECT_EQ(kZ95, normalQuantile(0.975));
+  EXPECT_EQ(kZ95, normalQuantile(1.0 - (1.0 - 0.95) / 2.0));
+  for (std::size_t n : {1u, 7u, 30u, 36u, 150u}) {
+    for (std::size_t k = 0; k <= n; ++k) {
+      const auto ci = binomialInterval(k, n, 0.95, IntervalMethod::Wilson);
+      const auto e = estimateProportion(k, n);
+      EXPECT_EQ(e.wilson_95.lower, ci.lower) << k << "/" << n;
+      EXPECT_EQ(e.wilson_95.upper, ci.upper) << k << "/" << n;
+      EXPECT_EQ(wilsonInterval(k, n).lower, ci.lower) << k << "/" << n;
+      EXPECT_EQ(wilsonInterval(k, n).upper, ci.upper) << k << "/" << n;
+      // (4.7) keeps the thesis's z = 1.96.
+      EXPECT_EQ(e.wald_95.lower, waldInterval(k, n, 1.96).lower);
+    }
+  }
+  // The bounds solve the score equation (m - p)^2 = z^2 p (1 - p) / N at the exact z, and
+  // move by ~4e-6 from those at 1.96 (the 6th digit the two used to differ in).
+  const double m = 18.0 / 30;
+  const auto w = estimateProportion(18, 30).wilson_95;
+  for (double p : {w.lower, w.upper}) EXPECT_NEAR((m - p) * (m - p), kZ95 * kZ95 * p * (1 - p) / 30, 1e-15);
+  EXPECT_GT(std::abs(w.upper - wilsonInterval(18, 30, 1.96).upper), 1e-6);
+}
+
+TEST(Intervals, SuccessesBeyondTrialsAreRefused) {
+  using bioaware::test::expectInputError;
+  expectInputError([] { waldInterval(5, 3); }, "successes", "5");
+  expectInputError([] { wilsonInterval(5, 3); }, "successes", "5");
+  expectInputError([] { estimateProportion(4, 3); }, "successes", "4");
 }
 
 // ---- every binomial interval of `psychophysics ci` (R's conventions) ----
@@ -129,11 +164,11 @@ double betaCdfBySimpson(double p, double a, double b) {
 TEST(BinomialInterval, PublishedValuesOfTheIssue) {
   // R: prop.test(5, 10, correct = FALSE, conf.level = 0.9); binom.test(5, 10).
   auto w = binomialInterval(5, 10, 0.90, IntervalMethod::Wilson);
-  EXPECT_NEAR(w.lo, 0.2692718, 5e-8);
-  EXPECT_NEAR(w.hi, 0.7307282, 5e-8);
+  EXPECT_NEAR(w.lower, 0.2692718, 5e-8);
+  EXPECT_NEAR(w.upper, 0.7307282, 5e-8);
   auto cp = binomialInterval(5, 10, 0.95, IntervalMethod::ClopperPearson);
-  EXPECT_NEAR(cp.lo, 0.187086, 5e-7);
-  EXPECT_NEAR(cp.hi, 0.812914, 5e-7);
+  EXPECT_NEAR(cp.lower, 0.187086, 5e-7);
+  EXPECT_NEAR(cp.upper, 0.812914, 5e-7);
 }
 
 TEST(BinomialInterval, PublishedValuesOfTheCardsPackage) {
@@ -158,8 +193,8 @@ TEST(BinomialInterval, PublishedValuesOfTheCardsPackage) {
   };
   for (const auto& c : cases) {
     const auto i = binomialInterval(c.k, c.n, 0.95, c.m);
-    EXPECT_NEAR(i.lo, c.lo, 5e-8) << intervalMethodName(c.m) << " " << c.k << "/" << c.n;
-    EXPECT_NEAR(i.hi, c.hi, 5e-8) << intervalMethodName(c.m) << " " << c.k << "/" << c.n;
+    EXPECT_NEAR(i.lower, c.lo, 5e-8) << toString(c.m) << " " << c.k << "/" << c.n;
+    EXPECT_NEAR(i.upper, c.hi, 5e-8) << toString(c.m) << " " << c.k << "/" << c.n;
   }
 }
 
@@ -171,8 +206,8 @@ TEST(BinomialInterval, WilsonWithContinuityCorrectionMatchesNewcombe1998) {
   };
   for (const Case& c : {Case{81, 263, 0.2535, 0.3682}, Case{0, 20, 0.0, 0.2005}, Case{1, 29, 0.0018, 0.1963}}) {
     const auto i = binomialInterval(c.k, c.n, 0.95, IntervalMethod::WilsonCc);
-    EXPECT_NEAR(i.lo, c.lo, 5e-5) << c.k << "/" << c.n;
-    EXPECT_NEAR(i.hi, c.hi, 5e-5) << c.k << "/" << c.n;
+    EXPECT_NEAR(i.lower, c.lo, 5e-5) << c.k << "/" << c.n;
+    EXPECT_NEAR(i.upper, c.hi, 5e-5) << c.k << "/" << c.n;
   }
   // Newcombe's closed form of method 4 (his eqs. for L and U), away from k = n/2.
   const double z = 1.959963984540054;
@@ -181,14 +216,14 @@ TEST(BinomialInterval, WilsonWithContinuityCorrectionMatchesNewcombe1998) {
     const double lo = (2 * n * p + z * z - 1 - z * std::sqrt(z * z - 2 - 1 / n + 4 * p * (n * (1 - p) + 1))) / (2 * (n + z * z));
     const double hi = (2 * n * p + z * z + 1 + z * std::sqrt(z * z + 2 - 1 / n + 4 * p * (n * (1 - p) - 1))) / (2 * (n + z * z));
     const auto i = binomialInterval(std::size_t(k), std::size_t(n), 0.95, IntervalMethod::WilsonCc);
-    EXPECT_NEAR(i.lo, lo, 1e-12) << k << "/" << n;
-    EXPECT_NEAR(i.hi, std::min(hi, 1.0), 1e-12) << k << "/" << n;
+    EXPECT_NEAR(i.lower, lo, 1e-12) << k << "/" << n;
+    EXPECT_NEAR(i.upper, std::min(hi, 1.0), 1e-12) << k << "/" << n;
   }
   // R's prop.test limits Yates' 1/2 to |k - n/2|: at k = n/2 it equals the plain score interval.
   const auto a = binomialInterval(5, 10, 0.9, IntervalMethod::WilsonCc);
   const auto b = binomialInterval(5, 10, 0.9, IntervalMethod::Wilson);
-  EXPECT_DOUBLE_EQ(a.lo, b.lo);
-  EXPECT_DOUBLE_EQ(a.hi, b.hi);
+  EXPECT_DOUBLE_EQ(a.lower, b.lower);
+  EXPECT_DOUBLE_EQ(a.upper, b.upper);
 }
 
 TEST(BinomialInterval, ClopperPearsonBoundsAreTheBinomialTails) {
@@ -198,22 +233,22 @@ TEST(BinomialInterval, ClopperPearsonBoundsAreTheBinomialTails) {
       for (double level : {0.9, 0.95, 0.99}) {
         const auto i = binomialInterval(k, n, level, IntervalMethod::ClopperPearson);
         const double a2 = (1 - level) / 2;
-        EXPECT_NEAR(upperTail(k, n, i.lo), a2, 1e-10) << k << "/" << n;
-        EXPECT_NEAR(1.0 - upperTail(k + 1, n, i.hi), a2, 1e-10) << k << "/" << n;
+        EXPECT_NEAR(upperTail(k, n, i.lower), a2, 1e-10) << k << "/" << n;
+        EXPECT_NEAR(1.0 - upperTail(k + 1, n, i.upper), a2, 1e-10) << k << "/" << n;
       }
     }
   }
-  EXPECT_EQ(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).lo, 0.0);
+  EXPECT_EQ(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).lower, 0.0);
   // 0/n: the upper bound solves (1 - p)^n = alpha/2.
-  EXPECT_NEAR(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).hi, 1 - std::pow(0.025, 1.0 / 12), 1e-12);
-  EXPECT_EQ(binomialInterval(12, 12, 0.95, IntervalMethod::ClopperPearson).hi, 1.0);
+  EXPECT_NEAR(binomialInterval(0, 12, 0.95, IntervalMethod::ClopperPearson).upper, 1 - std::pow(0.025, 1.0 / 12), 1e-12);
+  EXPECT_EQ(binomialInterval(12, 12, 0.95, IntervalMethod::ClopperPearson).upper, 1.0);
 }
 
 TEST(BinomialInterval, JeffreysBoundsAreBetaQuantilesBySimpson) {
   for (auto [k, n] : {std::pair<std::size_t, std::size_t>{3, 17}, {9, 30}, {28, 30}}) {
     const auto i = binomialInterval(k, n, 0.95, IntervalMethod::Jeffreys);
-    EXPECT_NEAR(betaCdfBySimpson(i.lo, k + 0.5, n - k + 0.5), 0.025, 2e-6) << k << "/" << n;
-    EXPECT_NEAR(betaCdfBySimpson(i.hi, k + 0.5, n - k + 0.5), 0.975, 2e-6) << k << "/" << n;
+    EXPECT_NEAR(betaCdfBySimpson(i.lower, k + 0.5, n - k + 0.5), 0.025, 2e-6) << k << "/" << n;
+    EXPECT_NEAR(betaCdfBySimpson(i.upper, k + 0.5, n - k + 0.5), 0.975, 2e-6) << k << "/" << n;
   }
 }
 
@@ -222,23 +257,23 @@ TEST(BinomialInterval, ClosedFormsOfTheNormalIntervals) {
   EXPECT_NEAR(normalQuantile(0.975), z, 1e-14);
   // 18/30: Wald with the exact z, Wilson equal to wilsonInterval at the same z.
   auto w = binomialInterval(18, 30, 0.95, IntervalMethod::Wald);
-  EXPECT_NEAR(w.lo, 0.6 - z * std::sqrt(0.24 / 30), 1e-14);
+  EXPECT_NEAR(w.lower, 0.6 - z * std::sqrt(0.24 / 30), 1e-14);
   auto s = binomialInterval(18, 30, 0.95, IntervalMethod::Wilson);
   const auto ref = wilsonInterval(18, 30, z);
-  EXPECT_NEAR(s.lo, ref.lo, 1e-14);
-  EXPECT_NEAR(s.hi, ref.hi, 1e-14);
+  EXPECT_NEAR(s.lower, ref.lower, 1e-14);
+  EXPECT_NEAR(s.upper, ref.upper, 1e-14);
   // Agresti-Coull: Wald around (k + z^2/2) / (n + z^2).
   const double nt = 30 + z * z, pt = (18 + z * z / 2) / nt;
   auto ac = binomialInterval(18, 30, 0.95, IntervalMethod::AgrestiCoull);
-  EXPECT_NEAR(ac.hi, pt + z * std::sqrt(pt * (1 - pt) / nt), 1e-14);
+  EXPECT_NEAR(ac.upper, pt + z * std::sqrt(pt * (1 - pt) / nt), 1e-14);
   // Every interval inside [0, 1] and around the estimate.
   for (int m = 0; m < 7; ++m) {
     for (std::size_t k = 0; k <= 10; ++k) {
       const auto i = binomialInterval(k, 10, 0.95, static_cast<IntervalMethod>(m));
-      EXPECT_GE(i.lo, 0.0);
-      EXPECT_LE(i.hi, 1.0);
-      EXPECT_LE(i.lo, k / 10.0 + 1e-15);
-      EXPECT_GE(i.hi, k / 10.0 - 1e-15);
+      EXPECT_GE(i.lower, 0.0);
+      EXPECT_LE(i.upper, 1.0);
+      EXPECT_LE(i.lower, k / 10.0 + 1e-15);
+      EXPECT_GE(i.upper, k / 10.0 - 1e-15);
     }
   }
 }
@@ -249,6 +284,22 @@ TEST(BinomialInterval, BadInputNamesTheField) {
   expectInputError([] { binomialInterval(0, 0, 0.95, IntervalMethod::Wilson); }, "trials", "0");
   expectInputError([] { binomialInterval(1, 10, 1.5, IntervalMethod::Wilson); }, "level", "1.5");
   expectInputError([] { parseIntervalMethod("exact", "--method"); }, "--method", "'exact'");
+  expectInputError([] { binomialInterval(1, kMaxTrials + 1, 0.95, IntervalMethod::Wilson); }, "trials", "1000000000000001");
   for (const char* name : {"wald", "wald-cc", "wilson", "wilson-cc", "agresti-coull", "clopper-pearson", "jeffreys"})
-    EXPECT_EQ(intervalMethodName(parseIntervalMethod(name, "--method")), name);
+    EXPECT_EQ(toString(parseIntervalMethod(name, "--method")), name);
+}
+
+TEST(BinomialInterval, TheLargestTrialCountWorksForEveryMethod) {
+  // N = 10^15 (kMaxTrials): every method answers inside [0, 1] around K/N; the exact ones
+  // (Clopper-Pearson, Jeffreys) agree with Wilson's to the normal approximation's accuracy.
+  for (std::size_t k : {std::size_t{0}, std::size_t{5}, kMaxTrials / 3, kMaxTrials}) {
+    const auto wilson = binomialInterval(k, kMaxTrials, 0.95, IntervalMethod::Wilson);
+    for (int m = 0; m < 7; ++m) {
+      const auto i = binomialInterval(k, kMaxTrials, 0.95, static_cast<IntervalMethod>(m));
+      const double p = static_cast<double>(k) / static_cast<double>(kMaxTrials);
+      EXPECT_TRUE(0.0 <= i.lower && i.lower <= p + 1e-15 && p - 1e-15 <= i.upper && i.upper <= 1.0)
+          << toString(static_cast<IntervalMethod>(m)) << " " << k;
+      if (k == kMaxTrials / 3) EXPECT_NEAR(i.upper - i.lower, wilson.upper - wilson.lower, 1e-9);
+    }
+  }
 }

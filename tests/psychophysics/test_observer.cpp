@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.hpp"
+
 #include <cmath>
 
 using namespace bioaware::psychophysics;
@@ -69,6 +71,9 @@ TEST(Observer, FitRecoversTheWeberFraction) {
   const double a1 = expectedRankingAccuracy(o);
   o.weber_fraction = 0.2;
   EXPECT_LT(expectedRankingAccuracy(o), a1);
-  EXPECT_THROW(fitWeberFraction(o.stiffness_N_per_m, 1.0), std::invalid_argument);
-  EXPECT_THROW(fitWeberFraction(o.stiffness_N_per_m, 0.2), std::invalid_argument);
+  bioaware::test::expectInputError([&] { fitWeberFraction(o.stiffness_N_per_m, 1.0); }, "total_accuracy", "1");
+  bioaware::test::expectInputError([&] { fitWeberFraction(o.stiffness_N_per_m, 0.2); }, "total_accuracy", "0.2");
+  auto k = o.stiffness_N_per_m;
+  k[3] = -5;
+  bioaware::test::expectInputError([&] { fitWeberFraction(k, 0.5); }, "stiffness_N_per_m[3]", "-5");
 }

@@ -82,9 +82,9 @@ TEST(Psychometric, ThresholdAndWidthDefinitionsHoldForEverySigmoid) {
       const double m = 0.6, w = 0.45;
       const bool log_s = usesLogStimulus(s);
       auto F = [&](double t) { return sigmoidF(model, log_s ? std::exp(t) : t, m, w); };  // t = s
-      EXPECT_NEAR(F(m), pc, 1e-12) << sigmoidName(s);
+      EXPECT_NEAR(F(m), pc, 1e-12) << toString(s);
       const double lo = solve(F, 0.05, m - 100, m + 100), hi = solve(F, 0.95, m - 100, m + 100);
-      EXPECT_NEAR(hi - lo, w, 1e-9) << sigmoidName(s) << " pc " << pc;
+      EXPECT_NEAR(hi - lo, w, 1e-9) << toString(s) << " pc " << pc;
     }
   }
 }
@@ -100,7 +100,7 @@ TEST(Psychometric, PsiAndItsInverse) {
       const double g = guessOf(model, p);
       for (double pc : {g + 0.01, 0.5 * (1 + g - p.lapse), 0.96}) {
         const double x = psychometricInverse(model, p, pc);
-        EXPECT_NEAR(psychometric(model, p, x), pc, 1e-11) << sigmoidName(s) << " " << e;
+        EXPECT_NEAR(psychometric(model, p, x), pc, 1e-11) << toString(s) << " " << e;
       }
       EXPECT_TRUE(std::isnan(psychometricInverse(model, p, g)));                // the guess rate: never crossed
       EXPECT_TRUE(std::isnan(psychometricInverse(model, p, 1 - p.lapse + 1e-9)));
@@ -115,7 +115,7 @@ TEST(Psychometric, PsiAndItsInverse) {
 
 TEST(Psychometric, NamesParseAndBadNamesAreRefused) {
   using bioaware::test::expectInputError;
-  for (Sigmoid s : kAllSigmoids) EXPECT_EQ(parseSigmoid(sigmoidName(s), "--sigmoid"), s);
+  for (Sigmoid s : kAllSigmoids) EXPECT_EQ(parseSigmoid(toString(s), "--sigmoid"), s);
   PsychometricModel m;
   for (const char* e : {"2afc", "nafc:3", "yesno", "equal-asymptote"}) {
     parseExperiment(e, "--experiment", m);

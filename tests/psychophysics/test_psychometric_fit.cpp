@@ -8,6 +8,7 @@
 #include <random>
 
 #include "bioaware/core/csv.hpp"
+#include "bioaware/psychophysics/json.hpp"
 #include "sigmoids.hpp"
 #include "test_util.hpp"
 
@@ -77,10 +78,10 @@ TEST(PsychometricFit, RecoversKnownParametersFromLargeSamples) {
       const auto p = truth(m);
       const auto levels = simulate(m, p, 20000, rng, true);
       const auto fit = fitMaximumLikelihood(m, levels, fitBounds(m, levels));
-      EXPECT_NEAR(fit.threshold, p.threshold, 5e-3) << sigmoidName(s) << " " << e;
-      EXPECT_NEAR(fit.width, p.width, 1e-2) << sigmoidName(s) << " " << e;
-      EXPECT_NEAR(fit.lapse, p.lapse, 3e-3) << sigmoidName(s) << " " << e;
-      EXPECT_NEAR(guessOf(m, fit), p.guess, 3e-3) << sigmoidName(s) << " " << e;
+      EXPECT_NEAR(fit.threshold, p.threshold, 5e-3) << toString(s) << " " << e;
+      EXPECT_NEAR(fit.width, p.width, 1e-2) << toString(s) << " " << e;
+      EXPECT_NEAR(fit.lapse, p.lapse, 3e-3) << toString(s) << " " << e;
+      EXPECT_NEAR(guessOf(m, fit), p.guess, 3e-3) << toString(s) << " " << e;
     }
   }
 }
@@ -102,7 +103,7 @@ TEST(PsychometricFit, TheOptimumIsStationaryByFiniteDifferences) {
         PsychometricParams a = p, b = p;
         a.*field += h;
         b.*field -= h;
-        EXPECT_NEAR((dev(a) - dev(b)) / (2 * h), 0.0, 2e-3) << sigmoidName(s) << " " << e;
+        EXPECT_NEAR((dev(a) - dev(b)) / (2 * h), 0.0, 2e-3) << toString(s) << " " << e;
       };
       check(&PsychometricParams::threshold, p.threshold > bounds.threshold_lo + 1e-3 && p.threshold < bounds.threshold_hi - 1e-3);
       check(&PsychometricParams::width, p.width > bounds.width_lo * 1.001 && p.width < bounds.width_hi * 0.999);
@@ -129,32 +130,32 @@ TEST(PsychometricFit, BootstrapIsSeededAndBracketsTheEstimate) {
   o.seed = 11;
   const auto a = fitPsychometric(m, levels, o);
   const auto b = fitPsychometric(m, levels, o);
-  EXPECT_EQ(a.bootstrap_ci.threshold.lo, b.bootstrap_ci.threshold.lo);
+  EXPECT_EQ(a.bootstrap_ci.threshold.lower, b.bootstrap_ci.threshold.lower);
   EXPECT_EQ(a.gof_p, b.gof_p);
   o.seed = 12;
   const auto c = fitPsychometric(m, levels, o);
-  EXPECT_NE(a.bootstrap_ci.threshold.lo, c.bootstrap_ci.threshold.lo);
-  EXPECT_EQ(a.profile_ci.threshold.lo, c.profile_ci.threshold.lo);  // the profile needs no samples
+  EXPECT_NE(a.bootstrap_ci.threshold.lower, c.bootstrap_ci.threshold.lower);
+  EXPECT_EQ(a.profile_ci.threshold.lower, c.profile_ci.threshold.lower);  // the profile needs no samples
   for (const auto& i : {a.bootstrap_ci, a.profile_ci}) {
-    EXPECT_LT(i.threshold.lo, a.params.threshold);
-    EXPECT_GT(i.threshold.hi, a.params.threshold);
-    EXPECT_LT(i.width.lo, a.params.width);
-    EXPECT_GT(i.width.hi, a.params.width);
-    EXPECT_LE(i.lapse.lo, a.params.lapse);
-    EXPECT_GE(i.lapse.hi, a.params.lapse);
+    EXPECT_LT(i.threshold.lower, a.threshold);
+    EXPECT_GT(i.threshold.upper, a.threshold);
+    EXPECT_LT(i.width.lower, a.width);
+    EXPECT_GT(i.width.upper, a.width);
+    EXPECT_LE(i.lapse.lower, a.lapse);
+    EXPECT_GE(i.lapse.upper, a.lapse);
   }
   EXPECT_GT(a.gof_p, 0.0);
   EXPECT_LE(a.gof_p, 1.0);
   // JND at 75 % correct: Psi(jnd) = 0.75, inside its interval.
-  EXPECT_NEAR(psychometric(m, a.params, a.jnd), 0.75, 1e-10);
-  EXPECT_LT(a.jnd_ci.lo, a.jnd);
-  EXPECT_GT(a.jnd_ci.hi, a.jnd);
+  EXPECT_NEAR(psychometric(m, a.params(), a.jnd), 0.75, 1e-10);
+  EXPECT_LT(a.jnd_stimulus_ci95.lower, a.jnd);
+  EXPECT_GT(a.jnd_stimulus_ci95.upper, a.jnd);
   // The bootstrap's percentile intervals are reported when asked for.
   o.seed = 11;
   o.intervals = IntervalKind::Bootstrap;
   const auto d = fitPsychometric(m, levels, o);
-  EXPECT_EQ(d.threshold_ci.lo, a.bootstrap_ci.threshold.lo);
-  EXPECT_EQ(a.threshold_ci.lo, a.profile_ci.threshold.lo);
+  EXPECT_EQ(d.ci95.threshold.lower, a.bootstrap_ci.threshold.lower);
+  EXPECT_EQ(a.ci95.threshold.lower, a.profile_ci.threshold.lower);
 }
 
 TEST(PsychometricFit, ProfileIntervalEndsRaiseTheDevianceByChiSquare) {
@@ -176,7 +177,7 @@ TEST(PsychometricFit, ProfileIntervalEndsRaiseTheDevianceByChiSquare) {
     }
     return best;
   };
-  for (double end : {fit.profile_ci.threshold.lo, fit.profile_ci.threshold.hi}) {
+  for (double end : {fit.profile_ci.threshold.lower, fit.profile_ci.threshold.upper}) {
     EXPECT_NEAR(best_with_threshold(end) - fit.deviance, 3.841, 0.1) << end;
   }
 }
@@ -208,13 +209,13 @@ TEST(PsychometricFit, CoverageOfTheReportedIntervalsQuick) {
       FitOptions o;
       o.bootstrap_samples = 0;  // profile intervals need no bootstrap
       const auto fit = fitPsychometric(m, levels, o);
-      cover_m += fit.threshold_ci.lo <= p.threshold && p.threshold <= fit.threshold_ci.hi;
-      cover_w += fit.width_ci.lo <= p.width && p.width <= fit.width_ci.hi;
-      cover_l += fit.lapse_ci.lo <= p.lapse && p.lapse <= fit.lapse_ci.hi;
+      cover_m += fit.ci95.threshold.lower <= p.threshold && p.threshold <= fit.ci95.threshold.upper;
+      cover_w += fit.ci95.width.lower <= p.width && p.width <= fit.ci95.width.upper;
+      cover_l += fit.ci95.lapse.lower <= p.lapse && p.lapse <= fit.ci95.lapse.upper;
     }
-    EXPECT_GE(cover_m, 33) << sigmoidName(s) << " " << e;
-    EXPECT_GE(cover_w, 33) << sigmoidName(s) << " " << e;
-    EXPECT_GE(cover_l, 33) << sigmoidName(s) << " " << e;
+    EXPECT_GE(cover_m, 33) << toString(s) << " " << e;
+    EXPECT_GE(cover_w, 33) << toString(s) << " " << e;
+    EXPECT_GE(cover_l, 33) << toString(s) << " " << e;
   }
 }
 
@@ -245,4 +246,85 @@ TEST(PsychometricFit, BadDataNamesLineAndColumn) {
   expectInputError([&] { read(head + "1,5,10\n2,6,10\n1,9,10\n", norm); }, "d.csv", "at least 3");
   expectInputError([&] { read("x,n_correct,n_total\n1,5,10\n", norm); }, "d.csv", "stimulus");
   EXPECT_EQ(read(head + "-1,5,10\n2,6,10\n3,9,10\n", norm).size(), 3u);  // negative x fine for norm
+}
+
+TEST(PsychometricFit, UnitsOfThresholdWidthAndJnd) {
+  // weibull works on ln x: threshold and width in ln(stimulus), threshold_stimulus = e^m with
+  // F(e^m) = threshold_pc, the JND a stimulus; norm works on x: threshold_stimulus = m.
+  std::mt19937_64 rng(5);
+  for (Sigmoid s : {Sigmoid::Weibull, Sigmoid::Norm}) {
+    const auto m = makeModel(s, "2afc");
+    const auto levels = simulate(m, truth(m), 200, rng);
+    FitOptions o;
+    o.bootstrap_samples = 99;
+    o.reference = 4.0;
+    const auto fit = fitPsychometric(m, levels, o);
+    const bool log_s = s == Sigmoid::Weibull;
+    EXPECT_EQ(fit.parameter_unit, log_s ? ParameterUnit::LnStimulus : ParameterUnit::Stimulus);
+    EXPECT_EQ(toString(fit.parameter_unit), log_s ? "ln_stimulus" : "stimulus");
+    EXPECT_DOUBLE_EQ(fit.threshold_stimulus, log_s ? std::exp(fit.threshold) : fit.threshold);
+    EXPECT_NEAR(sigmoidF(m, fit.threshold_stimulus, fit.threshold, fit.width), m.threshold_pc, 1e-12);
+    EXPECT_DOUBLE_EQ(fit.threshold_stimulus_ci95.lower, log_s ? std::exp(fit.ci95.threshold.lower) : fit.ci95.threshold.lower);
+    EXPECT_DOUBLE_EQ(fit.threshold_stimulus_ci95.upper, log_s ? std::exp(fit.ci95.threshold.upper) : fit.ci95.threshold.upper);
+    EXPECT_EQ(fit.jnd_stimulus, fit.jnd);
+    EXPECT_LT(fit.jnd_stimulus_ci95.lower, fit.jnd);
+    EXPECT_GT(fit.jnd_stimulus_ci95.upper, fit.jnd);
+    ASSERT_TRUE(fit.weber_fraction.has_value());
+    EXPECT_DOUBLE_EQ(*fit.weber_fraction, fit.jnd / 4.0);
+    // The JSON keys are the fields, the old ones first.
+    const auto j = toJson(fit);
+    std::vector<std::string> keys;
+    for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"threshold", "width", "lapse", "guess", "deviance", "ci95", "gof_p", "jnd",
+                                              "levels", "parameter_unit", "threshold_stimulus",
+                                              "threshold_stimulus_ci95", "jnd_stimulus", "jnd_stimulus_ci95",
+                                              "weber_fraction"}));
+    EXPECT_EQ(j["parameter_unit"], toString(fit.parameter_unit));
+    EXPECT_DOUBLE_EQ(j["levels"][3]["psi"].get<double>(), psychometric(m, fit.params(), levels[3].stimulus));
+  }
+}
+
+TEST(PsychometricFit, OptionsAndLevelsOutsideTheirDomainNameTheField) {
+  using bioaware::test::expectInputError;
+  std::mt19937_64 rng(9);
+  auto m = makeModel(Sigmoid::Weibull, "2afc");
+  const auto levels = simulate(m, truth(m), 40, rng);
+  auto fitWith = [&](auto edit) {
+    FitOptions o;
+    o.bootstrap_samples = 0;
+    edit(o);
+    fitPsychometric(m, levels, o);
+  };
+  expectInputError([&] { fitWith([](FitOptions& o) { o.ci_level = 1.0; }); }, "ci_level", "1");
+  expectInputError([&] { fitWith([](FitOptions& o) { o.jnd_pc = NAN; }); }, "jnd_pc", "nan");
+  expectInputError([&] { fitWith([](FitOptions& o) { o.bootstrap_samples = -1; }); }, "bootstrap_samples", "-1");
+  expectInputError([&] { fitWith([](FitOptions& o) { o.bootstrap_samples = 100001; }); }, "bootstrap_samples", "100001");
+  expectInputError([&] { fitWith([](FitOptions& o) { o.reference = 0.0; }); }, "reference", "0");
+  expectInputError([&] { fitWith([](FitOptions& o) { o.reference = INFINITY; }); }, "reference", "inf");
+  m.threshold_pc = 0.0;
+  expectInputError([&] { fitWith([](FitOptions&) {}); }, "threshold_pc", "0");
+  m.threshold_pc = 0.5;
+  m.alternatives = 1;
+  expectInputError([&] { fitWith([](FitOptions&) {}); }, "alternatives", "1");
+  m.alternatives = 2;
+  // Levels given directly, as Python gives them: each row checked, >= 3 distinct stimuli.
+  auto bad = levels;
+  bad[2].stimulus = -1.0;
+  expectInputError([&] { fitPsychometric(m, bad); }, "stimulus[2]", "ln x");
+  bad = levels;
+  bad[4].n_correct = bad[4].n_total + 1;
+  expectInputError([&] { fitPsychometric(m, bad); }, "n_correct[4]", "exceeds n_total");
+  bad = levels;
+  bad[1].stimulus = NAN;
+  expectInputError([&] { pooledLevels(bad, makeModel(Sigmoid::Norm, "2afc")); }, "stimulus[1]", "finite");
+  expectInputError([&] { fitPsychometric(m, {levels[0], levels[1], levels[1]}); }, "levels", "at least 3");
+  expectInputError([&] { pooledLevels({levels[0], levels[0], levels[1]}, m); }, "levels", "got 2");
+  bad = levels;
+  bad[0].n_total = kMaxLevelTrials + 1;
+  bad[0].n_correct = 0;
+  expectInputError([&] { pooledLevels(bad, m); }, "n_total[0]", "1000000000000");
+  // pooledLevels pools as the file reader does.
+  const auto pooled = pooledLevels({{2.0, 1, 1}, {1.0, 0, 1}, {3.0, 1, 1}, {1.0, 1, 1}}, m);
+  ASSERT_EQ(pooled.size(), 3u);
+  EXPECT_EQ(pooled[0].n_total, 2u);
 }

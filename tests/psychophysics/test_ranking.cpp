@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
+#include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/thesis_tables.hpp"
 #include "test_util.hpp"
 
@@ -31,8 +33,42 @@ TEST(Ranking, ConfusionOfHandMadeTrials) {
     EXPECT_EQ(r.confusion.row(i).sum(), 3);
     EXPECT_EQ(r.confusion.col(i).sum(), 3);
   }
+  // The intervals of the same proportions: (4.7) at z = 1.96 and the chosen method.
+  const auto& wald = r.relative_accuracy_wald_95[1];
+  ASSERT_TRUE(wald.has_value());
+  EXPECT_EQ(wald->lower, waldInterval(1, 3, 1.96).lower);
+  EXPECT_EQ(r.total_accuracy_ci95->upper, binomialInterval(9, 15, 0.95, IntervalMethod::Wilson).upper);
+  const auto j = analyzeRanking(trials, IntervalMethod::Jeffreys);
+  EXPECT_EQ(j.relative_accuracy_ci95[4]->lower, binomialInterval(2, 3, 0.95, IntervalMethod::Jeffreys).lower);
+  EXPECT_EQ(toJson(j)["ci_method"], "jeffreys");
   trials[0].ranked_as = {0, 0, 2, 3, 4};
-  EXPECT_THROW(analyzeRanking(trials), std::invalid_argument);
+  test::expectInputError([&] { analyzeRanking(trials); }, "ranked_as", "permutation");
+}
+
+TEST(Ranking, RowsWithoutAnswersHaveNoIntervalAndPrintNull) {
+  ConfusionMatrix m = ConfusionMatrix::Zero();
+  m(0, 0) = 2;
+  m(1, 1) = 1;
+  m(1, 0) = 1;
+  const auto r = analyzeConfusion(m);
+  EXPECT_TRUE(std::isnan(r.relative_accuracy[2]));
+  EXPECT_FALSE(r.relative_accuracy_wald_95[2].has_value());
+  EXPECT_FALSE(r.relative_accuracy_ci95[2].has_value());
+  const auto j = toJson(r);
+  EXPECT_TRUE(j["relative_accuracy"][2].is_null());
+  EXPECT_TRUE(j["relative_accuracy_wald_95"][2].is_null());
+  EXPECT_EQ(j["relative_accuracy_ci95"][1].size(), 2u);
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"confusion", "relative_accuracy", "total_accuracy", "rankings",
+                                            "relative_accuracy_wald_95", "total_accuracy_wald_95",
+                                            "relative_accuracy_ci95", "total_accuracy_ci95", "ci_method"}));
+  // Counts that cannot be: negative, or summing beyond an int.
+  m(3, 3) = -1;
+  test::expectInputError([&] { analyzeConfusion(m); }, "confusion", "-1");
+  m(3, 3) = 2000000000;
+  m(4, 4) = 2000000000;
+  test::expectInputError([&] { analyzeConfusion(m); }, "confusion", "4000000004");
 }
 
 TEST(Ranking, DecompositionRebuildsTheMatrix) {
@@ -58,7 +94,8 @@ TEST(Ranking, DecompositionRejectsImpossibleMatrices) {
   try {
     rankingsFromConfusion(m);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "confusion");
     EXPECT_NE(std::string(e.what()).find("row SS1"), std::string::npos) << e.what();
   }
   m = ConfusionMatrix::Identity() * 3;
@@ -67,12 +104,15 @@ TEST(Ranking, DecompositionRejectsImpossibleMatrices) {
   try {
     rankingsFromConfusion(m);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("column SS1"), std::string::npos) << e.what();
   }
   m = ConfusionMatrix::Identity();
   m(2, 2) = -1;
-  EXPECT_THROW(rankingsFromConfusion(m), std::invalid_argument);
+  test::expectInputError([&] { rankingsFromConfusion(m); }, "confusion", "must be >= 0");
+  // More rankings than a schedule holds are refused before any is built.
+  m = ConfusionMatrix::Identity() * 10001;
+  test::expectInputError([&] { rankingsFromConfusion(m); }, "confusion", "10001 rankings");
 }
 
 TEST(Ranking, ThesisTablesRecomputedFromTrials) {

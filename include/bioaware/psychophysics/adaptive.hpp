@@ -4,12 +4,29 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "bioaware/core/json.hpp"
+#include "bioaware/psychophysics/intervals.hpp"
 
 namespace bioaware::psychophysics {
+
+/// The state of a procedure, as `psychophysics simulate` prints its `procedure` object
+/// (stimuli in the caller's stimulus unit). Fields a procedure does not have stay empty.
+struct ProcedureSummary {
+  std::string procedure;             ///< its name(): "staircase-1u2d", "staircase-1u3d", "quest"
+  int trials = 0;                    ///< trials answered
+  std::optional<std::vector<double>> reversals;  ///< staircase: the stimuli at the reversals, in order
+  double threshold = 0.0;            ///< the current estimate (NaN before a staircase's first reversal)
+  std::optional<double> log10_threshold_mean;  ///< QUEST: posterior mean of T, log10 stimulus
+  std::optional<double> log10_threshold_sd;    ///< QUEST: posterior standard deviation of T, log10 units
+  /// QUEST: 95 % credible interval of the threshold (stimulus unit; not a proportion, though
+  /// it is an Interval).
+  std::optional<Interval> threshold_ci95;
+  double target_p = 0.0;             ///< P(correct) the procedure converges to
+  bool finished = false;
+};
 
 /// A 1-up-N-down staircase: N correct answers in a row make the task harder (stimulus down),
 /// one error makes it easier (stimulus up). It converges to the p with p^N = 1/2: 70.7 % for
@@ -51,19 +68,23 @@ class AdaptiveProcedure {
   virtual double next() const = 0;
   virtual void update(double stimulus, bool correct) = 0;
   virtual bool finished() const = 0;
-  /// {"procedure", "trials", "threshold", ...}: the procedure's current estimate.
-  virtual Json summary() const = 0;
+  /// The procedure's current estimate.
+  virtual ProcedureSummary summary() const = 0;
   /// "staircase-1u2d", "staircase-1u3d", "quest"
   virtual std::string name() const = 0;
 };
 
 class Staircase : public AdaptiveProcedure {
  public:
+  /// InputError naming the config field outside its domain: down >= 1, steps non-empty,
+  /// finite and > 0, min < max (min > 0 for log steps), start finite, stop_reversals,
+  /// max_trials and estimate_reversals >= 1.
   explicit Staircase(StaircaseConfig config);
   double next() const override { return x_; }
+  /// InputError naming `stimulus` when it is not finite (or not > 0 with log steps).
   void update(double stimulus, bool correct) override;
   bool finished() const override;
-  Json summary() const override;
+  ProcedureSummary summary() const override;
   std::string name() const override;
   /// The stimuli at the reversals so far.
   const std::vector<double>& reversals() const { return reversals_; }
@@ -81,13 +102,20 @@ class Staircase : public AdaptiveProcedure {
   std::vector<double> reversals_;
 };
 
+/// The most grid points of QUEST's posterior (range / grain + 1).
+inline constexpr int kMaxQuestGrid = 1000000;
+
 class Quest : public AdaptiveProcedure {
  public:
+  /// InputError naming the config field outside its domain: t_guess finite, t_guess_sd > 0,
+  /// 0 < grain < range with range / grain <= kMaxQuestGrid, 0 <= gamma < 1, 0 <= delta < 1,
+  /// beta > 0, p_threshold inside the function's range, 0 < min < max, trials >= 1.
   explicit Quest(QuestConfig config);
   double next() const override;
+  /// InputError naming `stimulus` unless it is finite and > 0.
   void update(double stimulus, bool correct) override;
   bool finished() const override { return trials_ >= c_.trials; }
-  Json summary() const override;
+  ProcedureSummary summary() const override;
   std::string name() const override { return "quest"; }
   /// Posterior mean and standard deviation of T (log10 stimulus), and its mode.
   double mean() const;

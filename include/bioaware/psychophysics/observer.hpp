@@ -43,7 +43,8 @@ double expectedRankingAccuracy(const WeberObserver& observer);
 
 /// The Weber fraction whose expected total ranking accuracy equals `total_accuracy`
 /// (bisection on ln w over [1e-3, 10]; the accuracy falls from 1 to 1/5 as w grows).
-/// Throws std::invalid_argument unless 0.2 < total_accuracy < 1.
+/// InputError naming `total_accuracy` unless 0.2 < total_accuracy < 1, and
+/// `stiffness_N_per_m[i]` unless each is finite and > 0.
 double fitWeberFraction(std::array<double, kSpecimenCount> stiffness_N_per_m, double total_accuracy);
 
 }  // namespace bioaware::psychophysics

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "bioaware/core/json.hpp"
 #include "bioaware/psychophysics/intervals.hpp"
 #include "bioaware/psychophysics/specimens.hpp"
 
@@ -25,21 +24,28 @@ struct PairwiseTrial {
 /// The schedule of a session: for each subject and repetition, every comparison specimen
 /// (all but the standard) once, in a random order, each with a random presentation order.
 /// Deterministic in `seed` so an interrupted session resumes with the same schedule.
+/// InputError naming `repetitions` (< 1, or subjects x repetitions > kMaxSessionsPerSchedule)
+/// or `standard` (not 0..4).
 std::vector<PairwiseTrial> pairwiseSchedule(const std::vector<std::string>& subjects,
                                             int repetitions, std::uint64_t seed,
                                             int standard = kStandard);
 
-struct ComparisonResult {
-  int comparison = 0;  ///< specimen index
-  ProportionEstimate estimate;
+/// One comparison specimen's answers: n, correct, mean_correct, wald_95, wilson_95 (the
+/// estimate) and ci95, the 95 % interval by the analysis's method.
+struct ComparisonResult : ProportionEstimate {
+  int comparison = 0;  ///< specimen index (the JSON key: specimenLabel, "SS1")
+  Interval ci95;       ///< by PairwiseAnalysis::ci_method at 95 %
 };
 
-/// Mean correct and intervals (4.7) per comparison specimen, in specimen order.
-std::vector<ComparisonResult> analyzePairwise(const std::vector<PairwiseTrial>& trials,
-                                              double z = kThesisZ95);
+/// `psychophysics pairwise`: the comparisons with answers, in specimen order.
+struct PairwiseAnalysis {
+  std::vector<ComparisonResult> comparisons;
+  IntervalMethod ci_method = IntervalMethod::Wilson;
+};
 
-/// {"SS1":{"n":..,"mean_correct":..,"wald_95":[lo,hi],"wilson_95":[lo,hi],"ci95":[lo,hi]},...}:
-/// wald_95 is (4.7) as the thesis (z = 1.96), ci95 the 95 % interval by `ci`.
-Json pairwiseToJson(const std::vector<ComparisonResult>& results, IntervalMethod ci = IntervalMethod::Wilson);
+/// Mean correct and intervals (4.7) per comparison specimen, and each one's 95 % interval by
+/// `ci`. InputError naming `comparison` when a trial's specimen index is not 0..4.
+PairwiseAnalysis analyzePairwise(const std::vector<PairwiseTrial>& trials,
+                                 IntervalMethod ci = IntervalMethod::Wilson);
 
 }  // namespace bioaware::psychophysics

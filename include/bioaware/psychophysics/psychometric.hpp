@@ -34,12 +34,20 @@ struct PsychometricParams {
   double guess = 0.0;
 };
 
-/// "norm" | "logistic" | "gumbel" | "rgumbel" | "tdist" | "weibull" | "logn"; InputError(option, ..) else.
-Sigmoid parseSigmoid(const std::string& text, const std::string& option);
-std::string sigmoidName(Sigmoid s);
-/// "2afc" | "nafc:N" (N >= 2) | "yesno" | "equal-asymptote" into `model`; InputError(option, ..) else.
-void parseExperiment(const std::string& text, const std::string& option, PsychometricModel& model);
+/// "norm" | "logistic" | "gumbel" | "rgumbel" | "tdist" | "weibull" | "logn"; InputError(field, ..) else.
+Sigmoid parseSigmoid(const std::string& text, const std::string& field);
+/// The sigmoid's word, as `--sigmoid` takes it (psignifit's names: "rgumbel", "logn").
+std::string toString(Sigmoid s);
+/// "2afc" | "nafc:N" (N in 2..999) | "yesno" | "equal-asymptote" into `model`; InputError(field, ..) else.
+void parseExperiment(const std::string& text, const std::string& field, PsychometricModel& model);
+/// The experiment type's word: "nafc", "yesno", "equal-asymptote" (`--experiment`'s words).
+std::string toString(ExperimentType e);
+/// The model's experiment as `--experiment` takes it: "2afc", "nafc:4", "yesno", "equal-asymptote".
 std::string experimentName(const PsychometricModel& model);
+
+/// InputError naming the field of a model outside its domain: `alternatives` (2..999 for
+/// nafc), `threshold_pc` (0 < pc < 1), `width_alpha` (0 < alpha < 0.5).
+void checkModel(const PsychometricModel& model);
 
 /// True for weibull and logn (stimuli must be > 0, m and w in ln x).
 bool usesLogStimulus(Sigmoid s);

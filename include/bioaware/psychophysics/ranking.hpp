@@ -6,10 +6,10 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "bioaware/core/json.hpp"
 #include "bioaware/psychophysics/intervals.hpp"
 #include "bioaware/psychophysics/specimens.hpp"
 
@@ -31,30 +31,36 @@ struct RankingTrial {
 bool isPermutation(const Ranking& r);
 
 /// Random presentation orders for each subject and repetition (deterministic in `seed`).
+/// InputError naming `repetitions` (< 1, or subjects x repetitions > kMaxSessionsPerSchedule).
 std::vector<RankingTrial> rankingSchedule(const std::vector<std::string>& subjects, int repetitions,
                                           std::uint64_t seed);
 
+/// `psychophysics ranking`: the confusion matrix and the accuracies with their intervals. A row
+/// with no answer has a NaN accuracy and no interval (null in JSON).
 struct RankingResult {
   ConfusionMatrix confusion = ConfusionMatrix::Zero();  ///< rows true specimen, cols ranked as
   std::array<double, kSpecimenCount> relative_accuracy{};  ///< diagonal / row sum ("Relative A.")
   double total_accuracy = 0.0;  ///< trace / sum ("Total A.", "the sum of all correct answers")
   int rankings = 0;
+  /// (4.7) as the thesis (z = 1.96) on each row's diagonal, and on the trace.
+  std::array<std::optional<Interval>, kSpecimenCount> relative_accuracy_wald_95{};
+  std::optional<Interval> total_accuracy_wald_95;
+  /// The 95 % interval by `ci_method`, for the same proportions.
+  std::array<std::optional<Interval>, kSpecimenCount> relative_accuracy_ci95{};
+  std::optional<Interval> total_accuracy_ci95;
+  IntervalMethod ci_method = IntervalMethod::Wilson;
 };
 
-RankingResult analyzeRanking(const std::vector<RankingTrial>& trials);
-/// The accuracies of a confusion matrix given directly (rows with no answer give NaN).
-RankingResult analyzeConfusion(const ConfusionMatrix& confusion);
+/// InputError naming `ranked_as` when a trial's ranking is not a permutation of 0..4.
+RankingResult analyzeRanking(const std::vector<RankingTrial>& trials, IntervalMethod ci = IntervalMethod::Wilson);
+/// The accuracies of a confusion matrix given directly. InputError naming `confusion` for a
+/// negative count.
+RankingResult analyzeConfusion(const ConfusionMatrix& confusion, IntervalMethod ci = IntervalMethod::Wilson);
 
 /// Rankings whose confusion matrix is exactly `confusion`: a Birkhoff-von Neumann
 /// decomposition (repeatedly a perfect matching on the positive entries, by augmenting paths).
 /// Exists iff every row and column sums to the same number R; returns R rankings.
-/// Throws std::invalid_argument (naming the row or column) otherwise.
+/// InputError naming `confusion` (and the row or column) otherwise.
 std::vector<Ranking> rankingsFromConfusion(const ConfusionMatrix& confusion);
-
-/// {"confusion":[[5x5]],"relative_accuracy":[..],"total_accuracy":..,"rankings":..,
-///  "relative_accuracy_wald_95":[[lo,hi]x5],"total_accuracy_wald_95":[lo,hi] ((4.7), z = 1.96),
-///  "relative_accuracy_ci95":[[lo,hi]x5],"total_accuracy_ci95":[lo,hi] (by `ci`)}; null where a
-///  row has no answer.
-Json rankingToJson(const RankingResult& result, IntervalMethod ci = IntervalMethod::Wilson);
 
 }  // namespace bioaware::psychophysics

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,11 @@ inline constexpr int kStandard = 2;
 /// SS1 is the softest; "ranked as SSj" means "judged the j-th softest".
 inline constexpr std::array<double, kSpecimenCount> kTable41Stiffness_N_per_m = {67.0, 100.0, 118.0,
                                                                                  128.0, 171.0};
+
+/// The largest schedule pairwiseSchedule and rankingSchedule build, and the most rankings
+/// rankingsFromConfusion rebuilds: subjects x repetitions <= 10000 (40000 pairwise trials,
+/// 10000 rankings), refused beyond it before anything is allocated.
+inline constexpr std::size_t kMaxSessionsPerSchedule = 10000;
 
 /// "SS1" for index 0, ..., "SS5" for index 4.
 std::string specimenLabel(int index);

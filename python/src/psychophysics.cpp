@@ -184,6 +184,8 @@ WeberObserver observerFrom(const py::object& stiffness, double w) {
 }
 
 void bindProcedures(py::module_& m) {
+  const StaircaseConfig sd;  // the keyword defaults are the C++ ones
+  const QuestConfig qd;
   py::class_<AdaptiveProcedure, std::shared_ptr<AdaptiveProcedure>>(
       m, "AdaptiveProcedure", "A staircase or QUEST: next() is the coming trial's stimulus, update() takes its answer.")
       .def("next", &AdaptiveProcedure::next, "The stimulus of the coming trial (the caller's stimulus unit).")
@@ -210,9 +212,9 @@ void bindProcedures(py::module_& m) {
              c.estimate_reversals = estimate_reversals;
              return std::make_shared<Staircase>(c);
            }),
-           py::arg("down") = 2, py::arg("start") = 40.0, py::arg("min") = 0.5, py::arg("max") = 200.0,
-           py::arg("steps") = std::vector<double>{0.2, 0.1, 0.05}, py::arg("log_steps") = true,
-           py::arg("stop_reversals") = 12, py::arg("max_trials") = 400, py::arg("estimate_reversals") = 8,
+           py::arg("down") = sd.down, py::arg("start") = sd.start, py::arg("min") = sd.min, py::arg("max") = sd.max,
+           py::arg("steps") = sd.steps, py::arg("log_steps") = sd.log_steps, py::arg("stop_reversals") = sd.stop_reversals,
+           py::arg("max_trials") = sd.max_trials, py::arg("estimate_reversals") = sd.estimate_reversals,
            "steps[min(reversals, len - 1)] after each reversal: log10 units with log_steps, else the stimulus unit.")
       .def_property_readonly("reversals", [](const Staircase& s) { return fromStdVector(s.reversals()); },
                              "The stimuli at the reversals so far.")
@@ -239,9 +241,10 @@ void bindProcedures(py::module_& m) {
              c.max = max;
              return std::make_shared<Quest>(c);
            }),
-           py::arg("t_guess") = 1.3, py::arg("t_guess_sd") = 0.5, py::arg("p_threshold") = 0.82, py::arg("beta") = 3.5,
-           py::arg("delta") = 0.01, py::arg("gamma") = 0.5, py::arg("grain") = 0.01, py::arg("range") = 5.0,
-           py::arg("place_at_mode") = false, py::arg("trials") = 40, py::arg("min") = 0.5, py::arg("max") = 200.0,
+           py::arg("t_guess") = qd.t_guess, py::arg("t_guess_sd") = qd.t_guess_sd, py::arg("p_threshold") = qd.p_threshold,
+           py::arg("beta") = qd.beta, py::arg("delta") = qd.delta, py::arg("gamma") = qd.gamma, py::arg("grain") = qd.grain,
+           py::arg("range") = qd.range, py::arg("place_at_mode") = qd.place_at_mode, py::arg("trials") = qd.trials,
+           py::arg("min") = qd.min, py::arg("max") = qd.max,
            "Prior N(t_guess, t_guess_sd) over T (log10 stimulus); trials at the posterior mean (or mode).")
       .def_property_readonly("mean", &Quest::mean, "Posterior mean of T (log10 stimulus).")
       .def_property_readonly("sd", &Quest::sd, "Posterior standard deviation of T (log10 units).")

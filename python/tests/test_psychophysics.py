@@ -24,15 +24,20 @@ def test_intervals_match_the_formulas():
     assert all(math.isnan(x) for x in psy.wald_interval(0, 0))
 
 
+def write_pairwise(path, comparison, correct, subjects):
+    """The answers as the pairwise response CSV the CLI reads (subjects S0.. in turn)."""
+    with open(path, "w") as f:
+        f.write("subject,repetition,comparison,correct\n")
+        for i, (c, x) in enumerate(zip(comparison, correct)):
+            f.write(f"S{i % subjects},{i // subjects + 1},SS{c + 1},{x}\n")
+    return path
+
+
 def test_pairwise_matches_cli(tmp_path):
     rng = np.random.default_rng(8)
     comparison = np.repeat([0, 1, 3, 4], 20)
     correct = (rng.random(comparison.size) < 0.8).astype(int)
-    path = tmp_path / "pairwise.csv"
-    with open(path, "w") as f:
-        f.write("subject,repetition,comparison,correct\n")
-        for i, (c, x) in enumerate(zip(comparison, correct)):
-            f.write(f"S{i % 4},{i // 4 + 1},SS{c + 1},{x}\n")
+    path = write_pairwise(tmp_path / "pairwise.csv", comparison, correct, 4)
     cli = run_cli("psychophysics", "pairwise", "--responses", str(path), "--json")
     read = psy.read_pairwise_responses(str(path))
     np.testing.assert_array_equal(read["comparison"], comparison)
@@ -180,11 +185,7 @@ def test_pairwise_and_ranking_analyses_match_cli(tmp_path):
     rng = np.random.default_rng(12)
     comparison = np.repeat([0, 1, 3, 4], 15)
     correct = (rng.random(comparison.size) < 0.75).astype(int)
-    path = tmp_path / "p.csv"
-    with open(path, "w") as f:
-        f.write("subject,repetition,comparison,correct\n")
-        for i, (c, x) in enumerate(zip(comparison, correct)):
-            f.write(f"S{i % 5},{i // 5 + 1},SS{c + 1},{x}\n")
+    path = write_pairwise(tmp_path / "p.csv", comparison, correct, 5)
     rankings = np.array([rng.permutation(5) for _ in range(9)])
     rpath = tmp_path / "r.csv"
     with open(rpath, "w") as f:

@@ -150,6 +150,35 @@ double coreDensity(Sigmoid s, double z) {
   }
 }
 
+void coreCdfAndDensity(Sigmoid s, double z, double& cdf, double& density) {
+  switch (linearCore(s)) {
+    case Sigmoid::Gumbel: {
+      const double e = std::exp(z);  // coreCdf's and coreDensity's exp(z)
+      cdf = -std::expm1(-e);
+      density = z > 700.0 ? 0.0 : std::exp(z - e);
+      return;
+    }
+    case Sigmoid::ReverseGumbel: {
+      const double e = std::exp(z);
+      cdf = std::exp(-e);
+      density = z > 700.0 ? 0.0 : -std::exp(z - e);
+      return;
+    }
+    case Sigmoid::Logistic:
+      if (z >= 0.0) {  // exp(-z) = exp(-|z|): one exponential for both
+        const double e = std::exp(-z);
+        cdf = 1.0 / (1.0 + e);
+        density = e / ((1.0 + e) * (1.0 + e));
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  cdf = coreCdf(s, z);
+  density = coreDensity(s, z);
+}
+
 double coreQuantile(Sigmoid s, double p) {
   switch (linearCore(s)) {
     case Sigmoid::Norm:
@@ -178,25 +207,36 @@ SigmoidCore sigmoidCore(const PsychometricModel& model) {
   return c;
 }
 
-double sigmoidF(const PsychometricModel& model, double x, double threshold, double width) {
-  const SigmoidCore c = sigmoidCore(model);
+double sigmoidF(const SigmoidCore& c, double x, double threshold, double width) {
   if (c.log_stimulus && !(x > 0.0)) return 0.0;
   const double s = c.log_stimulus ? std::log(x) : x;
   return coreCdf(c.sigmoid, c.C * (s - threshold) / width + c.z0);
 }
 
-double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x) {
-  const double gamma = guessOf(model, p);
-  return gamma + (1.0 - p.lapse - gamma) * sigmoidF(model, x, p.threshold, p.width);
+double sigmoidF(const PsychometricModel& model, double x, double threshold, double width) {
+  return sigmoidF(sigmoidCore(model), x, threshold, width);
 }
 
-double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc) {
+double psychometric(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p, double x) {
+  const double gamma = guessOf(model, p);
+  return gamma + (1.0 - p.lapse - gamma) * sigmoidF(core, x, p.threshold, p.width);
+}
+
+double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x) {
+  return psychometric(sigmoidCore(model), model, p, x);
+}
+
+double psychometricInverse(const SigmoidCore& c, const PsychometricModel& model, const PsychometricParams& p,
+                           double pc) {
   const double gamma = guessOf(model, p);
   const double F = (pc - gamma) / (1.0 - p.lapse - gamma);
   if (!(F > 0.0 && F < 1.0)) return kUndefined;
-  const SigmoidCore c = sigmoidCore(model);
   const double s = p.threshold + (coreQuantile(c.sigmoid, F) - c.z0) * p.width / c.C;
   return c.log_stimulus ? std::exp(s) : s;
+}
+
+double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc) {
+  return psychometricInverse(sigmoidCore(model), model, p, pc);
 }
 
 }  // namespace bioaware::psychophysics

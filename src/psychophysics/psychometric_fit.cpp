@@ -25,6 +25,8 @@ constexpr double kNotEstimated = std::numeric_limits<double>::quiet_NaN();
 /// Psi is kept inside [eps, 1 - eps] in the logarithms: a fit with no lapse predicts exactly
 /// 0 or 1 far from threshold, where one contrary answer would otherwise give -inf.
 constexpr double kEps = 1e-12;
+/// Stored (step, gradient-change) pairs of the L-BFGS searches (localSearch).
+constexpr unsigned kLbfgsMemory = 500;
 
 /// The data in the sigmoid's stimulus s and the model's constants, laid out once per fit;
 /// the parameters are optimised in units of the data spread (u = (m - centre)/D, v = w/D) so
@@ -89,13 +91,15 @@ struct Problem {
     std::array<double, 4> g{};
     for (std::size_t i = 0; i < s.size(); ++i) {
       const double z = core.C * (s[i] - m) / w + core.z0;
-      const double F = coreCdf(core.sigmoid, z);
+      double F = 0.0, G_prime = 0.0;
+      if (grad) coreCdfAndDensity(core.sigmoid, z, F, G_prime);
+      else F = coreCdf(core.sigmoid, z);
       const double psi = std::clamp(gamma + a * F, kEps, 1.0 - kEps);
       const double fails = n[i] - k[i];
       f -= (k[i] > 0 ? k[i] * std::log(psi) : 0.0) + (fails > 0 ? fails * std::log1p(-psi) : 0.0);
       if (!grad) continue;
       const double r = k[i] / psi - fails / (1.0 - psi);  // d ln L / d Psi
-      const double dens = a * coreDensity(core.sigmoid, z);
+      const double dens = a * G_prime;
       g[0] -= r * dens * (-core.C / w) * spread;        // dPsi/dm, m = centre + D u
       g[1] -= r * dens * (-(z - core.z0) / w) * spread;  // dPsi/dw, w = D v
       g[2] -= r * (equal ? 1.0 - 2.0 * F : -F);          // dPsi/dlambda
@@ -166,6 +170,11 @@ double localSearch(Problem& pr, double* x, int fixed = -1) {
   nlopt_set_ftol_rel(opt, 1e-12);
   nlopt_set_xtol_rel(opt, 1e-9);
   nlopt_set_maxeval(opt, 2000);
+  // L-BFGS memory: NLopt sizes it by maxeval (2000 pairs) unless told, and allocates and
+  // zeroes that much (48 KB) for every search; this fit runs ~1100 searches. 500 pairs keep
+  // every search's whole history as before (the longest of the reproduction's 6.5 million
+  // searches took 158 evaluations, so < 158 iterations): the same iterates, bit for bit.
+  nlopt_set_vector_storage(opt, kLbfgsMemory);
   double f = 0.0;
   std::array<double, 4> start{};
   std::copy(x, x + pr.dims, start.begin());
@@ -266,6 +275,19 @@ void checkLevelRows(const std::vector<StimulusLevel>& rows, const PsychometricMo
   }
 }
 
+/// deviance() with the model's core computed once (the bootstrap calls it per refit).
+double devianceWithCore(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p,
+                        const std::vector<StimulusLevel>& levels) {
+  double d = 0.0;
+  for (const auto& l : levels) {
+    const double psi = std::clamp(psychometric(core, model, p, l.stimulus), kEps, 1.0 - kEps);
+    const double n = static_cast<double>(l.n_total), k = static_cast<double>(l.n_correct);
+    if (k > 0) d += k * std::log(k / (n * psi));
+    if (n > k) d += (n - k) * std::log((n - k) / (n * (1.0 - psi)));
+  }
+  return 2.0 * d;
+}
+
 }  // namespace
 
 std::vector<StimulusLevel> poolLevels(const std::vector<StimulusLevel>& rows) {
@@ -353,15 +375,9 @@ FitBounds fitBounds(const PsychometricModel& model, const std::vector<StimulusLe
 }
 
 double deviance(const PsychometricModel& model, const PsychometricParams& p, const std::vector<StimulusLevel>& levels) {
-  double d = 0.0;
-  for (const auto& l : levels) {
-    const double psi = std::clamp(psychometric(model, p, l.stimulus), kEps, 1.0 - kEps);
-    const double n = static_cast<double>(l.n_total), k = static_cast<double>(l.n_correct);
-    if (k > 0) d += k * std::log(k / (n * psi));
-    if (n > k) d += (n - k) * std::log((n - k) / (n * (1.0 - psi)));
-  }
-  return 2.0 * d;
+  return devianceWithCore(sigmoidCore(model), model, p, levels);
 }
+
 
 PsychometricParams fitMaximumLikelihood(const PsychometricModel& model, const std::vector<StimulusLevel>& levels,
                                         const FitBounds& bounds, const PsychometricParams* start) {
@@ -463,7 +479,7 @@ PsychometricFit fitPsychometric(const PsychometricModel& model, const std::vecto
     // Parametric bootstrap: samples drawn from the fitted function at the observed levels and
     // trial counts, each refitted from the ML estimate (a warm start: no grid).
     std::vector<double> psi_hat(levels.size());
-    for (std::size_t i = 0; i < levels.size(); ++i) psi_hat[i] = psychometric(model, ml, levels[i].stimulus);
+    for (std::size_t i = 0; i < levels.size(); ++i) psi_hat[i] = psychometric(pr.core, model, ml, levels[i].stimulus);
     std::mt19937_64 rng(options.seed);
     std::vector<double> m_b, w_b, l_b, g_b, j_b;
     std::size_t at_least_as_bad = 0;
@@ -482,8 +498,8 @@ PsychometricFit fitPsychometric(const PsychometricModel& model, const std::vecto
       w_b.push_back(p.width);
       l_b.push_back(p.lapse);
       g_b.push_back(guessOf(model, p));
-      j_b.push_back(psychometricInverse(model, p, options.jnd_pc));
-      if (deviance(model, p, sample) >= fit.deviance) ++at_least_as_bad;
+      j_b.push_back(psychometricInverse(pr.core, model, p, options.jnd_pc));
+      if (devianceWithCore(pr.core, model, p, sample) >= fit.deviance) ++at_least_as_bad;
     }
     const std::size_t needed = static_cast<std::size_t>(B) / 2 + 1;
     fit.bootstrap_ci.threshold = percentile(m_b, options.ci_level, needed);

@@ -68,6 +68,9 @@ SigmoidCore sigmoidCore(const PsychometricModel& model);
 /// G(z) and its derivative dG/dz.
 double coreCdf(Sigmoid s, double z);
 double coreDensity(Sigmoid s, double z);
+/// G(z) and dG/dz at once, each bit for bit what coreCdf and coreDensity give; an exponential
+/// both need is computed once (the likelihood's inner loop of every fit and bootstrap refit).
+void coreCdfAndDensity(Sigmoid s, double z, double& cdf, double& density);
 /// G^-1(p), 0 < p < 1.
 double coreQuantile(Sigmoid s, double p);
 
@@ -77,5 +80,12 @@ double sigmoidF(const PsychometricModel& model, double x, double threshold, doub
 double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x);
 /// The stimulus x with Psi(x) = pc; NaN when pc is not strictly between gamma and 1 - lambda.
 double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc);
+/// The same three with the model's core computed once (`core` = sigmoidCore(model)): the
+/// values bit for bit, without its three quantiles per call (a fit's bootstrap calls them per
+/// refit).
+double sigmoidF(const SigmoidCore& core, double x, double threshold, double width);
+double psychometric(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p, double x);
+double psychometricInverse(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p,
+                           double pc);
 
 }  // namespace bioaware::psychophysics

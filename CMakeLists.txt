@@ -127,7 +127,8 @@ bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware
 find_library(BIOAWARE_CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
 bioaware_add_module(reproduce DEPS bioaware_kinematics bioaware_grasp bioaware_physics
   bioaware_impedance bioaware_softness bioaware_runtime bioaware_psychophysics bioaware_ftsense
-  PRIVATE_DEPS PkgConfig::CMARK_GFM ${BIOAWARE_CMARK_GFM_EXTENSIONS} PKG_CONFIG "CMARK_GFM libcmark-gfm")
+  PRIVATE_DEPS PkgConfig::CMARK_GFM ${BIOAWARE_CMARK_GFM_EXTENSIONS} TBB::tbb PKG_CONFIG "CMARK_GFM libcmark-gfm"
+  FIND TBB)   # TBB: the psychophysics coverage study's 5600 fits on every core
 
 # The command line: a small launcher (`bioaware`) and one library per top-level command, which the
 # launcher loads only when that command runs (apps/bioaware/main.cpp). `bioaware --version` then

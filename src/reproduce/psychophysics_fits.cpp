@@ -10,6 +10,9 @@
 #include <map>
 #include <random>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "bioaware/psychophysics/intervals.hpp"
 #include "bioaware/psychophysics/json.hpp"
 #include "bioaware/psychophysics/psychometric_fit.hpp"
@@ -91,6 +94,41 @@ Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& c
   return out;
 }
 
+namespace {
+
+/// One case of the coverage study: a sigmoid, an experiment type and the truth.
+struct CoverageCase {
+  psy::Sigmoid sigmoid;
+  std::string experiment;
+  psy::PsychometricModel model;
+  psy::PsychometricParams truth;
+};
+
+/// Run r of a case: a seeded simulated experiment, fitted; whether each interval holds the
+/// truth (profile m, w, lambda; bootstrap m, w, lambda). Depends on (case, r) alone, so the
+/// runs can go in any order and on any thread.
+std::array<int, 6> coverageRun(const CoverageCase& c, int r, int samples, int trials) {
+  std::mt19937_64 rng(100000 + 1000 * static_cast<int>(c.sigmoid) + r);
+  std::vector<psy::StimulusLevel> levels;
+  for (int i = 0; i < 10; ++i) {  // F ~ 0.05 up to the asymptote (F > 0.99), where lambda shows
+    const double sv = c.truth.threshold + c.truth.width * (-0.8 + 2.1 * i / 9.0);
+    const double x = psy::usesLogStimulus(c.sigmoid) ? std::exp(sv) : sv;
+    const double p = psy::psychometric(c.model, c.truth, x);
+    levels.push_back({x, static_cast<std::size_t>(std::binomial_distribution<long long>(trials, p)(rng)),
+                      static_cast<std::size_t>(trials)});
+  }
+  psy::FitOptions o;
+  o.bootstrap_samples = samples;
+  o.seed = 7 + r;
+  const auto fit = psy::fitPsychometric(c.model, levels, o);
+  auto inside = [](const psy::Interval& i, double v) { return i.lower <= v && v <= i.upper ? 1 : 0; };
+  return {inside(fit.profile_ci.threshold, c.truth.threshold), inside(fit.profile_ci.width, c.truth.width),
+          inside(fit.profile_ci.lapse, c.truth.lapse),         inside(fit.bootstrap_ci.threshold, c.truth.threshold),
+          inside(fit.bootstrap_ci.width, c.truth.width),       inside(fit.bootstrap_ci.lapse, c.truth.lapse)};
+}
+
+}  // namespace
+
 Json psychometricCoverage(Context& ctx) {
   using psy::Sigmoid;
   const bool quick = ctx.quick();
@@ -98,50 +136,46 @@ Json psychometricCoverage(Context& ctx) {
   std::vector<Sigmoid> sigmoids = {Sigmoid::Norm,  Sigmoid::Logistic, Sigmoid::Gumbel, Sigmoid::ReverseGumbel,
                                    Sigmoid::TDist, Sigmoid::Weibull,  Sigmoid::LogNormal};
   std::vector<std::string> experiments = {"2afc", "nafc:4", "yesno", "equal-asymptote"};
-  Json cases = Json::array();
-  double worst = 1.0, worst_bootstrap = 1.0;
+  std::vector<CoverageCase> studied;
   for (const auto s : sigmoids) {
     for (const auto& e : experiments) {
       if (quick && !((s == Sigmoid::Weibull && e == "2afc") || (s == Sigmoid::Norm && e == "yesno"))) continue;
-      psy::PsychometricModel model;
-      model.sigmoid = s;
-      psy::parseExperiment(e, "experiment", model);
-      psy::PsychometricParams truth{1.0, 1.0, 0.02, 0.1};  // threshold, width in s = x or ln x
-      truth.guess = psy::guessOf(model, truth);
-      auto inside = [](const psy::Interval& i, double v) { return i.lower <= v && v <= i.upper ? 1 : 0; };
-      std::array<int, 6> covered{};  // profile m, w, lambda; bootstrap m, w, lambda
-      for (int r = 0; r < runs; ++r) {
-        std::mt19937_64 rng(100000 + 1000 * static_cast<int>(s) + r);
-        std::vector<psy::StimulusLevel> levels;
-        for (int i = 0; i < 10; ++i) {  // F ~ 0.05 up to the asymptote (F > 0.99), where lambda shows
-          const double sv = truth.threshold + truth.width * (-0.8 + 2.1 * i / 9.0);
-          const double x = psy::usesLogStimulus(s) ? std::exp(sv) : sv;
-          const double p = psy::psychometric(model, truth, x);
-          levels.push_back({x, static_cast<std::size_t>(std::binomial_distribution<long long>(trials, p)(rng)),
-                            static_cast<std::size_t>(trials)});
-        }
-        psy::FitOptions o;
-        o.bootstrap_samples = samples;
-        o.seed = 7 + r;
-        const auto fit = psy::fitPsychometric(model, levels, o);
-        covered[0] += inside(fit.profile_ci.threshold, truth.threshold);
-        covered[1] += inside(fit.profile_ci.width, truth.width);
-        covered[2] += inside(fit.profile_ci.lapse, truth.lapse);
-        covered[3] += inside(fit.bootstrap_ci.threshold, truth.threshold);
-        covered[4] += inside(fit.bootstrap_ci.width, truth.width);
-        covered[5] += inside(fit.bootstrap_ci.lapse, truth.lapse);
-      }
-      std::array<double, 6> c{};
-      for (int k = 0; k < 6; ++k) c[k] = static_cast<double>(covered[k]) / runs;
-      worst = std::min({worst, c[0], c[1], c[2]});
-      worst_bootstrap = std::min({worst_bootstrap, c[3], c[4], c[5]});
-      cases.push_back({{"sigmoid", psy::toString(s)},
-                       {"experiment", e},
-                       {"profile", {{"threshold", c[0]}, {"width", c[1]}, {"lapse", c[2]}}},
-                       {"bootstrap", {{"threshold", c[3]}, {"width", c[4]}, {"lapse", c[5]}}}});
-      ctx.progress() << "psychometric coverage " << psy::toString(s) << " " << e << ": profile " << c[0] << " "
-                     << c[1] << " " << c[2] << ", bootstrap " << c[3] << " " << c[4] << " " << c[5] << "\n";
+      CoverageCase c{s, e, {}, {1.0, 1.0, 0.02, 0.1}};  // threshold, width in s = x or ln x
+      c.model.sigmoid = s;
+      psy::parseExperiment(e, "experiment", c.model);
+      c.truth.guess = psy::guessOf(c.model, c.truth);
+      studied.push_back(c);
     }
+  }
+  // Why this section took 111 s: 28 cases x 200 runs, each a fit whose 999 bootstrap refits
+  // are 999 L-BFGS searches (~19 ms a fit, the logarithms of the likelihood most of it). The
+  // 5600 fits are independent: spread over every core (oneTBB), counted in order afterwards,
+  // so the figures are those of one core.
+  const std::size_t total = studied.size() * static_cast<std::size_t>(runs);
+  std::vector<std::array<int, 6>> hits(total);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) {
+      hits[k] = coverageRun(studied[k / runs], static_cast<int>(k % runs), samples, trials);
+    }
+  });
+  Json cases = Json::array();
+  double worst = 1.0, worst_bootstrap = 1.0;
+  for (std::size_t ci = 0; ci < studied.size(); ++ci) {
+    std::array<int, 6> covered{};
+    for (int r = 0; r < runs; ++r)
+      for (int k = 0; k < 6; ++k) covered[k] += hits[ci * runs + r][k];
+    const Sigmoid s = studied[ci].sigmoid;
+    const std::string& e = studied[ci].experiment;
+    std::array<double, 6> c{};
+    for (int k = 0; k < 6; ++k) c[k] = static_cast<double>(covered[k]) / runs;
+    worst = std::min({worst, c[0], c[1], c[2]});
+    worst_bootstrap = std::min({worst_bootstrap, c[3], c[4], c[5]});
+    cases.push_back({{"sigmoid", psy::toString(s)},
+                     {"experiment", e},
+                     {"profile", {{"threshold", c[0]}, {"width", c[1]}, {"lapse", c[2]}}},
+                     {"bootstrap", {{"threshold", c[3]}, {"width", c[4]}, {"lapse", c[5]}}}});
+    ctx.progress() << "psychometric coverage " << psy::toString(s) << " " << e << ": profile " << c[0] << " " << c[1]
+                   << " " << c[2] << ", bootstrap " << c[3] << " " << c[4] << " " << c[5] << "\n";
   }
   ctx.addRegime({"simulated", "simulated psychometric experiments with a known truth (threshold 1, width 1, lapse 0.02)",
                  {{"runs_per_case", runs}, {"bootstrap_samples", samples}, {"levels", 10}, {"trials_per_level", trials},

@@ -182,7 +182,7 @@ Json psychometricCoverage(Context& ctx) {
                   {"cases", quick ? "weibull 2afc, norm yesno" : "every sigmoid x 2afc, nafc:4, yesno, equal-asymptote"}}});
   ctx.addFigure({"psychometric.coverage.min",
                  "smallest coverage of the reported 95 % intervals (profile likelihood: threshold, width, lapse) over " +
-                     std::to_string(runs) + " simulated experiments per sigmoid and experiment type (issue: >= 0.9)",
+                     std::to_string(runs) + " simulated experiments per sigmoid and experiment type (required: >= 0.9)",
                  std::nullopt, worst, "fraction", "higher", "prediction", "simulated"});
   ctx.addFigure({"psychometric.coverage.bootstrap_min",
                  "smallest coverage of the parametric-bootstrap percentile intervals, same experiments (not reported "

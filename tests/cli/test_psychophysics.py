@@ -148,7 +148,7 @@ class PsychophysicsCli(CliTestCase):
             self.assertEqual(set(p["pairwise"][cond]["comparisons"]), {"SS1", "SS2", "SS4", "SS5"})
         figs = {f["id"]: f for f in obj["figures"]}
         for t in ("tab4.2.total", "tab4.3.total", "tab4.4.total"):
-            # Recomputed from trials rebuilt out of the table itself: circular (issue 14).
+            # Recomputed from trials rebuilt out of the table itself: circular, the table is the input.
             self.assertEqual(figs[t]["kind"], "consistency")
             self.assertEqual(figs[t]["verdict"], "consistent")
         self.assertTrue(os.path.exists(os.path.join(out, "fig4_13.png")))

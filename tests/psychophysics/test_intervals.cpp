@@ -161,7 +161,7 @@ double betaCdfBySimpson(double p, double a, double b) {
 }
 }  // namespace
 
-TEST(BinomialInterval, PublishedValuesOfTheIssue) {
+TEST(BinomialInterval, PublishedValuesOfR) {
   // R: prop.test(5, 10, correct = FALSE, conf.level = 0.9); binom.test(5, 10).
   auto w = binomialInterval(5, 10, 0.90, IntervalMethod::Wilson);
   EXPECT_NEAR(w.lower, 0.2692718, 5e-8);

@@ -1,4 +1,4 @@
-// The psignifit sigmoids against the issue's closed forms, their width and threshold
+// The psignifit sigmoids against psignifit's closed forms, their width and threshold
 // definitions checked by bisection, inverses, and the parsing of names.
 #include "bioaware/psychophysics/psychometric.hpp"
 #include "bioaware/psychophysics/intervals.hpp"
@@ -28,7 +28,7 @@ double solve(const std::function<double(double)>& f, double target, double lo, d
 
 }  // namespace
 
-TEST(Psychometric, SigmoidsAreTheIssuesClosedForms) {
+TEST(Psychometric, SigmoidsArePsignifitsClosedForms) {
   const double a = 0.05, m = 1.3, w = 0.7;
   const double Phiinv95 = 1.6448536269514722;  // Phi^-1(0.95)
   for (double pc : {0.5, 0.75, 0.3}) {

@@ -21,9 +21,7 @@ struct ProcedureSummary {
   double threshold = 0.0;            ///< the current estimate (NaN before a staircase's first reversal)
   std::optional<double> log10_threshold_mean;  ///< QUEST: posterior mean of T, log10 stimulus
   std::optional<double> log10_threshold_sd;    ///< QUEST: posterior standard deviation of T, log10 units
-  /// QUEST: 95 % credible interval of the threshold (stimulus unit; not a proportion, though
-  /// it is an Interval).
-  std::optional<Interval> threshold_ci95;
+  std::optional<Interval> threshold_ci95;      ///< QUEST: 95 % credible interval of the threshold (stimulus)
   double target_p = 0.0;             ///< P(correct) the procedure converges to
   bool finished = false;
 };

@@ -16,7 +16,8 @@ inline constexpr double kThesisZ95 = 1.96;
 /// proportion never gets two Wilson intervals differing in the 6th digit.
 inline constexpr double kZ95 = 1.959963984540054;
 
-/// A two-sided interval of a proportion (no unit), [lower, upper] inside [0, 1].
+/// A two-sided interval [lower, upper] in the unit of what it bounds: a proportion's here (no
+/// unit, inside [0, 1]), a fit parameter's or a stimulus's elsewhere.
 struct Interval {
   double lower = 0.0;
   double upper = 0.0;

@@ -378,7 +378,6 @@ double deviance(const PsychometricModel& model, const PsychometricParams& p, con
   return devianceWithCore(sigmoidCore(model), model, p, levels);
 }
 
-
 PsychometricParams fitMaximumLikelihood(const PsychometricModel& model, const std::vector<StimulusLevel>& levels,
                                         const FitBounds& bounds, const PsychometricParams* start) {
   Problem pr(model, levels, bounds);

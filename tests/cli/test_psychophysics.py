@@ -42,6 +42,30 @@ class PsychophysicsCli(CliTestCase):
         for p in (lo, hi):  # the score equation at both bounds
             self.assertAlmostEqual((m - p) ** 2, Z_WILSON * Z_WILSON * p * (1 - p) / 30, places=12)
 
+    def test_one_wilson_z(self):
+        # wilson_95 and ci95 (Wilson) are one interval, to the last bit, and the one
+        # `psychophysics ci --method wilson` gives: the exact quantile, not 1.96.
+        d = self.tmpdir()
+        rows = ["subject,repetition,comparison,correct"] + [f"S{i},1,SS4,{int(i < 23)}" for i in range(30)]
+        obj = self.json_ok("psychophysics", "pairwise", "--responses",
+                           write(os.path.join(d, "p.csv"), "\n".join(rows) + "\n"), "--json")
+        c = obj["comparisons"]["SS4"]
+        self.assertEqual(c["wilson_95"], c["ci95"])
+        ci = self.json_ok("psychophysics", "ci", "--successes", 23, "--trials", 30, "--json")
+        self.assertEqual(c["wilson_95"], [ci["lower"], ci["upper"]])
+        m = 23 / 30
+        for p in c["wilson_95"]:
+            self.assertAlmostEqual((m - p) ** 2, Z_WILSON * Z_WILSON * p * (1 - p) / 30, places=15)
+        self.assertGreater(abs(c["wilson_95"][0] - (m + Z * Z / 60 - Z * math.sqrt(m * (1 - m) / 30 + Z * Z / 3600))
+                               / (1 + Z * Z / 30)), 1e-7)  # not the 1.96 one
+        # (4.7)'s Wald keeps the thesis's 1.96.
+        self.assertAlmostEqual(c["wald_95"][0], m - Z * math.sqrt(m * (1 - m) / 30), places=14)
+        rk = ["subject,repetition,specimen,ranked_as"] + [f"A,1,SS{i},SS{i}" for i in range(1, 6)]
+        obj = self.json_ok("psychophysics", "ranking", "--responses", write(os.path.join(d, "r.csv"), "\n".join(rk) + "\n"),
+                           "--json")
+        ci = self.json_ok("psychophysics", "ci", "--successes", 5, "--trials", 5, "--json")
+        self.assertEqual(obj["total_accuracy_ci95"], [ci["lower"], ci["upper"]])
+
     def test_ranking_confusion_and_accuracy(self):
         d = self.tmpdir()
         rows = ["subject,repetition,specimen,ranked_as"]

@@ -32,8 +32,6 @@ std::vector<psy::StimulusLevel> discriminationLevels(const std::vector<psy::Pair
   return psy::poolLevels(rows);
 }
 
-Json pair(double lo, double hi) { return Json::array({numberOrNull(lo), numberOrNull(hi)}); }
-
 }  // namespace
 
 Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& conditions) {
@@ -58,9 +56,9 @@ Json fitPairwiseConditions(Context& ctx, const std::vector<PairwiseCondition>& c
     Json j = psy::toJson(fit);
     j["threshold_N_per_m"] = fit.threshold_stimulus;  // Weibull: m is ln(N/m), this e^m
     const psy::Interval& jnd_ci = fit.jnd_stimulus_ci95;
-    j["jnd_ci95"] = pair(jnd_ci.lower, jnd_ci.upper);
+    j["jnd_ci95"] = psy::intervalPair(jnd_ci);
     j["weber_fraction"] = numberOrNull(fit.jnd / standard);
-    j["weber_fraction_ci95"] = pair(jnd_ci.lower / standard, jnd_ci.upper / standard);
+    j["weber_fraction_ci95"] = psy::intervalPair({jnd_ci.lower / standard, jnd_ci.upper / standard});
     j["sigmoid"] = "weibull";
     j["experiment"] = "2afc";
     j["bootstrap_samples"] = options.bootstrap_samples;

@@ -54,37 +54,6 @@ int specimen(int s, const char* field) {
   return s;
 }
 
-/// The result objects as `bioaware psychophysics ... --json` prints them: dict, list, float,
-/// int, str, bool, None for null.
-py::object toPython(const Json& j) {
-  switch (j.type()) {
-    case Json::value_t::null:
-      return py::none();
-    case Json::value_t::boolean:
-      return py::bool_(j.get<bool>());
-    case Json::value_t::number_integer:
-      return py::int_(j.get<long long>());
-    case Json::value_t::number_unsigned:
-      return py::int_(j.get<unsigned long long>());
-    case Json::value_t::number_float:
-      return py::float_(j.get<double>());
-    case Json::value_t::string:
-      return py::str(j.get<std::string>());
-    case Json::value_t::array: {
-      py::list l;
-      for (const auto& e : j) l.append(toPython(e));
-      return std::move(l);
-    }
-    case Json::value_t::object: {
-      py::dict d;
-      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = toPython(it.value());
-      return std::move(d);
-    }
-    default:
-      return py::none();
-  }
-}
-
 /// The historical estimate dict: {n, successes, mean, wald, wilson}.
 py::dict estimateDict(std::size_t k, std::size_t n, const py::object& z) {
   const ProportionEstimate e = estimateProportion(k, n);
@@ -193,7 +162,7 @@ void bindProcedures(py::module_& m) {
            "Records the answer to a trial at `stimulus` (True: correct).")
       .def_property_readonly("finished", &AdaptiveProcedure::finished)
       .def_property_readonly("name", &AdaptiveProcedure::name)
-      .def("summary", [](const AdaptiveProcedure& p) { return toPython(toJson(p.summary())); },
+      .def("summary", [](const AdaptiveProcedure& p) { return fromJsonTree(toJson(p.summary())); },
            "The procedure's state: the `procedure` object `psychophysics simulate --json` prints.");
 
   py::class_<Staircase, AdaptiveProcedure, std::shared_ptr<Staircase>>(
@@ -309,7 +278,7 @@ void bindPsychophysics(py::module_& m) {
         "Returns {'SS1': {n, successes, mean, wald, wilson}, ...}.");
   m.def("pairwise_analysis",
         [](const py::object& comparison, const py::object& correct, const std::string& ci) {
-          return toPython(toJson(analyzePairwise(pairwiseTrials(comparison, correct), parseIntervalMethod(ci, "ci"))));
+          return fromJsonTree(toJson(analyzePairwise(pairwiseTrials(comparison, correct), parseIntervalMethod(ci, "ci"))));
         },
         py::arg("comparison"), py::arg("correct"), py::arg("ci") = "wilson",
         "`psychophysics pairwise --ci CI`: {'comparisons': {'SS1': {n, correct, mean_correct, wald_95,\n"
@@ -340,7 +309,7 @@ void bindPsychophysics(py::module_& m) {
         py::arg("ranked_as"), "Confusion matrix and accuracies of rankings (n x 5: ranked_as[t][i] = rank of specimen i).");
   m.def("ranking_analysis",
         [](const py::object& ranked_as, const std::string& ci) {
-          return toPython(toJson(analyzeRanking(rankingTrials(ranked_as), parseIntervalMethod(ci, "ci"))));
+          return fromJsonTree(toJson(analyzeRanking(rankingTrials(ranked_as), parseIntervalMethod(ci, "ci"))));
         },
         py::arg("ranked_as"), py::arg("ci") = "wilson",
         "`psychophysics ranking --ci CI` of rankings (n x 5): {confusion, relative_accuracy, total_accuracy,\n"
@@ -348,7 +317,7 @@ void bindPsychophysics(py::module_& m) {
         "total_accuracy_ci95, ci_method}.");
   m.def("confusion_analysis",
         [](const py::object& c, const std::string& ci) {
-          return toPython(toJson(analyzeConfusion(confusionFrom(c), parseIntervalMethod(ci, "ci"))));
+          return fromJsonTree(toJson(analyzeConfusion(confusionFrom(c), parseIntervalMethod(ci, "ci"))));
         },
         py::arg("confusion"), py::arg("ci") = "wilson", "ranking_analysis's object for a 5 x 5 confusion matrix given directly.");
   m.def("rankings_from_confusion",
@@ -413,12 +382,8 @@ void bindPsychophysics(py::module_& m) {
           checkModel(model);
           checkFitOptions(options);
           const auto levels = pooledLevels(rows, model);  // as `--data`'s rows are pooled
-          PsychometricFit fit;
-          {
-            py::gil_scoped_release unlocked;  // seconds with a bootstrap: other threads run meanwhile
-            fit = fitPsychometric(model, levels, options);
-          }
-          return toPython(toJson(fit));
+          // Seconds with a bootstrap: other Python threads run meanwhile.
+          return fromJsonTree(toJson(withoutGil([&] { return fitPsychometric(model, levels, options); })));
         },
         py::arg("stimulus"), py::arg("n_correct"), py::arg("n_total"), py::arg("sigmoid") = "weibull",
         py::arg("experiment") = "2afc", py::arg("threshold_pc") = 0.5, py::arg("jnd_pc") = 0.75,
@@ -462,12 +427,7 @@ void bindPsychophysics(py::module_& m) {
           r.seed = static_cast<std::uint64_t>(count(seed, "seed"));
           r.weber_fraction = weber_fraction;
           if (!stop_after.is_none()) r.stop_after = integerArgument(stop_after, "stop_after");
-          SimulationResult result;
-          {
-            py::gil_scoped_release unlocked;
-            result = simulateSession(r);
-          }
-          return toPython(toJson(result));
+          return fromJsonTree(toJson(withoutGil([&] { return simulateSession(r); })));
         },
         py::arg("out"), py::arg("protocol") = "pairwise", py::arg("subjects") = 10, py::arg("repetitions") = 3,
         py::arg("seed") = 1, py::arg("weber_fraction") = 0.1, py::arg("stop_after") = py::none(),

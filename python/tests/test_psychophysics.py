@@ -66,15 +66,20 @@ def test_thesis_tables_and_reconstruction():
         assert psy.percent_as_printed(t["analysis"]["total_accuracy"]) == t["stated_total_percent"]
 
 
-def test_ranking_matches_cli(tmp_path):
-    rng = np.random.default_rng(9)
-    rankings = np.array([rng.permutation(5) for _ in range(12)])
-    path = tmp_path / "ranking.csv"
+def write_rankings(path, rankings, subjects):
+    """The rankings as the ranking response CSV the CLI reads (subjects S0.. in turn)."""
     with open(path, "w") as f:
         f.write("subject,repetition,specimen,ranked_as\n")
         for t, r in enumerate(rankings):
             for i in range(5):
-                f.write(f"S{t % 3},{t // 3 + 1},SS{i + 1},SS{r[i] + 1}\n")
+                f.write(f"S{t % subjects},{t // subjects + 1},SS{i + 1},SS{r[i] + 1}\n")
+    return path
+
+
+def test_ranking_matches_cli(tmp_path):
+    rng = np.random.default_rng(9)
+    rankings = np.array([rng.permutation(5) for _ in range(12)])
+    path = write_rankings(tmp_path / "ranking.csv", rankings, 3)
     cli = run_cli("psychophysics", "ranking", "--responses", str(path), "--json")
     np.testing.assert_array_equal(psy.read_ranking_responses(str(path)), rankings)
     ours = psy.analyze_ranking(rankings)
@@ -187,12 +192,7 @@ def test_pairwise_and_ranking_analyses_match_cli(tmp_path):
     correct = (rng.random(comparison.size) < 0.75).astype(int)
     path = write_pairwise(tmp_path / "p.csv", comparison, correct, 5)
     rankings = np.array([rng.permutation(5) for _ in range(9)])
-    rpath = tmp_path / "r.csv"
-    with open(rpath, "w") as f:
-        f.write("subject,repetition,specimen,ranked_as\n")
-        for t, r in enumerate(rankings):
-            for i in range(5):
-                f.write(f"S{t % 3},{t // 3 + 1},SS{i + 1},SS{r[i] + 1}\n")
+    rpath = write_rankings(tmp_path / "r.csv", rankings, 3)
     for ci in ("wilson", "clopper-pearson", "jeffreys"):
         cli = run_cli("psychophysics", "pairwise", "--responses", path, "--ci", ci, "--json")
         assert psy.pairwise_analysis(comparison, correct, ci=ci) == cli

@@ -32,19 +32,19 @@ constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-Sigmoid parseSigmoid(const std::string& text, const std::string& option) {
+Sigmoid parseSigmoid(const std::string& text, const std::string& field) {
   for (const auto& s : kSigmoids)
     if (text == s.name) return s.sigmoid;
-  throw InputError(option, "expected weibull|logistic|norm|gumbel|rgumbel|logn|tdist, got " + showValue(text));
+  throw InputError(field, "expected weibull|logistic|norm|gumbel|rgumbel|logn|tdist, got " + showValue(text));
 }
 
-std::string sigmoidName(Sigmoid s) {
+std::string toString(Sigmoid s) {
   for (const auto& n : kSigmoids)
     if (n.sigmoid == s) return n.name;
   return "?";
 }
 
-void parseExperiment(const std::string& text, const std::string& option, PsychometricModel& model) {
+void parseExperiment(const std::string& text, const std::string& field, PsychometricModel& model) {
   if (text == "2afc") {
     model.experiment = ExperimentType::Nafc;
     model.alternatives = 2;
@@ -56,12 +56,24 @@ void parseExperiment(const std::string& text, const std::string& option, Psychom
     const std::string digits = text.substr(5);
     const bool ok = !digits.empty() && digits.size() <= 3 && digits.find_first_not_of("0123456789") == std::string::npos;
     const int n = ok ? std::stoi(digits) : 0;
-    if (n < 2) throw InputError(option, "nafc:N needs an integer N in 2..999, got " + showValue(text));
+    if (n < 2) throw InputError(field, "nafc:N needs an integer N in 2..999, got " + showValue(text));
     model.experiment = ExperimentType::Nafc;
     model.alternatives = n;
   } else {
-    throw InputError(option, "expected 2afc|nafc:N|yesno|equal-asymptote, got " + showValue(text));
+    throw InputError(field, "expected 2afc|nafc:N|yesno|equal-asymptote, got " + showValue(text));
   }
+}
+
+std::string toString(ExperimentType e) {
+  switch (e) {
+    case ExperimentType::Nafc:
+      return "nafc";
+    case ExperimentType::YesNo:
+      return "yesno";
+    case ExperimentType::EqualAsymptote:
+      return "equal-asymptote";
+  }
+  return "?";
 }
 
 std::string experimentName(const PsychometricModel& model) {
@@ -74,6 +86,18 @@ std::string experimentName(const PsychometricModel& model) {
       return "equal-asymptote";
   }
   return "?";
+}
+
+void checkModel(const PsychometricModel& model) {
+  if (model.experiment == ExperimentType::Nafc && !(model.alternatives >= 2 && model.alternatives <= 999)) {
+    throw InputError("alternatives", "nafc needs 2..999 alternatives, got " + std::to_string(model.alternatives));
+  }
+  if (!(model.threshold_pc > 0.0 && model.threshold_pc < 1.0)) {
+    throw InputError("threshold_pc", "must lie in (0, 1), got " + showValue(model.threshold_pc));
+  }
+  if (!(model.width_alpha > 0.0 && model.width_alpha < 0.5)) {
+    throw InputError("width_alpha", "must lie in (0, 0.5), got " + showValue(model.width_alpha));
+  }
 }
 
 bool usesLogStimulus(Sigmoid s) { return s == Sigmoid::Weibull || s == Sigmoid::LogNormal; }
@@ -126,6 +150,35 @@ double coreDensity(Sigmoid s, double z) {
   }
 }
 
+void coreCdfAndDensity(Sigmoid s, double z, double& cdf, double& density) {
+  switch (linearCore(s)) {
+    case Sigmoid::Gumbel: {
+      const double e = std::exp(z);  // coreCdf's and coreDensity's exp(z)
+      cdf = -std::expm1(-e);
+      density = z > 700.0 ? 0.0 : std::exp(z - e);
+      return;
+    }
+    case Sigmoid::ReverseGumbel: {
+      const double e = std::exp(z);
+      cdf = std::exp(-e);
+      density = z > 700.0 ? 0.0 : -std::exp(z - e);
+      return;
+    }
+    case Sigmoid::Logistic:
+      if (z >= 0.0) {  // exp(-z) = exp(-|z|): one exponential for both
+        const double e = std::exp(-z);
+        cdf = 1.0 / (1.0 + e);
+        density = e / ((1.0 + e) * (1.0 + e));
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  cdf = coreCdf(s, z);
+  density = coreDensity(s, z);
+}
+
 double coreQuantile(Sigmoid s, double p) {
   switch (linearCore(s)) {
     case Sigmoid::Norm:
@@ -154,25 +207,36 @@ SigmoidCore sigmoidCore(const PsychometricModel& model) {
   return c;
 }
 
-double sigmoidF(const PsychometricModel& model, double x, double threshold, double width) {
-  const SigmoidCore c = sigmoidCore(model);
+double sigmoidF(const SigmoidCore& c, double x, double threshold, double width) {
   if (c.log_stimulus && !(x > 0.0)) return 0.0;
   const double s = c.log_stimulus ? std::log(x) : x;
   return coreCdf(c.sigmoid, c.C * (s - threshold) / width + c.z0);
 }
 
-double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x) {
-  const double gamma = guessOf(model, p);
-  return gamma + (1.0 - p.lapse - gamma) * sigmoidF(model, x, p.threshold, p.width);
+double sigmoidF(const PsychometricModel& model, double x, double threshold, double width) {
+  return sigmoidF(sigmoidCore(model), x, threshold, width);
 }
 
-double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc) {
+double psychometric(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p, double x) {
+  const double gamma = guessOf(model, p);
+  return gamma + (1.0 - p.lapse - gamma) * sigmoidF(core, x, p.threshold, p.width);
+}
+
+double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x) {
+  return psychometric(sigmoidCore(model), model, p, x);
+}
+
+double psychometricInverse(const SigmoidCore& c, const PsychometricModel& model, const PsychometricParams& p,
+                           double pc) {
   const double gamma = guessOf(model, p);
   const double F = (pc - gamma) / (1.0 - p.lapse - gamma);
   if (!(F > 0.0 && F < 1.0)) return kUndefined;
-  const SigmoidCore c = sigmoidCore(model);
   const double s = p.threshold + (coreQuantile(c.sigmoid, F) - c.z0) * p.width / c.C;
   return c.log_stimulus ? std::exp(s) : s;
+}
+
+double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc) {
+  return psychometricInverse(sigmoidCore(model), model, p, pc);
 }
 
 }  // namespace bioaware::psychophysics

@@ -34,12 +34,20 @@ struct PsychometricParams {
   double guess = 0.0;
 };
 
-/// "norm" | "logistic" | "gumbel" | "rgumbel" | "tdist" | "weibull" | "logn"; InputError(option, ..) else.
-Sigmoid parseSigmoid(const std::string& text, const std::string& option);
-std::string sigmoidName(Sigmoid s);
-/// "2afc" | "nafc:N" (N >= 2) | "yesno" | "equal-asymptote" into `model`; InputError(option, ..) else.
-void parseExperiment(const std::string& text, const std::string& option, PsychometricModel& model);
+/// "norm" | "logistic" | "gumbel" | "rgumbel" | "tdist" | "weibull" | "logn"; InputError(field, ..) else.
+Sigmoid parseSigmoid(const std::string& text, const std::string& field);
+/// The sigmoid's word, as `--sigmoid` takes it (psignifit's names: "rgumbel", "logn").
+std::string toString(Sigmoid s);
+/// "2afc" | "nafc:N" (N in 2..999) | "yesno" | "equal-asymptote" into `model`; InputError(field, ..) else.
+void parseExperiment(const std::string& text, const std::string& field, PsychometricModel& model);
+/// The experiment type's word: "nafc", "yesno", "equal-asymptote" (`--experiment`'s words).
+std::string toString(ExperimentType e);
+/// The model's experiment as `--experiment` takes it: "2afc", "nafc:4", "yesno", "equal-asymptote".
 std::string experimentName(const PsychometricModel& model);
+
+/// InputError naming the field of a model outside its domain: `alternatives` (2..999 for
+/// nafc), `threshold_pc` (0 < pc < 1), `width_alpha` (0 < alpha < 0.5).
+void checkModel(const PsychometricModel& model);
 
 /// True for weibull and logn (stimuli must be > 0, m and w in ln x).
 bool usesLogStimulus(Sigmoid s);
@@ -60,6 +68,9 @@ SigmoidCore sigmoidCore(const PsychometricModel& model);
 /// G(z) and its derivative dG/dz.
 double coreCdf(Sigmoid s, double z);
 double coreDensity(Sigmoid s, double z);
+/// G(z) and dG/dz at once, each bit for bit what coreCdf and coreDensity give; an exponential
+/// both need is computed once (the likelihood's inner loop of every fit and bootstrap refit).
+void coreCdfAndDensity(Sigmoid s, double z, double& cdf, double& density);
 /// G^-1(p), 0 < p < 1.
 double coreQuantile(Sigmoid s, double p);
 
@@ -69,5 +80,12 @@ double sigmoidF(const PsychometricModel& model, double x, double threshold, doub
 double psychometric(const PsychometricModel& model, const PsychometricParams& p, double x);
 /// The stimulus x with Psi(x) = pc; NaN when pc is not strictly between gamma and 1 - lambda.
 double psychometricInverse(const PsychometricModel& model, const PsychometricParams& p, double pc);
+/// The same three with the model's core computed once (`core` = sigmoidCore(model)): the
+/// values bit for bit, without its three quantiles per call (a fit's bootstrap calls them per
+/// refit).
+double sigmoidF(const SigmoidCore& core, double x, double threshold, double width);
+double psychometric(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p, double x);
+double psychometricInverse(const SigmoidCore& core, const PsychometricModel& model, const PsychometricParams& p,
+                           double pc);
 
 }  // namespace bioaware::psychophysics

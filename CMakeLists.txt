@@ -28,7 +28,7 @@ if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   find_program(CCACHE_PROGRAM ccache)
-  if(CCACHE_PROGRAM)
+  if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)   # a launcher given by the user wins
     # base_dir makes cached objects hit across clones (CI builds a fresh clone each run);
     # nohashdir keeps that true where debug info is on (the sanitizer tree's line tables would
     # otherwise put the clone's directory into every hash).

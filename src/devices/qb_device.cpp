@@ -1,0 +1,276 @@
+// The qbrobotics device driver: bounded request/reply transactions over the framed protocol,
+// the unanswered commands sent once, and GetInfo's unframed text read until the line is quiet.
+#include "bioaware/devices/qb_device.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+namespace bioaware::devices {
+
+using namespace qb;
+
+const char* toString(QbStatus s) {
+  switch (s) {
+    case QbStatus::Ok: return "ok";
+    case QbStatus::Timeout: return "timeout";
+    case QbStatus::BadChecksum: return "bad_checksum";
+    case QbStatus::ProtocolError: return "protocol_error";
+    case QbStatus::InvalidArgument: return "invalid_argument";
+    case QbStatus::Disconnected: return "disconnected";
+    case QbStatus::IoError: return "io_error";
+  }
+  return "?";
+}
+
+namespace {
+
+QbStatus qbFromIo(IoStatus s) {
+  switch (s) {
+    case IoStatus::Ok: return QbStatus::Ok;
+    case IoStatus::Timeout: return QbStatus::Timeout;
+    case IoStatus::Disconnected: return QbStatus::Disconnected;
+    case IoStatus::Error: return QbStatus::IoError;
+  }
+  return QbStatus::IoError;
+}
+
+}  // namespace
+
+QbStatus QbDevice::open(const QbSerialConfig& config) {
+  if (config.id < 1 || config.id > 255 || config.position_resolution < 0 || config.position_resolution > 8)
+    return QbStatus::InvalidArgument;
+  config_ = config;
+  if (config_.attempts < 1) config_.attempts = 1;
+  parser_.reset();
+  const IoStatus s = port_.open(config.port, config.baud);
+  return s == IoStatus::Ok ? QbStatus::Ok : (s == IoStatus::Disconnected ? QbStatus::Disconnected : QbStatus::IoError);
+}
+
+Frame QbDevice::request(std::uint8_t command) const {
+  Frame f;
+  f.id = static_cast<std::uint8_t>(config_.id);
+  f.command = command;
+  return f;
+}
+
+QbStatus QbDevice::send(const Frame& request) {
+  if (!port_.isOpen()) return QbStatus::Disconnected;
+  counters_.drained_bytes += port_.drainInput();
+  std::array<std::uint8_t, kMaxFrame> out;
+  const std::size_t n = encode(request, out.data(), out.size());
+  ++counters_.commands_sent;
+  return qbFromIo(port_.writeAll(out.data(), n, deadlineIn(config_.reply_timeout)));
+}
+
+QbStatus QbDevice::attempt(const Frame& request, int reply_length, Frame& reply) {
+  // Stale input first (a late answer to an attempt that timed out), then the request.
+  parser_.reset();
+  if (const QbStatus w = send(request); w != QbStatus::Ok) return w;
+  const Deadline deadline = deadlineIn(config_.reply_timeout);
+  const std::uint64_t bad_before = parser_.counters().bad_checksums;
+  QbStatus result = QbStatus::Timeout;
+  bool done = false;
+  auto on_frame = [&](const Frame& f) {
+    if (done) {
+      ++counters_.stale_frames;
+    } else if (f.id != request.id) {
+      ++counters_.other_ids;  // another device on the bus (or our own request echoed back by none)
+    } else if (f.command != request.command) {
+      ++counters_.stale_frames;  // a reply to an earlier request
+    } else {
+      result = reply_length >= 0 && f.length != reply_length ? QbStatus::ProtocolError : QbStatus::Ok;
+      if (result == QbStatus::Ok) reply = f;
+      done = true;
+    }
+  };
+  std::array<std::uint8_t, 64> in;
+  while (!done) {
+    // In the middle of a frame, wait only an inter-byte gap before suspecting a false start.
+    const bool mid = parser_.midFrame();
+    const Deadline wait = mid ? std::min(deadline, deadlineIn(config_.inter_byte_gap)) : deadline;
+    std::size_t got = 0;
+    const IoStatus r = port_.readSome(in.data(), in.size(), got, wait);
+    if (r == IoStatus::Timeout && mid && std::chrono::steady_clock::now() < deadline) {
+      while (parser_.midFrame() && !done) parser_.abandon(on_frame);
+      continue;
+    }
+    if (r != IoStatus::Ok) {
+      if (r == IoStatus::Timeout && parser_.counters().bad_checksums > bad_before) return QbStatus::BadChecksum;
+      return qbFromIo(r);
+    }
+    for (std::size_t i = 0; i < got && !done; ++i) parser_.feed(in[i], on_frame);
+  }
+  return result;
+}
+
+QbStatus QbDevice::transact(const Frame& request, int reply_length, Frame& reply) {
+  ++counters_.transactions;
+  if (!port_.isOpen()) return QbStatus::Disconnected;
+  QbStatus s = QbStatus::Timeout;
+  for (int k = 0; k < config_.attempts; ++k) {
+    s = attempt(request, reply_length, reply);
+    if (s != QbStatus::Timeout && s != QbStatus::BadChecksum) break;
+  }
+  switch (s) {
+    case QbStatus::Ok: ++counters_.ok; break;
+    case QbStatus::Timeout: ++counters_.timeouts; break;
+    case QbStatus::BadChecksum: ++counters_.bad_checksums; break;
+    case QbStatus::ProtocolError: ++counters_.protocol_errors; break;
+    default: break;
+  }
+  counters_.parser = parser_.counters();
+  return s;
+}
+
+QbStatus QbDevice::ping() {
+  Frame rep;
+  return transact(request(kPing), 0, rep);
+}
+
+QbStatus QbDevice::getInfo(std::string& text) {
+  ++counters_.transactions;
+  Frame req = request(kGetInfo);
+  req.length = 3;  // info type INFO_ALL (i16) and a zero byte, as commGetInfo sends
+  putI16(req.payload.data(), 0);
+  req.payload[2] = 0;
+  for (int k = 0; k < config_.attempts; ++k) {
+    if (const QbStatus w = send(req); w != QbStatus::Ok) return w;
+    std::string got;
+    std::array<std::uint8_t, 256> in;
+    // The first byte within the reply timeout, then everything until the line is quiet.
+    Deadline wait = deadlineIn(config_.reply_timeout);
+    for (;;) {
+      std::size_t n = 0;
+      const IoStatus r = port_.readSome(in.data(), in.size(), n, wait);
+      if (r == IoStatus::Timeout) break;
+      if (r != IoStatus::Ok) return qbFromIo(r);
+      got.append(reinterpret_cast<const char*>(in.data()), n);
+      if (got.size() > 4096) break;  // no firmware says more; a babbling line is cut here
+      wait = deadlineIn(config_.info_quiet);
+    }
+    if (!got.empty()) {
+      text = got;
+      ++counters_.ok;
+      return QbStatus::Ok;
+    }
+  }
+  ++counters_.timeouts;
+  return QbStatus::Timeout;
+}
+
+QbStatus QbDevice::activate(bool on) {
+  Frame req = request(kActivate);
+  req.length = 1;
+  req.payload[0] = on ? kActivateBoth : 0;
+  if (const QbStatus s = send(req); s != QbStatus::Ok) return s;
+  std::uint8_t state = 0;
+  if (const QbStatus s = getActivation(state); s != QbStatus::Ok) return s;
+  if (state != req.payload[0]) {
+    ++counters_.protocol_errors;
+    return QbStatus::ProtocolError;
+  }
+  return QbStatus::Ok;
+}
+
+QbStatus QbDevice::getActivation(std::uint8_t& state) {
+  Frame rep;
+  const QbStatus s = transact(request(kGetActivate), 1, rep);
+  if (s == QbStatus::Ok) state = rep.payload[0];
+  return s;
+}
+
+QbStatus QbDevice::setInputs(std::int16_t input1_ticks, std::int16_t input2_ticks) {
+  Frame req = request(kSetInputs);
+  req.length = 4;
+  putI16(req.payload.data(), input1_ticks);
+  putI16(req.payload.data() + 2, input2_ticks);
+  return send(req);
+}
+
+QbStatus QbDevice::getInputs(std::array<std::int16_t, 2>& ticks) {
+  Frame rep;
+  const QbStatus s = transact(request(kGetInputs), 4, rep);
+  if (s == QbStatus::Ok) ticks = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+  return s;
+}
+
+namespace {
+
+/// `n` positions from `p` (an even byte count of 2..8 checked by the caller).
+void readPositions(const std::uint8_t* p, int n, QbPositions& out) {
+  out.count = n;
+  for (int i = 0; i < n; ++i) out.ticks[std::size_t(i)] = getI16(p + 2 * i);
+}
+
+bool sensorBytes(int bytes) { return bytes >= 2 && bytes <= 2 * kQbMaxSensors && bytes % 2 == 0; }
+
+}  // namespace
+
+QbStatus QbDevice::getMeasurements(QbPositions& out) {
+  Frame rep;
+  QbStatus s = transact(request(kGetMeasurements), -1, rep);
+  if (s == QbStatus::Ok && !sensorBytes(rep.length)) {
+    ++counters_.protocol_errors;
+    s = QbStatus::ProtocolError;
+  }
+  if (s == QbStatus::Ok) readPositions(rep.payload.data(), rep.length / 2, out);
+  return s;
+}
+
+QbStatus QbDevice::getCurrents(std::array<std::int16_t, 2>& mA) {
+  Frame rep;
+  const QbStatus s = transact(request(kGetCurrents), 4, rep);
+  if (s == QbStatus::Ok) mA = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+  return s;
+}
+
+QbStatus QbDevice::getCurrentsAndMeasurements(std::array<std::int16_t, 2>& mA, QbPositions& out) {
+  Frame rep;
+  QbStatus s = transact(request(kGetCurrAndMeas), -1, rep);
+  if (s == QbStatus::Ok && !sensorBytes(rep.length - 4)) {
+    ++counters_.protocol_errors;
+    s = QbStatus::ProtocolError;
+  }
+  if (s == QbStatus::Ok) {
+    mA = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+    readPositions(rep.payload.data() + 4, (rep.length - 4) / 2, out);
+  }
+  return s;
+}
+
+QbStatus QbDevice::setPositionAndStiffness(std::int16_t position_ticks, std::int16_t stiffness) {
+  Frame req = request(kSetPosStiff);
+  req.length = 4;
+  putI16(req.payload.data(), position_ticks);
+  putI16(req.payload.data() + 2, stiffness);
+  return send(req);
+}
+
+double qbTicksToRad(double ticks, int resolution) {
+  const double per_turn = kQbTicksPerTurnAtResolution0 / double(1 << resolution);
+  return ticks * (2.0 * std::numbers::pi / per_turn);
+}
+
+bool qbRadToTicks(double rad, int resolution, std::int16_t& ticks) {
+  const double per_turn = kQbTicksPerTurnAtResolution0 / double(1 << resolution);
+  const double t = std::round(rad * per_turn / (2.0 * std::numbers::pi));
+  if (!(t >= -32768.0 && t <= 32767.0)) return false;  // NaN fails too
+  ticks = static_cast<std::int16_t>(t);
+  return true;
+}
+
+const char* qbKindFromInfo(const std::string& info) {
+  auto has = [&](const char* word) {
+    const std::string w = word;
+    return std::search(info.begin(), info.end(), w.begin(), w.end(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+           }) != info.end();
+  };
+  if (has("softhand")) return "softhand";
+  if (has("qbmove")) return "qbmove";
+  return "unknown";
+}
+
+}  // namespace bioaware::devices

@@ -88,7 +88,7 @@ void bindImpedance(py::module_& m) {
 
   py::class_<VsaModel>(m, "VsaModel", "An immutable VSA (3.10): link I, N; motors B1, D1, B2, D2; AwAS or agonist-antagonist.")
       .def_readonly("name", &VsaModel::name)
-      .def_property_readonly("kind", [](const VsaModel& v) { return v.kind == VsaKind::Awas ? "awas" : "agonist_antagonist"; })
+      .def_property_readonly("kind", [](const VsaModel& v) { return toString(v.kind); })
       .def_readonly("I", &VsaModel::I_kg_m2).def_readonly("N", &VsaModel::N_N_m_s_per_rad)
       .def_readonly("B1", &VsaModel::B1_kg_m2).def_readonly("D1", &VsaModel::D1_N_m_s_per_rad)
       .def_readonly("B2", &VsaModel::B2_kg_m2).def_readonly("D2", &VsaModel::D2_N_m_s_per_rad)

@@ -23,8 +23,9 @@ VsaExperiment readVsaExperiment(const yaml::Field& root) {
   e.baseline.B1_kg_m2 = e.improved.B1_kg_m2 = e.model.B1_kg_m2;
   e.baseline.D1_N_m_s_per_rad = e.improved.D1_N_m_s_per_rad = e.model.D1_N_m_s_per_rad;
   // Blocks with loaders of their own (the reproduction's thesis figure, the regime search's
-  // grid, the named regimes, the combined observer's conditions): known here, read there.
-  for (const char* block : {"thesis_figure", "regime_search", "regimes", "combined_conditions"}) root.has(block);
+  // grid, the named regimes, the combined observer's conditions, a real device's parameters
+  // (runtime/qbmove_device.hpp)): known here, read there.
+  for (const char* block : {"thesis_figure", "regime_search", "regimes", "combined_conditions", "device"}) root.has(block);
   return e;
 }
 

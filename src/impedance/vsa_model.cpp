@@ -1,4 +1,5 @@
-// VSA dynamics: AwAS (3.31)-(3.35) and agonist-antagonist with cubic springs (3.36)-(3.37).
+// VSA dynamics: AwAS (3.31)-(3.35), agonist-antagonist with cubic springs (3.36)-(3.37), and
+// the qbmove's agonist-antagonist sinh springs in the same structure.
 #include "bioaware/impedance/vsa_model.hpp"
 
 #include <cmath>
@@ -8,6 +9,26 @@
 #include "model_yaml.hpp"
 
 namespace bioaware::impedance {
+
+const char* toString(VsaKind kind) {
+  switch (kind) {
+    case VsaKind::Awas: return "awas";
+    case VsaKind::AgonistAntagonist: return "agonist_antagonist";
+    case VsaKind::Qbmove: return "qbmove";
+  }
+  return "?";
+}
+
+namespace {
+
+/// The qbmove's two spring torques k_i sinh(a_i (q - theta_i)), N m: the first and second
+/// terms of its Sigma, the loads of its motors as K1, K2 are in (3.36).
+void qbmoveSpringTorques(const VsaModel& m, double q, double theta1, double theta2, double& K1, double& K2) {
+  K1 = m.sinh_k1_Nm * std::sinh(m.sinh_a1_per_rad * (q - theta1));
+  K2 = m.sinh_k2_Nm * std::sinh(m.sinh_a2_per_rad * (q - theta2));
+}
+
+}  // namespace
 
 double leverArm(const VsaModel& m, double theta2) {
   const double r = m.r0_m - m.n_m_per_rad * theta2;  // (3.34)
@@ -20,6 +41,11 @@ double elasticTorque(const VsaModel& m, double q, double theta1, double theta2) 
     const double theta_s = q - theta1;
     return m.k_s_N_per_m * r * r * std::sin(2.0 * theta_s);  // (3.32)
   }
+  if (m.kind == VsaKind::Qbmove) {
+    double K1, K2;
+    qbmoveSpringTorques(m, q, theta1, theta2, K1, K2);
+    return K1 + K2;
+  }
   const double d1 = q - theta1, d2 = q - theta2;
   return m.K_cubic_N_m_per_rad3 * (d1 * d1 * d1 + d2 * d2 * d2);  // (3.37): K1 + K2
 }
@@ -29,6 +55,9 @@ double linkStiffness(const VsaModel& m, double q, double theta1, double theta2) 
     const double r = leverArm(m, theta2);
     return 2.0 * m.k_s_N_per_m * r * r * std::cos(2.0 * (q - theta1));  // (3.33)
   }
+  if (m.kind == VsaKind::Qbmove)
+    return m.sinh_a1_per_rad * m.sinh_k1_Nm * std::cosh(m.sinh_a1_per_rad * (q - theta1)) +
+           m.sinh_a2_per_rad * m.sinh_k2_Nm * std::cosh(m.sinh_a2_per_rad * (q - theta2));
   const double d1 = q - theta1, d2 = q - theta2;
   return 3.0 * m.K_cubic_N_m_per_rad3 * (d1 * d1 + d2 * d2);
 }
@@ -44,8 +73,14 @@ VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double t
     const double s = std::sin(theta_s);
     load2 = -2.0 * m.k_s_N_per_m * m.n_m_per_rad * r * s * s;                           // tau_r (3.35)
   } else {
-    const double d1 = q - th1, d2 = q - th2;
-    const double K1 = m.K_cubic_N_m_per_rad3 * d1 * d1 * d1, K2 = m.K_cubic_N_m_per_rad3 * d2 * d2 * d2;  // (3.37)
+    double K1, K2;
+    if (m.kind == VsaKind::Qbmove) {
+      qbmoveSpringTorques(m, q, th1, th2, K1, K2);
+    } else {
+      const double d1 = q - th1, d2 = q - th2;
+      K1 = m.K_cubic_N_m_per_rad3 * d1 * d1 * d1;  // (3.37)
+      K2 = m.K_cubic_N_m_per_rad3 * d2 * d2 * d2;
+    }
     sigma_link = K1 + K2;
     load1 = -K1;  // (3.36) second line
     load2 = -K2;  // (3.36) third line
@@ -74,8 +109,17 @@ VsaModel readVsaModel(const yaml::Field& f) {
   } else if (kind == "agonist_antagonist") {
     m.kind = VsaKind::AgonistAntagonist;
     m.K_cubic_N_m_per_rad3 = f["cubic_spring_Nm_per_rad3"].asPositive();
+  } else if (kind == "qbmove") {
+    m.kind = VsaKind::Qbmove;
+    m.sinh_k1_Nm = f["sinh_k1_Nm"].asPositive();
+    m.sinh_a1_per_rad = f["sinh_a1_per_rad"].asPositive();
+    m.sinh_k2_Nm = f["sinh_k2_Nm"].asPositive();
+    m.sinh_a2_per_rad = f["sinh_a2_per_rad"].asPositive();
+    // sinh(a d) overflows a double beyond a d ~ 710: a rate that large is no spring.
+    for (const char* key : {"sinh_a1_per_rad", "sinh_a2_per_rad"})
+      if (f[key].asDouble() > 100.0) throw InputError(f[key].path, "must be at most 100 1/rad, got " + showValue(f[key].asDouble()));
   } else {
-    throw InputError(f.path + ".kind", "expected 'awas' or 'agonist_antagonist', got " + showValue(kind));
+    throw InputError(f.path + ".kind", "expected 'awas', 'agonist_antagonist' or 'qbmove', got " + showValue(kind));
   }
   m.I_kg_m2 = f["link_inertia_kgm2"].asPositive();
   m.N_N_m_s_per_rad = f["link_damping_Nms_per_rad"].asPositive();

@@ -1,5 +1,6 @@
 // Variable stiffness actuator models of thesis ch. 3: the common structure (3.10) with the
-// AwAS explicit stiffness variator (3.31)-(3.35) and the agonist-antagonist actuator (3.36)-(3.37).
+// AwAS explicit stiffness variator (3.31)-(3.35), the agonist-antagonist actuator (3.36)-(3.37)
+// and the qbmove's agonist-antagonist sinh springs (qbrobotics' model of the device).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +9,9 @@
 
 namespace bioaware::impedance {
 
-enum class VsaKind { Awas, AgonistAntagonist };
+enum class VsaKind { Awas, AgonistAntagonist, Qbmove };
+/// "awas", "agonist_antagonist", "qbmove" (the model file's `kind`).
+const char* toString(VsaKind kind);
 
 /// Immutable VSA description (SI units). Symbols of (3.10): link I, N; position motor B1, D1;
 /// stiffness (or second) motor B2, D2. Motor values are already scaled by the transmissions.
@@ -28,6 +31,10 @@ struct VsaModel {
   double r_min_m = 0.0;      ///< end stop of the lever arm: (3.34) is clamped to [r_min, r0]
   // Agonist-antagonist (3.37)
   double K_cubic_N_m_per_rad3 = 0.0;  ///< cubic spring constant
+  // qbmove: Sigma = k1 sinh(a1 (q - theta1)) + k2 sinh(a2 (q - theta2)), the agonist-antagonist
+  // structure of (3.36) with the device's exponential springs (models/vsa/qbmove.yaml)
+  double sinh_k1_Nm = 0.0, sinh_a1_per_rad = 0.0;  ///< spring 1: torque scale, N m; rate, 1/rad
+  double sinh_k2_Nm = 0.0, sinh_a2_per_rad = 0.0;  ///< spring 2
   /// Full scale of the torque sensors (spring and external), N m: sets their noise.
   double torque_full_scale_Nm = 0.0;
 };
@@ -37,9 +44,11 @@ using VsaState = Eigen::Matrix<double, 6, 1>;
 
 /// AwAS lever arm (3.34) r = r0 - n theta2, held at its end stops r_min and r0.
 double leverArm(const VsaModel& m, double theta2);
-/// Sigma of (3.10): the elastic torque acting on the link (3.32) or K1 + K2 (3.37), N m.
+/// Sigma of (3.10): the elastic torque acting on the link (3.32), K1 + K2 (3.37), or the
+/// qbmove's k1 sinh(a1 (q-th1)) + k2 sinh(a2 (q-th2)), N m.
 double elasticTorque(const VsaModel& m, double q, double theta1, double theta2);
-/// Link stiffness dSigma/dq at fixed motor angles, N m/rad: (3.33), or 3K[(q-th1)^2+(q-th2)^2].
+/// Link stiffness dSigma/dq at fixed motor angles, N m/rad: (3.33), 3K[(q-th1)^2+(q-th2)^2],
+/// or a1 k1 cosh(a1 (q-th1)) + a2 k2 cosh(a2 (q-th2)).
 double linkStiffness(const VsaModel& m, double q, double theta1, double theta2);
 /// Time derivative of the state under motor torques tau1, tau2 and external torque tau_ext.
 VsaState vsaDynamics(const VsaModel& m, const VsaState& x, double tau1, double tau2, double tau_ext);

@@ -1,0 +1,117 @@
+# The qbmove (qbrobotics; the VSA-CubeBot of M. G. Catalano et al., "VSA-CubeBot: a modular
+# variable stiffness platform for multiple degrees of freedom robots", ICRA 2011, made a
+# product): an agonist-antagonist VSA, the structure of (3.36) with two exponential springs,
+#   Sigma = k1 sinh(a1 (q - theta1)) + k2 sinh(a2 (q - theta2)),
+#   dSigma/dq = a1 k1 cosh(a1 (q - theta1)) + a2 k2 cosh(a2 (q - theta2)),
+# q the shaft, theta1,2 the motors. The spring parameters are qbrobotics' own: "qbmove
+# Advanced Kit" user guide (28 April 2021), sec. 3.2.2 "Mathematical model". With them the
+# shaft's stiffness is 0.033 N m/rad without co-contraction and grows as cosh(9 d) with the
+# co-contraction d = (theta1 - theta2) / 2: 1.5 N m/rad at d = 0.5 rad.
+model:
+  name: qbmove
+  kind: qbmove
+  sinh_k1_Nm: 0.0026                 # k1, user guide sec. 3.2.2
+  sinh_a1_per_rad: 8.9995            # a1, user guide sec. 3.2.2
+  sinh_k2_Nm: 0.0011                 # k2, user guide sec. 3.2.2
+  sinh_a2_per_rad: 8.9989            # a2, user guide sec. 3.2.2
+  # Inertias and dampings: not in the user guide; chosen. The link: the shaft carrying a
+  # 0.2 kg load 0.1 m out (m r^2 = 2e-3 kg m^2), with a little bearing friction. The motors:
+  # rotor and gearbox reflected to the output.
+  link_inertia_kgm2: 2.0e-3
+  link_damping_Nms_per_rad: 0.01
+  motor1_inertia_kgm2: 5.0e-4
+  motor1_damping_Nms_per_rad: 0.01
+  motor2_inertia_kgm2: 5.0e-4
+  motor2_damping_Nms_per_rad: 0.01
+  # The qbmove has no torque sensor; `impedance simulate` still logs Sigma through a sensor
+  # model of this full scale (chosen: twice the springs' torque at the stiffest preset).
+  torque_full_scale_Nm: 1.0
+
+# `impedance simulate --model qbmove`: the thesis's excitation (fig. 3.7) on the qbmove,
+# torques scaled to its springs (chosen): tau1,2 = m +- c, the co-contraction c (offset, sine,
+# sawtooth) sets the stiffness, the common part m moves the link.
+experiment:
+  duration_s: 10.0
+  internal_step_s: 1.0e-4
+  sample_time_s: 1.0e-3
+  encoder_bits: 14
+  torque_noise_fraction: 0.002
+  seed: 7
+  tau1:
+    motion:
+      sines:
+        - {amplitude_Nm: 0.012, frequency_Hz: 1.1}
+        - {amplitude_Nm: 0.008, frequency_Hz: 2.3}
+    stiffness:
+      offset_Nm: 0.08
+      sines:
+        - {amplitude_Nm: 0.03, frequency_Hz: 0.3}
+      sawtooth: {amplitude_Nm: 0.05, period_s: 2.5}
+  tau2:
+    motion:
+      sines:
+        - {amplitude_Nm: 0.012, frequency_Hz: 1.1}
+        - {amplitude_Nm: 0.008, frequency_Hz: 2.3}
+    stiffness:
+      offset_Nm: -0.08
+      sines:
+        - {amplitude_Nm: -0.03, frequency_Hz: 0.3}
+      sawtooth: {amplitude_Nm: -0.05, period_s: 2.5}
+
+observers:
+  # The thesis's own tuning (3.38)-(3.41), as for the other two models.
+  baseline:
+    derivative: {kind: backward_difference}
+    ekf:
+      Q_diag: [1.0, 1.0, 1.0, 1.0]
+      R_diag: [1.0e4, 1.0e4]
+      x0: [0, 0, 0, 0]
+      P0_diag: [1.0e3, 1.0e3, 1.0e3, 1.0e3]
+    stiffness: {law: gradient, alpha: 1000.0, initial_Nm_per_rad: 0.0}
+    spring_torque: sensor
+  # The agonist-antagonist's improved settings: the RLS on the local cubic expansion of each
+  # spring in its deflection, which follows a sinh spring as well as a cubic one.
+  improved:
+    derivative: {kind: savitzky_golay, half_window: 20, degree: 3}
+    ekf:
+      Q_diag: [1.0e-10, 1.0e-6, 1.0e-6, 1.0e-6]
+      R_diag: [1.0e-8, 1.0e-4]
+      x0: [0, 0, 0, 0]
+      P0_diag: [1.0, 1.0, 1.0e4, 1.0e4]
+    stiffness: {law: rls, forgetting: 0.995, p0: 1.0e4, terms: [d1_rate, d1_d1_rate, d1sq_d1_rate, d2_rate, d2_d2_rate, d2sq_d2_rate], initial_Nm_per_rad: 0.0}
+    spring_torque: sensor
+
+# The device behind the serial protocol (runtime::QbmoveDevice, `bioaware devices simulate
+# qbmove`, the driver's conversions). Not in the user guide: chosen, each as it says.
+device:
+  # The firmware's position loop on each motor, at the gearbox output: a PD whose torque is
+  # limited by the current limit (a stiff, well damped servo: poles near -30 +- 20j 1/s on
+  # the motor inertia above).
+  servo_kp_Nm_per_rad: 2.0
+  servo_kd_Nms_per_rad: 0.05
+  # Output torque per ampere of motor current (torque constant x gear ratio x efficiency):
+  # chosen so that the current limit gives 1.5 N m, the torque the springs reach at the
+  # stiffest preset with the shaft 0.15 rad off its equilibrium.
+  torque_constant_Nm_per_A: 1.0
+  current_limit_A: 1.5
+  # The position-and-stiffness preset's maximum co-contraction (the firmware's max_stiffness):
+  # 0.5 rad, i.e. 1.5 N m/rad at the equilibrium.
+  max_stiffness_rad: 0.5
+  # Motor references are held within +-2.4 rad (the firmware refuses to switch on beyond 26000
+  # ticks, 2.49 rad at 65536 ticks a turn).
+  position_limit_rad: 2.4
+  # The simulator's integration step (RK4; the stiffest spring, 38 N m/rad on the link, has a
+  # period of 46 ms: 230 steps).
+  step_s: 2.0e-4
+  # The rate the driver reads the device at (one currents-and-measurements transaction, 16
+  # bytes on the wire both ways: 0.35 ms at 460800 baud).
+  read_rate_hz: 500.0
+  # An excitation for the observers on the position-controlled motors (the thesis's
+  # co-contraction sine of fig. 3.7 in motor angles): theta1,2 = m(t) +- c(t), with the
+  # motion m a sine and the co-contraction c a mean plus a slower sine.
+  excitation:
+    motion_amplitude_rad: 0.3
+    motion_frequency_Hz: 0.7
+    cocontraction_mean_rad: 0.3
+    cocontraction_amplitude_rad: 0.15
+    cocontraction_frequency_Hz: 0.2

@@ -77,16 +77,17 @@ bioaware_add_module(softness DEPS bioaware_core opencv_core opencv_imgproc openc
   FIND "OpenCV 4 COMPONENTS core imgproc imgcodecs videoio" PC_REQUIRES opencv4)
 bioaware_add_module(io DEPS bioaware_core PRIVATE_DEPS PkgConfig::MATIO PKG_CONFIG "MATIO matio"
   TEST_DEPS PkgConfig::MATIO)   # the tests read the files back through libmatio
+# Layer 4: one Session (device, F/T sensor, VSA, hand, recorder, loop) that every transport drives.
 bioaware_add_module(runtime DEPS bioaware_softness bioaware_impedance bioaware_devices bioaware_io
-  Threads::Threads FIND Threads)
+  bioaware_ftsense bioaware_grasp Threads::Threads FIND Threads)
 if(BIOAWARE_SERVER)
   bioaware_add_module(server DEPS bioaware_runtime bioaware_grasp bioaware_psychophysics
     bioaware_ftsense PRIVATE_DEPS Boost::boost Threads::Threads FIND "Boost 1.74" Threads)
 endif()
-# network (DESIGN.md layer 5, beside server): the ROS 2-compatible DDS bridge on Cyclone DDS, its
-# message types generated from idl/ by idlc at build time (docs/network.md). Needs the server.
-cmake_dependent_option(BIOAWARE_NETWORK
-  "The network module (Cyclone DDS): bioaware bridge, serve's ft_sensor: dds" ON "BIOAWARE_SERVER" OFF)
+# network (layer 5, a sibling of server: neither includes the other, each builds without the
+# other): the ROS 2-compatible DDS bridge on Cyclone DDS over a runtime::Session, its message
+# types generated from idl/ by idlc at build time (docs/network.md).
+option(BIOAWARE_NETWORK "The network module (Cyclone DDS): bioaware bridge, serve's ft_sensor: dds" ON)
 if(BIOAWARE_NETWORK)
   # idlc generates C: compile it with the C++ compiler's C sibling (clang++-14 -> clang-14 in
   # the sanitizer tree, whose -fsanitize=fuzzer-no-link gcc would not take).
@@ -100,7 +101,7 @@ if(BIOAWARE_NETWORK)
   endif()
   find_package(CycloneDDS 0.10 REQUIRED)   # idlc_generate, for idl/
   add_subdirectory(idl)
-  bioaware_add_module(network DEPS bioaware_server CycloneDDS::ddsc FIND "CycloneDDS 0.10"
+  bioaware_add_module(network DEPS bioaware_runtime CycloneDDS::ddsc FIND "CycloneDDS 0.10"
     PC_REQUIRES CycloneDDS)
   # The generated C sources are compiled into this library; their headers, which the public
   # headers include, are installed beside bioaware's own (include/bioaware/ros2).
@@ -126,7 +127,7 @@ bioaware_add_test_suite(faults DEPS bioaware_runtime bioaware_impedance bioaware
 bioaware_add_module(reproduce DEPS bioaware_kinematics bioaware_grasp bioaware_physics
   bioaware_impedance bioaware_softness bioaware_runtime bioaware_psychophysics bioaware_ftsense)
 
-# The command line (`serve` with BIOAWARE_SERVER only).
+# The command line (`serve` with BIOAWARE_SERVER only; `bridge` says so without BIOAWARE_NETWORK).
 if(BIOAWARE_CLI)
   find_package(CLI11 REQUIRED)
   find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
@@ -136,7 +137,7 @@ if(BIOAWARE_CLI)
   if(BIOAWARE_SERVER)
     list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_server)
   else()
-    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/(cmd_serve|cmd_bridge|serve_config)\\.cpp$")
+    list(FILTER BIOAWARE_CLI_SOURCES EXCLUDE REGEX "/cmd_serve\\.cpp$")
   endif()
   if(BIOAWARE_NETWORK)
     list(APPEND BIOAWARE_CLI_LIBRARIES bioaware_network)

@@ -1,29 +1,23 @@
-// `bioaware serve`: the live dashboard (thesis ch. 4.1.4's FYD GUI in the browser) on the
-// device of --config (simulated FYD-2, simulated FYD, FYD-2 board): device loop on its own
-// thread, recorder, Beast HTTP/WebSocket, the VSA and F/T sensor pages beside it.
+// `bioaware serve`: the live dashboard (thesis ch. 4.1.4's FYD GUI in the browser) over the
+// session of --config (runtime::Session: the device and its loop, the F/T sensor, the VSA, the
+// hand, the recorder), served by Beast HTTP/WebSocket; the port is bound before anything is recorded.
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/model_path.hpp"
 #include "bioaware/core/stop.hpp"
-#include "bioaware/core/yaml.hpp"
-#include "bioaware/runtime/device_loop.hpp"
-#include "bioaware/runtime/fyd2_device.hpp"
-#include "bioaware/runtime/fyd_device.hpp"
-#include "bioaware/runtime/recorder.hpp"
-#include "bioaware/runtime/vsa_replay.hpp"
+#include "bioaware/runtime/session.hpp"
+#include "bioaware/runtime/session_json.hpp"
 #include "bioaware/server/http_server.hpp"
-#include "bioaware/server/netft_contact.hpp"
-#include "bioaware/server/protocol.hpp"
-#include "bioaware/softness/fyd.hpp"
 #include "args.hpp"
 #include "commands.hpp"
-#include "serve_config.hpp"
 #ifdef BIOAWARE_HAVE_NETWORK
-#include "bioaware/network/dds_contact.hpp"
+#include "bioaware/network/dds_ft_source.hpp"
 #endif
 
 namespace bioaware::cli {
@@ -50,66 +44,52 @@ std::string stamp() {
   return buf;
 }
 
-/// The encoder angles of theta = 0, rad, from the configuration's counts (multi-turn).
-std::array<double, 2> motorZero(const ServeConfig& c) {
-  constexpr double turn = 2.0 * 3.14159265358979323846 / devices::kEncoderCounts;
-  return {c.motor_zero_counts[0] * turn, c.motor_zero_counts[1] * turn};
-}
-
-/// Opens the FYD-2 board of `c.serial` and checks that it answers (InputError naming
-/// serial.port otherwise), then brings the fabric to stretch_min (the loop's idle command).
-void openBoard(devices::SerialFyd2Board& board, const ServeConfig& c, const softness::Fyd2Model& m) {
-  const std::string where = showValue(c.serial.device);
-  if (board.open(c.serial) != devices::BoardStatus::Ok)
-    throw InputError("serial.port", "cannot open " + where + ": " + board.lastError());
-  std::uint8_t protocol = 0, firmware = 0;
-  const devices::BoardStatus s = board.ping(protocol, firmware);
-  if (s != devices::BoardStatus::Ok)
-    throw InputError("serial.port", "no FYD-2 board answers on " + where + " (" + devices::toString(s) + ")");
-  const auto zero = motorZero(c);
-  board.setMotorPositions({zero[0] + m.stretch_min_rad, zero[1] - m.stretch_min_rad});
-}
-
 }  // namespace
 
 void addServe(CLI::App& app) {
   struct Opts {
     std::string config, bind = "127.0.0.1:8080", token, web_root, record = "out/sessions";
-    double duration = 0.0;
+    double duration = 0.0, record_max_mb = 0.0;
     int max_clients = 8;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd = app.add_subcommand("serve", "Live dashboard (HTTP + WebSocket) on the simulated FYD-2 (default), the simulated FYD, or the FYD-2 board over serial");
+  auto* cmd = app.add_subcommand("serve", "Live dashboard (HTTP + WebSocket) on the simulated FYD-2 (default), the simulated FYD, or the FYD-2 board over serial, with the F/T sensor, the VSA (simulated or a qbmove) and a qb SoftHand of --config");
   cmd->add_option("--config", o->config,
                   "YAML: device (fyd2-sim | fyd-sim | fyd2-board), serial {port, baud, reply_timeout_ms, attempts, "
-                  "motor_zero_counts}, rate_hz (board), ft_sensor (sim | netft | dds | none), netft {host, counts_per_force, "
-                  "counts_per_torque, timeout_ms, min_force_N, bias, sphere_radius_mm, sphere_centre_mm}, topic and domain "
-                  "(ft_sensor dds), vsa (sim | none), "
-                  "fyd2_model, fyd_model, vsa_model, controller (improved | thesis), render_frames, seed, max_clients");
-  cmd->add_option("--bind", o->bind, "host:port; beyond loopback --token is required")->capture_default_str();
-  cmd->add_option("--token", o->token, "Shared secret every control message must carry");
+                  "motor_zero_counts [2 counts]}, rate_hz (board), ft_sensor (sim | netft | dds | none), netft {host, "
+                  "counts_per_force, counts_per_torque, timeout_ms, min_force_N, bias, sphere_radius_mm, sphere_centre_mm "
+                  "[x, y, z]}, topic and domain (ft_sensor dds), vsa (sim | qbmove | none), qbmove {port, baud, id, "
+                  "reply_timeout_ms, attempts, excite}, hand (none | softhand), softhand {port, baud, id, reply_timeout_ms, "
+                  "attempts}, hand_model, fyd2_model, fyd_model, vsa_model, controller (improved | thesis), render_frames, "
+                  "seed, max_clients, realtime {enabled, fifo_priority, lock_memory, spin_us} (docs/dashboard.md)");
+  cmd->add_option("--bind", o->bind, "host:port to listen on (port 0: any free one); beyond loopback --token is required")->capture_default_str();
+  cmd->add_option("--token", o->token, "Shared secret every control message must carry (at least 8 characters)");
   cmd->add_option("--web-root", o->web_root, "The built front end (default: share/bioaware/web, installed or in the build tree)");
-  cmd->add_option("--record", o->record, "Directory of the session recordings (CSV + .mat)")->capture_default_str();
-  cmd->add_option("--max-clients", o->max_clients, "WebSocket clients at once")->capture_default_str();
-  cmd->add_option("--duration-s", o->duration, "Stop after this many seconds (0: until Ctrl-C)");
+  cmd->add_option("--record", o->record,
+                  "Directory of the session recordings (session-<stamp>.csv and .mat, every tick, ~20 MB a minute at 1 kHz), "
+                  "or none: no recording (and no Psychophysics page answers)")
+      ->capture_default_str();
+  cmd->add_option("--record-max-mb", o->record_max_mb,
+                  "Cap of the recording, MB (1e6 bytes; at least 0.0655, i.e. 64 KiB): once its CSV and .mat reach it, later "
+                  "ticks are not recorded and the summary says record_capped (0: no cap)")
+      ->capture_default_str();
+  cmd->add_option("--max-clients", o->max_clients, "WebSocket clients at once, 1..256")->capture_default_str();
+  cmd->add_option("--duration-s", o->duration, "Stop after this many seconds, 0..1e8 (0: until Ctrl-C)");
   cmd->add_flag("--json", o->json, "Print the closing summary as one JSON object");
   cmd->callback([o] {
     const StopListener polling;  // SIGINT/SIGTERM: the loop halts, the server closes, the recording is finished
-    ServeConfig c;
-    c.fyd2_model = "fyd2";
-    c.fyd_model = "fyd";
-    c.vsa_model = "awas";
-    if (!o->config.empty()) loadServeConfig(o->config, c);
-    runtime::LoopOptions lo;
-    lo.controller = c.improved ? runtime::Fyd2ControllerFamily::Improved : runtime::Fyd2ControllerFamily::Thesis;
-    lo.render_frames = c.render_frames;
-    lo.seed = c.seed;
-    lo.realtime = c.realtime;
+    runtime::SessionConfig c;
+    if (!o->config.empty()) runtime::loadSessionConfig(o->config, c);
     const int max_clients = c.max_clients >= 0 ? c.max_clients : o->max_clients;
     if (max_clients < 1 || max_clients > 256) throw InputError("--max-clients", "must be in 1..256, got " + showValue(max_clients));
     if (!(o->duration >= 0.0 && o->duration <= 1e8))
       throw InputError("--duration-s", "must be in 0..1e8 s (0: until Ctrl-C), got " + showValue(o->duration));
+    const bool recording = o->record != "none";
+    if (o->record.empty()) throw InputError("--record", "must be a directory or none, got ''");
+    if (!(o->record_max_mb == 0.0 || (o->record_max_mb >= 0.065536 && o->record_max_mb <= 1e6)))
+      throw InputError("--record-max-mb", "must be 0 (no cap) or in 0.065536..1e6 MB, got " + showValue(o->record_max_mb));
+    if (!recording && o->record_max_mb > 0.0) throw InputError("--record-max-mb", "only with --record DIR (recording is off)");
     server::ServerOptions so;
     asOption("--bind", "bind", [&] { server::parseBind(o->bind, so.address, so.port); });
     if (!server::isLoopbackAddress(so.address) && o->token.empty())
@@ -117,63 +97,22 @@ void addServe(CLI::App& app) {
     if (!o->token.empty() && o->token.size() < 8) throw InputError("--token", "must have at least 8 characters");
     so.token = o->token;
     so.max_clients = std::size_t(max_clients);
-    so.psy_dir = o->record;
+    so.psy_dir = recording ? o->record : "";
     so.web_root = o->web_root.empty() ? defaultWebRoot() : checkedWebRoot(o->web_root);
 
-    const auto fyd2 = softness::loadFyd2Model(modelFile(c.fyd2_model, "fyd2_model"));
-    const auto fyd = softness::loadFydModel(modelFile(c.fyd_model, "fyd_model"));
-    // Every device is opened before anything is recorded: a device that cannot be opened
-    // leaves no empty session behind.
-    devices::SerialFyd2Board board;
-    std::unique_ptr<runtime::Device> device;
-    if (c.device == "fyd-sim") {
-      device = std::make_unique<runtime::FydDevice>(fyd, c.seed);
-      lo.rate_hz = fyd.rate_hz;
-    } else if (c.device == "fyd2-board") {
-      openBoard(board, c, fyd2);
-      device = runtime::boardFyd2Device(fyd2, board, lo.controller, c.rate_hz, motorZero(c),
-                                        c.serial.device + " @ " + std::to_string(c.serial.baud) + " Bd");
-      lo.rate_hz = c.rate_hz;
-    }
-    std::unique_ptr<server::NetFtContact> netft;
-    if (c.ft_sensor == "netft") netft = std::make_unique<server::NetFtContact>(c.netft);
+    runtime::SessionOptions options;  // the simulated F/T sensor always pressed, the latest sample kept
 #ifdef BIOAWARE_HAVE_NETWORK
-    std::unique_ptr<network::DdsContact> dds;
-    if (c.ft_sensor == "dds") {
-      network::DdsContactOptions d;
-      d.topic = c.dds_topic;
-      d.domain = c.dds_domain;
-      dds = std::make_unique<network::DdsContact>(d);
-    }
-#else
-    if (c.ft_sensor == "dds") throw InputError("ft_sensor", "dds: this bioaware was built without the network module");
+    options.ft_factory = network::ddsFtSource;
 #endif
-    std::unique_ptr<runtime::VsaReplay> vsa;
-    if (c.vsa == "sim") vsa = std::make_unique<runtime::VsaReplay>(modelFile(c.vsa_model, "vsa_model"));
-    auto loopp = device ? std::make_unique<runtime::DeviceLoop>(fyd2, std::move(device), lo)
-                        : std::make_unique<runtime::DeviceLoop>(fyd2, lo);
-    runtime::DeviceLoop& loop = *loopp;
-    runtime::Recorder recorder = asOption("--record", "dir", [&] { return runtime::Recorder(loop, o->record, stamp()); });
-    server::Server srv = asOption("--bind", "bind", [&] {
-      return server::Server(loop, fyd, so, [&recorder] {
-        return Json{{"csv", recorder.csvPath()}, {"mat", recorder.matPath()}, {"samples", recorder.samples()}};
-      });
-    });
-    srv.setImpedance(vsa.get());
-    if (c.ft_sensor == "none") srv.setContact(nullptr);
-    if (netft) srv.setContact(netft.get());
-#ifdef BIOAWARE_HAVE_NETWORK
-    if (dds) srv.setContact(dds.get());
-#endif
-    recorder.start();
-    loop.startThread();
-    if (vsa) vsa->startThread();
-    if (netft) netft->startThread();
-#ifdef BIOAWARE_HAVE_NETWORK
-    if (dds) dds->startThread();
-#endif
+    // Every device opened and every model loaded, then the port bound, then the recording
+    // started: a device that cannot be opened or a port in use leaves no file behind.
+    runtime::Session session(c, options);
+    server::Server srv = asOption("--bind", "bind", [&] { return server::Server(session, so); });
+    if (recording) asOption("--record", "dir", [&] { session.record(o->record, stamp(), o->record_max_mb * 1e6); });
+    session.start();
     std::cerr << "serve: dashboard on http://" << (so.address.find(':') != std::string::npos ? "[" + so.address + "]" : so.address)
-              << ":" << srv.port() << "/  (recording to " << recorder.csvPath() << ")" << std::endl;
+              << ":" << srv.port() << "/  ("
+              << (recording ? "recording to " + session.recorder()->csvPath() : std::string("not recording")) << ")" << std::endl;
     std::thread timer;
     if (o->duration > 0.0)
       timer = std::thread([&srv, d = o->duration] {
@@ -186,16 +125,12 @@ void addServe(CLI::App& app) {
     const int served = srv.run();
     const int sig = served ? served : stopSignal();
     if (timer.joinable()) timer.join();
-    if (netft) netft->stopThread();
-#ifdef BIOAWARE_HAVE_NETWORK
-    if (dds) dds->stopThread();
-#endif
-    if (vsa) vsa->stopThread();
-    loop.stopThread();   // no tick after this
-    recorder.finish();   // every sample the loop produced, CSV closed, .mat written
-    Json out{{"port", srv.port()}, {"device", server::deviceJson(loop)}, {"signal", sig}, {"ticks", loop.ticks()}, {"recorded_samples", recorder.samples()},
-             {"record_dropped", loop.recordDropped()}, {"loop_rate_Hz", loop.rate_hz()},
-             {"worst_period_ms", loop.worstPeriod_s() * 1e3}, {"csv", recorder.csvPath()}, {"mat", recorder.matPath()}};
+    session.stop();  // no tick after this; every sample the loop produced recorded, CSV closed, .mat written
+    const runtime::DeviceLoop& loop = session.loop();
+    Json out{{"port", srv.port()}, {"device", runtime::deviceJson(loop)}, {"devices", session.devicesJson()},
+             {"signal", sig}, {"ticks", loop.ticks()}, {"record_dropped", loop.recordDropped()},
+             {"loop_rate_Hz", loop.rate_hz()}, {"worst_period_ms", loop.worstPeriod_s() * 1e3}};
+    out.update(session.recordingJson());  // csv, mat, recorded_samples, record_capped, record_max_mb
     // The loop's timing: rate, period percentiles, missed deadlines, and what it got of
     // SCHED_FIFO / mlockall (docs/performance.md).
     out["loop"] = loop.periodStats().toJson();

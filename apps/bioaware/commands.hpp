@@ -28,5 +28,6 @@ void addPsychophysicsFit(CLI::App& psychophysics);  // cmd_psychophysics_fit.cpp
 void addFtsense(CLI::App& app);        // cmd_ftsense*.cpp
 void addServe(CLI::App& app);          // cmd_serve.cpp
 void addBridge(CLI::App& app);         // cmd_bridge.cpp
+void addDevices(CLI::App& app);        // cmd_devices.cpp: devices simulate, devices probe
 
 }  // namespace bioaware::cli

@@ -66,8 +66,9 @@ int main(int argc, char** argv) {
   bioaware::cli::addFtsense(app);        // ch. 6
 #if BIOAWARE_WITH_SERVER
   bioaware::cli::addServe(app);          // ch. 4.1.4 (the dashboard)
-  bioaware::cli::addBridge(app);         // the lab network (ROS 2 / DDS)
 #endif
+  bioaware::cli::addBridge(app);         // the lab network (ROS 2 / DDS; says so when built without it)
+  bioaware::cli::addDevices(app);        // the qbrobotics devices: simulate, probe
 
   try {
     app.parse(argc, argv);

@@ -48,6 +48,12 @@ QbStatus QbDevice::open(const QbSerialConfig& config) {
   return s == IoStatus::Ok ? QbStatus::Ok : (s == IoStatus::Disconnected ? QbStatus::Disconnected : QbStatus::IoError);
 }
 
+bool QbDevice::setId(int id) {
+  if (id < 1 || id > 255) return false;
+  config_.id = id;
+  return true;
+}
+
 Frame QbDevice::request(std::uint8_t command) const {
   Frame f;
   f.id = static_cast<std::uint8_t>(config_.id);

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "bioaware/core/error.hpp"
+#include "bioaware/runtime/ft_source.hpp"
 
 namespace bioaware::network {
 namespace {
@@ -44,9 +45,7 @@ TimeMsg rosTime(double t) noexcept {
 
 double seconds(const TimeMsg& t) noexcept { return double(t.sec) + 1e-9 * double(t.nanosec); }
 
-double wallClock() noexcept {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double wallClock() noexcept { return runtime::systemClock_s(); }  // the F/T samples' clock too
 
 WrenchMessage::WrenchMessage(std::string frame_id) : frame_(std::move(frame_id)) { setHeader(msg_.header, frame_, 0.0); }
 

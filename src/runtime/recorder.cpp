@@ -39,9 +39,11 @@ struct Recorder::Csv {
   Csv(const std::string& p) : writer(p, recordColumns(), 100) {}
 };
 
-Recorder::Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples)
-    : loop_(loop), segment_samples_(segment_samples) {
+Recorder::Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples,
+                   double max_bytes)
+    : loop_(loop), segment_samples_(segment_samples), max_bytes_(max_bytes) {
   if (segment_samples_ < 1) throw InputError("segment_samples", "must be at least 1");
+  if (!(max_bytes_ >= 0.0 && std::isfinite(max_bytes_))) throw InputError("max_bytes", "must be >= 0, got " + showValue(max_bytes_));
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) throw InputError("dir", "cannot create directory " + showValue(dir));
@@ -69,12 +71,24 @@ void Recorder::start() {
   });
 }
 
+double Recorder::bytes() const {
+  std::error_code ec;
+  const auto csv = std::filesystem::file_size(csv_path_, ec);
+  // The .mat holds one double per column and sample (MAT 5, uncompressed), plus its headers.
+  return (ec ? 0.0 : double(csv)) + double(samples()) * double(recordColumns().size()) * sizeof(double);
+}
+
 void Recorder::add(const Sample& s) {
+  if (capped_.load(std::memory_order_relaxed)) {
+    skipped_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   sampleRow(s, row_);
   csv_->writer.row(row_);
   for (std::size_t i = 0; i < row_.size(); ++i) columns_[i].push_back(row_[i]);
-  samples_.fetch_add(1, std::memory_order_relaxed);
+  const std::uint64_t n = samples_.fetch_add(1, std::memory_order_relaxed) + 1;
   if (columns_[0].size() >= segment_samples_) writeSegment();
+  if (max_bytes_ > 0.0 && n % 100 == 0 && bytes() >= max_bytes_) capped_.store(true, std::memory_order_relaxed);
 }
 
 void Recorder::writeSegment() {

@@ -32,7 +32,12 @@ struct VsaReplay::Replay {
 VsaReplay::VsaReplay(const std::string& model_path)
     : name_(std::filesystem::path(model_path).stem().string()),
       replay_(std::make_unique<Replay>(Replay{impedance::loadVsaExperiment(model_path), {}, nullptr, 0, 0.0})),
-      ring_(std::make_unique<Ring>()) {}
+      ring_(std::make_unique<Ring>()) {
+  info_.name = "VSA (" + name_ + ")";
+  info_.simulated = true;
+  info_.controller = "impedance observer (ch. 3, decoupled, improved)";
+  info_.rate_hz = 1.0 / replay_->experiment.simulation.sample_time_s;
+}
 
 VsaReplay::~VsaReplay() { stopThread(); }
 

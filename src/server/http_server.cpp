@@ -1,4 +1,4 @@
-// Beast HTTP + WebSocket server on one io_context thread; the device loop runs elsewhere.
+// Beast HTTP + WebSocket server on one io_context thread; the session's threads run elsewhere.
 #include "bioaware/server/http_server.hpp"
 
 #include <boost/asio/ip/tcp.hpp>
@@ -21,10 +21,10 @@
 #include "bioaware/core/error.hpp"
 #include "bioaware/core/stop.hpp"
 #include "bioaware/grasp/hand_view.hpp"
-#include "bioaware/server/contact_demo.hpp"
+#include "bioaware/runtime/session_json.hpp"
+#include "bioaware/server/contact_view.hpp"
 #include "bioaware/server/protocol.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
-#include "bioaware/runtime/vsa_replay.hpp"
 #include "bioaware/softness/camera_view.hpp"
 
 namespace bioaware::server {
@@ -40,10 +40,10 @@ using tcp = net::ip::tcp;
 class WsSession;
 
 struct Server::Impl {
+  Session& session;
   DeviceLoop& loop;
   const softness::FydModel& fyd;
   ServerOptions opt;
-  std::function<Json()> recording;
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   net::steady_timer timer{ioc};
@@ -58,16 +58,17 @@ struct Server::Impl {
   std::uint64_t frame_seed = 1;
   softness::CameraView camera;  ///< the last view served (the mask goes with its frame)
   Json current_init;
-  VsaReplay* impedance = nullptr;
-  ContactDemo demo;
-  ContactSource* contact = &demo;  ///< the Contact page's sensor (nullptr: none)
+  VsaSource* impedance = nullptr;  ///< the Impedance page's VSA (nullptr: none)
+  FtStream* contact = nullptr;     ///< the Contact page's sensor (nullptr: none)
+  SoftHandSource* hand = nullptr;  ///< the hand (nullptr: none)
   std::uint64_t contact_ticks = 0;
   std::vector<ImpedancePoint> imp_batch;
+  std::vector<HandPoint> hand_batch;
   std::uint64_t imp_count = 0;
   PsychophysicsSession psy{opt.psy_dir};
 
-  Impl(DeviceLoop& l, const softness::FydModel& f, ServerOptions o, std::function<Json()> rec)
-      : loop(l), fyd(f), opt(std::move(o)), recording(std::move(rec)) {
+  Impl(Session& s, ServerOptions o)
+      : session(s), loop(s.loop()), fyd(s.fyd()), opt(std::move(o)), impedance(s.vsa()), contact(s.ft()), hand(s.hand()) {
     ctx.token = opt.token;
     ctx.max_bytes = opt.max_message;
     ctx.fyd = &fyd;
@@ -118,14 +119,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void onAccept(beast::error_code ec) {
     if (ec || srv_.stopping) return;
     srv_.clients.insert(shared_from_this());
-    Json hello = helloJson(srv_.loop, srv_.fyd, !srv_.opt.token.empty());
+    Json hello = helloJson(srv_.loop, srv_.fyd, !srv_.opt.token.empty(), srv_.session.devicesJson());
     hello["init"] = srv_.current_init;
     hello["psychophysics"] = srv_.psy.json();
-    if (srv_.impedance)
-      hello["devices"].push_back({{"name", "VSA (" + srv_.impedance->modelName() + ")"}, {"kind", "vsa"},
-                                  {"simulated", true}, {"controller", "impedance observer (ch. 3, decoupled, improved)"},
-                                  {"loop_rate_target_Hz", 1000.0}});
-    if (srv_.contact) hello["devices"].push_back(srv_.contact->describe());
     send(hello);
     read();
   }
@@ -305,10 +301,7 @@ void Server::Impl::tick() {
     st.record_dropped = loop.recordDropped();
     st.stream_dropped = loop.streamDropped();
     st.clients = int(clients.size());
-    if (recording) {
-      const Json rec = recording();
-      if (rec.contains("samples")) st.recorded = rec["samples"].get<std::uint64_t>();
-    }
+    if (const Recorder* rec = session.recorder()) st.recorded = rec->samples();
     broadcast(samplesJson(batch, last, st, loop).dump());
   }
   if (impedance) {
@@ -321,20 +314,37 @@ void Server::Impl::tick() {
            ie = Json::array(), it = Json::array();
       for (const auto& q : imp_batch) {
         t.push_back(q.t_s);
-        ke.push_back(q.stiffness_est_Nm_per_rad);
-        kt.push_back(q.stiffness_true_Nm_per_rad);
+        ke.push_back(numberOrNull(q.stiffness_est_Nm_per_rad));
+        kt.push_back(numberOrNull(q.stiffness_true_Nm_per_rad));
         de.push_back(numberOrNull(q.damping_est_Nms_per_rad));
-        dt.push_back(q.damping_true_Nms_per_rad);
+        dt.push_back(numberOrNull(q.damping_true_Nms_per_rad));  // null: a real device has no truth
         ie.push_back(numberOrNull(q.inertia_est_kgm2));
-        it.push_back(q.inertia_true_kgm2);
+        it.push_back(numberOrNull(q.inertia_true_kgm2));
       }
       broadcast(Json{{"type", "impedance"}, {"t_s", t}, {"stiffness_est_Nm_per_rad", ke}, {"stiffness_true_Nm_per_rad", kt},
                      {"damping_est_Nms_per_rad", de}, {"damping_true_Nms_per_rad", dt},
                      {"inertia_est_kgm2", ie}, {"inertia_true_kgm2", it}}.dump());
     }
   }
-  // The Contact view at 20 Hz (its own simulated sensor; cheap, so on this thread).
-  if (contact && !clients.empty() && contact_ticks++ % 3 == 0) broadcast(contact->at(double(contact_ticks) / opt.stream_hz).dump());
+  // The Contact view at 20 Hz: the sensor's latest wrench, its contact detected on this thread.
+  if (contact && !clients.empty() && contact_ticks++ % 3 == 0) broadcast(contactJson(double(contact_ticks) / opt.stream_hz, *contact).dump());
+  // The hand at the stream rate: every reading since the last batch.
+  if (hand) {
+    hand_batch.clear();
+    HandPoint h;
+    while (hand->pop(h)) hand_batch.push_back(h);
+    if (!hand_batch.empty() && !clients.empty()) {
+      Json t = Json::array(), c = Json::array(), r = Json::array(), i = Json::array();
+      for (const auto& p : hand_batch) {
+        t.push_back(p.t_s);
+        c.push_back(p.closure_percent);
+        r.push_back(p.reference_percent);
+        i.push_back(p.current_A);
+      }
+      broadcast(Json{{"type", "hand"}, {"t_s", t}, {"closure_percent", c}, {"reference_percent", r}, {"current_A", i},
+                     {"link_status", hand->linkStatus()}}.dump());
+    }
+  }
   if (stopping) return;
   timer.expires_after(std::chrono::microseconds(long(1e6 / opt.stream_hz)));
   timer.async_wait([this](beast::error_code ec) {
@@ -352,6 +362,15 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
   }
   if (m.kind == Message::Kind::Ping) {
     s.send(Json{{"type", "pong"}, {"id", m.command.id}});
+    return;
+  }
+  if (m.kind == Message::Kind::Hand) {
+    const char* why = hand ? hand->setClosure(m.closure_percent) : "no hand in this session (hand: softhand in --config)";
+    s.send(Json{{"type", "reply"}, {"id", m.command.id}, {"command", "hand"}, {"accepted", why == nullptr}, {"reason", why ? why : ""}});
+    return;
+  }
+  if (m.kind == Message::Kind::Psy && opt.psy_dir.empty()) {
+    s.send(errorJson("psychophysics", "recording is off (--record none): no session file to record the answers in"));
     return;
   }
   if (m.kind == Message::Kind::Psy) {
@@ -400,7 +419,8 @@ Json Server::Impl::state() {
          {"clients", clients.size()},
          {"max_clients", opt.max_clients},
          {"token_required", !opt.token.empty()}};
-  if (recording) j["recording"] = recording();
+  if (const Recorder* rec = session.recorder())
+    j["recording"] = Json{{"csv", rec->csvPath()}, {"mat", rec->matPath()}, {"samples", rec->samples()}, {"capped", rec->capped()}};
   return j;
 }
 
@@ -486,8 +506,7 @@ bool isLoopbackAddress(const std::string& host) {
   return a.is_loopback();
 }
 
-Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions options, std::function<Json()> recording)
-    : impl_(std::make_unique<Impl>(loop, fyd, std::move(options), std::move(recording))) {
+Server::Server(Session& session, ServerOptions options) : impl_(std::make_unique<Impl>(session, std::move(options))) {
   Impl& s = *impl_;
   beast::error_code ec;
   const auto address = net::ip::make_address(s.opt.address, ec);
@@ -502,10 +521,6 @@ Server::Server(DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions op
 }
 
 Server::~Server() = default;
-
-void Server::setImpedance(VsaReplay* replay) { impl_->impedance = replay; }
-
-void Server::setContact(ContactSource* source) { impl_->contact = source; }
 
 unsigned short Server::port() const { return impl_->bound_port; }
 

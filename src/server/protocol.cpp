@@ -1,4 +1,5 @@
-// Message validation and the JSON the server sends.
+// The dashboard's messages: the command language with the Psychophysics page's, and the JSON
+// the server sends.
 #include "bioaware/server/protocol.hpp"
 
 #include <cmath>
@@ -17,153 +18,32 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-double finiteNumber(const Json& j, const std::string& key) {
-  const Json& v = j.at(key);
-  if (!v.is_number()) throw InputError(key, "must be a number, got " + showValue(v.dump()));
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw InputError(key, "must be finite, got " + showValue(v.dump()));
-  return x;
-}
-
-void onlyKeys(const Json& j, const std::set<std::string>& allowed, const std::string& type) {
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key()) && it.key() != "type" && it.key() != "id" && it.key() != "token")
-      throw InputError(it.key(), "unknown field for a '" + type + "' message");
-}
-
 }  // namespace
 
-bool sameToken(const std::string& a, const std::string& b) {
-  if (a.size() != b.size()) return false;
-  unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  return diff == 0;
-}
-
 Message parseMessage(const std::string& text, const ProtocolContext& ctx) {
-  if (text.size() > ctx.max_bytes)
-    throw InputError("message", "too large: " + std::to_string(text.size()) + " bytes > " + std::to_string(ctx.max_bytes));
-  Json j = Json::parse(text, nullptr, false);
-  if (j.is_discarded()) throw InputError("message", "not valid JSON");
-  if (!j.is_object()) throw InputError("message", "must be a JSON object");
-  if (!j.contains("type") || !j["type"].is_string()) throw InputError("type", "missing or not a string");
-  const std::string type = j["type"].get<std::string>();
+  runtime::CommandContext c;
+  c.token = ctx.token;
+  c.max_bytes = ctx.max_bytes;
+  c.fyd = ctx.fyd;
+  c.extensions = {"psy_start", "psy_answer"};
+  runtime::CommandMessage r = runtime::parseCommand(text, c);
   Message m;
-  if (j.contains("id")) {
-    const Json& id = j["id"];
-    if (!id.is_number_integer() || id.get<long long>() < 0 || id.get<long long>() > 0x7fffffffLL)
-      throw InputError("id", "must be an integer in 0..2147483647, got " + showValue(id.dump()));
-    m.command.id = std::uint32_t(id.get<long long>());
-  }
-  if (j.contains("token") && !j["token"].is_string()) throw InputError("token", "must be a string");
-  Command& c = m.command;
-  if (type == "ping") {
-    onlyKeys(j, {}, type);
-    m.kind = Message::Kind::Ping;
-    return m;
-  }
-  if (type == "stop") {
-    onlyKeys(j, {}, type);  // stop needs no token: stopping is always allowed
-    c.type = Command::Type::Stop;
-    return m;
-  }
-  // Every other message controls the device: the token when one is set.
-  if (!ctx.token.empty()) {
-    if (!j.contains("token")) throw InputError("token", "required by this server (bound beyond loopback)");
-    if (!sameToken(j["token"].get<std::string>(), ctx.token)) throw InputError("token", "does not match");
-  }
-  if (type == "psy_start" || type == "psy_answer") {
-    m.kind = Message::Kind::Psy;
-    m.psy = parsePsychophysics(j, type);
-    return m;
-  }
-  if (type == "start" || type == "reset") {
-    onlyKeys(j, {}, type);
-    c.type = type == "start" ? Command::Type::Start : Command::Type::Reset;
-  } else if (type == "configure") {
-    onlyKeys(j, {"specimen", "stiffness_N_per_mm", "xi_N_per_mm4"}, type);
-    const int n = int(j.contains("specimen")) + int(j.contains("stiffness_N_per_mm")) + int(j.contains("xi_N_per_mm4"));
-    if (n != 1) throw InputError("configure", "needs exactly one of specimen, stiffness_N_per_mm, xi_N_per_mm4");
-    c.type = Command::Type::Configure;
-    if (j.contains("specimen")) {
-      if (!j["specimen"].is_string()) throw InputError("specimen", "must be a string");
-      const std::string name = j["specimen"].get<std::string>();
-      const softness::FydSpecimen* found = nullptr;
-      if (ctx.fyd)
-        for (const auto& s : ctx.fyd->specimens)
-          if (s.name == name) found = &s;
-      if (!found) throw InputError("specimen", "unknown specimen " + showValue(name.substr(0, 32)) + " (SS1..SS5)");
-      m.specimen = name;
-      c.mode = ControlMode::Stiffness;
-      c.value_SI = found->stiffness_N_per_m;
-    } else if (j.contains("stiffness_N_per_mm")) {
-      c.mode = ControlMode::Stiffness;
-      c.value_SI = finiteNumber(j, "stiffness_N_per_mm") * 1e3;  // N/mm -> N/m
-    } else {
-      c.mode = ControlMode::Fa;
-      c.value_SI = finiteNumber(j, "xi_N_per_mm4") * 1e12;  // N/mm^4 -> N/m^4
-    }
-  } else if (type == "press") {
-    onlyKeys(j, {"force_N", "count"}, type);
-    c.type = Command::Type::Press;
-    c.value_SI = j.contains("force_N") ? finiteNumber(j, "force_N") : std::numeric_limits<double>::quiet_NaN();  // NaN: the finger's maximum
-    if (j.contains("count")) {
-      const Json& n = j["count"];
-      if (!n.is_number_integer()) throw InputError("count", "must be an integer, got " + showValue(n.dump()));
-      const long long v = n.get<long long>();
-      c.count = v < -1000000 || v > 1000000 ? -1 : int(v);  // the loop refuses beyond 1..100
-    }
-  } else if (type == "manual") {
-    onlyKeys(j, {"stretch_deg"}, type);
-    c.type = Command::Type::Manual;
-    c.value_SI = finiteNumber(j, "stretch_deg") / kDeg;
-  } else {
-    throw InputError("type", "unknown message type " + showValue(type.substr(0, 32)));
+  m.command = r.command;
+  m.specimen = r.specimen;
+  m.closure_percent = r.closure_percent;
+  switch (r.kind) {
+    case runtime::CommandMessage::Kind::Command: m.kind = Message::Kind::Command; break;
+    case runtime::CommandMessage::Kind::Ping: m.kind = Message::Kind::Ping; break;
+    case runtime::CommandMessage::Kind::Hand: m.kind = Message::Kind::Hand; break;
+    case runtime::CommandMessage::Kind::Extension:
+      m.kind = Message::Kind::Psy;
+      m.psy = parsePsychophysics(r.body, r.type);
+      break;
   }
   return m;
 }
 
-Json errorJson(const std::string& field, const std::string& problem) {
-  return Json{{"type", "error"}, {"field", field}, {"error", problem}};
-}
-
-Json replyJson(const CommandReply& r) {
-  return Json{{"type", "reply"}, {"id", r.id}, {"command", toString(r.type)}, {"accepted", r.accepted},
-              {"reason", r.reason}};
-}
-
-Json replyJson(const CommandReply& r, const runtime::DeviceLimits& l) {
-  Json out = replyJson(r);
-  if (r.accepted || std::string(r.reason).find("beyond") == std::string::npos) return out;
-  switch (r.type) {
-    case Command::Type::Configure:
-      if (r.mode == ControlMode::Stiffness)
-        out["reason"] = beyondLimits("stiffness", r.value_SI * 1e-3, {l.sigma_min_N_per_m * 1e-3, l.sigma_max_N_per_m * 1e-3}, "N/mm", "the device");
-      else if (r.mode == ControlMode::Fa)
-        out["reason"] = beyondLimits("F(A) coefficient", r.value_SI * 1e-12, {l.xi_min_N_per_m4 * 1e-12, l.xi_max_N_per_m4 * 1e-12}, "N/mm^4", "the device");
-      break;
-    case Command::Type::Press:
-      out["reason"] = beyondLimits("press force", std::isnan(r.value_SI) ? l.force_max_N : r.value_SI, {0.05, l.force_max_N}, "N", "the finger");
-      break;
-    case Command::Type::Manual:
-      out["reason"] = beyondLimits("stretch", r.value_SI * kDeg, {l.stretch_min_rad * kDeg, l.stretch_max_rad * kDeg}, "deg",
-                                   "the characterization");
-      break;
-    default:
-      break;
-  }
-  return out;
-}
-
-Json deviceJson(const DeviceLoop& loop) {
-  const DeviceInfo& d = loop.device().info();
-  return Json{{"name", d.name}, {"kind", d.kind}, {"simulated", d.simulated}, {"controller", d.controller},
-              {"link", d.link}, {"finger", d.finger}, {"camera", d.camera},
-              {"cone_top_radius_mm", d.cone_top_radius_m * 1e3},
-              {"loop_rate_target_Hz", loop.options().rate_hz}};
-}
-
-Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token_required) {
+Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token_required, const Json& devices) {
   const softness::Fyd2Model& m = loop.model();
   const DeviceLimits& l = loop.limits();
   Json lam_deg = Json::array(), lam = Json::array();
@@ -183,8 +63,8 @@ Json helloJson(const DeviceLoop& loop, const softness::FydModel& fyd, bool token
       {"type", "hello"},
       {"protocol", 1},
       {"token_required", token_required},
-      {"device", deviceJson(loop)},
-      {"devices", Json::array({deviceJson(loop)})},
+      {"device", devices.at(0)},
+      {"devices", devices},
       {"fyd2", {{"stretch_deg", lam_deg}, {"lambda_N_per_mm2", lam},
                 {"finger_radius_mm", m.finger_radius_m * 1e3}, {"half_length_mm", m.half_length_m * 1e3},
                 {"area_correction", m.area_correction}, {"frame_area_mm2", m.frame_area_m2 * 1e6},

@@ -39,7 +39,7 @@ class BridgeCli(CliTestCase):
     def test_bad_configurations_name_the_field(self):
         cases = [("ft_sensor: netft\n", ("netft.host",)),
                  ("ft_sensor: netft\nnetft: {host: \"127.0.0.1:99999\"}\n", ("netft.host", "port")),
-                 ("device: fyd-sim\n", ("device", "fyd-sim")),
+                 ("device: fyd3\n", ("device", "fyd3")),
                  ("vsa_model: no_such_vsa\n", ("vsa_model", "no_such_vsa")),
                  ("ft_sensor: dds\n", ("ft_sensor", "dds")),
                  ("bridge_rate: 5\n", ("bridge_rate",))]

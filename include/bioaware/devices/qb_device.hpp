@@ -75,6 +75,11 @@ class QbDevice {
   const std::string& lastError() const { return port_.lastError(); }
   const QbSerialConfig& config() const { return config_; }
   int id() const { return config_.id; }
+  /// Talks to another id on the same port from now on (a scan, a bus of devices); false
+  /// (unchanged) outside 1..255.
+  bool setId(int id);
+  /// Attempts per transaction from now on (at least 1).
+  void setAttempts(int attempts) { config_.attempts = attempts < 1 ? 1 : attempts; }
 
   QbStatus ping();
   /// The device's information text (INFO_ALL), e.g. its kind and firmware; allocates.

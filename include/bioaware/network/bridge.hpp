@@ -1,16 +1,16 @@
-// `bioaware bridge`: every device stream of a session published as ROS 2 wire-compatible DDS
-// topics (F/T wrench and contact, VSA joint state and impedance, FYD-2 state), and the FYD-2's
-// commands subscribed, with the dashboard's validation and limits (docs/network.md).
+// `bioaware bridge`: a session's device streams published as ROS 2 wire-compatible DDS topics
+// (F/T wrench and contact, VSA joint state and impedance, FYD-2 state, SoftHand state), and its
+// commands subscribed in the session's command language (docs/network.md). A thin adapter
+// over a runtime::Session.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "bioaware/core/json.hpp"
-#include "bioaware/server/netft_contact.hpp"
+#include "bioaware/runtime/session.hpp"
 
 namespace bioaware::network {
 
@@ -22,6 +22,7 @@ inline constexpr const char* kImpedanceTopic = "/bioaware/vsa/impedance";   ///<
 inline constexpr const char* kFyd2StateTopic = "/bioaware/fyd2/state";      ///< std_msgs/Float64MultiArray
 inline constexpr const char* kFyd2CommandTopic = "/bioaware/fyd2/command";  ///< std_msgs/String (JSON)
 inline constexpr const char* kFyd2ReplyTopic = "/bioaware/fyd2/reply";      ///< std_msgs/String (JSON)
+inline constexpr const char* kHandStateTopic = "/bioaware/softhand/state";  ///< std_msgs/Float64MultiArray
 
 /// The VSA's joints (JointState names): the link q, the motors theta1, theta2 (3.10); the
 /// efforts are the spring torque on the link and the two motor torques.
@@ -44,18 +45,16 @@ inline const std::vector<std::string>& fyd2StateLabels() {
                                              "motor2_rad",   "presses"};
   return l;
 }
+/// The SoftHand state array's labels, in data order.
+inline const std::vector<std::string>& handStateLabels() {
+  static const std::vector<std::string> l = {"stamp_s", "closure_percent", "reference_percent", "current_A"};
+  return l;
+}
 
 struct BridgeOptions {
-  std::string source = "sim";        ///< the F/T sensor: sim | netft
   int domain = 0;                    ///< DDS domain id (0..232)
   double duration_s = 0.0;           ///< stop after this long (0: until SIGINT/SIGTERM or requestStop())
   bool accept_commands = false;      ///< take /bioaware/fyd2/command (a stop is honoured without it)
-  double ft_rate_hz = 500.0;         ///< the simulated F/T sensor's rate
-  server::NetFtContactOptions netft; ///< source netft: the sensor, its threshold and patch
-  std::string vsa_model;             ///< models/vsa/*.yaml (empty: no VSA topics)
-  std::string fyd2_model, fyd_model; ///< the simulated FYD-2 (empty fyd2_model: no FYD-2 topics)
-  bool improved = true;              ///< FYD-2 controllers
-  std::uint64_t seed = 1;
 };
 
 /// What `bridge --json` prints at exit.
@@ -74,15 +73,21 @@ struct BridgeSummary {
   Json toJson() const;
 };
 
+/// The session options a bridge wants: every F/T sample kept for publishing, the simulated
+/// sensor released 0.5 s of every 2.5 s (so a subscriber sees the contact come and go).
+runtime::SessionOptions bridgeSessionOptions();
+
 class Bridge {
  public:
-  /// Opens every device and loads every model (InputError naming the field) before it joins
-  /// the DDS domain; nothing is published until run().
-  explicit Bridge(const BridgeOptions& options);
+  /// Joins the DDS domain (InputError naming `domain`) with a writer per stream of `session`
+  /// (built with bridgeSessionOptions(), not started; it must outlive the bridge); nothing is
+  /// published until run().
+  Bridge(runtime::Session& session, const BridgeOptions& options);
   ~Bridge();
   Bridge(const Bridge&) = delete;
   Bridge& operator=(const Bridge&) = delete;
-  /// Publishes until the duration, a signal or requestStop() (bioaware/core/stop.hpp).
+  /// Starts the session, publishes until the duration, a signal or requestStop()
+  /// (bioaware/core/stop.hpp), then stops the session.
   BridgeSummary run();
 
  private:

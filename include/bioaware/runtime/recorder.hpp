@@ -27,13 +27,24 @@ class Recorder {
   /// so a part on disk is always whole) and its memory reused; finish() concatenates the parts
   /// into session-<stamp>.mat and removes them. Memory stays one segment whatever the length,
   /// and a killed session leaves every part written so far readable (and the CSV).
-  Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples = 60000);
+  /// `max_bytes` > 0 caps the recording: once the CSV and the .mat it will write hold that
+  /// many bytes (checked every 100 samples: the cap is passed by at most 100 rows) the samples
+  /// that follow are not recorded (capped(), skipped()); 0: no cap.
+  Recorder(DeviceLoop& loop, const std::string& dir, const std::string& stamp, std::size_t segment_samples = 60000,
+           double max_bytes = 0.0);
   ~Recorder();
   void start();
   /// Call after the loop thread has stopped: drains every remaining sample, closes the CSV,
   /// writes the .mat. Idempotent.
   void finish();
   std::uint64_t samples() const { return samples_.load(std::memory_order_relaxed); }
+  /// The cap was reached: later samples are not recorded.
+  bool capped() const { return capped_.load(std::memory_order_relaxed); }
+  /// Samples drained but not recorded because of the cap.
+  std::uint64_t skipped() const { return skipped_.load(std::memory_order_relaxed); }
+  double maxBytes() const { return max_bytes_; }
+  /// The recording's size now, bytes: the CSV as flushed so far and the .mat of its samples.
+  double bytes() const;
   const std::string& csvPath() const { return csv_path_; }
   const std::string& matPath() const { return mat_path_; }
   /// The parts written so far (removed by finish()).
@@ -53,7 +64,9 @@ class Recorder {
   std::vector<std::string> parts_;
   std::string part_prefix_;
   std::vector<double> row_;
-  std::atomic<std::uint64_t> samples_{0};
+  std::atomic<std::uint64_t> samples_{0}, skipped_{0};
+  double max_bytes_ = 0.0;
+  std::atomic<bool> capped_{false};
   std::atomic<bool> stop_{false};
   bool finished_ = false;
   std::thread thread_;

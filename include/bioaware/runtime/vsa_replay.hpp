@@ -1,6 +1,7 @@
-// A second live session: the simulated VSA of ch. 3 (impedance::simulate on a models/vsa/*.yaml
-// experiment), replayed at 1 kHz through the (decoupled, improved) impedance observer on its own
-// thread; estimate and truth go to a transport (the dashboard) through a lock-free ring.
+// A session's VSA (ch. 3): the source interface a transport reads its estimates from, and the
+// simulated VSA (impedance::simulate on a models/vsa/*.yaml experiment) replayed at 1 kHz
+// through the (decoupled, improved) impedance observer on its own thread; estimate and truth go
+// to a transport (the dashboard, the bridge) through a lock-free ring.
 #pragma once
 
 #include <atomic>
@@ -12,7 +13,8 @@
 
 namespace bioaware::runtime {
 
-/// One observer step: the estimate and the truth at the time it describes (SI units).
+/// One observer step: the estimate and the truth at the time it describes (SI units; the
+/// truth NaN on a real device).
 struct ImpedancePoint {
   double t_s = 0.0;
   double stiffness_est_Nm_per_rad = 0.0, stiffness_true_Nm_per_rad = 0.0;
@@ -25,17 +27,37 @@ struct ImpedancePoint {
   double tau_spring_Nm = 0.0, tau1_Nm = 0.0, tau2_Nm = 0.0;
 };
 
-class VsaReplay {
+/// What a session says about its VSA (hello.devices, the bridge's sources).
+struct VsaInfo {
+  std::string name;        ///< "VSA (awas)", "qbmove"
+  bool simulated = true;
+  std::string controller;  ///< the observer it runs
+  std::string link;        ///< "" for a simulation; "/dev/ttyUSB0 id 1"
+  double rate_hz = 1000.0; ///< the observer's sample rate
+};
+
+/// A VSA whose observer runs on a thread of its own, its points read from a ring (one consumer).
+class VsaSource {
  public:
   using Ring = SpscRing<ImpedancePoint, 1 << 13>;
+  virtual ~VsaSource() = default;
+  /// Starts the thread; it ends on stopThread() or within a sample of a process-wide stop
+  /// request (bioaware::stopRequested()).
+  virtual void startThread() = 0;
+  virtual void stopThread() = 0;
+  virtual bool pop(ImpedancePoint& p) = 0;
+  virtual const VsaInfo& info() const = 0;
+};
+
+class VsaReplay final : public VsaSource {
+ public:
   /// Loads the experiment (throws InputError naming the file's field); simulates it on start.
   explicit VsaReplay(const std::string& model_path);
-  ~VsaReplay();
-  /// Starts the replay thread; it ends on stopThread() or within a sample of a process-wide
-  /// stop request (bioaware::stopRequested()).
-  void startThread();
-  void stopThread();
-  bool pop(ImpedancePoint& p) { return ring_->pop(p); }
+  ~VsaReplay() override;
+  void startThread() override;
+  void stopThread() override;
+  bool pop(ImpedancePoint& p) override { return ring_->pop(p); }
+  const VsaInfo& info() const override { return info_; }
   const std::string& modelName() const { return name_; }
   /// Runs one pass over `samples` log samples without the thread (tests); returns the points made.
   int replaySome(int samples);
@@ -43,6 +65,7 @@ class VsaReplay {
  private:
   bool stepOnce();
   std::string name_;
+  VsaInfo info_;
   struct Replay;  // the experiment, its simulated run and the observer (impedance's types)
   std::unique_ptr<Replay> replay_;
   std::unique_ptr<Ring> ring_;

@@ -1,6 +1,7 @@
-// The dashboard's network side (Boost.Beast on one thread): static files of the built front
-// end, GET /api/state and the camera view, and the WebSocket /ws that streams the device
-// loop's samples at ~60 Hz and forwards validated commands to it.
+// The dashboard's network side (Boost.Beast on one thread), a thin adapter over a
+// runtime::Session: static files of the built front end, GET /api/state and the camera view,
+// and the WebSocket /ws that streams the session's samples at ~60 Hz and forwards validated
+// commands to it.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +10,7 @@
 #include <string>
 
 #include "bioaware/core/json.hpp"
-#include "bioaware/runtime/device_loop.hpp"
-#include "bioaware/runtime/vsa_replay.hpp"
-#include "bioaware/softness/fyd.hpp"
+#include "bioaware/runtime/session.hpp"
 
 namespace bioaware::server {
 
@@ -26,7 +25,7 @@ struct ServerOptions {
   std::size_t max_frame = 65536;      ///< bytes; larger WebSocket messages close the connection (1009)
   double stream_hz = 60.0;
   bool handle_signals = true;         ///< SIGINT / SIGTERM (the stop flag of core/stop.hpp) end run()
-  std::string psy_dir = "out/sessions";  ///< the Psychophysics page's answer CSVs
+  std::string psy_dir = "out/sessions";  ///< the Psychophysics page's answer CSVs ("": none, refused)
 };
 
 /// "host:port" or "[v6]:port" -> host and port. Throws InputError naming "bind" (the
@@ -37,17 +36,11 @@ bool isLoopbackAddress(const std::string& host);
 
 class Server {
  public:
-  /// Binds and listens (throws InputError naming "bind" when it cannot).
-  /// `recording` is called for the "recording" member of /api/state.
-  Server(runtime::DeviceLoop& loop, const softness::FydModel& fyd, ServerOptions options,
-         std::function<Json()> recording = {});
+  /// Binds and listens (throws InputError naming "bind" when it cannot); nothing of the
+  /// session runs or is recorded here. `session` must outlive the server.
+  Server(runtime::Session& session, ServerOptions options);
   ~Server();
   unsigned short port() const;
-  /// Streams this simulated VSA's estimates too ("impedance" messages). Call before run().
-  void setImpedance(runtime::VsaReplay* replay);
-  /// The Contact page's sensor (default: the simulated ContactDemo; nullptr: no Contact data).
-  /// Call before run(); `source` must outlive the server.
-  void setContact(class ContactSource* source);
   /// Serves until stop() or a signal; returns the signal number (0 for stop()).
   int run();
   /// Thread-safe.

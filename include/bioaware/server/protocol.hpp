@@ -1,11 +1,13 @@
-// The dashboard's WebSocket protocol (docs/dashboard.md): validation of every browser
-// message into a Command, and the JSON the server sends (hello, samples, init, replies).
+// The dashboard's WebSocket protocol (docs/dashboard.md): every browser message in the
+// session's command language plus the Psychophysics page's, and the JSON the server sends
+// (hello, samples, init; replies and errors are the command language's).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "bioaware/core/json.hpp"
+#include "bioaware/runtime/command_language.hpp"
 #include "bioaware/runtime/device_loop.hpp"
 #include "bioaware/server/psychophysics_session.hpp"
 #include "bioaware/softness/fyd.hpp"
@@ -19,31 +21,22 @@ struct ProtocolContext {
 };
 
 struct Message {
-  enum class Kind { Command, Ping, Psy } kind = Kind::Command;
+  enum class Kind { Command, Ping, Psy, Hand } kind = Kind::Command;
   runtime::Command command;
   std::string specimen;  ///< configure by specimen name (SS1..SS5), else empty
   PsyRequest psy;        ///< kind psy: a psy_start / psy_answer (Psychophysics page)
+  double closure_percent = 0.0;  ///< kind hand: the SoftHand's closure, %
 };
 
-/// Validates one browser message: size, JSON object, "type", the keys each type allows,
-/// their JSON types, finiteness, the token. Throws InputError(field, problem) otherwise.
-/// Ranges against the device's limits are NOT checked here: the loop refuses those itself.
+/// One browser message: the session's command language (runtime::parseCommand: size, JSON
+/// object, "type", the keys each type allows, their JSON types, finiteness, the token) and the
+/// dashboard's own psy_start / psy_answer (parsePsychophysics). Throws InputError(field,
+/// problem). Ranges against the device's limits are NOT checked here: the loop refuses those.
 Message parseMessage(const std::string& text, const ProtocolContext& ctx);
 
-/// Constant-time string comparison for the token.
-bool sameToken(const std::string& a, const std::string& b);
-
-/// {"type":"error","field":...,"error":...}
-Json errorJson(const std::string& field, const std::string& problem);
-/// {"type":"reply","id","command","accepted","reason"}
-Json replyJson(const runtime::CommandReply& r);
-/// The same, a refusal beyond the device's limits stating them ("stiffness 1.5 N/mm beyond
-/// the device's 0.0203–1.2 N/mm"): the loop's reason is a literal, the numbers are added here.
-Json replyJson(const runtime::CommandReply& r, const runtime::DeviceLimits& limits);
-/// The device the loop drives: name, kind, simulated, controller, link, finger, camera, rate.
-Json deviceJson(const runtime::DeviceLoop& loop);
-/// The first message to a client: device, model curves, specimens, limits, protocol.
-Json helloJson(const runtime::DeviceLoop& loop, const softness::FydModel& fyd, bool token_required);
+/// The first message to a client: device, devices (the session's, runtime::Session::devicesJson),
+/// model curves, specimens, limits, protocol.
+Json helloJson(const runtime::DeviceLoop& loop, const softness::FydModel& fyd, bool token_required, const Json& devices);
 /// Initialization (ch. 4.1.4): a reference mapped onto the characterization curves: the
 /// FYD crown position P_ref and the FYD-2 motor position theta_s vs indentation.
 Json initializationJson(const softness::Fyd2Model& m, const softness::FydModel& fyd, runtime::ControlMode mode,

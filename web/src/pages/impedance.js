@@ -1,11 +1,12 @@
-// Impedance (ch. 3): the simulated VSA's link stiffness, damping and inertia estimated live
-// by the impedance observer, against the simulator's truth.
+// Impedance (ch. 3): the session's VSA (the simulated one, or a qbmove on its serial port)
+// with its link stiffness, damping and inertia estimated live by the impedance observer,
+// against the simulator's truth when there is one.
 import { on, store } from '../store.js';
 import { timePlot } from '../plots.js';
 
 export default function impedance(root) {
   root.innerHTML = `
-  <p class="hint" id="imp-info">The simulated VSA's experiment (models/vsa/awas.yaml) replayed at 1 kHz through the decoupled impedance observer with the improved settings (ch. 3); it restarts with a fresh observer at the end of the run.</p>
+  <p class="hint" id="imp-info"></p>
   <div class="cards">
     <div class="card"><h3>Link stiffness</h3><div id="p-k"></div></div>
     <div class="card"><h3>Damping</h3><div id="p-d"></div></div>
@@ -13,6 +14,13 @@ export default function impedance(root) {
     <div class="card"><h3>Latest</h3><table id="imp-table"></table></div>
   </div>`;
   const $ = (s) => root.querySelector(s);
+  const describe = () => {
+    const vsa = ((store.hello && store.hello.devices) || []).find((d) => d.kind === 'vsa');
+    $('#imp-info').textContent = !vsa ? 'No VSA in this session (vsa: none).'
+      : vsa.simulated ? `${vsa.name}: the model's simulated experiment replayed at ${vsa.loop_rate_target_Hz} Hz through the ${vsa.controller}; it restarts with a fresh observer at the end of the run.`
+        : `${vsa.name} on ${vsa.link}: read at ${vsa.loop_rate_target_Hz} Hz through the ${vsa.controller}. A real device has no truth: only the estimates are drawn.`;
+  };
+  describe();
   const pk = timePlot($('#p-k'), '', 'σ [N m/rad]', ['estimated', 'true']);
   const pd = timePlot($('#p-d'), '', 'D [N m s/rad]', ['estimated', 'true']);
   const pi = timePlot($('#p-i'), '', 'I [kg m²]', ['estimated', 'true']);
@@ -27,14 +35,16 @@ export default function impedance(root) {
     pi.setData([h.t, h.iEst, h.iTrue]);
     const n = h.t.length - 1;
     if (n >= 0) {
-      const row = (name, e, t, unit) => `<tr><td>${name}</td><td class="num">${e == null ? '–' : e.toPrecision(4)}</td>
-        <td class="num">${t.toPrecision(4)}</td><td>${unit}</td></tr>`;
+      const num = (x) => (x == null ? '–' : x.toPrecision(4));
+      const row = (name, e, t, unit) => `<tr><td>${name}</td><td class="num">${num(e)}</td>
+        <td class="num">${num(t)}</td><td>${unit}</td></tr>`;
       $('#imp-table').innerHTML = '<tr><th></th><th>estimated</th><th>true</th><th></th></tr>' +
         row('stiffness', h.kEst[n], h.kTrue[n], 'N m/rad') + row('damping', h.dEst[n], h.dTrue[n], 'N m s/rad') +
         row('inertia', h.iEst[n], h.iTrue[n], 'kg m²');
     }
   };
   const off = on('impedance', () => { dirty = true; });
+  const offHello = on('hello', describe);
   raf = requestAnimationFrame(draw);
-  return { destroy() { cancelAnimationFrame(raf); off(); [pk, pd, pi].forEach((p) => p.destroy()); } };
+  return { destroy() { cancelAnimationFrame(raf); off(); offHello(); [pk, pd, pi].forEach((p) => p.destroy()); } };
 }

@@ -1,35 +1,38 @@
-// The bridge's F/T sources: the simulated sensor's samples and contacts on its patch; the Net F/T
-// source's wrenches, counters and bias request against the fake Net F/T on loopback.
+// A session's F/T sources: the simulated sensor's samples and contacts on its patch (its truth
+// among them); the Net F/T source's wrenches, counters and bias request against the fake Net F/T
+// on loopback; the stream's ring and latest sample.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "bioaware/core/error.hpp"
 #include "bioaware/devices/netft_fake_server.hpp"
 #include "bioaware/ftsense/contact.hpp"
-#include "bioaware/network/ft_source.hpp"
-#include "bioaware/network/messages.hpp"
+#include "bioaware/runtime/ft_source.hpp"
+#include "bioaware/runtime/ft_stream.hpp"
 
 using namespace bioaware;
-using namespace bioaware::network;
+using namespace bioaware::runtime;
 
 TEST(SimulatedFtSource, SamplesAreStampedCountedAndTheirContactsLieOnThePatch) {
   // Pressed 0.1 s, released 0.1 s at 200 Hz: about 20 samples each way.
   SimulatedFtSource src(200.0, 3, 0.1, 0.1);
-  EXPECT_EQ(src.frameId(), "ft_sensor");
+  EXPECT_EQ(src.info().frame_id, "ft_sensor");
+  EXPECT_EQ(src.info().source, "sim");
   const auto& sphere = std::get<ftsense::Sphere>(src.patch().shape);
   ftsense::ContactOptions copts;
-  copts.min_force_N = src.minForce();
+  copts.min_force_N = src.minForce_N();
   int contacts = 0, released = 0;
   FtSample s;
   double last_stamp = 0.0;
   for (std::uint32_t k = 0; k < 120; ++k) {
     ASSERT_EQ(src.next(s), FtRead::Ok);
     EXPECT_EQ(s.sequence, k);
-    EXPECT_GE(s.stamp, last_stamp);
-    last_stamp = s.stamp;
+    EXPECT_GE(s.stamp_s, last_stamp);
+    last_stamp = s.stamp_s;
     ASSERT_TRUE(s.wrench.allFinite());
     ftsense::Wrench w;
     w.f = s.wrench.head<3>();
@@ -39,14 +42,16 @@ TEST(SimulatedFtSource, SamplesAreStampedCountedAndTheirContactsLieOnThePatch) {
       ++contacts;
       EXPECT_NEAR((r.point - src.patch().X_SF.p_SF).norm(), sphere.radius_m, 1e-4);  // on the 10 mm sphere
       EXPECT_GE(w.f.norm(), 0.4);  // the demo presses 0.5..1.5 N
+      ASSERT_TRUE(s.has_truth);
+      EXPECT_LT((r.point - s.true_point_m).norm(), 1e-3);  // noise of mN and 0.05 mN m: within a millimetre
     } else {
       ++released;
-      EXPECT_LT(w.f.norm(), src.minForce());  // released: the sensor noise only
+      EXPECT_LT(w.f.norm(), src.minForce_N());  // released: the sensor noise only
     }
   }
   EXPECT_GT(contacts, 10);
   EXPECT_GT(released, 10);
-  EXPECT_LE(std::abs(s.stamp - wallClock()), 1.0);  // on the system clock
+  EXPECT_LE(std::abs(s.stamp_s - systemClock_s()), 1.0);  // on the system clock
 }
 
 TEST(SimulatedFtSource, RefusesRatesOutOfRange) {
@@ -62,12 +67,15 @@ TEST(NetFtSource, DeliversTheDevicesWrenchesWithItsSequence) {
     return w;
   };
   devices::FakeNetFtServer fake(wrench, 1e6, 1e6, {}, 4, 0.001, 20.0);
-  server::NetFtContactOptions o;
+  NetFtOptions o;
   o.netft.host = "127.0.0.1";
   o.netft.port = fake.port();
   o.netft.timeout_s = 0.1;
   NetFtSource src(o);
-  EXPECT_EQ(src.minForce(), 0.05);
+  EXPECT_EQ(src.minForce_N(), 0.05);
+  EXPECT_EQ(src.info().link, "127.0.0.1:" + std::to_string(fake.port()));
+  EXPECT_FALSE(src.info().simulated);
+  src.start();
   FtSample s;
   int got = 0;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(15);
@@ -90,11 +98,12 @@ TEST(NetFtSource, DeliversTheDevicesWrenchesWithItsSequence) {
 
 TEST(NetFtSource, AsksForTheDeviceBiasFirstWhenConfigured) {
   devices::FakeNetFtServer fake([](std::uint32_t) { return Eigen::Matrix<double, 6, 1>::Ones().eval(); }, 1e6, 1e6);
-  server::NetFtContactOptions o;
+  NetFtOptions o;
   o.netft.host = "127.0.0.1";
   o.netft.port = fake.port();
   o.bias = true;
   NetFtSource src(o);
+  src.start();
   FtSample s;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(15);
   while (src.next(s) != FtRead::Ok && std::chrono::steady_clock::now() < end) {
@@ -106,7 +115,7 @@ TEST(NetFtSource, AsksForTheDeviceBiasFirstWhenConfigured) {
 }
 
 TEST(NetFtSource, BadHostNamesTheField) {
-  server::NetFtContactOptions o;
+  NetFtOptions o;
   o.netft.host = "no-such-host.invalid";
   try {
     NetFtSource src(o);
@@ -114,4 +123,29 @@ TEST(NetFtSource, BadHostNamesTheField) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "netft.host");
   }
+}
+
+TEST(FtStream, EverySampleInTheRingAndTheLatestKept) {
+  SimulatedFtSource src(1000.0, 2);
+  FtStream stream(src, true);
+  FtSample s;
+  double age = 0.0;
+  EXPECT_FALSE(stream.latest(s, age));  // nothing yet
+  stream.startThread();
+  for (int i = 0; i < 500 && stream.samples() < 50; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  stream.stopThread();
+  const std::uint64_t n = stream.samples();
+  ASSERT_GE(n, 50u);
+  ASSERT_TRUE(stream.latest(s, age));
+  EXPECT_EQ(s.sequence, n - 1);  // the last one read
+  EXPECT_GE(age, 0.0);
+  std::uint32_t expect = 0, popped = 0;
+  while (stream.pop(s)) {
+    EXPECT_EQ(s.sequence, expect++);  // every sample, in order
+    ++popped;
+  }
+  EXPECT_EQ(popped, n);
+  EXPECT_EQ(stream.dropped(), 0u);
+  FtStream latest_only(src, false);
+  EXPECT_FALSE(latest_only.pop(s));
 }

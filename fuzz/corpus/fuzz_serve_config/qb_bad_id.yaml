@@ -1,0 +1,2 @@
+vsa: qbmove
+qbmove: {port: /dev/ttyUSB0, id: 300}

@@ -1,0 +1,58 @@
+// A session's VSA on a real (or firmware-simulated) qbmove: the driver read at the model's
+// rate (devices::QbmoveReader), optionally the motors excited, and the model's improved
+// impedance observer run on the samples; estimates to a transport through the VsaSource ring.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "bioaware/devices/qb_device.hpp"
+#include "bioaware/impedance/derivative_filter.hpp"
+#include "bioaware/impedance/impedance_observer.hpp"
+#include "bioaware/runtime/qb_link.hpp"
+#include "bioaware/runtime/qbmove_plant.hpp"
+#include "bioaware/runtime/vsa_replay.hpp"
+
+namespace bioaware::runtime {
+
+/// The qbmove has no torque sensor: its elastic torque Sigma = K1 + K2 is rebuilt from the two
+/// motor equations of (3.36), K_i = B_i theta_i'' + D_i theta_i' - tau_i, the motor torques
+/// tau_i = k_t i_i from the currents, on Savitzky-Golay derivatives of the motor angles (the
+/// observer's own derivative settings). A sample fed to the observer therefore describes the
+/// time half a window back; the observer is the model file's `observers.improved` at the
+/// reading rate (its sample time, the times of the reading schedule).
+class QbmoveVsa final : public VsaSource {
+ public:
+  /// Opens the device (openQbDevice: InputError naming qbmove.port / qbmove); nothing moves
+  /// until startThread(). `excite`: the model's excitation drives the motors.
+  QbmoveVsa(const QbmoveDeviceModel& model, const QbLinkConfig& link, bool excite);
+  ~QbmoveVsa() override;
+  /// Switches the motors on (held where they are) and reads; on stop, the motors off.
+  void startThread() override;
+  void stopThread() override;
+  bool pop(ImpedancePoint& p) override { return ring_->pop(p); }
+  const VsaInfo& info() const override { return info_; }
+  /// The device's information text (from openQbDevice).
+  const std::string& deviceInfo() const { return device_info_; }
+  /// Samples read, and reads that failed (a status other than ok).
+  std::uint64_t samples() const { return samples_.load(std::memory_order_relaxed); }
+  std::uint64_t failures() const { return failures_.load(std::memory_order_relaxed); }
+  /// The status of the last read (ok, timeout, disconnected, ...): a string literal.
+  const char* linkStatus() const { return devices::toString(last_status_.load(std::memory_order_relaxed)); }
+
+ private:
+  void run();
+  QbmoveDeviceModel model_;
+  bool excite_;
+  devices::QbDevice device_;
+  std::string device_info_;
+  VsaInfo info_;
+  std::unique_ptr<Ring> ring_;
+  std::atomic<std::uint64_t> samples_{0}, failures_{0};
+  std::atomic<devices::QbStatus> last_status_{devices::QbStatus::Ok};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace bioaware::runtime

@@ -114,7 +114,7 @@ void addSimulate(CLI::App& devices) {
 void addProbe(CLI::App& devices) {
   struct Opts {
     std::string port;
-    int id = 0, baud = 460800, timeout_ms = 20;
+    int id = 0, baud = 460800, timeout_ms = 10;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();

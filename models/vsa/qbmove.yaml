@@ -85,13 +85,14 @@ observers:
 # qbmove`, the driver's conversions). Not in the user guide: chosen, each as it says.
 device:
   # The firmware's position loop on each motor, at the gearbox output: a PD whose torque is
-  # limited by the current limit (a stiff, well damped servo: poles near -30 +- 20j 1/s on
-  # the motor inertia above).
+  # limited by the current limit (a stiff, well damped servo: poles at -60 +- 20j 1/s on the
+  # motor inertia and damping above).
   servo_kp_Nm_per_rad: 2.0
   servo_kd_Nms_per_rad: 0.05
-  # Output torque per ampere of motor current (torque constant x gear ratio x efficiency):
-  # chosen so that the current limit gives 1.5 N m, the torque the springs reach at the
-  # stiffest preset with the shaft 0.15 rad off its equilibrium.
+  # Output torque per ampere of motor current (torque constant x gear ratio x efficiency) and
+  # the current limit: 1.5 N m at the limit, the torque spring 1 reaches at 0.78 rad of
+  # deflection (asinh(1.5 / k1) / a1), beyond the preset's co-contraction plus the excitation's
+  # motion: the servo saturates only when the shaft is forced.
   torque_constant_Nm_per_A: 1.0
   current_limit_A: 1.5
   # The position-and-stiffness preset's maximum co-contraction (the firmware's max_stiffness):
@@ -100,12 +101,17 @@ device:
   # Motor references are held within +-2.4 rad (the firmware refuses to switch on beyond 26000
   # ticks, 2.49 rad at 65536 ticks a turn).
   position_limit_rad: 2.4
-  # The simulator's integration step (RK4; the stiffest spring, 38 N m/rad on the link, has a
-  # period of 46 ms: 230 steps).
+  # The simulator's integration step (RK4): the stiffest the springs get in use (~17 N m/rad
+  # at 0.8 rad of deflection) with the servo makes a motor ring at a 33 ms period: 165 steps.
   step_s: 2.0e-4
-  # The rate the driver reads the device at (one currents-and-measurements transaction, 16
-  # bytes on the wire both ways: 0.35 ms at 460800 baud).
-  read_rate_hz: 500.0
+  # The rate the driver reads the device at (one currents-and-measurements transaction, a
+  # 6-byte request and a 16-byte reply, 0.48 ms on the wire at 460800 baud, and the
+  # excitation's inputs): 200 Hz, which a shared machine keeps without missing periods.
+  read_rate_hz: 200.0
+  # The currents' filter: their mean over the last 5 ms, one reading period (a step of the
+  # reference makes the servo's torque jump; its mean over the interval is what the motor
+  # equations of (3.36) over that interval balance).
+  current_filter_s: 5.0e-3
   # An excitation for the observers on the position-controlled motors (the thesis's
   # co-contraction sine of fig. 3.7 in motor angles): theta1,2 = m(t) +- c(t), with the
   # motion m a sine and the co-contraction c a mean plus a slower sine.

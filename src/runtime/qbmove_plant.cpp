@@ -33,7 +33,7 @@ QbmoveDeviceModel qbmoveFrom(const impedance::VsaExperiment& e, const yaml::Fiel
   m.sample_time_s = e.simulation.sample_time_s;
   const yaml::Field d = root["device"];
   d.onlyKeys({"servo_kp_Nm_per_rad", "servo_kd_Nms_per_rad", "torque_constant_Nm_per_A", "current_limit_A",
-              "max_stiffness_rad", "position_limit_rad", "step_s", "read_rate_hz", "excitation"});
+              "max_stiffness_rad", "position_limit_rad", "step_s", "read_rate_hz", "current_filter_s", "excitation"});
   m.servo_kp_Nm_per_rad = d["servo_kp_Nm_per_rad"].asPositive();
   m.servo_kd_Nms_per_rad = d["servo_kd_Nms_per_rad"].asNonNegative();
   m.torque_constant_Nm_per_A = d["torque_constant_Nm_per_A"].asPositive();
@@ -47,6 +47,9 @@ QbmoveDeviceModel qbmoveFrom(const impedance::VsaExperiment& e, const yaml::Fiel
   m.step_s = d["step_s"].asPositive();
   if (m.step_s > 1e-3) throw InputError(d["step_s"].path, "must be at most 1e-3 s, got " + showValue(m.step_s));
   m.read_rate_hz = d["read_rate_hz"].asPositive();
+  m.current_filter_s = d["current_filter_s"].asPositive();
+  if (m.current_filter_s < m.step_s || m.current_filter_s > 0.1)
+    throw InputError(d["current_filter_s"].path, "must be in step_s..0.1 s, got " + showValue(m.current_filter_s));
   if (m.read_rate_hz > 2000.0) throw InputError(d["read_rate_hz"].path, "must be at most 2000 Hz, got " + showValue(m.read_rate_hz));
   const yaml::Field x = d["excitation"];
   x.onlyKeys({"motion_amplitude_rad", "motion_frequency_Hz", "cocontraction_mean_rad", "cocontraction_amplitude_rad",
@@ -69,7 +72,8 @@ QbmoveDeviceModel parseQbmoveDeviceModel(const std::string& yaml_text, const std
   return qbmoveFrom(impedance::parseVsaExperiment(yaml_text, source), yaml::loadString(yaml_text, source));
 }
 
-QbmovePlant::QbmovePlant(const QbmoveDeviceModel& model) : m_(model) {}
+QbmovePlant::QbmovePlant(const QbmoveDeviceModel& model)
+    : m_(model), tau_history_(std::size_t(std::max(1L, std::lround(model.current_filter_s / model.step_s))), {0.0, 0.0}) {}
 
 std::string QbmovePlant::describe() const {
   std::ostringstream s;
@@ -90,6 +94,9 @@ void QbmovePlant::step(std::uint8_t activation, const std::array<std::int32_t, 2
                                   ? std::clamp(m_.servo_kp_Nm_per_rad * (target - th) - m_.servo_kd_Nms_per_rad * dth, -tau_max, tau_max)
                                   : 0.0;  // motor off: free
   }
+  for (std::size_t i = 0; i < 2; ++i) tau_sum_[i] += tau_Nm_[i] - tau_history_[tau_at_][i];  // the moving average
+  tau_history_[tau_at_] = tau_Nm_;
+  tau_at_ = (tau_at_ + 1) % tau_history_.size();
   const double h = m_.step_s;
   const auto f = [&](const impedance::VsaState& x) { return impedance::vsaDynamics(m_.vsa, x, tau_Nm_[0], tau_Nm_[1], tau_ext_Nm_); };
   const impedance::VsaState k1 = f(x_);
@@ -118,8 +125,8 @@ void QbmovePlant::measurements(std::int16_t* ticks) const {
 
 std::array<std::int16_t, 2> QbmovePlant::currents_mA() const {
   std::array<std::int16_t, 2> c{};
-  for (int i = 0; i < 2; ++i)
-    c[std::size_t(i)] = static_cast<std::int16_t>(std::lround(tau_Nm_[std::size_t(i)] / m_.torque_constant_Nm_per_A * 1e3));
+  const double n = double(tau_history_.size());
+  for (std::size_t i = 0; i < 2; ++i) c[i] = static_cast<std::int16_t>(std::lround(tau_sum_[i] / n / m_.torque_constant_Nm_per_A * 1e3));
   return c;
 }
 

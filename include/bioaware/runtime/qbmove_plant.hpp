@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "bioaware/devices/qb_firmware_sim.hpp"
 #include "bioaware/impedance/impedance_observer.hpp"
@@ -35,6 +36,7 @@ struct QbmoveDeviceModel {
   double position_limit_rad = 0.0;           ///< |motor reference| bound
   double step_s = 0.0;                       ///< the simulator's RK4 step
   double read_rate_hz = 0.0;                 ///< the driver's reading rate
+  double current_filter_s = 0.0;             ///< the currents' moving-average window
   QbmoveExcitation excitation;
 };
 
@@ -46,7 +48,9 @@ QbmoveDeviceModel parseQbmoveDeviceModel(const std::string& yaml_text, const std
 /// model's sinh springs, each powered motor driven by the servo torque
 /// tau_i = clamp(kp (ref_i - theta_i) - kd theta_i', +-k_t i_max) (RK4, torques held over a
 /// step), an unpowered one free; measurements and references in ticks of 2^16 a turn.
-/// The currents are tau_i / k_t: they carry the springs' load.
+/// The currents are tau_i / k_t averaged over the model's current_filter_s (the firmware's
+/// current filter): they carry the springs' load, and a reader at that period sees the mean
+/// torque of its interval, as the motor equations over the interval hold it.
 class QbmovePlant final : public devices::QbPlant {
  public:
   explicit QbmovePlant(const QbmoveDeviceModel& model);
@@ -78,6 +82,9 @@ class QbmovePlant final : public devices::QbPlant {
   QbmoveDeviceModel m_;
   impedance::VsaState x_ = impedance::VsaState::Zero();
   std::array<double, 2> tau_Nm_{0.0, 0.0};
+  std::vector<std::array<double, 2>> tau_history_;  ///< the last window's torques (a ring)
+  std::size_t tau_at_ = 0;
+  std::array<double, 2> tau_sum_{0.0, 0.0};
   double tau_ext_Nm_ = 0.0, t_s_ = 0.0;
 };
 

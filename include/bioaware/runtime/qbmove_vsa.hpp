@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -38,6 +39,9 @@ class QbmoveVsa final : public VsaSource {
   /// Samples read, and reads that failed (a status other than ok).
   std::uint64_t samples() const { return samples_.load(std::memory_order_relaxed); }
   std::uint64_t failures() const { return failures_.load(std::memory_order_relaxed); }
+  /// The steady-clock time (s) of the points' time 0 (the first sample's), NaN before it:
+  /// a point at t_s describes the device at time_origin_s() + t_s on the steady clock.
+  double time_origin_s() const { return origin_s_.load(std::memory_order_acquire); }
   /// The status of the last read (ok, timeout, disconnected, ...): a string literal.
   const char* linkStatus() const { return devices::toString(last_status_.load(std::memory_order_relaxed)); }
 
@@ -51,6 +55,7 @@ class QbmoveVsa final : public VsaSource {
   std::unique_ptr<Ring> ring_;
   std::atomic<std::uint64_t> samples_{0}, failures_{0};
   std::atomic<devices::QbStatus> last_status_{devices::QbStatus::Ok};
+  std::atomic<double> origin_s_{std::numeric_limits<double>::quiet_NaN()};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -1,0 +1,92 @@
+// The live qbmove VSA: the driver reads the firmware simulator over a real pty at the model's
+// rate, the model's excitation drives the motors, the improved observer runs on the samples
+// with Sigma rebuilt from the motor equations; its estimates against the simulator's truth.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "bioaware/core/model_path.hpp"
+#include "bioaware/devices/qb_firmware_sim.hpp"
+#include "bioaware/runtime/qbmove_vsa.hpp"
+#include "devices/serial_watchdog.hpp"
+#include "test_util.hpp"
+
+using namespace bioaware;
+using namespace bioaware::runtime;
+using namespace std::chrono_literals;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+TEST(QbmoveVsa, TheLiveObserverFollowsTheSimulatedQbmovesStiffness) {
+  devices::test::Watchdog watchdog(60s);
+  const QbmoveDeviceModel model = loadQbmoveDeviceModel(findModel("qbmove").string());
+  std::mutex m;  // before the simulator: its thread writes here until it is destroyed
+  std::vector<double> truth_t, truth;  // steady clock, s; dSigma/dq, N m/rad
+  auto plant = std::make_unique<QbmovePlant>(model);
+  QbmovePlant& p = *plant;
+  devices::QbFirmwareSim sim(std::move(plant), 2);
+  sim.setStepHook([&](double t) {
+    std::lock_guard<std::mutex> lock(m);
+    truth_t.push_back(t);
+    truth.push_back(p.stiffness_Nm_per_rad());
+  });
+  sim.startThread();
+  QbLinkConfig link;
+  link.port = sim.devicePath();
+  link.id = 2;
+  link.reply_timeout_ms = 200;
+  QbmoveVsa vsa(model, link, true);
+  EXPECT_EQ(vsa.info().name, "qbmove");
+  EXPECT_FALSE(vsa.info().simulated);
+  EXPECT_NE(vsa.deviceInfo().find("qbmove"), std::string::npos);
+  vsa.startThread();
+  std::this_thread::sleep_for(10s);
+  vsa.stopThread();
+  EXPECT_EQ(sim.activation(), 0);  // the motors off at the end
+  std::vector<ImpedancePoint> points;
+  ImpedancePoint pt;
+  while (vsa.pop(pt)) points.push_back(pt);
+  ASSERT_GT(points.size(), 1000u);
+  // Each estimate against the truth at the time it describes (the schedule's origin on the
+  // steady clock, the simulator's step times on the same clock).
+  const double origin = vsa.time_origin_s();
+  ASSERT_TRUE(std::isfinite(origin));
+  std::vector<double> rel, est, tru;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    for (const auto& q : points) {
+      EXPECT_TRUE(std::isnan(q.stiffness_true_Nm_per_rad));  // a real device: no truth
+      if (q.t_s < 5.0) continue;  // the first 5 s: the observer converging
+      const double t = origin + q.t_s;
+      const auto it = std::lower_bound(truth_t.begin(), truth_t.end(), t);
+      if (it == truth_t.end()) continue;
+      const double k = truth[std::size_t(it - truth_t.begin())];
+      rel.push_back(std::abs(q.stiffness_est_Nm_per_rad - k) / k);
+      est.push_back(q.stiffness_est_Nm_per_rad);
+      tru.push_back(k);
+    }
+  }
+  ASSERT_GT(rel.size(), 500u);
+  double mre = 0.0;
+  for (double r : rel) mre += r / double(rel.size());
+  std::printf("stiffness after 5 s: mean relative error %.3f, median estimate %.4f, median truth %.4f N m/rad (%zu points)\n",
+              mre, median(est), median(tru), rel.size());
+  // The model file's improved observer (tuned for a torque sensor at 1 kHz) on the rebuilt
+  // Sigma at 200 Hz: 0.2-0.25 measured on a loaded 2-core machine; a wrong sign or scale of
+  // the rebuilt torque gives 1 or more. Its tuning for the qbmove is impedance's.
+  EXPECT_LT(mre, 0.4);
+  EXPECT_GT(median(est), 0.5 * median(tru));
+  EXPECT_LT(median(est), 2.0 * median(tru));
+}

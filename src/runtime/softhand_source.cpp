@@ -40,7 +40,10 @@ void SoftHandSource::run() {
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / info_.rate_hz));
   last_status_.store(device_.activate(true));
   std::array<std::int16_t, 2> held{};
-  if (device_.getInputs(held) == devices::QbStatus::Ok) reference_percent_.store(held[0] / kSoftHandClosedTicks * 100.0);
+  // Switched on, the firmware holds the hand where it is: that is the reference, unless one
+  // was set already (then it is sent at the first period).
+  if (device_.getInputs(held) == devices::QbStatus::Ok && !reference_pending_.load())
+    reference_percent_.store(held[0] / kSoftHandClosedTicks * 100.0);
   auto next = clock::now();
   while (!stop_.load(std::memory_order_acquire) && !stopRequested()) {
     next += period;

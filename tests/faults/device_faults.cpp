@@ -1,4 +1,4 @@
-// Net F/T and FYD-2 serial links under injected faults.
+// Net F/T, FYD-2 serial and qbrobotics serial links under injected faults.
 #include "device_faults.hpp"
 
 #include <chrono>
@@ -10,6 +10,10 @@
 #include "bioaware/devices/fyd2_board_sim.hpp"
 #include "bioaware/devices/netft.hpp"
 #include "bioaware/devices/netft_fake_server.hpp"
+#include "bioaware/devices/qb_device.hpp"
+#include "bioaware/devices/qb_firmware_sim.hpp"
+#include "bioaware/core/model_path.hpp"
+#include "bioaware/runtime/qbmove_plant.hpp"
 
 namespace bioaware::faults {
 
@@ -153,14 +157,81 @@ LinkRun runSerialUnderFault(FaultKind kind) {
   return run;
 }
 
+LinkRun runQbUnderFault(FaultKind kind) {
+  LinkRun run;
+  const runtime::QbmoveDeviceModel model = runtime::loadQbmoveDeviceModel(findModel("qbmove").string());
+  auto sim = std::make_unique<QbFirmwareSim>(std::make_unique<runtime::QbmovePlant>(model), 1);
+  sim->startThread();
+  QbDevice dev;
+  QbSerialConfig config;
+  config.port = sim->devicePath();
+  config.reply_timeout = std::chrono::milliseconds(300);  // generous: the machine may be loaded
+  config.attempts = 1;  // every fault reaches the caller: the statuses show it
+  run.call_bound_s = 0.3;
+  if (dev.open(config) != QbStatus::Ok) {
+    note(run, "open_failed: " + dev.lastError());
+    return run;
+  }
+  std::array<std::int16_t, 2> mA{};
+  QbPositions pos;
+  const auto call = [&](auto&& fn) {
+    const auto t0 = Clock::now();
+    const QbStatus st = fn();
+    run.longest_call_s = std::max(run.longest_call_s, std::chrono::duration<double>(Clock::now() - t0).count());
+    note(run, toString(st));
+    return st;
+  };
+  const auto read = [&] { return call([&] { return dev.getCurrentsAndMeasurements(mA, pos); }); };
+  const auto command = [&] {
+    return call([&] {
+      const QbStatus s = dev.setInputs(1000, -1000);
+      std::array<std::int16_t, 2> in{};
+      return s != QbStatus::Ok ? s : dev.getInputs(in) == QbStatus::Ok && in[0] == 1000 ? QbStatus::Ok : QbStatus::ProtocolError;
+    });
+  };
+  call([&] { return dev.activate(true); });
+  for (int k = 0; k < 3; ++k) read(), command();
+  switch (kind) {
+    case FaultKind::Drop: sim->setFaults({.drop_requests = true, .count = 2}); break;
+    case FaultKind::Spike: sim->setFaults({.garbage_before = 40, .count = 3}); break;
+    case FaultKind::NaN: sim->setFaults({.corrupt_replies = true, .count = 2}); break;
+    case FaultKind::Delay: sim->setFaults({.silent = true, .count = 3}); break;
+    case FaultKind::Disconnect: sim->hangup(); break;
+    case FaultKind::Freeze:
+    case FaultKind::ClockJump: note(run, "not_applicable"); return run;
+  }
+  for (int k = 0; k < 4; ++k) read();
+  if (kind == FaultKind::Disconnect) {
+    // Reconnect: the adapter is back (a new pty here); close and open again.
+    dev.close();
+    sim = std::make_unique<QbFirmwareSim>(std::make_unique<runtime::QbmovePlant>(model), 1);
+    sim->startThread();
+    config.port = sim->devicePath();
+    note(run, dev.open(config) == QbStatus::Ok ? "reopened" : "reopen_failed");
+    call([&] { return dev.activate(true); });
+  }
+  int ok = 0;
+  for (int k = 0; k < 5; ++k) ok += (read() == QbStatus::Ok && pos.count == 3) + (command() == QbStatus::Ok);
+  run.recovered = ok == 10;
+  const auto& c = dev.counters();
+  const auto sc = sim->counters();
+  std::ostringstream d;
+  d << "transactions " << c.transactions << ", ok " << c.ok << ", timeouts " << c.timeouts << ", bad checksums "
+    << c.bad_checksums << ", garbage bytes " << c.parser.garbage_bytes << "; device: served " << sc.served << ", faulted "
+    << sc.faulted;
+  run.counters = d.str();
+  return run;
+}
+
 std::vector<FaultOutcome> deviceFaultMatrix() {
   std::vector<FaultOutcome> rows;
-  for (int link = 0; link < 2; ++link) {
+  for (int link = 0; link < 3; ++link) {
     for (FaultKind kind : allFaultKinds()) {
-      if (link == 1 && kind == FaultKind::ClockJump) continue;  // no time stamps on the serial link
-      const LinkRun r = link == 0 ? runNetFtUnderFault(kind) : runSerialUnderFault(kind);
+      if (link >= 1 && kind == FaultKind::ClockJump) continue;  // no time stamps on the serial links
+      if (link == 2 && kind == FaultKind::Freeze) continue;      // nor replies to other commands on the qb link
+      const LinkRun r = link == 0 ? runNetFtUnderFault(kind) : link == 1 ? runSerialUnderFault(kind) : runQbUnderFault(kind);
       FaultOutcome o;
-      o.component = link == 0 ? "Net F/T client" : "FYD-2 serial driver";
+      o.component = link == 0 ? "Net F/T client" : link == 1 ? "FYD-2 serial driver" : "qb serial driver";
       o.fault = kind;
       std::string seq;
       for (const auto& s : r.statuses) seq += (seq.empty() ? "" : " > ") + s;

@@ -1,6 +1,7 @@
-// The Net F/T client against the fake server and the FYD-2 serial driver against the
-// simulated board, through each fault kind as those links see it: every call bounded in
-// time, a clear status during the fault, and data again after it (reconnecting if needed).
+// The Net F/T client against the fake server, the FYD-2 serial driver against the simulated
+// board and the qb driver against the qbmove's firmware simulator, through each fault kind as
+// those links see it: every call bounded in time, a clear status during the fault, and data
+// again after it (reconnecting if needed).
 #pragma once
 
 #include <string>
@@ -30,6 +31,13 @@ LinkRun runNetFtUnderFault(FaultKind kind);
 /// each reply, 2 corrupted checksums, a reply later than the timeout, a hangup (then the
 /// driver reopens a new port). The board protocol has no time stamps: ClockJump is not run.
 LinkRun runSerialUnderFault(FaultKind kind);
+
+/// The qbrobotics link (the qb driver against the firmware simulator of a qbmove on a pty):
+/// 2 dropped request frames, 40 garbage bytes before each reply, 2 replies with a corrupted
+/// checksum, a device that stops answering for 3 requests, a hangup (then the driver opens the
+/// new port). The protocol has no stale replies to other commands nor time stamps: Freeze and
+/// ClockJump are not run.
+LinkRun runQbUnderFault(FaultKind kind);
 
 std::vector<FaultOutcome> deviceFaultMatrix();
 

@@ -1,6 +1,6 @@
-// The Net F/T client and the FYD-2 serial driver through every fault kind their links can
-// show: each call bounded, a clear status during the fault, data again after it (the Net
-// F/T by asking the restarted server again, the serial driver by reopening the port).
+// The Net F/T client, the FYD-2 serial driver and the qb driver through every fault kind their
+// links can show: each call bounded, a clear status during the fault, data again after it (the
+// Net F/T by asking the restarted server again, the serial drivers by reopening the port).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -99,6 +99,27 @@ TEST(SerialFaults, EveryFaultIsReportedAndTheLinkComesBack) {
   }
 }
 
+TEST(QbFaults, ADroppedAndACorruptedFrameAndTheRestAreReportedAndTheLinkComesBack) {
+  devices::test::Watchdog watchdog(60s);
+  const std::pair<FaultKind, const char*> expected[] = {{FaultKind::Drop, "timeout"},
+                                                        {FaultKind::NaN, "bad_checksum"},
+                                                        {FaultKind::Spike, nullptr},
+                                                        {FaultKind::Delay, "timeout"},
+                                                        {FaultKind::Disconnect, "disconnected"}};
+  for (const auto& [kind, status] : expected) {
+    const LinkRun r = runQbUnderFault(kind);
+    std::string seq;
+    for (const auto& s : r.statuses) seq += s + " > ";
+    EXPECT_TRUE(r.recovered) << toString(kind) << ": " << seq << r.counters;
+    EXPECT_LE(r.longest_call_s, r.call_bound_s + 0.5) << toString(kind);
+    if (status) {
+      EXPECT_TRUE(contains(r.statuses, status)) << toString(kind) << ": " << seq;
+    } else {
+      EXPECT_EQ(r.statuses, std::vector<std::string>{"ok"}) << toString(kind) << ": " << seq;  // absorbed by the parser
+    }
+  }
+}
+
 TEST(DeviceFaults, MatrixRows) {
   devices::test::Watchdog watchdog(120s);
   const auto rows = deviceFaultMatrix();
@@ -106,8 +127,8 @@ TEST(DeviceFaults, MatrixRows) {
   std::cout << matrixTable(rows);
   int survived = 0;
   for (const auto& r : rows) survived += r.survived;
-  EXPECT_EQ(rows.size(), 13u);
-  EXPECT_EQ(survived, 13);
+  EXPECT_EQ(rows.size(), 18u);
+  EXPECT_EQ(survived, 18);
 }
 
 }  // namespace

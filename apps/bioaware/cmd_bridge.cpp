@@ -58,7 +58,7 @@ void addBridge(CLI::App& app) {
     b.duration_s = o->duration;
     b.accept_commands = o->accept_commands;
     // Devices open, models loaded, domain joined.
-    runtime::Session session(c, network::bridgeSessionOptions());
+    runtime::Session session(c, network::bridgeTransportOptions());
     network::Bridge bridge = asOption("--domain", "domain", [&] { return network::Bridge(session, b); });
     std::cerr << "bridge: publishing on DDS domain " << b.domain << " (ROS 2 topics /bioaware/...)"
               << (b.accept_commands ? ", taking commands" : "") << std::endl;

@@ -68,6 +68,7 @@ void addSimulate(CLI::App& devices) {
           grasp::loadSoftHand(modelFile(o->model.empty() ? "pisa_iit_softhand" : o->model, "--model")));
     }
     devices::QbFirmwareSim sim(std::move(plant), id);
+    asOption("--link", "link", [&] { sim.linkAs(o->link); });  // before any file is written
     std::unique_ptr<CsvWriter> truth;
     std::uint64_t truth_rows = 0;
     if (qbmove && !o->truth.empty()) {
@@ -84,7 +85,6 @@ void addSimulate(CLI::App& devices) {
         ++truth_rows;
       });
     }
-    asOption("--link", "link", [&] { sim.linkAs(o->link); });
     std::cerr << "devices: " << o->kind << " id " << id << " answering on " << sim.devicePath() << " (" << o->link
               << "), until Ctrl-C" << std::endl;
     sim.startThread();

@@ -100,7 +100,7 @@ void addServe(CLI::App& app) {
     so.psy_dir = recording ? o->record : "";
     so.web_root = o->web_root.empty() ? defaultWebRoot() : checkedWebRoot(o->web_root);
 
-    runtime::SessionOptions options;  // the simulated F/T sensor always pressed, the latest sample kept
+    runtime::TransportOptions options;  // the simulated F/T sensor always pressed, the latest sample kept
 #ifdef BIOAWARE_HAVE_NETWORK
     options.ft_factory = network::ddsFtSource;
 #endif

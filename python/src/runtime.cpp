@@ -1,12 +1,15 @@
 // bioaware.runtime: the device runtime the CLI, the dashboard and the fault matrix drive — the
 // simulated FYD-2 and FYD as devices with one tick, the finger-press profile, the controller
-// factory from the model file, and the FYD-2 tracking session (ch. 5.3).
+// factory from the model file, the FYD-2 tracking session (ch. 5.3), and the live Session that
+// serve and bridge are transports of (its streams drained as NumPy arrays).
 #include "bioaware/core/fault_plan.hpp"
 #include "bioaware/runtime/finger_press.hpp"
 #include "bioaware/runtime/fyd2_controllers.hpp"
 #include "bioaware/runtime/fyd2_device.hpp"
 #include "bioaware/runtime/fyd2_session.hpp"
 #include "bioaware/runtime/fyd_device.hpp"
+#include "bioaware/runtime/command_language.hpp"
+#include "bioaware/runtime/session.hpp"
 #include "common.hpp"
 
 namespace bioaware::python {
@@ -56,6 +59,88 @@ py::dict infoDict(const DeviceInfo& i) {
   d["camera"] = i.camera;
   d["cone_top_radius_m"] = i.cone_top_radius_m;
   return d;
+}
+
+py::object pyJson(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+/// The session's stream samples since the last call, as NumPy columns (SI; NaN where the
+/// device has none).
+py::dict drainSamples(Session& s) {
+  std::vector<Sample> batch;
+  {
+    py::gil_scoped_release release;
+    Sample x;
+    while (s.loop().popStream(x)) batch.push_back(x);
+  }
+  const std::size_t n = batch.size();
+  const auto column = [&](auto get) {
+    py::array_t<double> a(static_cast<py::ssize_t>(n));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < n; ++i) v(static_cast<py::ssize_t>(i)) = get(batch[i]);
+    return a;
+  };
+  py::dict d;
+  d["tick"] = column([](const Sample& x) { return double(x.tick); });
+  d["t_s"] = column([](const Sample& x) { return x.t_s; });
+  d["state"] = column([](const Sample& x) { return double(x.state); });
+  d["safety"] = column([](const Sample& x) { return double(x.safety); });
+  d["reference_SI"] = column([](const Sample& x) { return x.reference_SI; });
+  d["force_N"] = column([](const Sample& x) { return x.force_N; });
+  d["area_m2"] = column([](const Sample& x) { return x.area_m2; });
+  d["depth_est_m"] = column([](const Sample& x) { return x.depth_est_m; });
+  d["depth_true_m"] = column([](const Sample& x) { return x.depth_true_m; });
+  d["stretch_cmd_rad"] = column([](const Sample& x) { return x.stretch_cmd_rad; });
+  d["stretch_measured_rad"] = column([](const Sample& x) { return x.stretch_measured_rad; });
+  d["theta1_rad"] = column([](const Sample& x) { return x.theta1_rad; });
+  d["theta2_rad"] = column([](const Sample& x) { return x.theta2_rad; });
+  d["crown_m"] = column([](const Sample& x) { return x.crown_m; });
+  d["presses"] = column([](const Sample& x) { return double(x.presses); });
+  return d;
+}
+
+py::dict drainImpedance(Session& s) {
+  std::vector<ImpedancePoint> batch;
+  if (VsaSource* v = s.vsa()) {
+    py::gil_scoped_release release;
+    ImpedancePoint p;
+    while (v->pop(p)) batch.push_back(p);
+  }
+  const auto column = [&](double ImpedancePoint::*f) {
+    py::array_t<double> a(static_cast<py::ssize_t>(batch.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < batch.size(); ++i) v(static_cast<py::ssize_t>(i)) = batch[i].*f;
+    return a;
+  };
+  py::dict d;
+  d["t_s"] = column(&ImpedancePoint::t_s);
+  d["stiffness_est_Nm_per_rad"] = column(&ImpedancePoint::stiffness_est_Nm_per_rad);
+  d["stiffness_true_Nm_per_rad"] = column(&ImpedancePoint::stiffness_true_Nm_per_rad);
+  d["damping_est_Nms_per_rad"] = column(&ImpedancePoint::damping_est_Nms_per_rad);
+  d["damping_true_Nms_per_rad"] = column(&ImpedancePoint::damping_true_Nms_per_rad);
+  d["inertia_est_kgm2"] = column(&ImpedancePoint::inertia_est_kgm2);
+  d["inertia_true_kgm2"] = column(&ImpedancePoint::inertia_true_kgm2);
+  d["q_rad"] = column(&ImpedancePoint::q_rad);
+  d["theta1_rad"] = column(&ImpedancePoint::theta1_rad);
+  d["theta2_rad"] = column(&ImpedancePoint::theta2_rad);
+  return d;
+}
+
+/// The F/T samples since the last call: stamps (n) and wrenches (n x 6: f [N], m [N m]).
+py::tuple drainWrenches(Session& s) {
+  std::vector<FtSample> batch;
+  if (FtStream* f = s.ft()) {
+    py::gil_scoped_release release;
+    FtSample x;
+    while (f->pop(x)) batch.push_back(x);
+  }
+  py::array_t<double> t(static_cast<py::ssize_t>(batch.size())), w({static_cast<py::ssize_t>(batch.size()), py::ssize_t(6)});
+  auto tv = t.mutable_unchecked<1>();
+  auto wv = w.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    tv(py::ssize_t(i)) = batch[i].stamp_s;
+    for (int k = 0; k < 6; ++k) wv(py::ssize_t(i), k) = batch[i].wrench[k];
+  }
+  return py::make_tuple(t, w);
 }
 
 }  // namespace
@@ -148,6 +233,73 @@ void bindRuntime(py::module_& m) {
         py::keep_alive<0, 1>(),
         "The factory's controller ('thesis' | 'improved', 'stiffness' | 'fa'), its law from the model file;\n"
         "sample_time_s 0: the model's declared rate.");
+
+  py::class_<Session>(m, "Session",
+                      "A live session, as `bioaware serve` and `bioaware bridge` run it: the device and its loop, the F/T\n"
+                      "sensor, the VSA, the hand and the recorder of one configuration (the YAML of serve's --config).\n"
+                      "Its streams are drained as NumPy arrays; commands are the command language's JSON.")
+      .def(py::init([](const std::string& config, const std::string& path) {
+             SessionConfig c;
+             if (!path.empty()) loadSessionConfig(path, c);
+             if (!config.empty()) parseSessionConfig(config, "config", c);
+             TransportOptions o;
+             o.ft_ring = true;  // every F/T sample kept for wrenches()
+             return std::make_unique<Session>(c, o);
+           }),
+           py::arg("config") = "", py::arg("path") = "",
+           "config: YAML text; path: a config file (config's keys then override its own).")
+      .def_property_readonly("devices", [](const Session& s) { return pyJson(s.devicesJson()); })
+      .def("record",
+           [](Session& s, const std::string& dir, double max_mb) {
+             if (!(max_mb == 0.0 || (std::isfinite(max_mb) && max_mb > 0.0))) throw InputError("max_mb", "must be 0 (no cap) or > 0, got " + showValue(max_mb));
+             s.record(dir, "python", max_mb * 1e6);
+           },
+           py::arg("dir"), py::arg("max_mb") = 0.0,
+           "Record every tick from start() to dir/session-python.csv and .mat; max_mb > 0 caps the files, MB.")
+      .def("start", [](Session& s) {
+             py::gil_scoped_release release;
+             s.start();
+           })
+      .def("stop",
+           [](Session& s) {
+             {
+               py::gil_scoped_release release;
+               s.stop();
+             }
+             return pyJson(s.recordingJson());
+           },
+           "Stops every thread (motors halted), finishes the recording; returns its summary.")
+      .def("command",
+           [](Session& s, const std::string& text) {
+             CommandContext ctx;
+             ctx.fyd = &s.fyd();
+             const CommandMessage msg = parseCommand(text, ctx);
+             if (msg.kind == CommandMessage::Kind::Hand) {
+               const char* why = s.hand() ? s.hand()->setClosure(msg.closure_percent) : "no hand in this session";
+               if (why) throw InputError("closure_percent", why);
+               return;
+             }
+             if (msg.kind != CommandMessage::Kind::Command) throw InputError("type", "a device command, got " + showValue(msg.type));
+             if (!s.loop().submit(msg.command)) throw InputError("message", "command queue full, try again");
+           },
+           py::arg("message"), "One command of the command language (JSON text); its reply comes from replies().")
+      .def("replies",
+           [](Session& s) {
+             py::list out;
+             CommandReply r;
+             while (s.loop().popReply(r)) out.append(pyJson(replyJson(r, s.loop().limits())));
+             return out;
+           })
+      .def("samples", &drainSamples, "The loop's samples since the last call: a dict of NumPy columns (SI).")
+      .def("impedance", &drainImpedance, "The VSA's estimates since the last call: a dict of NumPy columns (SI; truth NaN on a device).")
+      .def("wrenches", &drainWrenches, "The F/T samples since the last call: (stamps_s (n,), wrenches (n, 6): f N, m N m).")
+      .def_property_readonly("ticks", [](const Session& s) { return s.loop().ticks(); })
+      .def_property_readonly("recording", [](const Session& s) { return pyJson(s.recordingJson()); })
+      .def("__enter__", [](Session& s) -> Session& { return s; })
+      .def("__exit__", [](Session& s, py::args) {
+             py::gil_scoped_release release;
+             s.stop();
+           });
 
   m.def("run_session",
         [](const Fyd2Model& f, const std::string& mode, bool improved, double reference, double duration_s,

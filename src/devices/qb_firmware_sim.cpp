@@ -23,6 +23,10 @@ double steadyNow_s() {
 
 std::int16_t asI16(std::int32_t v) { return static_cast<std::int16_t>(std::clamp(v, -32768, 32767)); }
 
+/// Silence in the middle of a frame after which it is taken for noise, s (the driver's own
+/// inter-byte gap: above the 16 ms latency timer of USB serial adapters).
+constexpr double kInterByteGap_s = 0.020;
+
 }  // namespace
 
 QbFirmwareSim::QbFirmwareSim(std::unique_ptr<QbPlant> plant, int id) : plant_(std::move(plant)), id_(id) {
@@ -93,6 +97,7 @@ void QbFirmwareSim::setStepHook(std::function<void(double)> hook) {
 
 void QbFirmwareSim::run(const std::atomic<bool>& stop) {
   const double t0 = steadyNow_s();
+  double last_byte_s = t0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     start_s_ = t0 - double(steps_) * plant_->step_s();  // a second run() continues the plant's time
@@ -106,8 +111,13 @@ void QbFirmwareSim::run(const std::atomic<bool>& stop) {
       const int n = ::poll(&p, 1, 1);
       if (n > 0 && (p.revents & POLLIN)) {
         const ssize_t k = ::read(master, buf, sizeof buf);
-        advanceTo(steadyNow_s() - start_s_);  // the plant as it is when the request arrives
+        last_byte_s = steadyNow_s();
+        advanceTo(last_byte_s - start_s_);  // the plant as it is when the request arrives
         for (ssize_t i = 0; i < k; ++i) parser_.feed(buf[i], [this](const Frame& f) { handle(f); });
+      } else if (parser_.midFrame() && steadyNow_s() - last_byte_s > kInterByteGap_s) {
+        // The line went quiet in the middle of a frame: its header was noise (or the frame was
+        // cut). Re-scan what came after it, which may hold whole frames.
+        while (parser_.midFrame()) parser_.abandon([this](const Frame& f) { handle(f); });
       }
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -35,8 +35,8 @@ Json BridgeSummary::toJson() const {
               {"sources", sources}};
 }
 
-runtime::SessionOptions bridgeSessionOptions() {
-  runtime::SessionOptions o;
+runtime::TransportOptions bridgeTransportOptions() {
+  runtime::TransportOptions o;
   o.ft_release_s = 0.5;
   o.ft_ring = true;
   return o;

@@ -40,7 +40,7 @@ void openBoard(devices::SerialFyd2Board& board, const SessionConfig& c, const so
 
 }  // namespace
 
-Session::Session(const SessionConfig& config, SessionOptions options)
+Session::Session(const SessionConfig& config, TransportOptions options)
     : config_(config), options_(std::move(options)),
       fyd_(softness::loadFydModel(sessionModel(config.fyd_model, "fyd_model"))) {
   const SessionConfig& c = config_;

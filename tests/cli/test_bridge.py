@@ -83,3 +83,45 @@ class ServeDdsConfig(CliTestCase):
                 self.bad_input("serve", "--config", write_config(self, text), "--bind", "127.0.0.1:0", "--record", d,
                                "--duration-s", "1", mentions=mentions, env=DDS_ENV)
                 self.assertEqual(os.listdir(d), [], "a refused configuration records nothing")
+
+
+class BridgeDevices(CliTestCase):
+    """Every device of the session through the bridge, and the options' extremes."""
+
+    def setUp(self):
+        if without_network():
+            self.skipTest("built without the network module")
+
+    def test_the_simulated_fyd_is_bridged(self):
+        rc, out, err = run("bridge", "--config", write_config(self, "device: fyd-sim\nvsa: none\nft_sensor: none\n"),
+                           "--domain", "91", "--duration-s", "1", "--json", env=DDS_ENV, timeout=120)
+        self.assertEqual(rc, 0, err)
+        import json
+        summary = json.loads(out)
+        self.assertGreater(summary["samples"]["/bioaware/fyd2/state"], 0)
+        self.assertNotIn("/bioaware/ft/wrench", summary["samples"])  # ft_sensor: none
+        self.assertEqual([s["kind"] for s in summary["sources"]], ["fyd"])
+
+    def test_numeric_options_at_their_extremes_exit_0_or_2(self):
+        import signal
+        import subprocess
+        from clitest import BIN
+        for opt in ("--domain", "--duration-s"):
+            for value in ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan"):
+                with self.subTest(option=opt, value=value):
+                    other = ["--duration-s", "0.5"] if opt == "--domain" else ["--domain", "92"]
+                    args = [BIN, "bridge", opt, value, *other]
+                    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC,
+                                         env={**os.environ, **DDS_ENV})
+                    try:
+                        _, err = p.communicate(timeout=30)
+                    except subprocess.TimeoutExpired:  # --duration-s 0: until a signal
+                        p.send_signal(signal.SIGINT)
+                        _, err = p.communicate(timeout=30)
+                    self.assertIn(p.returncode, (0, 2), err)
+                    self.assertNotIn("internal error", err)
+
+    def test_help_states_counts_and_units(self):
+        _, out, _ = run("bridge", "--help")
+        for words in ("0..232", "0..1e8", "sim | netft"):
+            self.assertIn(words, out)

@@ -124,3 +124,75 @@ class ServeCli(CliTestCase):
         # SS3 (0.118 N/mm) on the characterization of models/softness/fyd.yaml, inverted by hand
         # between its 5 mm and 10 mm steps (0.1036 and 0.1204 N/mm); table 4.1 says 8.6 mm.
         self.assertAlmostEqual(float(first["crown_ref_mm"]), 5 + 5 * (0.118 - 0.1036) / (0.1204 - 0.1036), delta=1e-6)
+
+
+class ServeRecording(CliTestCase):
+    """--record DIR|none and --record-max-mb; nothing written before the port is bound."""
+
+    def test_no_recording(self):
+        d = self.tmpdir()
+        out = self.json_ok("serve", "--bind", "127.0.0.1:0", "--record", "none", "--duration-s", "1", "--json")
+        self.assertIsNone(out["csv"])
+        self.assertIsNone(out["mat"])
+        self.assertEqual(out["recorded_samples"], 0)
+        self.assertGreater(out["ticks"], 0)
+        self.assertEqual(os.listdir(d), [])
+        self.bad_input("serve", "--bind", "127.0.0.1:0", "--record", "none", "--record-max-mb", "1", "--duration-s", "1",
+                       mentions=("--record-max-mb", "--record"))
+
+    def test_a_capped_recording(self):
+        d = self.tmpdir()
+        out = self.json_ok("serve", "--bind", "127.0.0.1:0", "--record", d, "--record-max-mb", "0.2", "--duration-s", "2",
+                           "--json")
+        self.assertTrue(out["record_capped"])
+        self.assertEqual(out["record_max_mb"], 0.2)
+        self.assertLess(out["recorded_samples"], out["ticks"])
+        size = os.path.getsize(out["csv"]) + os.path.getsize(out["mat"])
+        # The cap plus the 100 rows recorded before it is checked again, and the .mat's headers.
+        self.assertLess(size, 0.2e6 + 100 * 400 + 8192)
+        with open(out["csv"]) as f:
+            self.assertEqual(sum(1 for _ in f) - 1, out["recorded_samples"])
+        uncapped = self.json_ok("serve", "--bind", "127.0.0.1:0", "--record", d, "--duration-s", "1", "--json")
+        self.assertFalse(uncapped["record_capped"])
+        self.assertIsNone(uncapped["record_max_mb"])
+
+    def test_a_port_in_use_leaves_no_file(self):
+        import socket
+        busy = socket.socket()
+        busy.bind(("127.0.0.1", 0))
+        busy.listen(1)
+        try:
+            d = self.tmpdir()
+            rec = os.path.join(d, "rec")
+            self.bad_input("serve", "--bind", "127.0.0.1:%d" % busy.getsockname()[1], "--record", rec, "--duration-s", "1",
+                           mentions=("--bind",))
+            self.assertFalse(os.path.exists(rec), "no session CSV or .mat before the port is bound")
+        finally:
+            busy.close()
+
+    def test_numeric_options_at_their_extremes_exit_0_or_2(self):
+        import signal
+        import subprocess
+        from clitest import BIN, SRC
+        d = self.tmpdir()
+        for opt in ("--max-clients", "--duration-s", "--record-max-mb"):
+            for value in ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan"):
+                with self.subTest(option=opt, value=value):
+                    args = [BIN, "serve", "--bind", "127.0.0.1:0", "--record", d, opt, value]
+                    if opt != "--duration-s":
+                        args += ["--duration-s", "0.5"]
+                    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC)
+                    try:
+                        _, err = p.communicate(timeout=20)
+                    except subprocess.TimeoutExpired:  # --duration-s 0: until a signal
+                        p.send_signal(signal.SIGINT)
+                        _, err = p.communicate(timeout=30)
+                    self.assertIn(p.returncode, (0, 2), err)
+                    self.assertNotIn("internal error", err)
+
+    def test_help_states_counts_orders_and_units(self):
+        from clitest import run
+        _, out, _ = run("serve", "--help")
+        for words in ("1..256", "0..1e8", "MB", "none", "motor_zero_counts [2 counts]", "sphere_centre_mm [x, y, z]",
+                      "qbmove {port", "softhand {port"):
+            self.assertIn(words, out)

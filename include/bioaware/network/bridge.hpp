@@ -75,12 +75,12 @@ struct BridgeSummary {
 
 /// The session options a bridge wants: every F/T sample kept for publishing, the simulated
 /// sensor released 0.5 s of every 2.5 s (so a subscriber sees the contact come and go).
-runtime::SessionOptions bridgeSessionOptions();
+runtime::TransportOptions bridgeTransportOptions();
 
 class Bridge {
  public:
   /// Joins the DDS domain (InputError naming `domain`) with a writer per stream of `session`
-  /// (built with bridgeSessionOptions(), not started; it must outlive the bridge); nothing is
+  /// (built with bridgeTransportOptions(), not started; it must outlive the bridge); nothing is
   /// published until run().
   Bridge(runtime::Session& session, const BridgeOptions& options);
   ~Bridge();

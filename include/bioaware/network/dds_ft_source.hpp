@@ -47,7 +47,7 @@ class DdsFtSource final : public runtime::FtSource {
   std::uint32_t sequence_ = 0;
 };
 
-/// The session's F/T factory for ft_sensor: dds (runtime::SessionOptions::ft_factory).
+/// The session's F/T factory for ft_sensor: dds (runtime::TransportOptions::ft_factory).
 std::unique_ptr<runtime::FtSource> ddsFtSource(const runtime::SessionConfig& config);
 
 }  // namespace bioaware::network

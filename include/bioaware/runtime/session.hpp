@@ -20,7 +20,7 @@
 namespace bioaware::runtime {
 
 /// How a transport wants its session (the config is the user's; these are the transport's).
-struct SessionOptions {
+struct TransportOptions {
   /// The simulated F/T sensor's release phase per 2 s press, s (the bridge shows the contact
   /// coming and going: 0.5; the dashboard keeps it pressed: 0).
   double ft_release_s = 0.0;
@@ -38,7 +38,7 @@ class Session {
   /// to stretch_min, the qb devices pinged, the Net F/T's socket) before anything else: an
   /// InputError names the field (serial.port, qbmove.port, netft.host, fyd2_model, ...).
   /// Nothing is written and no thread runs yet.
-  explicit Session(const SessionConfig& config, SessionOptions options = {});
+  explicit Session(const SessionConfig& config, TransportOptions options = {});
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -72,7 +72,7 @@ class Session {
 
  private:
   SessionConfig config_;
-  SessionOptions options_;
+  TransportOptions options_;
   softness::FydModel fyd_;
   devices::SerialFyd2Board board_;
   std::unique_ptr<DeviceLoop> loop_;

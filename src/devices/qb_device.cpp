@@ -9,8 +9,6 @@
 
 namespace bioaware::devices {
 
-using namespace qb;
-
 const char* toString(QbStatus s) {
   switch (s) {
     case QbStatus::Ok: return "ok";
@@ -54,23 +52,23 @@ bool QbDevice::setId(int id) {
   return true;
 }
 
-Frame QbDevice::request(std::uint8_t command) const {
-  Frame f;
+qb::Frame QbDevice::request(std::uint8_t command) const {
+  qb::Frame f;
   f.id = static_cast<std::uint8_t>(config_.id);
   f.command = command;
   return f;
 }
 
-QbStatus QbDevice::send(const Frame& request) {
+QbStatus QbDevice::send(const qb::Frame& request) {
   if (!port_.isOpen()) return QbStatus::Disconnected;
   counters_.drained_bytes += port_.drainInput();
-  std::array<std::uint8_t, kMaxFrame> out;
-  const std::size_t n = encode(request, out.data(), out.size());
+  std::array<std::uint8_t, qb::kMaxFrame> out;
+  const std::size_t n = qb::encode(request, out.data(), out.size());
   ++counters_.commands_sent;
   return qbFromIo(port_.writeAll(out.data(), n, deadlineIn(config_.reply_timeout)));
 }
 
-QbStatus QbDevice::attempt(const Frame& request, int reply_length, Frame& reply) {
+QbStatus QbDevice::attempt(const qb::Frame& request, int reply_length, qb::Frame& reply) {
   // Stale input first (a late answer to an attempt that timed out), then the request.
   parser_.reset();
   if (const QbStatus w = send(request); w != QbStatus::Ok) return w;
@@ -78,7 +76,7 @@ QbStatus QbDevice::attempt(const Frame& request, int reply_length, Frame& reply)
   const std::uint64_t bad_before = parser_.counters().bad_checksums;
   QbStatus result = QbStatus::Timeout;
   bool done = false;
-  auto on_frame = [&](const Frame& f) {
+  auto on_frame = [&](const qb::Frame& f) {
     if (done) {
       ++counters_.stale_frames;
     } else if (f.id != request.id) {
@@ -111,7 +109,7 @@ QbStatus QbDevice::attempt(const Frame& request, int reply_length, Frame& reply)
   return result;
 }
 
-QbStatus QbDevice::transact(const Frame& request, int reply_length, Frame& reply) {
+QbStatus QbDevice::transact(const qb::Frame& request, int reply_length, qb::Frame& reply) {
   ++counters_.transactions;
   if (!port_.isOpen()) return QbStatus::Disconnected;
   QbStatus s = QbStatus::Timeout;
@@ -131,15 +129,15 @@ QbStatus QbDevice::transact(const Frame& request, int reply_length, Frame& reply
 }
 
 QbStatus QbDevice::ping() {
-  Frame rep;
-  return transact(request(kPing), 0, rep);
+  qb::Frame rep;
+  return transact(request(qb::kPing), 0, rep);
 }
 
 QbStatus QbDevice::getInfo(std::string& text) {
   ++counters_.transactions;
-  Frame req = request(kGetInfo);
+  qb::Frame req = request(qb::kGetInfo);
   req.length = 3;  // info type INFO_ALL (i16) and a zero byte, as commGetInfo sends
-  putI16(req.payload.data(), 0);
+  qb::putI16(req.payload.data(), 0);
   req.payload[2] = 0;
   for (int k = 0; k < config_.attempts; ++k) {
     if (const QbStatus w = send(req); w != QbStatus::Ok) return w;
@@ -167,9 +165,9 @@ QbStatus QbDevice::getInfo(std::string& text) {
 }
 
 QbStatus QbDevice::activate(bool on) {
-  Frame req = request(kActivate);
+  qb::Frame req = request(qb::kActivate);
   req.length = 1;
-  req.payload[0] = on ? kActivateBoth : 0;
+  req.payload[0] = on ? qb::kActivateBoth : 0;
   if (const QbStatus s = send(req); s != QbStatus::Ok) return s;
   std::uint8_t state = 0;
   if (const QbStatus s = getActivation(state); s != QbStatus::Ok) return s;
@@ -181,24 +179,24 @@ QbStatus QbDevice::activate(bool on) {
 }
 
 QbStatus QbDevice::getActivation(std::uint8_t& state) {
-  Frame rep;
-  const QbStatus s = transact(request(kGetActivate), 1, rep);
+  qb::Frame rep;
+  const QbStatus s = transact(request(qb::kGetActivate), 1, rep);
   if (s == QbStatus::Ok) state = rep.payload[0];
   return s;
 }
 
 QbStatus QbDevice::setInputs(std::int16_t input1_ticks, std::int16_t input2_ticks) {
-  Frame req = request(kSetInputs);
+  qb::Frame req = request(qb::kSetInputs);
   req.length = 4;
-  putI16(req.payload.data(), input1_ticks);
-  putI16(req.payload.data() + 2, input2_ticks);
+  qb::putI16(req.payload.data(), input1_ticks);
+  qb::putI16(req.payload.data() + 2, input2_ticks);
   return send(req);
 }
 
 QbStatus QbDevice::getInputs(std::array<std::int16_t, 2>& ticks) {
-  Frame rep;
-  const QbStatus s = transact(request(kGetInputs), 4, rep);
-  if (s == QbStatus::Ok) ticks = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+  qb::Frame rep;
+  const QbStatus s = transact(request(qb::kGetInputs), 4, rep);
+  if (s == QbStatus::Ok) ticks = {qb::getI16(rep.payload.data()), qb::getI16(rep.payload.data() + 2)};
   return s;
 }
 
@@ -207,7 +205,7 @@ namespace {
 /// `n` positions from `p` (an even byte count of 2..8 checked by the caller).
 void readPositions(const std::uint8_t* p, int n, QbPositions& out) {
   out.count = n;
-  for (int i = 0; i < n; ++i) out.ticks[std::size_t(i)] = getI16(p + 2 * i);
+  for (int i = 0; i < n; ++i) out.ticks[std::size_t(i)] = qb::getI16(p + 2 * i);
 }
 
 bool sensorBytes(int bytes) { return bytes >= 2 && bytes <= 2 * kQbMaxSensors && bytes % 2 == 0; }
@@ -215,8 +213,8 @@ bool sensorBytes(int bytes) { return bytes >= 2 && bytes <= 2 * kQbMaxSensors &&
 }  // namespace
 
 QbStatus QbDevice::getMeasurements(QbPositions& out) {
-  Frame rep;
-  QbStatus s = transact(request(kGetMeasurements), -1, rep);
+  qb::Frame rep;
+  QbStatus s = transact(request(qb::kGetMeasurements), -1, rep);
   if (s == QbStatus::Ok && !sensorBytes(rep.length)) {
     ++counters_.protocol_errors;
     s = QbStatus::ProtocolError;
@@ -226,31 +224,31 @@ QbStatus QbDevice::getMeasurements(QbPositions& out) {
 }
 
 QbStatus QbDevice::getCurrents(std::array<std::int16_t, 2>& mA) {
-  Frame rep;
-  const QbStatus s = transact(request(kGetCurrents), 4, rep);
-  if (s == QbStatus::Ok) mA = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+  qb::Frame rep;
+  const QbStatus s = transact(request(qb::kGetCurrents), 4, rep);
+  if (s == QbStatus::Ok) mA = {qb::getI16(rep.payload.data()), qb::getI16(rep.payload.data() + 2)};
   return s;
 }
 
 QbStatus QbDevice::getCurrentsAndMeasurements(std::array<std::int16_t, 2>& mA, QbPositions& out) {
-  Frame rep;
-  QbStatus s = transact(request(kGetCurrAndMeas), -1, rep);
+  qb::Frame rep;
+  QbStatus s = transact(request(qb::kGetCurrAndMeas), -1, rep);
   if (s == QbStatus::Ok && !sensorBytes(rep.length - 4)) {
     ++counters_.protocol_errors;
     s = QbStatus::ProtocolError;
   }
   if (s == QbStatus::Ok) {
-    mA = {getI16(rep.payload.data()), getI16(rep.payload.data() + 2)};
+    mA = {qb::getI16(rep.payload.data()), qb::getI16(rep.payload.data() + 2)};
     readPositions(rep.payload.data() + 4, (rep.length - 4) / 2, out);
   }
   return s;
 }
 
 QbStatus QbDevice::setPositionAndStiffness(std::int16_t position_ticks, std::int16_t stiffness) {
-  Frame req = request(kSetPosStiff);
+  qb::Frame req = request(qb::kSetPosStiff);
   req.length = 4;
-  putI16(req.payload.data(), position_ticks);
-  putI16(req.payload.data() + 2, stiffness);
+  qb::putI16(req.payload.data(), position_ticks);
+  qb::putI16(req.payload.data() + 2, stiffness);
   return send(req);
 }
 

@@ -13,8 +13,6 @@
 
 namespace bioaware::devices {
 
-using namespace qb;
-
 namespace {
 
 double steadyNow_s() {
@@ -113,11 +111,11 @@ void QbFirmwareSim::run(const std::atomic<bool>& stop) {
         const ssize_t k = ::read(master, buf, sizeof buf);
         last_byte_s = steadyNow_s();
         advanceTo(last_byte_s - start_s_);  // the plant as it is when the request arrives
-        for (ssize_t i = 0; i < k; ++i) parser_.feed(buf[i], [this](const Frame& f) { handle(f); });
+        for (ssize_t i = 0; i < k; ++i) parser_.feed(buf[i], [this](const qb::Frame& f) { handle(f); });
       } else if (parser_.midFrame() && steadyNow_s() - last_byte_s > kInterByteGap_s) {
         // The line went quiet in the middle of a frame: its header was noise (or the frame was
         // cut). Re-scan what came after it, which may hold whole frames.
-        while (parser_.midFrame()) parser_.abandon([this](const Frame& f) { handle(f); });
+        while (parser_.midFrame()) parser_.abandon([this](const qb::Frame& f) { handle(f); });
       }
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -126,7 +124,7 @@ void QbFirmwareSim::run(const std::atomic<bool>& stop) {
   }
 }
 
-void QbFirmwareSim::handle(const Frame& f) {
+void QbFirmwareSim::handle(const qb::Frame& f) {
   QbSimFaults faults;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -143,7 +141,7 @@ void QbFirmwareSim::handle(const Frame& f) {
       return;
     }
   }
-  Frame out;
+  qb::Frame out;
   out.id = static_cast<std::uint8_t>(id_);
   out.command = f.command;
   bool answer = true, known = true;
@@ -155,12 +153,12 @@ void QbFirmwareSim::handle(const Frame& f) {
       return r;
     };
     switch (f.command) {
-      case kPing:
+      case qb::kPing:
         break;
-      case kGetInfo:
+      case qb::kGetInfo:
         answer = false;  // answered below, as text
         break;
-      case kActivate:
+      case qb::kActivate:
         if (f.length != 1) { known = false; break; }
         // As the firmware: switching on holds the motors where they are (the reference becomes
         // the measured position), so inputs sent while off are not jumped to.
@@ -168,49 +166,49 @@ void QbFirmwareSim::handle(const Frame& f) {
         activation_ = f.payload[0] & 3;
         answer = false;
         break;
-      case kGetActivate:
+      case qb::kGetActivate:
         out.length = 1;
         out.payload[0] = activation_;
         break;
-      case kSetInputs:
+      case qb::kSetInputs:
         if (f.length != 4) { known = false; break; }
-        references_ = clampRef({getI16(f.payload.data()), getI16(f.payload.data() + 2)});
+        references_ = clampRef({qb::getI16(f.payload.data()), qb::getI16(f.payload.data() + 2)});
         answer = false;
         break;
-      case kGetInputs:
+      case qb::kGetInputs:
         out.length = 4;
-        putI16(out.payload.data(), asI16(references_[0]));
-        putI16(out.payload.data() + 2, asI16(references_[1]));
+        qb::putI16(out.payload.data(), asI16(references_[0]));
+        qb::putI16(out.payload.data() + 2, asI16(references_[1]));
         break;
-      case kGetMeasurements: {
+      case qb::kGetMeasurements: {
         const int n = plant_->sensors();
         std::int16_t m[4] = {0, 0, 0, 0};
         plant_->measurements(m);
         out.length = static_cast<std::uint8_t>(2 * n);
-        for (int i = 0; i < n; ++i) putI16(out.payload.data() + 2 * i, m[i]);
+        for (int i = 0; i < n; ++i) qb::putI16(out.payload.data() + 2 * i, m[i]);
         break;
       }
-      case kGetCurrents: {
+      case qb::kGetCurrents: {
         const auto c = plant_->currents_mA();
         out.length = 4;
-        putI16(out.payload.data(), c[0]);
-        putI16(out.payload.data() + 2, c[1]);
+        qb::putI16(out.payload.data(), c[0]);
+        qb::putI16(out.payload.data() + 2, c[1]);
         break;
       }
-      case kGetCurrAndMeas: {
+      case qb::kGetCurrAndMeas: {
         const auto c = plant_->currents_mA();
         const int n = plant_->sensors();
         std::int16_t m[4] = {0, 0, 0, 0};
         plant_->measurements(m);
         out.length = static_cast<std::uint8_t>(4 + 2 * n);
-        putI16(out.payload.data(), c[0]);
-        putI16(out.payload.data() + 2, c[1]);
-        for (int i = 0; i < n; ++i) putI16(out.payload.data() + 4 + 2 * i, m[i]);
+        qb::putI16(out.payload.data(), c[0]);
+        qb::putI16(out.payload.data() + 2, c[1]);
+        for (int i = 0; i < n; ++i) qb::putI16(out.payload.data() + 4 + 2 * i, m[i]);
         break;
       }
-      case kSetPosStiff: {
+      case qb::kSetPosStiff: {
         std::array<std::int32_t, 2> r{};
-        if (f.length != 4 || !plant_->positionAndStiffness(getI16(f.payload.data()), getI16(f.payload.data() + 2), r)) {
+        if (f.length != 4 || !plant_->positionAndStiffness(qb::getI16(f.payload.data()), qb::getI16(f.payload.data() + 2), r)) {
           known = false;
           break;
         }
@@ -228,20 +226,20 @@ void QbFirmwareSim::handle(const Frame& f) {
     ++counters_.served;
     if (faults.corrupt_replies || faults.garbage_before > 0) ++counters_.faulted;
   }
-  if (f.command == kGetInfo) {
+  if (f.command == qb::kGetInfo) {
     const std::string text = std::string("bioaware firmware simulator: ") + plant_->kind() + "\r\nDEVICE INFO\r\nID: " +
                              std::to_string(id_) + "\r\n" + plant_->describe();
     write(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
     return;
   }
   if (!answer) return;
-  std::uint8_t bytes[kMaxFrame + 64];
+  std::uint8_t bytes[qb::kMaxFrame + 64];
   std::size_t n = 0;
   for (int i = 0; i < faults.garbage_before && n < 64; ++i) {
     noise_ = noise_ * 1103515245u + 12345u;
-    bytes[n++] = (i % 4 == 1) ? kHeaderByte : static_cast<std::uint8_t>(noise_ >> 16);
+    bytes[n++] = (i % 4 == 1) ? qb::kHeaderByte : static_cast<std::uint8_t>(noise_ >> 16);
   }
-  n += encode(out, bytes + n, sizeof bytes - n);
+  n += qb::encode(out, bytes + n, sizeof bytes - n);
   if (faults.corrupt_replies) bytes[n - 1] ^= 0x01;
   write(bytes, n);
 }

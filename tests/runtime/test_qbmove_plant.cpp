@@ -17,24 +17,24 @@ using namespace bioaware::runtime;
 
 namespace {
 
-QbmoveDeviceModel model() { return loadQbmoveDeviceModel(findModel("qbmove").string()); }
+QbmoveDeviceModel qbmoveModel() { return loadQbmoveDeviceModel(findModel("qbmove").string()); }
 
 /// `seconds` of the plant with both motors on towards `ref`.
-void run(QbmovePlant& p, const std::array<std::int32_t, 2>& ref, double seconds, std::uint8_t activation = 3) {
+void runQbmove(QbmovePlant& p, const std::array<std::int32_t, 2>& ref, double seconds, std::uint8_t activation = 3) {
   const long n = std::lround(seconds / p.step_s());
   for (long k = 0; k < n; ++k) p.step(activation, ref);
 }
 
-double radOf(double ticks) { return ticks * 2.0 * std::numbers::pi / 65536.0; }
+double qbmoveRad(double ticks) { return ticks * 2.0 * std::numbers::pi / 65536.0; }
 
 }  // namespace
 
 TEST(QbmovePlant, AtRestTheCurrentsCarryTheSpringsOfTheClosedForm) {
-  const QbmoveDeviceModel m = model();
+  const QbmoveDeviceModel m = qbmoveModel();
   QbmovePlant p(m);
   std::array<std::int32_t, 2> ref{};
   ASSERT_TRUE(p.positionAndStiffness(1000, 32767, ref));
-  run(p, ref, 8.0);  // the link rings down (damping ratio ~0.25 at ~1.5 Hz) to rest
+  runQbmove(p, ref, 8.0);  // the link rings down (damping ratio ~0.25 at ~1.5 Hz) to rest
   const auto& x = p.state();
   const double q = x[0], th1 = x[2], th2 = x[4];
   // (3.36) at rest: each motor's torque holds its spring, tau_i = -k_i sinh(a_i (q - theta_i)).
@@ -46,13 +46,13 @@ TEST(QbmovePlant, AtRestTheCurrentsCarryTheSpringsOfTheClosedForm) {
   EXPECT_NEAR(K1 + K2, 0.0, 1e-5);  // a free shaft: the springs balance
   EXPECT_GT(std::abs(K1), 0.02);    // and they are loaded: the co-contraction
   // The motors are where the servo holds them against that load: ref - tau / kp.
-  EXPECT_NEAR(th1, radOf(ref[0]) - (-K1) / m.servo_kp_Nm_per_rad, 1e-5);
-  EXPECT_NEAR(th2, radOf(ref[1]) - (-K2) / m.servo_kp_Nm_per_rad, 1e-5);
+  EXPECT_NEAR(th1, qbmoveRad(ref[0]) - (-K1) / m.servo_kp_Nm_per_rad, 1e-5);
+  EXPECT_NEAR(th2, qbmoveRad(ref[1]) - (-K2) / m.servo_kp_Nm_per_rad, 1e-5);
   // The measurements are those angles in ticks of 2^16 a turn.
   std::int16_t t[3];
   p.measurements(t);
-  EXPECT_NEAR(radOf(t[0]), th1, 1e-4);
-  EXPECT_NEAR(radOf(t[2]), q, 1e-4);
+  EXPECT_NEAR(qbmoveRad(t[0]), th1, 1e-4);
+  EXPECT_NEAR(qbmoveRad(t[2]), q, 1e-4);
   // The truth is the closed-form stiffness at the state.
   EXPECT_NEAR(p.stiffness_Nm_per_rad(), m.vsa.sinh_a1_per_rad * m.vsa.sinh_k1_Nm * std::cosh(m.vsa.sinh_a1_per_rad * (q - th1)) +
                                             m.vsa.sinh_a2_per_rad * m.vsa.sinh_k2_Nm * std::cosh(m.vsa.sinh_a2_per_rad * (q - th2)),
@@ -62,13 +62,13 @@ TEST(QbmovePlant, AtRestTheCurrentsCarryTheSpringsOfTheClosedForm) {
 }
 
 TEST(QbmovePlant, ALoadOnTheShaftIsCarriedByBothMotors) {
-  const QbmoveDeviceModel m = model();
+  const QbmoveDeviceModel m = qbmoveModel();
   QbmovePlant p(m);
   std::array<std::int32_t, 2> ref{};
   p.positionAndStiffness(0, 16000, ref);
   for (double tau : {0.0, 0.05, -0.1}) {
     p.setExternalTorque(tau);
-    run(p, ref, 8.0);
+    runQbmove(p, ref, 8.0);
     const auto mA = p.currents_mA();
     // At rest Sigma = tau_ext and tau_1 + tau_2 = -(K1 + K2) = -tau_ext.
     EXPECT_NEAR((mA[0] + mA[1]) * 1e-3 * m.torque_constant_Nm_per_A, -tau, 2e-3) << tau;
@@ -78,17 +78,17 @@ TEST(QbmovePlant, ALoadOnTheShaftIsCarriedByBothMotors) {
 }
 
 TEST(QbmovePlant, UnpoweredMotorsNeitherMoveNorDrawCurrent) {
-  QbmovePlant p(model());
-  run(p, {20000, -20000}, 1.0, 0);
+  QbmovePlant p(qbmoveModel());
+  runQbmove(p, {20000, -20000}, 1.0, 0);
   EXPECT_EQ(p.currents_mA(), (std::array<std::int16_t, 2>{0, 0}));
   EXPECT_EQ(p.motorTicks(), (std::array<std::int32_t, 2>{0, 0}));
-  run(p, {20000, -20000}, 0.5, 1);  // motor 1 only
+  runQbmove(p, {20000, -20000}, 0.5, 1);  // motor 1 only
   EXPECT_GT(p.motorTicks()[0], 1000);
   EXPECT_EQ(p.currents_mA()[1], 0);
 }
 
 TEST(QbmovePlant, ThePresetsRuleIsTheFirmwares) {
-  const QbmoveDeviceModel m = model();
+  const QbmoveDeviceModel m = qbmoveModel();
   QbmovePlant p(m);
   const double max_ticks = m.max_stiffness_rad * 65536.0 / (2.0 * std::numbers::pi);
   std::array<std::int32_t, 2> r{};

@@ -22,7 +22,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-double median(std::vector<double> v) {
+double vsaMedian(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
   return v[v.size() / 2];
 }
@@ -82,11 +82,11 @@ TEST(QbmoveVsa, TheLiveObserverFollowsTheSimulatedQbmovesStiffness) {
   double mre = 0.0;
   for (double r : rel) mre += r / double(rel.size());
   std::printf("stiffness after 5 s: mean relative error %.3f, median estimate %.4f, median truth %.4f N m/rad (%zu points)\n",
-              mre, median(est), median(tru), rel.size());
+              mre, vsaMedian(est), vsaMedian(tru), rel.size());
   // The model file's improved observer (tuned for a torque sensor at 1 kHz) on the rebuilt
   // Sigma at 200 Hz: 0.2-0.25 measured on a loaded 2-core machine; a wrong sign or scale of
   // the rebuilt torque gives 1 or more. Its tuning for the qbmove is impedance's.
   EXPECT_LT(mre, 0.4);
-  EXPECT_GT(median(est), 0.5 * median(tru));
-  EXPECT_LT(median(est), 2.0 * median(tru));
+  EXPECT_GT(vsaMedian(est), 0.5 * vsaMedian(tru));
+  EXPECT_LT(vsaMedian(est), 2.0 * vsaMedian(tru));
 }

@@ -27,13 +27,13 @@ using bioaware::test::expectInputError;
 
 namespace {
 
-SessionConfig config(const std::string& yaml) {
+SessionConfig sessionConfig(const std::string& yaml) {
   SessionConfig c;
   parseSessionConfig(yaml, "s.yaml", c);
   return c;
 }
 
-std::string tempDir(const std::string& name) {
+std::string sessionTempDir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / ("bioaware-session-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   return d.string();
@@ -42,7 +42,7 @@ std::string tempDir(const std::string& name) {
 }  // namespace
 
 TEST(SessionConfig, TheQbBlocksAreCheckedLikeTheOthers) {
-  const SessionConfig c = config("vsa: qbmove\nqbmove: {port: /dev/ttyUSB3, id: 7, baud: 921600, excite: true}\n"
+  const SessionConfig c = sessionConfig("vsa: qbmove\nqbmove: {port: /dev/ttyUSB3, id: 7, baud: 921600, excite: true}\n"
                                  "hand: softhand\nsofthand: {port: /dev/ttyUSB4, attempts: 2}\n");
   EXPECT_EQ(c.qbmove.port, "/dev/ttyUSB3");
   EXPECT_EQ(c.qbmove.id, 7);
@@ -50,17 +50,17 @@ TEST(SessionConfig, TheQbBlocksAreCheckedLikeTheOthers) {
   EXPECT_TRUE(c.qbmove_excite);
   EXPECT_EQ(c.vsaModel(), "qbmove");
   EXPECT_EQ(c.softhand.attempts, 2);
-  EXPECT_EQ(config("").vsaModel(), "awas");
-  expectInputError([] { config("vsa: qbmove\n"); }, "qbmove.port", "missing");
-  expectInputError([] { config("qbmove: {port: /dev/x}\n"); }, "qbmove", "vsa: qbmove");
-  expectInputError([] { config("vsa: qbmove\nqbmove: {port: /dev/x, id: 0}\n"); }, "qbmove.id", "0");
-  expectInputError([] { config("vsa: qbmove\nqbmove: {port: /dev/x, id: 256}\n"); }, "qbmove.id", "256");
-  expectInputError([] { config("vsa: qbmove\nqbmove: {port: /dev/x, baud: 1234}\n"); }, "qbmove.baud", "1234");
-  expectInputError([] { config("vsa: qbmove\nqbmove: {port: /dev/x, speed: 3}\n"); }, "qbmove.speed", "unknown key");
-  expectInputError([] { config("hand: softhand\n"); }, "softhand.port", "missing");
-  expectInputError([] { config("hand: glove\n"); }, "hand", "glove");
-  expectInputError([] { config("hand_model: x\n"); }, "hand_model", "hand: softhand");
-  expectInputError([] { config("vsa: awas\n"); }, "vsa", "awas");
+  EXPECT_EQ(sessionConfig("").vsaModel(), "awas");
+  expectInputError([] { sessionConfig("vsa: qbmove\n"); }, "qbmove.port", "missing");
+  expectInputError([] { sessionConfig("qbmove: {port: /dev/x}\n"); }, "qbmove", "vsa: qbmove");
+  expectInputError([] { sessionConfig("vsa: qbmove\nqbmove: {port: /dev/x, id: 0}\n"); }, "qbmove.id", "0");
+  expectInputError([] { sessionConfig("vsa: qbmove\nqbmove: {port: /dev/x, id: 256}\n"); }, "qbmove.id", "256");
+  expectInputError([] { sessionConfig("vsa: qbmove\nqbmove: {port: /dev/x, baud: 1234}\n"); }, "qbmove.baud", "1234");
+  expectInputError([] { sessionConfig("vsa: qbmove\nqbmove: {port: /dev/x, speed: 3}\n"); }, "qbmove.speed", "unknown key");
+  expectInputError([] { sessionConfig("hand: softhand\n"); }, "softhand.port", "missing");
+  expectInputError([] { sessionConfig("hand: glove\n"); }, "hand", "glove");
+  expectInputError([] { sessionConfig("hand_model: x\n"); }, "hand_model", "hand: softhand");
+  expectInputError([] { sessionConfig("vsa: awas\n"); }, "vsa", "awas");
 }
 
 TEST(CommandLanguage, TypesOfTheTransportAndTheHandsClosure) {
@@ -84,8 +84,8 @@ TEST(CommandLanguage, TypesOfTheTransportAndTheHandsClosure) {
 }
 
 TEST(Session, ASimulatedSessionRecordsEveryTickAndNothingBeforeRecord) {
-  const std::string dir = tempDir("sim");
-  Session s(config("ft_sensor: sim\nvsa: none\n"));
+  const std::string dir = sessionTempDir("sim");
+  Session s(sessionConfig("ft_sensor: sim\nvsa: none\n"));
   EXPECT_EQ(s.devicesJson().size(), 2u);  // the FYD-2 and the F/T sensor
   EXPECT_EQ(s.devicesJson()[1]["kind"], "ft");
   EXPECT_TRUE(s.recordingJson()["csv"].is_null());
@@ -106,8 +106,8 @@ TEST(Session, ASimulatedSessionRecordsEveryTickAndNothingBeforeRecord) {
 }
 
 TEST(Session, TheRecordingStopsAtItsCapAndTheLoopGoesOn) {
-  const std::string dir = tempDir("cap");
-  Session s(config("ft_sensor: none\nvsa: none\n"));
+  const std::string dir = sessionTempDir("cap");
+  Session s(sessionConfig("ft_sensor: none\nvsa: none\n"));
   expectInputError([&] { s.record(dir, "x", 1000.0); }, "max_bytes", "65536");
   expectInputError([&] { s.record(dir, "x", std::nan("")); }, "max_bytes", "nan");
   const double cap = 100000.0;  // about 250 rows of CSV and .mat together
@@ -133,7 +133,7 @@ TEST(Session, AQbmoveAndASoftHandOnTheirFirmwareSimulators) {
   devices::QbFirmwareSim hand(std::make_unique<SoftHandPlant>(grasp::loadSoftHand(findModel("pisa_iit_softhand").string())), 1);
   qbmove.startThread();
   hand.startThread();
-  Session s(config("ft_sensor: none\nvsa: qbmove\nqbmove: {port: " + qbmove.devicePath() + ", id: 4, reply_timeout_ms: 200}\n"
+  Session s(sessionConfig("ft_sensor: none\nvsa: qbmove\nqbmove: {port: " + qbmove.devicePath() + ", id: 4, reply_timeout_ms: 200}\n"
                    "hand: softhand\nsofthand: {port: " + hand.devicePath() + ", reply_timeout_ms: 200}\n"));
   const Json d = s.devicesJson();
   ASSERT_EQ(d.size(), 3u);
@@ -164,13 +164,13 @@ TEST(Session, AQbmoveAndASoftHandOnTheirFirmwareSimulators) {
 }
 
 TEST(Session, AMissingQbDeviceIsNamedByItsBlock) {
-  expectInputError([] { Session s(config("vsa: qbmove\nqbmove: {port: /dev/no-such-qbmove}\n")); }, "qbmove.port",
+  expectInputError([] { Session s(sessionConfig("vsa: qbmove\nqbmove: {port: /dev/no-such-qbmove}\n")); }, "qbmove.port",
                    "/dev/no-such-qbmove");
   devices::QbFirmwareSim other(std::make_unique<SoftHandPlant>(grasp::loadSoftHand(findModel("pisa_iit_softhand").string())), 9);
   other.startThread();
   // Nothing answers id 1 there; and the SoftHand with id 9 is no qbmove.
-  expectInputError([&] { Session s(config("vsa: qbmove\nqbmove: {port: " + other.devicePath() + ", reply_timeout_ms: 20}\n")); },
+  expectInputError([&] { Session s(sessionConfig("vsa: qbmove\nqbmove: {port: " + other.devicePath() + ", reply_timeout_ms: 20}\n")); },
                    "qbmove.port", "no device answers id 1");
-  expectInputError([&] { Session s(config("vsa: qbmove\nqbmove: {port: " + other.devicePath() + ", id: 9}\n")); }, "qbmove",
+  expectInputError([&] { Session s(sessionConfig("vsa: qbmove\nqbmove: {port: " + other.devicePath() + ", id: 9}\n")); }, "qbmove",
                    "is a softhand, not a qbmove");
 }

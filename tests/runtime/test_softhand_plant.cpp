@@ -13,9 +13,9 @@ using namespace bioaware::runtime;
 
 namespace {
 
-grasp::SoftHandModel hand() { return grasp::loadSoftHand(findModel("pisa_iit_softhand").string()); }
+grasp::SoftHandModel softHandModel() { return grasp::loadSoftHand(findModel("pisa_iit_softhand").string()); }
 
-void run(SoftHandPlant& p, std::int32_t ticks, double seconds, std::uint8_t activation = 1) {
+void runSoftHand(SoftHandPlant& p, std::int32_t ticks, double seconds, std::uint8_t activation = 1) {
   const long n = std::lround(seconds / p.step_s());
   for (long k = 0; k < n; ++k) p.step(activation, {ticks, 0});
 }
@@ -23,12 +23,12 @@ void run(SoftHandPlant& p, std::int32_t ticks, double seconds, std::uint8_t acti
 }  // namespace
 
 TEST(SoftHandPlant, TheClosureFollowsTheReferenceAndTheCurrentIsTheTendonsLoad) {
-  const grasp::SoftHandModel m = hand();
+  const grasp::SoftHandModel m = softHandModel();
   SoftHandPlant p(m);
   const grasp::TendonLoad load = grasp::TendonLoad::freeHand(m);
   double last_current = 0.0;
   for (double percent : {20.0, 50.0, 80.0}) {
-    run(p, std::int32_t(std::lround(percent / 100.0 * kSoftHandClosedTicks)), 4.0);
+    runSoftHand(p, std::int32_t(std::lround(percent / 100.0 * kSoftHandClosedTicks)), 4.0);
     EXPECT_NEAR(p.closure_percent(), percent, 0.5) << percent;
     std::int16_t t[3];
     p.measurements(t);
@@ -46,8 +46,8 @@ TEST(SoftHandPlant, TheClosureFollowsTheReferenceAndTheCurrentIsTheTendonsLoad) 
 }
 
 TEST(SoftHandPlant, UnpoweredItIsNotDriven) {
-  SoftHandPlant p(hand());
-  run(p, 19000, 1.0, 0);
+  SoftHandPlant p(softHandModel());
+  runSoftHand(p, 19000, 1.0, 0);
   EXPECT_NEAR(p.closure_percent(), 0.0, 1e-9);
   EXPECT_EQ(p.currents_mA()[0], 0);
   std::array<std::int32_t, 2> r{};

@@ -63,6 +63,15 @@ py::dict infoDict(const DeviceInfo& i) {
 
 py::object pyJson(const Json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+/// One quantity of every element of `batch` as a NumPy column.
+template <class T, class Get>
+py::array_t<double> column(const std::vector<T>& batch, Get get) {
+  py::array_t<double> a(static_cast<py::ssize_t>(batch.size()));
+  auto v = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < batch.size(); ++i) v(static_cast<py::ssize_t>(i)) = get(batch[i]);
+  return a;
+}
+
 /// The session's stream samples since the last call, as NumPy columns (SI; NaN where the
 /// device has none).
 py::dict drainSamples(Session& s) {
@@ -72,29 +81,22 @@ py::dict drainSamples(Session& s) {
     Sample x;
     while (s.loop().popStream(x)) batch.push_back(x);
   }
-  const std::size_t n = batch.size();
-  const auto column = [&](auto get) {
-    py::array_t<double> a(static_cast<py::ssize_t>(n));
-    auto v = a.mutable_unchecked<1>();
-    for (std::size_t i = 0; i < n; ++i) v(static_cast<py::ssize_t>(i)) = get(batch[i]);
-    return a;
-  };
   py::dict d;
-  d["tick"] = column([](const Sample& x) { return double(x.tick); });
-  d["t_s"] = column([](const Sample& x) { return x.t_s; });
-  d["state"] = column([](const Sample& x) { return double(x.state); });
-  d["safety"] = column([](const Sample& x) { return double(x.safety); });
-  d["reference_SI"] = column([](const Sample& x) { return x.reference_SI; });
-  d["force_N"] = column([](const Sample& x) { return x.force_N; });
-  d["area_m2"] = column([](const Sample& x) { return x.area_m2; });
-  d["depth_est_m"] = column([](const Sample& x) { return x.depth_est_m; });
-  d["depth_true_m"] = column([](const Sample& x) { return x.depth_true_m; });
-  d["stretch_cmd_rad"] = column([](const Sample& x) { return x.stretch_cmd_rad; });
-  d["stretch_measured_rad"] = column([](const Sample& x) { return x.stretch_measured_rad; });
-  d["theta1_rad"] = column([](const Sample& x) { return x.theta1_rad; });
-  d["theta2_rad"] = column([](const Sample& x) { return x.theta2_rad; });
-  d["crown_m"] = column([](const Sample& x) { return x.crown_m; });
-  d["presses"] = column([](const Sample& x) { return double(x.presses); });
+  d["tick"] = column(batch, [](const Sample& x) { return double(x.tick); });
+  d["t_s"] = column(batch, [](const Sample& x) { return x.t_s; });
+  d["state"] = column(batch, [](const Sample& x) { return double(x.state); });
+  d["safety"] = column(batch, [](const Sample& x) { return double(x.safety); });
+  d["reference_SI"] = column(batch, [](const Sample& x) { return x.reference_SI; });
+  d["force_N"] = column(batch, [](const Sample& x) { return x.force_N; });
+  d["area_m2"] = column(batch, [](const Sample& x) { return x.area_m2; });
+  d["depth_est_m"] = column(batch, [](const Sample& x) { return x.depth_est_m; });
+  d["depth_true_m"] = column(batch, [](const Sample& x) { return x.depth_true_m; });
+  d["stretch_cmd_rad"] = column(batch, [](const Sample& x) { return x.stretch_cmd_rad; });
+  d["stretch_measured_rad"] = column(batch, [](const Sample& x) { return x.stretch_measured_rad; });
+  d["theta1_rad"] = column(batch, [](const Sample& x) { return x.theta1_rad; });
+  d["theta2_rad"] = column(batch, [](const Sample& x) { return x.theta2_rad; });
+  d["crown_m"] = column(batch, [](const Sample& x) { return x.crown_m; });
+  d["presses"] = column(batch, [](const Sample& x) { return double(x.presses); });
   return d;
 }
 
@@ -105,23 +107,18 @@ py::dict drainImpedance(Session& s) {
     ImpedancePoint p;
     while (v->pop(p)) batch.push_back(p);
   }
-  const auto column = [&](double ImpedancePoint::*f) {
-    py::array_t<double> a(static_cast<py::ssize_t>(batch.size()));
-    auto v = a.mutable_unchecked<1>();
-    for (std::size_t i = 0; i < batch.size(); ++i) v(static_cast<py::ssize_t>(i)) = batch[i].*f;
-    return a;
-  };
+  const auto of = [&](double ImpedancePoint::*f) { return column(batch, [f](const ImpedancePoint& p) { return p.*f; }); };
   py::dict d;
-  d["t_s"] = column(&ImpedancePoint::t_s);
-  d["stiffness_est_Nm_per_rad"] = column(&ImpedancePoint::stiffness_est_Nm_per_rad);
-  d["stiffness_true_Nm_per_rad"] = column(&ImpedancePoint::stiffness_true_Nm_per_rad);
-  d["damping_est_Nms_per_rad"] = column(&ImpedancePoint::damping_est_Nms_per_rad);
-  d["damping_true_Nms_per_rad"] = column(&ImpedancePoint::damping_true_Nms_per_rad);
-  d["inertia_est_kgm2"] = column(&ImpedancePoint::inertia_est_kgm2);
-  d["inertia_true_kgm2"] = column(&ImpedancePoint::inertia_true_kgm2);
-  d["q_rad"] = column(&ImpedancePoint::q_rad);
-  d["theta1_rad"] = column(&ImpedancePoint::theta1_rad);
-  d["theta2_rad"] = column(&ImpedancePoint::theta2_rad);
+  d["t_s"] = of(&ImpedancePoint::t_s);
+  d["stiffness_est_Nm_per_rad"] = of(&ImpedancePoint::stiffness_est_Nm_per_rad);
+  d["stiffness_true_Nm_per_rad"] = of(&ImpedancePoint::stiffness_true_Nm_per_rad);
+  d["damping_est_Nms_per_rad"] = of(&ImpedancePoint::damping_est_Nms_per_rad);
+  d["damping_true_Nms_per_rad"] = of(&ImpedancePoint::damping_true_Nms_per_rad);
+  d["inertia_est_kgm2"] = of(&ImpedancePoint::inertia_est_kgm2);
+  d["inertia_true_kgm2"] = of(&ImpedancePoint::inertia_true_kgm2);
+  d["q_rad"] = of(&ImpedancePoint::q_rad);
+  d["theta1_rad"] = of(&ImpedancePoint::theta1_rad);
+  d["theta2_rad"] = of(&ImpedancePoint::theta2_rad);
   return d;
 }
 

@@ -1,6 +1,8 @@
 // The FYD-2 board driver: bounded request/reply transactions over the framed protocol.
 #include "bioaware/devices/fyd2_board.hpp"
 
+#include "bioaware/devices/frame_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,24 +76,10 @@ BoardStatus SerialFyd2Board::attempt(const Frame& request, std::size_t reply_len
       ++counters_.stale_frames;  // a late reply to an earlier, timed-out request
     }
   };
-  std::array<std::uint8_t, 64> in;
-  while (!done) {
-    // In the middle of a frame, wait only an inter-byte gap before suspecting a false start.
-    const bool mid = parser_.midFrame();
-    const Deadline wait = mid ? std::min(deadline, deadlineIn(config_.inter_byte_gap)) : deadline;
-    std::size_t got = 0;
-    const IoStatus r = port_.readSome(in.data(), in.size(), got, wait);
-    if (r == IoStatus::Timeout && mid && std::chrono::steady_clock::now() < deadline) {
-      while (parser_.midFrame() && !done) parser_.abandon(on_frame);
-      continue;
-    }
-    if (r != IoStatus::Ok) {
-      if (r == IoStatus::Timeout && parser_.counters().bad_checksums > bad_before) return BoardStatus::BadChecksum;
-      return fromIo(r);
-    }
-    for (std::size_t i = 0; i < got && !done; ++i) parser_.feed(in[i], on_frame);
-  }
-  return result;
+  const IoStatus r = readFrames(port_, parser_, deadline, config_.inter_byte_gap, on_frame, [&] { return done; });
+  if (r == IoStatus::Ok) return result;
+  if (r == IoStatus::Timeout && parser_.counters().bad_checksums > bad_before) return BoardStatus::BadChecksum;
+  return fromIo(r);
 }
 
 BoardStatus SerialFyd2Board::transact(const Frame& request, std::size_t reply_length, Frame& reply) {

@@ -1,6 +1,10 @@
 // The simulated FYD-2 board behind a pseudo-terminal, with fault injection.
 #include "bioaware/devices/fyd2_board_sim.hpp"
 
+#include <algorithm>
+
+#include "bioaware/devices/pty.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -199,12 +203,8 @@ void SimulatedFyd2Board::send(const Frame& reply) {
   if (f.silent || master < 0) return;
   if (f.reply_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(f.reply_delay_ms));
   std::uint8_t out[3 * kMaxFrame + 64];
-  std::size_t n = 0;
-  for (int i = 0; i < f.garbage_before && n < 64; ++i) {
-    noise_ = noise_ * 1103515245u + 12345u;
-    // Every fourth noise byte is a stray start byte, the hardest case for the parser.
-    out[n++] = (i % 4 == 1) ? kStartByte : static_cast<std::uint8_t>(noise_ >> 16);
-  }
+  // Noise with a stray start byte every fourth, the hardest case for the parser.
+  std::size_t n = lineNoise(noise_, std::min(f.garbage_before, 64), kStartByte, out);
   if (f.stale_reply_first) {
     Frame stale;
     stale.command = static_cast<std::uint8_t>(kPing | kReplyBit);
@@ -215,19 +215,7 @@ void SimulatedFyd2Board::send(const Frame& reply) {
   n += encode(reply, out + n, sizeof out - n);
   if (f.corrupt_checksum) out[n - 1] ^= 0x01;
   if (f.partial_reply) n = start + (n - start) / 2;
-  std::size_t done = 0;
-  while (done < n) {
-    const ssize_t k = ::write(master, out + done, n - done);
-    if (k <= 0) {
-      if (k < 0 && errno == EAGAIN) {
-        pollfd p{master, POLLOUT, 0};
-        ::poll(&p, 1, 10);
-        continue;
-      }
-      return;
-    }
-    done += static_cast<std::size_t>(k);
-  }
+  writeToPty(master, out, n, std::chrono::milliseconds(100));  // a host that stopped reading loses it
 }
 
 }  // namespace bioaware::devices

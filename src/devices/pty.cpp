@@ -2,6 +2,7 @@
 #include "bioaware/devices/pty.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <termios.h>
@@ -14,6 +15,32 @@
 #include "bioaware/core/error.hpp"
 
 namespace bioaware::devices {
+
+bool writeToPty(int fd, const std::uint8_t* data, std::size_t n, std::chrono::milliseconds give_up) {
+  const auto end = std::chrono::steady_clock::now() + give_up;
+  std::size_t done = 0;
+  while (fd >= 0 && done < n && std::chrono::steady_clock::now() < end) {
+    const ssize_t k = ::write(fd, data + done, n - done);
+    if (k <= 0) {
+      if (k < 0 && errno == EAGAIN) {
+        pollfd p{fd, POLLOUT, 0};
+        ::poll(&p, 1, 10);
+        continue;
+      }
+      return false;
+    }
+    done += static_cast<std::size_t>(k);
+  }
+  return done == n;
+}
+
+std::size_t lineNoise(std::uint32_t& state, int n, std::uint8_t start_byte, std::uint8_t* out) {
+  for (int i = 0; i < n; ++i) {
+    state = state * 1103515245u + 12345u;
+    out[i] = (i % 4 == 1) ? start_byte : static_cast<std::uint8_t>(state >> 16);
+  }
+  return std::size_t(n < 0 ? 0 : n);
+}
 
 PseudoTerminal::PseudoTerminal() {
   master_ = ::posix_openpt(O_RDWR | O_NOCTTY);

@@ -2,6 +2,8 @@
 // the unanswered commands sent once, and GetInfo's unframed text read until the line is quiet.
 #include "bioaware/devices/qb_device.hpp"
 
+#include "bioaware/devices/frame_reader.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -89,24 +91,10 @@ QbStatus QbDevice::attempt(const qb::Frame& request, int reply_length, qb::Frame
       done = true;
     }
   };
-  std::array<std::uint8_t, 64> in;
-  while (!done) {
-    // In the middle of a frame, wait only an inter-byte gap before suspecting a false start.
-    const bool mid = parser_.midFrame();
-    const Deadline wait = mid ? std::min(deadline, deadlineIn(config_.inter_byte_gap)) : deadline;
-    std::size_t got = 0;
-    const IoStatus r = port_.readSome(in.data(), in.size(), got, wait);
-    if (r == IoStatus::Timeout && mid && std::chrono::steady_clock::now() < deadline) {
-      while (parser_.midFrame() && !done) parser_.abandon(on_frame);
-      continue;
-    }
-    if (r != IoStatus::Ok) {
-      if (r == IoStatus::Timeout && parser_.counters().bad_checksums > bad_before) return QbStatus::BadChecksum;
-      return qbFromIo(r);
-    }
-    for (std::size_t i = 0; i < got && !done; ++i) parser_.feed(in[i], on_frame);
-  }
-  return result;
+  const IoStatus r = readFrames(port_, parser_, deadline, config_.inter_byte_gap, on_frame, [&] { return done; });
+  if (r == IoStatus::Ok) return result;
+  if (r == IoStatus::Timeout && parser_.counters().bad_checksums > bad_before) return QbStatus::BadChecksum;
+  return qbFromIo(r);
 }
 
 QbStatus QbDevice::transact(const qb::Frame& request, int reply_length, qb::Frame& reply) {
@@ -185,12 +173,16 @@ QbStatus QbDevice::getActivation(std::uint8_t& state) {
   return s;
 }
 
-QbStatus QbDevice::setInputs(std::int16_t input1_ticks, std::int16_t input2_ticks) {
-  qb::Frame req = request(qb::kSetInputs);
+QbStatus QbDevice::sendPair(std::uint8_t command, std::int16_t first, std::int16_t second) {
+  qb::Frame req = request(command);
   req.length = 4;
-  qb::putI16(req.payload.data(), input1_ticks);
-  qb::putI16(req.payload.data() + 2, input2_ticks);
+  qb::putI16(req.payload.data(), first);
+  qb::putI16(req.payload.data() + 2, second);
   return send(req);
+}
+
+QbStatus QbDevice::setInputs(std::int16_t input1_ticks, std::int16_t input2_ticks) {
+  return sendPair(qb::kSetInputs, input1_ticks, input2_ticks);
 }
 
 QbStatus QbDevice::getInputs(std::array<std::int16_t, 2>& ticks) {
@@ -245,11 +237,7 @@ QbStatus QbDevice::getCurrentsAndMeasurements(std::array<std::int16_t, 2>& mA, Q
 }
 
 QbStatus QbDevice::setPositionAndStiffness(std::int16_t position_ticks, std::int16_t stiffness) {
-  qb::Frame req = request(qb::kSetPosStiff);
-  req.length = 4;
-  qb::putI16(req.payload.data(), position_ticks);
-  qb::putI16(req.payload.data() + 2, stiffness);
-  return send(req);
+  return sendPair(qb::kSetPosStiff, position_ticks, stiffness);
 }
 
 double qbTicksToRad(double ticks, int resolution) {

@@ -234,34 +234,16 @@ void QbFirmwareSim::handle(const qb::Frame& f) {
   }
   if (!answer) return;
   std::uint8_t bytes[qb::kMaxFrame + 64];
-  std::size_t n = 0;
-  for (int i = 0; i < faults.garbage_before && n < 64; ++i) {
-    noise_ = noise_ * 1103515245u + 12345u;
-    bytes[n++] = (i % 4 == 1) ? qb::kHeaderByte : static_cast<std::uint8_t>(noise_ >> 16);
-  }
+  std::size_t n = lineNoise(noise_, std::min(faults.garbage_before, 64), qb::kHeaderByte, bytes);
   n += qb::encode(out, bytes + n, sizeof bytes - n);
   if (faults.corrupt_replies) bytes[n - 1] ^= 0x01;
   write(bytes, n);
 }
 
 void QbFirmwareSim::write(const std::uint8_t* data, std::size_t n) {
-  const int master = pty_.master();
-  std::size_t done = 0;
-  // A host that stopped reading fills the pty's buffer: the reply is dropped after 100 ms,
-  // as a line driver would lose it, instead of stalling the firmware's loop.
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-  while (master >= 0 && done < n && std::chrono::steady_clock::now() < give_up) {
-    const ssize_t k = ::write(master, data + done, n - done);
-    if (k <= 0) {
-      if (k < 0 && errno == EAGAIN) {
-        pollfd p{master, POLLOUT, 0};
-        ::poll(&p, 1, 10);
-        continue;
-      }
-      return;
-    }
-    done += static_cast<std::size_t>(k);
-  }
+  // A host that stopped reading fills the pty's buffer: the reply is lost after 100 ms, as on
+  // a line, instead of stalling the firmware's loop.
+  writeToPty(pty_.master(), data, n, std::chrono::milliseconds(100));
 }
 
 }  // namespace bioaware::devices

@@ -6,6 +6,7 @@
 
 #include "bioaware/core/stop.hpp"
 #include "bioaware/devices/qbmove_reader.hpp"
+#include "impedance_point.hpp"
 
 namespace bioaware::runtime {
 
@@ -35,7 +36,6 @@ void QbmoveVsa::stopThread() {
 }
 
 void QbmoveVsa::run() {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   const double T = model_.improved.sample_time_s, kt = model_.torque_constant_Nm_per_A;
   const impedance::VsaModel& v = model_.vsa;
   impedance::ImpedanceObserver observer(impedance::ObserverKind::Decoupled, model_.improved);
@@ -63,20 +63,8 @@ void QbmoveVsa::run() {
                         v.D2_N_m_s_per_rad * f2.value(1) - fed.tau2_Nm;
     fed.tau_ext_Nm = 0.0;  // the shaft is free (a load on it would be its own sensor)
     if (observer.step(fed) != impedance::StepStatus::Ok) return;
-    const impedance::ImpedanceEstimate e = observer.estimate();
-    ImpedancePoint p;
-    p.t_s = e.t_s;
-    p.stiffness_est_Nm_per_rad = e.stiffness_Nm_per_rad;
-    p.damping_est_Nms_per_rad = e.damping_Nms_per_rad;
-    p.inertia_est_kgm2 = e.inertia_kgm2;
-    p.stiffness_true_Nm_per_rad = p.damping_true_Nms_per_rad = p.inertia_true_kgm2 = nan;  // a real device: no truth
-    p.sample_t_s = fed.t_s;
-    p.q_rad = fed.q_rad;
-    p.theta1_rad = fed.theta1_rad;
-    p.theta2_rad = fed.theta2_rad;
-    p.tau_spring_Nm = fed.tau_spring_Nm;
-    p.tau1_Nm = fed.tau1_Nm;
-    p.tau2_Nm = fed.tau2_Nm;
+    // A real device: no truth (NaN).
+    const ImpedancePoint p = impedancePoint(observer.estimate(), fed, 0.0);
     ring_->push(p);  // full: the transport is not reading; the point is dropped (display only)
   };
   last_status_.store(device_.activate(true));

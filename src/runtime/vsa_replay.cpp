@@ -11,6 +11,7 @@
 #include "bioaware/impedance/evaluation.hpp"
 #include "bioaware/impedance/impedance_observer.hpp"
 #include "bioaware/impedance/simulator.hpp"
+#include "impedance_point.hpp"
 
 namespace bioaware::runtime {
 
@@ -56,21 +57,10 @@ bool VsaReplay::stepOnce() {
   // The truth at the sample the estimate describes (its t_s is already `lag` samples back).
   const long k = std::clamp(std::lround(e.t_s / r.experiment.simulation.sample_time_s), 0L,
                             long(r.run.stiffness_true_Nm_per_rad.size()) - 1);
-  ImpedancePoint p;
-  p.t_s = r.t_offset_s + e.t_s;
-  p.stiffness_est_Nm_per_rad = e.stiffness_Nm_per_rad;
+  ImpedancePoint p = impedancePoint(e, fed, r.t_offset_s);
   p.stiffness_true_Nm_per_rad = r.run.stiffness_true_Nm_per_rad[std::size_t(k)];
-  p.damping_est_Nms_per_rad = e.damping_Nms_per_rad;
   p.damping_true_Nms_per_rad = r.run.damping_true_Nms_per_rad;
-  p.inertia_est_kgm2 = e.inertia_kgm2;
   p.inertia_true_kgm2 = r.run.inertia_true_kgm2;
-  p.sample_t_s = r.t_offset_s + fed.t_s;
-  p.q_rad = fed.q_rad;
-  p.theta1_rad = fed.theta1_rad;
-  p.theta2_rad = fed.theta2_rad;
-  p.tau_spring_Nm = fed.tau_spring_Nm;
-  p.tau1_Nm = fed.tau1_Nm;
-  p.tau2_Nm = fed.tau2_Nm;
   ring_->push(p);  // full: the transport is not reading; the point is dropped (display only)
   return true;
 }

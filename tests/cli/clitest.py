@@ -47,3 +47,20 @@ class CliTestCase(unittest.TestCase):
         d = tempfile.TemporaryDirectory()
         self.addCleanup(d.cleanup)
         return d.name
+
+
+EXTREMES = ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan")
+
+
+def exit_status_bounded(args, env=None, timeout=20):
+    """Runs `bioaware ARGS...`; one that is still running after `timeout` (a duration of 0:
+    until a signal) gets SIGINT. Returns (exit status, stderr)."""
+    import signal
+    p = subprocess.Popen([BIN, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC,
+                         env={**os.environ, **(env or {})})
+    try:
+        _, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=30)
+    return p.returncode, err

@@ -103,22 +103,13 @@ class BridgeDevices(CliTestCase):
         self.assertEqual([s["kind"] for s in summary["sources"]], ["fyd"])
 
     def test_numeric_options_at_their_extremes_exit_0_or_2(self):
-        import signal
-        import subprocess
-        from clitest import BIN
+        from clitest import EXTREMES, exit_status_bounded
         for opt in ("--domain", "--duration-s"):
-            for value in ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan"):
+            for value in EXTREMES:
                 with self.subTest(option=opt, value=value):
                     other = ["--duration-s", "0.5"] if opt == "--domain" else ["--domain", "92"]
-                    args = [BIN, "bridge", opt, value, *other]
-                    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC,
-                                         env={**os.environ, **DDS_ENV})
-                    try:
-                        _, err = p.communicate(timeout=30)
-                    except subprocess.TimeoutExpired:  # --duration-s 0: until a signal
-                        p.send_signal(signal.SIGINT)
-                        _, err = p.communicate(timeout=30)
-                    self.assertIn(p.returncode, (0, 2), err)
+                    rc, err = exit_status_bounded(["bridge", opt, value, *other], env=DDS_ENV, timeout=30)
+                    self.assertIn(rc, (0, 2), err)
                     self.assertNotIn("internal error", err)
 
     def test_help_states_counts_and_units(self):

@@ -11,7 +11,7 @@ import struct
 import subprocess
 import time
 
-from clitest import BIN, SRC, CliTestCase, run
+from clitest import BIN, EXTREMES, SRC, CliTestCase, exit_status_bounded, run
 
 
 def frame(dev_id, command, payload=b""):
@@ -143,26 +143,18 @@ class DevicesCli(CliTestCase):
 
     def test_numeric_options_at_their_extremes_exit_0_or_2(self):
         d = self.tmpdir()
-        extremes = ["0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan"]
-        for value in extremes:
+        for value in EXTREMES:
             for opt in ("--id", "--timeout-ms", "--baud"):
                 with self.subTest(option=opt, value=value):
-                    rc, _, err = run("devices", "probe", "--port", "/dev/no-such-qb-port", opt, value)
+                    rc, err = exit_status_bounded(["devices", "probe", "--port", "/dev/no-such-qb-port", opt, value])
                     self.assertIn(rc, (0, 2), err)
                     self.assertNotIn("internal error", err)
-            for opt in ("--id", "--duration-s"):
+            for opt, other in (("--id", ["--duration-s", "0.5"]), ("--duration-s", ["--id", "1"])):
                 with self.subTest(option=opt, value=value):
-                    # 0 s means until a signal: a bound of 2 s, then SIGINT, ends it with exit 0.
-                    p = subprocess.Popen([BIN, "devices", "simulate", "qbmove", "--link", os.path.join(d, "x" + value),
-                                          opt, value, "--duration-s" if opt == "--id" else "--id",
-                                          "0.5" if opt == "--id" else "1"],
-                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC)
-                    try:
-                        _, err = p.communicate(timeout=3)
-                    except subprocess.TimeoutExpired:
-                        p.send_signal(signal.SIGINT)
-                        _, err = p.communicate(timeout=30)
-                    self.assertIn(p.returncode, (0, 2), err)
+                    # --duration-s 0 means until a signal: SIGINT after 3 s ends it with exit 0.
+                    rc, err = exit_status_bounded(["devices", "simulate", "qbmove", "--link", os.path.join(d, "x" + value),
+                                                   opt, value, *other], timeout=3)
+                    self.assertIn(rc, (0, 2), err)
                     self.assertNotIn("internal error", err)
 
     def test_help_states_counts_orders_and_units(self):

@@ -171,23 +171,16 @@ class ServeRecording(CliTestCase):
             busy.close()
 
     def test_numeric_options_at_their_extremes_exit_0_or_2(self):
-        import signal
-        import subprocess
-        from clitest import BIN, SRC
+        from clitest import EXTREMES, exit_status_bounded
         d = self.tmpdir()
         for opt in ("--max-clients", "--duration-s", "--record-max-mb"):
-            for value in ("0", "-1", str(2 ** 31), str(2 ** 63), "1e999", "nan"):
+            for value in EXTREMES:
                 with self.subTest(option=opt, value=value):
-                    args = [BIN, "serve", "--bind", "127.0.0.1:0", "--record", d, opt, value]
+                    args = ["serve", "--bind", "127.0.0.1:0", "--record", d, opt, value]
                     if opt != "--duration-s":
                         args += ["--duration-s", "0.5"]
-                    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=SRC)
-                    try:
-                        _, err = p.communicate(timeout=20)
-                    except subprocess.TimeoutExpired:  # --duration-s 0: until a signal
-                        p.send_signal(signal.SIGINT)
-                        _, err = p.communicate(timeout=30)
-                    self.assertIn(p.returncode, (0, 2), err)
+                    rc, err = exit_status_bounded(args)
+                    self.assertIn(rc, (0, 2), err)
                     self.assertNotIn("internal error", err)
 
     def test_help_states_counts_orders_and_units(self):

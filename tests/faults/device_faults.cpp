@@ -33,6 +33,16 @@ void note(LinkRun& run, const std::string& s) {
   if (run.statuses.empty() || run.statuses.back() != s) run.statuses.push_back(s);
 }
 
+/// One driver call, its duration kept as the run's longest and its status noted.
+template <class Call>
+auto timedCall(LinkRun& run, Call& fn) {
+  const auto t0 = Clock::now();
+  const auto st = fn();
+  run.longest_call_s = std::max(run.longest_call_s, std::chrono::duration<double>(Clock::now() - t0).count());
+  note(run, toString(st));
+  return st;
+}
+
 const char* name(ReadStatus s) {
   switch (s) {
     case ReadStatus::Ok: return "ok";
@@ -116,13 +126,7 @@ LinkRun runSerialUnderFault(FaultKind kind) {
     return run;
   }
   sim->setLoad_g(120.0);
-  const auto call = [&](auto&& fn) {
-    const auto t0 = Clock::now();
-    const BoardStatus st = fn();
-    run.longest_call_s = std::max(run.longest_call_s, std::chrono::duration<double>(Clock::now() - t0).count());
-    note(run, toString(st));
-    return st;
-  };
+  const auto call = [&](auto&& fn) { return timedCall(run, fn); };
   LoadCellReading load;
   const auto readLoad = [&] { return call([&] { return board.readLoadCell(load); }); };
   const auto command = [&] { return call([&] { return board.setMotorPositions({0.5, -0.5}); }); };
@@ -174,13 +178,7 @@ LinkRun runQbUnderFault(FaultKind kind) {
   }
   std::array<std::int16_t, 2> mA{};
   QbPositions pos;
-  const auto call = [&](auto&& fn) {
-    const auto t0 = Clock::now();
-    const QbStatus st = fn();
-    run.longest_call_s = std::max(run.longest_call_s, std::chrono::duration<double>(Clock::now() - t0).count());
-    note(run, toString(st));
-    return st;
-  };
+  const auto call = [&](auto&& fn) { return timedCall(run, fn); };
   const auto read = [&] { return call([&] { return dev.getCurrentsAndMeasurements(mA, pos); }); };
   const auto command = [&] {
     return call([&] {

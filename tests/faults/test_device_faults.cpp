@@ -20,6 +20,21 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
+/// A serial link's run under `kind`: data again after it, every call within its bound, and the
+/// fault reported as `status` (nullptr: absorbed, every call ok); a hangup reopened.
+void expectReportedAndRecovered(const LinkRun& r, FaultKind kind, const char* status) {
+  std::string seq;
+  for (const auto& s : r.statuses) seq += s + " > ";
+  EXPECT_TRUE(r.recovered) << toString(kind) << ": " << seq << r.counters;
+  EXPECT_LE(r.longest_call_s, r.call_bound_s + 0.5) << toString(kind);
+  if (status) {
+    EXPECT_TRUE(contains(r.statuses, status)) << toString(kind) << ": " << seq;
+  } else {
+    EXPECT_EQ(r.statuses, std::vector<std::string>{"ok"}) << toString(kind) << ": " << seq;  // absorbed
+  }
+  if (kind == FaultKind::Disconnect) EXPECT_TRUE(contains(r.statuses, "reopened"));
+}
+
 TEST(NetFtFaults, EveryFaultIsReportedAndTheStreamComesBack) {
   devices::test::Watchdog watchdog(60s);
   for (FaultKind kind : allFaultKinds()) {
@@ -82,21 +97,7 @@ TEST(SerialFaults, EveryFaultIsReportedAndTheLinkComesBack) {
   const std::pair<FaultKind, const char*> expected[] = {
       {FaultKind::Drop, "timeout"},       {FaultKind::Freeze, nullptr}, {FaultKind::Spike, nullptr},
       {FaultKind::NaN, "bad checksum"},  {FaultKind::Delay, "timeout"}, {FaultKind::Disconnect, "disconnected"}};
-  for (const auto& [kind, status] : expected) {
-    const LinkRun r = runSerialUnderFault(kind);
-    std::string seq;
-    for (const auto& s : r.statuses) seq += s + " > ";
-    EXPECT_TRUE(r.recovered) << toString(kind) << ": " << seq << r.counters;
-    EXPECT_LE(r.longest_call_s, r.call_bound_s + 0.5) << toString(kind);
-    if (status) {
-      EXPECT_TRUE(contains(r.statuses, status)) << toString(kind) << ": " << seq;
-    } else {
-      EXPECT_EQ(r.statuses, std::vector<std::string>{"ok"}) << toString(kind) << ": " << seq;  // absorbed
-    }
-    if (kind == FaultKind::Disconnect) {
-      EXPECT_TRUE(contains(r.statuses, "reopened"));
-    }
-  }
+  for (const auto& [kind, status] : expected) expectReportedAndRecovered(runSerialUnderFault(kind), kind, status);
 }
 
 TEST(QbFaults, ADroppedAndACorruptedFrameAndTheRestAreReportedAndTheLinkComesBack) {
@@ -106,18 +107,7 @@ TEST(QbFaults, ADroppedAndACorruptedFrameAndTheRestAreReportedAndTheLinkComesBac
                                                         {FaultKind::Spike, nullptr},
                                                         {FaultKind::Delay, "timeout"},
                                                         {FaultKind::Disconnect, "disconnected"}};
-  for (const auto& [kind, status] : expected) {
-    const LinkRun r = runQbUnderFault(kind);
-    std::string seq;
-    for (const auto& s : r.statuses) seq += s + " > ";
-    EXPECT_TRUE(r.recovered) << toString(kind) << ": " << seq << r.counters;
-    EXPECT_LE(r.longest_call_s, r.call_bound_s + 0.5) << toString(kind);
-    if (status) {
-      EXPECT_TRUE(contains(r.statuses, status)) << toString(kind) << ": " << seq;
-    } else {
-      EXPECT_EQ(r.statuses, std::vector<std::string>{"ok"}) << toString(kind) << ": " << seq;  // absorbed by the parser
-    }
-  }
+  for (const auto& [kind, status] : expected) expectReportedAndRecovered(runQbUnderFault(kind), kind, status);
 }
 
 TEST(DeviceFaults, MatrixRows) {

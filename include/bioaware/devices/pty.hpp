@@ -2,9 +2,21 @@
 // writes, the slave side (/dev/pts/N, optionally reached through a symlink) a driver opens.
 #pragma once
 
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace bioaware::devices {
+
+/// Writes `n` bytes to the non-blocking master `fd`, waiting while the pty's buffer is full
+/// for at most `give_up` (a host that stopped reading: the rest is lost, as on a line, and
+/// the simulated device's loop goes on). false when not all were written.
+bool writeToPty(int fd, const std::uint8_t* data, std::size_t n, std::chrono::milliseconds give_up);
+
+/// `n` bytes of line noise from the linear congruential `state`, every fourth one (from the
+/// second) the protocol's `start_byte`: the hardest noise for a parser. Returns n.
+std::size_t lineNoise(std::uint32_t& state, int n, std::uint8_t start_byte, std::uint8_t* out);
 
 class PseudoTerminal {
  public:

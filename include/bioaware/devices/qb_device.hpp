@@ -115,6 +115,8 @@ class QbDevice {
   QbStatus transact(const qb::Frame& request, int reply_length, qb::Frame& reply);
   QbStatus attempt(const qb::Frame& request, int reply_length, qb::Frame& reply);
   QbStatus send(const qb::Frame& request);
+  /// An unanswered command with two int16 values.
+  QbStatus sendPair(std::uint8_t command, std::int16_t first, std::int16_t second);
   qb::Frame request(std::uint8_t command) const;
 
   QbSerialConfig config_;

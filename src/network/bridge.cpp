@@ -205,7 +205,7 @@ struct Bridge::Impl {
       return refuse(m.command.id, m.kind == Kind::Hand ? "hand" : runtime::toString(m.command.type),
                     "commands are not accepted: start the bridge with --accept-commands (stop always is)");
     if (m.kind == Kind::Hand) {
-      const char* why = hand ? hand->setClosure(m.closure_percent) : "no hand in this session (hand: softhand in --config)";
+      const char* why = hand ? hand->setClosure(m.closure_percent) : "no hand in this session (its configuration has no hand: softhand)";
       if (why) return refuse(m.command.id, "hand", why);
       ++summary.accepted;
       reply(Json{{"type", "reply"}, {"id", m.command.id}, {"command", "hand"}, {"accepted", true}, {"reason", ""}});

@@ -2,7 +2,6 @@
 #include "bioaware/runtime/qbmove_vsa.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "bioaware/core/stop.hpp"
 #include "bioaware/devices/qbmove_reader.hpp"

@@ -365,12 +365,12 @@ void Server::Impl::handleMessage(WsSession& s, const std::string& text) {
     return;
   }
   if (m.kind == Message::Kind::Hand) {
-    const char* why = hand ? hand->setClosure(m.closure_percent) : "no hand in this session (hand: softhand in --config)";
+    const char* why = hand ? hand->setClosure(m.closure_percent) : "no hand in this session (its configuration has no hand: softhand)";
     s.send(Json{{"type", "reply"}, {"id", m.command.id}, {"command", "hand"}, {"accepted", why == nullptr}, {"reason", why ? why : ""}});
     return;
   }
   if (m.kind == Message::Kind::Psy && opt.psy_dir.empty()) {
-    s.send(errorJson("psychophysics", "recording is off (--record none): no session file to record the answers in"));
+    s.send(errorJson("psychophysics", "recording is off: no session file to record the answers in"));
     return;
   }
   if (m.kind == Message::Kind::Psy) {

@@ -84,7 +84,7 @@ TEST(QbmoveVsa, TheLiveObserverFollowsTheSimulatedQbmovesStiffness) {
   std::printf("stiffness after 5 s: mean relative error %.3f, median estimate %.4f, median truth %.4f N m/rad (%zu points)\n",
               mre, vsaMedian(est), vsaMedian(tru), rel.size());
   // The model file's improved observer (tuned for a torque sensor at 1 kHz) on the rebuilt
-  // Sigma at 200 Hz: 0.2-0.25 measured on a loaded 2-core machine; a wrong sign or scale of
+  // Sigma at 200 Hz: 0.08-0.25 measured on a loaded 2-core machine; a wrong sign or scale of
   // the rebuilt torque gives 1 or more. Its tuning for the qbmove is impedance's.
   EXPECT_LT(mre, 0.4);
   EXPECT_GT(vsaMedian(est), 0.5 * vsaMedian(tru));

@@ -1,5 +1,5 @@
-// The table of top-level commands (command_table.hpp). serve and bridge are built with the
-// BIOAWARE_SERVER option only (a bridge built without BIOAWARE_NETWORK says so when run).
+// The table of top-level commands (command_table.hpp). serve is built with the BIOAWARE_SERVER
+// option only; a bridge built without BIOAWARE_NETWORK says so when run.
 #include "command_table.hpp"
 
 #include <array>
@@ -36,10 +36,19 @@ constexpr CommandEntry kCommands[] = {
      "streaming (ch. 6)",
      "ftsense"},
 #if BIOAWARE_WITH_SERVER
-    {"serve", "The live dashboard (HTTP + WebSocket) on a simulated or real device, F/T sensor and VSA", "serve"},
-    {"bridge", "The session's streams as ROS 2 topics on Cyclone DDS (/bioaware/...), FYD-2 commands from DDS",
-     "bridge"},
+    {"serve",
+     "The live dashboard (HTTP + WebSocket) on a simulated or real device (FYD-2, FYD, F/T sensor, VSA or qbmove, "
+     "qb SoftHand)",
+     "serve"},
 #endif
+    {"bridge",
+     "The session's streams (F/T, VSA, FYD-2, SoftHand) as ROS 2 topics on Cyclone DDS (/bioaware/...), FYD-2 "
+     "commands from DDS",
+     "bridge"},
+    {"devices",
+     "qbrobotics devices (qbmove, qb SoftHand) over their serial protocol: probe a port, or simulate a device's "
+     "firmware on a pty",
+     "devices"},
 };
 
 }  // namespace

@@ -39,7 +39,7 @@ class BridgeCli(CliTestCase):
     def test_bad_configurations_name_the_field(self):
         cases = [("ft_sensor: netft\n", ("netft.host",)),
                  ("ft_sensor: netft\nnetft: {host: \"127.0.0.1:99999\"}\n", ("netft.host", "port")),
-                 ("device: fyd-sim\n", ("device", "fyd-sim")),
+                 ("device: fyd3\n", ("device", "fyd3")),
                  ("vsa_model: no_such_vsa\n", ("vsa_model", "no_such_vsa")),
                  ("ft_sensor: dds\n", ("ft_sensor", "dds")),
                  ("bridge_rate: 5\n", ("bridge_rate",))]
@@ -83,3 +83,36 @@ class ServeDdsConfig(CliTestCase):
                 self.bad_input("serve", "--config", write_config(self, text), "--bind", "127.0.0.1:0", "--record", d,
                                "--duration-s", "1", mentions=mentions, env=DDS_ENV)
                 self.assertEqual(os.listdir(d), [], "a refused configuration records nothing")
+
+
+class BridgeDevices(CliTestCase):
+    """Every device of the session through the bridge, and the options' extremes."""
+
+    def setUp(self):
+        if without_network():
+            self.skipTest("built without the network module")
+
+    def test_the_simulated_fyd_is_bridged(self):
+        rc, out, err = run("bridge", "--config", write_config(self, "device: fyd-sim\nvsa: none\nft_sensor: none\n"),
+                           "--domain", "91", "--duration-s", "1", "--json", env=DDS_ENV, timeout=120)
+        self.assertEqual(rc, 0, err)
+        import json
+        summary = json.loads(out)
+        self.assertGreater(summary["samples"]["/bioaware/fyd2/state"], 0)
+        self.assertNotIn("/bioaware/ft/wrench", summary["samples"])  # ft_sensor: none
+        self.assertEqual([s["kind"] for s in summary["sources"]], ["fyd"])
+
+    def test_numeric_options_at_their_extremes_exit_0_or_2(self):
+        from clitest import EXTREMES, exit_status_bounded
+        for opt in ("--domain", "--duration-s"):
+            for value in EXTREMES:
+                with self.subTest(option=opt, value=value):
+                    other = ["--duration-s", "0.5"] if opt == "--domain" else ["--domain", "92"]
+                    rc, err = exit_status_bounded(["bridge", opt, value, *other], env=DDS_ENV, timeout=30)
+                    self.assertIn(rc, (0, 2), err)
+                    self.assertNotIn("internal error", err)
+
+    def test_help_states_counts_and_units(self):
+        _, out, _ = run("bridge", "--help")
+        for words in ("0..232", "0..1e8", "sim | netft"):
+            self.assertIn(words, out)

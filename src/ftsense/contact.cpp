@@ -1,170 +1,153 @@
-// Contact detection on a compiled surface (thesis 6.14-6.16), the hot path in one translation
-// unit: the closed forms in the sensor frame, the dispatch, and a soft pad's fixed point.
-#include "bioaware/ftsense/contact.hpp"
-
+// Contact detection on a compiled surface (thesis 6.14-6.16): the solve of each kind (a rigid
+// closed form, a soft pad's fixed point, the superquadric), per call and over a batch.
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "contact_detail.hpp"
+#include "bioaware/core/error.hpp"
+#include "bioaware/ftsense/contact.hpp"
+#include "contact_closed_forms.hpp"
 
 namespace bioaware::ftsense {
+namespace detail {
 namespace {
 
-using detail::Solved;
-using detail::unitSphereContact;
-
-// A sphere about c0 is the case A = I/r' (r' = r - indentation): f' = f/r', m' = m/r'^2 with
-// R = 1, i.e. the same solve on |c| = r' with f and m themselves. No rotation is needed.
-Solved sphereClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
-  Solved s;
-  const double r = k.size_m - indentation_m;
-  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(w.force_N);
-  Eigen::Vector3d c;
-  s.status = unitSphereContact(w.force_N, m, r, c);
-  if (s.status != ContactStatus::Ok) return s;
-  s.point_m = k.center_m + c;
-  s.normal = c * (indentation_m == 0.0 ? k.inv_size : 1.0 / r);
-  return s;
+/// A rigid surface: its closed form on the compiled constants, nothing else.
+template <class Form>
+ContactResult rigidSolve(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
+  return closedForm<Form>(surface.constants(), w, options);
 }
 
-// The ellipsoid in its principal axes W (sensor frame) and semi-axes a: A = diag(1/a) W^T,
-// R = 1, so f' = (W^T f) / a, m' = det(A) A^-T m = (sign det W / (a1 a2 a3)) a .* (W^T m),
-// c = W (a .* c') and n ~ A^T A c = W (c' ./ a): four products by W, no inverse. An
-// indentation shrinks each semi-axis by the same length.
-Solved ellipsoidClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
-  Solved s;
-  const bool rigid = indentation_m == 0.0;  // else the semi-axes shrink: their inverses anew
-  const Eigen::Vector3d a = rigid ? k.semi_axes_m : Eigen::Vector3d(k.semi_axes_m.array() - indentation_m);
-  const Eigen::Vector3d ia = rigid ? k.inv_semi_axes : Eigen::Vector3d(a.cwiseInverse());
-  const Eigen::Vector3d fW = k.axes.transpose() * w.force_N;
-  const Eigen::Vector3d mW = k.axes.transpose() * (w.moment_Nm - k.center_m.cross(w.force_N));
-  const Eigen::Vector3d fp = fW.cwiseProduct(ia);
-  const Eigen::Vector3d mp = (k.axes_sign * ia[0] * ia[1] * ia[2]) * a.cwiseProduct(mW);
-  Eigen::Vector3d cp;
-  s.status = unitSphereContact(fp, mp, 1.0, cp);
-  if (s.status != ContactStatus::Ok) return s;
-  s.point_m = k.center_m + k.axes * a.cwiseProduct(cp);
-  s.normal = (k.axes * cp.cwiseProduct(ia)).normalized();
-  return s;
+/// The same over a batch: two wrenches per packet, no call or dispatch per wrench.
+template <class Form>
+void rigidBatch(const ContactSurface& surface, std::span<const SensorWrench> wrenches, std::span<ContactResult> results,
+                const ContactOptions& options) {
+  closedFormBatch<Form>(surface.constants(), wrenches, results, options);
 }
 
-// Our closed form: q = K n is normal to the axis a, so a.m = (c x f).a fixes the distance of
-// c from the plane (a, f_perp); |c_perp| = r and f.n < 0 fix c_perp; the two components of
-// m normal to a are linear in (z, K). Written in the sensor frame about the axis point c0.
-Solved cylinderClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
-  Solved s;
-  const Eigen::Vector3d& a = k.direction;
-  const Eigen::Vector3d& f = w.force_N;
-  const Eigen::Vector3d m = w.moment_Nm - k.center_m.cross(f);
-  const double fa = a.dot(f);
-  const Eigen::Vector3d fperp = f - fa * a;
-  const double fp = fperp.norm();
-  if (!(fp * fp > 1e-18 * f.squaredNorm())) {  // force along the axis
-    s.status = ContactStatus::NotPressing;
-    return s;
-  }
-  const Eigen::Vector3d e1 = fperp / fp, e2 = a.cross(e1);
-  const double y = -a.dot(m) / fp;
-  const double r = k.size_m - indentation_m;
-  const double x2 = r * r - y * y;
-  if (!(x2 > 1e-18 * r * r)) {
-    s.status = x2 < 0.0 ? ContactStatus::AxisMissesSurface : ContactStatus::NotPressing;
-    return s;
-  }
-  const double x = -std::sqrt(x2);  // f.n = fp x / r < 0: the force presses in
-  const double ir = indentation_m == 0.0 ? k.inv_size : 1.0 / r;
-  // K = r (e1.m - fa y) / x; with K y / r = (e1.m - fa y) y / x, one division by x.
-  const double Kyr = (e1.dot(m) - fa * y) * y / x;
-  const double z = (e2.dot(m) + fa * x - Kyr) / fp;
-  s.status = ContactStatus::Ok;
-  s.point_m = k.center_m + x * e1 + y * e2 + z * a;
-  s.normal = (x * ir) * e1 + (y * ir) * e2;
-  return s;
+/// Any per-call solve over a batch (pads, superquadrics, invalid surfaces).
+template <ContactSurface::Solve kSolve>
+void eachBatch(const ContactSurface& surface, std::span<const SensorWrench> wrenches, std::span<ContactResult> results,
+               const ContactOptions& options) {
+  for (std::size_t i = 0; i < wrenches.size(); ++i) results[i] = kSolve(surface, wrenches[i], options);
 }
 
-// Our closed form: with m~ = m - d n x f and c = d n + u (u normal to n), the components of
-// m~ normal to n give u = n x m~ / (n.f); K is what is left along n. d is the plane's offset
-// from the sensor origin (precomputed), less the indentation.
-Solved planeClosedForm(const ContactSurface::Constants& k, double indentation_m, const SensorWrench& w) {
-  Solved s;
-  const Eigen::Vector3d& n = k.direction;
-  const double fn = n.dot(w.force_N);
-  if (!(fn < 0.0 && fn * fn > 1e-18 * w.force_N.squaredNorm())) {
-    s.status = ContactStatus::NotPressing;
-    return s;
-  }
-  const double d = k.size_m - indentation_m;
-  const Eigen::Vector3d mt = w.moment_Nm - d * n.cross(w.force_N);
-  s.status = ContactStatus::Ok;
-  s.point_m = d * n + n.cross(mt) / fn;
-  s.normal = n;
-  return s;
-}
-
-/// One solve on the compiled surface indented by `d`, sensor frame.
-detail::Solved solveIndented(const ContactSurface& cs, const SensorWrench& w, const SurfaceWrench& w_F, double d,
-                             const ContactOptions& o) {
-  const ContactSurface::Constants& k = cs.constants();
-  const Shape& shape = cs.surface().shape;
-  switch (shape.index()) {
-    case 0: return ellipsoidClosedForm(k, d, w);
-    case 1: return sphereClosedForm(k, d, w);
-    case 2: return cylinderClosedForm(k, d, w);
-    case 3: return planeClosedForm(k, d, w);
-    default: break;
-  }
-  Superquadric q = std::get<Superquadric>(shape);
-  q.semi_axes_m.array() -= d;
-  detail::Solved s = detail::superquadricContact(q, k.enclosing_scale, w_F, o);
-  if (s.status == ContactStatus::Ok) {  // F -> S
-    s.point_m = cs.surface().rotation * s.point_m + k.center_m;
-    s.normal = cs.surface().rotation * s.normal;
-  }
-  return s;
-}
-
-}  // namespace
-
-ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
-  ContactResult out;
-  if (!surface.valid()) return out;  // InvalidSurface
-  if (!(w.force_N.squaredNorm() >= options.min_force_N * options.min_force_N)) {
-    out.status = ContactStatus::ForceBelowThreshold;
-    return out;
-  }
-  const bool superquadric = std::holds_alternative<Superquadric>(surface.surface().shape);
-  if (superquadric && !options.allow_iterative) return out;
-  const SurfaceWrench w_F = superquadric ? toSurfaceFrame(surface.surface().pose(), w) : SurfaceWrench{};
-  double d = 0.0;
-  detail::Solved s = solveIndented(surface, w, w_F, d, options);
+/// A soft pad: the fixed point d = law^-1(-f . n(d)). The normal of the indented surface sets
+/// the normal force, which sets the indentation; it contracts by about |f_t| / (k L) a step, so
+/// any pad stiffer than |f_t| / L (real pads are so by orders of magnitude) converges. Each step
+/// is the closed form on the constants of the surface indented by d.
+template <class Form>
+ContactResult paddedSolve(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
   const Pad& pad = surface.surface().pad;
+  ContactResult r = closedForm<Form>(surface.constants(), w, options);
+  double d = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  for (int step = 1; step <= kMaxPadSteps && r.contact(); ++step) {
+    const double next = padIndentation(pad, r.normal_force_N);
+    if (std::abs(next - d) <= 1e-12 * pad.thickness_m) {
+      converged = true;
+      break;
+    }
+    d = next;
+    r = closedForm<Form>(indentedConstants(surface.constants(), d), w, options);
+    ++iterations;
+  }
+  if (!r.contact()) return noContact(r.status, iterations);
+  if (!converged) return noContact(ContactStatus::NoConvergence, iterations);
+  r.indentation_m = d;
+  r.iterations = iterations;
+  return r;
+}
+
+/// The superquadric on the surface indented by d: Newton from the enclosing ellipsoid in its
+/// own frame F (contact_superquadric.cpp), the point and normal brought back to S.
+Solved superquadricIndented(const ContactSurface& surface, const SurfaceWrench& w_F, double d,
+                            const ContactOptions& options) {
+  Superquadric q = std::get<Superquadric>(surface.surface().shape);
+  q.semi_axes_m.array() -= d;
+  Solved s = superquadricContact(q, surface.constants().enclosing_scale, w_F, options);
+  if (s.status == ContactStatus::Ok) {  // F -> S
+    s.point_m = surface.surface().rotation * s.point_m + surface.constants().center_m;
+    s.normal = surface.surface().rotation * s.normal;
+  }
+  return s;
+}
+
+/// The superquadric, rigid or under a pad (the same fixed point as paddedSolve, with Newton's
+/// iterations counted).
+ContactResult superquadricSolve(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
+  if (!(w.force_N.squaredNorm() >= options.min_force_N * options.min_force_N)) {
+    return noContact(ContactStatus::ForceBelowThreshold);
+  }
+  if (!options.allow_iterative) return noContact(ContactStatus::InvalidSurface);
+  const SurfaceWrench w_F = toSurfaceFrame(surface.surface().pose(), w);
+  const Pad& pad = surface.surface().pad;
+  double d = 0.0;
+  Solved s = superquadricIndented(surface, w_F, d, options);
   int iterations = s.iterations;
   if (pad.soft() && s.status == ContactStatus::Ok) {
-    // Fixed point d = law^-1(-f . n(d)): the normal of the indented surface sets the normal
-    // force, which sets the indentation. It contracts by about |f_t| / (k L) a step: any pad
-    // stiffer than |f_t| / L (real pads are so by orders of magnitude) converges.
     bool converged = false;
-    for (int step = 1; step <= detail::kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
+    for (int step = 1; step <= kMaxPadSteps && s.status == ContactStatus::Ok; ++step) {
       const double next = padIndentation(pad, -w.force_N.dot(s.normal));
       if (std::abs(next - d) <= 1e-12 * pad.thickness_m) {
         converged = true;
         break;
       }
       d = next;
-      s = solveIndented(surface, w, w_F, d, options);
+      s = superquadricIndented(surface, w_F, d, options);
       iterations += 1 + s.iterations;
     }
     if (!converged && s.status == ContactStatus::Ok) s.status = ContactStatus::NoConvergence;
   }
-  if (s.status != ContactStatus::Ok) {
-    out.status = s.status;
-    out.iterations = iterations;
-    return out;
-  }
-  detail::finishContact(w, s, surface.constants().length_m, options, out);
+  if (s.status != ContactStatus::Ok) return noContact(s.status, iterations);
+  s.iterations = iterations;
+  ContactResult out = finishContact(w, s, surface.constants().length_m, options);
   out.indentation_m = d;
-  out.iterations = iterations;
   return out;
+}
+
+ContactResult invalidSolve(const ContactSurface&, const SensorWrench&, const ContactOptions&) {
+  return noContact(ContactStatus::InvalidSurface);
+}
+
+template <class Form>
+void closedFormSolves(bool padded, ContactSurface::Solve& solve, ContactSurface::SolveBatch& batch) {
+  solve = padded ? &paddedSolve<Form> : &rigidSolve<Form>;
+  batch = padded ? &eachBatch<paddedSolve<Form>> : &rigidBatch<Form>;
+}
+
+}  // namespace
+
+void chooseSolves(const Shape& shape, bool padded, ContactSurface::Solve& solve, ContactSurface::SolveBatch& batch) {
+  switch (shape.index()) {
+    case 0: return closedFormSolves<EllipsoidForm>(padded, solve, batch);
+    case 1: return closedFormSolves<SphereForm>(padded, solve, batch);
+    case 2: return closedFormSolves<CylinderForm>(padded, solve, batch);
+    case 3: return closedFormSolves<PlaneForm>(padded, solve, batch);
+    default:
+      solve = &superquadricSolve;
+      batch = &eachBatch<superquadricSolve>;
+  }
+}
+
+void invalidSolves(ContactSurface::Solve& solve, ContactSurface::SolveBatch& batch) {
+  solve = &invalidSolve;
+  batch = &eachBatch<invalidSolve>;
+}
+
+}  // namespace detail
+
+ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
+  return surface.solve()(surface, w, options);
+}
+
+void contact(const ContactSurface& surface, std::span<const SensorWrench> wrenches, std::span<ContactResult> results,
+             const ContactOptions& options) {
+  if (results.size() != wrenches.size()) {
+    throw InputError("results", "must have one entry per wrench (" + std::to_string(wrenches.size()) + "), got " +
+                                    std::to_string(results.size()));
+  }
+  surface.solveBatch()(surface, wrenches, results, options);
 }
 
 }  // namespace bioaware::ftsense

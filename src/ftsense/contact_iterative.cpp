@@ -144,7 +144,7 @@ ContactResult contactIterative(const Shape& shape, const SurfaceWrench& w, const
       detail::Solved found;
       found.point_m = c;
       found.normal = g.normalized();
-      detail::finishContact({w.force_N, w.moment_Nm}, found, L, o, best);
+      best = detail::finishContact({w.force_N, w.moment_Nm}, found, L, o);
       best.residual = rn;
     }
   }

@@ -61,6 +61,7 @@ double smallestSize(const ContactSurface::Constants& k, const Shape& shape) {
 }  // namespace
 
 ContactSurface::ContactSurface(const Surface& surface) : surface_(surface) {
+  detail::invalidSolves(solve_, solve_batch_);  // until every check below has passed
   const Eigen::Matrix3d& R = surface.rotation;
   if (!isRotation(R) || !surface.center_m.allFinite()) return;
   k_.center_m = surface.center_m;
@@ -94,8 +95,11 @@ ContactSurface::ContactSurface(const Surface& surface) : surface_(surface) {
   if (!ok) return;
   k_.inv_size = 1.0 / k_.size_m;
   k_.inv_semi_axes = k_.semi_axes_m.cwiseInverse();
+  k_.moment_scale = k_.axes_sign * k_.inv_semi_axes.prod();
+  k_.inv_moment_scale = k_.axes_sign * k_.semi_axes_m.prod();
   k_.length_m = std::holds_alternative<Ellipsoid>(surface.shape) ? k_.semi_axes_m.maxCoeff()
                                                                   : characteristicLength(surface.shape);
+  k_.inv_length2 = 1.0 / (k_.length_m * k_.length_m);
   const Pad& pad = surface.pad;
   if (pad.soft()) {
     const bool lawOk = pad.thickness_m > 0.0 && pad.thickness_m < smallestSize(k_, surface.shape) &&
@@ -105,6 +109,7 @@ ContactSurface::ContactSurface(const Surface& surface) : surface_(surface) {
     if (!lawOk) return;
   }
   valid_ = true;
+  detail::chooseSolves(surface.shape, pad.soft(), solve_, solve_batch_);
 }
 
 ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options) {
@@ -112,10 +117,8 @@ ContactResult contact(const Surface& surface, const SensorWrench& w, const Conta
 }
 
 std::vector<ContactResult> contact(const ContactRequest& request) {
-  const ContactSurface surface(request.surface);
-  std::vector<ContactResult> out;
-  out.reserve(request.wrenches.size());
-  for (const SensorWrench& w : request.wrenches) out.push_back(contact(surface, w, request.options));
+  std::vector<ContactResult> out(request.wrenches.size());
+  contact(ContactSurface(request.surface), request.wrenches, out, request.options);
   return out;
 }
 
@@ -143,7 +146,7 @@ ContactResult contactByIteration(const Surface& surface, const SensorWrench& w, 
   s.normal = X.R_SF * out.normal;
   s.iterations = iterations;
   const double residual = out.residual;
-  detail::finishContact(w, s, cs.constants().length_m, options, out);
+  out = detail::finishContact(w, s, cs.constants().length_m, options);
   out.residual = residual;  // the solver's own, on its scaled equations
   out.indentation_m = d;
   return out;
@@ -184,8 +187,7 @@ ContactResult contactEllipsoid(const Ellipsoid& e, const SurfaceWrench& w, const
   s.point_m = Ainv * cp;
   s.normal = (e.A.transpose() * cp).normalized();  // A^T A c
   // Frame F is the sensor frame here: the wrench is already about F's origin.
-  detail::finishContact({w.force_N, w.moment_Nm}, s, e.R * Ainv.norm(), options, out);
-  return out;
+  return detail::finishContact({w.force_N, w.moment_Nm}, s, e.R * Ainv.norm(), options);
 }
 
 }  // namespace bioaware::ftsense

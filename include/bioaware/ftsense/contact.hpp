@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "bioaware/ftsense/surface.hpp"
@@ -70,11 +71,12 @@ struct ContactResult {
   bool contact() const { return status == ContactStatus::Ok; }
 };
 
-/// A surface compiled for contact detection: the shape expressed in the sensor frame and the
+/// A surface compiled for contact detection: the shape expressed in the sensor frame, the
 /// constants of its closed form computed once (an ellipsoid's principal axes and semi-axes, a
-/// plane's offset from the sensor origin, a superquadric's enclosing ellipsoid), so that a
-/// contact costs no inverse, determinant or decomposition. Construction never throws: a
-/// degenerate surface gives ContactStatus::InvalidSurface from contact().
+/// plane's offset from the sensor origin, a superquadric's enclosing ellipsoid) and the solve of
+/// its kind chosen once, so that a contact costs no inverse, determinant, decomposition or
+/// dispatch on the shape. Construction never throws: a degenerate surface gives
+/// ContactStatus::InvalidSurface from contact().
 class ContactSurface {
  public:
   explicit ContactSurface(const Surface& surface);
@@ -88,18 +90,32 @@ class ContactSurface {
     Eigen::Vector3d semi_axes_m = Eigen::Vector3d::Ones();  ///< ellipsoid, superquadric
     Eigen::Vector3d inv_semi_axes = Eigen::Vector3d::Ones();  ///< 1 / semi_axes_m
     double axes_sign = 1.0;             ///< det(axes) (+-1): the sign of det(A)
+    double moment_scale = 1.0;          ///< ellipsoid: axes_sign / (a1 a2 a3), the det(A) of m' = det(A) A^-T m
+    double inv_moment_scale = 1.0;      ///< ellipsoid: axes_sign a1 a2 a3 = 1 / det(A)
     Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  ///< cylinder axis, plane normal in S
     double size_m = 1.0;                ///< sphere, cylinder radius; plane offset from the sensor origin
     double inv_size = 1.0;              ///< 1 / radius (sphere, cylinder)
     double length_m = 1.0;              ///< L of the residual, characteristicLength()
+    double inv_length2 = 1.0;           ///< 1 / L^2 (1/m^2)
     double enclosing_scale = 1.0;       ///< superquadric: its enclosing ellipsoid is scale * semi-axes
   };
   const Constants& constants() const { return k_; }
+
+  /// The solve of this surface's kind (a rigid closed form, a pad's fixed point, the
+  /// superquadric's Newton, or "invalid"), chosen at construction; contact() calls it.
+  using Solve = ContactResult (*)(const ContactSurface&, const SensorWrench&, const ContactOptions&);
+  /// The same over a batch (spans of equal size), the closed form inlined in its loop.
+  using SolveBatch = void (*)(const ContactSurface&, std::span<const SensorWrench>, std::span<ContactResult>,
+                              const ContactOptions&);
+  Solve solve() const { return solve_; }
+  SolveBatch solveBatch() const { return solve_batch_; }
 
  private:
   Surface surface_;
   Constants k_;
   bool valid_ = false;
+  Solve solve_ = nullptr;
+  SolveBatch solve_batch_ = nullptr;
 };
 
 /// Contact on `surface` from the wrench `w` (sensor frame, sensor origin): closed forms for
@@ -112,6 +128,13 @@ ContactResult contact(const ContactSurface& surface, const SensorWrench& w, cons
 /// Same, compiling `surface` first (allocates nothing either; compile once for a stream).
 ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options = {});
 
+/// The contact of each of `wrenches` (sensor frame) into `results` (the same size), the surface
+/// compiled once: a stream or an array. The closed form runs inlined in one loop over the batch,
+/// with no dispatch per wrench; each result is the one contact() gives for that wrench.
+/// Allocates nothing; throws InputError("results", ...) only when the sizes differ.
+void contact(const ContactSurface& surface, std::span<const SensorWrench> wrenches, std::span<ContactResult> results,
+             const ContactOptions& options = {});
+
 /// A batch: one surface, its options and the wrenches measured on it (the `ftsense contact`
 /// request, docs/ftsense.md).
 struct ContactRequest {
@@ -119,7 +142,7 @@ struct ContactRequest {
   ContactOptions options;
   std::vector<SensorWrench> wrenches;
 };
-/// The contact of each wrench, the surface compiled once. Allocates the result only.
+/// The contact of each wrench, the surface compiled once (the batch call). Allocates the result only.
 std::vector<ContactResult> contact(const ContactRequest& request);
 
 /// Same, always by the Levenberg–Marquardt solver on S(c) = 0 (any shape: the check of the

@@ -1,6 +1,7 @@
-// ftsense benchmarks: contact detection on each surface against the published closed forms
-// (bench/ftsense_its_peer.hpp) on the same 1000 contacts, the superquadric's Newton solve
-// against our Levenberg–Marquardt, and the global calibration (SVD) vs normal equations (LDLT).
+// ftsense benchmarks: contact detection on each surface, per call and per batch, against the
+// published closed forms producing the same outputs (bench/ftsense_its_peer.hpp) on the same
+// 1000 contacts, the superquadric's Newton solve against our Levenberg–Marquardt, and the global
+// calibration (SVD) vs normal equations (LDLT).
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -83,19 +84,53 @@ const ContactCase& contactCase(int which) {
   return cases[which];
 }
 
-/// Nanoseconds per call of `solve(i)` over the case's wrenches: the best of 5 passes of 20 x 1000.
-template <class Solve>
-double timePerCall(const ContactCase& k, Solve solve) {
+/// Nanoseconds per wrench of `pass()` (one pass over the case's 1000 wrenches): the best of 5
+/// timings of 20 passes (the steadier figure on a loaded machine).
+template <class Pass>
+double bestPerWrench(const ContactCase& k, Pass pass) {
   double best = INFINITY;
-  for (int pass = 0; pass < 5; ++pass) {
+  for (int round = 0; round < 5; ++round) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 20; ++rep) {
-      for (std::size_t i = 0; i < k.wrenches.size(); ++i) benchmark::DoNotOptimize(solve(i));
-    }
+    for (int rep = 0; rep < 20; ++rep) pass();
     const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
     best = std::min(best, ns / (20.0 * k.wrenches.size()));
   }
   return best;
+}
+
+/// Nanoseconds per call of `solve(i)` over the case's wrenches, best of 5 (bestPerWrench).
+template <class Solve>
+double timePerCall(const ContactCase& k, Solve solve) {
+  return bestPerWrench(k, [&] {
+    for (std::size_t i = 0; i < k.wrenches.size(); ++i) benchmark::DoNotOptimize(solve(i));
+  });
+}
+
+/// The peer's outputs next to ours (same wrenches): the largest difference of each. The peer's
+/// normal is the gradient of its own S, which for the plane z = a points the other way: normals
+/// and f_n are compared up to that sign.
+Json sameOutputsCheck(const ContactCase& k) {
+  const ContactSurface cs(k.surface);
+  ItsClosedForm peer = k.peer;
+  double point = 0.0, normal = 0.0, fn = 0.0, ft = 0.0, torsion = 0.0, ratio = 0.0;
+  int peerNoContact = 0;
+  for (const SensorWrench& w : k.wrenches) {
+    const ContactResult r = contact(cs, w);
+    const ItsSameOutputs o = peer.solveSameOutputs(w.force_N, w.moment_Nm, 1e-2);
+    if (o.status != 1 || !r.contact()) {
+      ++peerNoContact;
+      continue;
+    }
+    point = std::max(point, (o.point_m - r.point_m).norm());
+    normal = std::max(normal, std::min((o.normal - r.normal).norm(), (o.normal + r.normal).norm()));
+    fn = std::max(fn, std::abs(std::abs(o.normal_force_N) - r.normal_force_N));
+    ft = std::max(ft, std::abs(o.tangential_force_N - r.tangential_force_N));
+    torsion = std::max(torsion, std::abs(o.torsion_Nm - r.torsion_Nm));
+    ratio = std::max(ratio, std::abs(o.friction_ratio - r.friction_ratio));
+  }
+  return Json{{"point_m", point},           {"normal", normal},       {"normal_force_N", fn},
+              {"tangential_force_N", ft},   {"torsion_Nm", torsion},  {"friction_ratio", ratio},
+              {"not_both_contacts", peerNoContact}};
 }
 
 /// The largest error of ours and of the peer on the case (the peer's point mapped back to the
@@ -104,17 +139,12 @@ Json accuracy(const ContactCase& k, bool peerIsIts) {
   const ContactSurface cs(k.surface);
   double ours = 0.0, peer = 0.0;
   int peerNotFinite = 0;
+  ItsClosedForm p = k.peer;
   for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
     const ContactResult r = contact(cs, k.wrenches[i]);
     ours = std::max(ours, r.contact() ? (r.point_m - k.points[i]).norm() : INFINITY);
-    Eigen::Vector3d cP;
-    if (peerIsIts) {
-      ItsClosedForm p = k.peer;
-      p.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
-      cP = k.peer.R_sb.transpose() * p.c + k.peer.d;
-    } else {
-      cP = contactByIteration(k.surface, k.wrenches[i]).point_m;
-    }
+    const Eigen::Vector3d cP = peerIsIts ? p.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2).point_m
+                                         : contactByIteration(k.surface, k.wrenches[i]).point_m;
     if (!cP.allFinite()) {
       ++peerNotFinite;
     } else {
@@ -125,13 +155,19 @@ Json accuracy(const ContactCase& k, bool peerIsIts) {
               {"peer_no_point", peerNotFinite}};
 }
 
+constexpr const char* kItsPeer =
+    "Ciotti's published closed form (its::IntrinsicTactileSensing, Centro Piaggio), re-implemented in "
+    "bench/ftsense_its_peer.cpp, same wrenches";
+constexpr const char* kSameOutputs =
+    "same outputs: the peer's solve, its getExtendedSolution() (normal, f_n, f_t, torsion) and the point and normal "
+    "back in the sensor frame, |f_t| and |f_t|/|f_n|; ours the whole ContactResult (also K and the residual)";
+
 void addContact(int which, const char* name) {
   const bool superquadric = which == 4;
   PairedBenchmark b;
   b.name = std::string("ftsense/contact_") + name;
   b.peer = superquadric ? "bioaware Levenberg-Marquardt from the wrench axis (contactByIteration), same wrenches"
-                        : "Ciotti's published closed form (its::IntrinsicTactileSensing, Centro Piaggio), re-implemented "
-                          "in bench/ftsense_its_peer.hpp, same wrenches";
+                        : std::string(kItsPeer) + "; " + kSameOutputs;
   b.ours = [which](benchmark::State& state) {
     const ContactCase& k = contactCase(which);
     const ContactSurface cs(k.surface);
@@ -151,16 +187,14 @@ void addContact(int which, const char* name) {
       std::size_t i = 0;
       for (auto _ : state) {
         const SensorWrench& w = k.wrenches[i++ % k.wrenches.size()];
-        benchmark::DoNotOptimize(peer.solve(w.force_N, w.moment_Nm, 1e-2));
-        benchmark::DoNotOptimize(peer.c.data());
+        benchmark::DoNotOptimize(peer.solveSameOutputs(w.force_N, w.moment_Nm, 1e-2));
       }
     };
   }
-  // The general path in the same run: the ellipsoid closed form with nothing precomputed (A
-  // inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
   b.extra = [which, superquadric](double ours_ns, double) {  // ours_ns: Google Benchmark's mean
     const ContactCase& k = contactCase(which);
     Json j = accuracy(k, !superquadric);
+    j["timing"] = "per call";
     if (superquadric) {
       const ContactSurface cs(k.surface);
       double iterations = 0.0;
@@ -169,6 +203,27 @@ void addContact(int which, const char* name) {
       j["ours_us"] = ours_ns * 1e-3;
       return j;
     }
+    // The same pair by the best of 5 timings, and the peer's bare solve (its point and K in
+    // its own frame, no extended solution): the solve-only ratio, against the same ours.
+    const ContactSurface cs(k.surface);
+    ItsClosedForm px = k.peer;
+    const double ours_best = timePerCall(k, [&](std::size_t i) { return contact(cs, k.wrenches[i]); });
+    const double peer_best = timePerCall(k, [&](std::size_t i) {
+      return px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+    });
+    const double solve_only_best = timePerCall(k, [&](std::size_t i) {
+      const int status = px.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+      benchmark::DoNotOptimize(px.c.data());
+      return status;
+    });
+    j["same_outputs_max_difference"] = sameOutputsCheck(k);
+    j["ours_best_ns"] = ours_best;
+    j["peer_best_ns"] = peer_best;
+    j["ratio_best"] = peer_best / ours_best;
+    j["peer_solve_only_best_ns"] = solve_only_best;
+    j["ratio_solve_only"] = solve_only_best / ours_best;
+    // The general path in the same run: the ellipsoid closed form with nothing precomputed (A
+    // inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
     const bool quadric = which == 1 || which == 3;
     Ellipsoid general;
     if (which == 1) {
@@ -181,20 +236,76 @@ void addContact(int which, const char* name) {
       return contactEllipsoid(general, toSurfaceFrame(X, k.wrenches[i]), {});
     })
                                       : timePerCall(k, [&](std::size_t i) { return contactByIteration(k.surface, k.wrenches[i]); });
-    // The same pair by the best of 5 passes (less sensitive to a loaded machine than the mean).
-    const ContactSurface csx(k.surface);
-    ItsClosedForm px = k.peer;
-    const double ours_best = timePerCall(k, [&](std::size_t i) { return contact(csx, k.wrenches[i]); });
-    const double peer_best = timePerCall(k, [&](std::size_t i) {
-      return px.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
-    });
-    j["ours_best_ns"] = ours_best;
-    j["peer_best_ns"] = peer_best;
-    j["ratio_best"] = peer_best / ours_best;
     j["general_path"] = quadric ? "contactEllipsoid (general A, inverted per call)" : "contactByIteration (LM on S(c) = 0)";
-    j["general_ns"] = general_ns;  // best of 5 passes, as ours_best_ns
+    j["general_ns"] = general_ns;  // best of 5, as ours_best_ns
     j["ratio_vs_general"] = general_ns / ours_best;
     return j;
+  };
+  add(std::move(b));
+}
+
+/// The batch entry of a closed form: ours one contact(surface, wrenches, results) call over the
+/// case's 1000 wrenches, the peer its same-outputs solve called in a loop over them; Google
+/// Benchmark's times are per batch of 1000, the *_per_wrench fields per wrench.
+void addContactBatch(int which, const char* name) {
+  PairedBenchmark b;
+  b.name = std::string("ftsense/contact_") + name + "_batch";
+  b.peer = std::string(kItsPeer) + ", called in a loop over the batch; " + kSameOutputs;
+  b.ours = [which](benchmark::State& state) {
+    const ContactCase& k = contactCase(which);
+    const ContactSurface cs(k.surface);
+    std::vector<ContactResult> results(k.wrenches.size());
+    for (auto _ : state) {
+      contact(cs, k.wrenches, results);
+      benchmark::DoNotOptimize(results.data());
+      benchmark::ClobberMemory();
+    }
+  };
+  b.peer_benchmark = [which](benchmark::State& state) {
+    const ContactCase& k = contactCase(which);
+    ItsClosedForm peer = k.peer;
+    std::vector<ItsSameOutputs> results(k.wrenches.size());
+    for (auto _ : state) {
+      for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
+        results[i] = peer.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+      }
+      benchmark::DoNotOptimize(results.data());
+      benchmark::ClobberMemory();
+    }
+  };
+  b.extra = [which](double ours_ns, double peer_ns) {
+    const ContactCase& k = contactCase(which);
+    const double n = static_cast<double>(k.wrenches.size());
+    const ContactSurface cs(k.surface);
+    std::vector<ContactResult> results(k.wrenches.size());
+    std::vector<ItsSameOutputs> peerResults(k.wrenches.size());
+    ItsClosedForm px = k.peer;
+    const double ours_best = bestPerWrench(k, [&] {
+      contact(cs, k.wrenches, results);
+      benchmark::DoNotOptimize(results.data());
+      benchmark::ClobberMemory();
+    });
+    const double peer_best = bestPerWrench(k, [&] {
+      for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
+        peerResults[i] = px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+      }
+      benchmark::DoNotOptimize(peerResults.data());
+      benchmark::ClobberMemory();
+    });
+    // The batch gives what the per-call solve gives, wrench by wrench.
+    int differing = 0;
+    for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
+      const ContactResult r = contact(cs, k.wrenches[i]);
+      differing += r.status != results[i].status || r.point_m != results[i].point_m || r.residual != results[i].residual;
+    }
+    return Json{{"timing", "per batch of 1000 wrenches (ours_ns, peer_ns); *_per_wrench: per wrench"},
+                {"batch_size", k.wrenches.size()},
+                {"ours_ns_per_wrench", ours_ns / n},
+                {"peer_ns_per_wrench", peer_ns / n},
+                {"ours_best_ns_per_wrench", ours_best},
+                {"peer_best_ns_per_wrench", peer_best},
+                {"ratio_best", peer_best / ours_best},
+                {"results_differing_from_per_call", differing}};
   };
   add(std::move(b));
 }
@@ -220,6 +331,7 @@ const CalibrationInputs& calibrationInputs() {
 void registerFtsense() {
   const char* names[] = {"plane", "sphere", "cylinder", "ellipsoid", "superquadric"};
   for (int i = 0; i < 5; ++i) addContact(i, names[i]);
+  for (int i = 0; i < 4; ++i) addContactBatch(i, names[i]);
   add({"ftsense/calibrate_global", "normal equations C^T = (X X^T)^-1 X W^T by Eigen LDLT (same data)",
        [](benchmark::State& state) {
          const auto& in = calibrationInputs();
@@ -237,7 +349,7 @@ void registerFtsense() {
            benchmark::DoNotOptimize(Ct.data());
          }
        },
-       {}});
+       {}, {}});
 }
 
 }  // namespace bioaware::bench

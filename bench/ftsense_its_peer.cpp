@@ -1,4 +1,5 @@
-// The published peer's closed forms (bench/ftsense_its_peer.hpp), out of line like a library.
+// The published peer's closed forms and extended solution (bench/ftsense_its_peer.hpp), out of
+// line like a library.
 #include "ftsense_its_peer.hpp"
 
 #include <Eigen/Geometry>
@@ -55,6 +56,44 @@ int ItsClosedForm::solve(const Eigen::Vector3d& f_in, const Eigen::Vector3d& m_i
     c = (1.0 / detG) * (K * K * D * D * A.inverse() * A.inverse() * t + K * AAp.cross(t) + pt * p);
   }
   return 1;
+}
+
+Eigen::Vector3d ItsClosedForm::normal(const Eigen::Vector3d& p) const {
+  const double a = coeff[0], b = coeff[1], cc = coeff[2];
+  switch (type) {
+    case Sphere:
+    case Ellipsoid: return {2.0 * p.x() / (a * a), 2.0 * p.y() / (b * b), 2.0 * p.z() / (cc * cc)};
+    case Cylinder: return {2.0 * p.x() / (a * a), 2.0 * p.y() / (b * b), 0.0};
+    case Plane: break;
+  }
+  return {0.0, 0.0, 1.0};
+}
+
+ItsExtendedSolution ItsClosedForm::extendedSolution() const {
+  ItsExtendedSolution e;
+  const Eigen::Vector3d n = normal(c).normalized();
+  e.PoC = c;
+  e.n = n;
+  e.fn = f.dot(n);
+  e.ft = f - e.fn * n;
+  e.t = (K * normal(c)).norm();
+  return e;
+}
+
+ItsSameOutputs ItsClosedForm::solveSameOutputs(const Eigen::Vector3d& f_in, const Eigen::Vector3d& m_in,
+                                               double threshold) {
+  ItsSameOutputs out;
+  out.status = solve(f_in, m_in, threshold);
+  if (out.status != 1) return out;
+  const ItsExtendedSolution e = extendedSolution();
+  out.point_m = R_sb.transpose() * e.PoC + d;
+  out.normal = R_sb.transpose() * e.n;
+  out.K = K;
+  out.normal_force_N = e.fn;
+  out.tangential_force_N = e.ft.norm();
+  out.torsion_Nm = e.t;
+  out.friction_ratio = out.tangential_force_N / std::abs(e.fn);
+  return out;
 }
 
 // The K = 0 case (a pure force): the wrench axis r0 + lambda u entering the quadric.

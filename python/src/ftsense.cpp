@@ -292,14 +292,14 @@ void bindFtsense(py::module_& m) {
           const ContactOptions o = contactOptions(min_force_N, 60, 1e-13, true, friction_coefficient);
           bool single = true;
           const Eigen::MatrixXd w = wrenchRows(force_N, moment_Nm, single);
-          std::vector<ContactResult> results(static_cast<std::size_t>(w.rows()));
+          std::vector<SensorWrench> wrenches(static_cast<std::size_t>(w.rows()));
+          std::vector<ContactResult> results(wrenches.size());
           {
             py::gil_scoped_release release;
-            const ContactSurface compiled(surface);  // constants once for the batch
             for (Eigen::Index i = 0; i < w.rows(); ++i) {
-              results[static_cast<std::size_t>(i)] =
-                  contact(compiled, SensorWrench{w.row(i).head<3>().transpose(), w.row(i).tail<3>().transpose()}, o);
+              wrenches[static_cast<std::size_t>(i)] = {w.row(i).head<3>().transpose(), w.row(i).tail<3>().transpose()};
             }
+            contact(ContactSurface(surface), wrenches, results, o);  // compiled once, the batch call
           }
           if (single) return resultDict(results.front());
           return resultArrays(results);
@@ -331,11 +331,10 @@ void bindFtsense(py::module_& m) {
                                "must be finite, got " + showValue(w[i]));
             }
           }
-          auto detect = [&](py::ssize_t i) {
-            const SensorWrench wr{Eigen::Map<const Eigen::Vector3d>(w + 6 * i), Eigen::Map<const Eigen::Vector3d>(w + 6 * i + 3)};
-            return iterative ? contactByIteration(surface, wr, o) : contact(compiled, wr, o);
+          auto wrench = [&](py::ssize_t i) {
+            return SensorWrench{Eigen::Map<const Eigen::Vector3d>(w + 6 * i), Eigen::Map<const Eigen::Vector3d>(w + 6 * i + 3)};
           };
-          if (single) return resultDict(detect(0));
+          if (single) return resultDict(iterative ? contactByIteration(surface, wrench(0), o) : contact(compiled, wrench(0), o));
           py::array_t<double> point({n, py::ssize_t{3}}), normal({n, py::ssize_t{3}});
           py::array_t<double> K(n), residual(n);
           py::array_t<std::int8_t> status(n);
@@ -348,10 +347,18 @@ void bindFtsense(py::module_& m) {
           std::int8_t* S = status.mutable_data();
           bool* C = contact.mutable_data();
           std::int32_t* It = iterations.mutable_data();
+          std::vector<SensorWrench> rows(static_cast<std::size_t>(n));
+          std::vector<ContactResult> results(rows.size());
           {
             py::gil_scoped_release release;
+            for (py::ssize_t i = 0; i < n; ++i) rows[static_cast<std::size_t>(i)] = wrench(i);
+            if (iterative) {
+              for (std::size_t i = 0; i < rows.size(); ++i) results[i] = contactByIteration(surface, rows[i], o);
+            } else {
+              bioaware::ftsense::contact(compiled, rows, results, o);  // the batch call (`contact` is the array here)
+            }
             for (py::ssize_t i = 0; i < n; ++i) {
-              const ContactResult r = detect(i);
+              const ContactResult& r = results[static_cast<std::size_t>(i)];
               for (int k = 0; k < 3; ++k) {
                 P[3 * i + k] = r.point_m[k];
                 N[3 * i + k] = r.normal[k];

@@ -5,7 +5,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
+#include <array>
+#include <ctime>
 #include <random>
 
 #include "bioaware/ftsense/calibration.hpp"
@@ -17,6 +18,18 @@ namespace bioaware::bench {
 namespace {
 
 using namespace bioaware::ftsense;
+
+/// CPU time of this thread in nanoseconds: unlike the wall clock it does not count the time the
+/// shared machine gives to other processes.
+double threadCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+/// Google Benchmark iterations of the closed-form entries: each one pass over the 1000 wrenches,
+/// its time this thread's CPU time (manual time), per call or per batch.
+constexpr int kPasses = 300;
 
 /// 1000 contacts on one surface placed by a rotation and a displacement: points spread over it,
 /// forces pressing in with up to 0.8 of tangential force, normal torques up to 1 mN·m.
@@ -84,26 +97,32 @@ const ContactCase& contactCase(int which) {
   return cases[which];
 }
 
-/// Nanoseconds per wrench of `pass()` (one pass over the case's 1000 wrenches): the best of 5
-/// timings of 20 passes (the steadier figure on a loaded machine).
-template <class Pass>
-double bestPerWrench(const ContactCase& k, Pass pass) {
-  double best = INFINITY;
-  for (int round = 0; round < 5; ++round) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int rep = 0; rep < 20; ++rep) pass();
-    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, ns / (20.0 * k.wrenches.size()));
+/// Nanoseconds per wrench of each of `passes` (each one pass over the case's 1000 wrenches), the
+/// best of 15 rounds that time every pass in turn (4 repetitions each): the sides are measured
+/// in the same machine state, on this thread's CPU time.
+template <class... Pass>
+std::array<double, sizeof...(Pass)> bestPerWrench(const ContactCase& k, Pass... passes) {
+  std::array<double, sizeof...(Pass)> best;
+  best.fill(INFINITY);
+  for (int round = 0; round < 15; ++round) {
+    std::size_t side = 0;
+    auto time = [&](auto& pass) {
+      const double t0 = threadCpuNs();
+      for (int rep = 0; rep < 4; ++rep) pass();
+      best[side] = std::min(best[side], (threadCpuNs() - t0) / (4.0 * k.wrenches.size()));
+      ++side;
+    };
+    (time(passes), ...);
   }
   return best;
 }
 
-/// Nanoseconds per call of `solve(i)` over the case's wrenches, best of 5 (bestPerWrench).
+/// A pass of `solve(i)` over the case's wrenches, one call each.
 template <class Solve>
-double timePerCall(const ContactCase& k, Solve solve) {
-  return bestPerWrench(k, [&] {
+auto eachCall(const ContactCase& k, Solve solve) {
+  return [&k, solve] {
     for (std::size_t i = 0; i < k.wrenches.size(); ++i) benchmark::DoNotOptimize(solve(i));
-  });
+  };
 }
 
 /// The peer's outputs next to ours (same wrenches): the largest difference of each. The peer's
@@ -143,8 +162,9 @@ Json accuracy(const ContactCase& k, bool peerIsIts) {
   for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
     const ContactResult r = contact(cs, k.wrenches[i]);
     ours = std::max(ours, r.contact() ? (r.point_m - k.points[i]).norm() : INFINITY);
-    const Eigen::Vector3d cP = peerIsIts ? p.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2).point_m
-                                         : contactByIteration(k.surface, k.wrenches[i]).point_m;
+    const SensorWrench& w = k.wrenches[i];
+    const Eigen::Vector3d cP = peerIsIts ? p.solveSameOutputs(w.force_N, w.moment_Nm, 1e-2).point_m
+                                         : contactByIteration(k.surface, w).point_m;
     if (!cP.allFinite()) {
       ++peerNotFinite;
     } else {
@@ -168,33 +188,50 @@ void addContact(int which, const char* name) {
   b.name = std::string("ftsense/contact_") + name;
   b.peer = superquadric ? "bioaware Levenberg-Marquardt from the wrench axis (contactByIteration), same wrenches"
                         : std::string(kItsPeer) + "; " + kSameOutputs;
-  b.ours = [which](benchmark::State& state) {
-    const ContactCase& k = contactCase(which);
-    const ContactSurface cs(k.surface);
-    std::size_t i = 0;
-    for (auto _ : state) benchmark::DoNotOptimize(contact(cs, k.wrenches[i++ % k.wrenches.size()]));
-  };
   if (superquadric) {
+    b.ours = [which](benchmark::State& state) {
+      const ContactCase& k = contactCase(which);
+      const ContactSurface cs(k.surface);
+      std::size_t i = 0;
+      for (auto _ : state) benchmark::DoNotOptimize(contact(cs, k.wrenches[i++ % k.wrenches.size()]));
+    };
     b.peer_benchmark = [which](benchmark::State& state) {
       const ContactCase& k = contactCase(which);
       std::size_t i = 0;
       for (auto _ : state) benchmark::DoNotOptimize(contactByIteration(k.surface, k.wrenches[i++ % k.wrenches.size()]));
     };
   } else {
+    // Per call: each iteration calls the solve once per wrench of the case; its manual time is
+    // the pass's thread CPU time over the number of calls.
+    b.iterations = kPasses;
+    b.manual_time = true;
+    b.ours = [which](benchmark::State& state) {
+      const ContactCase& k = contactCase(which);
+      const ContactSurface cs(k.surface);
+      for (auto _ : state) {
+        const double t0 = threadCpuNs();
+        for (const SensorWrench& w : k.wrenches) benchmark::DoNotOptimize(contact(cs, w));
+        state.SetIterationTime(1e-9 * (threadCpuNs() - t0) / static_cast<double>(k.wrenches.size()));
+      }
+    };
     b.peer_benchmark = [which](benchmark::State& state) {
       const ContactCase& k = contactCase(which);
       ItsClosedForm peer = k.peer;
-      std::size_t i = 0;
       for (auto _ : state) {
-        const SensorWrench& w = k.wrenches[i++ % k.wrenches.size()];
-        benchmark::DoNotOptimize(peer.solveSameOutputs(w.force_N, w.moment_Nm, 1e-2));
+        const double t0 = threadCpuNs();
+        for (const SensorWrench& w : k.wrenches) {
+          benchmark::DoNotOptimize(peer.solveSameOutputs(w.force_N, w.moment_Nm, 1e-2));
+        }
+        state.SetIterationTime(1e-9 * (threadCpuNs() - t0) / static_cast<double>(k.wrenches.size()));
       }
     };
   }
   b.extra = [which, superquadric](double ours_ns, double) {  // ours_ns: Google Benchmark's mean
     const ContactCase& k = contactCase(which);
     Json j = accuracy(k, !superquadric);
-    j["timing"] = "per call";
+    j["timing"] = superquadric ? "per call (Google Benchmark, wall clock)"
+                               : "per call: ours_ns, peer_ns the mean thread CPU time per call over 300 passes of the "
+                                 "1000 wrenches; *_best_ns the best of 15 interleaved rounds";
     if (superquadric) {
       const ContactSurface cs(k.surface);
       double iterations = 0.0;
@@ -203,27 +240,12 @@ void addContact(int which, const char* name) {
       j["ours_us"] = ours_ns * 1e-3;
       return j;
     }
-    // The same pair by the best of 5 timings, and the peer's bare solve (its point and K in
-    // its own frame, no extended solution): the solve-only ratio, against the same ours.
+    // The same pair by the best of interleaved rounds, and the peer's bare solve (its point and
+    // K in its own frame, no extended solution): the solve-only ratio, against the same ours.
+    // The general path in the same rounds: the ellipsoid closed form with nothing precomputed
+    // (A inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
     const ContactSurface cs(k.surface);
     ItsClosedForm px = k.peer;
-    const double ours_best = timePerCall(k, [&](std::size_t i) { return contact(cs, k.wrenches[i]); });
-    const double peer_best = timePerCall(k, [&](std::size_t i) {
-      return px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
-    });
-    const double solve_only_best = timePerCall(k, [&](std::size_t i) {
-      const int status = px.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
-      benchmark::DoNotOptimize(px.c.data());
-      return status;
-    });
-    j["same_outputs_max_difference"] = sameOutputsCheck(k);
-    j["ours_best_ns"] = ours_best;
-    j["peer_best_ns"] = peer_best;
-    j["ratio_best"] = peer_best / ours_best;
-    j["peer_solve_only_best_ns"] = solve_only_best;
-    j["ratio_solve_only"] = solve_only_best / ours_best;
-    // The general path in the same run: the ellipsoid closed form with nothing precomputed (A
-    // inverted per call; a sphere as A = I / r) where it applies, else our LM on S(c) = 0.
     const bool quadric = which == 1 || which == 3;
     Ellipsoid general;
     if (which == 1) {
@@ -232,12 +254,29 @@ void addContact(int which, const char* name) {
       general = std::get<Ellipsoid>(k.surface.shape);
     }
     const Pose X = k.surface.pose();
-    const double general_ns = quadric ? timePerCall(k, [&](std::size_t i) {
-      return contactEllipsoid(general, toSurfaceFrame(X, k.wrenches[i]), {});
-    })
-                                      : timePerCall(k, [&](std::size_t i) { return contactByIteration(k.surface, k.wrenches[i]); });
-    j["general_path"] = quadric ? "contactEllipsoid (general A, inverted per call)" : "contactByIteration (LM on S(c) = 0)";
-    j["general_ns"] = general_ns;  // best of 5, as ours_best_ns
+    const auto [ours_best, peer_best, solve_only_best, general_ns] = bestPerWrench(
+        k, eachCall(k, [&](std::size_t i) { return contact(cs, k.wrenches[i]); }),
+        eachCall(k, [&](std::size_t i) {
+          return px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+        }),
+        eachCall(k, [&](std::size_t i) {
+          const int status = px.solve(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+          benchmark::DoNotOptimize(px.c.data());
+          return status;
+        }),
+        eachCall(k, [&](std::size_t i) {
+          return quadric ? contactEllipsoid(general, toSurfaceFrame(X, k.wrenches[i]), {})
+                         : contactByIteration(k.surface, k.wrenches[i]);
+        }));
+    j["same_outputs_max_difference"] = sameOutputsCheck(k);
+    j["ours_best_ns"] = ours_best;
+    j["peer_best_ns"] = peer_best;
+    j["ratio_best"] = peer_best / ours_best;
+    j["peer_solve_only_best_ns"] = solve_only_best;
+    j["ratio_solve_only"] = solve_only_best / ours_best;
+    j["general_path"] =
+        quadric ? "contactEllipsoid (general A, inverted per call)" : "contactByIteration (LM on S(c) = 0)";
+    j["general_ns"] = general_ns;  // best of the same rounds, as ours_best_ns
     j["ratio_vs_general"] = general_ns / ours_best;
     return j;
   };
@@ -251,14 +290,18 @@ void addContactBatch(int which, const char* name) {
   PairedBenchmark b;
   b.name = std::string("ftsense/contact_") + name + "_batch";
   b.peer = std::string(kItsPeer) + ", called in a loop over the batch; " + kSameOutputs;
+  b.iterations = kPasses;
+  b.manual_time = true;
   b.ours = [which](benchmark::State& state) {
     const ContactCase& k = contactCase(which);
     const ContactSurface cs(k.surface);
     std::vector<ContactResult> results(k.wrenches.size());
     for (auto _ : state) {
+      const double t0 = threadCpuNs();
       contact(cs, k.wrenches, results);
       benchmark::DoNotOptimize(results.data());
       benchmark::ClobberMemory();
+      state.SetIterationTime(1e-9 * (threadCpuNs() - t0));
     }
   };
   b.peer_benchmark = [which](benchmark::State& state) {
@@ -266,11 +309,13 @@ void addContactBatch(int which, const char* name) {
     ItsClosedForm peer = k.peer;
     std::vector<ItsSameOutputs> results(k.wrenches.size());
     for (auto _ : state) {
+      const double t0 = threadCpuNs();
       for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
         results[i] = peer.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
       }
       benchmark::DoNotOptimize(results.data());
       benchmark::ClobberMemory();
+      state.SetIterationTime(1e-9 * (threadCpuNs() - t0));
     }
   };
   b.extra = [which](double ours_ns, double peer_ns) {
@@ -280,25 +325,30 @@ void addContactBatch(int which, const char* name) {
     std::vector<ContactResult> results(k.wrenches.size());
     std::vector<ItsSameOutputs> peerResults(k.wrenches.size());
     ItsClosedForm px = k.peer;
-    const double ours_best = bestPerWrench(k, [&] {
-      contact(cs, k.wrenches, results);
-      benchmark::DoNotOptimize(results.data());
-      benchmark::ClobberMemory();
-    });
-    const double peer_best = bestPerWrench(k, [&] {
-      for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
-        peerResults[i] = px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
-      }
-      benchmark::DoNotOptimize(peerResults.data());
-      benchmark::ClobberMemory();
-    });
+    const auto [ours_best, peer_best] = bestPerWrench(
+        k,
+        [&] {
+          contact(cs, k.wrenches, results);
+          benchmark::DoNotOptimize(results.data());
+          benchmark::ClobberMemory();
+        },
+        [&] {
+          for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
+            peerResults[i] = px.solveSameOutputs(k.wrenches[i].force_N, k.wrenches[i].moment_Nm, 1e-2);
+          }
+          benchmark::DoNotOptimize(peerResults.data());
+          benchmark::ClobberMemory();
+        });
     // The batch gives what the per-call solve gives, wrench by wrench.
     int differing = 0;
     for (std::size_t i = 0; i < k.wrenches.size(); ++i) {
       const ContactResult r = contact(cs, k.wrenches[i]);
-      differing += r.status != results[i].status || r.point_m != results[i].point_m || r.residual != results[i].residual;
+      differing +=
+          r.status != results[i].status || r.point_m != results[i].point_m || r.residual != results[i].residual;
     }
-    return Json{{"timing", "per batch of 1000 wrenches (ours_ns, peer_ns); *_per_wrench: per wrench"},
+    return Json{{"timing",
+                 "per batch of 1000 wrenches: ours_ns, peer_ns the mean thread CPU time of a batch over 300 passes; "
+                 "*_per_wrench per wrench (*_best_* the best of 15 interleaved rounds)"},
                 {"batch_size", k.wrenches.size()},
                 {"ours_ns_per_wrench", ours_ns / n},
                 {"peer_ns_per_wrench", peer_ns / n},

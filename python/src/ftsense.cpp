@@ -332,9 +332,12 @@ void bindFtsense(py::module_& m) {
             }
           }
           auto wrench = [&](py::ssize_t i) {
-            return SensorWrench{Eigen::Map<const Eigen::Vector3d>(w + 6 * i), Eigen::Map<const Eigen::Vector3d>(w + 6 * i + 3)};
+            return SensorWrench{Eigen::Map<const Eigen::Vector3d>(w + 6 * i),
+                                Eigen::Map<const Eigen::Vector3d>(w + 6 * i + 3)};
           };
-          if (single) return resultDict(iterative ? contactByIteration(surface, wrench(0), o) : contact(compiled, wrench(0), o));
+          if (single) {
+            return resultDict(iterative ? contactByIteration(surface, wrench(0), o) : contact(compiled, wrench(0), o));
+          }
           py::array_t<double> point({n, py::ssize_t{3}}), normal({n, py::ssize_t{3}});
           py::array_t<double> K(n), residual(n);
           py::array_t<std::int8_t> status(n);

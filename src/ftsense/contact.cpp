@@ -137,10 +137,6 @@ void invalidSolves(ContactSurface::Solve& solve, ContactSurface::SolveBatch& bat
 
 }  // namespace detail
 
-ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options) {
-  return surface.solve()(surface, w, options);
-}
-
 void contact(const ContactSurface& surface, std::span<const SensorWrench> wrenches, std::span<ContactResult> results,
              const ContactOptions& options) {
   if (results.size() != wrenches.size()) {

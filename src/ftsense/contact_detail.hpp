@@ -70,7 +70,8 @@ inline ContactStatus sphereFormStatus(double t2, double b, double R2, double F) 
 /// The numerator of c' at the pressing root t = -at: with sigma' = D / t = -D at / t2,
 /// multiplying by t2 leaves c' = (t2 f' x m' - D at m' - at t2 f') / (|f'|^2 t2 + D^2).
 template <class T>
-[[gnu::always_inline]] inline V3<T> sphereFormNumerator(const V3<T>& fp, const V3<T>& mp, const T& D, const T& t2, const T& at) {
+[[gnu::always_inline]] inline V3<T> sphereFormNumerator(const V3<T>& fp, const V3<T>& mp, const T& D, const T& t2,
+                                                        const T& at) {
   return (t2 * cross(fp, mp) - T(D * at) * mp) - T(at * t2) * fp;
 }
 

@@ -113,7 +113,8 @@ struct Solution {
 
 /// The result of lane `i` for its wrench `w`, built in one piece (no field written twice).
 template <class T>
-[[gnu::always_inline]] inline ContactResult contactResult(const Solution<T>& s, int i, const SensorWrench& w, const ContactOptions& options) {
+[[gnu::always_inline]] inline ContactResult contactResult(const Solution<T>& s, int i, const SensorWrench& w,
+                                                          const ContactOptions& options) {
   const double K = lane(s.normal_torque_Nm, i), ratio = lane(s.friction_ratio, i);
   const double mu = options.friction_coefficient;
   return ContactResult{.status = ContactStatus::Ok,

@@ -67,16 +67,18 @@ std::vector<MadeContact> makeContacts(const Surface& s, int count, unsigned seed
   return out;
 }
 
-Surface placed(const Shape& shape) {
+Surface offOrigin(const Shape& shape) {
   return Surface{shape, Vector3d(0.001, -0.002, 0.003),
                  Eigen::AngleAxisd(0.4, Vector3d(1, 2, 3).normalized()).toRotationMatrix()};
 }
 
 /// The closed-form surfaces of the benchmarks (1 to 2 cm), placed off the sensor origin.
 std::vector<Surface> closedFormSurfaces() {
-  return {placed(Plane{-Vector3d::UnitZ(), -0.01}), placed(Sphere{0.01}), placed(Cylinder{0.008, Vector3d::UnitZ()}),
-          placed(Ellipsoid::fromSemiAxes(Vector3d(0.010, 0.012, 0.020),
-                                         Eigen::AngleAxisd(0.7, Vector3d(0, 1, 1).normalized()).toRotationMatrix()))};
+  return {
+      offOrigin(Plane{-Vector3d::UnitZ(), -0.01}), offOrigin(Sphere{0.01}),
+      offOrigin(Cylinder{0.008, Vector3d::UnitZ()}),
+      offOrigin(Ellipsoid::fromSemiAxes(Vector3d(0.010, 0.012, 0.020),
+                                        Eigen::AngleAxisd(0.7, Vector3d(0, 1, 1).normalized()).toRotationMatrix()))};
 }
 
 /// Per-call and batch results agree: the same status and, for a contact, every field.
@@ -116,7 +118,7 @@ TEST(ContactBatch, EqualsThePerCallSolveOnEveryShapeAndStatus) {
     soft.pad = pad;
     surfaces.push_back(soft);
   }
-  surfaces.push_back(placed(Superquadric{Vector3d(0.010, 0.012, 0.018), 0.7, 0.8}));
+  surfaces.push_back(offOrigin(Superquadric{Vector3d(0.010, 0.012, 0.018), 0.7, 0.8}));
   Ellipsoid flat;
   flat.A = Vector3d(1, 1, 0).asDiagonal();
   surfaces.push_back(Surface{flat});  // invalid: every result says so
@@ -125,7 +127,7 @@ TEST(ContactBatch, EqualsThePerCallSolveOnEveryShapeAndStatus) {
   for (const Surface& s : surfaces) {
     std::vector<SensorWrench> wrenches;
     const bool valid = ContactSurface(s).valid();
-    for (const MadeContact& c : makeContacts(valid ? s : placed(Sphere{0.01}), 9, 3)) wrenches.push_back(c.wrench);
+    for (const MadeContact& c : makeContacts(valid ? s : offOrigin(Sphere{0.01}), 9, 3)) wrenches.push_back(c.wrench);
     // Mixed with no contacts: below the threshold, pulling, a pure force missing the surface,
     // a strong torsion (the sphere form's other root branch), NaN; pairs of every kind.
     const Vector3d far(0.5, 0.4, 0.3);
@@ -150,7 +152,7 @@ TEST(ContactBatch, EqualsThePerCallSolveOnEveryShapeAndStatus) {
 
 TEST(ContactBatch, RequestGoesThroughTheBatch) {
   ContactRequest request;
-  request.surface = placed(Sphere{0.01});
+  request.surface = offOrigin(Sphere{0.01});
   for (const MadeContact& c : makeContacts(request.surface, 7, 5)) request.wrenches.push_back(c.wrench);
   const std::vector<ContactResult> results = contact(request);
   ASSERT_EQ(results.size(), request.wrenches.size());

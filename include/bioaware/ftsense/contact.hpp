@@ -123,8 +123,10 @@ class ContactSurface {
 /// closed form of the enclosing ellipsoid, Levenberg–Marquardt from the wrench axis if that fails.
 /// The solution kept is the one where the force presses into the surface (f . n < 0). With a
 /// pad, the surface indented by the pad's law at the normal force (solved by fixed point).
-/// Allocates nothing; never throws.
-ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options = {});
+/// Allocates nothing; never throws. Inline: the call goes straight to the surface's solve.
+inline ContactResult contact(const ContactSurface& surface, const SensorWrench& w, const ContactOptions& options = {}) {
+  return surface.solve()(surface, w, options);
+}
 /// Same, compiling `surface` first (allocates nothing either; compile once for a stream).
 ContactResult contact(const Surface& surface, const SensorWrench& w, const ContactOptions& options = {});
 

@@ -39,7 +39,7 @@ inline V3<Pair> broadcast<Pair>(const Eigen::Vector3d& v) {
 /// Plane n.x = d (ours): with m~ = m - d n x f and c = d n + u (u normal to n), the components
 /// of m~ normal to n give u = n x m~ / (n.f), i.e. c = (n x m + d f) / (n.f); what is left of m
 /// is K n with K = (m.f) / (n.f), and f_n = -n.f. Long operations: one packed division
-/// (1/(n.f), 1/|f|^2), two square roots (f_t, the residual).
+/// (1/(n.f), 1/|f|^2), one packed square root (f_t, the residual).
 struct PlaneForm {
   template <class T, class Accept>
   [[gnu::always_inline]] static bool solve(const ContactSurface::Constants& k, const V3<T>& f, const V3<T>& m,
@@ -53,11 +53,12 @@ struct PlaneForm {
       return false;
     }
     const Two<T> inv = reciprocals(fdn, F);
-    const T ft = squareRoot(nonNegative(T(F - fdn * fdn)));
     const V3<T> c = inv.first * (cross(n, m) + k.size_m * f);
     const T K = dot(m, f) * inv.first;
-    out = {c, broadcast<T>(k.direction), K, T(-fdn), ft, T(-(ft * inv.first)),
-           residualOf(f, m, c, K * n, inv.second, k.inv_length2)};
+    // f_t and the residual: one packed square root.
+    const Two<T> roots =
+        squareRoots(nonNegative(T(F - fdn * fdn)), residualSquared(f, m, c, K * n, inv.second, k.inv_length2));
+    out = {c, broadcast<T>(k.direction), K, T(-fdn), roots.first, T(-(roots.first * inv.first)), roots.second};
     return true;
   }
 };

@@ -136,13 +136,19 @@ inline ContactResult noContact(ContactStatus status, int iterations = 0) {
   return ContactResult{.status = status, .inside_friction_cone = std::nullopt, .iterations = iterations};
 }
 
-/// The residual |c x f + K n - m| / (|f| L) of (6.14)-(6.15) at a solution (c, K, n), about c0:
-/// cp = c - c0, mo = m - c0 x f and Kn = K n; `inv_F` = 1/|f|^2. One square root.
+/// The square of the residual |c x f + K n - m| / (|f| L) of (6.14)-(6.15) at a solution
+/// (c, K, n), about c0: cp = c - c0, mo = m - c0 x f and Kn = K n; `inv_F` = 1/|f|^2.
+template <class T>
+[[gnu::always_inline]] inline T residualSquared(const V3<T>& f, const V3<T>& mo, const V3<T>& cp, const V3<T>& Kn,
+                                                const T& inv_F, double inv_length2) {
+  const V3<T> e = (cross(cp, f) + Kn) - mo;
+  return dot(e, e) * (inv_F * inv_length2);
+}
+/// The residual itself (one square root).
 template <class T>
 [[gnu::always_inline]] inline T residualOf(const V3<T>& f, const V3<T>& mo, const V3<T>& cp, const V3<T>& Kn,
                                            const T& inv_F, double inv_length2) {
-  const V3<T> e = (cross(cp, f) + Kn) - mo;
-  return squareRoot(T(dot(e, e) * (inv_F * inv_length2)));
+  return squareRoot(residualSquared(f, mo, cp, Kn, inv_F, inv_length2));
 }
 
 }  // namespace bioaware::ftsense::detail
